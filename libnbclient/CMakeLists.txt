@@ -1,0 +1,1 @@
+# libnbclient: see ARCHITECTURE.md.

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Nubuck's one entry point: installs what is missing, builds, then runs or tests.
+#
+#   ./nubuck.sh run     build, start the viewer with the built-in operators and the demo
+#                       (no display: render the demo headless to PNG files)
+#   ./nubuck.sh test    build, run the whole test suite headless (exit 0 = all passed)
+#   ./nubuck.sh asan    the test suite under AddressSanitizer + UBSan
+#   ./nubuck.sh bench   build, run the benchmark program and print its table
+#   ./nubuck.sh deps    only install the Debian packages
+#
+# Every step is incremental: packages already installed are not reinstalled, and the
+# build only rebuilds what changed.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+top=$(pwd)
+
+packages=(
+  cmake g++ ninja-build pkg-config fonts-dejavu-core
+  qt6-base-dev libqt6opengl6-dev qt6-svg-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libglm-dev
+  xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0 libegl1 libgles2 mesa-utils libegl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+say() { printf '\033[1mnubuck:\033[0m %s\n' "$*" >&2; }
+
+ensure_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  say "installing Debian packages: ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+# build <preset>: configure once, then let Ninja rebuild only what changed.
+build() {
+  local preset=$1
+  if [ ! -f "build/$preset/build.ninja" ]; then
+    say "configuring ($preset)"
+    cmake --preset "$preset" >/dev/null
+  fi
+  say "building ($preset)"
+  cmake --build --preset "$preset"
+}
+
+# with_display <cmd...>: runs the command with one private Xvfb for the whole run, so
+# GUI tests share a display instead of racing for one (see ENVIRONMENT.md).
+with_display() {
+  local fifo dir xvfb_pid display status=0
+  dir=$(mktemp -d)
+  fifo="$dir/displayfd"
+  mkfifo "$fifo"
+  Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3>"$fifo" 2>"$dir/xvfb.log" &
+  xvfb_pid=$!
+  read -r display <"$fifo"
+  rm -f "$fifo"
+  say "Xvfb on :$display"
+  DISPLAY=":$display" "$@" || status=$?
+  kill "$xvfb_pid" 2>/dev/null || true
+  wait "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$dir"
+  return $status
+}
+
+run_tests() {
+  local preset=$1; shift
+  with_display ctest --preset "$preset" "$@"
+}
+
+cmd=${1:-help}
+shift || true
+case "$cmd" in
+  deps)
+    ensure_packages ;;
+  test)
+    ensure_packages
+    build ci
+    run_tests ci "$@" ;;
+  asan)
+    ensure_packages
+    build asan
+    run_tests asan --label-exclude 'bench|package' "$@" ;;
+  bench)
+    ensure_packages
+    build ci
+    with_display "build/ci/bin/nubuck-bench" "$@" ;;
+  run)
+    ensure_packages
+    build ci
+    exec "$top/samples/run_demo.sh" "$top/build/ci/bin" "$@" ;;
+  help|-h|--help)
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' ;;
+  *)
+    say "unknown command '$cmd' (try: run, test, asan, bench, deps)"
+    exit 2 ;;
+esac
