@@ -19,7 +19,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libglm-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0 libegl1 libgles2 mesa-utils libegl-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev clang-14 libfuzzer-14-dev
 )
 
 say() { printf '\033[1mnubuck:\033[0m %s\n' "$*" >&2; }
