@@ -1,0 +1,18 @@
+# Renderer tests (label `render`). *GlTest* tests need a GL context; they make their own
+# with EGL surfaceless, so they need no display. camera_test is pure math.
+nubuck_add_gtest(nb_render_shader_test LABELS render
+  SOURCES shader_compile_gl_test.cpp
+  LIBRARIES nb_viewer_render nb_shaders)
+nubuck_add_gtest(nb_render_golden_test LABELS render TIMEOUT 180
+  SOURCES render_golden_gl_test.cpp
+  LIBRARIES nb_viewer_render nb_viewer_input)
+nubuck_add_gtest(nb_render_renderer_test LABELS render TIMEOUT 180
+  SOURCES renderer_gl_test.cpp
+  LIBRARIES nb_viewer_render nb_viewer_input)
+nubuck_add_gtest(nb_render_camera_test LABELS render
+  SOURCES camera_test.cpp
+  LIBRARIES nb_viewer_input)
+foreach(test_target nb_render_golden_test nb_render_renderer_test)
+  target_compile_definitions(${test_target} PRIVATE
+    "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
+endforeach()

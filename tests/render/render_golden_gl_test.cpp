@@ -1,0 +1,116 @@
+// Golden images rendered headless (EGL surfaceless, llvmpipe) and compared with a
+// tolerance. New or changed images: review build/<preset>/render-output/*.png, then run
+// tests/render/accept_goldens.sh.
+#include "gl_test_context.h"
+#include "image_compare.h"
+#include "render/offscreen_renderer.h"
+#include "test_scenes.h"
+
+#include <filesystem>
+
+namespace nb::viewer::render {
+namespace {
+
+using testing::compareImages;
+using testing::ImageTolerance;
+
+class RenderGoldenGlTest : public testing::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        std::string error;
+        ASSERT_TRUE(_renderer.initialize(error)) << error;
+    }
+    void TearDown() override {
+        _scene.releaseGl();
+        _renderer.releaseGl();
+        GlTest::TearDown();
+    }
+
+    RgbaImage render(const input::Camera& camera, glm::ivec2 sizePx) {
+        std::string error;
+        auto image =
+            renderImage(_renderer, _scene, testing::frameFor(camera, sizePx), sizePx, {}, error);
+        EXPECT_TRUE(image.has_value()) << error;
+        return image.value_or(RgbaImage{});
+    }
+
+    void expectMatchesGolden(const RgbaImage& image, const std::string& name) {
+        std::filesystem::create_directories(testing::renderOutputDir());
+        const auto written = testing::renderOutputDir() / (name + ".png");
+        std::string error;
+        ASSERT_TRUE(writePng(image, written.string(), error)) << error;
+        const auto goldenPath = testing::goldenDir() / (name + ".png");
+        ASSERT_TRUE(std::filesystem::exists(goldenPath))
+            << "no golden " << goldenPath << "; review " << written
+            << " and accept it with tests/render/accept_goldens.sh";
+        const auto golden = readPng(goldenPath.string(), error);
+        ASSERT_TRUE(golden.has_value()) << error;
+        const ImageTolerance tolerance;
+        const auto comparison = compareImages(image, *golden, tolerance);
+        EXPECT_TRUE(comparison.passes(tolerance))
+            << name << ": " << comparison.differingPixels << " pixels ("
+            << comparison.differingFraction * 100.0 << " %) differ, max channel difference "
+            << comparison.maxChannelDifference << "; actual image in " << written;
+    }
+
+    Renderer _renderer;
+    RenderScene _scene;
+};
+
+TEST_F(RenderGoldenGlTest, CubePerspective) {
+    testing::fillCube(_scene.mesh({1}));
+    input::Camera camera;
+    input::Bounds bounds;
+    bounds.add(glm::vec3(-0.5f));
+    bounds.add(glm::vec3(0.5f));
+    camera.frame(bounds, 4.0f / 3.0f);
+    expectMatchesGolden(render(camera, {160, 120}), "cube_perspective");
+}
+
+TEST_F(RenderGoldenGlTest, CubeTopOrthographic) {
+    testing::fillCube(_scene.mesh({1}));
+    input::Camera camera;
+    camera.setStandardView(input::StandardView::Top);
+    camera.setOrthographic(true);
+    camera.setLookAt(camera.target() + glm::vec3(0, 0, 3), camera.target(), {0, 1, 0});
+    expectMatchesGolden(render(camera, {120, 120}), "cube_top_orthographic");
+}
+
+TEST_F(RenderGoldenGlTest, RenderModesTransformsAndTransparency) {
+    RenderMesh& faces = _scene.mesh({1});
+    testing::fillCube(faces);
+    faces.style.showEdges = false;
+    faces.style.showVertices = false;
+    faces.style.worldFromLocal = glm::translate(glm::mat4(1.0f), {-1.2f, 0.0f, 0.0f});
+    RenderMesh& wire = _scene.mesh({2});
+    testing::fillCube(wire);
+    wire.style.showFaces = false;
+    wire.style.edgeWidthPx = 3.0f;
+    wire.style.worldFromLocal =
+        glm::scale(glm::translate(glm::mat4(1.0f), {1.2f, 0, 0}), glm::vec3(1.2f));
+    RenderMesh& glass = _scene.mesh({3});
+    testing::fillPentagon(glass);
+    glass.style.transparency = 0.5f;
+    glass.style.shading = FaceShading::Unlit;
+    glass.style.worldFromLocal = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), {1, 0, 0});
+    input::Camera camera;
+    camera.setStandardView(input::StandardView::Front);
+    camera.setLookAt({0.0f, -6.0f, 1.5f}, {0.0f, 0.0f, 0.0f}, {0, 0, 1});
+    expectMatchesGolden(render(camera, {200, 120}), "modes_transforms_transparency");
+}
+
+TEST_F(RenderGoldenGlTest, EmptySceneIsTheGradient) {
+    const RgbaImage image = render(input::Camera{}, {32, 64});
+    ASSERT_EQ(image.width, 32);
+    const Background background;
+    // Top row near the top color, bottom row near the bottom color, monotonic between.
+    EXPECT_NEAR(image.pixel(0, 0)[0], background.top.r * 255.0f, 3.0f);
+    EXPECT_NEAR(image.pixel(0, 63)[0], background.bottom.r * 255.0f, 3.0f);
+    for (int y = 1; y < 64; ++y) {
+        EXPECT_LE(image.pixel(5, y)[0], image.pixel(5, y - 1)[0]) << y;
+    }
+}
+
+}  // namespace
+}  // namespace nb::viewer::render

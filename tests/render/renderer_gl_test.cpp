@@ -1,0 +1,204 @@
+// Renderer behaviour that needs GL but no golden image: incremental uploads, tiling,
+// hidden elements, destruction, errors.
+#include "gl_test_context.h"
+#include "image_compare.h"
+#include "render/frame_timing.h"
+#include "render/offscreen_renderer.h"
+#include "test_scenes.h"
+
+namespace nb::viewer::render {
+namespace {
+
+class RendererGlTest : public testing::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        std::string error;
+        ASSERT_TRUE(_renderer.initialize(error)) << error;
+        _camera.frame(cubeBounds(), 1.0f);
+    }
+    void TearDown() override {
+        _scene.releaseGl();
+        _renderer.releaseGl();
+        GlTest::TearDown();
+    }
+    static input::Bounds cubeBounds() {
+        input::Bounds bounds;
+        bounds.add(glm::vec3(-0.5f));
+        bounds.add(glm::vec3(0.5f));
+        return bounds;
+    }
+    RgbaImage render(glm::ivec2 sizePx, OffscreenOptions options = {}) {
+        std::string error;
+        auto image = renderImage(_renderer, _scene, testing::frameFor(_camera, sizePx), sizePx,
+                                 options, error);
+        EXPECT_TRUE(image.has_value()) << error;
+        return image.value_or(RgbaImage{});
+    }
+    static long long pixelsDifferentFrom(const RgbaImage& a, const RgbaImage& b) {
+        return testing::compareImages(a, b, {}).differingPixels;
+    }
+
+    Renderer _renderer;
+    RenderScene _scene;
+    input::Camera _camera;
+};
+
+TEST_F(RendererGlTest, OneVertexMoveUploadsOnlyThatVertex) {
+    // A rebuild would show as thousands of bytes; the move as exactly one position.
+    RenderMesh& mesh = _scene.mesh({7});
+    constexpr std::uint32_t kSide = 40;
+    std::vector<glm::vec3> positions;
+    for (std::uint32_t y = 0; y < kSide; ++y) {
+        for (std::uint32_t x = 0; x < kSide; ++x) {
+            positions.emplace_back(float(x) / kSide - 0.5f, float(y) / kSide - 0.5f, 0.0f);
+        }
+    }
+    std::vector<glm::uvec3> triangles;
+    for (std::uint32_t y = 0; y + 1 < kSide; ++y) {
+        for (std::uint32_t x = 0; x + 1 < kSide; ++x) {
+            const std::uint32_t v = y * kSide + x;
+            triangles.emplace_back(v, v + 1, v + kSide + 1);
+            triangles.emplace_back(v, v + kSide + 1, v + kSide);
+        }
+    }
+    mesh.resizeVertices(static_cast<std::uint32_t>(positions.size()));
+    mesh.writeVertexPositions(0, positions);
+    mesh.writeVertexColors(0, std::vector<Rgba8>(positions.size(), Rgba8{}));
+    mesh.writeVertexSizes(0, std::vector<float>(positions.size(), 0.0f));
+    mesh.resizeTriangles(static_cast<std::uint32_t>(triangles.size()));
+    mesh.writeTriangles(0, triangles);
+    mesh.writeTriangleColors(0, std::vector<Rgba8>(triangles.size(), Rgba8{200, 200, 200, 255}));
+    const RgbaImage before = render({96, 96});
+    const RenderMeshStats afterFirst = mesh.stats();
+    EXPECT_GE(afterFirst.uploadedBytes, positions.size() * 20 + triangles.size() * 16);
+
+    // Lift the vertex in the middle of the grid towards the camera.
+    const std::uint32_t middle = kSide / 2 * kSide + kSide / 2;
+    const glm::vec3 lifted = positions[middle] + glm::vec3(0.0f, 0.0f, 0.5f);
+    mesh.writeVertexPositions(middle, {&lifted, 1});
+    const RgbaImage after = render({96, 96});
+    const RenderMeshStats afterMove = mesh.stats();
+    EXPECT_EQ(afterMove.uploadedBytes - afterFirst.uploadedBytes, sizeof(glm::vec3));
+    EXPECT_EQ(afterMove.subDataCalls - afterFirst.subDataCalls, 1u);
+    EXPECT_EQ(afterMove.gpuBytes, afterFirst.gpuBytes);
+    EXPECT_GT(pixelsDifferentFrom(before, after), 0) << "the moved vertex changed nothing";
+
+    // Recoloring one face uploads its 4 bytes.
+    const Rgba8 red{255, 0, 0, 255};
+    mesh.writeTriangleColors(10, {&red, 1});
+    render({96, 96});
+    EXPECT_EQ(mesh.stats().uploadedBytes - afterMove.uploadedBytes, sizeof(Rgba8));
+}
+
+TEST_F(RendererGlTest, GpuBytesPerTriangleAreCompact) {
+    // A closed triangle mesh has V = T/2 + 2 and E = 3T/2; the layout costs
+    // 20 B per vertex, 16 B per triangle and 12 B per edge: 44 B per triangle.
+    RenderMesh& mesh = _scene.mesh({1});
+    constexpr std::uint32_t kTriangles = 20000;
+    mesh.resizeVertices(kTriangles / 2 + 2);
+    mesh.resizeTriangles(kTriangles);
+    mesh.resizeEdges(kTriangles * 3 / 2);
+    _scene.prepareGpu();
+    const double perTriangle = double(mesh.stats().gpuBytes) / kTriangles;
+    EXPECT_LE(perTriangle, 44.1);
+    EXPECT_GE(perTriangle, 43.9);
+}
+
+TEST_F(RendererGlTest, GrowingKeepsEarlierData) {
+    RenderMesh& mesh = _scene.mesh({1});
+    testing::fillCube(mesh);
+    const RgbaImage cube = render({64, 64});
+    // Grow every array without rewriting the old slots: old content must survive the
+    // reallocation (GPU-side copy).
+    mesh.resizeVertices(mesh.vertexCount() + 1000);
+    mesh.resizeTriangles(mesh.triangleCount() + 1000);
+    mesh.resizeEdges(mesh.edgeCount() + 1000);
+    const std::vector<Rgba8> hidden(1000, Rgba8{0, 0, 0, 0});
+    mesh.writeTriangleColors(12, hidden);
+    mesh.writeEdgeColors(12, hidden);
+    mesh.writeVertexColors(8, hidden);
+    mesh.writeTriangles(12, std::vector<glm::uvec3>(1000, glm::uvec3(0)));
+    mesh.writeEdges(12, std::vector<glm::uvec2>(1000, glm::uvec2(0)));
+    mesh.writeVertexPositions(8, std::vector<glm::vec3>(1000, glm::vec3(0)));
+    mesh.writeVertexSizes(8, std::vector<float>(1000, 0.0f));
+    EXPECT_EQ(pixelsDifferentFrom(cube, render({64, 64})), 0);
+}
+
+TEST_F(RendererGlTest, TiledImageMatchesSingleTile) {
+    testing::fillCube(_scene.mesh({1}));
+    const RgbaImage whole = render({203, 157});
+    OffscreenOptions tiled;
+    tiled.maxTilePx = 64;  // 4 x 3 tiles, partial ones at the right and top
+    const RgbaImage stitched = render({203, 157}, tiled);
+    const auto comparison = testing::compareImages(stitched, whole, {});
+    EXPECT_TRUE(comparison.sameSize);
+    // Sub-frustum rasterization may round a few edge pixels differently.
+    EXPECT_LE(comparison.differingFraction, 0.002) << comparison.differingPixels;
+}
+
+TEST_F(RendererGlTest, ScreenshotLargerThanAnyWindow) {
+    testing::fillCube(_scene.mesh({1}));
+    OffscreenOptions options;
+    options.maxTilePx = 2048;  // forces 2 x 2 tiles
+    const RgbaImage image = render({4000, 3000}, options);
+    ASSERT_EQ(image.width, 4000);
+    ASSERT_EQ(image.height, 3000);
+    // The cube sits in the middle; the corners are background, continuous across tiles.
+    const std::uint8_t* center = image.pixel(2000, 1500);
+    const std::uint8_t* corner = image.pixel(5, 5);
+    EXPECT_NE(std::vector<int>(center, center + 3), std::vector<int>(corner, corner + 3));
+    EXPECT_NEAR(image.pixel(2047, 100)[1], image.pixel(2048, 100)[1], 1);
+    EXPECT_NEAR(image.pixel(100, 1499)[1], image.pixel(100, 1500)[1], 2);
+}
+
+TEST_F(RendererGlTest, HiddenAndDestroyedMeshesDrawNothing) {
+    const RgbaImage empty = render({64, 64});
+    RenderMesh& mesh = _scene.mesh({1});
+    testing::fillCube(mesh);
+    EXPECT_GT(pixelsDifferentFrom(empty, render({64, 64})), 100);
+    mesh.style.visible = false;
+    EXPECT_EQ(pixelsDifferentFrom(empty, render({64, 64})), 0);
+    mesh.style.visible = true;
+    // Alpha 0 hides single elements.
+    mesh.writeTriangleColors(0, std::vector<Rgba8>(mesh.triangleCount(), Rgba8{0, 0, 0, 0}));
+    mesh.writeEdgeColors(0, std::vector<Rgba8>(mesh.edgeCount(), Rgba8{0, 0, 0, 0}));
+    mesh.writeVertexColors(0, std::vector<Rgba8>(mesh.vertexCount(), Rgba8{0, 0, 0, 0}));
+    EXPECT_EQ(pixelsDifferentFrom(empty, render({64, 64})), 0);
+    testing::fillCube(mesh);
+    EXPECT_GT(pixelsDifferentFrom(empty, render({64, 64})), 100);
+    _scene.destroyMesh({1});
+    EXPECT_EQ(pixelsDifferentFrom(empty, render({64, 64})), 0);
+    EXPECT_EQ(_scene.meshCount(), 0u);
+}
+
+TEST_F(RendererGlTest, BadImageSizesAreRefused) {
+    std::string error;
+    const FrameParams params = testing::frameFor(_camera, {10, 10});
+    EXPECT_FALSE(renderImage(_renderer, _scene, params, {0, 10}, {}, error).has_value());
+    EXPECT_NE(error.find("not positive"), std::string::npos) << error;
+    EXPECT_FALSE(renderImage(_renderer, _scene, params, {100000, 100000}, {}, error).has_value());
+    EXPECT_NE(error.find("exceeds"), std::string::npos) << error;
+}
+
+TEST_F(RendererGlTest, FrameTimingOfRendererAndBaseline) {
+    testing::fillCube(_scene.mesh({1}));
+    FrameParams params = testing::frameFor(_camera, {64, 64});
+    const FrameTiming timing = measureFrameTimeSecs(_renderer, _scene, params, 3);
+    EXPECT_EQ(timing.frames, 3);
+    EXPECT_GT(timing.meanSecs, 0.0);
+    EXPECT_LE(timing.minSecs, timing.meanSecs);
+
+    const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const std::vector<glm::uvec3> triangles = {{0, 1, 2}};
+    BareTriangleBaseline baseline;
+    std::string error;
+    ASSERT_TRUE(baseline.initialize(positions, triangles, error)) << error;
+    const FrameTiming bare = baseline.measureFrameTimeSecs(glm::mat4(1.0f), {64, 64}, 3);
+    EXPECT_EQ(bare.frames, 3);
+    EXPECT_GT(bare.meanSecs, 0.0);
+    baseline.releaseGl();
+}
+
+}  // namespace
+}  // namespace nb::viewer::render

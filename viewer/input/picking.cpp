@@ -1,0 +1,69 @@
+#include "input/picking.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <cmath>
+
+namespace nb::viewer::input {
+
+std::optional<Ray> rayThroughPixel(const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
+                                   glm::ivec2 viewportPx) {
+    if (viewportPx.x <= 0 || viewportPx.y <= 0 ||
+        std::abs(glm::determinant(clipFromWorld)) < 1e-30f) {
+        return std::nullopt;
+    }
+    const glm::mat4 worldFromClip = glm::inverse(clipFromWorld);
+    const float ndcX = (cursorPx.x + 0.5f) / static_cast<float>(viewportPx.x) * 2.0f - 1.0f;
+    const float ndcY = 1.0f - (cursorPx.y + 0.5f) / static_cast<float>(viewportPx.y) * 2.0f;
+    glm::vec4 nearPoint = worldFromClip * glm::vec4(ndcX, ndcY, -1.0f, 1.0f);
+    glm::vec4 farPoint = worldFromClip * glm::vec4(ndcX, ndcY, 1.0f, 1.0f);
+    if (nearPoint.w == 0.0f || farPoint.w == 0.0f) {
+        return std::nullopt;
+    }
+    const glm::vec3 from = glm::vec3(nearPoint) / nearPoint.w;
+    const glm::vec3 to = glm::vec3(farPoint) / farPoint.w;
+    const glm::vec3 direction = to - from;
+    const float length = glm::length(direction);
+    if (!(length > 0.0f) || !std::isfinite(length)) {
+        return std::nullopt;
+    }
+    return Ray{from, direction / length};
+}
+
+std::optional<glm::vec3> projectToPixel(const glm::mat4& clipFromWorld, const glm::vec3& point,
+                                        glm::ivec2 viewportPx) {
+    const glm::vec4 clip = clipFromWorld * glm::vec4(point, 1.0f);
+    if (clip.w <= 0.0f) {
+        return std::nullopt;
+    }
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    return glm::vec3((ndc.x + 1.0f) * 0.5f * static_cast<float>(viewportPx.x),
+                     (1.0f - ndc.y) * 0.5f * static_cast<float>(viewportPx.y), ndc.z);
+}
+
+std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoints,
+                                            const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
+                                            glm::ivec2 viewportPx, float radiusPx) {
+    std::optional<std::size_t> best;
+    float bestDistance = radiusPx;
+    float bestDepth = 2.0f;
+    for (std::size_t i = 0; i < worldPoints.size(); ++i) {
+        const auto projected = projectToPixel(clipFromWorld, worldPoints[i], viewportPx);
+        if (!projected || projected->z < -1.0f || projected->z > 1.0f) {
+            continue;
+        }
+        const float distance = glm::length(glm::vec2(*projected) - cursorPx);
+        if (distance < bestDistance - 1e-4f ||
+            (distance <= bestDistance + 1e-4f && projected->z < bestDepth)) {
+            if (distance <= radiusPx) {
+                best = i;
+                bestDistance = distance;
+                bestDepth = projected->z;
+            }
+        }
+    }
+    return best;
+}
+
+}  // namespace nb::viewer::input

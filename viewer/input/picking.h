@@ -1,0 +1,36 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <span>
+
+namespace nb::viewer::input {
+
+/// A half-line in world space; `direction` is unit length.
+struct Ray {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+};
+
+/// The ray through the pixel `cursorPx` (from the viewport's top-left corner) for the
+/// projection `clipFromWorld`; starts on the near plane. Works for perspective and
+/// orthographic projections. Nothing when the matrix is singular.
+std::optional<Ray> rayThroughPixel(const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
+                                   glm::ivec2 viewportPx);
+
+/// Where `point` appears, in pixels from the top-left corner, and its NDC depth; nothing
+/// when it lies behind the eye.
+std::optional<glm::vec3> projectToPixel(const glm::mat4& clipFromWorld, const glm::vec3& point,
+                                        glm::ivec2 viewportPx);
+
+/// The index of the point drawn closest to `cursorPx`, within `radiusPx`; among equally
+/// close points the one nearest the eye wins. Nothing when no point is that close.
+std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoints,
+                                            const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
+                                            glm::ivec2 viewportPx, float radiusPx);
+
+}  // namespace nb::viewer::input

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "render/offscreen_renderer.h"
+#include "render/renderer.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace nb::viewer::render {
+
+/// Wall-clock cost of drawing frames, each finished with glFinish so the (software) GPU
+/// work is inside the measurement.
+struct FrameTiming {
+    int frames = 0;
+    double meanSecs = 0.0;
+    double minSecs = 0.0;
+};
+
+/// Renders `frames` frames of the scene into an offscreen framebuffer of
+/// params.viewportPx (after one untimed warm-up frame that uploads pending data) and
+/// reports the time per frame. For a faces-only measurement, the caller sets each mesh's
+/// style to faces only. Expects the renderer's context to be current and frames >= 1.
+FrameTiming measureFrameTimeSecs(Renderer& renderer, RenderScene& scene, const FrameParams& params,
+                                 int frames);
+
+/// The baseline for measureFrameTimeSecs: the same triangles drawn by the smallest GL
+/// program that can draw them (position-only vertex shader, constant color, one
+/// glDrawElements, no lighting, colors, edges or vertices), in the same context, so the
+/// ratio between the two is the renderer's overhead.
+class BareTriangleBaseline {
+public:
+    BareTriangleBaseline() = default;
+    ~BareTriangleBaseline();
+    BareTriangleBaseline(const BareTriangleBaseline&) = delete;
+    BareTriangleBaseline& operator=(const BareTriangleBaseline&) = delete;
+
+    /// Builds the program and uploads the mesh. Expects a current context; every index
+    /// must be below positions.size(). Returns false with a reason on failure.
+    bool initialize(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                    std::string& error);
+
+    /// Draws `frames` frames into an offscreen framebuffer of viewportPx with
+    /// clipFromLocal (after one warm-up frame).
+    FrameTiming measureFrameTimeSecs(const glm::mat4& clipFromLocal, glm::ivec2 viewportPx,
+                                     int frames);
+
+    void releaseGl();
+
+private:
+    ShaderProgram _program;
+    GLuint _vertexArray = 0;
+    GLuint _buffers[2] = {0, 0};
+    GLsizei _indexCount = 0;
+};
+
+}  // namespace nb::viewer::render

@@ -1,0 +1,178 @@
+#include "render/render_mesh.h"
+
+#include <cassert>
+
+namespace nb::viewer::render {
+namespace {
+
+template <typename T>
+void writeSlots(GpuBuffer& buffer, std::uint32_t first, std::span<const T> values,
+                std::uint32_t count) {
+    assert(first + values.size() <= count);
+    (void)count;
+    buffer.write(std::size_t{first} * sizeof(T), std::as_bytes(values));
+}
+
+// Re-points a texture buffer at `buffer`. An empty buffer has no GL name yet; a texture
+// buffer without storage reads zeros (alpha 0 = hidden), which is what an empty mesh needs.
+void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer) {
+    if (texture == 0) {
+        glGenTextures(1, &texture);
+    }
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8, buffer.id());
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+
+}  // namespace
+
+void RenderMesh::resizeVertices(std::uint32_t count) {
+    _vertexCount = count;
+    _positions.resize(std::size_t{count} * sizeof(glm::vec3));
+    _vertexColors.resize(std::size_t{count} * sizeof(Rgba8));
+    _vertexSizes.resize(std::size_t{count} * sizeof(float));
+}
+
+void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions) {
+    writeSlots(_positions, first, positions, _vertexCount);
+}
+
+void RenderMesh::writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors) {
+    writeSlots(_vertexColors, first, colors, _vertexCount);
+}
+
+void RenderMesh::writeVertexSizes(std::uint32_t first, std::span<const float> sizesPx) {
+    writeSlots(_vertexSizes, first, sizesPx, _vertexCount);
+}
+
+void RenderMesh::resizeEdges(std::uint32_t count) {
+    _edgeCount = count;
+    _edges.resize(std::size_t{count} * sizeof(glm::uvec2));
+    _edgeColors.resize(std::size_t{count} * sizeof(Rgba8));
+}
+
+void RenderMesh::writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots) {
+    writeSlots(_edges, first, vertexSlots, _edgeCount);
+}
+
+void RenderMesh::writeEdgeColors(std::uint32_t first, std::span<const Rgba8> colors) {
+    writeSlots(_edgeColors, first, colors, _edgeCount);
+}
+
+void RenderMesh::resizeTriangles(std::uint32_t count) {
+    _triangleCount = count;
+    _triangles.resize(std::size_t{count} * sizeof(glm::uvec3));
+    _triangleColors.resize(std::size_t{count} * sizeof(Rgba8));
+}
+
+void RenderMesh::writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots) {
+    writeSlots(_triangles, first, vertexSlots, _triangleCount);
+}
+
+void RenderMesh::writeTriangleColors(std::uint32_t first, std::span<const Rgba8> colors) {
+    writeSlots(_triangleColors, first, colors, _triangleCount);
+}
+
+RenderMeshStats RenderMesh::stats() const {
+    RenderMeshStats result;
+    for (const GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
+                               &_triangles, &_triangleColors}) {
+        result.gpuBytes += b->capacity();
+        result.uploadedBytes += b->uploadedBytes();
+        result.subDataCalls += b->subDataCalls();
+    }
+    return result;
+}
+
+std::uint64_t RenderMesh::bufferGenerations() const {
+    // Generations only grow, so their sum changes whenever any buffer was reallocated.
+    std::uint64_t sum = 0;
+    for (const GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
+                               &_triangles, &_triangleColors}) {
+        sum += b->generation();
+    }
+    return sum;
+}
+
+void RenderMesh::prepareGpu() {
+    for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
+                         &_triangles, &_triangleColors}) {
+        if (b->hasPendingWrites()) {
+            b->flush();
+        }
+    }
+    const std::uint64_t generations = bufferGenerations();
+    if (generations == _boundGenerations) {
+        return;
+    }
+    _boundGenerations = generations;
+    if (_faceVao == 0) {
+        GLuint arrays[3];
+        glGenVertexArrays(3, arrays);
+        _faceVao = arrays[0];
+        _edgeVao = arrays[1];
+        _pointVao = arrays[2];
+    }
+    auto bindPositions = [&](GLuint vao, const GpuBuffer& indices) {
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, _positions.id());
+        if (_positions.id() != 0) {
+            glEnableVertexAttribArray(0);
+            glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+        } else {
+            glDisableVertexAttribArray(0);
+        }
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+    };
+    bindPositions(_faceVao, _triangles);
+    bindPositions(_edgeVao, _edges);
+    bindPositions(_pointVao, GpuBuffer{});
+    if (_vertexColors.id() != 0 && _vertexSizes.id() != 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, _vertexColors.id());
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Rgba8), nullptr);
+        glBindBuffer(GL_ARRAY_BUFFER, _vertexSizes.id());
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    attachTextureBuffer(_triangleColorTexture, _triangleColors);
+    attachTextureBuffer(_edgeColorTexture, _edgeColors);
+}
+
+void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
+                             std::vector<GLuint>& textures) {
+    for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
+                         &_triangles, &_triangleColors}) {
+        if (GLuint name = b->takeGlName(); name != 0) {
+            buffers.push_back(name);
+        }
+    }
+    for (GLuint* name : {&_faceVao, &_edgeVao, &_pointVao}) {
+        if (*name != 0) {
+            vertexArrays.push_back(*name);
+            *name = 0;
+        }
+    }
+    for (GLuint* name : {&_triangleColorTexture, &_edgeColorTexture}) {
+        if (*name != 0) {
+            textures.push_back(*name);
+            *name = 0;
+        }
+    }
+    _vertexCount = _edgeCount = _triangleCount = 0;
+    _boundGenerations = ~std::uint64_t{0};
+}
+
+}  // namespace nb::viewer::render
+
+namespace nb::viewer::render {
+
+void appendFanTriangles(std::span<const std::uint32_t> cycleSlots, std::vector<glm::uvec3>& out) {
+    for (std::size_t i = 2; i < cycleSlots.size(); ++i) {
+        out.emplace_back(cycleSlots[0], cycleSlots[i - 1], cycleSlots[i]);
+    }
+}
+
+}  // namespace nb::viewer::render

@@ -1,0 +1,141 @@
+#pragma once
+
+#include "render/gpu_buffer.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace nb::viewer::render {
+
+/// An RGBA color, 8 bits per channel, as the GPU stores it. Alpha 0 hides the element.
+struct Rgba8 {
+    std::uint8_t r = 0;
+    std::uint8_t g = 0;
+    std::uint8_t b = 0;
+    std::uint8_t a = 255;
+    friend bool operator==(const Rgba8&, const Rgba8&) = default;
+};
+
+/// How faces are shaded.
+enum class FaceShading : std::uint8_t {
+    Lit,    ///< flat, three directional lights (Lambert)
+    Unlit,  ///< the face color as is
+};
+
+/// Per-mesh drawing settings; cheap to change every frame.
+struct RenderMeshStyle {
+    bool visible = true;
+    bool showVertices = true;
+    bool showEdges = true;
+    bool showFaces = true;
+    FaceShading shading = FaceShading::Lit;
+    float transparency = 0.0f;     ///< 0 opaque … 1 invisible
+    float edgeWidthPx = 1.5f;      ///< edge width in pixels
+    float vertexSizeScale = 1.0f;  ///< multiplies every vertex's size (pixels)
+    glm::mat4 worldFromLocal{1.0f};
+};
+
+/// Bytes the mesh occupies in GL buffers, and what it has uploaded so far.
+struct RenderMeshStats {
+    std::uint64_t gpuBytes = 0;       ///< sum of the GL buffers' capacities
+    std::uint64_t uploadedBytes = 0;  ///< CPU→GL payload bytes since creation
+    std::uint64_t subDataCalls = 0;   ///< glBufferSubData calls since creation
+};
+
+/// The renderer's copy of one mesh: slot-indexed arrays living in GL buffers.
+///
+/// Vertices, edges and triangles are addressed by dense slot numbers chosen by whoever
+/// fills the mesh (the scene sync maps the world's element ids to slots). Every write is
+/// queued and reaches the GPU at the next frame as glBufferSubData of just the written
+/// bytes. Layout per element, compact on purpose: vertex = float position (12 B) + RGBA8
+/// color (4 B) + float size (4 B); triangle = three uint32 slots (12 B) + RGBA8 color in a
+/// texture buffer (4 B, looked up by gl_PrimitiveID, so vertices are never duplicated per
+/// face); edge = two uint32 slots (8 B) + RGBA8 color (4 B). Flat normals are computed in
+/// the fragment shader. Triangle and edge slots must name vertex slots below
+/// vertexCount(); alpha 0 hides an element.
+///
+/// Not thread-safe. GL work happens only in prepareGpu()/releaseGl() with the renderer's
+/// context current.
+class RenderMesh {
+public:
+    RenderMesh() = default;
+    RenderMesh(const RenderMesh&) = delete;
+    RenderMesh& operator=(const RenderMesh&) = delete;
+
+    RenderMeshStyle style;
+
+    /// Sets the number of vertex slots; slots below the old count keep their data.
+    void resizeVertices(std::uint32_t count);
+    void writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions);
+    void writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors);
+    void writeVertexSizes(std::uint32_t first, std::span<const float> sizesPx);
+
+    void resizeEdges(std::uint32_t count);
+    void writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots);
+    void writeEdgeColors(std::uint32_t first, std::span<const Rgba8> colors);
+
+    void resizeTriangles(std::uint32_t count);
+    void writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots);
+    void writeTriangleColors(std::uint32_t first, std::span<const Rgba8> colors);
+
+    std::uint32_t vertexCount() const { return _vertexCount; }
+    std::uint32_t edgeCount() const { return _edgeCount; }
+    std::uint32_t triangleCount() const { return _triangleCount; }
+
+    RenderMeshStats stats() const;
+
+    /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed.
+    /// Expects the renderer's context to be current.
+    void prepareGpu();
+
+    /// Appends every GL buffer, vertex array and texture name this mesh owns to the
+    /// lists, forgets them and empties the mesh. The caller deletes them with the context
+    /// current (the scene defers this to the next frame).
+    void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
+                     std::vector<GLuint>& textures);
+
+    GLuint faceVertexArray() const { return _faceVao; }
+    GLuint edgeVertexArray() const { return _edgeVao; }
+    GLuint pointVertexArray() const { return _pointVao; }
+    GLuint triangleColorTexture() const { return _triangleColorTexture; }
+    GLuint edgeColorTexture() const { return _edgeColorTexture; }
+
+private:
+    std::uint64_t bufferGenerations() const;
+
+    std::uint32_t _vertexCount = 0;
+    std::uint32_t _edgeCount = 0;
+    std::uint32_t _triangleCount = 0;
+
+    GpuBuffer _positions;
+    GpuBuffer _vertexColors;
+    GpuBuffer _vertexSizes;
+    GpuBuffer _edges;
+    GpuBuffer _edgeColors;
+    GpuBuffer _triangles;
+    GpuBuffer _triangleColors;
+
+    GLuint _faceVao = 0;
+    GLuint _edgeVao = 0;
+    GLuint _pointVao = 0;
+    GLuint _triangleColorTexture = 0;
+    GLuint _edgeColorTexture = 0;
+    std::uint64_t _boundGenerations = ~std::uint64_t{0};
+};
+
+}  // namespace nb::viewer::render
+
+namespace nb::viewer::render {
+
+/// Appends the fan triangulation of the face cycle `cycleSlots` (vertex slots, counter-
+/// clockwise): (v0, v1, v2), (v0, v2, v3), … — cycle.size() - 2 triangles, none for
+/// fewer than three vertices. Fans are exact for convex faces, which is what meshes of
+/// geometric algorithms have.
+void appendFanTriangles(std::span<const std::uint32_t> cycleSlots, std::vector<glm::uvec3>& out);
+
+}  // namespace nb::viewer::render

@@ -1,0 +1,63 @@
+#pragma once
+
+#include "render/render_mesh.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace nb::viewer::render {
+
+/// Names a mesh of a RenderScene. Chosen by whoever fills the scene.
+struct RenderMeshId {
+    std::uint64_t value = 0;
+    friend auto operator<=>(const RenderMeshId&, const RenderMeshId&) = default;
+};
+
+/// What the renderer draws: a set of RenderMeshes, independent of the viewer's world
+/// (the scene sync in the UI layer fills it from the world). Meshes are drawn in id
+/// order, which makes images reproducible.
+///
+/// GL names of destroyed meshes are kept until the next frame (or releaseGl), because a
+/// mesh may be destroyed while no context is current. Not thread-safe.
+class RenderScene {
+public:
+    RenderScene() = default;
+    RenderScene(const RenderScene&) = delete;
+    RenderScene& operator=(const RenderScene&) = delete;
+    ~RenderScene();
+
+    /// The mesh `id`, created empty if it did not exist.
+    RenderMesh& mesh(RenderMeshId id);
+    /// The mesh `id` or nullptr.
+    RenderMesh* findMesh(RenderMeshId id);
+    const RenderMesh* findMesh(RenderMeshId id) const;
+    void destroyMesh(RenderMeshId id);
+    /// Destroys every mesh.
+    void clear();
+
+    std::size_t meshCount() const { return _meshes.size(); }
+    void forEachMesh(const std::function<void(RenderMeshId, RenderMesh&)>& visit);
+
+    /// Sum of every mesh's GL buffer bytes.
+    std::uint64_t gpuBytes() const;
+
+    /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes.
+    /// Expects the rendering context to be current. Called by Renderer::render.
+    void prepareGpu();
+
+    /// Deletes every GL object of the scene and every mesh with them (the scene is then
+    /// empty). Call with the context current before the context goes away; whoever fills
+    /// the scene must fill it again for a new context.
+    void releaseGl();
+
+private:
+    std::map<RenderMeshId, std::unique_ptr<RenderMesh>> _meshes;
+    std::vector<GLuint> _deadBuffers;
+    std::vector<GLuint> _deadVertexArrays;
+    std::vector<GLuint> _deadTextures;
+};
+
+}  // namespace nb::viewer::render

@@ -1,0 +1,175 @@
+#include "render/renderer.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace nb::viewer::render {
+namespace {
+
+constexpr ShaderProgramSpec kPrograms[] = {
+    {"background", "background.vert", "", "background.frag"},
+    {"faces", "faces.vert", "", "faces.frag"},
+    {"lines", "lines.vert", "lines.geom", "lines.frag"},
+    {"points", "points.vert", "points.geom", "points.frag"},
+    {"bare", "bare.vert", "", "bare.frag"},
+};
+
+// Points are pulled towards the eye by this much NDC depth so a vertex disc wins against
+// the edges that end in it.
+constexpr float kPointDepthBias = 2e-4f;
+
+void setMatrices(ShaderProgram& program, const glm::mat4& viewFromLocal,
+                 const glm::mat4& clipFromView) {
+    glUniformMatrix4fv(program.uniform("uViewFromLocal"), 1, GL_FALSE,
+                       glm::value_ptr(viewFromLocal));
+    glUniformMatrix4fv(program.uniform("uClipFromView"), 1, GL_FALSE, glm::value_ptr(clipFromView));
+}
+
+}  // namespace
+
+std::span<const ShaderProgramSpec> Renderer::programSpecs() {
+    return kPrograms;
+}
+
+bool Renderer::initialize(std::string& error) {
+    releaseGl();
+    ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points};
+    for (std::size_t i = 0; i < 4; ++i) {
+        if (!targets[i]->build(kPrograms[i], error)) {
+            releaseGl();
+            return false;
+        }
+    }
+    glGenVertexArrays(1, &_emptyVertexArray);
+    _initialized = true;
+    return true;
+}
+
+void Renderer::releaseGl() {
+    _background.release();
+    _faces.release();
+    _lines.release();
+    _points.release();
+    if (_emptyVertexArray != 0) {
+        glDeleteVertexArrays(1, &_emptyVertexArray);
+        _emptyVertexArray = 0;
+    }
+    _initialized = false;
+}
+
+GlLimits Renderer::queryLimits() {
+    GlLimits limits;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &limits.maxRenderbufferSize);
+    GLint dims[2] = {0, 0};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    limits.maxViewportWidth = dims[0];
+    limits.maxViewportHeight = dims[1];
+    auto text = [](GLenum name) {
+        const auto* s = reinterpret_cast<const char*>(glGetString(name));
+        return std::string(s ? s : "");
+    };
+    limits.renderer = text(GL_RENDERER);
+    limits.version = text(GL_VERSION);
+    return limits;
+}
+
+void Renderer::render(RenderScene& scene, const FrameParams& params) {
+    glViewport(0, 0, params.viewportPx.x, params.viewportPx.y);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glClearColor(params.background.bottom.r, params.background.bottom.g, params.background.bottom.b,
+                 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!_initialized) {
+        return;
+    }
+    scene.prepareGpu();
+
+    const glm::vec2 imageSize =
+        params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);
+    glDisable(GL_DEPTH_TEST);
+    _background.use();
+    glUniform3fv(_background.uniform("uBottomColor"), 1, glm::value_ptr(params.background.bottom));
+    glUniform3fv(_background.uniform("uTopColor"), 1, glm::value_ptr(params.background.top));
+    glUniform2f(_background.uniform("uTileOriginPx"), static_cast<float>(params.tileOriginPx.x),
+                static_cast<float>(params.tileOriginPx.y));
+    glUniform2fv(_background.uniform("uImageSizePx"), 1, glm::value_ptr(imageSize));
+    glBindVertexArray(_emptyVertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    for (bool transparentPass : {false, true}) {
+        if (transparentPass) {
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
+        }
+        scene.forEachMesh(
+            [&](RenderMeshId, RenderMesh& mesh) { drawMesh(mesh, params, transparentPass); });
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glUseProgram(0);
+}
+
+void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass) {
+    const RenderMeshStyle& style = mesh.style;
+    const bool transparent = style.transparency > 0.0f;
+    if (!style.visible || transparent != transparentPass || style.transparency >= 1.0f) {
+        return;
+    }
+    const float opacity = 1.0f - style.transparency;
+    const glm::mat4 viewFromLocal = params.viewFromWorld * style.worldFromLocal;
+    const glm::vec2 viewport(params.viewportPx);
+    glActiveTexture(GL_TEXTURE0);
+
+    if (style.showFaces && mesh.triangleCount() > 0) {
+        _faces.use();
+        setMatrices(_faces, viewFromLocal, params.clipFromView);
+        glUniform1i(_faces.uniform("uTriangleColors"), 0);
+        glUniform3fv(_faces.uniform("uLightDirections"), 3,
+                     glm::value_ptr(params.lighting.directionsInView[0]));
+        glUniform3fv(_faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
+        glUniform3fv(_faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
+        glUniform1f(_faces.uniform("uOpacity"), opacity);
+        glUniform1i(_faces.uniform("uLit"), style.shading == FaceShading::Lit ? 1 : 0);
+        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
+        glBindVertexArray(mesh.faceVertexArray());
+        // Faces go slightly back in depth so edges drawn on them do not stitch.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.triangleCount() * 3),
+                       GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (style.showEdges && mesh.edgeCount() > 0) {
+        _lines.use();
+        setMatrices(_lines, viewFromLocal, params.clipFromView);
+        glUniform1i(_lines.uniform("uEdgeColors"), 0);
+        glUniform2fv(_lines.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
+        glUniform1f(_lines.uniform("uWidthPx"), style.edgeWidthPx * params.pixelScale);
+        glUniform1f(_lines.uniform("uDepthBias"), 0.0f);
+        glUniform1f(_lines.uniform("uOpacity"), opacity);
+        glBindTexture(GL_TEXTURE_BUFFER, mesh.edgeColorTexture());
+        glBindVertexArray(mesh.edgeVertexArray());
+        glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT,
+                       nullptr);
+    }
+    if (style.showVertices && mesh.vertexCount() > 0) {
+        _points.use();
+        setMatrices(_points, viewFromLocal, params.clipFromView);
+        glUniform2fv(_points.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
+        glUniform1f(_points.uniform("uSizeScale"), style.vertexSizeScale * params.pixelScale);
+        glUniform1f(_points.uniform("uDepthBias"), kPointDepthBias);
+        glUniform1f(_points.uniform("uOpacity"), opacity);
+        glBindVertexArray(mesh.pointVertexArray());
+        glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
+    }
+}
+
+}  // namespace nb::viewer::render

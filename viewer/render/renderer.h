@@ -1,0 +1,101 @@
+#pragma once
+
+#include "render/render_scene.h"
+#include "render/shader_program.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <span>
+#include <string>
+
+namespace nb::viewer::render {
+
+/// The vertical background gradient.
+struct Background {
+    glm::vec3 bottom{0.62f, 0.66f, 0.72f};
+    glm::vec3 top{0.93f, 0.94f, 0.96f};
+};
+
+/// Three directional lights fixed to the camera (so every view is lit alike), Lambert.
+struct Lighting {
+    std::array<glm::vec3, 3> directionsInView{glm::vec3{-0.40f, 0.60f, 0.70f},
+                                              glm::vec3{0.65f, 0.15f, 0.55f},
+                                              glm::vec3{0.05f, -0.75f, 0.35f}};
+    std::array<glm::vec3, 3> colors{glm::vec3{0.62f}, glm::vec3{0.32f}, glm::vec3{0.18f}};
+    glm::vec3 ambient{0.16f};
+};
+
+/// Everything one frame needs besides the scene.
+struct FrameParams {
+    glm::mat4 viewFromWorld{1.0f};
+    glm::mat4 clipFromView{1.0f};
+    /// Size of the framebuffer region drawn now (the whole target, or one tile).
+    glm::ivec2 viewportPx{1, 1};
+    /// Where the region sits in the final image, and the image's size; for tiles of a
+    /// big screenshot. imageSizePx 0 means: the viewport is the image.
+    glm::ivec2 tileOriginPx{0, 0};
+    glm::ivec2 imageSizePx{0, 0};
+    Background background;
+    Lighting lighting;
+    /// Multiplies point sizes and line widths (a 4x screenshot wants thicker lines).
+    float pixelScale = 1.0f;
+};
+
+/// Facts about the current GL implementation that callers size things by.
+struct GlLimits {
+    int maxRenderbufferSize = 0;
+    int maxViewportWidth = 0;
+    int maxViewportHeight = 0;
+    std::string renderer;
+    std::string version;
+};
+
+/// The OpenGL 3.3 core renderer: draws a RenderScene with the GL context it is given.
+///
+/// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
+/// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
+/// faces (flat, lit, polygon-offset behind the edges), edges (screen-space quads) and
+/// vertices (discs), opaque meshes first, then transparent ones blended. GL calls go
+/// through libepoxy, which resolves them for GLX and EGL contexts alike.
+///
+/// Not thread-safe; every call expects the same context to be current.
+class Renderer {
+public:
+    Renderer() = default;
+    ~Renderer() = default;  // GL objects go in releaseGl()
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// The programs the renderer builds; tests compile each of them.
+    static std::span<const ShaderProgramSpec> programSpecs();
+
+    /// Builds the shader programs. Expects a current GL >= 3.3 core context. On failure
+    /// returns false with the reason in `error`; the renderer then draws nothing.
+    bool initialize(std::string& error);
+    bool isInitialized() const { return _initialized; }
+
+    /// Draws the scene into the currently bound draw framebuffer, viewport (0, 0,
+    /// params.viewportPx), clearing it first. Uploads the scene's pending writes.
+    void render(RenderScene& scene, const FrameParams& params);
+
+    /// Deletes the renderer's GL objects (not the scene's). Context must be current.
+    void releaseGl();
+
+    /// Reads the limits of the current context.
+    static GlLimits queryLimits();
+
+private:
+    void drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass);
+
+    bool _initialized = false;
+    ShaderProgram _background;
+    ShaderProgram _faces;
+    ShaderProgram _lines;
+    ShaderProgram _points;
+    GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
+};
+
+}  // namespace nb::viewer::render
