@@ -1,0 +1,97 @@
+#pragma once
+// The viewer's core: the ROUTER socket clients connect to, their sessions (handshake,
+// heartbeats, timeouts), the world and the models (log, operators, panels, animations,
+// checkpoints, vertex editors). Every frame is decoded and validated by the net layer
+// before it touches the world; a bad frame gets an Error reply naming its sequence number
+// and field, is logged, and changes nothing.
+//
+// Event-loop agnostic and single-threaded: the owner polls pollFd() (ZMQ_FD, readable
+// means "check"; it is edge-triggered, so processIncoming() always drains until the
+// socket has nothing left) and calls tick() periodically (every 100 ms or so; heartbeats,
+// timeouts, animations). All methods must be called on one thread.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "viewer/app/viewer_host.h"
+#include "viewer/world/animation_spec.h"
+#include "viewer/world/log_model.h"
+#include "viewer/world/operator_registry.h"
+#include "viewer/world/panel_spec.h"
+#include "viewer/world/viewer_event.h"
+#include "viewer/world/world.h"
+
+namespace nb::viewer {
+
+struct ViewerCoreOptions {
+    std::string endpoint = "tcp://127.0.0.1:47800";
+    std::string viewerName = "nubuck";
+    std::uint32_t maxFrameBytes = 64u << 20;
+    std::chrono::milliseconds heartbeatInterval{1000};
+    std::chrono::milliseconds heartbeatTimeout{3000};
+    int maxQueuedFrames = 1000;
+};
+
+class ViewerCore {
+public:
+    explicit ViewerCore(ViewerCoreOptions options = {});
+    ~ViewerCore();
+    ViewerCore(const ViewerCore&) = delete;
+    ViewerCore& operator=(const ViewerCore&) = delete;
+
+    // Binds the endpoint. Returns false with a message (e.g. address in use) on failure.
+    bool start(std::string* error);
+    // Says Goodbye-less farewell: closes the socket (linger 100 ms). Idempotent.
+    void stop();
+    bool running() const;
+    // The bound endpoint (resolves tcp port 0 / wildcards), empty before start().
+    std::string endpoint() const;
+
+    // ZMQ_FD of the socket, for QSocketNotifier / poll (read readiness). -1 before start().
+    int pollFd() const;
+    // Receives and handles every frame that is waiting (never blocks).
+    void processIncoming();
+    // Heartbeats, heartbeat timeouts, animations. Call every ~100 ms (also drains input,
+    // as a safety net for the edge-triggered pollFd()).
+    void tick(std::chrono::steady_clock::time_point now);
+
+    World& world();
+    const World& world() const;
+    const LogModel& log() const;
+    const OperatorRegistry& operators() const;
+    const PanelModel& panels() const;
+    const std::vector<AnimationSpec>& animations() const;
+    const std::vector<StepCheckpointInfo>& pendingCheckpoints() const;
+    const std::vector<VertexEditorSpec>& vertexEditors() const;
+    std::vector<SessionInfo> sessions() const;
+
+    // The host gets notifications and serves screenshots and the camera. May be nullptr.
+    // Not owned; must outlive the core or be reset first.
+    void setHost(ViewerHost* host);
+
+    // Appends a viewer-side entry to the log (and tells the host).
+    void logMessage(LogLevel level, std::string text);
+
+    // Sends an event to the session it belongs to:
+    // OperatorInvoked, OperatorFinishRequest, WidgetEvent -> the operator's session
+    //   (OperatorInvoked also makes it the active operator);
+    // Mouse, Key -> the active operator's session;
+    // SelectionChanged -> every connected session (carries the world's selection);
+    // VertexEdited -> the session whose vertex editor is enabled on that mesh;
+    // AnimationsDone, StepPermission -> the session named in the event.
+    // Returns false with a reason when there is no such session or operator.
+    bool sendEvent(const ViewerEvent& event, std::string* error = nullptr);
+
+    // Frames handled and rejected since start (for tests and the status bar).
+    std::uint64_t framesReceived() const;
+    std::uint64_t framesRejected() const;
+
+private:
+    class Impl;
+    std::unique_ptr<Impl> _impl;
+};
+
+}  // namespace nb::viewer

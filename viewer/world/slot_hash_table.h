@@ -1,0 +1,134 @@
+#pragma once
+// An open-addressing hash table that stores only slot numbers; the keys live in the
+// caller's dense arrays (an id array, an endpoint array) and are compared through a
+// callback. That makes an id -> slot index cost about 8 bytes per element instead of
+// the 40+ of a node-based map, which matters for million-element meshes.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "viewer/world/world_types.h"
+
+namespace nb::viewer {
+
+inline std::uint64_t mixHash(std::uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xBF58476D1CE4E5B9ull;
+    x ^= x >> 27;
+    x *= 0x94D049BB133111EBull;
+    x ^= x >> 31;
+    return x;
+}
+
+class SlotHashTable {
+public:
+    // Expects `matches(slot)` to say whether `slot` holds the key hashed to `hash`.
+    template <class Matches>
+    Slot find(std::uint64_t hash, Matches&& matches) const {
+        if (_table.empty()) {
+            return kNoSlot;
+        }
+        const std::size_t mask = _table.size() - 1;
+        for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+            const Slot s = _table[i];
+            if (s == kEmpty) {
+                return kNoSlot;
+            }
+            if (s != kTombstone && matches(s)) {
+                return s;
+            }
+        }
+    }
+
+    // Inserts `slot` (whose key hashes to `hash`); `hashOf(slot)` rehashes stored slots
+    // when the table grows. Expects the key not to be present.
+    template <class HashOf>
+    void insert(std::uint64_t hash, Slot slot, HashOf&& hashOf) {
+        if ((_used + 1) * 4 > _table.size() * 3) {
+            rehash(std::max<std::size_t>(16, (_size + 1) * 2), hashOf);
+        }
+        const std::size_t mask = _table.size() - 1;
+        std::size_t i = hash & mask;
+        while (_table[i] != kEmpty && _table[i] != kTombstone) {
+            i = (i + 1) & mask;
+        }
+        if (_table[i] == kEmpty) {
+            ++_used;
+        }
+        _table[i] = slot;
+        ++_size;
+    }
+
+    // Removes the entry of `slot` (whose key hashes to `hash`). Returns whether found.
+    bool erase(std::uint64_t hash, Slot slot) {
+        if (_table.empty()) {
+            return false;
+        }
+        const std::size_t mask = _table.size() - 1;
+        for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+            const Slot s = _table[i];
+            if (s == kEmpty) {
+                return false;
+            }
+            if (s == slot) {
+                _table[i] = kTombstone;
+                --_size;
+                return true;
+            }
+        }
+    }
+
+    // Grows the table so that `count` entries fit without rehashing.
+    template <class HashOf>
+    void reserve(std::size_t count, HashOf&& hashOf) {
+        if ((count + 1) * 4 > _table.size() * 3) {
+            rehash(count * 4 / 3 + 16, hashOf);
+        }
+    }
+
+    void clear() {
+        _table.clear();
+        _table.shrink_to_fit();
+        _size = 0;
+        _used = 0;
+    }
+
+    std::size_t size() const { return _size; }
+    std::size_t memoryBytes() const { return _table.capacity() * sizeof(Slot); }
+
+private:
+    static constexpr Slot kEmpty = 0xFFFFFFFFu;
+    static constexpr Slot kTombstone = 0xFFFFFFFEu;
+
+    template <class HashOf>
+    void rehash(std::size_t minCapacity, HashOf&& hashOf) {
+        std::size_t capacity = 16;
+        while (capacity < minCapacity) {
+            capacity *= 2;
+        }
+        std::vector<Slot> old;
+        old.swap(_table);
+        _table.assign(capacity, kEmpty);
+        _used = 0;
+        const std::size_t mask = capacity - 1;
+        for (Slot s : old) {
+            if (s == kEmpty || s == kTombstone) {
+                continue;
+            }
+            std::size_t i = hashOf(s) & mask;
+            while (_table[i] != kEmpty) {
+                i = (i + 1) & mask;
+            }
+            _table[i] = s;
+            ++_used;
+        }
+    }
+
+    std::vector<Slot> _table;
+    std::size_t _size = 0;  // live entries
+    std::size_t _used = 0;  // live entries + tombstones
+};
+
+}  // namespace nb::viewer

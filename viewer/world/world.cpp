@@ -1,0 +1,367 @@
+#include "viewer/world/world.h"
+
+#include <gmp.h>
+
+#include <algorithm>
+#include <string>
+
+namespace nb::viewer {
+
+namespace {
+
+CommandError unknownMesh(MeshKey key, const char* field) {
+    return CommandError{ErrorCode::UnknownId, field,
+                        "mesh " + std::to_string(key.id) + " does not exist"};
+}
+
+// Exact p * scale + offset for one rational coordinate text; scale and offset are doubles,
+// hence exact rationals themselves. Returns false on text GMP cannot read.
+bool transformRational(std::string_view text, double scale, double offset, std::string& out) {
+    mpq_t p, s, o;
+    mpq_inits(p, s, o, nullptr);
+    if (!text.empty() && text[0] == '+') {
+        text.remove_prefix(1);  // GMP reads a sign only as '-'
+    }
+    const std::string copy(text);
+    bool ok = mpq_set_str(p, copy.c_str(), 10) == 0;
+    if (ok) {
+        mpq_canonicalize(p);
+        mpq_set_d(s, scale);
+        mpq_set_d(o, offset);
+        mpq_mul(p, p, s);
+        mpq_add(p, p, o);
+        char* str = mpq_get_str(nullptr, 10, p);
+        out = str;
+        void (*freeFunc)(void*, size_t);
+        mp_get_memory_functions(nullptr, nullptr, &freeFunc);
+        freeFunc(str, std::char_traits<char>::length(str) + 1);
+    }
+    mpq_clears(p, s, o, nullptr);
+    return ok;
+}
+
+}  // namespace
+
+std::uint64_t Mesh::revision() const {
+    return std::max(_graph.revision(), _propertiesRevision);
+}
+
+MeshChanges Mesh::changesSince(std::uint64_t since) const {
+    MeshChanges changes;
+    _graph.changesSince(since, changes);
+    if (since < _createdRevision) {
+        changes.full = true;
+        changes.topology = true;
+    }
+    changes.properties = changes.full || since < _propertiesRevision;
+    changes.revision = revision();
+    return changes;
+}
+
+// --- Entities -------------------------------------------------------------------------
+
+Mesh* World::findMesh(MeshKey key) {
+    auto it = _meshes.find(key);
+    return it == _meshes.end() ? nullptr : it->second.get();
+}
+
+const Mesh* World::mesh(MeshKey key) const {
+    auto it = _meshes.find(key);
+    return it == _meshes.end() ? nullptr : it->second.get();
+}
+
+const TextEntity* World::text(TextKey key) const {
+    auto it = _texts.find(key);
+    return it == _texts.end() ? nullptr : it->second.get();
+}
+
+CommandResult World::createMesh(MeshKey key, const MeshPropertiesUpdate& properties) {
+    if (_meshes.count(key)) {
+        return CommandError{ErrorCode::DuplicateId, "mesh",
+                            "mesh " + std::to_string(key.id) + " exists already"};
+    }
+    if (auto e = validateMeshProperties(properties)) {
+        e->field = "properties." + e->field;
+        return e;
+    }
+    auto mesh = std::make_unique<Mesh>(key);
+    properties.applyTo(mesh->_properties);
+    const std::uint64_t rev = nextRevision();
+    mesh->_createdRevision = rev;
+    mesh->_propertiesRevision = rev;
+    mesh->_graph.clear(rev);
+    _meshes.emplace(key, std::move(mesh));
+    _structureRevision = rev;
+    return std::nullopt;
+}
+
+CommandResult World::createText(TextKey key, const TextPropertiesUpdate& properties) {
+    if (_texts.count(key)) {
+        return CommandError{ErrorCode::DuplicateId, "text",
+                            "text " + std::to_string(key.id) + " exists already"};
+    }
+    if (auto e = validateTextProperties(properties)) {
+        e->field = "properties." + e->field;
+        return e;
+    }
+    auto text = std::make_unique<TextEntity>(key);
+    properties.applyTo(text->_properties);
+    text->_revision = nextRevision();
+    _structureRevision = text->_revision;
+    _texts.emplace(key, std::move(text));
+    return std::nullopt;
+}
+
+CommandResult World::destroyEntity(EntityKey entity) {
+    bool erased = false;
+    if (entity.kind == EntityKind::Mesh) {
+        erased = _meshes.erase(MeshKey{entity.owner, entity.id}) > 0;
+    } else if (entity.kind == EntityKind::Text) {
+        erased = _texts.erase(TextKey{entity.owner, entity.id}) > 0;
+    } else {
+        return CommandError{ErrorCode::Unsupported, "entity.kind",
+                            "transform gizmos are not supported by this viewer yet"};
+    }
+    if (!erased) {
+        return CommandError{ErrorCode::UnknownId, "entity.id",
+                            std::string(entity.kind == EntityKind::Mesh ? "mesh " : "text ") +
+                                std::to_string(entity.id) + " does not exist"};
+    }
+    _selectedEntities.erase(entity);
+    _structureRevision = nextRevision();
+    return std::nullopt;
+}
+
+CommandResult World::setMeshProperties(MeshKey key, const MeshPropertiesUpdate& properties) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return unknownMesh(key, "mesh");
+    }
+    if (auto e = validateMeshProperties(properties)) {
+        e->field = "properties." + e->field;
+        return e;
+    }
+    properties.applyTo(mesh->_properties);
+    mesh->_propertiesRevision = nextRevision();
+    return std::nullopt;
+}
+
+CommandResult World::setTextProperties(TextKey key, const TextPropertiesUpdate& properties) {
+    auto it = _texts.find(key);
+    if (it == _texts.end()) {
+        return CommandError{ErrorCode::UnknownId, "text",
+                            "text " + std::to_string(key.id) + " does not exist"};
+    }
+    if (auto e = validateTextProperties(properties)) {
+        e->field = "properties." + e->field;
+        return e;
+    }
+    properties.applyTo(it->second->_properties);
+    it->second->_revision = nextRevision();
+    return std::nullopt;
+}
+
+CommandResult World::applyTransformation(MeshKey key) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return unknownMesh(key, "mesh");
+    }
+    MeshProperties& props = mesh->_properties;
+    const double scale[3] = {props.worldScale.x, props.worldScale.y, props.worldScale.z};
+    const double offset[3] = {props.worldPosition.x, props.worldPosition.y, props.worldPosition.z};
+    MeshGraph& graph = mesh->_graph;
+    // Compute every new exact text first, so a failure changes nothing.
+    std::vector<std::pair<Slot, std::string>> exact;
+    if (graph.hasExact()) {
+        std::string joined, part;
+        for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+            std::string_view text = graph.exact(s);
+            if (text.empty() || !(graph.vertexStates()[s] & kStateAlive)) {
+                continue;
+            }
+            joined.clear();
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t end = k < 2 ? text.find('\n') : text.size();
+                if (!transformRational(text.substr(0, end), scale[k], offset[k], part)) {
+                    return CommandError{ErrorCode::Internal, "mesh",
+                                        "cannot read exact coordinate of a vertex"};
+                }
+                joined += part;
+                if (k < 2) {
+                    joined += '\n';
+                    text.remove_prefix(end + 1);
+                }
+            }
+            exact.emplace_back(s, joined);
+        }
+    }
+    const std::uint64_t rev = nextRevision();
+    graph.transformPositions(scale, offset, rev);
+    for (const auto& [slot, text] : exact) {
+        graph.setExact(slot, text, rev);
+    }
+    props.worldPosition = glm::dvec3(0.0);
+    props.worldScale = glm::dvec3(1.0);
+    mesh->_propertiesRevision = rev;
+    return std::nullopt;
+}
+
+CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return unknownMesh(key, "mesh");
+    }
+    if (auto e = mesh->_graph.validate(diff)) {
+        return e;
+    }
+    mesh->_graph.apply(diff, nextRevision());
+    return std::nullopt;
+}
+
+// --- Clients --------------------------------------------------------------------------
+
+void World::clientConnected(ClientInstance client, const std::string& name) {
+    ClientRecord& record = _clients[client];
+    record.name = name;
+    record.connected = true;
+    nextRevision();
+}
+
+void World::clientDisconnected(ClientInstance client) {
+    auto it = _clients.find(client);
+    if (it != _clients.end() && it->second.connected) {
+        it->second.connected = false;
+        nextRevision();
+    }
+}
+
+void World::removeClientEntities(ClientInstance client) {
+    bool removed = false;
+    for (auto it = _meshes.begin(); it != _meshes.end();) {
+        if (it->first.owner == client) {
+            _selectedEntities.erase(EntityKey::mesh(it->first));
+            it = _meshes.erase(it);
+            removed = true;
+        } else {
+            ++it;
+        }
+    }
+    for (auto it = _texts.begin(); it != _texts.end();) {
+        if (it->first.owner == client) {
+            _selectedEntities.erase(EntityKey::text(it->first));
+            it = _texts.erase(it);
+            removed = true;
+        } else {
+            ++it;
+        }
+    }
+    if (removed) {
+        _structureRevision = nextRevision();
+    }
+}
+
+bool World::isClientConnected(ClientInstance client) const {
+    auto it = _clients.find(client);
+    return it != _clients.end() && it->second.connected;
+}
+
+const ClientRecord* World::client(ClientInstance client) const {
+    auto it = _clients.find(client);
+    return it == _clients.end() ? nullptr : &it->second;
+}
+
+// --- Selection and edits ----------------------------------------------------------------
+
+Selection World::selection() const {
+    Selection selection;
+    selection.entities.assign(_selectedEntities.begin(), _selectedEntities.end());
+    for (const auto& [key, mesh] : _meshes) {
+        const MeshGraph& g = mesh->graph();
+        SelectedVertices selected{key, {}};
+        const auto states = g.vertexStates();
+        const auto ids = g.vertexIds();
+        for (Slot s = 0; s < states.size(); ++s) {
+            if ((states[s] & (kStateAlive | kStateSelected)) == (kStateAlive | kStateSelected)) {
+                selected.vertices.push_back(VertexId{ids[s]});
+            }
+        }
+        if (!selected.vertices.empty()) {
+            std::sort(selected.vertices.begin(), selected.vertices.end());
+            selection.vertices.push_back(std::move(selected));
+        }
+    }
+    return selection;
+}
+
+void World::setEntitySelected(EntityKey entity, bool selected) {
+    const bool exists = entity.kind == EntityKind::Mesh
+                            ? _meshes.count(MeshKey{entity.owner, entity.id}) > 0
+                            : _texts.count(TextKey{entity.owner, entity.id}) > 0;
+    if (!exists) {
+        return;
+    }
+    if (selected) {
+        _selectedEntities.insert(entity);
+    } else {
+        _selectedEntities.erase(entity);
+    }
+    nextRevision();
+}
+
+void World::setVerticesSelected(MeshKey key, std::span<const VertexId> vertices, bool selected) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return;
+    }
+    const std::uint64_t rev = nextRevision();
+    for (VertexId v : vertices) {
+        const Slot s = mesh->_graph.vertexSlot(v);
+        if (s != kNoSlot) {
+            mesh->_graph.setSelected(s, selected, rev);
+        }
+    }
+}
+
+void World::clearSelection() {
+    _selectedEntities.clear();
+    const std::uint64_t rev = nextRevision();
+    for (auto& [key, mesh] : _meshes) {
+        const auto states = mesh->_graph.vertexStates();
+        for (Slot s = 0; s < states.size(); ++s) {
+            if (states[s] & kStateSelected) {
+                mesh->_graph.setSelected(s, false, rev);
+            }
+        }
+    }
+}
+
+CommandResult World::moveVertices(MeshKey key, std::span<const std::uint32_t> vertexIds,
+                                  std::span<const double> positions) {
+    GraphDiffView diff;
+    diff.movedVertices.ids = vertexIds;
+    diff.movedVertices.positions = positions;
+    return applyGraphDiff(key, diff);
+}
+
+MeshGraph* World::editableGraph(MeshKey key, std::uint64_t* revision) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return nullptr;
+    }
+    *revision = nextRevision();
+    return &mesh->_graph;
+}
+
+std::size_t World::memoryBytes() const {
+    std::size_t bytes = sizeof(*this);
+    for (const auto& [key, mesh] : _meshes) {
+        bytes += sizeof(Mesh) + mesh->_properties.name.capacity() + mesh->_graph.memoryBytes() -
+                 sizeof(MeshGraph) + 64;  // map node
+    }
+    for (const auto& [key, text] : _texts) {
+        bytes += sizeof(TextEntity) + text->_properties.text.capacity() + 64;
+    }
+    return bytes;
+}
+
+}  // namespace nb::viewer
