@@ -1,0 +1,110 @@
+#include "ui/headless_host.h"
+
+#include "render/egl_headless_context.h"
+#include "render/offscreen_renderer.h"
+#include "render/renderer.h"
+#include "ui/camera_state.h"
+#include "ui/scene_sync.h"
+
+#include "viewer/world/world.h"
+
+namespace nb::viewer::ui {
+
+struct HeadlessHost::Gl {
+    std::unique_ptr<render::EglHeadlessContext> context;
+    render::Renderer renderer;
+    render::RenderScene scene;
+    SceneSync sync{scene};
+};
+
+HeadlessHost::HeadlessHost(const World& world, HeadlessHostOptions options)
+    : _world(world), _options(options), _gl(std::make_unique<Gl>()) {}
+
+std::unique_ptr<HeadlessHost> HeadlessHost::create(const World& world, HeadlessHostOptions options,
+                                                   std::string& error) {
+    std::unique_ptr<HeadlessHost> host(new HeadlessHost(world, options));
+    host->_gl->context = render::EglHeadlessContext::create(error);
+    if (!host->_gl->context) {
+        return nullptr;
+    }
+    if (!host->_gl->renderer.initialize(error)) {
+        return nullptr;
+    }
+    host->_gl->context->doneCurrent();
+    return host;
+}
+
+HeadlessHost::~HeadlessHost() {
+    if (_gl && _gl->context && _gl->context->makeCurrent()) {
+        _gl->scene.releaseGl();
+        _gl->renderer.releaseGl();
+        _gl->context->doneCurrent();
+    }
+}
+
+ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) {
+    ScreenshotResult result;
+    glm::ivec2 size(int(std::min<std::uint32_t>(request.width, 1u << 16)),
+                    int(std::min<std::uint32_t>(request.height, 1u << 16)));
+    if (size.x == 0 && size.y == 0) {
+        size = _options.defaultSizePx;
+    } else if (size.x == 0 || size.y == 0) {
+        result.error = "screenshot width and height must both be 0 or both positive";
+        return result;
+    }
+    if (!_gl->context->makeCurrent()) {
+        result.error = "cannot make the headless GL context current";
+        return result;
+    }
+    _gl->sync.update(_world);
+    if (!_cameraSet) {
+        _camera.frame(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+    }
+    render::FrameParams params;
+    params.viewFromWorld = _camera.viewFromWorld();
+    params.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
+    // Keep lines and points as thick, relative to the image, as in a 960 px tall view.
+    params.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
+    render::OffscreenOptions options;
+    options.samples = _options.samples;
+    std::string error;
+    const auto image = render::renderImage(_gl->renderer, _gl->scene, params, size, options, error);
+    _gl->context->doneCurrent();
+    if (!image) {
+        result.error = error;
+        return result;
+    }
+    result.width = std::uint32_t(image->width);
+    result.height = std::uint32_t(image->height);
+    if (!request.path.empty()) {
+        if (!render::writePng(*image, request.path, error)) {
+            result.error = error;
+            return result;
+        }
+        result.path = request.path;
+    }
+    if (request.returnPng) {
+        result.png = render::encodePng(*image);
+    }
+    return result;
+}
+
+std::optional<CameraState> HeadlessHost::camera() const {
+    return cameraStateOf(_camera);
+}
+
+std::string HeadlessHost::setCamera(const CameraState& camera, bool frameScene) {
+    if (frameScene) {
+        _camera.frame(SceneSync::worldBounds(_world),
+                      float(_options.defaultSizePx.x) / float(_options.defaultSizePx.y));
+        _cameraSet = true;
+        return {};
+    }
+    std::string error = applyCameraState(camera, _camera);
+    if (error.empty()) {
+        _cameraSet = true;
+    }
+    return error;
+}
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,240 @@
+#include "ui/main_window.h"
+
+#include "render/rgba_image.h"
+#include "ui/camera_state.h"
+#include "ui/log_widget.h"
+#include "ui/outliner.h"
+#include "ui/render_view.h"
+
+#include "viewer/app/viewer_core.h"
+
+#include <QAction>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QStatusBar>
+
+namespace nb::viewer::ui {
+
+MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent), _core(core), _options(std::move(options)) {
+    setWindowTitle(tr("Nubuck"));
+    _renderView = new RenderView(_core.world(), this);
+    _renderView->setObjectName(QStringLiteral("renderView"));
+    setCentralWidget(_renderView);
+    connect(_renderView, &RenderView::renderError, this, [this](const QString& message) {
+        _core.logMessage(LogLevel::Error, message.toStdString());
+    });
+
+    _outliner = new Outliner(this);
+    _outliner->setObjectName(QStringLiteral("outliner"));
+    auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
+    outlinerDock->setObjectName(QStringLiteral("outlinerDock"));
+    outlinerDock->setWidget(_outliner);
+    addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
+    connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
+
+    _log = new LogWidget(this);
+    _log->setObjectName(QStringLiteral("log"));
+    auto* logDock = new QDockWidget(tr("Log"), this);
+    logDock->setObjectName(QStringLiteral("logDock"));
+    logDock->setWidget(_log);
+    addDockWidget(Qt::BottomDockWidgetArea, logDock);
+
+    _connections = new QLabel(this);
+    _connections->setObjectName(QStringLiteral("connections"));
+    statusBar()->addPermanentWidget(_connections, 1);
+
+    buildMenus();
+    resize(1100, 760);
+    _core.setHost(this);
+    // Whatever happened before the window existed.
+    _log->appendNew(_core.log());
+    operatorsChanged();
+    connectionsChanged();
+    worldChanged();
+}
+
+MainWindow::~MainWindow() {
+    _core.setHost(nullptr);
+}
+
+void MainWindow::buildMenus() {
+    const std::pair<OperatorMenu, QString> menus[] = {{OperatorMenu::Scene, tr("&Scene")},
+                                                      {OperatorMenu::Object, tr("&Object")},
+                                                      {OperatorMenu::Vertex, tr("&Vertex")},
+                                                      {OperatorMenu::Algorithm, tr("&Algorithms")}};
+    for (const auto& [kind, title] : menus) {
+        QMenu* menu = menuBar()->addMenu(title);
+        menu->setObjectName(QStringLiteral("menu%1").arg(int(kind)));
+        _menus[kind] = menu;
+    }
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("menuView"));
+    QAction* frame =
+        view->addAction(tr("&Frame Scene"), this, [this] { _renderView->frameScene(); });
+    frame->setShortcut(QKeySequence(Qt::Key_Home));
+    frame->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    view->addAction(tr("&Reset Camera"), this, [this] {
+        _renderView->camera().reset();
+        _renderView->update();
+    });
+    view->addSeparator();
+    QAction* screenshot =
+        view->addAction(tr("Save &Screenshot"), this, [this] { saveScreenshot(); });
+    screenshot->setObjectName(QStringLiteral("actionScreenshot"));
+    screenshot->setShortcut(QKeySequence(Qt::Key_F12));
+    screenshot->setShortcutContext(Qt::ApplicationShortcut);
+}
+
+QMenu* MainWindow::operatorMenu(OperatorMenu menu) const {
+    auto found = _menus.find(menu == OperatorMenu::Unspecified ? OperatorMenu::Algorithm : menu);
+    return found == _menus.end() ? nullptr : found->second;
+}
+
+void MainWindow::rebuildOperatorMenus() {
+    for (auto& [kind, menu] : _menus) {
+        menu->clear();
+    }
+    for (const auto& [key, spec] : _core.operators().operators()) {
+        QMenu* menu = operatorMenu(spec.menu);
+        // "Generators/Random" nests two submenus below the operator's menu.
+        for (const QString& part :
+             QString::fromStdString(spec.submenu).split(u'/', Qt::SkipEmptyParts)) {
+            QMenu* child = nullptr;
+            for (QAction* action : menu->actions()) {
+                if (action->menu() != nullptr && action->text() == part) {
+                    child = action->menu();
+                    break;
+                }
+            }
+            menu = child != nullptr ? child : menu->addMenu(part);
+        }
+        QAction* action = menu->addAction(QString::fromStdString(spec.label));
+        action->setData(QVariant::fromValue(qulonglong(key.session.value) << 32 | key.op));
+        if (!spec.shortcut.empty()) {
+            const QKeySequence sequence(QString::fromStdString(spec.shortcut));
+            if (!sequence.isEmpty()) {
+                action->setShortcut(sequence);
+                action->setShortcutContext(Qt::ApplicationShortcut);
+            }
+        }
+        action->setToolTip(QString::fromStdString(spec.description));
+        action->setStatusTip(QString::fromStdString(spec.description));
+        const std::optional<OperatorKey> active = _core.operators().active();
+        action->setCheckable(true);
+        action->setChecked(active && *active == key);
+        const OperatorKey invoked = key;
+        connect(action, &QAction::triggered, this, [this, invoked] { invokeOperator(invoked); });
+    }
+}
+
+void MainWindow::invokeOperator(OperatorKey key) {
+    std::string error;
+    if (!_core.sendEvent(OperatorInvokedEvent{key}, &error)) {
+        _core.logMessage(LogLevel::Error, "cannot invoke operator: " + error);
+    }
+    rebuildOperatorMenus();  // the invoked operator is now the active one
+}
+
+void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
+    if (const CommandResult error = _core.world().setMeshProperties(mesh, update)) {
+        _core.logMessage(LogLevel::Error, "cannot change mesh: " + error->message);
+    }
+    worldChanged();
+}
+
+void MainWindow::worldChanged() {
+    _outliner->refresh(_core.world());
+    _renderView->worldChanged();
+}
+
+void MainWindow::logAppended(const LogEntry& entry) {
+    _log->append(entry);
+}
+
+void MainWindow::operatorsChanged() {
+    rebuildOperatorMenus();
+}
+
+void MainWindow::connectionsChanged() {
+    QStringList clients;
+    for (const SessionInfo& session : _core.sessions()) {
+        if (session.connected) {
+            clients << QString::fromStdString(session.clientName);
+        }
+    }
+    const QString endpoint = QString::fromStdString(_core.endpoint());
+    _connections->setText(clients.isEmpty()
+                              ? tr("%1 — no clients").arg(endpoint)
+                              : tr("%1 — %n client(s): %2", nullptr, int(clients.size()))
+                                    .arg(endpoint, clients.join(QStringLiteral(", "))));
+}
+
+QString MainWindow::saveScreenshot() {
+    const QString folder =
+        _options.screenshotDir.isEmpty() ? QDir::currentPath() : _options.screenshotDir;
+    const QString name =
+        QStringLiteral("nubuck-%1.png")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+    ScreenshotRequest request;
+    const qreal ratio = _renderView->devicePixelRatioF();
+    const int scale = std::max(1, _options.screenshotScale);
+    request.width = std::uint32_t(_renderView->width() * ratio * scale);
+    request.height = std::uint32_t(_renderView->height() * ratio * scale);
+    request.path = QDir(folder).filePath(name).toStdString();
+    const ScreenshotResult result = takeScreenshot(request);
+    if (!result.error.empty()) {
+        _core.logMessage(LogLevel::Error, "screenshot failed: " + result.error);
+        return {};
+    }
+    _core.logMessage(LogLevel::Info, "screenshot saved to " + result.path + " (" +
+                                         std::to_string(result.width) + "x" +
+                                         std::to_string(result.height) + ")");
+    return QString::fromStdString(result.path);
+}
+
+ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
+    ScreenshotResult result;
+    std::string error;
+    const auto image =
+        _renderView->renderScreenshot({int(std::min<std::uint32_t>(request.width, 1u << 16)),
+                                       int(std::min<std::uint32_t>(request.height, 1u << 16))},
+                                      error);
+    if (!image) {
+        result.error = error;
+        return result;
+    }
+    result.width = std::uint32_t(image->width);
+    result.height = std::uint32_t(image->height);
+    if (!request.path.empty()) {
+        if (!render::writePng(*image, request.path, error)) {
+            result.error = error;
+            return result;
+        }
+        result.path = request.path;
+    }
+    if (request.returnPng) {
+        result.png = render::encodePng(*image);
+    }
+    return result;
+}
+
+std::optional<CameraState> MainWindow::camera() const {
+    return cameraStateOf(_renderView->camera());
+}
+
+std::string MainWindow::setCamera(const CameraState& camera, bool frameScene) {
+    if (frameScene) {
+        _renderView->frameScene();
+        return {};
+    }
+    std::string error = applyCameraState(camera, _renderView->camera());
+    _renderView->update();
+    return error;
+}
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,84 @@
+#pragma once
+
+#include "viewer/app/viewer_host.h"
+#include "viewer/world/entity_properties.h"
+#include "viewer/world/operator_registry.h"
+
+#include <QMainWindow>
+#include <QString>
+
+#include <map>
+
+class QLabel;
+class QMenu;
+
+namespace nb::viewer {
+class ViewerCore;
+}
+
+namespace nb::viewer::ui {
+
+class LogWidget;
+class Outliner;
+class RenderView;
+
+struct MainWindowOptions {
+    /// Where F12 saves screenshots; empty = the current directory.
+    QString screenshotDir;
+    /// F12 screenshots are this many times the render view's size.
+    int screenshotScale = 1;
+};
+
+/// The viewer's main window and its ViewerHost: the render view in the middle, the
+/// outliner and the log docked beside it, the connections in the status bar, and the
+/// Scene, Object, Vertex and Algorithms menus filled with the operators that clients
+/// registered. Choosing one sends Event.operator_invoked to its client through
+/// ViewerCore::sendEvent. A View menu holds the camera actions and the screenshot (F12).
+///
+/// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
+/// models there. `core` must outlive the window; the window installs itself as the
+/// core's host and removes itself on destruction.
+class MainWindow : public QMainWindow, public ViewerHost {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(ViewerCore& core, MainWindowOptions options = {},
+                        QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    RenderView* renderView() const { return _renderView; }
+    Outliner* outliner() const { return _outliner; }
+    LogWidget* logWidget() const { return _log; }
+    QLabel* connectionsLabel() const { return _connections; }
+    /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
+    QMenu* operatorMenu(OperatorMenu menu) const;
+
+    /// Saves a screenshot of the render view (F12) into the screenshot folder, named by
+    /// the time, and logs where. Returns the path, or empty on failure (logged).
+    QString saveScreenshot();
+
+    // --- ViewerHost ------------------------------------------------------------------
+    void worldChanged() override;
+    void logAppended(const LogEntry& entry) override;
+    void operatorsChanged() override;
+    void connectionsChanged() override;
+    ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    std::optional<CameraState> camera() const override;
+    std::string setCamera(const CameraState& camera, bool frameScene) override;
+
+private:
+    void buildMenus();
+    void rebuildOperatorMenus();
+    void invokeOperator(OperatorKey key);
+    void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
+
+    ViewerCore& _core;
+    MainWindowOptions _options;
+    RenderView* _renderView = nullptr;
+    Outliner* _outliner = nullptr;
+    LogWidget* _log = nullptr;
+    QLabel* _connections = nullptr;
+    std::map<OperatorMenu, QMenu*> _menus;
+};
+
+}  // namespace nb::viewer::ui

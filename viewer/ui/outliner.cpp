@@ -1,0 +1,167 @@
+#include "ui/outliner.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHeaderView>
+#include <QSignalBlocker>
+
+#include <array>
+#include <cmath>
+
+namespace nb::viewer::ui {
+namespace {
+
+struct RenderModeChoice {
+    const char* label;
+    std::uint32_t bits;
+};
+
+constexpr std::array<RenderModeChoice, 7> kRenderModes = {{
+    {"Faces, edges, vertices", kRenderAll},
+    {"Faces and edges", kRenderFaces | kRenderEdges},
+    {"Faces", kRenderFaces},
+    {"Edges and vertices", kRenderEdges | kRenderVertices},
+    {"Edges", kRenderEdges},
+    {"Vertices", kRenderVertices},
+    {"Faces and vertices", kRenderFaces | kRenderVertices},
+}};
+
+struct ShadingChoice {
+    const char* label;
+    ShadingMode mode;
+};
+
+// The renderer draws flat Lambert or unlit today; other modes show as what they draw.
+constexpr std::array<ShadingChoice, 2> kShadings = {{
+    {"Flat (Lambert)", ShadingMode::Default},
+    {"Unlit", ShadingMode::Unlit},
+}};
+
+QString meshLabel(MeshKey key, const MeshProperties& properties) {
+    if (!properties.name.empty()) {
+        return QString::fromStdString(properties.name);
+    }
+    return QStringLiteral("mesh %1").arg(key.id);
+}
+
+}  // namespace
+
+Outliner::Outliner(QWidget* parent) : QTreeWidget(parent) {
+    setColumnCount(5);
+    setHeaderLabels({tr("Name"), tr("Visible"), tr("Render"), tr("Shading"), tr("Transparency")});
+    setRootIsDecorated(false);
+    setUniformRowHeights(true);
+    header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+    for (int column = VisibleColumn; column <= TransparencyColumn; ++column) {
+        header()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
+    }
+}
+
+void Outliner::refresh(const World& world) {
+    std::vector<MeshKey> keys;
+    keys.reserve(world.meshes().size());
+    for (const auto& [key, mesh] : world.meshes()) {
+        keys.push_back(key);
+    }
+    if (keys != _rows) {
+        clear();
+        _rows = keys;
+        for (int row = 0; row < int(_rows.size()); ++row) {
+            buildRow(row, _rows[std::size_t(row)]);
+        }
+        _shownRevision = ~std::uint64_t{0};
+    }
+    if (world.revision() == _shownRevision) {
+        return;
+    }
+    _shownRevision = world.revision();
+    for (int row = 0; row < int(_rows.size()); ++row) {
+        if (const Mesh* mesh = world.mesh(_rows[std::size_t(row)])) {
+            showProperties(row, mesh->properties());
+        }
+    }
+}
+
+void Outliner::buildRow(int row, MeshKey key) {
+    auto* item = new QTreeWidgetItem(this);
+    item->setData(NameColumn, Qt::UserRole, row);
+
+    auto* visible = new QCheckBox(this);
+    visible->setObjectName(QStringLiteral("visible"));
+    connect(visible, &QCheckBox::toggled, this, [this, key](bool checked) {
+        MeshPropertiesUpdate update;
+        update.visible = checked;
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, VisibleColumn, visible);
+
+    auto* renderMode = new QComboBox(this);
+    renderMode->setObjectName(QStringLiteral("renderMode"));
+    for (const RenderModeChoice& choice : kRenderModes) {
+        renderMode->addItem(tr(choice.label), choice.bits);
+    }
+    connect(renderMode, &QComboBox::activated, this, [this, key, renderMode](int index) {
+        MeshPropertiesUpdate update;
+        update.renderMode = renderMode->itemData(index).toUInt();
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, RenderColumn, renderMode);
+
+    auto* shading = new QComboBox(this);
+    shading->setObjectName(QStringLiteral("shading"));
+    for (const ShadingChoice& choice : kShadings) {
+        shading->addItem(tr(choice.label), int(choice.mode));
+    }
+    connect(shading, &QComboBox::activated, this, [this, key, shading](int index) {
+        MeshPropertiesUpdate update;
+        update.shading = ShadingMode(shading->itemData(index).toInt());
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, ShadingColumn, shading);
+
+    auto* transparency = new QDoubleSpinBox(this);
+    transparency->setObjectName(QStringLiteral("transparency"));
+    transparency->setRange(0.0, 1.0);
+    transparency->setSingleStep(0.1);
+    transparency->setDecimals(2);
+    connect(transparency, &QDoubleSpinBox::valueChanged, this, [this, key](double value) {
+        MeshPropertiesUpdate update;
+        update.opacity = float(1.0 - value);
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, TransparencyColumn, transparency);
+}
+
+void Outliner::showProperties(int row, const MeshProperties& properties) {
+    QTreeWidgetItem* item = topLevelItem(row);
+    if (item == nullptr) {
+        return;
+    }
+    item->setText(NameColumn, meshLabel(_rows[std::size_t(row)], properties));
+    if (auto* visible = qobject_cast<QCheckBox*>(itemWidget(item, VisibleColumn))) {
+        const QSignalBlocker blocker(visible);
+        visible->setChecked(properties.visible);
+    }
+    if (auto* renderMode = qobject_cast<QComboBox*>(itemWidget(item, RenderColumn))) {
+        const QSignalBlocker blocker(renderMode);
+        int index = renderMode->findData(properties.renderMode);
+        if (index < 0) {
+            // A combination the list lacks (e.g. none): show it as its own entry.
+            renderMode->addItem(tr("Custom (%1)").arg(properties.renderMode),
+                                properties.renderMode);
+            index = renderMode->count() - 1;
+        }
+        renderMode->setCurrentIndex(index);
+    }
+    if (auto* shading = qobject_cast<QComboBox*>(itemWidget(item, ShadingColumn))) {
+        const QSignalBlocker blocker(shading);
+        shading->setCurrentIndex(properties.shading == ShadingMode::Unlit ? 1 : 0);
+    }
+    if (auto* transparency = qobject_cast<QDoubleSpinBox*>(itemWidget(item, TransparencyColumn))) {
+        const QSignalBlocker blocker(transparency);
+        transparency->setValue(1.0 - double(properties.opacity));
+    }
+}
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "viewer/world/entity_properties.h"
+#include "viewer/world/world.h"
+
+#include <QTreeWidget>
+
+#include <vector>
+
+namespace nb::viewer::ui {
+
+/// The list of meshes with their display settings: name, visible, render mode (which
+/// of vertices / edges / faces are drawn), shading and transparency. Edits are reported
+/// as property updates; the window applies them to the world, so the outliner itself
+/// never changes anything and always shows what the world holds.
+class Outliner : public QTreeWidget {
+    Q_OBJECT
+
+public:
+    enum Column { NameColumn, VisibleColumn, RenderColumn, ShadingColumn, TransparencyColumn };
+
+    explicit Outliner(QWidget* parent = nullptr);
+
+    /// Shows the meshes of `world`; cheap when nothing changed.
+    void refresh(const World& world);
+
+    /// The mesh shown in `row`.
+    MeshKey meshAt(int row) const { return _rows.at(std::size_t(row)); }
+    int rowCount() const { return int(_rows.size()); }
+
+signals:
+    void propertiesEdited(nb::viewer::MeshKey mesh, const nb::viewer::MeshPropertiesUpdate& update);
+
+private:
+    void buildRow(int row, MeshKey key);
+    void showProperties(int row, const MeshProperties& properties);
+
+    std::vector<MeshKey> _rows;
+    std::uint64_t _shownRevision = ~std::uint64_t{0};
+};
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,247 @@
+// The renderer's headers bring libepoxy's GL declarations; they must come before any Qt
+// OpenGL header, which then finds GL already declared.
+#include "render/offscreen_renderer.h"
+#include "render/renderer.h"
+#include "ui/scene_sync.h"
+
+#include "ui/render_view.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include "viewer/world/world.h"
+
+namespace nb::viewer::ui {
+
+struct RenderView::Gl {
+    render::Renderer renderer;
+    render::RenderScene scene;
+    SceneSync sync{scene};
+};
+
+namespace {
+
+input::Modifiers modifiersOf(Qt::KeyboardModifiers modifiers) {
+    input::Modifiers result;
+    result.shift = modifiers & Qt::ShiftModifier;
+    result.control = modifiers & Qt::ControlModifier;
+    result.alt = modifiers & Qt::AltModifier;
+    return result;
+}
+
+std::optional<input::MouseButton> buttonOf(Qt::MouseButton button) {
+    switch (button) {
+        case Qt::LeftButton:
+            return input::MouseButton::Left;
+        case Qt::MiddleButton:
+            return input::MouseButton::Middle;
+        case Qt::RightButton:
+            return input::MouseButton::Right;
+        default:
+            return std::nullopt;
+    }
+}
+
+// Numpad keys arrive as digits with the keypad modifier; with Shift held, X11 turns them
+// into their navigation meanings (KP_7 -> Home, ...), so both spellings are accepted.
+std::optional<std::pair<input::CameraKey, bool>> numpadKey(const QKeyEvent& event) {
+    const bool keypad = event.modifiers() & Qt::KeypadModifier;
+    const bool shift = event.modifiers() & Qt::ShiftModifier;
+    if (keypad) {
+        switch (event.key()) {
+            case Qt::Key_1:
+                return std::pair{input::CameraKey::Numpad1, shift};
+            case Qt::Key_3:
+                return std::pair{input::CameraKey::Numpad3, shift};
+            case Qt::Key_7:
+                return std::pair{input::CameraKey::Numpad7, shift};
+            case Qt::Key_5:
+                return std::pair{input::CameraKey::Numpad5, shift};
+            case Qt::Key_End:
+                return std::pair{input::CameraKey::Numpad1, true};
+            case Qt::Key_PageDown:
+                return std::pair{input::CameraKey::Numpad3, true};
+            case Qt::Key_Home:
+                return std::pair{input::CameraKey::Numpad7, true};
+            case Qt::Key_Clear:
+                return std::pair{input::CameraKey::Numpad5, true};
+            default:
+                break;
+        }
+    }
+    if (event.key() == Qt::Key_Home) {
+        return std::pair{input::CameraKey::Frame, false};
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+RenderView::RenderView(const World& world, QWidget* parent) : QOpenGLWidget(parent), _world(world) {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    setFormat(format);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(160, 120);
+}
+
+RenderView::~RenderView() {
+    if (_gl && context() != nullptr) {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    }
+}
+
+bool RenderView::isRendererReady() const {
+    return _gl && _gl->renderer.isInitialized();
+}
+
+void RenderView::releaseGl() {
+    if (!_gl) {
+        return;
+    }
+    _gl->scene.releaseGl();
+    _gl->renderer.releaseGl();
+    _gl->sync.invalidate();
+}
+
+glm::ivec2 RenderView::devicePixels() const {
+    const qreal ratio = devicePixelRatioF();
+    return {std::max(1, int(width() * ratio)), std::max(1, int(height() * ratio))};
+}
+
+void RenderView::initializeGL() {
+    if (!_gl) {
+        _gl = std::make_unique<Gl>();
+    }
+    // A re-parented widget gets a new context: the old one's objects go with it.
+    connect(
+        context(), &QOpenGLContext::aboutToBeDestroyed, this,
+        [this] {
+            makeCurrent();
+            releaseGl();
+            doneCurrent();
+        },
+        Qt::UniqueConnection);
+    std::string error;
+    if (!_gl->renderer.initialize(error)) {
+        emit renderError(QString::fromStdString("renderer: " + error));
+    }
+    const render::GlLimits limits = render::Renderer::queryLimits();
+    _glDescription = QString::fromStdString(limits.renderer + ", " + limits.version);
+}
+
+void RenderView::resizeGL(int, int) {
+    _controller.setViewportSize(devicePixels());
+}
+
+void RenderView::paintGL() {
+    if (!_gl) {
+        return;
+    }
+    if (!_framedOnce && !_world.meshes().empty()) {
+        _framedOnce = true;  // the first content gets framed; later the user's view stays
+        frameScene();
+    }
+    _gl->sync.update(_world);
+    const glm::ivec2 size = devicePixels();
+    render::FrameParams params;
+    params.viewFromWorld = _camera.viewFromWorld();
+    params.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
+    params.viewportPx = size;
+    _gl->renderer.render(_gl->scene, params);
+    ++_frameCount;
+}
+
+void RenderView::frameScene() {
+    _controller.setSceneBounds(SceneSync::worldBounds(_world));
+    _controller.setViewportSize(devicePixels());
+    _controller.key(input::CameraKey::Frame, {});
+    emit cameraChanged();
+    update();
+}
+
+std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
+                                                              std::string& error) {
+    if (!_gl || context() == nullptr || !isValid()) {
+        error = "the render view has no GL context yet (the window was never shown)";
+        return std::nullopt;
+    }
+    if (sizePx.x <= 0 || sizePx.y <= 0) {
+        sizePx = devicePixels();
+    }
+    makeCurrent();
+    _gl->sync.update(_world);
+    render::FrameParams params;
+    params.viewFromWorld = _camera.viewFromWorld();
+    params.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
+    // Lines and points keep their on-screen size relative to the image height.
+    params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
+    render::OffscreenOptions options;
+    options.samples = 4;
+    auto image = render::renderImage(_gl->renderer, _gl->scene, params, sizePx, options, error);
+    doneCurrent();
+    return image;
+}
+
+void RenderView::mousePressEvent(QMouseEvent* event) {
+    const auto button = buttonOf(event->button());
+    const QPointF position = event->position() * devicePixelRatioF();
+    if (button && _controller.press(*button, modifiersOf(event->modifiers()),
+                                    {float(position.x()), float(position.y())})) {
+        event->accept();
+        return;
+    }
+    QOpenGLWidget::mousePressEvent(event);
+}
+
+void RenderView::mouseMoveEvent(QMouseEvent* event) {
+    const QPointF position = event->position() * devicePixelRatioF();
+    if (_controller.move({float(position.x()), float(position.y())})) {
+        emit cameraChanged();
+        update();
+    }
+}
+
+void RenderView::mouseReleaseEvent(QMouseEvent* event) {
+    if (const auto button = buttonOf(event->button())) {
+        _controller.release(*button);
+    }
+}
+
+void RenderView::wheelEvent(QWheelEvent* event) {
+    // One notch is 120 eighths of a degree; touchpads send fractions.
+    const float notches = float(event->angleDelta().y()) / 120.0f;
+    if (notches != 0.0f) {
+        _controller.wheel(notches);
+        emit cameraChanged();
+        update();
+    }
+    event->accept();
+}
+
+void RenderView::keyPressEvent(QKeyEvent* event) {
+    if (const auto key = numpadKey(*event)) {
+        if (key->first == input::CameraKey::Frame) {
+            frameScene();
+        } else {
+            input::Modifiers modifiers;
+            modifiers.shift = key->second;
+            _controller.key(key->first, modifiers);
+            emit cameraChanged();
+            update();
+        }
+        event->accept();
+        return;
+    }
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+}  // namespace nb::viewer::ui

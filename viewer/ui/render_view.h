@@ -1,0 +1,86 @@
+#pragma once
+
+#include "input/camera.h"
+#include "input/camera_controller.h"
+#include "render/rgba_image.h"
+
+#include <QOpenGLWidget>
+
+#include <glm/vec2.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace nb::viewer {
+class World;
+}
+
+namespace nb::viewer::ui {
+
+/// The 3-D view of the main window: a QOpenGLWidget that hosts the renderer.
+///
+/// Qt owns the GL context; the renderer (nb_viewer_render) draws with it in paintGL,
+/// after the scene sync copied what changed in the world. Mouse and keys drive the
+/// camera (input::CameraController): left drag orbits, middle or Shift + left drag pans,
+/// the wheel zooms, numpad 1/3/7 (Shift: opposite side) choose views, numpad 5 toggles
+/// the projection, Home frames the scene. Screenshots render into an offscreen
+/// framebuffer of any size with the same context.
+class RenderView : public QOpenGLWidget {
+    Q_OBJECT
+
+public:
+    /// `world` must outlive the view; it is only read.
+    explicit RenderView(const World& world, QWidget* parent = nullptr);
+    ~RenderView() override;
+
+    input::Camera& camera() { return _camera; }
+    const input::Camera& camera() const { return _camera; }
+
+    /// Frames every visible mesh.
+    void frameScene();
+    /// Schedules a repaint after the world changed.
+    void worldChanged() { update(); }
+
+    /// Renders the current view into an image of `sizePx` (0 = the view's size in device
+    /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
+    /// when the view has no GL context yet (never shown) or GL fails.
+    std::optional<render::RgbaImage> renderScreenshot(glm::ivec2 sizePx, std::string& error);
+
+    /// "renderer, version" of the GL context, empty before initialization.
+    QString glDescription() const { return _glDescription; }
+    /// Whether the renderer initialized (shaders built) on this view's context.
+    bool isRendererReady() const;
+    /// Frames painted so far.
+    std::uint64_t frameCount() const { return _frameCount; }
+
+signals:
+    void cameraChanged();
+    /// GL could not be initialized (message for the log).
+    void renderError(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int width, int height) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    struct Gl;  // renderer, scene and sync: GL types stay out of this Qt header
+    glm::ivec2 devicePixels() const;
+    void releaseGl();
+
+    const World& _world;
+    input::Camera _camera;
+    input::CameraController _controller{_camera};
+    std::unique_ptr<Gl> _gl;
+    QString _glDescription;
+    std::uint64_t _frameCount = 0;
+    bool _framedOnce = false;
+};
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,288 @@
+#include "ui/scene_sync.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace nb::viewer::ui {
+namespace {
+
+std::uint8_t channel(float value) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+render::Rgba8 toRgba8(const glm::vec4& color) {
+    return {channel(color.r), channel(color.g), channel(color.b), channel(color.a)};
+}
+
+render::Rgba8 unpack(std::uint32_t packed) {
+    return {static_cast<std::uint8_t>(packed >> 24), static_cast<std::uint8_t>(packed >> 16),
+            static_cast<std::uint8_t>(packed >> 8), static_cast<std::uint8_t>(packed)};
+}
+
+// Hidden elements keep their slot but draw nothing: the shaders drop alpha 0. An
+// element's own alpha 0 would hide it too, so a visible one gets at least alpha 1.
+render::Rgba8 shown(render::Rgba8 color, std::uint8_t state) {
+    const bool visible = (state & kStateAlive) && (state & kStateVisible);
+    if (!visible) {
+        return {0, 0, 0, 0};
+    }
+    color.a = std::max<std::uint8_t>(color.a, 1);
+    return color;
+}
+
+render::Rgba8 elementColor(std::span<const std::uint32_t> colors, std::uint8_t state,
+                           std::uint32_t slot, render::Rgba8 fallback) {
+    if ((state & kStateOwnColor) && slot < colors.size()) {
+        return unpack(colors[slot]);
+    }
+    return fallback;
+}
+
+constexpr std::uint8_t kColorBits = kChangedColor | kChangedState;
+
+render::RenderMeshStyle styleOf(const MeshProperties& properties) {
+    render::RenderMeshStyle style;
+    style.visible = properties.visible;
+    style.showVertices = properties.renderMode & kRenderVertices;
+    style.showEdges = properties.renderMode & kRenderEdges;
+    style.showFaces = properties.renderMode & kRenderFaces;
+    style.shading = properties.shading == ShadingMode::Unlit ? render::FaceShading::Unlit
+                                                             : render::FaceShading::Lit;
+    style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
+    style.edgeWidthPx = properties.defaultEdgeWidth;
+    glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
+    style.worldFromLocal = glm::scale(transform, glm::vec3(properties.worldScale));
+    return style;
+}
+
+}  // namespace
+
+void SceneSync::invalidate() {
+    _tracked.clear();
+}
+
+const render::RenderMesh* SceneSync::renderMesh(MeshKey mesh) const {
+    auto found = _tracked.find(mesh);
+    return found == _tracked.end() ? nullptr : _scene.findMesh(found->second.id);
+}
+
+SceneSyncStats SceneSync::update(const World& world) {
+    SceneSyncStats stats;
+    // Meshes that left the world leave the scene.
+    for (auto it = _tracked.begin(); it != _tracked.end();) {
+        if (world.mesh(it->first) == nullptr) {
+            _scene.destroyMesh(it->second.id);
+            it = _tracked.erase(it);
+            ++stats.meshesDestroyed;
+        } else {
+            ++it;
+        }
+    }
+    for (const auto& [key, mesh] : world.meshes()) {
+        auto found = _tracked.find(key);
+        if (found == _tracked.end()) {
+            found = _tracked.emplace(key, Tracked{render::RenderMeshId{_nextRenderId++}}).first;
+            ++stats.meshesCreated;
+        }
+        syncMesh(*mesh, found->second, stats);
+    }
+    return stats;
+}
+
+void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats) {
+    if (tracked.revision != 0 && mesh.createdRevision() > tracked.revision) {
+        // Destroyed and created again under the same key since the last update.
+        _scene.destroyMesh(tracked.id);
+        tracked = Tracked{render::RenderMeshId{_nextRenderId++}};
+    }
+    if (tracked.revision != 0 && mesh.revision() == tracked.revision) {
+        return;
+    }
+    const std::uint64_t since = tracked.revision;
+    const MeshChanges changes = mesh.changesSince(since);
+    render::RenderMesh& target = _scene.mesh(tracked.id);
+    const MeshGraph& graph = mesh.graph();
+    const MeshProperties& properties = mesh.properties();
+    target.style = styleOf(properties);
+
+    // New default colors or sizes change every element that has none of its own.
+    const bool defaultsChanged = properties.defaultVertexColor != tracked.vertexColor ||
+                                 properties.defaultEdgeColor != tracked.edgeColor ||
+                                 properties.defaultFaceColor != tracked.faceColor ||
+                                 properties.defaultVertexSize != tracked.vertexSize;
+    tracked.vertexColor = properties.defaultVertexColor;
+    tracked.edgeColor = properties.defaultEdgeColor;
+    tracked.faceColor = properties.defaultFaceColor;
+    tracked.vertexSize = properties.defaultVertexSize;
+
+    const bool full = since == 0 || changes.full;
+    if (full || changes.topology) {
+        target.resizeVertices(graph.vertexSlotCount());
+        target.resizeEdges(graph.edgeSlotCount());
+        target.resizeTriangles(graph.triangleCount());
+    }
+    if (full) {
+        constexpr std::uint8_t kAll = 0xFF;
+        writeVertices(mesh, target, 0, graph.vertexSlotCount(), kAll);
+        writeEdges(mesh, target, 0, graph.edgeSlotCount(), kAll);
+        writeTriangles(mesh, target, 0, graph.triangleCount(), kAll);
+        ++stats.meshesFullyRead;
+    } else {
+        for (const SlotRange& range : changes.vertices) {
+            writeVertices(mesh, target, range.begin, range.end, changes.vertexBits);
+        }
+        for (const SlotRange& range : changes.edges) {
+            writeEdges(mesh, target, range.begin, range.end, changes.edgeBits);
+        }
+        for (const SlotRange& range : changes.triangles) {
+            writeTriangles(mesh, target, range.begin, range.end, changes.triangleBits);
+        }
+        if (defaultsChanged) {
+            writeVertices(mesh, target, 0, graph.vertexSlotCount(), kColorBits | kChangedSize);
+            writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits);
+            writeTriangles(mesh, target, 0, graph.triangleCount(), kColorBits);
+        }
+        ++stats.meshesUpdated;
+    }
+    tracked.revision = changes.revision;
+    tracked.createdRevision = mesh.createdRevision();
+}
+
+void SceneSync::writeVertices(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                              std::uint32_t end, std::uint8_t bits) {
+    const MeshGraph& graph = mesh.graph();
+    end = std::min(end, graph.vertexSlotCount());
+    if (begin >= end) {
+        return;
+    }
+    const std::size_t count = end - begin;
+    const auto states = graph.vertexStates();
+    if (bits & kChangedPosition) {
+        const auto positions = graph.positions();
+        _positions.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t slot = begin + i;
+            _positions[i] =
+                glm::vec3(positions[slot * 3], positions[slot * 3 + 1], positions[slot * 3 + 2]);
+        }
+        target.writeVertexPositions(begin, _positions);
+    }
+    if (bits & kColorBits) {
+        const render::Rgba8 fallback = toRgba8(mesh.properties().defaultVertexColor);
+        const auto colors = graph.vertexColors();
+        _colors.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t slot = begin + std::uint32_t(i);
+            render::Rgba8 color = elementColor(colors, states[slot], slot, fallback);
+            if (states[slot] & kStateSelected) {
+                color = kSelectedColor;
+            }
+            _colors[i] = shown(color, states[slot]);
+        }
+        target.writeVertexColors(begin, _colors);
+    }
+    if (bits & (kChangedSize | kChangedState)) {
+        // Sizes are point radii in pixels; the renderer wants diameters.
+        const float fallback = mesh.properties().defaultVertexSize;
+        const auto sizes = graph.vertexSizes();
+        _sizes.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t slot = begin + std::uint32_t(i);
+            const bool own = (states[slot] & kStateOwnSize) && slot < sizes.size();
+            _sizes[i] = 2.0f * (own ? sizes[slot] : fallback);
+        }
+        target.writeVertexSizes(begin, _sizes);
+    }
+}
+
+void SceneSync::writeEdges(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                           std::uint32_t end, std::uint8_t bits) {
+    const MeshGraph& graph = mesh.graph();
+    end = std::min(end, graph.edgeSlotCount());
+    if (begin >= end) {
+        return;
+    }
+    const std::size_t count = end - begin;
+    if (bits & kChangedPosition) {
+        const auto endpoints = graph.edgeEndpoints();
+        _edges.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t slot = begin + i;
+            _edges[i] = glm::uvec2(endpoints[slot * 2], endpoints[slot * 2 + 1]);
+        }
+        target.writeEdges(begin, _edges);
+    }
+    if (bits & kColorBits) {
+        const render::Rgba8 fallback = toRgba8(mesh.properties().defaultEdgeColor);
+        const auto states = graph.edgeStates();
+        const auto colors = graph.edgeColors();
+        _colors.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t slot = begin + std::uint32_t(i);
+            _colors[i] = shown(elementColor(colors, states[slot], slot, fallback), states[slot]);
+        }
+        target.writeEdgeColors(begin, _colors);
+    }
+}
+
+void SceneSync::writeTriangles(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                               std::uint32_t end, std::uint8_t bits) {
+    const MeshGraph& graph = mesh.graph();
+    end = std::min(end, graph.triangleCount());
+    if (begin >= end) {
+        return;
+    }
+    const std::size_t count = end - begin;
+    if (bits & kChangedPosition) {
+        const auto corners = graph.triangles();
+        _triangles.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t t = begin + i;
+            _triangles[i] = glm::uvec3(corners[t * 3], corners[t * 3 + 1], corners[t * 3 + 2]);
+        }
+        target.writeTriangles(begin, _triangles);
+    }
+    if (bits & kColorBits) {
+        // A triangle shows its face's color and visibility; dead triangles are hidden.
+        const render::Rgba8 fallback = toRgba8(mesh.properties().defaultFaceColor);
+        const auto faces = graph.triangleFaces();
+        const auto states = graph.faceStates();
+        const auto colors = graph.faceColors();
+        _colors.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t face = faces[begin + i];
+            if (face == kNoSlot || face >= states.size()) {
+                _colors[i] = {0, 0, 0, 0};
+                continue;
+            }
+            _colors[i] = shown(elementColor(colors, states[face], face, fallback), states[face]);
+        }
+        target.writeTriangleColors(begin, _colors);
+    }
+}
+
+input::Bounds SceneSync::worldBounds(const World& world) {
+    input::Bounds bounds;
+    for (const auto& [key, mesh] : world.meshes()) {
+        const MeshProperties& properties = mesh->properties();
+        if (!properties.visible) {
+            continue;
+        }
+        const MeshGraph& graph = mesh->graph();
+        const auto positions = graph.positions();
+        const auto states = graph.vertexStates();
+        for (std::uint32_t slot = 0; slot < graph.vertexSlotCount(); ++slot) {
+            if (!(states[slot] & kStateAlive)) {
+                continue;
+            }
+            const glm::dvec3 local(positions[slot * 3], positions[slot * 3 + 1],
+                                   positions[slot * 3 + 2]);
+            bounds.add(glm::vec3(local * properties.worldScale + properties.worldPosition));
+        }
+    }
+    return bounds;
+}
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,86 @@
+#pragma once
+
+#include "input/camera.h"
+#include "render/render_scene.h"
+
+#include "viewer/world/world.h"
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace nb::viewer::ui {
+
+/// What one SceneSync::update() did, for tests and statistics.
+struct SceneSyncStats {
+    std::uint32_t meshesCreated = 0;
+    std::uint32_t meshesDestroyed = 0;
+    std::uint32_t meshesFullyRead = 0;
+    std::uint32_t meshesUpdated = 0;
+};
+
+/// Keeps a render::RenderScene equal to the world's meshes, incrementally.
+///
+/// The world stores each mesh in dense slot arrays (positions, edge endpoints, a fan
+/// triangulation of the faces) and journals which slot ranges changed at which revision.
+/// The render mesh uses the same slots, so an update copies exactly the changed ranges
+/// (doubles to floats, colors resolved against the mesh defaults, dead or hidden elements
+/// as alpha 0) into the render mesh, which uploads just those bytes. The renderer stays
+/// ignorant of the world and the world of the renderer; this class is the one place that
+/// knows both.
+///
+/// Not thread-safe; call from the thread that owns the world.
+class SceneSync {
+public:
+    explicit SceneSync(render::RenderScene& scene) : _scene(scene) {}
+
+    /// Brings the render scene up to date with `world`.
+    SceneSyncStats update(const World& world);
+
+    /// Forgets what was synced, so the next update re-reads everything (after the render
+    /// scene was emptied, e.g. because the GL context went away).
+    void invalidate();
+
+    /// The render mesh showing `mesh`, if it is synced.
+    const render::RenderMesh* renderMesh(MeshKey mesh) const;
+
+    /// The world-space box around every visible mesh's live vertices.
+    static input::Bounds worldBounds(const World& world);
+
+    /// The color shown for selected vertices.
+    static constexpr render::Rgba8 kSelectedColor{255, 150, 20, 255};
+
+private:
+    struct Tracked {
+        render::RenderMeshId id;
+        std::uint64_t revision = 0;
+        std::uint64_t createdRevision = 0;
+        glm::vec4 vertexColor{0.0f};
+        glm::vec4 edgeColor{0.0f};
+        glm::vec4 faceColor{0.0f};
+        float vertexSize = -1.0f;
+    };
+
+    void syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats);
+    void writeVertices(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                       std::uint32_t end, std::uint8_t bits);
+    void writeEdges(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                    std::uint32_t end, std::uint8_t bits);
+    void writeTriangles(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                        std::uint32_t end, std::uint8_t bits);
+
+    render::RenderScene& _scene;
+    std::map<MeshKey, Tracked> _tracked;
+    std::uint64_t _nextRenderId = 1;
+    // Scratch buffers reused between updates, so small updates allocate nothing.
+    std::vector<glm::vec3> _positions;
+    std::vector<render::Rgba8> _colors;
+    std::vector<float> _sizes;
+    std::vector<glm::uvec2> _edges;
+    std::vector<glm::uvec3> _triangles;
+};
+
+}  // namespace nb::viewer::ui
