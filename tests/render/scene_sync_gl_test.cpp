@@ -1,0 +1,179 @@
+// The world -> render scene adapter: full reads, incremental updates of exactly the
+// changed bytes, hiding, destruction and re-creation.
+#include "gl_test_context.h"
+#include "image_compare.h"
+#include "render/offscreen_renderer.h"
+#include "test_scenes.h"
+#include "ui/scene_sync.h"
+
+#include "viewer/world/world.h"
+
+namespace nb::viewer::ui {
+namespace {
+
+const MeshKey kCube{ClientInstance{42}, 1};
+
+// A unit cube as a client sends it: 8 vertices, 6 quads, the 12 edges implied.
+void addCube(World& world, MeshKey key) {
+    ASSERT_FALSE(world.createMesh(key, MeshPropertiesUpdate{}).has_value());
+    static const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
+                                       -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
+                                       -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
+    static const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                           2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
+    GraphDiffView diff;
+    diff.reset = true;
+    diff.addedVertices.positions = positions;
+    diff.addedFaces.uniformSize = 4;
+    diff.addedFaces.vertexIds = cycles;
+    const CommandResult result = world.applyGraphDiff(key, diff);
+    ASSERT_FALSE(result.has_value()) << result->message;
+}
+
+class SceneSyncGlTest : public render::testing::GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        std::string error;
+        ASSERT_TRUE(_renderer.initialize(error)) << error;
+        input::Bounds bounds;
+        bounds.add(glm::vec3(-0.5f));
+        bounds.add(glm::vec3(0.5f));
+        _camera.frame(bounds, 1.0f);
+    }
+    void TearDown() override {
+        _scene.releaseGl();
+        _renderer.releaseGl();
+        GlTest::TearDown();
+    }
+    render::RgbaImage draw() {
+        std::string error;
+        auto image = render::renderImage(
+            _renderer, _scene, render::testing::frameFor(_camera, {64, 64}), {64, 64}, {}, error);
+        EXPECT_TRUE(image.has_value()) << error;
+        return image.value_or(render::RgbaImage{});
+    }
+    static long long differing(const render::RgbaImage& a, const render::RgbaImage& b) {
+        return render::testing::compareImages(a, b, {}).differingPixels;
+    }
+
+    World _world;
+    render::Renderer _renderer;
+    render::RenderScene _scene;
+    SceneSync _sync{_scene};
+    input::Camera _camera;
+};
+
+TEST_F(SceneSyncGlTest, FullReadThenOnlyTheMovedVertex) {
+    const render::RgbaImage empty = draw();
+    addCube(_world, kCube);
+    SceneSyncStats stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesCreated, 1u);
+    EXPECT_EQ(stats.meshesFullyRead, 1u);
+    const render::RenderMesh* mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_EQ(mesh->vertexCount(), 8u);
+    EXPECT_EQ(mesh->triangleCount(), 12u);  // six quads, fan-triangulated
+    EXPECT_EQ(mesh->edgeCount(), 12u);      // implicit edges
+    const render::RgbaImage cube = draw();
+    EXPECT_GT(differing(empty, cube), 200);
+
+    // Nothing changed: nothing to do.
+    stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesUpdated + stats.meshesFullyRead, 0u);
+
+    const std::uint64_t before = mesh->stats().uploadedBytes;
+    const std::uint32_t ids[] = {6};
+    const double to[] = {0.9, 0.9, 0.9};
+    ASSERT_FALSE(_world.moveVertices(kCube, ids, to).has_value());
+    stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesUpdated, 1u);
+    EXPECT_EQ(stats.meshesFullyRead, 0u);
+    const render::RgbaImage moved = draw();
+    EXPECT_EQ(mesh->stats().uploadedBytes - before, sizeof(glm::vec3));
+    EXPECT_GT(differing(cube, moved), 10);
+    const input::Bounds bounds = SceneSync::worldBounds(_world);
+    EXPECT_FLOAT_EQ(bounds.max.x, 0.9f);
+}
+
+TEST_F(SceneSyncGlTest, ColorsHidingAndProperties) {
+    addCube(_world, kCube);
+    _sync.update(_world);
+    const render::RgbaImage cube = draw();
+    const render::RenderMesh* mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+
+    // One face recolored: its two triangles' colors (8 bytes), nothing else.
+    std::uint64_t before = mesh->stats().uploadedBytes;
+    const std::uint32_t faces[] = {0, 1, 2, 3, 4, 5};
+    const std::uint32_t red[] = {0xFF0000FFu, 0xFF0000FFu, 0xFF0000FFu,
+                                 0xFF0000FFu, 0xFF0000FFu, 0xFF0000FFu};
+    GraphDiffView recolor;
+    recolor.colors.push_back({ElementKind::Face, std::span(faces, 1), std::span(red, 1)});
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, recolor).has_value());
+    _sync.update(_world);
+    const render::RgbaImage recolored = draw();
+    EXPECT_LE(mesh->stats().uploadedBytes - before, 2 * sizeof(render::Rgba8));
+    EXPECT_GT(mesh->stats().uploadedBytes - before, 0u);
+
+    // Mesh properties: invisible costs no upload and draws nothing.
+    before = mesh->stats().uploadedBytes;
+    MeshPropertiesUpdate hide;
+    hide.visible = false;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, hide).has_value());
+    _sync.update(_world);
+    EXPECT_FALSE(mesh->style.visible);
+    const render::RgbaImage hidden = draw();
+    EXPECT_EQ(mesh->stats().uploadedBytes, before);
+    MeshPropertiesUpdate show;
+    show.visible = true;
+    show.renderMode = kRenderEdges;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, show).has_value());
+    _sync.update(_world);
+    EXPECT_TRUE(mesh->style.visible);
+    EXPECT_FALSE(mesh->style.showFaces);
+    EXPECT_TRUE(mesh->style.showEdges);
+    EXPECT_GT(differing(cube, draw()), 100);
+
+    // A removed face's triangles are hidden (the slots stay).
+    show.renderMode = kRenderAll;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, show).has_value());
+    GraphDiffView remove;
+    remove.removedFaces = std::span(faces, 6);
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, remove).has_value());
+    _sync.update(_world);
+    mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+    const render::RgbaImage noFaces = draw();
+    EXPECT_GT(differing(recolored, noFaces), 200);
+}
+
+TEST_F(SceneSyncGlTest, DestroyAndRecreateUnderTheSameKey) {
+    const render::RgbaImage empty = draw();
+    addCube(_world, kCube);
+    _sync.update(_world);
+    ASSERT_FALSE(_world.destroyEntity(EntityKey::mesh(kCube)).has_value());
+    SceneSyncStats stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesDestroyed, 1u);
+    EXPECT_EQ(_scene.meshCount(), 0u);
+    EXPECT_EQ(differing(empty, draw()), 0);
+
+    addCube(_world, kCube);
+    _sync.update(_world);
+    ASSERT_FALSE(_world.destroyEntity(EntityKey::mesh(kCube)).has_value());
+    addCube(_world, kCube);  // gone and back between two updates
+    stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesFullyRead, 1u);
+    EXPECT_EQ(_scene.meshCount(), 1u);
+    EXPECT_GT(differing(empty, draw()), 200);
+
+    // After the GL objects went away (context loss), invalidate re-reads everything.
+    _scene.releaseGl();
+    _sync.invalidate();
+    stats = _sync.update(_world);
+    EXPECT_EQ(stats.meshesCreated, 1u);
+    EXPECT_GT(differing(empty, draw()), 200);
+}
+
+}  // namespace
+}  // namespace nb::viewer::ui
