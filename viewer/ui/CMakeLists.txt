@@ -1,7 +1,8 @@
 # The viewer's hosts of the renderer, in three libraries:
 #   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own)
 #   nb_viewer_headless    the ViewerHost of `nubuck --headless` (EGL surfaceless)
-#   nb_viewer_ui          Qt widgets: main window (a ViewerHost), render view, outliner, log
+#   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
+#   nb_viewer_ui          the main window (a ViewerHost) and the core's event pump
 # ViewerCore itself comes from viewer/app; the executable links it.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
@@ -16,14 +17,19 @@ add_library(nb_viewer_headless STATIC headless_host.cpp headless_host.h)
 nubuck_set_defaults(nb_viewer_headless)
 target_link_libraries(nb_viewer_headless PUBLIC nb_viewer_scene_sync)
 
-add_library(nb_viewer_ui STATIC
-  core_event_pump.cpp core_event_pump.h
+add_library(nb_viewer_widgets STATIC
   log_widget.cpp log_widget.h
-  main_window.cpp main_window.h
   outliner.cpp outliner.h
   render_view.cpp render_view.h)
-nubuck_set_defaults(nb_viewer_ui)
-set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(nb_viewer_ui
+nubuck_set_defaults(nb_viewer_widgets)
+set_target_properties(nb_viewer_widgets PROPERTIES AUTOMOC ON)
+target_link_libraries(nb_viewer_widgets
   PUBLIC nb_viewer_scene_sync Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE Qt6::OpenGL)
+
+add_library(nb_viewer_ui STATIC
+  core_event_pump.cpp core_event_pump.h
+  main_window.cpp main_window.h)
+nubuck_set_defaults(nb_viewer_ui)
+set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets)

@@ -92,6 +92,10 @@ RenderView::RenderView(const World& world, QWidget* parent) : QOpenGLWidget(pare
 }
 
 RenderView::~RenderView() {
+    if (context() != nullptr) {
+        // QOpenGLWidget's destructor destroys the context after this object is gone.
+        disconnect(context(), nullptr, this, nullptr);
+    }
     if (_gl && context() != nullptr) {
         makeCurrent();
         releaseGl();
@@ -112,6 +116,12 @@ void RenderView::releaseGl() {
     _gl->sync.invalidate();
 }
 
+void RenderView::releaseGlOfDyingContext() {
+    makeCurrent();
+    releaseGl();
+    doneCurrent();
+}
+
 glm::ivec2 RenderView::devicePixels() const {
     const qreal ratio = devicePixelRatioF();
     return {std::max(1, int(width() * ratio)), std::max(1, int(height() * ratio))};
@@ -122,14 +132,8 @@ void RenderView::initializeGL() {
         _gl = std::make_unique<Gl>();
     }
     // A re-parented widget gets a new context: the old one's objects go with it.
-    connect(
-        context(), &QOpenGLContext::aboutToBeDestroyed, this,
-        [this] {
-            makeCurrent();
-            releaseGl();
-            doneCurrent();
-        },
-        Qt::UniqueConnection);
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
+            &RenderView::releaseGlOfDyingContext, Qt::UniqueConnection);
     std::string error;
     if (!_gl->renderer.initialize(error)) {
         emit renderError(QString::fromStdString("renderer: " + error));

@@ -73,6 +73,7 @@ private:
     struct Gl;  // renderer, scene and sync: GL types stay out of this Qt header
     glm::ivec2 devicePixels() const;
     void releaseGl();
+    void releaseGlOfDyingContext();
 
     const World& _world;
     input::Camera _camera;

@@ -1,0 +1,18 @@
+# GUI tests (label `gui`): Qt Test binaries driving real widgets under X. The test run
+# provides DISPLAY (one Xvfb for the whole suite); each binary creates its QApplication
+# in main(), never at static initialization.
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+
+function(nubuck_add_gui_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  nubuck_set_defaults(${name})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} Qt6::Test Qt6::Widgets)
+  # xcb (not offscreen: that platform has no GL, see ENVIRONMENT.md).
+  nubuck_add_test(${name} COMMAND ${name} -platform xcb LABELS gui TIMEOUT 120)
+endfunction()
+
+nubuck_add_gui_test(nb_gui_render_view_test
+  SOURCES render_view_gui_test.cpp
+  LIBRARIES nb_viewer_widgets)

@@ -1,0 +1,143 @@
+// The render view inside a real window under X (Xvfb in the test run): it draws the
+// world with Qt's GL context, and mouse and numpad drive the camera.
+#include "ui/render_view.h"
+
+#include "viewer/world/world.h"
+
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+#include <QWheelEvent>
+
+#include <glm/geometric.hpp>
+
+using nb::viewer::ClientInstance;
+using nb::viewer::GraphDiffView;
+using nb::viewer::MeshKey;
+using nb::viewer::MeshPropertiesUpdate;
+using nb::viewer::World;
+using nb::viewer::ui::RenderView;
+
+namespace {
+
+void addCube(World& world, MeshKey key) {
+    QVERIFY(!world.createMesh(key, MeshPropertiesUpdate{}).has_value());
+    static const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
+                                       -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
+                                       -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
+    static const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                           2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
+    GraphDiffView diff;
+    diff.reset = true;
+    diff.addedVertices.positions = positions;
+    diff.addedFaces.uniformSize = 4;
+    diff.addedFaces.vertexIds = cycles;
+    QVERIFY(!world.applyGraphDiff(key, diff).has_value());
+}
+
+void sendMouse(QWidget* widget, QEvent::Type type, QPoint at, Qt::MouseButton button,
+               Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = {}) {
+    QMouseEvent event(type, QPointF(at), widget->mapToGlobal(QPointF(at)), button, buttons,
+                      modifiers);
+    QApplication::sendEvent(widget, &event);
+}
+
+}  // namespace
+
+class RenderViewGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        _world = std::make_unique<World>();
+        addCube(*_world, MeshKey{ClientInstance{7}, 1});
+        _view = std::make_unique<RenderView>(*_world);
+        _view->resize(320, 240);
+        _view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(_view.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(_view->frameCount() > 0, 10000);
+    }
+    void cleanup() {
+        _view.reset();
+        _world.reset();
+    }
+
+    void drawsTheWorldWithQtsContext() {
+        QVERIFY2(_view->isRendererReady(), qPrintable(_view->glDescription()));
+        const QImage frame = _view->grabFramebuffer();
+        QVERIFY(!frame.isNull());
+        // The framed cube covers the middle; the corner is background.
+        const QColor center = frame.pixelColor(frame.width() / 2, frame.height() / 2);
+        const QColor corner = frame.pixelColor(2, 2);
+        QVERIFY2(center != corner, qPrintable(center.name() + " vs " + corner.name()));
+    }
+
+    void leftDragOrbits() {
+        const glm::vec3 eyeBefore = _view->camera().eye();
+        const glm::vec3 target = _view->camera().target();
+        QSignalSpy changed(_view.get(), &RenderView::cameraChanged);
+        sendMouse(_view.get(), QEvent::MouseButtonPress, {100, 120}, Qt::LeftButton,
+                  Qt::LeftButton);
+        for (int x = 110; x <= 200; x += 10) {
+            sendMouse(_view.get(), QEvent::MouseMove, {x, 120}, Qt::NoButton, Qt::LeftButton);
+        }
+        sendMouse(_view.get(), QEvent::MouseButtonRelease, {200, 120}, Qt::LeftButton,
+                  Qt::NoButton);
+        QVERIFY(changed.count() > 0);
+        QVERIFY(glm::length(_view->camera().eye() - eyeBefore) > 0.1f);
+        QVERIFY(glm::length(_view->camera().target() - target) < 1e-4f);
+        const quint64 frames = _view->frameCount();
+        QTRY_VERIFY_WITH_TIMEOUT(_view->frameCount() > frames, 5000);
+    }
+
+    void shiftLeftDragPansAndWheelZooms() {
+        const glm::vec3 target = _view->camera().target();
+        sendMouse(_view.get(), QEvent::MouseButtonPress, {100, 100}, Qt::LeftButton, Qt::LeftButton,
+                  Qt::ShiftModifier);
+        sendMouse(_view.get(), QEvent::MouseMove, {150, 100}, Qt::NoButton, Qt::LeftButton,
+                  Qt::ShiftModifier);
+        sendMouse(_view.get(), QEvent::MouseButtonRelease, {150, 100}, Qt::LeftButton, Qt::NoButton,
+                  Qt::ShiftModifier);
+        QVERIFY(glm::length(_view->camera().target() - target) > 1e-3f);
+
+        const float distance = _view->camera().distance();
+        QWheelEvent wheel(QPointF(100, 100), _view->mapToGlobal(QPointF(100, 100)), QPoint(),
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(_view.get(), &wheel);
+        QVERIFY(_view->camera().distance() < distance);
+    }
+
+    void numpadViews() {
+        QTest::keyClick(_view.get(), Qt::Key_7, Qt::KeypadModifier);
+        QVERIFY(glm::length(_view->camera().forward() - glm::vec3(0, 0, -1)) < 1e-4f);
+        QVERIFY(glm::length(_view->camera().up() - glm::vec3(0, 1, 0)) < 1e-4f);
+        QTest::keyClick(_view.get(), Qt::Key_1, Qt::KeypadModifier);
+        QVERIFY(glm::length(_view->camera().forward() - glm::vec3(0, 1, 0)) < 1e-4f);
+        QTest::keyClick(_view.get(), Qt::Key_3, Qt::KeypadModifier | Qt::ShiftModifier);
+        QVERIFY(glm::length(_view->camera().forward() - glm::vec3(1, 0, 0)) < 1e-4f);
+        // X11 sends Shift + numpad 7 as keypad Home.
+        QTest::keyClick(_view.get(), Qt::Key_Home, Qt::KeypadModifier);
+        QVERIFY(glm::length(_view->camera().forward() - glm::vec3(0, 0, 1)) < 1e-4f);
+        QVERIFY(!_view->camera().isOrthographic());
+        QTest::keyClick(_view.get(), Qt::Key_5, Qt::KeypadModifier);
+        QVERIFY(_view->camera().isOrthographic());
+    }
+
+    void screenshotLargerThanTheWindow() {
+        std::string error;
+        const auto image = _view->renderScreenshot({1200, 900}, error);
+        QVERIFY2(image.has_value(), error.c_str());
+        QCOMPARE(image->width, 1200);
+        QCOMPARE(image->height, 900);
+        const std::uint8_t* center = image->pixel(600, 450);
+        const std::uint8_t* corner = image->pixel(3, 3);
+        QVERIFY(center[0] != corner[0] || center[1] != corner[1] || center[2] != corner[2]);
+    }
+
+private:
+    std::unique_ptr<World> _world;
+    std::unique_ptr<RenderView> _view;
+};
+
+QTEST_MAIN(RenderViewGuiTest)
+#include "render_view_gui_test.moc"
