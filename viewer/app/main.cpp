@@ -1,0 +1,356 @@
+// nubuck: the viewer process. Parses the command line, creates the host (the part that
+// shows or renders the world) and runs the viewer core in the Qt event loop.
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QSocketNotifier>
+#include <QTimer>
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "viewer/app/viewer_core.h"
+
+#ifndef NUBUCK_VERSION
+#define NUBUCK_VERSION "0.0.0"
+#endif
+
+namespace nb::viewer {
+
+namespace {
+
+// Exit codes (also in --help).
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+const char* const kUsage =
+    "Usage: nubuck [options]\n"
+    "\n"
+    "The Nubuck viewer: shows the meshes, animations and panels that algorithm clients\n"
+    "send over ZeroMQ (protocol nubuck.v1).\n"
+    "\n"
+    "Options:\n"
+    "  --listen <endpoint>      endpoint clients connect to (default tcp://127.0.0.1:47800;\n"
+    "                           ipc://<path> works too)\n"
+    "  --headless               no window; run without a display\n"
+    "  --screenshot <file.png>  render the world to <file.png> once a client has synced\n"
+    "                           (after its SyncQuery), then exit\n"
+    "  --size <W>x<H>           screenshot size in pixels (default 1280x960)\n"
+    "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
+    "  --quiet                  do not echo the log to standard error\n"
+    "  --help                   show this text and exit\n"
+    "  --version                show the version and exit\n"
+    "\n"
+    "Exit status:\n"
+    "  0  normal end (SIGINT/SIGTERM, or the screenshot was written)\n"
+    "  1  failure (cannot listen on the endpoint, the screenshot failed)\n"
+    "  2  invalid command line\n";
+
+struct Options {
+    std::string listen = "tcp://127.0.0.1:47800";
+    bool headless = false;
+    std::string screenshotPath;
+    std::uint32_t width = 1280;
+    std::uint32_t height = 960;
+    bool operators = true;
+    bool quiet = false;
+};
+
+bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
+    unsigned long a = 0, b = 0;
+    char x = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%lu%c%lu%c", &a, &x, &b, &rest) != 3 || (x != 'x' && x != 'X')) {
+        return false;
+    }
+    if (a == 0 || b == 0 || a > 32768 || b > 32768)
+        return false;
+    w = std::uint32_t(a);
+    h = std::uint32_t(b);
+    return true;
+}
+
+// Returns -1 to go on, otherwise the exit code.
+int parseArguments(int argc, char** argv, Options& o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&](const char* name) -> const char* {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "nubuck: %s needs a value\n%s", name, kUsage);
+                return nullptr;
+            }
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(kUsage, stdout);
+            return kExitOk;
+        } else if (arg == "--version") {
+            std::printf("nubuck %s (protocol nubuck.v1)\n", NUBUCK_VERSION);
+            return kExitOk;
+        } else if (arg == "--listen") {
+            const char* v = value("--listen");
+            if (!v)
+                return kExitUsage;
+            o.listen = v;
+        } else if (arg == "--headless") {
+            o.headless = true;
+        } else if (arg == "--screenshot") {
+            const char* v = value("--screenshot");
+            if (!v)
+                return kExitUsage;
+            o.screenshotPath = v;
+        } else if (arg == "--size") {
+            const char* v = value("--size");
+            if (!v)
+                return kExitUsage;
+            if (!parseSize(v, o.width, o.height)) {
+                std::fprintf(stderr, "nubuck: --size wants <W>x<H> (1..32768), got '%s'\n", v);
+                return kExitUsage;
+            }
+        } else if (arg == "--no-operators") {
+            o.operators = false;
+        } else if (arg == "--quiet") {
+            o.quiet = true;
+        } else {
+            std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
+            return kExitUsage;
+        }
+    }
+    return -1;
+}
+
+// The host of the plain core: no window and no renderer. Screenshots and the camera
+// answer with the ViewerHost defaults (an error naming the missing renderer).
+class CoreOnlyHost final : public ViewerHost {};
+
+// Everything the process does around the chosen host: echoing the log, the screenshot
+// of --screenshot after a client's sync. Forwards every call to the inner host.
+class ProcessHost final : public ViewerHost {
+public:
+    ProcessHost(ViewerHost& inner, const Options& options) : _inner(inner), _options(options) {}
+
+    void worldChanged() override { _inner.worldChanged(); }
+    void logAppended(const LogEntry& entry) override {
+        if (!_options.quiet) {
+            std::fprintf(stderr, "nubuck: [%s] %s: %s\n", logLevelName(entry.level),
+                         entry.source.c_str(), entry.text.c_str());
+        }
+        _inner.logAppended(entry);
+    }
+    void operatorsChanged() override { _inner.operatorsChanged(); }
+    void panelChanged(OperatorKey op) override { _inner.panelChanged(op); }
+    void widgetUpdated(const WidgetUpdate& update) override { _inner.widgetUpdated(update); }
+    void connectionsChanged() override { _inner.connectionsChanged(); }
+    bool stepCheckpointReached(const StepCheckpointInfo& c) override {
+        return _inner.stepCheckpointReached(c);
+    }
+    void vertexEditorChanged(const VertexEditorSpec& e) override { _inner.vertexEditorChanged(e); }
+    void clientDisconnected(SessionId s) override { _inner.clientDisconnected(s); }
+    ScreenshotResult takeScreenshot(const ScreenshotRequest& r) override {
+        return _inner.takeScreenshot(r);
+    }
+    std::optional<CameraState> camera() const override { return _inner.camera(); }
+    std::string setCamera(const CameraState& c, bool frame) override {
+        return _inner.setCamera(c, frame);
+    }
+
+    void clientSynced(SessionId session) override {
+        _inner.clientSynced(session);
+        if (_options.screenshotPath.empty() || _screenshotTaken)
+            return;
+        _screenshotTaken = true;
+        // Leave the frame handler first: the screenshot may render for a while.
+        QTimer::singleShot(0, [this] {
+            ScreenshotRequest request{_options.width, _options.height, _options.screenshotPath,
+                                      false};
+            const ScreenshotResult result = _inner.takeScreenshot(request);
+            if (!result.error.empty()) {
+                std::fprintf(stderr, "nubuck: screenshot failed: %s\n", result.error.c_str());
+                QCoreApplication::exit(kExitFailure);
+                return;
+            }
+            if (!_options.quiet) {
+                std::fprintf(stderr, "nubuck: wrote %s (%ux%u)\n", _options.screenshotPath.c_str(),
+                             result.width, result.height);
+            }
+            QCoreApplication::exit(kExitOk);
+        });
+    }
+
+private:
+    ViewerHost& _inner;
+    const Options& _options;
+    bool _screenshotTaken = false;
+};
+
+// The application object and the host that shows or renders the world.
+struct HostSetup {
+    std::unique_ptr<QCoreApplication> app;
+    std::unique_ptr<ViewerHost> host;
+};
+
+// The one place that decides how the world is shown: a window (QApplication + main
+// window host), headless rendering (EGL host, for --headless --screenshot), or the plain
+// core. The window and rendering hosts plug in here; until then every mode runs the
+// plain core, which serves clients but cannot render.
+HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore& core) {
+    (void)options;
+    (void)core;
+    HostSetup setup;
+    setup.app = std::make_unique<QCoreApplication>(argc, argv);
+    setup.host = std::make_unique<CoreOnlyHost>();
+    return setup;
+}
+
+// Signals arrive on a pipe that the event loop watches, so the handler itself only
+// writes one byte (async-signal-safe) and shutdown runs in the normal loop.
+int gSignalPipe[2] = {-1, -1};
+
+void onSignal(int) {
+    const char byte = 1;
+    [[maybe_unused]] const auto n = ::write(gSignalPipe[1], &byte, 1);
+}
+
+// Starts the built-in operator host (an ordinary client) and restarts it when it dies,
+// at most a few times a minute so a crashing host cannot spin.
+class OperatorHostProcess {
+public:
+    OperatorHostProcess(ViewerCore& core, std::string endpoint)
+        : _core(core), _endpoint(std::move(endpoint)) {}
+
+    void start() {
+        const QString program = QCoreApplication::applicationDirPath() + "/nubuck-operators";
+        if (!QFileInfo(program).isExecutable()) {
+            _core.logMessage(LogLevel::Warning,
+                             "operator host " + program.toStdString() +
+                                 " not found: built-in operators are unavailable");
+            return;
+        }
+        _process = std::make_unique<QProcess>();
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("NUBUCK_VIEWER", QString::fromStdString(_endpoint));
+        _process->setProcessEnvironment(env);
+        _process->setProgram(program);
+        _process->setProcessChannelMode(QProcess::ForwardedChannels);
+        QObject::connect(
+            _process.get(), &QProcess::finished, [this](int code, QProcess::ExitStatus) {
+                if (_stopping)
+                    return;
+                _core.logMessage(LogLevel::Warning,
+                                 "operator host exited with status " + std::to_string(code));
+                const auto now = std::chrono::steady_clock::now();
+                if (now - _windowStart > std::chrono::minutes(1)) {
+                    _windowStart = now;
+                    _restarts = 0;
+                }
+                if (++_restarts > 5) {
+                    _core.logMessage(LogLevel::Error,
+                                     "operator host keeps dying; not restarting it");
+                    return;
+                }
+                QTimer::singleShot(1000, [this] {
+                    if (!_stopping)
+                        _process->start();
+                });
+            });
+        _windowStart = std::chrono::steady_clock::now();
+        _process->start();
+    }
+
+    void stop() {
+        _stopping = true;
+        if (_process && _process->state() != QProcess::NotRunning) {
+            _process->terminate();
+            if (!_process->waitForFinished(2000)) {
+                _process->kill();
+                _process->waitForFinished(1000);
+            }
+        }
+    }
+
+private:
+    ViewerCore& _core;
+    std::string _endpoint;
+    std::unique_ptr<QProcess> _process;
+    bool _stopping = false;
+    int _restarts = 0;
+    std::chrono::steady_clock::time_point _windowStart;
+};
+
+int run(int argc, char** argv) {
+    Options options;
+    if (const int code = parseArguments(argc, argv, options); code >= 0) {
+        return code;
+    }
+    ViewerCoreOptions coreOptions;
+    coreOptions.endpoint = options.listen;
+    ViewerCore core(coreOptions);
+
+    HostSetup setup = createHost(argc, argv, options, core);
+    ProcessHost host(*setup.host, options);
+    core.setHost(&host);
+
+    std::string error;
+    if (!core.start(&error)) {
+        std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+        return kExitFailure;
+    }
+
+    if (::pipe(gSignalPipe) != 0) {
+        std::fprintf(stderr, "nubuck: cannot create the signal pipe: %s\n", std::strerror(errno));
+        return kExitFailure;
+    }
+    ::fcntl(gSignalPipe[0], F_SETFD, FD_CLOEXEC);
+    ::fcntl(gSignalPipe[1], F_SETFD, FD_CLOEXEC);
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+    QSocketNotifier signalNotifier(gSignalPipe[0], QSocketNotifier::Read);
+    QObject::connect(&signalNotifier, &QSocketNotifier::activated, [] {
+        char byte;
+        [[maybe_unused]] const auto n = ::read(gSignalPipe[0], &byte, 1);
+        QCoreApplication::exit(kExitOk);
+    });
+
+    // ZMQ_FD signals "something changed" edge-triggered: drain on every activation, and
+    // tick on a timer too, which also catches an edge consumed by one of our own sends.
+    QSocketNotifier socketNotifier(core.pollFd(), QSocketNotifier::Read);
+    QObject::connect(&socketNotifier, &QSocketNotifier::activated,
+                     [&core] { core.processIncoming(); });
+    QTimer tickTimer;
+    QObject::connect(&tickTimer, &QTimer::timeout,
+                     [&core] { core.tick(std::chrono::steady_clock::now()); });
+    tickTimer.start(50);
+
+    OperatorHostProcess operatorHost(core, core.endpoint());
+    if (options.operators) {
+        QTimer::singleShot(0, [&operatorHost] { operatorHost.start(); });
+    }
+
+    const int code = setup.app->exec();
+    operatorHost.stop();
+    tickTimer.stop();
+    socketNotifier.setEnabled(false);
+    core.setHost(nullptr);
+    core.stop();
+    return code;
+}
+
+}  // namespace
+
+}  // namespace nb::viewer
+
+int main(int argc, char** argv) {
+    return nb::viewer::run(argc, argv);
+}

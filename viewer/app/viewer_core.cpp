@@ -1,0 +1,740 @@
+#include "viewer/app/viewer_core.h"
+
+#include <zmq.hpp>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "viewer/app/animator.h"
+#include "viewer/net/frame_decoder.h"
+#include "viewer/net/frame_encoder.h"
+
+namespace nb::viewer {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string describe(const CommandError& e) {
+    std::string text = e.field.empty() ? std::string() : e.field + ": ";
+    text += e.message;
+    text += " (";
+    text += errorCodeName(e.code);
+    text += ")";
+    return text;
+}
+
+}  // namespace
+
+// One connection, known by its ROUTER routing id.
+struct Peer {
+    std::string routingId;
+    SessionId session;  // 0 until the handshake
+    ClientInstance instance;
+    std::string name;
+    std::uint64_t lastSeq = 0;
+    std::uint64_t sendSeq = 0;
+    Clock::time_point lastReceived;
+    Clock::time_point lastSent;
+    bool warnedNoHandshake = false;
+    bool closing = false;  // said Goodbye; removed after the current frame
+};
+
+class ViewerCore::Impl final : public net::SessionMessages {
+public:
+    explicit Impl(ViewerCoreOptions o) : options(std::move(o)) {}
+
+    ViewerCoreOptions options;
+    zmq::context_t context{1};
+    std::optional<zmq::socket_t> socket;
+    std::string endpoint;
+    World world;
+    LogModel log;
+    OperatorRegistry operators;
+    PanelModel panels;
+    Animator animator;
+    std::vector<StepCheckpointInfo> checkpoints;
+    std::vector<VertexEditorSpec> editors;
+    std::unordered_map<std::string, Peer> peers;
+    std::map<SessionId, std::string> liveSessions;  // session -> routing id
+    std::map<SessionId, SessionInfo> sessionInfo;   // recent sessions, live or not
+    std::uint32_t nextSession = 1;
+    ViewerHost* host = nullptr;
+    net::FrameDecoder decoder;
+    net::FrameEncoder encoder;
+    Peer* current = nullptr;  // the sender while a frame is dispatched
+    Clock::time_point now = Clock::now();
+    std::uint64_t received = 0;
+    std::uint64_t rejected = 0;
+    std::uint64_t notifiedRevision = 0;
+    std::optional<OperatorKey> previousActive;
+    bool inCallback = false;
+
+    // --- Sending -------------------------------------------------------------------------
+
+    net::OutgoingHeader header(Peer& peer) { return {peer.session.value, ++peer.sendSeq}; }
+
+    void send(Peer& peer, const std::string& bytes) {
+        if (!socket)
+            return;
+        zmq::message_t id(peer.routingId.data(), peer.routingId.size());
+        zmq::message_t body(bytes.data(), bytes.size());
+        try {
+            // Never block the viewer on a slow or dead client: drop when its queue is full.
+            if (!socket->send(id, zmq::send_flags::sndmore | zmq::send_flags::dontwait) ||
+                !socket->send(body, zmq::send_flags::dontwait)) {
+                return;
+            }
+        } catch (const zmq::error_t&) {
+            return;  // EHOSTUNREACH: the peer is gone; its timeout cleans up
+        }
+        peer.lastSent = now;
+    }
+
+    void sendError(Peer& peer, std::uint64_t offendingSeq, const CommandError& error) {
+        send(peer, encoder.error(header(peer), offendingSeq, error));
+    }
+
+    void reject(Peer& peer, std::uint64_t seq, const CommandError& error) {
+        ++rejected;
+        sendError(peer, seq, error);
+        const std::string who = peer.name.empty() ? "an unknown connection" : "'" + peer.name + "'";
+        appendLog(
+            LogLevel::Error, peer.session, peer.name.empty() ? "viewer" : peer.name,
+            "rejected message " + std::to_string(seq) + " from " + who + ": " + describe(error));
+    }
+
+    void appendLog(LogLevel level, SessionId session, std::string source, std::string text) {
+        const LogEntry& entry = log.append(level, session, std::move(source), std::move(text));
+        if (host)
+            host->logAppended(entry);
+    }
+
+    void viewerLog(LogLevel level, std::string text) {
+        appendLog(level, SessionId{}, "viewer", std::move(text));
+    }
+
+    void notifyWorld() {
+        if (world.revision() != notifiedRevision) {
+            notifiedRevision = world.revision();
+            if (host)
+                host->worldChanged();
+        }
+    }
+
+    // --- Receiving -----------------------------------------------------------------------
+
+    void drain() {
+        if (!socket)
+            return;
+        for (;;) {
+            zmq::message_t id;
+            zmq::recv_result_t r;
+            try {
+                r = socket->recv(id, zmq::recv_flags::dontwait);
+            } catch (const zmq::error_t&) {
+                return;
+            }
+            if (!r)
+                return;  // EAGAIN: nothing left (the edge-triggered fd is re-armed)
+            std::vector<zmq::message_t> parts;
+            bool more = id.more();
+            while (more) {
+                zmq::message_t part;
+                if (!socket->recv(part, zmq::recv_flags::dontwait))
+                    break;
+                more = part.more();
+                parts.push_back(std::move(part));
+            }
+            now = Clock::now();
+            handleFrame(std::string(static_cast<const char*>(id.data()), id.size()), parts);
+        }
+    }
+
+    void handleFrame(const std::string& routingId, std::vector<zmq::message_t>& parts) {
+        ++received;
+        auto [it, inserted] = peers.try_emplace(routingId);
+        Peer& peer = it->second;
+        if (inserted) {
+            peer.routingId = routingId;
+            peer.lastSent = now;
+        }
+        peer.lastReceived = now;
+        if (parts.size() != 1) {
+            reject(peer, 0,
+                   {ErrorCode::Malformed, "",
+                    "a message must be exactly one frame, got " + std::to_string(parts.size())});
+            return;
+        }
+        const zmq::message_t& frame = parts[0];
+        if (frame.size() > options.maxFrameBytes) {
+            reject(peer, 0,
+                   {ErrorCode::FrameTooLarge, "",
+                    "frame of " + std::to_string(frame.size()) + " bytes exceeds the limit of " +
+                        std::to_string(options.maxFrameBytes)});
+            return;
+        }
+        net::FrameHeader h;
+        const auto* bytes = static_cast<const std::uint8_t*>(frame.data());
+        if (auto e = decoder.parse({bytes, frame.size()}, &h)) {
+            reject(peer, 0, *e);
+            return;
+        }
+        if (h.body == net::BodyKind::Hello) {
+            handleHello(peer, h);
+            return;
+        }
+        if (!peer.session) {
+            // Usually a client of a previous viewer run: it will handshake again.
+            ++rejected;
+            sendError(
+                peer, h.seq,
+                {ErrorCode::NoHandshake, "", "send Hello first (the viewer may have restarted)"});
+            if (!peer.warnedNoHandshake) {
+                peer.warnedNoHandshake = true;
+                viewerLog(LogLevel::Warning,
+                          "dropped messages from a connection that did not send Hello");
+            }
+            return;
+        }
+        if (h.session != peer.session.value) {
+            reject(peer, h.seq,
+                   {ErrorCode::NotAllowed, "session",
+                    "session " + std::to_string(h.session) + " but this connection is session " +
+                        std::to_string(peer.session.value)});
+            return;
+        }
+        if (h.seq <= peer.lastSeq) {
+            reject(peer, h.seq,
+                   {ErrorCode::OutOfRange, "seq",
+                    "sequence number " + std::to_string(h.seq) + " does not follow " +
+                        std::to_string(peer.lastSeq)});
+            return;
+        }
+        peer.lastSeq = h.seq;
+        current = &peer;
+        CommandResult result;
+        try {
+            result = decoder.dispatch(peer.instance, world, *this);
+        } catch (const std::exception& e) {
+            // Allocation failure on a huge (but in-limit) message, or a bug: never crash.
+            result =
+                CommandError{ErrorCode::Internal, "", std::string("internal error: ") + e.what()};
+        }
+        current = nullptr;
+        if (result) {
+            reject(peer, h.seq, *result);
+        }
+        if (peer.closing) {
+            peers.erase(routingId);
+        }
+    }
+
+    void handleHello(Peer& peer, const net::FrameHeader& h) {
+        const net::HelloMessage hello = decoder.hello();
+        if (peer.session) {
+            endSession(peer, "it started a new handshake");
+        }
+        auto refuse = [&](const std::string& reason) {
+            send(peer, encoder.refused({0, ++peer.sendSeq}, reason));
+            viewerLog(LogLevel::Warning, "refused client '" + hello.clientName + "': " + reason);
+        };
+        if (hello.protocolMajor != 1) {
+            refuse("the client speaks nubuck.v" + std::to_string(hello.protocolMajor) + "." +
+                   std::to_string(hello.protocolMinor) +
+                   ", this viewer speaks nubuck.v1.0 (protocol major versions must match)");
+            return;
+        }
+        if (hello.instance.value == 0) {
+            refuse("client_instance must be a non-zero random number");
+            return;
+        }
+        if (hello.role == net::PeerRole::StudentViewer) {
+            refuse("this viewer does not serve student viewers yet");
+            return;
+        }
+        // Another live connection of the same client process: it reconnected before its
+        // old connection timed out. The old one is over.
+        for (auto it = peers.begin(); it != peers.end(); ++it) {
+            Peer& other = it->second;
+            if (&other != &peer && other.session && other.instance == hello.instance) {
+                endSession(other, "the client connected again");
+                other.closing = true;
+            }
+        }
+        std::erase_if(peers, [&](const auto& entry) {
+            return entry.second.closing && &entry.second != &peer;
+        });
+        if (hello.resync) {
+            world.removeClientEntities(hello.instance);
+        }
+        peer.session = SessionId{nextSession++};
+        peer.instance = hello.instance;
+        peer.name = hello.clientName.empty() ? "client" : hello.clientName;
+        peer.lastSeq = h.seq;
+        peer.sendSeq = 0;
+        world.clientConnected(peer.instance, peer.name);
+        liveSessions[peer.session] = peer.routingId;
+        sessionInfo[peer.session] = SessionInfo{peer.session, peer.instance, peer.name, true};
+        while (sessionInfo.size() > 256) {
+            auto oldest = std::find_if(sessionInfo.begin(), sessionInfo.end(),
+                                       [](const auto& e) { return !e.second.connected; });
+            if (oldest == sessionInfo.end())
+                break;
+            sessionInfo.erase(oldest);
+        }
+        const net::WireLimits limits{options.maxFrameBytes,
+                                     std::uint32_t(options.heartbeatInterval.count()),
+                                     std::uint32_t(options.heartbeatTimeout.count()),
+                                     std::uint32_t(options.maxQueuedFrames)};
+        send(peer, encoder.welcome(header(peer), limits, options.viewerName));
+        viewerLog(LogLevel::Info, "client '" + peer.name + "' connected (session " +
+                                      std::to_string(peer.session.value) +
+                                      (hello.resync ? ", resynchronizing)" : ")"));
+        if (host)
+            host->connectionsChanged();
+    }
+
+    // Ends a peer's session; its entities stay in the world, marked disconnected.
+    void endSession(Peer& peer, const std::string& reason) {
+        const SessionId session = peer.session;
+        if (!session)
+            return;
+        liveSessions.erase(session);
+        if (auto it = sessionInfo.find(session); it != sessionInfo.end()) {
+            it->second.connected = false;
+        }
+        const bool otherLive = std::any_of(peers.begin(), peers.end(), [&](const auto& e) {
+            return &e.second != &peer && e.second.session && e.second.instance == peer.instance;
+        });
+        if (!otherLive) {
+            world.clientDisconnected(peer.instance);
+        }
+        const bool hadOperators =
+            std::any_of(operators.operators().begin(), operators.operators().end(),
+                        [&](const auto& e) { return e.first.session == session; });
+        operators.removeSession(session);
+        if (previousActive && previousActive->session == session)
+            previousActive.reset();
+        panels.removeSession(session);
+        std::erase_if(editors, [&](const VertexEditorSpec& e) { return e.session == session; });
+        std::erase_if(checkpoints,
+                      [&](const StepCheckpointInfo& c) { return c.session == session; });
+        animator.removeSession(session);
+        peer.session = SessionId{};
+        viewerLog(LogLevel::Info, "client '" + peer.name + "' disconnected (session " +
+                                      std::to_string(session.value) + "): " + reason);
+        if (host) {
+            host->clientDisconnected(session);
+            if (hadOperators)
+                host->operatorsChanged();
+            host->connectionsChanged();
+        }
+    }
+
+    Peer* peerOf(SessionId session) {
+        auto it = liveSessions.find(session);
+        if (it == liveSessions.end())
+            return nullptr;
+        auto p = peers.find(it->second);
+        return p == peers.end() ? nullptr : &p->second;
+    }
+
+    void tick(Clock::time_point t) {
+        drain();
+        now = t;
+        for (auto it = peers.begin(); it != peers.end();) {
+            Peer& peer = it->second;
+            if (now - peer.lastReceived > options.heartbeatTimeout) {
+                if (peer.session)
+                    endSession(peer, "no heartbeat for " +
+                                         std::to_string(options.heartbeatTimeout.count()) + " ms");
+                it = peers.erase(it);
+                continue;
+            }
+            if (peer.session && now - peer.lastSent >= options.heartbeatInterval) {
+                send(peer, encoder.heartbeat(header(peer)));
+            }
+            ++it;
+        }
+        for (const AnimationBarrier& b : animator.advance(world, now)) {
+            if (Peer* p = peerOf(b.session)) {
+                send(*p,
+                     encoder.event(header(*p), AnimationsDoneEvent{b.session, b.barrier}, world));
+            }
+        }
+        notifyWorld();
+    }
+
+    // --- SessionMessages -----------------------------------------------------------------
+
+    SessionId sessionNow() const { return current->session; }
+
+    CommandResult onHeartbeat() override { return std::nullopt; }
+
+    CommandResult onGoodbye(const std::string& reason) override {
+        endSession(*current, reason.empty() ? "said goodbye" : "said goodbye: " + reason);
+        current->closing = true;
+        return std::nullopt;
+    }
+
+    CommandResult onLog(LogLevel level, const std::string& text) override {
+        appendLog(level, sessionNow(), current->name, text);
+        return std::nullopt;
+    }
+
+    CommandResult onRegisterOperator(OperatorSpec spec) override {
+        spec.key.session = sessionNow();
+        if (operators.find(spec.key)) {
+            return CommandError{
+                ErrorCode::DuplicateId, "op",
+                "operator " + std::to_string(spec.key.op) + " is registered already"};
+        }
+        operators.add(std::move(spec));
+        if (host)
+            host->operatorsChanged();
+        return std::nullopt;
+    }
+
+    CommandResult onUnregisterOperator(std::uint32_t op) override {
+        const OperatorKey key{sessionNow(), op};
+        if (!operators.remove(key)) {
+            return CommandError{ErrorCode::UnknownId, "op",
+                                "operator " + std::to_string(op) + " is not registered"};
+        }
+        if (panels.remove(key) && host)
+            host->panelChanged(key);
+        if (host)
+            host->operatorsChanged();
+        return std::nullopt;
+    }
+
+    CommandResult onOperatorFinished(const net::OperatorFinishedMessage& m) override {
+        const OperatorKey key{sessionNow(), m.op};
+        if (!operators.find(key)) {
+            return CommandError{ErrorCode::UnknownId, "op",
+                                "operator " + std::to_string(m.op) + " is not registered"};
+        }
+        if (m.declined) {
+            if (operators.active() == key) {
+                operators.setActive(previousActive);
+            }
+            appendLog(LogLevel::Info, sessionNow(), current->name,
+                      "operator '" + operators.find(key)->label + "' declined" +
+                          (m.reason.empty() ? std::string() : ": " + m.reason));
+        }
+        if (host)
+            host->operatorsChanged();
+        return std::nullopt;
+    }
+
+    CommandResult onDefinePanel(PanelSpec panel) override {
+        panel.op.session = sessionNow();
+        if (!operators.find(panel.op)) {
+            return CommandError{ErrorCode::UnknownId, "op",
+                                "operator " + std::to_string(panel.op.op) + " is not registered"};
+        }
+        const OperatorKey key = panel.op;
+        panels.define(std::move(panel));
+        if (host)
+            host->panelChanged(key);
+        return std::nullopt;
+    }
+
+    CommandResult onUpdateWidget(WidgetUpdate update) override {
+        update.op.session = sessionNow();
+        if (auto e = panels.update(update))
+            return e;
+        if (host)
+            host->widgetUpdated(update);
+        return std::nullopt;
+    }
+
+    CommandResult onEnableVertexEditor(VertexEditorSpec editor) override {
+        editor.session = sessionNow();
+        if (!world.mesh(editor.mesh)) {
+            return CommandError{ErrorCode::UnknownId, "mesh",
+                                "mesh " + std::to_string(editor.mesh.id) + " does not exist"};
+        }
+        std::erase_if(editors, [&](const VertexEditorSpec& e) { return e.mesh == editor.mesh; });
+        if (editor.enabled)
+            editors.push_back(editor);
+        if (host)
+            host->vertexEditorChanged(editor);
+        return std::nullopt;
+    }
+
+    CommandResult onAnimation(AnimationSpec animation) override {
+        animation.session = sessionNow();
+        return animator.start(std::move(animation), world, now);
+    }
+
+    CommandResult onStopAnimation(std::uint32_t animation) override {
+        return animator.stop(sessionNow(), animation, world);
+    }
+
+    CommandResult onWaitForAnimations(AnimationBarrier barrier) override {
+        barrier.session = sessionNow();
+        animator.addBarrier(std::move(barrier));
+        // A barrier over animations that already ended is answered at once.
+        for (const AnimationBarrier& b : animator.advance(world, now)) {
+            if (Peer* p = peerOf(b.session)) {
+                send(*p,
+                     encoder.event(header(*p), AnimationsDoneEvent{b.session, b.barrier}, world));
+            }
+        }
+        return std::nullopt;
+    }
+
+    CommandResult onStepCheckpoint(StepCheckpointInfo checkpoint) override {
+        checkpoint.session = sessionNow();
+        std::erase_if(checkpoints,
+                      [&](const StepCheckpointInfo& c) { return c.session == checkpoint.session; });
+        const bool hostAnswers = host && host->stepCheckpointReached(checkpoint);
+        if (checkpoint.wait && !hostAnswers) {
+            // Nobody can press "step": let the algorithm run on.
+            send(*current, encoder.event(header(*current),
+                                         StepPermissionEvent{checkpoint.session,
+                                                             checkpoint.checkpoint, StepMode::Run},
+                                         world));
+            return std::nullopt;
+        }
+        if (checkpoint.wait)
+            checkpoints.push_back(std::move(checkpoint));
+        return std::nullopt;
+    }
+
+    CommandResult onQuery(const net::QueryMessage& q) override {
+        Peer& peer = *current;
+        std::visit(
+            [&](const auto& kind) {
+                using T = std::decay_t<decltype(kind)>;
+                if constexpr (std::is_same_v<T, net::WorldHashQuery>) {
+                    send(peer, encoder.worldHash(header(peer), q.query, world));
+                } else if constexpr (std::is_same_v<T, net::SnapshotQuery>) {
+                    send(peer, encoder.snapshot(header(peer), q.query, world, kind.entities));
+                } else if constexpr (std::is_same_v<T, net::SelectionQuery>) {
+                    send(peer, encoder.selection(header(peer), q.query, world));
+                } else if constexpr (std::is_same_v<T, net::SyncQuery>) {
+                    // Frames are applied in order on this thread: everything before is in.
+                    send(peer, encoder.synced(header(peer), q.query, q.seq));
+                    notifyWorld();
+                    if (host)
+                        host->clientSynced(peer.session);
+                } else if constexpr (std::is_same_v<T, net::CameraQuery>) {
+                    const auto camera = host ? host->camera() : std::nullopt;
+                    send(peer, camera
+                                   ? encoder.camera(header(peer), q.query, *camera)
+                                   : encoder.queryError(header(peer), q.query,
+                                                        "this viewer has no camera (no renderer)"));
+                } else if constexpr (std::is_same_v<T, ScreenshotRequest>) {
+                    ScreenshotResult result;
+                    if (host) {
+                        notifyWorld();
+                        result = host->takeScreenshot(kind);
+                    } else {
+                        result.error =
+                            "this viewer has no renderer (screenshots need a window or headless "
+                            "rendering)";
+                    }
+                    send(peer, encoder.screenshot(header(peer), q.query, result));
+                }
+            },
+            q.kind);
+        return std::nullopt;
+    }
+
+    CommandResult onSetCamera(const net::SetCameraMessage& m) override {
+        const std::string error = host ? host->setCamera(m.camera, m.frameScene)
+                                       : std::string("this viewer has no camera (no renderer)");
+        if (!error.empty()) {
+            return CommandError{ErrorCode::Unsupported, "", error};
+        }
+        return std::nullopt;
+    }
+};
+
+// --- ViewerCore -------------------------------------------------------------------------
+
+ViewerCore::ViewerCore(ViewerCoreOptions options)
+    : _impl(std::make_unique<Impl>(std::move(options))) {}
+
+ViewerCore::~ViewerCore() {
+    stop();
+}
+
+bool ViewerCore::start(std::string* error) {
+    Impl& d = *_impl;
+    if (d.socket)
+        return true;
+    try {
+        zmq::socket_t socket(d.context, zmq::socket_type::router);
+        socket.set(zmq::sockopt::router_mandatory, 1);
+        socket.set(zmq::sockopt::linger, 100);
+        socket.set(zmq::sockopt::sndhwm, d.options.maxQueuedFrames);
+        socket.set(zmq::sockopt::rcvhwm, d.options.maxQueuedFrames);
+        // The hard cap: a peer sending more than twice the frame limit is cut off.
+        socket.set(zmq::sockopt::maxmsgsize, std::int64_t(d.options.maxFrameBytes) * 2);
+        socket.bind(d.options.endpoint);
+        d.endpoint = socket.get(zmq::sockopt::last_endpoint);
+        d.socket.emplace(std::move(socket));
+    } catch (const zmq::error_t& e) {
+        if (error)
+            *error = "cannot listen on " + d.options.endpoint + ": " + e.what();
+        return false;
+    }
+    d.viewerLog(LogLevel::Info, "listening on " + d.endpoint);
+    return true;
+}
+
+void ViewerCore::stop() {
+    Impl& d = *_impl;
+    if (!d.socket)
+        return;
+    d.socket->close();
+    d.socket.reset();
+}
+
+bool ViewerCore::running() const {
+    return _impl->socket.has_value();
+}
+std::string ViewerCore::endpoint() const {
+    return _impl->endpoint;
+}
+
+int ViewerCore::pollFd() const {
+    if (!_impl->socket)
+        return -1;
+    return int(_impl->socket->get(zmq::sockopt::fd));
+}
+
+void ViewerCore::processIncoming() {
+    _impl->drain();
+    _impl->notifyWorld();
+}
+
+void ViewerCore::tick(std::chrono::steady_clock::time_point now) {
+    _impl->tick(now);
+}
+
+World& ViewerCore::world() {
+    return _impl->world;
+}
+const World& ViewerCore::world() const {
+    return _impl->world;
+}
+const LogModel& ViewerCore::log() const {
+    return _impl->log;
+}
+const OperatorRegistry& ViewerCore::operators() const {
+    return _impl->operators;
+}
+const PanelModel& ViewerCore::panels() const {
+    return _impl->panels;
+}
+const std::vector<AnimationSpec>& ViewerCore::animations() const {
+    return _impl->animator.animations();
+}
+const std::vector<StepCheckpointInfo>& ViewerCore::pendingCheckpoints() const {
+    return _impl->checkpoints;
+}
+const std::vector<VertexEditorSpec>& ViewerCore::vertexEditors() const {
+    return _impl->editors;
+}
+
+std::vector<SessionInfo> ViewerCore::sessions() const {
+    std::vector<SessionInfo> result;
+    for (const auto& [id, info] : _impl->sessionInfo)
+        result.push_back(info);
+    return result;
+}
+
+void ViewerCore::setHost(ViewerHost* host) {
+    _impl->host = host;
+}
+
+void ViewerCore::logMessage(LogLevel level, std::string text) {
+    _impl->viewerLog(level, std::move(text));
+}
+
+std::uint64_t ViewerCore::framesReceived() const {
+    return _impl->received;
+}
+std::uint64_t ViewerCore::framesRejected() const {
+    return _impl->rejected;
+}
+
+bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
+    Impl& d = *_impl;
+    auto fail = [&](std::string why) {
+        if (error)
+            *error = std::move(why);
+        return false;
+    };
+    auto sendTo = [&](SessionId session) {
+        Peer* peer = d.peerOf(session);
+        if (!peer)
+            return fail("session " + std::to_string(session.value) + " is not connected");
+        d.send(*peer, d.encoder.event(d.header(*peer), event, d.world));
+        return true;
+    };
+    auto needOperator = [&](OperatorKey op) { return d.operators.find(op) != nullptr; };
+    return std::visit(
+        [&](const auto& ev) -> bool {
+            using T = std::decay_t<decltype(ev)>;
+            if constexpr (std::is_same_v<T, OperatorInvokedEvent>) {
+                if (!needOperator(ev.op))
+                    return fail("no such operator");
+                d.previousActive = d.operators.active();
+                d.operators.setActive(ev.op);
+                if (d.host)
+                    d.host->operatorsChanged();
+                return sendTo(ev.op.session);
+            } else if constexpr (std::is_same_v<T, OperatorFinishRequestEvent>) {
+                if (!needOperator(ev.op))
+                    return fail("no such operator");
+                if (d.operators.active() == ev.op) {
+                    d.operators.setActive(std::nullopt);
+                    if (d.host)
+                        d.host->operatorsChanged();
+                }
+                return sendTo(ev.op.session);
+            } else if constexpr (std::is_same_v<T, WidgetEventData>) {
+                if (!d.panels.find(ev.op))
+                    return fail("the operator has no panel");
+                return sendTo(ev.op.session);
+            } else if constexpr (std::is_same_v<T, MouseEventData> ||
+                                 std::is_same_v<T, KeyEventData>) {
+                const auto active = d.operators.active();
+                if (!active)
+                    return fail("no active operator receives input");
+                return sendTo(active->session);
+            } else if constexpr (std::is_same_v<T, SelectionChangedEvent>) {
+                for (const auto& [session, routingId] : d.liveSessions) {
+                    if (Peer* peer = d.peerOf(session)) {
+                        d.send(*peer, d.encoder.event(d.header(*peer), event, d.world));
+                    }
+                }
+                return true;
+            } else if constexpr (std::is_same_v<T, VertexEditedEvent>) {
+                auto it =
+                    std::find_if(d.editors.begin(), d.editors.end(),
+                                 [&](const VertexEditorSpec& e) { return e.mesh == ev.mesh; });
+                if (it == d.editors.end())
+                    return fail("no vertex editor is enabled on this mesh");
+                return sendTo(it->session);
+            } else if constexpr (std::is_same_v<T, AnimationsDoneEvent>) {
+                return sendTo(ev.session);
+            } else if constexpr (std::is_same_v<T, StepPermissionEvent>) {
+                std::erase_if(d.checkpoints, [&](const StepCheckpointInfo& c) {
+                    return c.session == ev.session && c.checkpoint == ev.checkpoint;
+                });
+                return sendTo(ev.session);
+            }
+        },
+        event);
+}
+
+}  // namespace nb::viewer

@@ -1,0 +1,9 @@
+# nb_viewer_net: decoding and validation of client frames, encoding of the viewer's
+# frames. The only viewer library that sees protobuf types (privately).
+add_library(nb_viewer_net STATIC
+  frame_decoder.cpp
+  frame_encoder.cpp
+  fuzz_entry.cpp
+  session_decoder.cpp)
+nubuck_set_defaults(nb_viewer_net)
+target_link_libraries(nb_viewer_net PUBLIC nb_viewer_world PRIVATE nb_proto)

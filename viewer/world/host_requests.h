@@ -1,0 +1,35 @@
+#pragma once
+// Requests the core forwards to its host (camera, screenshots), as plain values.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace nb::viewer {
+
+struct CameraState {
+    glm::dvec3 eye{0.0, 0.0, 5.0};
+    glm::dvec3 target{0.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double fovYDegrees = 45.0;
+    bool orthographic = false;
+};
+
+struct ScreenshotRequest {
+    std::uint32_t width = 0;  // 0 = the render view's size
+    std::uint32_t height = 0;
+    std::string path;        // non-empty: write the PNG there
+    bool returnPng = false;  // the reply carries the PNG bytes
+};
+
+struct ScreenshotResult {
+    std::string error;  // non-empty: failed
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::string path;
+    std::vector<std::uint8_t> png;  // filled when requested
+};
+
+}  // namespace nb::viewer
