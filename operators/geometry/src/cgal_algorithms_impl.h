@@ -1,0 +1,537 @@
+#pragma once
+
+// The algorithms of nb/ops/algorithms.h written once against a CGAL kernel `K`. Included
+// only by exact_kernel_algorithms.cpp (Epeck) and inexact_kernel_algorithms.cpp (Epick):
+// these are the two translation units of the geometry library that see CGAL.
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Projection_traits_xy_3.h>
+#include <CGAL/Projection_traits_xz_3.h>
+#include <CGAL/Projection_traits_yz_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "nb/ops/algorithms.h"
+#include "nb/ops/rational_text.h"
+
+namespace nb::ops::cgal_impl {
+
+template <class K>
+inline constexpr bool kExactConstructions = !std::is_floating_point_v<typename K::FT>;
+
+template <class K>
+typename K::FT toFt(const PointSet& ps, std::size_t i, int axis) {
+    const Vec3& p = ps.positions[i];
+    const double value = axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+    if constexpr (kExactConstructions<K>) {
+        if (!ps.exact.empty()) {
+            const ExactPoint3& e = ps.exact[i];
+            const std::string& text = axis == 0 ? e.x : axis == 1 ? e.y : e.z;
+            const auto canonical = rational::canonical(text);
+            if (!canonical) {
+                throw std::invalid_argument("point " + std::to_string(i) +
+                                            " has invalid exact text '" + text + "'");
+            }
+            return typename K::FT(typename K::FT::Exact_type(*canonical));
+        }
+    }
+    return typename K::FT(value);
+}
+
+template <class K>
+std::string toText(const typename K::FT& value) {
+    std::ostringstream os;
+    os << CGAL::exact(value);
+    const auto canonical = rational::canonical(os.str());
+    if (!canonical) {
+        throw std::logic_error("unexpected exact number text '" + os.str() + "'");
+    }
+    return *canonical;
+}
+
+template <class K>
+std::vector<typename K::Point_3> toPoints3(const PointSet& ps) {
+    std::vector<typename K::Point_3> out;
+    out.reserve(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        out.emplace_back(toFt<K>(ps, i, 0), toFt<K>(ps, i, 1), toFt<K>(ps, i, 2));
+    }
+    return out;
+}
+
+// Indices of the distinct points, the smallest index of each group of equal points,
+// sorted lexicographically (so binary search maps a point back to its index).
+template <class P, class Less>
+std::vector<std::uint32_t> distinctSorted(const std::vector<P>& pts, Less less) {
+    std::vector<std::uint32_t> order(pts.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return less(pts[a], pts[b]); });
+    std::vector<std::uint32_t> distinct;
+    for (std::uint32_t i : order) {
+        if (distinct.empty() || less(pts[distinct.back()], pts[i])) {
+            distinct.push_back(i);
+        }
+    }
+    return distinct;
+}
+
+template <class P, class Less>
+std::uint32_t indexOf(const std::vector<P>& pts, const std::vector<std::uint32_t>& sorted,
+                      const P& p, Less less) {
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), p,
+                                     [&](std::uint32_t a, const P& q) { return less(pts[a], q); });
+    if (it == sorted.end() || less(p, pts[*it])) {
+        throw std::logic_error("hull vertex is not an input point");
+    }
+    return *it;
+}
+
+// Copies input vertex `i` (drawing position and exact text) into `mesh`.
+inline std::uint32_t copyVertex(PolyMesh& mesh, const PointSet& ps, std::uint32_t i, bool flatten) {
+    Vec3 p = ps.positions[i];
+    std::optional<ExactPoint3> e;
+    if (!ps.exact.empty()) {
+        e = ps.exact[i];
+        if (flatten) {
+            e->z = "0";
+        }
+    }
+    if (flatten) {
+        p.z = 0.0;
+    }
+    return mesh.addVertex(p, e);
+}
+
+template <class K>
+HullResult convexHull(const PointSet& ps) {
+    using P = typename K::Point_3;
+    HullResult result;
+    const auto pts = toPoints3<K>(ps);
+    auto less = [](const P& a, const P& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; };
+    const auto distinct = distinctSorted(pts, less);
+    if (distinct.size() < pts.size()) {
+        result.message =
+            std::to_string(pts.size() - distinct.size()) + " duplicate point(s) ignored. ";
+    }
+    auto emit = [&](const std::vector<std::uint32_t>& inputIds) {
+        for (std::uint32_t i : inputIds) {
+            copyVertex(result.mesh, ps, i, false);
+            result.inputIndex.push_back(i);
+        }
+    };
+    if (distinct.empty()) {
+        result.dimension = -1;
+        result.message += "no points: the hull is empty";
+        return result;
+    }
+    if (distinct.size() == 1) {
+        result.dimension = 0;
+        result.message += "all points coincide: the hull is a single point";
+        emit({distinct[0]});
+        return result;
+    }
+    const P& p0 = pts[distinct[0]];
+    const P& p1 = pts[distinct[1]];
+    const P* p2 = nullptr;
+    for (std::uint32_t i : distinct) {
+        if (!CGAL::collinear(p0, p1, pts[i])) {
+            p2 = &pts[i];
+            break;
+        }
+    }
+    if (p2 == nullptr) {
+        // Lexicographic order is the order along the line: the ends are the extremes.
+        result.dimension = 1;
+        result.message += "the points are collinear: the hull is a segment";
+        emit({distinct.front(), distinct.back()});
+        result.mesh.edges.push_back({0, 1});
+        return result;
+    }
+    bool spatial = false;
+    for (std::uint32_t i : distinct) {
+        if (!CGAL::coplanar(p0, p1, *p2, pts[i])) {
+            spatial = true;
+            break;
+        }
+    }
+    std::vector<P> distinctPoints;
+    for (std::uint32_t i : distinct) {
+        distinctPoints.push_back(pts[i]);
+    }
+    if (!spatial) {
+        result.dimension = 2;
+        result.message += "the points are coplanar: the hull is a polygon";
+        const auto n = CGAL::cross_product(p1 - p0, *p2 - p0);
+        const auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
+        std::vector<P> polygon;
+        if (az >= ax && az >= ay) {
+            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
+                                std::back_inserter(polygon), CGAL::Projection_traits_xy_3<K>());
+        } else if (ax >= ay) {
+            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
+                                std::back_inserter(polygon), CGAL::Projection_traits_yz_3<K>());
+        } else {
+            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
+                                std::back_inserter(polygon), CGAL::Projection_traits_xz_3<K>());
+        }
+        // Orient the face so its normal agrees with n (counter-clockwise seen from n's tip).
+        if (polygon.size() >= 3 &&
+            CGAL::cross_product(polygon[1] - polygon[0], polygon[2] - polygon[0]) * n < 0) {
+            std::reverse(polygon.begin(), polygon.end());
+        }
+        std::vector<std::uint32_t> face;
+        for (const P& p : polygon) {
+            const auto i = indexOf(pts, distinct, p, less);
+            result.inputIndex.push_back(i);
+            face.push_back(copyVertex(result.mesh, ps, i, false));
+        }
+        result.mesh.faces.push_back(std::move(face));
+        return result;
+    }
+
+    result.dimension = 3;
+    using Mesh = CGAL::Surface_mesh<P>;
+    Mesh sm;
+    CGAL::convex_hull_3(distinctPoints.begin(), distinctPoints.end(), sm);
+
+    // Union-find over the hull's triangles: neighbours across an edge join when coplanar.
+    std::vector<std::uint32_t> parent(sm.number_of_faces());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t f) {
+        while (parent[f] != f) {
+            parent[f] = parent[parent[f]];
+            f = parent[f];
+        }
+        return f;
+    };
+    for (auto e : sm.edges()) {
+        const auto h = sm.halfedge(e);
+        const auto o = sm.opposite(h);
+        const P& a = sm.point(sm.source(h));
+        const P& b = sm.point(sm.target(h));
+        const P& c = sm.point(sm.target(sm.next(h)));
+        const P& d = sm.point(sm.target(sm.next(o)));
+        if (CGAL::coplanar(a, b, c, d)) {
+            parent[find(sm.face(h).idx())] = find(sm.face(o).idx());
+        }
+    }
+    // Each group's boundary is one convex cycle; walk it from source to target.
+    std::map<std::uint32_t, std::map<std::uint32_t, typename Mesh::Halfedge_index>> boundary;
+    for (auto h : sm.halfedges()) {
+        const auto g = find(sm.face(h).idx());
+        if (g != find(sm.face(sm.opposite(h)).idx())) {
+            boundary[g][sm.source(h).idx()] = h;
+        }
+    }
+    std::vector<std::vector<std::uint32_t>> polygons;  // in surface-mesh vertex indices
+    std::vector<int> faceCount(sm.number_of_vertices(), 0);
+    for (auto& [group, bySource] : boundary) {
+        std::vector<std::uint32_t> cycle;
+        auto h = bySource.begin()->second;
+        const auto start = h;
+        do {
+            cycle.push_back(sm.source(h).idx());
+            ++faceCount[sm.source(h).idx()];
+            h = bySource.at(sm.target(h).idx());
+        } while (h != start && cycle.size() <= bySource.size());
+        polygons.push_back(std::move(cycle));
+    }
+    // Vertices on fewer than three faces lie inside a face or an edge: not extreme.
+    std::vector<std::int64_t> outId(sm.number_of_vertices(), -1);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> extreme;  // (input index, sm index)
+    for (auto v : sm.vertices()) {
+        if (faceCount[v.idx()] >= 3) {
+            extreme.emplace_back(indexOf(pts, distinct, sm.point(v), less), v.idx());
+        }
+    }
+    std::sort(extreme.begin(), extreme.end());
+    for (const auto& [input, smIndex] : extreme) {
+        outId[smIndex] = copyVertex(result.mesh, ps, input, false);
+        result.inputIndex.push_back(input);
+    }
+    for (const auto& cycle : polygons) {
+        std::vector<std::uint32_t> face;
+        for (std::uint32_t v : cycle) {
+            if (outId[v] >= 0) {
+                face.push_back(static_cast<std::uint32_t>(outId[v]));
+            }
+        }
+        result.mesh.faces.push_back(std::move(face));
+    }
+    // A deterministic face order (by smallest vertex, then cycle) for stable ids.
+    for (auto& face : result.mesh.faces) {
+        std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+    }
+    std::sort(result.mesh.faces.begin(), result.mesh.faces.end());
+    if (!result.message.empty()) {
+        result.message.pop_back();  // trailing space after the duplicate note
+    }
+    return result;
+}
+
+template <class K>
+std::size_t bareHullVertexCount(const PointSet& ps) {
+    std::vector<typename K::Point_3> pts;
+    pts.reserve(ps.size());
+    for (const auto& p : ps.positions) {
+        pts.emplace_back(p.x, p.y, p.z);
+    }
+    CGAL::Surface_mesh<typename K::Point_3> sm;
+    if (pts.size() >= 4) {
+        CGAL::convex_hull_3(pts.begin(), pts.end(), sm);
+    }
+    return sm.number_of_vertices();
+}
+
+template <class K>
+std::vector<typename K::Point_2> toPoints2(const PointSet& ps) {
+    std::vector<typename K::Point_2> out;
+    out.reserve(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        out.emplace_back(toFt<K>(ps, i, 0), toFt<K>(ps, i, 1));
+    }
+    return out;
+}
+
+template <class K>
+using DelaunayWithIndex = CGAL::Delaunay_triangulation_2<
+    K, CGAL::Triangulation_data_structure_2<
+           CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>>>;
+
+// The Delaunay triangulation of the distinct xy-points; `distinct` receives their indices.
+template <class K>
+DelaunayWithIndex<K> triangulate(const std::vector<typename K::Point_2>& pts,
+                                 std::vector<std::uint32_t>& distinct) {
+    using P = typename K::Point_2;
+    auto less = [](const P& a, const P& b) { return CGAL::compare_xy(a, b) == CGAL::SMALLER; };
+    distinct = distinctSorted(pts, less);
+    std::vector<std::pair<P, std::uint32_t>> input;
+    input.reserve(distinct.size());
+    for (std::uint32_t i : distinct) {
+        input.emplace_back(pts[i], i);
+    }
+    DelaunayWithIndex<K> dt;
+    dt.insert(input.begin(), input.end());
+    return dt;
+}
+
+template <class K>
+TriangulationResult delaunay2(const PointSet& ps) {
+    TriangulationResult result;
+    const auto pts = toPoints2<K>(ps);
+    std::vector<std::uint32_t> distinct;
+    const auto dt = triangulate<K>(pts, distinct);
+    if (distinct.size() < pts.size()) {
+        result.message =
+            std::to_string(pts.size() - distinct.size()) + " point(s) with duplicate (x, y) merged";
+    }
+    result.dimension = dt.dimension();
+    std::vector<std::uint32_t> sortedInput = distinct;
+    std::sort(sortedInput.begin(), sortedInput.end());
+    std::map<std::uint32_t, std::uint32_t> outOfInput;
+    for (std::uint32_t i : sortedInput) {
+        outOfInput[i] = copyVertex(result.mesh, ps, i, true);
+        result.inputIndex.push_back(i);
+    }
+    if (dt.dimension() == 2) {
+        for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+            result.mesh.faces.push_back({outOfInput.at(f->vertex(0)->info()),
+                                         outOfInput.at(f->vertex(1)->info()),
+                                         outOfInput.at(f->vertex(2)->info())});
+        }
+    } else if (dt.dimension() == 1) {
+        for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+            const auto f = e->first;
+            const int i = e->second;
+            result.mesh.edges.push_back({outOfInput.at(f->vertex(f->cw(i))->info()),
+                                         outOfInput.at(f->vertex(f->ccw(i))->info())});
+        }
+        if (result.message.empty()) {
+            result.message = "the points are collinear: the triangulation is a path";
+        }
+    }
+    for (auto& face : result.mesh.faces) {
+        std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+    }
+    std::sort(result.mesh.faces.begin(), result.mesh.faces.end());
+    for (auto& e : result.mesh.edges) {
+        if (e[0] > e[1]) {
+            std::swap(e[0], e[1]);
+        }
+    }
+    std::sort(result.mesh.edges.begin(), result.mesh.edges.end());
+    return result;
+}
+
+// A pleasant, distinguishable colour per cell: hues a golden angle apart.
+inline Rgba cellColor(std::uint32_t k) {
+    const double hue = std::fmod(static_cast<double>(k) * 0.618033988749895, 1.0) * 6.0;
+    const double s = 0.45, v = 0.95;
+    const double c = v * s;
+    const double x = c * (1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0));
+    double r = 0, g = 0, b = 0;
+    switch (static_cast<int>(hue)) {
+        case 0:
+            r = c, g = x;
+            break;
+        case 1:
+            r = x, g = c;
+            break;
+        case 2:
+            g = c, b = x;
+            break;
+        case 3:
+            g = x, b = c;
+            break;
+        case 4:
+            r = x, b = c;
+            break;
+        default:
+            r = c, b = x;
+            break;
+    }
+    auto byte = [&](double u) { return static_cast<Rgba>(std::lround((u + v - c) * 255.0)); };
+    return (byte(r) << 24) | (byte(g) << 16) | (byte(b) << 8) | 0xffu;
+}
+
+template <class K>
+VoronoiResult voronoi2(const PointSet& ps, double marginFraction) {
+    using FT = typename K::FT;
+    using P = typename K::Point_2;
+    VoronoiResult result;
+    if (!std::isfinite(marginFraction) || marginFraction <= 0.0) {
+        result.message = "margin must be positive; using 0.25. ";
+        marginFraction = 0.25;
+    }
+    const auto pts = toPoints2<K>(ps);
+    std::vector<std::uint32_t> distinct;
+    const auto dt = triangulate<K>(pts, distinct);
+    if (distinct.size() < pts.size()) {
+        result.message += std::to_string(pts.size() - distinct.size()) +
+                          " site(s) with duplicate (x, y) merged. ";
+    }
+    if (distinct.empty()) {
+        result.message += "no sites: the diagram is empty";
+        return result;
+    }
+    // The bounding box, enlarged so every site lies strictly inside its clipped cell.
+    FT minX = pts[distinct[0]].x(), maxX = minX, minY = pts[distinct[0]].y(), maxY = minY;
+    for (std::uint32_t i : distinct) {
+        minX = CGAL::min(minX, pts[i].x());
+        maxX = CGAL::max(maxX, pts[i].x());
+        minY = CGAL::min(minY, pts[i].y());
+        maxY = CGAL::max(maxY, pts[i].y());
+    }
+    FT extent = CGAL::max(maxX - minX, maxY - minY);
+    const FT fraction(marginFraction);
+    const FT margin = extent > 0 ? extent * fraction : FT(1);
+    minX -= margin, minY -= margin, maxX += margin, maxY += margin;
+
+    std::map<std::uint32_t, std::vector<std::uint32_t>> neighbours;
+    if (dt.dimension() >= 1) {
+        for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+            const auto a = e->first->vertex(e->first->cw(e->second))->info();
+            const auto b = e->first->vertex(e->first->ccw(e->second))->info();
+            neighbours[a].push_back(b);
+            neighbours[b].push_back(a);
+        }
+    }
+
+    // Shared vertices: exact equality with exact constructions, otherwise a tolerance of
+    // 1e-9 of the box (rounded clip points of two cells differ in the last bits).
+    const double tolerance = CGAL::to_double(CGAL::max(maxX - minX, maxY - minY)) * 1e-9;
+    auto lessExact = [](const P& a, const P& b) { return CGAL::compare_xy(a, b) == CGAL::SMALLER; };
+    std::map<P, std::uint32_t, decltype(lessExact)> exactIds(lessExact);
+    std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+    auto vertexId = [&](const P& p) -> std::uint32_t {
+        const Vec3 drawn{CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0.0};
+        if constexpr (kExactConstructions<K>) {
+            const auto [it, inserted] =
+                exactIds.emplace(p, static_cast<std::uint32_t>(result.mesh.vertexCount()));
+            if (inserted) {
+                result.mesh.addVertex(drawn, ExactPoint3{toText<K>(p.x()), toText<K>(p.y()), "0"});
+            }
+            return it->second;
+        } else {
+            const long long gx = std::llround(drawn.x / tolerance);
+            const long long gy = std::llround(drawn.y / tolerance);
+            for (long long dx = -1; dx <= 1; ++dx) {
+                for (long long dy = -1; dy <= 1; ++dy) {
+                    const auto cell = grid.find({gx + dx, gy + dy});
+                    if (cell == grid.end()) {
+                        continue;
+                    }
+                    for (std::uint32_t id : cell->second) {
+                        const Vec3& q = result.mesh.positions[id];
+                        if (std::fabs(q.x - drawn.x) <= tolerance &&
+                            std::fabs(q.y - drawn.y) <= tolerance) {
+                            return id;
+                        }
+                    }
+                }
+            }
+            const auto id = result.mesh.addVertex(drawn);
+            grid[{gx, gy}].push_back(id);
+            return id;
+        }
+    };
+
+    std::vector<std::uint32_t> sites = distinct;
+    std::sort(sites.begin(), sites.end());
+    for (std::uint32_t s : sites) {
+        std::vector<P> cell = {P(minX, minY), P(maxX, minY), P(maxX, maxY), P(minX, maxY)};
+        for (std::uint32_t t : neighbours[s]) {
+            // Keep the half-plane nearer to s: d.p <= d.m with d = t - s, m the midpoint.
+            const auto d = pts[t] - pts[s];
+            const FT bound = d * (CGAL::midpoint(pts[s], pts[t]) - CGAL::ORIGIN);
+            std::vector<P> clipped;
+            for (std::size_t k = 0; k < cell.size(); ++k) {
+                const P& a = cell[k];
+                const P& b = cell[(k + 1) % cell.size()];
+                const FT fa = d * (a - CGAL::ORIGIN) - bound;
+                const FT fb = d * (b - CGAL::ORIGIN) - bound;
+                if (fa <= 0) {
+                    clipped.push_back(a);
+                }
+                if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
+                    clipped.push_back(a + (b - a) * (fa / (fa - fb)));
+                }
+            }
+            cell = std::move(clipped);
+        }
+        std::vector<std::uint32_t> face;
+        for (const P& p : cell) {
+            const auto id = vertexId(p);
+            if (face.empty() || face.back() != id) {
+                face.push_back(id);
+            }
+        }
+        while (face.size() > 1 && face.front() == face.back()) {
+            face.pop_back();
+        }
+        if (face.size() >= 3) {
+            result.mesh.faces.push_back(std::move(face));
+            result.mesh.faceColors.push_back(
+                cellColor(static_cast<std::uint32_t>(result.siteOfFace.size())));
+            result.siteOfFace.push_back(s);
+        }
+    }
+    if (!result.message.empty() && result.message.back() == ' ') {
+        result.message.pop_back();
+    }
+    return result;
+}
+
+}  // namespace nb::ops::cgal_impl
