@@ -14,5 +14,7 @@ add_library(nb_ops STATIC
   geometry/src/exact_kernel_algorithms.cpp
   geometry/src/inexact_kernel_algorithms.cpp)
 target_include_directories(nb_ops PUBLIC geometry/include)
+# The pure-CGAL Voronoi cells are shared with the opt-in adapter headers (header only).
+target_include_directories(nb_ops PRIVATE ${PROJECT_SOURCE_DIR}/libnbclient/include)
 target_link_libraries(nb_ops PRIVATE CGAL::CGAL PUBLIC gmpxx gmp)
 nubuck_set_defaults(nb_ops)

@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "nb/cgal/voronoi_cells.h"
 #include "nb/ops/algorithms.h"
 #include "nb/ops/rational_text.h"
 
@@ -375,41 +376,8 @@ TriangulationResult delaunay2(const PointSet& ps) {
     return result;
 }
 
-// A pleasant, distinguishable colour per cell: hues a golden angle apart.
-inline Rgba cellColor(std::uint32_t k) {
-    const double hue = std::fmod(static_cast<double>(k) * 0.618033988749895, 1.0) * 6.0;
-    const double s = 0.45, v = 0.95;
-    const double c = v * s;
-    const double x = c * (1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0));
-    double r = 0, g = 0, b = 0;
-    switch (static_cast<int>(hue)) {
-        case 0:
-            r = c, g = x;
-            break;
-        case 1:
-            r = x, g = c;
-            break;
-        case 2:
-            g = c, b = x;
-            break;
-        case 3:
-            g = x, b = c;
-            break;
-        case 4:
-            r = x, b = c;
-            break;
-        default:
-            r = c, b = x;
-            break;
-    }
-    auto byte = [&](double u) { return static_cast<Rgba>(std::lround((u + v - c) * 255.0)); };
-    return (byte(r) << 24) | (byte(g) << 16) | (byte(b) << 8) | 0xffu;
-}
-
 template <class K>
 VoronoiResult voronoi2(const PointSet& ps, double marginFraction) {
-    using FT = typename K::FT;
-    using P = typename K::Point_2;
     VoronoiResult result;
     if (!std::isfinite(marginFraction) || marginFraction <= 0.0) {
         result.message = "margin must be positive; using 0.25. ";
@@ -426,107 +394,26 @@ VoronoiResult voronoi2(const PointSet& ps, double marginFraction) {
         result.message += "no sites: the diagram is empty";
         return result;
     }
-    // The bounding box, enlarged so every site lies strictly inside its clipped cell.
-    FT minX = pts[distinct[0]].x(), maxX = minX, minY = pts[distinct[0]].y(), maxY = minY;
-    for (std::uint32_t i : distinct) {
-        minX = CGAL::min(minX, pts[i].x());
-        maxX = CGAL::max(maxX, pts[i].x());
-        minY = CGAL::min(minY, pts[i].y());
-        maxY = CGAL::max(maxY, pts[i].y());
-    }
-    FT extent = CGAL::max(maxX - minX, maxY - minY);
-    const FT fraction(marginFraction);
-    const FT margin = extent > 0 ? extent * fraction : FT(1);
-    minX -= margin, minY -= margin, maxX += margin, maxY += margin;
-
-    std::map<std::uint32_t, std::vector<std::uint32_t>> neighbours;
-    if (dt.dimension() >= 1) {
-        for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-            const auto a = e->first->vertex(e->first->cw(e->second))->info();
-            const auto b = e->first->vertex(e->first->ccw(e->second))->info();
-            neighbours[a].push_back(b);
-            neighbours[b].push_back(a);
-        }
-    }
-
-    // Shared vertices: exact equality with exact constructions, otherwise a tolerance of
-    // 1e-9 of the box (rounded clip points of two cells differ in the last bits).
-    const double tolerance = CGAL::to_double(CGAL::max(maxX - minX, maxY - minY)) * 1e-9;
-    auto lessExact = [](const P& a, const P& b) { return CGAL::compare_xy(a, b) == CGAL::SMALLER; };
-    std::map<P, std::uint32_t, decltype(lessExact)> exactIds(lessExact);
-    std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
-    auto vertexId = [&](const P& p) -> std::uint32_t {
+    const auto cells = nb::cgal::voronoiCells(dt, nb::cgal::voronoiBox(dt, marginFraction));
+    for (const auto& p : cells.vertices) {
         const Vec3 drawn{CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0.0};
         if constexpr (kExactConstructions<K>) {
-            const auto [it, inserted] =
-                exactIds.emplace(p, static_cast<std::uint32_t>(result.mesh.vertexCount()));
-            if (inserted) {
-                result.mesh.addVertex(drawn, ExactPoint3{toText<K>(p.x()), toText<K>(p.y()), "0"});
-            }
-            return it->second;
+            result.mesh.addVertex(drawn, ExactPoint3{toText<K>(p.x()), toText<K>(p.y()), "0"});
         } else {
-            const long long gx = std::llround(drawn.x / tolerance);
-            const long long gy = std::llround(drawn.y / tolerance);
-            for (long long dx = -1; dx <= 1; ++dx) {
-                for (long long dy = -1; dy <= 1; ++dy) {
-                    const auto cell = grid.find({gx + dx, gy + dy});
-                    if (cell == grid.end()) {
-                        continue;
-                    }
-                    for (std::uint32_t id : cell->second) {
-                        const Vec3& q = result.mesh.positions[id];
-                        if (std::fabs(q.x - drawn.x) <= tolerance &&
-                            std::fabs(q.y - drawn.y) <= tolerance) {
-                            return id;
-                        }
-                    }
-                }
-            }
-            const auto id = result.mesh.addVertex(drawn);
-            grid[{gx, gy}].push_back(id);
-            return id;
+            result.mesh.addVertex(drawn);
         }
-    };
-
-    std::vector<std::uint32_t> sites = distinct;
-    std::sort(sites.begin(), sites.end());
-    for (std::uint32_t s : sites) {
-        std::vector<P> cell = {P(minX, minY), P(maxX, minY), P(maxX, maxY), P(minX, maxY)};
-        for (std::uint32_t t : neighbours[s]) {
-            // Keep the half-plane nearer to s: d.p <= d.m with d = t - s, m the midpoint.
-            const auto d = pts[t] - pts[s];
-            const FT bound = d * (CGAL::midpoint(pts[s], pts[t]) - CGAL::ORIGIN);
-            std::vector<P> clipped;
-            for (std::size_t k = 0; k < cell.size(); ++k) {
-                const P& a = cell[k];
-                const P& b = cell[(k + 1) % cell.size()];
-                const FT fa = d * (a - CGAL::ORIGIN) - bound;
-                const FT fb = d * (b - CGAL::ORIGIN) - bound;
-                if (fa <= 0) {
-                    clipped.push_back(a);
-                }
-                if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
-                    clipped.push_back(a + (b - a) * (fa / (fa - fb)));
-                }
-            }
-            cell = std::move(clipped);
-        }
-        std::vector<std::uint32_t> face;
-        for (const P& p : cell) {
-            const auto id = vertexId(p);
-            if (face.empty() || face.back() != id) {
-                face.push_back(id);
-            }
-        }
-        while (face.size() > 1 && face.front() == face.back()) {
-            face.pop_back();
-        }
-        if (face.size() >= 3) {
-            result.mesh.faces.push_back(std::move(face));
-            result.mesh.faceColors.push_back(
-                cellColor(static_cast<std::uint32_t>(result.siteOfFace.size())));
-            result.siteOfFace.push_back(s);
-        }
+    }
+    // Faces in input order of their sites, coloured by that order, for stable output.
+    std::vector<std::size_t> order(cells.cells.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return cells.sites[a]->info() < cells.sites[b]->info();
+    });
+    for (std::size_t k : order) {
+        result.mesh.faces.push_back(cells.cells[k]);
+        result.mesh.faceColors.push_back(
+            nb::cgal::voronoiCellRgba(static_cast<std::uint32_t>(result.siteOfFace.size())));
+        result.siteOfFace.push_back(cells.sites[k]->info());
     }
     if (!result.message.empty() && result.message.back() == ' ') {
         result.message.pop_back();

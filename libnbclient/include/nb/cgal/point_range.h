@@ -1,0 +1,45 @@
+// Ranges of CGAL points -> nb::Graph vertices. Opt-in: includes CGAL.
+#pragma once
+
+#include <iterator>
+#include <type_traits>
+
+#include "nb/cgal/exact_coordinates.h"
+#include "nb/cgal/half_edge_adapter.h"
+
+namespace nb::cgal {
+
+/// The position of a CGAL point of either dimension (2-D points lie in the plane z = 0).
+template <class Point>
+adapters::VertexPosition position(const Point& p) {
+    if constexpr (requires { p.z(); }) {
+        return position3(p);
+    } else {
+        return position2(p);
+    }
+}
+
+/// Mirrors a range of CGAL points (Point_2 or Point_3, any kernel) into graph vertices
+/// keyed by their place in the range; exact kernels send exact coordinates.
+class PointRangeAdapter {
+public:
+    template <class Range>
+    adapters::SyncReport update(const Range& points) {
+        using Point = std::remove_cvref_t<decltype(*std::begin(points))>;
+        return _adapter.update(points, [](const Point& p) { return position(p); });
+    }
+    const Graph& graph() const { return _adapter.graph(); }
+    Graph& graph() { return _adapter.graph(); }
+
+private:
+    adapters::PointRangeAdapter _adapter;
+};
+
+template <class Range>
+Graph pointsToGraph(const Range& points) {
+    PointRangeAdapter adapter;
+    adapter.update(points);
+    return std::move(adapter.graph());
+}
+
+}  // namespace nb::cgal

@@ -1,0 +1,54 @@
+// CGAL 2-D triangulations (Delaunay, constrained, ...) -> plane nb::Graph. Opt-in.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+
+#include "nb/cgal/exact_coordinates.h"
+#include "nb/cgal/graph_sync.h"
+
+namespace nb::cgal {
+
+/// Mirrors a CGAL 2-D triangulation as a plane graph in z = 0: its finite vertices, its
+/// finite triangles (counter-clockwise seen from +z) and, for a 1-dimensional
+/// triangulation (collinear points), its edges. Vertices are keyed by handle address, so
+/// inserting a point into a Delaunay triangulation and updating sends the new vertex and
+/// the changed triangles only.
+template <class Triangulation>
+class Triangulation2Adapter {
+public:
+    adapters::SyncReport update(const Triangulation& t) {
+        _sync.begin();
+        std::unordered_map<std::uintptr_t, VertexId> ids;
+        for (auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) {
+            const auto key = reinterpret_cast<std::uintptr_t>(&*v);
+            ids[key] = _sync.vertex(key, position2(v->point()));
+        }
+        auto id = [&](auto v) { return ids.at(reinterpret_cast<std::uintptr_t>(&*v)); };
+        if (t.dimension() == 2) {
+            for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
+                _sync.face({id(f->vertex(0)), id(f->vertex(1)), id(f->vertex(2))});
+            }
+        } else if (t.dimension() == 1) {
+            for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e) {
+                const auto f = e->first;
+                _sync.edge(id(f->vertex(f->cw(e->second))), id(f->vertex(f->ccw(e->second))));
+            }
+        }
+        return _sync.end();
+    }
+    const Graph& graph() const { return _sync.graph(); }
+    Graph& graph() { return _sync.graph(); }
+
+private:
+    adapters::GraphSync _sync;
+};
+
+template <class Triangulation>
+Graph triangulation2ToGraph(const Triangulation& t) {
+    Triangulation2Adapter<Triangulation> adapter;
+    adapter.update(t);
+    return std::move(adapter.graph());
+}
+
+}  // namespace nb::cgal

@@ -1,0 +1,86 @@
+// CGAL 3-D triangulations -> nb::Graph (cells as tetrahedra). Opt-in: includes CGAL.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+
+#include "nb/cgal/exact_coordinates.h"
+#include "nb/cgal/graph_sync.h"
+
+namespace nb::cgal {
+
+enum class Triangulation3Mode : std::uint8_t {
+    /// Every finite cell is its own closed tetrahedron with its own four vertices (the
+    /// faces of neighbouring cells would otherwise share directed edges), optionally
+    /// shrunk toward its centroid ("exploded simplices").
+    Cells,
+    /// The finite vertices and edges only, shared (a wireframe of the whole complex).
+    Edges,
+};
+
+/// Mirrors a CGAL 3-D triangulation (Triangulation_3, Delaunay_triangulation_3, ...).
+/// In Cells mode, cell vertices are keyed by (cell address, corner), so an unchanged cell
+/// keeps its ids across updates; `shrink` in [0, 1) moves each corner toward the cell's
+/// centroid by that fraction, computed in the kernel (exact with Epeck). Lower-dimensional
+/// triangulations (coplanar or collinear points) show their finite edges.
+template <class Triangulation>
+class Triangulation3Adapter {
+public:
+    explicit Triangulation3Adapter(Triangulation3Mode mode = Triangulation3Mode::Cells,
+                                   double shrink = 0.0)
+        : _mode(mode), _shrink(shrink) {}
+
+    void setShrink(double shrink) { _shrink = shrink; }
+
+    adapters::SyncReport update(const Triangulation& t) {
+        using FT = typename Triangulation::Geom_traits::FT;
+        _sync.begin();
+        if (_mode == Triangulation3Mode::Cells && t.dimension() == 3) {
+            // Corner triples of the four facets, counter-clockwise seen from outside a
+            // positively oriented cell (CGAL orients finite cells positively).
+            static constexpr std::array<std::array<int, 3>, 4> kFacets = {
+                {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+            const FT keep = FT(1) - FT(_shrink);
+            for (auto c = t.finite_cells_begin(); c != t.finite_cells_end(); ++c) {
+                const auto base = reinterpret_cast<std::uintptr_t>(&*c);
+                const auto centroid = CGAL::centroid(c->vertex(0)->point(), c->vertex(1)->point(),
+                                                     c->vertex(2)->point(), c->vertex(3)->point());
+                std::array<VertexId, 4> corner;
+                for (int i = 0; i < 4; ++i) {
+                    const auto& p = c->vertex(i)->point();
+                    // base is at least 8-aligned: base + i is unique per corner.
+                    corner[i] =
+                        _sync.vertex(base + static_cast<std::uintptr_t>(i),
+                                     _shrink == 0.0 ? position3(p)
+                                                    : position3(centroid + (p - centroid) * keep));
+                }
+                for (const auto& f : kFacets) {
+                    _sync.face({corner[f[0]], corner[f[1]], corner[f[2]]});
+                }
+            }
+            return _sync.end();
+        }
+        std::unordered_map<std::uintptr_t, VertexId> ids;
+        for (auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) {
+            const auto key = reinterpret_cast<std::uintptr_t>(&*v);
+            ids[key] = _sync.vertex(key, position3(v->point()));
+        }
+        for (auto e = t.finite_edges_begin(); e != t.finite_edges_end(); ++e) {
+            const auto c = e->first;
+            _sync.edge(ids.at(reinterpret_cast<std::uintptr_t>(&*c->vertex(e->second))),
+                       ids.at(reinterpret_cast<std::uintptr_t>(&*c->vertex(e->third))));
+        }
+        return _sync.end();
+    }
+
+    const Graph& graph() const { return _sync.graph(); }
+    Graph& graph() { return _sync.graph(); }
+
+private:
+    adapters::GraphSync _sync;
+    Triangulation3Mode _mode;
+    double _shrink;
+};
+
+}  // namespace nb::cgal
