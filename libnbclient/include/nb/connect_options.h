@@ -1,0 +1,64 @@
+// nb::ConnectOptions: where and how a session reaches a viewer.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "nb/error.h"
+#include "nb/result.h"
+
+namespace nb {
+
+/// The endpoint a viewer listens on by default (loopback only).
+inline constexpr const char* kDefaultEndpoint = "tcp://127.0.0.1:47800";
+
+enum class ClientRole : std::uint8_t { Client, OperatorHost };
+
+struct ConnectOptions {
+    /// ZeroMQ endpoint ("tcp://host:port", "ipc:///path"). Empty: the `NUBUCK_VIEWER`
+    /// environment variable, else `kDefaultEndpoint`.
+    std::string endpoint;
+    /// Shown by the viewer; also orders entities in the world hash.
+    std::string clientName = "nubuck-client";
+    ClientRole role = ClientRole::Client;
+
+    /// How long `connect` waits for the viewer's Welcome.
+    std::chrono::milliseconds connectTimeout{5000};
+    /// How long a query (`trySnapshot`, `trySync`, ...) waits for its reply.
+    std::chrono::milliseconds requestTimeout{10000};
+    /// false: `connect` returns at once; the session connects in the background and sends
+    /// its state when a viewer answers.
+    bool waitForViewer = true;
+    /// After losing the viewer, keep trying and re-send all state when one answers.
+    bool reconnect = true;
+
+    /// When no viewer answers within `connectTimeout`, start one: the binary named by
+    /// `viewerBinary`, else `NUBUCK_VIEWER_BINARY`, else `nubuck` on PATH, run as
+    /// `<binary> --listen <endpoint> <viewerArguments...>`; then wait `spawnTimeout`.
+    bool spawnViewer = false;
+    std::string viewerBinary;
+    std::vector<std::string> viewerArguments;
+    std::chrono::milliseconds spawnTimeout{20000};
+
+    /// Liveness (PROTOCOL.md): a heartbeat after this long without sending, and the
+    /// viewer counts as gone after `heartbeatTimeout` of silence.
+    std::chrono::milliseconds heartbeatInterval{1000};
+    std::chrono::milliseconds heartbeatTimeout{3000};
+
+    /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
+    /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
+    /// to stderr.
+    std::function<void(const Error&)> errorHandler;
+};
+
+/// The endpoint `options` resolves to (explicit, `NUBUCK_VIEWER`, default).
+std::string resolveEndpoint(const ConnectOptions& options);
+
+/// The viewer binary `options` resolves to (explicit, `NUBUCK_VIEWER_BINARY`, PATH),
+/// or an error naming what was tried.
+Result<std::string> resolveViewerBinary(const ConnectOptions& options);
+
+}  // namespace nb

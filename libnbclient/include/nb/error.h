@@ -1,0 +1,54 @@
+// The error value of every `try...` call and of the error handler.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace nb {
+
+enum class ErrorCode {
+    InvalidArgument,  ///< a bad argument (e.g. NaN position, empty face)
+    UnknownId,        ///< an id that does not exist (mesh, vertex, operator, ...)
+    DuplicateId,      ///< an id that already exists
+    NotFinite,        ///< NaN or infinity where a finite number is required
+    FrameTooLarge,    ///< a message over the frame limit; nothing was sent
+    NotConnected,     ///< no viewer answers (yet); state is kept and sent on connect
+    Timeout,          ///< a connect or request timeout passed
+    Refused,          ///< the viewer refused the handshake (e.g. protocol version)
+    ViewerError,      ///< the viewer rejected a message (see `Error::offendingSeq`)
+    SpawnFailed,      ///< the viewer binary could not be started
+    Protocol,         ///< the peer sent something this client cannot decode
+    Closed,           ///< the session is closed
+    Internal,         ///< a bug or a system failure (socket error)
+};
+
+/// Returns a stable English name of the code, e.g. "unknown id".
+const char* toString(ErrorCode code);
+
+/// What went wrong, in words a user can act on. `field` names the offending field when
+/// known (e.g. "graph_diff.added_faces.vertex_ids[7]"); `offendingSeq` is set for errors
+/// the viewer reports about one of this session's frames.
+struct Error {
+    ErrorCode code = ErrorCode::Internal;
+    std::string message;
+    std::string field;
+    std::uint64_t offendingSeq = 0;
+
+    /// "unknown id: vertex 12 does not exist" style text.
+    std::string describe() const;
+};
+
+/// Thrown by the non-`try` calls of value types (e.g. `nb::Graph::addFace` naming a
+/// missing vertex, `nb::Result::value()` on an error). Session calls never throw:
+/// they report to the session's error handler instead.
+class Exception : public std::runtime_error {
+public:
+    explicit Exception(Error error);
+    const Error& error() const { return _error; }
+
+private:
+    Error _error;
+};
+
+}  // namespace nb

@@ -1,0 +1,71 @@
+// Per-mesh display properties.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "nb/color.h"
+#include "nb/vec3.h"
+
+namespace nb {
+
+/// Which elements a mesh draws; combine with `|`. `RenderMode::None` draws nothing but
+/// keeps the mesh selectable.
+enum class RenderMode : std::uint32_t {
+    None = 0,
+    Vertices = 1,
+    Edges = 2,
+    Faces = 4,
+    All = 7,
+};
+constexpr RenderMode operator|(RenderMode a, RenderMode b) {
+    return static_cast<RenderMode>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
+}
+constexpr RenderMode operator&(RenderMode a, RenderMode b) {
+    return static_cast<RenderMode>(static_cast<std::uint32_t>(a) & static_cast<std::uint32_t>(b));
+}
+constexpr bool hasAny(RenderMode mode, RenderMode bits) {
+    return (static_cast<std::uint32_t>(mode) & static_cast<std::uint32_t>(bits)) != 0;
+}
+
+enum class ShadingMode : std::uint8_t {
+    ViewerDefault,
+    Flat,
+    Smooth,
+    Lambert,
+    BlinnPhong,
+    CookTorrance,
+    Unlit,
+};
+
+enum class TransparencyMode : std::uint8_t {
+    Opaque,
+    BackFront,  ///< back faces first, then front faces
+    Sorted,     ///< triangles sorted by depth
+    DepthPeeling,
+};
+
+/// Properties of a mesh. Only the fields that are set change; the session remembers the
+/// union of everything set, so a reconnect re-sends the same look.
+struct MeshProperties {
+    std::optional<std::string> name;
+    std::optional<RenderMode> renderMode;
+    std::optional<ShadingMode> shading;
+    std::optional<TransparencyMode> transparencyMode;
+    std::optional<float> opacity;  ///< in [0, 1]
+    std::optional<bool> visible;
+    std::optional<Vec3> worldPosition;
+    std::optional<Vec3> worldScale;  ///< every component > 0
+    std::optional<Color> defaultVertexColor;
+    std::optional<Color> defaultEdgeColor;
+    std::optional<Color> defaultFaceColor;
+    std::optional<float> defaultVertexSize;
+    std::optional<float> defaultEdgeWidth;
+
+    /// Sets every field that `other` sets.
+    void merge(const MeshProperties& other);
+    friend bool operator==(const MeshProperties&, const MeshProperties&) = default;
+};
+
+}  // namespace nb

@@ -1,0 +1,27 @@
+// How an operator appears in the viewer's menus.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace nb {
+
+enum class Menu : std::uint8_t { Scene, Object, Vertex, Algorithm };
+
+/// Generators and mesh/vertex operators take effect at once and update live; algorithms
+/// block until finished or popped.
+enum class OperatorKind : std::uint8_t { Generator, Mesh, Vertex, Algorithm };
+
+/// A menu entry that invokes the operator. Expects a non-empty label.
+struct OperatorSpec {
+    Menu menu = Menu::Algorithm;
+    std::string label;
+    std::string shortcut;  ///< e.g. "Ctrl+H"; may be empty
+    OperatorKind kind = OperatorKind::Algorithm;
+    std::string submenu;  ///< "/"-separated path; may be empty
+    std::string description;
+
+    friend bool operator==(const OperatorSpec&, const OperatorSpec&) = default;
+};
+
+}  // namespace nb

@@ -1,0 +1,14 @@
+// The value a panel widget holds or reports.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+
+namespace nb {
+
+/// Empty (a button click), a checkbox state, a spin box / slider number, a combo box
+/// index or a label text.
+using WidgetValue = std::variant<std::monostate, bool, double, std::uint32_t, std::string>;
+
+}  // namespace nb
