@@ -205,8 +205,6 @@ private:
     void markVertex(std::uint32_t id, std::uint8_t bits);
     void markEdge(std::uint32_t id, std::uint8_t bits);
     void markFace(std::uint32_t id, std::uint8_t bits);
-    void markRemoved(std::vector<std::uint8_t>& dirty, std::vector<std::uint32_t>& list,
-                     std::uint32_t id);
     void resetTracking();
 
     // vertices
@@ -240,11 +238,12 @@ private:
     std::array<std::unordered_map<std::uint32_t, std::string>, 3> _labels;  // by ElementKind
 
     // change tracking (see detail::GraphAccess for the bits)
+    // Sending a graph consumes its changes, so these may change through a const graph.
     std::uint64_t _uid = 0;
-    std::uint64_t _epoch = 0;
-    bool _resetPending = true;
-    std::vector<std::uint8_t> _vDirty, _eDirty, _fDirty;
-    std::vector<std::uint32_t> _vDirtyList, _eDirtyList, _fDirtyList;
+    mutable std::uint64_t _epoch = 0;
+    mutable bool _resetPending = false;
+    mutable std::vector<std::uint8_t> _vDirty, _eDirty, _fDirty;
+    mutable std::vector<std::uint32_t> _vDirtyList, _eDirtyList, _fDirtyList;
 };
 
 }  // namespace nb

@@ -1,0 +1,580 @@
+// nb::Session: validation and encoding of every call; the queues and the I/O thread are
+// in SessionCore and IoThread.
+#include "nb/session.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "session_core.h"
+
+namespace nb {
+
+using detail::SessionCore;
+
+namespace {
+
+Error invalid(std::string message) {
+    return Error{ErrorCode::InvalidArgument, std::move(message), {}, 0};
+}
+
+Error unknown(const char* kind, std::uint32_t id) {
+    return Error{ErrorCode::UnknownId,
+                 std::string(kind) + " " + std::to_string(id) + " does not exist in this session",
+                 {},
+                 0};
+}
+
+bool finite(float v) {
+    return std::isfinite(v);
+}
+
+Result<void> checkVec(const std::optional<Vec3>& v, const char* what, bool positive = false) {
+    if (!v)
+        return {};
+    if (!v->isFinite())
+        return Error{ErrorCode::NotFinite, std::string(what) + " must be finite", {}, 0};
+    if (positive && (v->x <= 0 || v->y <= 0 || v->z <= 0)) {
+        return invalid(std::string(what) + " must be > 0 in every component");
+    }
+    return {};
+}
+
+Result<void> checkProperties(const MeshProperties& p) {
+    if (auto r = checkVec(p.worldPosition, "worldPosition"); !r)
+        return r;
+    if (auto r = checkVec(p.worldScale, "worldScale", true); !r)
+        return r;
+    if (p.opacity && !(*p.opacity >= 0.0f && *p.opacity <= 1.0f)) {
+        return invalid("opacity must be in [0, 1]");
+    }
+    for (const auto& size : {p.defaultVertexSize, p.defaultEdgeWidth}) {
+        if (size && !(finite(*size) && *size >= 0.0f)) {
+            return invalid("default sizes must be finite and >= 0");
+        }
+    }
+    return {};
+}
+
+Result<void> checkProperties(const TextProperties& p) {
+    if (auto r = checkVec(p.worldPosition, "worldPosition"); !r)
+        return r;
+    if (p.size && !(finite(*p.size) && *p.size > 0.0f))
+        return invalid("text size must be finite and > 0");
+    return {};
+}
+
+const WidgetSpec* findWidget(const WidgetSpec& w, std::uint32_t id) {
+    if (w.id.value() == id)
+        return &w;
+    if (const auto* box = std::get_if<BoxSpec>(&w.kind)) {
+        for (const WidgetSpec& child : box->children) {
+            if (const WidgetSpec* found = findWidget(child, id))
+                return found;
+        }
+    }
+    return nullptr;
+}
+
+template <class T>
+void reportIfError(SessionCore* core, const Result<T>& result) {
+    if (result.ok())
+        return;
+    if (core) {
+        core->report(result.error());
+    } else {
+        std::fprintf(stderr, "nubuck: %s\n", result.error().describe().c_str());
+    }
+}
+
+}  // namespace
+
+// The bodies below use this to bail out on a closed or default-constructed session.
+#define NB_CORE_OR_CLOSED()                \
+    if (!_core || _core->closed())         \
+        return SessionCore::closedError(); \
+    SessionCore& core = *_core
+
+Session::Session() = default;
+Session::~Session() = default;
+Session::Session(Session&& other) noexcept = default;
+Session& Session::operator=(Session&& other) noexcept = default;
+Session::Session(std::unique_ptr<detail::SessionCore> core) : _core(std::move(core)) {}
+
+Result<Session> Session::tryConnect(ConnectOptions options) {
+    auto [core, error] = SessionCore::connect(std::move(options));
+    if (error)
+        return *error;
+    return Session(std::move(core));
+}
+
+Session Session::connect(ConnectOptions options) {
+    auto [core, error] = SessionCore::connect(std::move(options));
+    if (error)
+        core->report(*error);
+    return Session(std::move(core));
+}
+
+ConnectionState Session::state() const {
+    if (!_core)
+        return ConnectionState::Closed;
+    return _core->channel().state.load();
+}
+
+const std::string& Session::endpoint() const {
+    static const std::string none;
+    return _core ? _core->endpoint() : none;
+}
+
+ClientInstance Session::clientInstance() const {
+    return _core ? _core->instance() : 0;
+}
+
+std::uint32_t Session::sessionNumber() const {
+    return _core ? _core->channel().sessionNumber.load() : 0;
+}
+
+SessionStats Session::stats() const {
+    if (!_core)
+        return {};
+    auto& c = _core->channel();
+    return {c.framesSent.load(), c.bytesSent.load(), c.framesReceived.load(), c.connects.load()};
+}
+
+void Session::setErrorHandler(std::function<void(const Error&)> handler) {
+    if (_core)
+        _core->setErrorHandler(std::move(handler));
+}
+
+void Session::close() {
+    if (_core)
+        _core->close();
+}
+
+// --- entities -----------------------------------------------------------------------
+
+Result<MeshId> Session::tryCreateMesh(const MeshProperties& properties) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = checkProperties(properties); !ok)
+        return ok.error();
+    std::uint32_t id = core.nextMesh;
+    std::string body = detail::encodeCreateMesh(id, properties);
+    if (auto ok = core.checkSize(body.size(), "CreateMesh"); !ok)
+        return ok.error();
+    ++core.nextMesh;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        core.state().meshes[id].properties = properties;
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return MeshId{id};
+}
+
+MeshId Session::createMesh(const MeshProperties& properties) {
+    auto r = tryCreateMesh(properties);
+    reportIfError(_core.get(), r);
+    return r.valueOr(MeshId{});
+}
+
+MeshId Session::createMesh(const Graph& graph, const MeshProperties& properties) {
+    MeshId mesh = createMesh(properties);
+    if (mesh.isValid())
+        updateMesh(mesh, graph);
+    return mesh;
+}
+
+Result<TextId> Session::tryCreateText(const TextProperties& properties) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = checkProperties(properties); !ok)
+        return ok.error();
+    std::uint32_t id = core.nextText;
+    std::string body = detail::encodeCreateText(id, properties);
+    if (auto ok = core.checkSize(body.size(), "CreateText"); !ok)
+        return ok.error();
+    ++core.nextText;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        core.state().texts[id] = properties;
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return TextId{id};
+}
+
+TextId Session::createText(const TextProperties& properties) {
+    auto r = tryCreateText(properties);
+    reportIfError(_core.get(), r);
+    return r.valueOr(TextId{});
+}
+
+Result<void> Session::tryDestroy(MeshId mesh) {
+    NB_CORE_OR_CLOSED();
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        if (!core.state().meshes.erase(mesh.value()))
+            return unknown("mesh", mesh.value());
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, detail::encodeDestroy(EntityKind::Mesh, mesh.value()));
+    return {};
+}
+
+Result<void> Session::tryDestroy(TextId text) {
+    NB_CORE_OR_CLOSED();
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        if (!core.state().texts.erase(text.value()))
+            return unknown("text", text.value());
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, detail::encodeDestroy(EntityKind::Text, text.value()));
+    return {};
+}
+
+void Session::destroy(MeshId mesh) {
+    reportIfError(_core.get(), tryDestroy(mesh));
+}
+void Session::destroy(TextId text) {
+    reportIfError(_core.get(), tryDestroy(text));
+}
+
+Result<void> Session::trySetMeshProperties(MeshId mesh, const MeshProperties& properties) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = checkProperties(properties); !ok)
+        return ok;
+    std::string body = detail::encodeSetMeshProperties(mesh.value(), properties);
+    if (auto ok = core.checkSize(body.size(), "SetMeshProperties"); !ok)
+        return ok;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        auto it = core.state().meshes.find(mesh.value());
+        if (it == core.state().meshes.end())
+            return unknown("mesh", mesh.value());
+        it->second.properties.merge(properties);
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return {};
+}
+
+void Session::setMeshProperties(MeshId mesh, const MeshProperties& properties) {
+    reportIfError(_core.get(), trySetMeshProperties(mesh, properties));
+}
+
+void Session::setName(MeshId mesh, std::string name) {
+    MeshProperties p;
+    p.name = std::move(name);
+    setMeshProperties(mesh, p);
+}
+void Session::setRenderMode(MeshId mesh, RenderMode mode) {
+    MeshProperties p;
+    p.renderMode = mode;
+    setMeshProperties(mesh, p);
+}
+void Session::setShading(MeshId mesh, ShadingMode shading) {
+    MeshProperties p;
+    p.shading = shading;
+    setMeshProperties(mesh, p);
+}
+void Session::setTransparency(MeshId mesh, TransparencyMode mode, float opacity) {
+    MeshProperties p;
+    p.transparencyMode = mode;
+    p.opacity = opacity;
+    setMeshProperties(mesh, p);
+}
+void Session::setVisible(MeshId mesh, bool visible) {
+    MeshProperties p;
+    p.visible = visible;
+    setMeshProperties(mesh, p);
+}
+void Session::setWorldPosition(MeshId mesh, const Vec3& position) {
+    MeshProperties p;
+    p.worldPosition = position;
+    setMeshProperties(mesh, p);
+}
+void Session::setWorldScale(MeshId mesh, const Vec3& scale) {
+    MeshProperties p;
+    p.worldScale = scale;
+    setMeshProperties(mesh, p);
+}
+
+Result<void> Session::trySetTextProperties(TextId text, const TextProperties& properties) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = checkProperties(properties); !ok)
+        return ok;
+    std::string body = detail::encodeSetTextProperties(text.value(), properties);
+    if (auto ok = core.checkSize(body.size(), "SetTextProperties"); !ok)
+        return ok;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        auto it = core.state().texts.find(text.value());
+        if (it == core.state().texts.end())
+            return unknown("text", text.value());
+        it->second.merge(properties);
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return {};
+}
+
+void Session::setTextProperties(TextId text, const TextProperties& properties) {
+    reportIfError(_core.get(), trySetTextProperties(text, properties));
+}
+
+Result<void> Session::tryApplyTransformation(MeshId mesh) {
+    NB_CORE_OR_CLOSED();
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        if (!core.state().meshes.count(mesh.value()))
+            return unknown("mesh", mesh.value());
+        core.state().applyTransformation(mesh.value());
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, detail::encodeApplyTransformation(mesh.value()));
+    return {};
+}
+
+void Session::applyTransformation(MeshId mesh) {
+    reportIfError(_core.get(), tryApplyTransformation(mesh));
+}
+
+// --- graphs -------------------------------------------------------------------------
+
+Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, const Graph& graph) {
+    NB_CORE_OR_CLOSED();
+    std::vector<std::string> chunks;
+    std::uint64_t version = 0;
+    {
+        std::lock_guard lock(core.state().mutex);
+        auto it = core.state().meshes.find(mesh.value());
+        if (it == core.state().meshes.end())
+            return unknown("mesh", mesh.value());
+        auto prepared = detail::prepareMeshUpdate(it->second, mesh.value(), graph,
+                                                  core.channel().maxFrameBytes.load());
+        if (!prepared)
+            return prepared.error();
+        chunks = std::move(prepared).value();
+        if (!chunks.empty())
+            version = ++core.state().version;
+    }
+    UpdateStats stats;
+    for (auto& chunk : chunks) {
+        ++stats.frames;
+        stats.bytes += chunk.size();
+        core.pushStateful(version, std::move(chunk));
+    }
+    return stats;
+}
+
+void Session::updateMesh(MeshId mesh, const Graph& graph) {
+    reportIfError(_core.get(), tryUpdateMesh(mesh, graph));
+}
+
+// --- log ----------------------------------------------------------------------------
+
+Result<void> Session::tryLog(std::string_view text, LogLevel level) {
+    NB_CORE_OR_CLOSED();
+    std::string body = detail::encodeLog(level, text);
+    if (auto ok = core.checkSize(body.size(), "the log message"); !ok)
+        return ok;
+    core.pushVolatile(std::move(body));
+    return {};
+}
+
+void Session::log(std::string_view text, LogLevel level) {
+    reportIfError(_core.get(), tryLog(text, level));
+}
+
+namespace {
+
+std::string vformat(const char* format, va_list args) {
+    va_list copy;
+    va_copy(copy, args);
+    int size = std::vsnprintf(nullptr, 0, format, copy);
+    va_end(copy);
+    if (size <= 0)
+        return {};
+    std::string text(static_cast<std::size_t>(size), '\0');
+    std::vsnprintf(text.data(), text.size() + 1, format, args);
+    return text;
+}
+
+}  // namespace
+
+void Session::logf(const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    std::string text = vformat(format, args);
+    va_end(args);
+    log(text, LogLevel::Info);
+}
+
+void Session::logf(LogLevel level, const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    std::string text = vformat(format, args);
+    va_end(args);
+    log(text, level);
+}
+
+LogStream Session::logStream(LogLevel level) {
+    return LogStream(*this, level);
+}
+
+// --- operators and panels -----------------------------------------------------------
+
+Result<OperatorId> Session::tryRegisterOperator(const OperatorSpec& spec) {
+    NB_CORE_OR_CLOSED();
+    if (spec.label.empty())
+        return invalid("an operator needs a non-empty label");
+    std::uint32_t id = core.nextOperator;
+    std::string body = detail::encodeRegisterOperator(id, spec);
+    if (auto ok = core.checkSize(body.size(), "RegisterOperator"); !ok)
+        return ok.error();
+    ++core.nextOperator;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        core.state().operators[id].spec = spec;
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return OperatorId{id};
+}
+
+OperatorId Session::registerOperator(const OperatorSpec& spec) {
+    auto r = tryRegisterOperator(spec);
+    reportIfError(_core.get(), r);
+    return r.valueOr(OperatorId{});
+}
+
+void Session::unregisterOperator(OperatorId op) {
+    if (!_core || _core->closed())
+        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
+    std::uint64_t version;
+    {
+        std::lock_guard lock(_core->state().mutex);
+        if (!_core->state().operators.erase(op.value())) {
+            return _core->report(unknown("operator", op.value()));
+        }
+        version = ++_core->state().version;
+    }
+    _core->pushStateful(version, detail::encodeUnregisterOperator(op.value()));
+}
+
+namespace {
+
+Result<void> requireOperator(SessionCore& core, OperatorId op) {
+    std::lock_guard lock(core.state().mutex);
+    if (!core.state().operators.count(op.value()))
+        return unknown("operator", op.value());
+    return {};
+}
+
+}  // namespace
+
+void Session::finishOperator(OperatorId op) {
+    if (!_core || _core->closed())
+        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
+    if (auto ok = requireOperator(*_core, op); !ok)
+        return _core->report(ok.error());
+    _core->pushVolatile(detail::encodeOperatorFinished(op.value(), false, {}));
+}
+
+void Session::declineOperator(OperatorId op, std::string reason) {
+    if (!_core || _core->closed())
+        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
+    if (auto ok = requireOperator(*_core, op); !ok)
+        return _core->report(ok.error());
+    _core->pushVolatile(detail::encodeOperatorFinished(op.value(), true, reason));
+}
+
+Result<void> Session::tryDefinePanel(OperatorId op, const Panel& panel) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = panel.validate(); !ok)
+        return ok;
+    std::string body = detail::encodeDefinePanel(op.value(), panel.root());
+    if (auto ok = core.checkSize(body.size(), "DefinePanel"); !ok)
+        return ok;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        auto it = core.state().operators.find(op.value());
+        if (it == core.state().operators.end())
+            return unknown("operator", op.value());
+        it->second.panel = panel.root();
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return {};
+}
+
+void Session::definePanel(OperatorId op, const Panel& panel) {
+    reportIfError(_core.get(), tryDefinePanel(op, panel));
+}
+
+Result<void> Session::tryUpdateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update) {
+    NB_CORE_OR_CLOSED();
+    if (const auto* d = std::get_if<double>(&update.value); d && !std::isfinite(*d)) {
+        return Error{ErrorCode::NotFinite, "a widget value must be finite", {}, 0};
+    }
+    for (const auto& bound : {update.minimum, update.maximum}) {
+        if (bound && !std::isfinite(*bound)) {
+            return Error{ErrorCode::NotFinite, "widget bounds must be finite", {}, 0};
+        }
+    }
+    std::string body = detail::encodeUpdateWidget(op.value(), widget.value(), update);
+    if (auto ok = core.checkSize(body.size(), "UpdateWidget"); !ok)
+        return ok;
+    std::uint64_t version;
+    {
+        std::lock_guard lock(core.state().mutex);
+        auto it = core.state().operators.find(op.value());
+        if (it == core.state().operators.end())
+            return unknown("operator", op.value());
+        if (!it->second.panel || !findWidget(*it->second.panel, widget.value())) {
+            return Error{ErrorCode::UnknownId,
+                         "widget " + std::to_string(widget.value()) +
+                             " is not in the panel of operator " + std::to_string(op.value()),
+                         {},
+                         0};
+        }
+        core.state().applyWidgetValue(op.value(), widget.value(), update);
+        version = ++core.state().version;
+    }
+    core.pushStateful(version, std::move(body));
+    return {};
+}
+
+void Session::updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update) {
+    reportIfError(_core.get(), tryUpdateWidget(op, widget, update));
+}
+
+void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags) {
+    if (!_core || _core->closed())
+        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
+    std::uint64_t version;
+    {
+        std::lock_guard lock(_core->state().mutex);
+        auto it = _core->state().meshes.find(mesh.value());
+        if (it == _core->state().meshes.end())
+            return _core->report(unknown("mesh", mesh.value()));
+        it->second.vertexEditor = enabled;
+        it->second.vertexEditorAxes = axisFlags;
+        version = ++_core->state().version;
+    }
+    _core->pushStateful(version,
+                        detail::encodeEnableVertexEditor(mesh.value(), 0, enabled, axisFlags));
+}
+
+#undef NB_CORE_OR_CLOSED
+
+}  // namespace nb

@@ -1,0 +1,110 @@
+// detail::SessionCore: the user-thread half of nb::Session.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "io_thread.h"
+#include "message_codec.h"
+#include "nb/session.h"
+#include "session_channel.h"
+#include "session_state.h"
+
+namespace nb::detail {
+
+/// Owns the state, the queues and the I/O thread of one session; runs on the user's
+/// thread. nb::Session's calls validate and encode, then hand frames to `pushStateful`
+/// / `pushVolatile`; waits (`processEvents`, queries, steps) take notices from the I/O
+/// thread and dispatch events to the handlers.
+class SessionCore {
+public:
+    explicit SessionCore(ConnectOptions options);
+    ~SessionCore();
+
+    /// Starts a session per `options` (waiting, spawning a viewer) and returns it with
+    /// the error that kept it from connecting, if any.
+    static std::pair<std::unique_ptr<SessionCore>, std::optional<Error>> connect(
+        ConnectOptions options);
+
+    const ConnectOptions& options() const { return _options; }
+    const std::string& endpoint() const { return _endpoint; }
+    ClientInstance instance() const { return _instance; }
+    SessionChannel& channel() { return _channel; }
+    SessionState& state() { return _state; }
+    bool closed() const { return _closed; }
+    void setErrorHandler(std::function<void(const Error&)> handler);
+
+    /// Passes an error to the handler (stderr by default).
+    void report(const Error& error);
+    static Error closedError();
+
+    /// Expects `body` to fit; call checkSize first.
+    void pushStateful(std::uint64_t version, std::string body);
+    void pushVolatile(std::string body);
+    /// An error when `bodyBytes` plus the frame header exceeds the frame limit.
+    Result<void> checkSize(std::size_t bodyBytes, const char* what) const;
+
+    std::uint32_t nextId(std::uint32_t& counter) { return counter++; }
+    std::uint32_t nextMesh = 1, nextText = 1, nextOperator = 1, nextAnimation = 1, nextBarrier = 1,
+                  nextCheckpoint = 1, nextQuery = 1;
+
+    // Handlers.
+    using AnyHandler =
+        std::variant<std::function<void(const OperatorInvokedEvent&)>,
+                     std::function<void(const OperatorFinishRequestEvent&)>,
+                     std::function<void(const WidgetEvent&)>,
+                     std::function<void(const MouseEvent&)>, std::function<void(const KeyEvent&)>,
+                     std::function<void(const SelectionChangedEvent&)>,
+                     std::function<void(const VertexEditedEvent&)>,
+                     std::function<void(const AnimationsDoneEvent&)>,
+                     std::function<void(const StepPermissionEvent&)>>;
+    HandlerId addHandler(AnyHandler handler,
+                         std::optional<std::pair<OperatorId, WidgetId>> widget = {});
+    void removeHandler(HandlerId id);
+
+    std::size_t processEvents(std::chrono::milliseconds timeout);
+
+    /// Waits for the first notice `match` accepts (dispatching the others) until the
+    /// deadline; `resend` runs after every reconnect (a re-handshake loses volatile
+    /// requests). An empty result means timeout or a refused/closed session.
+    using Matcher = std::function<bool(Notice&)>;
+    std::optional<Notice> waitFor(const Matcher& match,
+                                  std::optional<std::chrono::milliseconds> timeout,
+                                  const std::function<void()>& resend);
+
+    /// Sends a query and waits for its reply.
+    Result<QueryReplyMessage> query(QueryKind kind, const ScreenshotRequest& screenshot = {});
+
+    void close();
+
+private:
+    Result<void> waitForConnection(std::chrono::milliseconds timeout);
+    void push(OutgoingFrame frame);
+    std::size_t dispatch(Notice& notice);
+
+    ConnectOptions _options;
+    std::string _endpoint;
+    ClientInstance _instance = 0;
+    std::function<void(const Error&)> _errorHandler;
+    SessionChannel _channel;
+    SessionState _state;
+    std::unique_ptr<IoThread> _io;
+    bool _closed = false;
+
+    struct HandlerEntry {
+        HandlerId id;
+        AnyHandler handler;
+        std::optional<std::pair<OperatorId, WidgetId>> widget;
+    };
+    std::vector<HandlerEntry> _handlers;
+    std::uint32_t _nextHandler = 1;
+};
+
+}  // namespace nb::detail

@@ -1,0 +1,127 @@
+// Endpoint and viewer-binary resolution, and the detached viewer spawn.
+#include "viewer_launcher.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+
+#include "nb/connect_options.h"
+
+namespace nb {
+
+std::string resolveEndpoint(const ConnectOptions& options) {
+    if (!options.endpoint.empty())
+        return options.endpoint;
+    if (const char* env = std::getenv("NUBUCK_VIEWER"); env && *env)
+        return env;
+    return kDefaultEndpoint;
+}
+
+namespace {
+
+bool isExecutableFile(const std::string& path) {
+    struct stat info {};
+    return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
+           ::access(path.c_str(), X_OK) == 0;
+}
+
+}  // namespace
+
+Result<std::string> resolveViewerBinary(const ConnectOptions& options) {
+    auto check = [](const std::string& path, const char* from) -> Result<std::string> {
+        if (isExecutableFile(path))
+            return path;
+        return Error{ErrorCode::SpawnFailed,
+                     std::string("the viewer binary \"") + path + "\" (from " + from +
+                         ") is not an executable file",
+                     {},
+                     0};
+    };
+    if (!options.viewerBinary.empty())
+        return check(options.viewerBinary, "ConnectOptions");
+    if (const char* env = std::getenv("NUBUCK_VIEWER_BINARY"); env && *env) {
+        return check(env, "NUBUCK_VIEWER_BINARY");
+    }
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        if (dir.empty())
+            continue;
+        std::string candidate = dir + "/nubuck";
+        if (isExecutableFile(candidate))
+            return candidate;
+    }
+    return Error{ErrorCode::SpawnFailed,
+                 "no viewer binary: set ConnectOptions::viewerBinary or NUBUCK_VIEWER_BINARY, "
+                 "or put `nubuck` on PATH",
+                 {},
+                 0};
+}
+
+namespace detail {
+
+Result<void> spawnViewer(const std::string& binary, const std::string& endpoint,
+                         const std::vector<std::string>& arguments) {
+    // Everything the children need is prepared before fork: after fork in a
+    // multithreaded process only async-signal-safe calls are allowed.
+    std::vector<std::string> args{binary, "--listen", endpoint};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+
+    int status[2];
+    if (::pipe2(status, O_CLOEXEC) != 0) {
+        return Error{ErrorCode::SpawnFailed, std::string("pipe: ") + std::strerror(errno), {}, 0};
+    }
+    pid_t child = ::fork();
+    if (child < 0) {
+        ::close(status[0]);
+        ::close(status[1]);
+        return Error{ErrorCode::SpawnFailed, std::string("fork: ") + std::strerror(errno), {}, 0};
+    }
+    if (child == 0) {
+        ::close(status[0]);
+        ::setsid();
+        pid_t grandchild = ::fork();
+        if (grandchild == 0) {
+            int devnull = ::open("/dev/null", O_RDONLY);
+            if (devnull >= 0)
+                ::dup2(devnull, STDIN_FILENO);
+            ::execv(binary.c_str(), argv.data());
+            int error = errno;
+            [[maybe_unused]] auto n = ::write(status[1], &error, sizeof error);
+            ::_exit(127);
+        }
+        ::_exit(grandchild < 0 ? 1 : 0);
+    }
+    ::close(status[1]);
+    int childStatus = 0;
+    ::waitpid(child, &childStatus, 0);
+    // The pipe closes on a successful exec (O_CLOEXEC) or carries the exec error.
+    int execError = 0;
+    ssize_t n = ::read(status[0], &execError, sizeof execError);
+    ::close(status[0]);
+    if (!WIFEXITED(childStatus) || WEXITSTATUS(childStatus) != 0) {
+        return Error{ErrorCode::SpawnFailed, "could not fork the viewer process", {}, 0};
+    }
+    if (n == static_cast<ssize_t>(sizeof execError)) {
+        return Error{ErrorCode::SpawnFailed,
+                     "could not start " + binary + ": " + std::strerror(execError),
+                     {},
+                     0};
+    }
+    return {};
+}
+
+}  // namespace detail
+
+}  // namespace nb
