@@ -1,7 +1,7 @@
 # nb_viewer_app: the viewer core (socket, sessions, models, animations) and the `nubuck`
 # executable that runs it in the Qt event loop.
 find_package(cppzmq REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core)
+find_package(Qt6 REQUIRED COMPONENTS Core Widgets)
 
 add_library(nb_viewer_app STATIC
   animator.cpp
@@ -12,4 +12,4 @@ target_link_libraries(nb_viewer_app PUBLIC nb_viewer_world PRIVATE nb_viewer_net
 add_executable(nubuck main.cpp)
 nubuck_set_defaults(nubuck)
 target_compile_definitions(nubuck PRIVATE NUBUCK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(nubuck PRIVATE nb_viewer_app Qt6::Core)
+target_link_libraries(nubuck PRIVATE nb_viewer_app nb_viewer_ui nb_viewer_headless Qt6::Core Qt6::Widgets)

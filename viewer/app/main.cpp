@@ -1,6 +1,7 @@
 // nubuck: the viewer process. Parses the command line, creates the host (the part that
 // shows or renders the world) and runs the viewer core in the Qt event loop.
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QProcess>
@@ -10,6 +11,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -18,6 +20,8 @@
 #include <unistd.h>
 
 #include "viewer/app/viewer_core.h"
+#include "viewer/ui/headless_host.h"
+#include "viewer/ui/main_window.h"
 
 #ifndef NUBUCK_VERSION
 #define NUBUCK_VERSION "0.0.0"
@@ -199,15 +203,31 @@ struct HostSetup {
 };
 
 // The one place that decides how the world is shown: a window (QApplication + main
-// window host), headless rendering (EGL host, for --headless --screenshot), or the plain
-// core. The window and rendering hosts plug in here; until then every mode runs the
-// plain core, which serves clients but cannot render.
+// window host), or with --headless an EGL host that renders screenshots without any
+// display. When headless GL is unavailable the plain core still serves clients, and
+// screenshot queries answer with an error naming the reason.
 HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore& core) {
-    (void)options;
-    (void)core;
     HostSetup setup;
-    setup.app = std::make_unique<QCoreApplication>(argc, argv);
-    setup.host = std::make_unique<CoreOnlyHost>();
+    if (options.headless) {
+        setup.app = std::make_unique<QCoreApplication>(argc, argv);
+        std::string error;
+        setup.host = ui::HeadlessHost::create(core.world(), {}, error);
+        if (!setup.host) {
+            std::fprintf(stderr, "nubuck: headless rendering unavailable (%s); serving clients without it\n",
+                         error.c_str());
+            setup.host = std::make_unique<CoreOnlyHost>();
+        }
+        return setup;
+    }
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+        std::fprintf(stderr, "nubuck: no display (DISPLAY is not set); use --headless to run without one\n");
+        return setup;
+    }
+    setup.app = std::make_unique<QApplication>(argc, argv);
+    auto window = std::make_unique<ui::MainWindow>(core);
+    window->resize(1280, 860);
+    window->show();
+    setup.host = std::move(window);
     return setup;
 }
 
@@ -296,6 +316,9 @@ int run(int argc, char** argv) {
     ViewerCore core(coreOptions);
 
     HostSetup setup = createHost(argc, argv, options, core);
+    if (!setup.host) {
+        return kExitFailure;
+    }
     ProcessHost host(*setup.host, options);
     core.setHost(&host);
 

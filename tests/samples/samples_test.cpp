@@ -1,0 +1,127 @@
+// The samples, run as a user runs them: each against a real headless viewer process,
+// then checked through the world the viewer reports (snapshot) and the files it wrote.
+#include <gtest/gtest.h>
+
+#include <QImage>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "child_process.h"
+#include "nb/nb.h"
+
+namespace {
+
+using nb::testsupport::ChildProcess;
+using nb::testsupport::TempDir;
+using nb::testsupport::requiredEnv;
+using namespace std::chrono_literals;
+
+class SamplesTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        _endpoint = _dir.endpoint();
+        _viewer = nb::testsupport::startViewer(_dir, _endpoint);
+    }
+
+    // Runs a sample to completion and expects exit code 0.
+    void runSample(const std::string& name, const std::vector<std::string>& args = {}) {
+        ChildProcess sample(requiredEnv("NUBUCK_BIN_DIR") + "/" + name, args,
+                            _dir.path() + "/" + name + ".log", {"NUBUCK_VIEWER=" + _endpoint});
+        const std::optional<int> code = sample.wait(120s);
+        ASSERT_TRUE(code.has_value()) << name << " did not finish:\n" << sample.output();
+        ASSERT_EQ(*code, 0) << name << " failed:\n"
+                            << sample.output() << "\nviewer:\n"
+                            << _viewer.output();
+    }
+
+    nb::Snapshot snapshot() {
+        nb::Result<nb::Session> session =
+            nb::Session::tryConnect({.endpoint = _endpoint, .clientName = "samples-test"});
+        if (!session)
+            throw std::runtime_error(session.error().message);
+        nb::Result<nb::Snapshot> shot = session.value().trySnapshot();
+        if (!shot)
+            throw std::runtime_error(shot.error().message);
+        return std::move(shot).value();
+    }
+
+    static const nb::MeshSnapshot& meshNamed(const nb::Snapshot& world, const std::string& name) {
+        for (const nb::MeshSnapshot& mesh : world.meshes)
+            if (mesh.properties.name == name)
+                return mesh;
+        throw std::runtime_error("no mesh named " + name);
+    }
+
+    TempDir _dir;
+    std::string _endpoint;
+    ChildProcess _viewer;
+};
+
+TEST_F(SamplesTest, HelloMeshShowsATetrahedron) {
+    runSample("hello_mesh");
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& mesh = meshNamed(world, "Tetrahedron");
+    EXPECT_EQ(mesh.graph.vertexCount(), 4u);
+    EXPECT_EQ(mesh.graph.edgeCount(), 6u);
+    EXPECT_EQ(mesh.graph.faceCount(), 4u);
+    EXPECT_FALSE(mesh.ownerConnected) << "hello_mesh has exited";
+}
+
+TEST_F(SamplesTest, CgalConvexHullShowsInputHullAndLabelExactly) {
+    runSample("cgal_convex_hull", {"--no-wait"});
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& input = meshNamed(world, "Input points");
+    const nb::MeshSnapshot& hull = meshNamed(world, "Convex hull");
+    ASSERT_EQ(input.graph.vertexCount(), 200u);
+
+    std::set<std::string> inputPoints;
+    for (nb::VertexId v : input.graph.vertices()) {
+        const std::optional<nb::ExactPoint3> p = input.graph.exactPosition(v);
+        ASSERT_TRUE(p.has_value()) << "the exact kernel's coordinates reach the viewer";
+        inputPoints.insert(p->x.text() + " " + p->y.text() + " " + p->z.text());
+    }
+    // Every hull vertex is one of the input points, digit for digit.
+    ASSERT_GE(hull.graph.vertexCount(), 4u);
+    for (nb::VertexId v : hull.graph.vertices()) {
+        const std::optional<nb::ExactPoint3> p = hull.graph.exactPosition(v);
+        ASSERT_TRUE(p.has_value());
+        EXPECT_TRUE(inputPoints.count(p->x.text() + " " + p->y.text() + " " + p->z.text()));
+    }
+    // A closed convex polyhedron: Euler characteristic 2.
+    const long euler = static_cast<long>(hull.graph.vertexCount()) -
+                       static_cast<long>(hull.graph.edgeCount()) +
+                       static_cast<long>(hull.graph.faceCount());
+    EXPECT_EQ(euler, 2);
+    ASSERT_EQ(world.texts.size(), 1u);
+    EXPECT_NE(world.texts[0].properties.text.value_or("").find("convex hull"), std::string::npos);
+}
+
+TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
+    const std::string out = _dir.path() + "/shots";
+    std::filesystem::create_directories(out);
+    runSample("vdh_demo", {"--screenshots", out, "--sites", "30"});
+    for (const char* name : {"vdh-overview", "vdh-top", "vdh-side"}) {
+        const std::string path = out + "/" + name + ".png";
+        QImage image(QString::fromStdString(path));
+        ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
+        EXPECT_EQ(image.width(), 1600);
+        EXPECT_EQ(image.height(), 1200);
+        // Something was drawn: the picture has many colours, not just a background.
+        std::set<QRgb> colours;
+        for (int y = 0; y < image.height(); y += 8)
+            for (int x = 0; x < image.width(); x += 8)
+                colours.insert(image.pixel(x, y));
+        EXPECT_GT(colours.size(), 50u) << path;
+    }
+    const nb::Snapshot world = snapshot();
+    EXPECT_EQ(meshNamed(world, "Sites").graph.vertexCount(), 30u);
+    const nb::MeshSnapshot& delaunay = meshNamed(world, "Delaunay triangulation");
+    EXPECT_EQ(delaunay.graph.vertexCount(), 30u);
+    EXPECT_GT(meshNamed(world, "Voronoi diagram").graph.faceCount(), 0u);
+    EXPECT_GT(meshNamed(world, "Lifted convex hull").graph.faceCount(), 0u);
+}
+
+}  // namespace
