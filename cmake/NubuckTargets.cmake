@@ -58,11 +58,21 @@ function(nubuck_add_gtest target)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
+  # gtest_discover_tests passes PROPERTIES on unquoted, so list values (several labels,
+  # several environment variables) would be split apart. Instead a small script, run by
+  # CTest after discovery, sets the properties on every discovered test.
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-               ENVIRONMENT "${NUBUCK_TEST_ENVIRONMENT};${ARG_ENVIRONMENT}")
+    TEST_LIST ${target}_TESTS)
+  set(environment ${NUBUCK_TEST_ENVIRONMENT} ${ARG_ENVIRONMENT})
+  set(properties_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_properties.cmake")
+  file(WRITE "${properties_file}"
+    "foreach(test IN LISTS ${target}_TESTS)\n"
+    "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"${ARG_LABELS}\"\n"
+    "    TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT \"${environment}\")\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties_file}")
 endfunction()
 
 # nubuck_add_test(<name> COMMAND <cmd>... LABELS <label>... [TIMEOUT <secs>]
