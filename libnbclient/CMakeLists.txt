@@ -1,10 +1,11 @@
 # libnbclient: the client library algorithms link to talk to a Nubuck viewer.
 # Public headers (include/nb/) use only the standard library; protobuf, ZeroMQ and GMP
 # are private dependencies (tests/client checks that no public header pulls them in).
-find_package(cppzmq REQUIRED)
+# GLOBAL: nbclient is static, so consumers in other directories link these too.
+find_package(cppzmq REQUIRED GLOBAL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET GLOBAL gmp)
 
 add_library(nbclient STATIC
   src/animation.cpp

@@ -60,17 +60,25 @@ bool aliveKind(const Graph& g, int kind, std::uint32_t id) {
                        : A::faceAlive(g, id);
 }
 
-Result<void> readExact(const google::protobuf::RepeatedPtrField<pb::Rational>& exact, std::size_t i,
+// Reads the exact coordinates of element i. Three empty texts mean "no exact value" (a
+// block mixing exact and double-only vertices, e.g. in a snapshot); returns false then.
+Result<bool> readExact(const google::protobuf::RepeatedPtrField<pb::Rational>& exact, std::size_t i,
                        const std::string& field, ExactPoint3& out) {
+    const std::string* text[3];
+    for (int c = 0; c < 3; ++c)
+        text[c] = &exact[static_cast<int>(3 * i + c)].value();
+    if (text[0]->empty() && text[1]->empty() && text[2]->empty())
+        return false;
     Rational* coords[3] = {&out.x, &out.y, &out.z};
     for (int c = 0; c < 3; ++c) {
-        auto r = Rational::parse(exact[static_cast<int>(3 * i + c)].value());
-        if (!r)
+        auto r = Rational::parse(*text[c]);
+        if (!r) {
             return fieldError(ErrorCode::InvalidArgument, at(field.c_str(), 3 * i + c),
                               r.error().message);
+        }
         *coords[c] = r.value();
     }
-    return {};
+    return true;
 }
 
 Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
@@ -123,10 +131,12 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
             return fieldError(ErrorCode::DuplicateId, at("added_vertices.ids", i),
                               "vertex " + std::to_string(id.value()) + " exists");
         }
-        if (vb.exact_size() > 0) {
-            ExactPoint3 e;
-            if (auto r = readExact(vb.exact(), i, "added_vertices.exact", e); !r)
-                return r;
+        ExactPoint3 e;
+        auto hasExact = vb.exact_size() > 0 ? readExact(vb.exact(), i, "added_vertices.exact", e)
+                                            : Result<bool>(false);
+        if (!hasExact)
+            return hasExact.error();
+        if (hasExact.value()) {
             g.insertVertex(id, e);
         } else {
             g.insertVertex(id, p);
@@ -229,10 +239,12 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
         if (!p.isFinite())
             return fieldError(ErrorCode::NotFinite, at("moved_vertices.positions", 3 * i),
                               "position is NaN or infinite");
-        if (mv.exact_size() > 0) {
-            ExactPoint3 e;
-            if (auto r = readExact(mv.exact(), i, "moved_vertices.exact", e); !r)
-                return r;
+        ExactPoint3 e;
+        auto hasExact = mv.exact_size() > 0 ? readExact(mv.exact(), i, "moved_vertices.exact", e)
+                                            : Result<bool>(false);
+        if (!hasExact)
+            return hasExact.error();
+        if (hasExact.value()) {
             g.setPosition(id, e);
         } else {
             g.setPosition(id, p);

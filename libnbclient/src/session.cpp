@@ -382,6 +382,9 @@ void Session::updateMesh(MeshId mesh, const Graph& graph) {
 
 Result<void> Session::tryLog(std::string_view text, LogLevel level) {
     NB_CORE_OR_CLOSED();
+    // Refuse before copying: the text alone decides.
+    if (auto ok = core.checkSize(text.size(), "the log message"); !ok)
+        return ok;
     std::string body = detail::encodeLog(level, text);
     if (auto ok = core.checkSize(body.size(), "the log message"); !ok)
         return ok;

@@ -27,12 +27,15 @@ public:
         throwIfError();
         return std::get<0>(_state);
     }
-    T&& value() && {
+    /// By value, so `for (auto& x : f().value())` does not dangle.
+    T value() && {
         throwIfError();
         return std::get<0>(std::move(_state));
     }
     const T* operator->() const { return &value(); }
+    T* operator->() { return &value(); }
     const T& operator*() const& { return value(); }
+    T& operator*() & { return value(); }
 
     /// Expects `!ok()`.
     const Error& error() const { return std::get<1>(_state); }

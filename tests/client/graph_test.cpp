@@ -1,0 +1,177 @@
+// nb::Graph: structure, half-edge faces, rotation systems, attributes, bad arguments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "nb/graph.h"
+#include "test_meshes.h"
+
+namespace nb {
+namespace {
+
+Graph square() {
+    Graph g;
+    g.addVertex(Vec3{0, 0, 0});
+    g.addVertex(Vec3{1, 0, 0});
+    g.addVertex(Vec3{1, 1, 0});
+    g.addVertex(Vec3{0, 1, 0});
+    return g;
+}
+
+TEST(Graph, IdsAreStableAndTyped) {
+    Graph g = square();
+    EXPECT_EQ(g.vertexCount(), 4u);
+    g.removeVertex(VertexId{1});
+    VertexId v = g.addVertex(Vec3{5, 5, 5});
+    EXPECT_EQ(v.value(), 4u);  // never reused
+    EXPECT_FALSE(g.contains(VertexId{1}));
+    EXPECT_EQ(g.position(VertexId{3}), (Vec3{0, 1, 0}));
+    g.insertVertex(VertexId{1}, Vec3{9, 9, 9});
+    EXPECT_TRUE(g.contains(VertexId{1}));
+    EXPECT_THROW(g.insertVertex(VertexId{1}, Vec3{}), Exception);
+}
+
+TEST(Graph, FaceCreatesImplicitEdgesInCycleOrder) {
+    Graph g = square();
+    FaceId f = g.addFace({VertexId{0}, VertexId{1}, VertexId{2}, VertexId{3}});
+    EXPECT_EQ(g.edgeCount(), 4u);
+    for (std::uint32_t k = 0; k < 4; ++k) {
+        auto ends = g.endpoints(EdgeId{k});
+        EXPECT_EQ(ends[0].value(), k);
+        EXPECT_EQ(ends[1].value(), (k + 1) % 4);
+    }
+    EXPECT_EQ(g.leftFace(VertexId{0}, VertexId{1}), f);
+    EXPECT_EQ(g.leftFace(VertexId{1}, VertexId{0}), std::nullopt);
+    // The opposite face reuses the edges.
+    FaceId back = g.addFace({VertexId{3}, VertexId{2}, VertexId{1}, VertexId{0}});
+    EXPECT_EQ(g.edgeCount(), 4u);
+    EXPECT_EQ(g.leftFace(VertexId{1}, VertexId{0}), back);
+}
+
+TEST(Graph, RejectsBadFaces) {
+    Graph g = square();
+    struct Case {
+        std::vector<VertexId> cycle;
+        ErrorCode code;
+    };
+    std::vector<Case> cases = {
+        {{VertexId{0}, VertexId{1}}, ErrorCode::InvalidArgument},
+        {{VertexId{0}, VertexId{1}, VertexId{7}}, ErrorCode::UnknownId},
+        {{VertexId{0}, VertexId{1}, VertexId{0}}, ErrorCode::InvalidArgument},
+    };
+    for (const auto& c : cases) {
+        auto r = g.tryAddFace(c.cycle);
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().code, c.code) << r.error().describe();
+    }
+    EXPECT_EQ(g.faceCount(), 0u);
+    EXPECT_EQ(g.edgeCount(), 0u);  // nothing half-done
+    g.addFace({VertexId{0}, VertexId{1}, VertexId{2}});
+    auto twice = g.tryAddFace(std::vector<VertexId>{VertexId{0}, VertexId{1}, VertexId{3}});
+    ASSERT_FALSE(twice.ok());
+    EXPECT_NE(twice.error().message.find("0->1"), std::string::npos) << twice.error().message;
+    auto missing = g.tryAddFace(std::vector<VertexId>{VertexId{0}, VertexId{2}, VertexId{42}});
+    ASSERT_FALSE(missing.ok());
+    EXPECT_NE(missing.error().message.find("vertex 42"), std::string::npos);
+}
+
+TEST(Graph, RejectsNonFinitePositions) {
+    Graph g;
+    EXPECT_FALSE(g.tryAddVertex(Vec3{std::nan(""), 0, 0}).ok());
+    EXPECT_EQ(g.tryAddVertex(Vec3{INFINITY, 0, 0}).error().code, ErrorCode::NotFinite);
+    EXPECT_THROW(g.addVertex(Vec3{0, -INFINITY, 0}), Exception);
+    VertexId v = g.addVertex(Vec3{});
+    EXPECT_FALSE(g.trySetPosition(v, Vec3{0, 0, std::nan("")}).ok());
+    EXPECT_EQ(g.position(v), (Vec3{}));
+    EXPECT_EQ(g.trySetPosition(VertexId{99}, Vec3{}).error().code, ErrorCode::UnknownId);
+}
+
+TEST(Graph, RemovingCascades) {
+    Graph g = test::makeTorus(4, 4);
+    EXPECT_EQ(g.faceCount(), 32u);
+    EXPECT_EQ(g.edgeCount(), 48u);
+    std::size_t degree = g.incidentEdges(VertexId{5}).size();
+    g.removeVertex(VertexId{5});
+    EXPECT_EQ(g.edgeCount(), 48u - degree);
+    EXPECT_EQ(g.faceCount(), 32u - 6u);
+    for (FaceId f : g.faces()) {
+        for (VertexId v : g.faceVertices(f))
+            EXPECT_NE(v.value(), 5u);
+    }
+}
+
+TEST(Graph, FacesFromRotationSystem) {
+    // A square with a diagonal, plane rotation: neighbours counter-clockwise by angle.
+    Graph g = square();
+    g.addEdge(VertexId{0}, VertexId{1});
+    g.addEdge(VertexId{1}, VertexId{2});
+    g.addEdge(VertexId{2}, VertexId{3});
+    g.addEdge(VertexId{3}, VertexId{0});
+    g.addEdge(VertexId{0}, VertexId{2});
+    g.setRotation(VertexId{0}, std::vector<VertexId>{VertexId{1}, VertexId{2}, VertexId{3}});
+    g.setRotation(VertexId{1}, std::vector<VertexId>{VertexId{2}, VertexId{0}});
+    g.setRotation(VertexId{2}, std::vector<VertexId>{VertexId{3}, VertexId{0}, VertexId{1}});
+    g.setRotation(VertexId{3}, std::vector<VertexId>{VertexId{0}, VertexId{2}});
+    auto faces = g.addFacesFromRotation();
+    // Two inner triangles and the outer quadrilateral.
+    ASSERT_EQ(faces.size(), 3u);
+    EXPECT_TRUE(g.leftFace(VertexId{0}, VertexId{1}).has_value());
+    auto inner = g.faceVertices(*g.leftFace(VertexId{0}, VertexId{1}));
+    ASSERT_EQ(inner.size(), 3u);
+    EXPECT_EQ(inner[0].value(), 0u);
+    EXPECT_EQ(inner[1].value(), 1u);
+    EXPECT_EQ(inner[2].value(), 2u);
+    auto outer = g.faceVertices(*g.leftFace(VertexId{1}, VertexId{0}));
+    EXPECT_EQ(outer.size(), 4u);
+    // Every directed edge has a face now; a second call adds nothing.
+    EXPECT_TRUE(g.addFacesFromRotation().empty());
+    EXPECT_THROW(g.setRotation(VertexId{1}, std::vector<VertexId>{VertexId{3}, VertexId{0}}),
+                 Exception);
+}
+
+TEST(Graph, Attributes) {
+    Graph g = square();
+    FaceId f = g.addFace({VertexId{0}, VertexId{1}, VertexId{2}});
+    EXPECT_FALSE(g.color(VertexId{0}).has_value());
+    g.setColor(VertexId{0}, Color{1, 0, 0, 1});
+    EXPECT_EQ(g.color(VertexId{0})->toRgba8(), 0xff0000ffu);
+    g.setColor(f, Color::fromRgba8(0x11223344));
+    EXPECT_EQ(g.color(f)->toRgba8(), 0x11223344u);
+    g.setSize(EdgeId{0}, 3.5f);
+    EXPECT_EQ(g.size(EdgeId{0}), 3.5f);
+    EXPECT_THROW(g.setSize(VertexId{0}, -1.0f), Exception);
+    g.setVisible(f, false);
+    g.setMasked(EdgeId{1}, true);
+    EXPECT_FALSE(g.isVisible(f));
+    EXPECT_TRUE(g.isMasked(EdgeId{1}));
+    g.setLabel(VertexId{2}, "apex");
+    EXPECT_EQ(g.label(VertexId{2}), "apex");
+    g.setLabel(VertexId{2}, "");
+    EXPECT_EQ(g.label(VertexId{2}), "");
+    EXPECT_THROW(g.setColor(VertexId{77}, Color{}), Exception);
+}
+
+TEST(Graph, ExactPositions) {
+    Graph g;
+    ExactPoint3 p{Rational(1, 3), Rational(-2), Rational::parse("22/7").value()};
+    VertexId v = g.addVertex(p);
+    EXPECT_TRUE(g.hasExactPosition(v));
+    EXPECT_EQ(g.exactPosition(v), p);
+    EXPECT_DOUBLE_EQ(g.position(v).x, 1.0 / 3.0);
+    g.setPosition(v, Vec3{1, 2, 3});
+    EXPECT_FALSE(g.hasExactPosition(v));
+}
+
+TEST(Graph, CopiesAndMoves) {
+    Graph g = test::makeTorus(5, 6);
+    Graph copy = g;
+    EXPECT_TRUE(copy.sameContentAs(g));
+    copy.setPosition(VertexId{3}, Vec3{7, 7, 7});
+    EXPECT_FALSE(copy.sameContentAs(g));
+    Graph moved = std::move(copy);
+    EXPECT_EQ(moved.position(VertexId{3}), (Vec3{7, 7, 7}));
+    EXPECT_EQ(copy.vertexCount(), 0u);  // NOLINT(bugprone-use-after-move): documented empty
+}
+
+}  // namespace
+}  // namespace nb

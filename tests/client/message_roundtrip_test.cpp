@@ -1,0 +1,158 @@
+// Round trips of every message family: nb values -> wire -> protobuf (as a viewer reads
+// them) -> nb values again where the client has the reverse conversion.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "graph_encoder.h"
+#include "message_codec.h"
+#include "nubuck/v1/envelope.pb.h"
+#include "proto_convert.h"
+
+namespace nb {
+namespace {
+
+namespace pb = nubuck::v1;
+using namespace std::string_literals;
+using namespace detail;
+
+pb::Envelope parse(const std::string& frame) {
+    pb::Envelope e;
+    EXPECT_TRUE(e.ParseFromString(frame));
+    return e;
+}
+
+TEST(RoundTrip, StampedHeaderIsSessionAndSeq) {
+    pb::Envelope e = parse(stampFrame(300, 1ull << 40, encodeHeartbeat()));
+    EXPECT_EQ(e.session(), 300u);
+    EXPECT_EQ(e.seq(), 1ull << 40);
+    EXPECT_TRUE(e.has_heartbeat());
+    pb::Envelope hello = parse(stampFrame(0, 1, encodeHello("n", 5, ClientRole::Client, true)));
+    EXPECT_EQ(hello.session(), 0u);
+    EXPECT_EQ(hello.hello().protocol_major(), 1u);
+    EXPECT_EQ(hello.hello().client_instance(), 5u);
+    EXPECT_TRUE(hello.hello().resync());
+    EXPECT_EQ(hello.hello().role(), pb::PEER_ROLE_CLIENT);
+}
+
+TEST(RoundTrip, MeshAndTextProperties) {
+    MeshProperties p;
+    p.name = "n";
+    p.renderMode = RenderMode::Edges;
+    p.shading = ShadingMode::CookTorrance;
+    p.transparencyMode = TransparencyMode::Sorted;
+    p.opacity = 0.25f;
+    p.visible = false;
+    p.worldPosition = Vec3{1, 2, 3};
+    p.worldScale = Vec3{4, 5, 6};
+    p.defaultVertexColor = Color{0.25f, 0.5f, 0.75f, 1};
+    p.defaultEdgeWidth = 3;
+    pb::Envelope e = parse(encodeCreateMesh(9, p));
+    EXPECT_EQ(e.create_mesh().mesh(), 9u);
+    EXPECT_EQ(fromProto(e.create_mesh().properties()), p);
+    MeshProperties empty;
+    EXPECT_EQ(
+        fromProto(parse(encodeSetMeshProperties(9, empty)).set_mesh_properties().properties()),
+        empty);
+    TextProperties t{"x", Vec3{1, 1, 1}, Color{}, 2.0f, false};
+    EXPECT_EQ(fromProto(parse(encodeCreateText(2, t)).create_text().properties()), t);
+}
+
+TEST(RoundTrip, LogTextIsVerbatim) {
+    const std::string text = "%s %d %% %n \0 binary"s;
+    pb::Envelope e = parse(encodeLog(LogLevel::Warning, text));
+    EXPECT_EQ(e.log().text(), text);
+    EXPECT_EQ(e.log().level(), pb::LOG_LEVEL_WARNING);
+}
+
+TEST(RoundTrip, OperatorAndPanel) {
+    OperatorSpec spec{Menu::Vertex, "Merge", "M", OperatorKind::Vertex, "a/b", "merges"};
+    pb::Envelope e = parse(encodeRegisterOperator(4, spec));
+    EXPECT_EQ(e.register_operator().label(), "Merge");
+    EXPECT_EQ(e.register_operator().menu(), pb::MENU_VERTEX);
+    EXPECT_EQ(e.register_operator().kind(), pb::OPERATOR_KIND_VERTEX);
+    EXPECT_EQ(e.register_operator().submenu(), "a/b");
+
+    Panel panel;
+    panel.intSpinBox(WidgetId{1}, "n", 5, 0, 10, 1, true)
+        .beginBox(Orientation::Horizontal)
+        .comboBox(WidgetId{2}, "c", {"x", "y"}, 1)
+        .endBox();
+    pb::Envelope d = parse(encodeDefinePanel(4, panel.root()));
+    const pb::Widget& root = d.define_panel().root();
+    ASSERT_EQ(root.box().children_size(), 2);
+    EXPECT_TRUE(root.box().children(0).spin_box().progress_bar());
+    EXPECT_FALSE(root.box().children(0).spin_box().decimal());
+    EXPECT_EQ(root.box().children(1).box().orientation(), pb::ORIENTATION_HORIZONTAL);
+    EXPECT_EQ(root.box().children(1).box().children(0).combo_box().current(), 1u);
+    EXPECT_GE(root.box().children(1).id(), 0x80000000u);
+}
+
+TEST(RoundTrip, PanelValidation) {
+    EXPECT_FALSE(Panel().button(WidgetId{1}, "a").button(WidgetId{1}, "b").validate().ok());
+    EXPECT_FALSE(Panel().intSpinBox(WidgetId{1}, "a", 11, 0, 10).validate().ok());
+    EXPECT_FALSE(Panel().slider(WidgetId{1}, "a", 0, 1, 0).validate().ok());
+    EXPECT_FALSE(Panel().comboBox(WidgetId{1}, "a", {}, 0).validate().ok());
+    EXPECT_FALSE(Panel().comboBox(WidgetId{1}, "a", {"x"}, 1).validate().ok());
+    EXPECT_FALSE(Panel().beginBox(Orientation::Vertical).validate().ok());
+    EXPECT_THROW(Panel().endBox(), Exception);
+    EXPECT_TRUE(Panel().decimalSpinBox(WidgetId{1}, "a", 0.5, 0, 1).validate().ok());
+}
+
+TEST(RoundTrip, Animation) {
+    std::vector<VertexId> vs{VertexId{1}};
+    std::vector<Vec3> targets{{1, 2, 3}};
+    pb::Envelope e = parse(encodeAnimation(
+        5, Animation().moveVertices(MeshId{2}, vs, targets).velocity(3).untilEvent()));
+    const pb::Animation& a = e.animation();
+    EXPECT_EQ(a.animation(), 5u);
+    ASSERT_EQ(a.tracks_size(), 1);
+    EXPECT_EQ(a.tracks(0).property(), pb::ANIMATED_PROPERTY_POSITION);
+    EXPECT_EQ(a.tracks(0).targets_size(), 3);
+    EXPECT_EQ(a.timing(), pb::TIMING_VELOCITY);
+    EXPECT_EQ(a.play_mode(), pb::PLAY_MODE_UNTIL_EVENT);
+    std::vector<Vec3> tooMany{{1, 2, 3}, {4, 5, 6}};
+    EXPECT_THROW(Animation().moveVertices(MeshId{2}, vs, tooMany), Exception);
+}
+
+TEST(RoundTrip, QueriesAndCamera) {
+    EXPECT_TRUE(parse(encodeQuery(1, QueryKind::Sync)).query().has_sync());
+    EXPECT_TRUE(parse(encodeQuery(2, QueryKind::Snapshot)).query().has_snapshot());
+    pb::Envelope shot = parse(encodeQuery(3, QueryKind::Screenshot, {640, 480, "/x.png", false}));
+    EXPECT_EQ(shot.query().screenshot().width(), 640u);
+    Camera c{{1, 2, 3}, {4, 5, 6}, {0, 1, 0}, 33, true};
+    EXPECT_EQ(fromProto(parse(encodeSetCamera(c, false)).set_camera().camera()), c);
+    EXPECT_TRUE(parse(encodeSetCamera(c, true)).set_camera().frame_scene());
+}
+
+TEST(RoundTrip, EmptyExactTextMeansNoExactValue) {
+    pb::GraphDiff diff;
+    diff.set_mesh(1);
+    auto* block = diff.mutable_added_vertices();
+    for (double v : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0})
+        block->add_positions(v);
+    for (const char* t : {"1/3", "2", "3", "", "", ""})
+        block->add_exact()->set_value(t);
+    Graph g;
+    ASSERT_TRUE(applyGraphDiff(g, diff).ok());
+    EXPECT_TRUE(g.hasExactPosition(VertexId{0}));
+    EXPECT_FALSE(g.hasExactPosition(VertexId{1}));
+    EXPECT_EQ(g.position(VertexId{1}), (Vec3{4, 5, 6}));
+    block->mutable_exact(4)->set_value("x");
+    Graph h;
+    auto bad = applyGraphDiff(h, diff);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().field, "graph_diff.added_vertices.exact[3]");
+    EXPECT_EQ(h.vertexCount(), 0u);  // all or nothing
+}
+
+TEST(RoundTrip, DecoderRejectsGarbage) {
+    auto r = decodeIncoming("\xff\xff\xff garbage");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::Protocol);
+    // A client->viewer message coming back is not something a viewer sends.
+    EXPECT_FALSE(decodeIncoming(stampFrame(1, 1, encodeLog(LogLevel::Info, "x"))).ok());
+}
+
+}  // namespace
+}  // namespace nb
