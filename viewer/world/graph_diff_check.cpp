@@ -190,6 +190,8 @@ public:
         return std::nullopt;
     }
 
+    std::uint64_t implicitEdges() const { return _implicitCount; }
+
 private:
     // --- The state after removals --------------------------------------------------------
 
@@ -633,8 +635,13 @@ private:
     mutable std::vector<Slot> _cycle;
 };
 
-CommandResult MeshGraph::validate(const GraphDiffView& diff) const {
-    return Validation(*this, diff).run();
+CommandResult MeshGraph::validate(const GraphDiffView& diff, DiffPlan* plan) const {
+    Validation validation(*this, diff);
+    CommandResult result = validation.run();
+    if (plan) {
+        plan->implicitEdges = validation.implicitEdges();
+    }
+    return result;
 }
 
 }  // namespace nb::viewer

@@ -413,7 +413,7 @@ void MeshGraph::clear(std::uint64_t revision) {
     _journal.recordFull(revision);
 }
 
-void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision) {
+void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const DiffPlan* plan) {
     _applyRevision = revision;
     _revision = revision;
     if (diff.reset) {
@@ -466,8 +466,10 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision) {
     const std::size_t ne = ae.count();
     const FaceBlockView& af = diff.addedFaces;
     const std::size_t nf = af.count();
-    // A closed triangle mesh has about 1.5 implicit edges per face.
-    const std::size_t expectedEdges = _edges.alive + ne + (nf * 3) / 2;
+    // The validation counted the implicit edges; without it, guess a closed triangle
+    // mesh (1.5 edges per face).
+    const std::size_t implicitEdges = plan ? std::size_t(plan->implicitEdges) : (nf * 3) / 2;
+    const std::size_t expectedEdges = _edges.alive + ne + implicitEdges;
     if (ne > 0 || nf > 0) {
         growFor(_edges.ids, expectedEdges);
         growFor(_edges.states, expectedEdges);

@@ -40,6 +40,11 @@ enum ElementStateBits : std::uint8_t {
     kStateOwnSize = 32,   // sizes()[slot] is valid; otherwise the mesh default applies
 };
 
+// What validate() learned about a diff that apply() can use to allocate exactly.
+struct DiffPlan {
+    std::uint64_t implicitEdges = 0;  // edges the added faces create
+};
+
 class MeshGraph {
 public:
     MeshGraph() = default;
@@ -52,9 +57,10 @@ public:
 
     // Checks `diff` against the current graph without changing it. The error's field is
     // relative to the GraphDiff message, e.g. "added_faces.vertex_ids[7]".
-    CommandResult validate(const GraphDiffView& diff) const;
-    // Applies a diff that validate() accepted. Every change is stamped with `revision`.
-    void apply(const GraphDiffView& diff, std::uint64_t revision);
+    CommandResult validate(const GraphDiffView& diff, DiffPlan* plan = nullptr) const;
+    // Applies a diff that validate() accepted (with the plan it filled, if any). Every
+    // change is stamped with `revision`.
+    void apply(const GraphDiffView& diff, std::uint64_t revision, const DiffPlan* plan = nullptr);
 
     // Direct edits for viewer-side tools (vertex editor, animations). Expects valid slots.
     void setPosition(Slot vertex, double x, double y, double z, std::uint64_t revision);

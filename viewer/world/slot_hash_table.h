@@ -30,8 +30,7 @@ public:
         if (_table.empty()) {
             return kNoSlot;
         }
-        const std::size_t mask = _table.size() - 1;
-        for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+        for (std::size_t i = home(hash);; i = next(i)) {
             const Slot s = _table[i];
             if (s == kEmpty) {
                 return kNoSlot;
@@ -49,10 +48,9 @@ public:
         if ((_used + 1) * 4 > _table.size() * 3) {
             rehash(std::max<std::size_t>(16, (_size + 1) * 2), hashOf);
         }
-        const std::size_t mask = _table.size() - 1;
-        std::size_t i = hash & mask;
+        std::size_t i = home(hash);
         while (_table[i] != kEmpty && _table[i] != kTombstone) {
-            i = (i + 1) & mask;
+            i = next(i);
         }
         if (_table[i] == kEmpty) {
             ++_used;
@@ -66,8 +64,7 @@ public:
         if (_table.empty()) {
             return false;
         }
-        const std::size_t mask = _table.size() - 1;
-        for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+        for (std::size_t i = home(hash);; i = next(i)) {
             const Slot s = _table[i];
             if (s == kEmpty) {
                 return false;
@@ -102,24 +99,28 @@ private:
     static constexpr Slot kEmpty = 0xFFFFFFFFu;
     static constexpr Slot kTombstone = 0xFFFFFFFEu;
 
+    // Any capacity works (not only powers of two): the home position is the hash scaled
+    // to the table size, so a reserved table is sized to exactly 4/3 of its entries.
+    std::size_t home(std::uint64_t hash) const {
+        __extension__ using Wide = unsigned __int128;
+        return std::size_t((Wide(hash) * _table.size()) >> 64);
+    }
+    std::size_t next(std::size_t i) const { return i + 1 == _table.size() ? 0 : i + 1; }
+
     template <class HashOf>
     void rehash(std::size_t minCapacity, HashOf&& hashOf) {
-        std::size_t capacity = 16;
-        while (capacity < minCapacity) {
-            capacity *= 2;
-        }
+        const std::size_t capacity = std::max<std::size_t>(16, minCapacity);
         std::vector<Slot> old;
         old.swap(_table);
         _table.assign(capacity, kEmpty);
         _used = 0;
-        const std::size_t mask = capacity - 1;
         for (Slot s : old) {
             if (s == kEmpty || s == kTombstone) {
                 continue;
             }
-            std::size_t i = hashOf(s) & mask;
+            std::size_t i = home(hashOf(s));
             while (_table[i] != kEmpty) {
-                i = (i + 1) & mask;
+                i = next(i);
             }
             _table[i] = s;
             ++_used;

@@ -211,10 +211,11 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     if (!mesh) {
         return unknownMesh(key, "mesh");
     }
-    if (auto e = mesh->_graph.validate(diff)) {
+    DiffPlan plan;
+    if (auto e = mesh->_graph.validate(diff, &plan)) {
         return e;
     }
-    mesh->_graph.apply(diff, nextRevision());
+    mesh->_graph.apply(diff, nextRevision(), &plan);
     return std::nullopt;
 }
 

@@ -1,0 +1,13 @@
+# Viewer tests without GL: the world, the decoder, and the real ViewerCore driven by an
+# in-test ZeroMQ peer that sends real protobuf frames.
+find_package(cppzmq REQUIRED)
+
+nubuck_add_gtest(nb_viewer_world_test LABELS viewer
+  SOURCES mesh_graph_test.cpp world_test.cpp models_test.cpp
+  LIBRARIES nb_viewer_world)
+target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+nubuck_add_gtest(nb_viewer_core_test LABELS viewer
+  SOURCES viewer_core_test.cpp
+  LIBRARIES nb_viewer_app nb_viewer_net nb_proto cppzmq)
+target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,454 @@
+// Direct tests of the world's graphs: every diff kind, cascades, atomicity, validation
+// field paths, change tracking.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "diff_builder.h"
+#include "viewer/world/world.h"
+
+namespace nb::viewer {
+namespace {
+
+using test::DiffBuilder;
+using test::tetrahedronDiff;
+
+constexpr ClientInstance kClient{42};
+constexpr MeshKey kMesh{kClient, 1};
+
+class MeshGraphTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        world.clientConnected(kClient, "test");
+        ASSERT_FALSE(world.createMesh(kMesh, {}));
+    }
+    const MeshGraph& graph() const { return world.mesh(kMesh)->graph(); }
+    CommandResult apply(const DiffBuilder& d) { return world.applyGraphDiff(kMesh, d.view()); }
+    std::vector<std::uint32_t> cycleIds(std::uint32_t face) const {
+        std::vector<Slot> cycle;
+        graph().faceCycle(graph().faceSlot(FaceId{face}), cycle);
+        std::vector<std::uint32_t> ids;
+        for (Slot s : cycle)
+            ids.push_back(graph().vertexIds()[s]);
+        return ids;
+    }
+    std::pair<std::uint32_t, std::uint32_t> endpointIds(std::uint32_t edge) const {
+        const Slot s = graph().edgeSlot(EdgeId{edge});
+        return {graph().vertexIds()[graph().edgeEndpoints()[2 * s]],
+                graph().vertexIds()[graph().edgeEndpoints()[2 * s + 1]]};
+    }
+    World world;
+};
+
+TEST_F(MeshGraphTest, ClosedTriangleMeshGetsImplicitEdgesInCycleOrder) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    EXPECT_EQ(graph().vertexCount(), 4u);
+    EXPECT_EQ(graph().faceCount(), 4u);
+    ASSERT_EQ(graph().edgeCount(), 6u);
+    // Face 0 = (0 2 1) implies 100 = {0,2}, 101 = {2,1}, 102 = {1,0}; face 1 = (0 1 3)
+    // implies 103 = {1,3}, 104 = {3,0}; face 2 = (0 3 2) implies 105 = {3,2}.
+    EXPECT_EQ(endpointIds(100), std::make_pair(0u, 2u));
+    EXPECT_EQ(endpointIds(101), std::make_pair(2u, 1u));
+    EXPECT_EQ(endpointIds(102), std::make_pair(1u, 0u));
+    EXPECT_EQ(endpointIds(103), std::make_pair(1u, 3u));
+    EXPECT_EQ(endpointIds(104), std::make_pair(3u, 0u));
+    EXPECT_EQ(endpointIds(105), std::make_pair(3u, 2u));
+    EXPECT_EQ(cycleIds(3), (std::vector<std::uint32_t>{1, 2, 3}));
+    EXPECT_EQ(graph().liveTriangleCount(), 4u);
+}
+
+TEST_F(MeshGraphTest, PolygonFacesAreFanTriangulated) {
+    DiffBuilder d;
+    for (std::uint32_t i = 0; i < 5; ++i)
+        d.vertex(i, std::cos(i), std::sin(i), 0);
+    d.face(7, {0, 1, 2, 3, 4});
+    ASSERT_FALSE(apply(d));
+    const Slot f = graph().faceSlot(FaceId{7});
+    ASSERT_EQ(graph().faceTriangleCount()[f], 3u);
+    const std::uint32_t first = graph().faceFirstTriangle()[f];
+    const auto tris = graph().triangles();
+    const auto ids = graph().vertexIds();
+    std::vector<std::uint32_t> corners;
+    for (std::uint32_t t = first; t < first + 3; ++t) {
+        for (int k = 0; k < 3; ++k)
+            corners.push_back(ids[tris[3 * t + k]]);
+        EXPECT_EQ(graph().triangleFaces()[t], f);
+    }
+    EXPECT_EQ(corners, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4}));
+    EXPECT_EQ(cycleIds(7), (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(graph().edgeCount(), 5u);
+}
+
+TEST_F(MeshGraphTest, ExplicitEdgesAreNotDuplicatedByFaces) {
+    DiffBuilder d;
+    d.vertex(0, 0, 0, 0);
+    d.vertex(1, 1, 0, 0);
+    d.vertex(2, 0, 1, 0);
+    d.edge(50, 0, 1);
+    d.face(0, {0, 1, 2});
+    d.firstImplicitEdgeId = 60;
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().edgeCount(), 3u);
+    EXPECT_NE(graph().edgeSlot(EdgeId{50}), kNoSlot);
+    EXPECT_NE(graph().edgeSlot(EdgeId{60}), kNoSlot);  // {1,2}
+    EXPECT_NE(graph().edgeSlot(EdgeId{61}), kNoSlot);  // {2,0}
+    EXPECT_EQ(graph().edgeSlot(EdgeId{62}), kNoSlot);
+}
+
+TEST_F(MeshGraphTest, RemovingAnEdgeRemovesItsFaces) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d;
+    d.removedEdges = {100};  // {0,2}: used by faces 0 and 2
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().edgeCount(), 5u);
+    EXPECT_EQ(graph().faceCount(), 2u);
+    EXPECT_EQ(graph().faceSlot(FaceId{0}), kNoSlot);
+    EXPECT_EQ(graph().faceSlot(FaceId{2}), kNoSlot);
+    EXPECT_NE(graph().faceSlot(FaceId{1}), kNoSlot);
+    EXPECT_EQ(graph().liveTriangleCount(), 2u);
+}
+
+TEST_F(MeshGraphTest, RemovingAVertexRemovesIncidentEdgesAndFaces) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d;
+    d.removedVertices = {3};
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().vertexCount(), 3u);
+    EXPECT_EQ(graph().edgeCount(), 3u);
+    EXPECT_EQ(graph().faceCount(), 1u);
+    EXPECT_NE(graph().faceSlot(FaceId{0}), kNoSlot);
+}
+
+TEST_F(MeshGraphTest, RemovedIdsCanBeReusedInTheSameDiff) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d;
+    d.removedVertices = {3};
+    d.vertex(3, 5, 5, 5);
+    d.face(1, {0, 1, 3});
+    d.firstImplicitEdgeId = 103;  // ids of the edges removed with vertex 3 are free again
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().vertexCount(), 4u);
+    EXPECT_EQ(graph().faceCount(), 2u);
+    EXPECT_EQ(graph().edgeCount(), 5u);
+    const Slot s = graph().vertexSlot(VertexId{3});
+    EXPECT_EQ(graph().positions()[3 * s], 5.0);
+}
+
+TEST_F(MeshGraphTest, RemovingAFaceKeepsItsEdges) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d;
+    d.removedFaces = {3};
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().faceCount(), 3u);
+    EXPECT_EQ(graph().edgeCount(), 6u);
+    // A new triangle reuses the dead triangle.
+    const std::uint32_t triangles = graph().triangleCount();
+    DiffBuilder again;
+    again.face(9, {1, 2, 3});
+    ASSERT_FALSE(apply(again));
+    EXPECT_EQ(graph().triangleCount(), triangles);
+}
+
+TEST_F(MeshGraphTest, ResetClearsTheGraphFirst) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d = tetrahedronDiff();
+    d.reset = true;
+    ASSERT_FALSE(apply(d));  // the same ids again: valid because the old graph is gone
+    EXPECT_EQ(graph().vertexCount(), 4u);
+    EXPECT_EQ(graph().edgeCount(), 6u);
+}
+
+TEST_F(MeshGraphTest, MovesAndExactText) {
+    DiffBuilder d;
+    d.vertex(0, 0.5, 0, 0);
+    d.exact = {"1/2", "0", "-7/3"};
+    ASSERT_FALSE(apply(d));
+    const Slot s = graph().vertexSlot(VertexId{0});
+    EXPECT_EQ(graph().exact(s), "1/2\n0\n-7/3");
+    DiffBuilder m;
+    m.move(0, 1, 2, 3);
+    m.moveExact = {"1", "2", "3"};
+    ASSERT_FALSE(apply(m));
+    EXPECT_EQ(graph().exact(s), "1\n2\n3");
+    EXPECT_EQ(graph().positions()[3 * s + 2], 3.0);
+    DiffBuilder inexact;
+    inexact.move(0, 4, 4, 4);
+    ASSERT_FALSE(apply(inexact));
+    EXPECT_EQ(graph().exact(s), "");  // a double-only move invalidates the exact text
+}
+
+TEST_F(MeshGraphTest, Attributes) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    DiffBuilder d;
+    d.colors.push_back({ElementKind::Vertex, {1}, {0xFF0000FFu}});
+    d.colors.push_back({ElementKind::Face, {2}, {0x00FF00FFu}});
+    d.sizeAttrs.push_back({ElementKind::Edge, {101}, {3.5f}});
+    d.flags.push_back({ElementKind::Vertex, ElementFlag::Visible, {}, {2}});
+    d.flags.push_back({ElementKind::Edge, ElementFlag::Masked, {103}, {}});
+    d.labels.push_back({ElementKind::Vertex, {0, 3}, {"origin", "apex"}});
+    ASSERT_FALSE(apply(d));
+    const MeshGraph& g = graph();
+    const Slot v1 = g.vertexSlot(VertexId{1});
+    EXPECT_TRUE(g.vertexStates()[v1] & kStateOwnColor);
+    EXPECT_EQ(g.vertexColors()[v1], 0xFF0000FFu);
+    EXPECT_FALSE(g.vertexStates()[g.vertexSlot(VertexId{0})] & kStateOwnColor);
+    EXPECT_EQ(g.faceColors()[g.faceSlot(FaceId{2})], 0x00FF00FFu);
+    EXPECT_EQ(g.edgeSizes()[g.edgeSlot(EdgeId{101})], 3.5f);
+    EXPECT_FALSE(g.vertexStates()[g.vertexSlot(VertexId{2})] & kStateVisible);
+    EXPECT_TRUE(g.edgeStates()[g.edgeSlot(EdgeId{103})] & kStateMasked);
+    EXPECT_EQ(g.label(ElementKind::Vertex, g.vertexSlot(VertexId{3})), "apex");
+    DiffBuilder clear;
+    clear.labels.push_back({ElementKind::Vertex, {3}, {""}});
+    ASSERT_FALSE(apply(clear));
+    EXPECT_EQ(g.label(ElementKind::Vertex, g.vertexSlot(VertexId{3})), "");
+}
+
+// --- Validation: every failure names its field and leaves the world unchanged --------------
+
+struct BadDiffCase {
+    const char* name;
+    void (*make)(DiffBuilder&);
+    ErrorCode code;
+    const char* field;
+};
+
+const BadDiffCase kBadDiffs[] = {
+    {"unknown face vertex",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.vertex(11, 1, 0, 0);
+         d.face(20, {10, 11, 12});
+     },
+     ErrorCode::UnknownId, "added_faces.vertex_ids[2]"},
+    {"unknown vertex deep in a block",
+     [](DiffBuilder& d) {
+         d.face(20, {0, 1, 2});
+         d.face(21, {0, 2, 99});
+     },
+     ErrorCode::UnknownId, "added_faces.vertex_ids[5]"},
+    {"nan position", [](DiffBuilder& d) { d.vertex(10, 0, std::nan(""), 0); }, ErrorCode::NotFinite,
+     "added_vertices.positions[1]"},
+    {"infinite move", [](DiffBuilder& d) { d.move(1, 0, 0, HUGE_VAL); }, ErrorCode::NotFinite,
+     "moved_vertices.positions[5]"},
+    {"positions not triples",
+     [](DiffBuilder& d) {
+         d.positions = {1, 2, 3, 4};
+     },
+     ErrorCode::CountMismatch, "added_vertices.positions"},
+    {"ids count",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.vertexIds.push_back(11);
+     },
+     ErrorCode::CountMismatch, "added_vertices.ids"},
+    {"sizes exceed payload",
+     [](DiffBuilder& d) {
+         d.sizes = {3, 3};
+         d.faceVertices = {0, 1, 2};
+     },
+     ErrorCode::CountMismatch, "added_faces.sizes"},
+    {"face too small",
+     [](DiffBuilder& d) {
+         d.face(20, {0, 1});
+     },
+     ErrorCode::OutOfRange, "added_faces.sizes[0]"},
+    {"consecutive repeat",
+     [](DiffBuilder& d) {
+         d.face(20, {0, 1, 1});
+     },
+     ErrorCode::OutOfRange, "added_faces.vertex_ids[2]"},
+    {"wrap-around repeat",
+     [](DiffBuilder& d) {
+         d.face(20, {0, 1, 2, 0});
+     },
+     ErrorCode::OutOfRange, "added_faces.vertex_ids[0]"},
+    {"duplicate vertex", [](DiffBuilder& d) { d.vertex(3, 0, 0, 0); }, ErrorCode::DuplicateId,
+     "added_vertices.ids[0]"},
+    {"vertex added twice",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.vertex(10, 1, 0, 0);
+     },
+     ErrorCode::DuplicateId, "added_vertices.ids[1]"},
+    {"duplicate face",
+     [](DiffBuilder& d) {
+         d.face(2, {1, 3, 2});
+     },
+     ErrorCode::DuplicateId, "added_faces.ids[0]"},
+    {"duplicate edge id",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.edge(100, 0, 10);
+     },
+     ErrorCode::DuplicateId, "added_edges.ids[0]"},
+    {"parallel edge", [](DiffBuilder& d) { d.edge(200, 2, 0); }, ErrorCode::DuplicateId,
+     "added_edges.endpoints[0]"},
+    {"self loop", [](DiffBuilder& d) { d.edge(200, 1, 1); }, ErrorCode::OutOfRange,
+     "added_edges.endpoints[1]"},
+    {"implicit id collides",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.face(20, {0, 1, 10});
+         d.firstImplicitEdgeId = 104;  // {1,10} would get 104, which exists
+     },
+     ErrorCode::DuplicateId, "added_faces.first_implicit_edge_id"},
+    {"remove unknown", [](DiffBuilder& d) { d.removedVertices = {77}; }, ErrorCode::UnknownId,
+     "removed_vertices[0]"},
+    {"remove twice",
+     [](DiffBuilder& d) {
+         d.removedFaces = {1, 1};
+     },
+     ErrorCode::DuplicateId, "removed_faces[1]"},
+    {"face uses removed vertex",
+     [](DiffBuilder& d) {
+         d.removedVertices = {3};
+         d.face(20, {0, 1, 3});
+     },
+     ErrorCode::UnknownId, "added_faces.vertex_ids[2]"},
+    {"colour of removed face",
+     [](DiffBuilder& d) {
+         d.removedEdges = {100};
+         d.colors.push_back({ElementKind::Face, {1, 2}, {1, 2}});
+     },
+     ErrorCode::UnknownId, "colors[1].ids[1]"},
+    {"colour count",
+     [](DiffBuilder& d) {
+         d.colors.push_back({ElementKind::Vertex, {0, 1}, {1}});
+     },
+     ErrorCode::CountMismatch, "colors[1].rgba"},
+    {"negative size",
+     [](DiffBuilder& d) {
+         d.sizeAttrs.push_back({ElementKind::Vertex, {0}, {-1}});
+     },
+     ErrorCode::OutOfRange, "sizes[0].values[0]"},
+    {"face size",
+     [](DiffBuilder& d) {
+         d.sizeAttrs.push_back({ElementKind::Face, {0}, {1}});
+     },
+     ErrorCode::OutOfRange, "sizes[0].kind"},
+    {"flag unknown id",
+     [](DiffBuilder& d) {
+         d.flags.push_back({ElementKind::Edge, ElementFlag::Masked, {}, {999}});
+     },
+     ErrorCode::UnknownId, "flags[0].cleared_ids[0]"},
+    {"label count",
+     [](DiffBuilder& d) {
+         d.labels.push_back({ElementKind::Vertex, {0}, {}});
+     },
+     ErrorCode::CountMismatch, "labels[0].labels"},
+    {"bad rational",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.exact = {"1", "2/0", "3"};
+     },
+     ErrorCode::Malformed, "added_vertices.exact[1]"},
+    {"exact count",
+     [](DiffBuilder& d) {
+         d.vertex(10, 0, 0, 0);
+         d.exact = {"1"};
+     },
+     ErrorCode::CountMismatch, "added_vertices.exact"},
+    {"moved twice",
+     [](DiffBuilder& d) {
+         d.move(0, 1, 1, 1);
+         d.move(0, 2, 2, 2);
+     },
+     ErrorCode::DuplicateId, "moved_vertices.ids[1]"},
+    {"move unknown", [](DiffBuilder& d) { d.move(12345, 1, 1, 1); }, ErrorCode::UnknownId,
+     "moved_vertices.ids[1]"},
+};
+
+class BadDiffTest : public MeshGraphTest, public ::testing::WithParamInterface<BadDiffCase> {};
+
+TEST_P(BadDiffTest, IsRejectedWithItsFieldAndChangesNothing) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    const std::uint64_t hash = world.hash();
+    const std::uint64_t revision = world.mesh(kMesh)->revision();
+    DiffBuilder d;
+    // Valid changes first, so a partial application would show.
+    d.move(0, 9, 9, 9);
+    d.colors.push_back({ElementKind::Vertex, {1}, {0x12345678u}});
+    GetParam().make(d);
+    const CommandResult result = apply(d);
+    ASSERT_TRUE(result) << GetParam().name;
+    EXPECT_EQ(result->code, GetParam().code) << result->message;
+    EXPECT_EQ(result->field, GetParam().field) << result->message;
+    EXPECT_FALSE(result->message.empty());
+    EXPECT_EQ(world.hash(), hash);
+    EXPECT_EQ(world.mesh(kMesh)->revision(), revision);
+    EXPECT_EQ(graph().vertexCount(), 4u);
+    EXPECT_EQ(graph().faceCount(), 4u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadDiffTest, ::testing::ValuesIn(kBadDiffs),
+                         [](const auto& testInfo) {
+                             std::string name = testInfo.param.name;
+                             std::replace_if(
+                                 name.begin(), name.end(), [](char c) { return !std::isalnum(c); },
+                                 '_');
+                             return name;
+                         });
+
+// --- Change tracking -----------------------------------------------------------------------
+
+TEST_F(MeshGraphTest, ChangesSinceReportOnlyTheMovedVertex) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    const Mesh& mesh = *world.mesh(kMesh);
+    const std::uint64_t seen = mesh.revision();
+    EXPECT_TRUE(mesh.changesSince(0).full);
+    DiffBuilder m;
+    m.move(2, 0, 2, 0);
+    ASSERT_FALSE(apply(m));
+    const MeshChanges changes = mesh.changesSince(seen);
+    EXPECT_FALSE(changes.full);
+    EXPECT_FALSE(changes.topology);
+    EXPECT_FALSE(changes.properties);
+    const Slot s = mesh.graph().vertexSlot(VertexId{2});
+    ASSERT_EQ(changes.vertices.size(), 1u);
+    EXPECT_EQ(changes.vertices[0], (SlotRange{s, s + 1}));
+    EXPECT_EQ(changes.vertexBits, kChangedPosition);
+    EXPECT_TRUE(changes.edges.empty());
+    EXPECT_TRUE(changes.triangles.empty());
+    EXPECT_GT(changes.revision, seen);
+    EXPECT_FALSE(mesh.changesSince(changes.revision).any());
+}
+
+TEST_F(MeshGraphTest, ChangesSinceReportTopologyAndTriangles) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    const Mesh& mesh = *world.mesh(kMesh);
+    const std::uint64_t seen = mesh.revision();
+    DiffBuilder d;
+    d.removedFaces = {3};
+    ASSERT_FALSE(apply(d));
+    MeshChanges changes = mesh.changesSince(seen);
+    EXPECT_TRUE(changes.topology);
+    EXPECT_FALSE(changes.full);
+    ASSERT_EQ(changes.triangles.size(), 1u);
+    EXPECT_EQ(changes.triangles[0].end - changes.triangles[0].begin, 1u);
+    MeshPropertiesUpdate props;
+    props.name = "renamed";
+    ASSERT_FALSE(world.setMeshProperties(kMesh, props));
+    changes = mesh.changesSince(changes.revision);
+    EXPECT_TRUE(changes.properties);
+    EXPECT_FALSE(changes.topology);
+}
+
+TEST_F(MeshGraphTest, JournalOverflowCollapsesToFull) {
+    DiffBuilder d;
+    for (std::uint32_t i = 0; i < 3 * ChangeJournal::kMaxEntries; ++i)
+        d.vertex(i, i, 0, 0);
+    ASSERT_FALSE(apply(d));
+    const std::uint64_t seen = world.mesh(kMesh)->revision();
+    // Moving every other vertex, one diff each, cannot coalesce into ranges.
+    for (std::uint32_t i = 0; i < 2 * ChangeJournal::kMaxEntries; i += 2) {
+        DiffBuilder m;
+        m.move(i, 1, 1, 1);
+        ASSERT_FALSE(apply(m));
+    }
+    EXPECT_TRUE(world.mesh(kMesh)->changesSince(seen).full);
+}
+
+}  // namespace
+}  // namespace nb::viewer
