@@ -100,6 +100,37 @@ CommandResult PanelModel::update(const WidgetUpdate& u) {
     if (!u.items.empty() && !std::holds_alternative<ComboBoxSpec>(w->kind)) {
         return CommandError{ErrorCode::OutOfRange, "items", "only combo boxes have items"};
     }
+    if (ranged) {
+        // The range after the update must hold the value after the update.
+        double value = 0, minimum = 0, maximum = 0;
+        std::visit(
+            [&](const auto& kind) {
+                using T = std::decay_t<decltype(kind)>;
+                if constexpr (std::is_same_v<T, SpinBoxSpec> || std::is_same_v<T, SliderSpec>) {
+                    value = kind.value;
+                    minimum = kind.minimum;
+                    maximum = kind.maximum;
+                }
+            },
+            w->kind);
+        if (const double* v = std::get_if<double>(&u.value))
+            value = *v;
+        if (u.minimum)
+            minimum = *u.minimum;
+        if (u.maximum)
+            maximum = *u.maximum;
+        if (minimum > maximum) {
+            return CommandError{ErrorCode::OutOfRange, u.minimum ? "minimum" : "maximum",
+                                "minimum is above maximum"};
+        }
+        if (value < minimum || value > maximum) {
+            return CommandError{
+                ErrorCode::OutOfRange,
+                std::holds_alternative<double>(u.value) ? "value.number" : "minimum",
+                "value " + std::to_string(value) + " is outside [" + std::to_string(minimum) +
+                    ", " + std::to_string(maximum) + "]"};
+        }
+    }
 
     if (u.disabled) {
         w->disabled = *u.disabled;
