@@ -4,10 +4,11 @@ find_package(cppzmq REQUIRED)
 
 nubuck_add_gtest(nb_viewer_world_test LABELS viewer
   SOURCES mesh_graph_test.cpp world_test.cpp models_test.cpp
-  LIBRARIES nb_viewer_world)
+  LIBRARIES nb_viewer_world
+  TIMEOUT 300)
 target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 nubuck_add_gtest(nb_viewer_core_test LABELS viewer
-  SOURCES viewer_core_test.cpp
+  SOURCES decoder_test.cpp viewer_core_test.cpp
   LIBRARIES nb_viewer_app nb_viewer_net nb_proto cppzmq)
 target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -360,6 +360,10 @@ const BadDiffCase kBadDiffs[] = {
      "moved_vertices.ids[1]"},
 };
 
+void PrintTo(const BadDiffCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
 class BadDiffTest : public MeshGraphTest, public ::testing::WithParamInterface<BadDiffCase> {};
 
 TEST_P(BadDiffTest, IsRejectedWithItsFieldAndChangesNothing) {

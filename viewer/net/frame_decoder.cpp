@@ -1,8 +1,10 @@
 #include "viewer/net/frame_decoder.h"
 
 #include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/stubs/logging.h>
 
 #include <limits>
+#include <mutex>
 
 #include "nubuck/v1/envelope.pb.h"
 #include "viewer/net/decode_support.h"
@@ -207,7 +209,12 @@ public:
     GraphDiffView diff;  // reused: its vectors keep their capacity
 };
 
-FrameDecoder::FrameDecoder() : _impl(std::make_unique<Impl>()) {}
+FrameDecoder::FrameDecoder() : _impl(std::make_unique<Impl>()) {
+    // Protobuf logs every string that is not UTF-8 to stderr; a hostile client could flood
+    // it. The frame is rejected with an Error (and logged by the core) instead.
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { google::protobuf::SetLogHandler(nullptr); });
+}
 FrameDecoder::~FrameDecoder() = default;
 
 CommandResult FrameDecoder::parse(std::span<const std::uint8_t> frame, FrameHeader* header) {
@@ -225,7 +232,8 @@ CommandResult FrameDecoder::parse(std::span<const std::uint8_t> frame, FrameHead
     google::protobuf::io::CodedInputStream input(frame.data(), int(frame.size()));
     if (!env.MergeFromCodedStream(&input) || !input.ConsumedEntireMessage()) {
         env.Clear();
-        return fail(ErrorCode::Malformed, "", "the frame is not a nubuck.v1.Envelope");
+        return fail(ErrorCode::Malformed, "",
+                    "the frame is not a nubuck.v1.Envelope (or a string in it is not UTF-8)");
     }
     header->session = env.session();
     header->seq = env.seq();
