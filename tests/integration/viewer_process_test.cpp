@@ -1,0 +1,195 @@
+// The real nubuck process: command line, serving meshes and diffs, the world hash it
+// reports against a local world fed the same frames, peers killed with SIGKILL, clean
+// shutdown on SIGTERM.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+
+#include "test_peer.h"
+#include "viewer/net/fuzz_entry.h"
+#include "viewer_process.h"
+
+namespace nb::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+class ViewerProcessTest : public ::testing::Test {
+protected:
+    std::unique_ptr<ViewerProcess> startViewer(std::vector<std::string> extra = {}) {
+        std::vector<std::string> args{"--listen", dir.endpoint(), "--no-operators"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto viewer = std::make_unique<ViewerProcess>(args, dir.path() / "viewer.log");
+        EXPECT_TRUE(waitForFile(dir.path() / "v", 15s)) << viewer->log();
+        return viewer;
+    }
+    TempDir dir;
+    zmq::context_t context;
+};
+
+TEST_F(ViewerProcessTest, CommandLine) {
+    ViewerProcess help({"--help"}, dir.path() / "help.log");
+    EXPECT_EQ(help.waitExit(10s), 0);
+    EXPECT_NE(help.log().find("--listen"), std::string::npos);
+    EXPECT_NE(help.log().find("Exit status"), std::string::npos);
+    ViewerProcess version({"--version"}, dir.path() / "version.log");
+    EXPECT_EQ(version.waitExit(10s), 0);
+    EXPECT_NE(version.log().find("nubuck.v1"), std::string::npos);
+    ViewerProcess bad({"--frobnicate"}, dir.path() / "bad.log");
+    EXPECT_EQ(bad.waitExit(10s), 2);
+    ViewerProcess badSize({"--size", "12"}, dir.path() / "size.log");
+    EXPECT_EQ(badSize.waitExit(10s), 2);
+}
+
+TEST_F(ViewerProcessTest, EndpointInUseExitsWithFailure) {
+    zmq::socket_t holder(context, zmq::socket_type::router);
+    holder.set(zmq::sockopt::linger, 0);
+    holder.bind("tcp://127.0.0.1:*");
+    const std::string endpoint = holder.get(zmq::sockopt::last_endpoint);
+    ViewerProcess viewer({"--listen", endpoint, "--no-operators"}, dir.path() / "busy.log");
+    EXPECT_EQ(viewer.waitExit(15s), 1);
+    EXPECT_NE(viewer.log().find("cannot listen"), std::string::npos) << viewer.log();
+}
+
+TEST_F(ViewerProcessTest, ServesMeshesAndReportsTheCanonicalHash) {
+    auto viewer = startViewer();
+    TestPeer peer(context, dir.endpoint());
+    ASSERT_TRUE(peer.hello("integration", 0xABCDEF)) << viewer->log();
+
+    // The same frames go to a local world, which must reach the same hash.
+    viewer::World local;
+    local.clientConnected(viewer::ClientInstance{0xABCDEF}, "integration");
+    std::vector<pb::Envelope> frames;
+    frames.push_back(createMesh(1, "tetrahedron"));
+    frames.push_back(tetrahedron(1));
+    frames.push_back(createMesh(2, "second"));
+    frames.push_back(tetrahedron(2, 10, 20, 30));
+    for (std::uint32_t i = 0; i < 50; ++i)
+        frames.push_back(moveVertex(1, i % 4, i, 0.5 * i, -1.0 * i));
+    pb::Envelope colors;
+    colors.mutable_graph_diff()->set_mesh(2);
+    pb::ColorAttribute* c = colors.mutable_graph_diff()->add_colors();
+    c->set_kind(pb::ELEMENT_KIND_FACE);
+    c->add_ids(21);
+    c->add_rgba(0xFF0000FF);
+    frames.push_back(colors);
+    pb::Envelope text;
+    text.mutable_create_text()->set_text(1);
+    text.mutable_create_text()->mutable_properties()->set_text("Step 1: hull");
+    frames.push_back(text);
+    for (const pb::Envelope& frame : frames) {
+        peer.send(frame);
+        const std::string bytes = frame.SerializeAsString();
+        ASSERT_FALSE(viewer::net::processFrame(
+            std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), local,
+            viewer::ClientInstance{0xABCDEF}));
+    }
+    ASSERT_TRUE(peer.sync());
+    const auto hash = peer.worldHash();
+    ASSERT_TRUE(hash);
+    EXPECT_EQ(*hash, local.hash());
+    EXPECT_TRUE(peer.skipped().empty())
+        << "unexpected frame, e.g. an Error: "
+        << (peer.skipped().empty() ? "" : peer.skipped()[0].DebugString());
+
+    // A bad diff is answered with an Error and leaves the hash alone.
+    pb::Envelope bad = moveVertex(1, 99, 0, 0, 0);
+    auto error = peer.expectError(bad);
+    ASSERT_TRUE(error);
+    EXPECT_EQ(error->field(), "graph_diff.moved_vertices.ids[0]");
+    EXPECT_EQ(peer.worldHash(), hash);
+    EXPECT_NE(viewer->log().find("moved_vertices.ids[0]"), std::string::npos);
+}
+
+TEST_F(ViewerProcessTest, KilledPeerLeavesEntitiesMarkedDisconnected) {
+    auto viewer = startViewer();
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+        // A separate process with its own context, killed without a Goodbye.
+        zmq::context_t own;
+        TestPeer peer(own, dir.endpoint());
+        bool ok = peer.hello("doomed", 777).has_value();
+        peer.send(createMesh(5, "left behind"));
+        peer.send(tetrahedron(5));
+        ok = ok && peer.sync();
+        const char byte = ok ? 1 : 0;
+        [[maybe_unused]] auto n = ::write(ready[1], &byte, 1);
+        for (;;)
+            ::pause();
+    }
+    char byte = 0;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ASSERT_EQ(byte, 1);
+    ::kill(child, SIGKILL);
+    int status;
+    ::waitpid(child, &status, 0);
+
+    TestPeer watcher(context, dir.endpoint());
+    ASSERT_TRUE(watcher.hello("watcher", 778));
+    // The viewer notices after the heartbeat timeout (3 s) or the socket disconnect.
+    bool disconnected = false;
+    std::optional<pb::Snapshot> snapshot;
+    const auto deadline = std::chrono::steady_clock::now() + 15s;
+    while (!disconnected && std::chrono::steady_clock::now() < deadline) {
+        snapshot = watcher.snapshot();
+        ASSERT_TRUE(snapshot);
+        ASSERT_EQ(snapshot->meshes_size(), 1);
+        disconnected = !snapshot->meshes(0).owner_connected();
+        if (!disconnected)
+            std::this_thread::sleep_for(200ms);
+    }
+    ASSERT_TRUE(disconnected) << viewer->log();
+    EXPECT_EQ(snapshot->meshes(0).mesh(), 5u);
+    EXPECT_EQ(snapshot->meshes(0).owner(), 777u);
+    EXPECT_EQ(snapshot->meshes(0).properties().name(), "left behind");
+    EXPECT_EQ(snapshot->meshes(0).graph().added_faces().ids_size(), 4);
+
+    // The client comes back with resync: its entities are replaced, not duplicated.
+    TestPeer back(context, dir.endpoint());
+    ASSERT_TRUE(back.hello("doomed", 777, true));
+    back.send(createMesh(5, "left behind"));
+    back.send(tetrahedron(5));
+    ASSERT_TRUE(back.sync());
+    snapshot = watcher.snapshot();
+    ASSERT_TRUE(snapshot);
+    ASSERT_EQ(snapshot->meshes_size(), 1);
+    EXPECT_TRUE(snapshot->meshes(0).owner_connected());
+}
+
+TEST_F(ViewerProcessTest, SigtermAndSigintEndCleanly) {
+    for (int sig : {SIGTERM, SIGINT}) {
+        auto viewer = startViewer();
+        TestPeer peer(context, dir.endpoint());
+        ASSERT_TRUE(peer.hello("c", 1));
+        peer.send(createMesh(1));
+        ASSERT_TRUE(peer.sync());
+        viewer->signal(sig);
+        EXPECT_EQ(viewer->waitExit(10s), 0) << viewer->log();
+        std::filesystem::remove(dir.path() / "v");
+    }
+}
+
+TEST_F(ViewerProcessTest, ScreenshotOptionAfterSync) {
+    const auto png = dir.path() / "shot.png";
+    auto viewer = startViewer({"--headless", "--screenshot", png.string(), "--size", "64x48"});
+    TestPeer peer(context, dir.endpoint());
+    ASSERT_TRUE(peer.hello("c", 1));
+    peer.send(createMesh(1));
+    peer.send(tetrahedron(1));
+    ASSERT_TRUE(peer.sync());
+    const auto code = viewer->waitExit(60s);
+    ASSERT_TRUE(code) << viewer->log();
+    if (*code == 0) {
+        EXPECT_TRUE(std::filesystem::exists(png)) << viewer->log();
+    } else {
+        // A viewer built without a renderer says so and fails.
+        EXPECT_EQ(*code, 1);
+        EXPECT_NE(viewer->log().find("screenshot failed"), std::string::npos) << viewer->log();
+        EXPECT_NE(viewer->log().find("renderer"), std::string::npos) << viewer->log();
+    }
+}
+
+}  // namespace
+}  // namespace nb::test
