@@ -6,8 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,9 +20,15 @@
 
 namespace nb::test {
 
+// NUBUCK_VIEWER_BINARY, or else bin/nubuck next to this test executable (every
+// executable of the build lands in one folder).
 inline std::string viewerBinary() {
-    const char* path = std::getenv("NUBUCK_VIEWER_BINARY");
-    return path ? path : "nubuck";
+    if (const char* path = std::getenv("NUBUCK_VIEWER_BINARY"); path && *path) {
+        return path;
+    }
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("nubuck") : (self.parent_path() / "nubuck").string();
 }
 
 class ViewerProcess {
@@ -42,6 +50,8 @@ public:
                 argv.push_back(const_cast<char*>(a.c_str()));
             argv.push_back(nullptr);
             ::execv(binary.c_str(), argv.data());
+            const std::string why = "cannot run " + binary + ": " + std::strerror(errno) + "\n";
+            [[maybe_unused]] auto n = ::write(2, why.data(), why.size());
             ::_exit(127);
         }
     }

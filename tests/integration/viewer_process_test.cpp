@@ -20,7 +20,8 @@ protected:
         std::vector<std::string> args{"--listen", dir.endpoint(), "--no-operators"};
         args.insert(args.end(), extra.begin(), extra.end());
         auto viewer = std::make_unique<ViewerProcess>(args, dir.path() / "viewer.log");
-        EXPECT_TRUE(waitForFile(dir.path() / "v", 15s)) << viewer->log();
+        EXPECT_TRUE(waitForFile(dir.path() / "v", 15s))
+            << "exit: " << viewer->waitExit(0ms).value_or(-1) << " log: " << viewer->log();
         return viewer;
     }
     TempDir dir;
@@ -119,12 +120,20 @@ TEST_F(ViewerProcessTest, KilledPeerLeavesEntitiesMarkedDisconnected) {
         for (;;)
             ::pause();
     }
+    // Whatever happens below, the child does not outlive the test.
+    struct ChildGuard {
+        pid_t pid;
+        ~ChildGuard() {
+            if (pid > 0 && ::kill(pid, SIGKILL) == 0)
+                ::waitpid(pid, nullptr, 0);
+        }
+    } guard{child};
     char byte = 0;
     ASSERT_EQ(::read(ready[0], &byte, 1), 1);
     ASSERT_EQ(byte, 1);
     ::kill(child, SIGKILL);
-    int status;
-    ::waitpid(child, &status, 0);
+    ::waitpid(child, nullptr, 0);
+    guard.pid = -1;
 
     TestPeer watcher(context, dir.endpoint());
     ASSERT_TRUE(watcher.hello("watcher", 778));
