@@ -1,9 +1,10 @@
-#Integration tests : the real `nubuck` process(NUBUCK_VIEWER_BINARY) on real sockets,
-#driven by test peers that send real protobuf frames.
+# Integration tests: the real `nubuck` process (NUBUCK_VIEWER_BINARY) on real sockets,
+# driven by test peers that send real protobuf frames.
 find_package(cppzmq REQUIRED)
 
-    nubuck_add_gtest(nb_integration_viewer_test LABELS integration SOURCES viewer_process_test
-                         .cpp LIBRARIES nb_viewer_net nb_viewer_world nb_proto cppzmq TIMEOUT 180)
-        target_include_directories(nb_integration_viewer_test PRIVATE
-                                   "${PROJECT_SOURCE_DIR}/tests/viewer")
-            add_dependencies(nb_integration_viewer_test nubuck)
+nubuck_add_gtest(nb_integration_viewer_test LABELS integration
+  SOURCES viewer_process_test.cpp
+  LIBRARIES nb_viewer_net nb_viewer_world nb_proto cppzmq
+  TIMEOUT 180)
+target_include_directories(nb_integration_viewer_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer")
+add_dependencies(nb_integration_viewer_test nubuck)
