@@ -439,6 +439,29 @@ TEST_F(MeshGraphTest, ChangesSinceReportTopologyAndTriangles) {
     EXPECT_FALSE(changes.topology);
 }
 
+TEST_F(MeshGraphTest, AddingManyFacesStaysIncremental) {
+    DiffBuilder strip;
+    for (std::uint32_t i = 0; i < 20002; ++i)
+        strip.vertex(i, i / 2, i % 2, 0);
+    ASSERT_FALSE(apply(strip));
+    const std::uint64_t seen = world.mesh(kMesh)->revision();
+    // 20,000 faces, each adding edges and a triangle: the journal coalesces the ranges.
+    DiffBuilder faces;
+    for (std::uint32_t i = 0; i + 2 < 20002; ++i) {
+        faces.faceIds.push_back(i);
+        faces.sizes.push_back(3);
+        faces.faceVertices.insert(faces.faceVertices.end(), {i, i + 1, i + 2});
+    }
+    ASSERT_FALSE(apply(faces));
+    const MeshChanges changes = world.mesh(kMesh)->changesSince(seen);
+    EXPECT_FALSE(changes.full);
+    EXPECT_TRUE(changes.topology);
+    EXPECT_TRUE(changes.vertices.empty());
+    ASSERT_EQ(changes.edges.size(), 1u);
+    ASSERT_EQ(changes.triangles.size(), 1u);
+    EXPECT_EQ(changes.triangles[0].end - changes.triangles[0].begin, 20000u);
+}
+
 TEST_F(MeshGraphTest, JournalOverflowCollapsesToFull) {
     DiffBuilder d;
     for (std::uint32_t i = 0; i < 3 * ChangeJournal::kMaxEntries; ++i)

@@ -9,14 +9,19 @@ void ChangeJournal::record(std::uint64_t revision, Target target, std::uint32_t 
     if (revision <= _fullRevision) {
         return;  // already covered by a full change
     }
-    // Consecutive slots of one change (a block of new vertices, a run of moves) extend the
-    // last entry instead of adding one, so a million added vertices are one entry.
-    if (!_entries.empty()) {
-        Entry& last = _entries.back();
-        if (last.revision == revision && last.target == target && last.bits == bits &&
-            begin <= last.end && end >= last.begin) {
-            last.begin = std::min(last.begin, begin);
-            last.end = std::max(last.end, end);
+    // Consecutive slots of one change (a block of new vertices, a run of moves) extend an
+    // entry instead of adding one, so a million added vertices are one entry. Looking back
+    // a few entries of the same revision catches interleaved targets (faces adding edges
+    // and triangles alternately).
+    const std::size_t lookBack = std::min<std::size_t>(_entries.size(), 4);
+    for (std::size_t k = 1; k <= lookBack; ++k) {
+        Entry& e = _entries[_entries.size() - k];
+        if (e.revision != revision) {
+            break;
+        }
+        if (e.target == target && e.bits == bits && begin <= e.end && end >= e.begin) {
+            e.begin = std::min(e.begin, begin);
+            e.end = std::max(e.end, end);
             return;
         }
     }
