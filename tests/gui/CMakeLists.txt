@@ -16,3 +16,8 @@ endfunction()
 nubuck_add_gui_test(nb_gui_render_view_test
   SOURCES render_view_gui_test.cpp
   LIBRARIES nb_viewer_widgets)
+
+find_package(cppzmq REQUIRED)
+nubuck_add_gui_test(nb_gui_main_window_test
+  SOURCES main_window_gui_test.cpp protocol_peer.h
+  LIBRARIES nb_viewer_ui nb_viewer_app nb_proto cppzmq)

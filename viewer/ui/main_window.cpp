@@ -50,7 +50,6 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     buildMenus();
     resize(1100, 760);
-    _core.setHost(this);
     // Whatever happened before the window existed.
     _log->appendNew(_core.log());
     operatorsChanged();

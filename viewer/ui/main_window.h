@@ -36,8 +36,9 @@ struct MainWindowOptions {
 /// ViewerCore::sendEvent. A View menu holds the camera actions and the screenshot (F12).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
-/// models there. `core` must outlive the window; the window installs itself as the
-/// core's host and removes itself on destruction.
+/// models there. `core` must outlive the window. The owner installs the window as the
+/// core's host (ViewerCore::setHost, directly or behind a forwarding host) and removes
+/// it before destroying the window.
 class MainWindow : public QMainWindow, public ViewerHost {
     Q_OBJECT
 

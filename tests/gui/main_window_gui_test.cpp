@@ -1,0 +1,226 @@
+// The real main window with the real viewer core and a real client over ZeroMQ: menus
+// filled by operator registrations send the invoke event back; the outliner and status
+// bar follow the world; F12 and the protocol take screenshots; numpad and drags move the
+// camera.
+#include "protocol_peer.h"
+
+#include "ui/core_event_pump.h"
+#include "ui/log_widget.h"
+#include "ui/main_window.h"
+#include "ui/outliner.h"
+#include "ui/render_view.h"
+
+#include "viewer/app/viewer_core.h"
+
+#include <QAction>
+#include <QDir>
+#include <QImage>
+#include <QLabel>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <glm/geometric.hpp>
+
+using nb::viewer::OperatorMenu;
+using nb::viewer::ViewerCore;
+using nb::viewer::ViewerCoreOptions;
+using nb::viewer::testing::ProtocolPeer;
+using nb::viewer::ui::CoreEventPump;
+using nb::viewer::ui::MainWindow;
+using nb::viewer::ui::MainWindowOptions;
+
+namespace {
+
+QAction* findAction(QMenu* menu, const QString& text) {
+    for (QAction* action : menu->actions()) {
+        if (action->menu() != nullptr) {
+            if (QAction* inner = findAction(action->menu(), text)) {
+                return inner;
+            }
+        } else if (action->text() == text) {
+            return action;
+        }
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+class MainWindowGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        _dir = std::make_unique<QTemporaryDir>();
+        QVERIFY(_dir->isValid());
+        ViewerCoreOptions options;
+        options.endpoint = "ipc://" + _dir->filePath("viewer.sock").toStdString();
+        _core = std::make_unique<ViewerCore>(options);
+        std::string error;
+        QVERIFY2(_core->start(&error), error.c_str());
+        MainWindowOptions windowOptions;
+        windowOptions.screenshotDir = _dir->path();
+        _window = std::make_unique<MainWindow>(*_core, windowOptions);
+        _core->setHost(_window.get());
+        _pump = std::make_unique<CoreEventPump>(*_core);
+        _window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(_window.get()));
+        _peer = std::make_unique<ProtocolPeer>(options.endpoint);
+        QVERIFY(_peer->handshake("gui-test", 0x5eed));
+    }
+
+    void cleanup() {
+        _peer.reset();
+        _pump.reset();
+        _core->setHost(nullptr);
+        _window.reset();
+        _core->stop();
+        _core.reset();
+        _dir.reset();
+    }
+
+    void statusBarShowsTheClient() {
+        QTRY_VERIFY_WITH_TIMEOUT(_window->connectionsLabel()->text().contains("gui-test"), 10000);
+    }
+
+    void registeredOperatorInvokesItsClient() {
+        nubuck::v1::Envelope registration;
+        auto* op = registration.mutable_register_operator();
+        op->set_op(7);
+        op->set_menu(nubuck::v1::MENU_ALGORITHM);
+        op->set_label("Test Hull");
+        op->set_submenu("Tests/Hulls");
+        op->set_description("a test operator");
+        op->set_kind(nubuck::v1::OPERATOR_KIND_ALGORITHM);
+        _peer->send(registration);
+        QMenu* menu = _window->operatorMenu(OperatorMenu::Algorithm);
+        QVERIFY(menu != nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Test Hull") != nullptr, 10000);
+        QAction* action = findAction(menu, "Test Hull");
+        QCOMPARE(action->statusTip(), QString("a test operator"));
+        // Other menus stay empty of it.
+        QVERIFY(findAction(_window->operatorMenu(OperatorMenu::Scene), "Test Hull") == nullptr);
+
+        action->trigger();
+        const auto invoked = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_operator_invoked();
+        });
+        QVERIFY2(invoked.has_value(), "no Event.operator_invoked arrived");
+        QCOMPARE(invoked->event().operator_invoked().op(), 7u);
+
+        nubuck::v1::Envelope removal;
+        removal.mutable_unregister_operator()->set_op(7);
+        _peer->send(removal);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Test Hull") == nullptr, 10000);
+    }
+
+    void meshAppearsInOutlinerAndView() {
+        sendCube();
+        QTRY_COMPARE_WITH_TIMEOUT(_window->outliner()->rowCount(), 1, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(_window->outliner()->topLevelItem(0)->text(0), QString("cube"),
+                                  10000);
+        QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
+        const QImage frame = _window->renderView()->grabFramebuffer();
+        QVERIFY(frame.pixelColor(frame.width() / 2, frame.height() / 2) != frame.pixelColor(2, 2));
+    }
+
+    void dragOrbitsAndNumpad7GivesTheTopView() {
+        sendCube();
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        QTRY_VERIFY_WITH_TIMEOUT(view->frameCount() > 0, 10000);
+        const glm::vec3 eye = view->camera().eye();
+        QTest::mousePress(view, Qt::LeftButton, {}, QPoint(100, 100));
+        for (int x = 110; x <= 200; x += 10) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(x, 100), view->mapToGlobal(QPointF(x, 100)),
+                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+        }
+        QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(200, 100));
+        QVERIFY(glm::length(view->camera().eye() - eye) > 0.1f);
+
+        view->setFocus();
+        QTest::keyClick(view, Qt::Key_7, Qt::KeypadModifier);
+        QVERIFY(glm::length(view->camera().forward() - glm::vec3(0, 0, -1)) < 1e-4f);
+        // The camera the protocol reports is the one on screen.
+        const auto camera = _window->camera();
+        QVERIFY(camera.has_value());
+        QVERIFY(camera->target.z < camera->eye.z);
+    }
+
+    void f12WritesAPngAndLogsIt() {
+        sendCube();
+        QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
+        _window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(_window.get()));
+        QTest::keyClick(_window->renderView(), Qt::Key_F12);
+        const QStringList pngs = QDir(_dir->path()).entryList({"nubuck-*.png"}, QDir::Files);
+        QCOMPARE(pngs.size(), 1);
+        const QImage image(QDir(_dir->path()).filePath(pngs.front()));
+        QVERIFY(!image.isNull());
+        const qreal ratio = _window->renderView()->devicePixelRatioF();
+        QCOMPARE(image.width(), int(_window->renderView()->width() * ratio));
+        QVERIFY(_window->logWidget()->toPlainText().contains("screenshot saved to"));
+    }
+
+    void screenshotQueryOverTheProtocol() {
+        sendCube();
+        nubuck::v1::Envelope query;
+        query.mutable_query()->set_query(5);
+        auto* shot = query.mutable_query()->mutable_screenshot();
+        shot->set_width(1600);  // larger than the window
+        shot->set_height(1200);
+        shot->set_return_png(true);
+        _peer->send(query);
+        const auto reply = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_query_reply() && e.query_reply().query() == 5;
+        });
+        QVERIFY(reply.has_value());
+        QVERIFY2(reply->query_reply().error().empty(), reply->query_reply().error().c_str());
+        const std::string& png = reply->query_reply().screenshot().png();
+        QImage image;
+        QVERIFY(
+            image.loadFromData(reinterpret_cast<const uchar*>(png.data()), int(png.size()), "PNG"));
+        QCOMPARE(image.width(), 1600);
+        QCOMPARE(image.height(), 1200);
+    }
+
+private:
+    void sendCube() {
+        nubuck::v1::Envelope create;
+        create.mutable_create_mesh()->set_mesh(1);
+        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
+        _peer->send(create);
+        nubuck::v1::Envelope diff;
+        auto* graph = diff.mutable_graph_diff();
+        graph->set_mesh(1);
+        graph->set_reset(true);
+        const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
+                                    -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
+                                    -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
+        for (double p : positions) {
+            graph->mutable_added_vertices()->add_positions(p);
+        }
+        const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                        2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
+        graph->mutable_added_faces()->set_uniform_size(4);
+        for (std::uint32_t v : cycles) {
+            graph->mutable_added_faces()->add_vertex_ids(v);
+        }
+        _peer->send(diff);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            !_core->world().meshes().empty() &&
+                _core->world().meshes().begin()->second->graph().faceCount() == 6,
+            10000);
+    }
+
+    std::unique_ptr<QTemporaryDir> _dir;
+    std::unique_ptr<ViewerCore> _core;
+    std::unique_ptr<MainWindow> _window;
+    std::unique_ptr<CoreEventPump> _pump;
+    std::unique_ptr<ProtocolPeer> _peer;
+};
+
+QTEST_MAIN(MainWindowGuiTest)
+#include "main_window_gui_test.moc"
