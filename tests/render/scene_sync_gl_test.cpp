@@ -175,5 +175,35 @@ TEST_F(SceneSyncGlTest, DestroyAndRecreateUnderTheSameKey) {
     EXPECT_GT(differing(empty, draw()), 200);
 }
 
+TEST_F(SceneSyncGlTest, HiddenEdgesAndVerticesLeaveTheGpu) {
+    MeshPropertiesUpdate facesOnly;
+    facesOnly.renderMode = kRenderFaces;
+    addCube(_world, kCube);
+    ASSERT_FALSE(_world.setMeshProperties(kCube, facesOnly).has_value());
+    _sync.update(_world);
+    const render::RgbaImage faces = draw();
+    const render::RenderMesh* mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+    // Positions 8 x 12, triangles 12 x (12 + 4); no edges, no vertex colors or sizes.
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 12u + 12u * 16u);
+    EXPECT_EQ(mesh->edgeCount(), 0u);
+    EXPECT_FALSE(mesh->hasVertexAttributes());
+
+    MeshPropertiesUpdate all;
+    all.renderMode = kRenderAll;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, all).has_value());
+    _sync.update(_world);
+    const render::RgbaImage everything = draw();
+    EXPECT_EQ(mesh->edgeCount(), 12u);
+    EXPECT_TRUE(mesh->hasVertexAttributes());
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 20u + 12u * 16u + 12u * 12u);
+    EXPECT_GT(differing(faces, everything), 50);  // edges and vertex discs appeared
+
+    ASSERT_FALSE(_world.setMeshProperties(kCube, facesOnly).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(differing(faces, draw()), 0);
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 12u + 12u * 16u);
+}
+
 }  // namespace
 }  // namespace nb::viewer::ui

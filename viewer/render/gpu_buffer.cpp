@@ -41,12 +41,21 @@ void GpuBuffer::write(std::size_t offset, std::span<const std::byte> data) {
 
 void GpuBuffer::flush() {
     if (_size == 0) {
+        // An emptied array gives its GPU memory back.
         _pending.clear();
+        if (_id != 0) {
+            glDeleteBuffers(1, &_id);
+            _id = 0;
+            _capacity = 0;
+            _gpuValidBytes = 0;
+            ++_generation;
+        }
         return;
     }
-    if (_id == 0 || _size > _capacity) {
-        const bool fullFirstWrite = !_pending.empty() && _pending.front().offset == 0 &&
-                                    _pending.front().bytes.size() == _size;
+    const bool fullFirstWrite =
+        !_pending.empty() && _pending.front().offset == 0 && _pending.front().bytes.size() == _size;
+    // A full rewrite into a buffer far too big reallocates, so memory follows the mesh down.
+    if (_id == 0 || _size > _capacity || (fullFirstWrite && _size < _capacity / 2)) {
         GLuint fresh = 0;
         glGenBuffers(1, &fresh);
         glBindBuffer(GL_COPY_WRITE_BUFFER, fresh);

@@ -33,7 +33,10 @@ public:
 
     std::size_t size() const { return _size; }
     std::size_t capacity() const { return _capacity; }
-    bool hasPendingWrites() const { return !_pending.empty() || _size > _capacity; }
+    /// Whether flush() has GL work to do (writes, growth, or freeing an emptied buffer).
+    bool hasPendingWrites() const {
+        return !_pending.empty() || _size > _capacity || (_size == 0 && _id != 0);
+    }
 
     /// Makes the GL buffer match: allocates or grows it, then uploads the queued ranges.
     /// Expects a current GL context (the same one every time).

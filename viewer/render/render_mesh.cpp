@@ -26,11 +26,12 @@ void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer) {
 
 }  // namespace
 
-void RenderMesh::resizeVertices(std::uint32_t count) {
+void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
     _vertexCount = count;
+    _vertexAttributeCount = withAttributes ? count : 0;
     _positions.resize(std::size_t{count} * sizeof(glm::vec3));
-    _vertexColors.resize(std::size_t{count} * sizeof(Rgba8));
-    _vertexSizes.resize(std::size_t{count} * sizeof(float));
+    _vertexColors.resize(std::size_t{_vertexAttributeCount} * sizeof(Rgba8));
+    _vertexSizes.resize(std::size_t{_vertexAttributeCount} * sizeof(float));
 }
 
 void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions) {
@@ -38,11 +39,11 @@ void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::
 }
 
 void RenderMesh::writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors) {
-    writeSlots(_vertexColors, first, colors, _vertexCount);
+    writeSlots(_vertexColors, first, colors, _vertexAttributeCount);
 }
 
 void RenderMesh::writeVertexSizes(std::uint32_t first, std::span<const float> sizesPx) {
-    writeSlots(_vertexSizes, first, sizesPx, _vertexCount);
+    writeSlots(_vertexSizes, first, sizesPx, _vertexAttributeCount);
 }
 
 void RenderMesh::resizeEdges(std::uint32_t count) {
@@ -128,12 +129,16 @@ void RenderMesh::prepareGpu() {
     bindPositions(_edgeVao, _edges);
     bindPositions(_pointVao, GpuBuffer{});
     if (_vertexColors.id() != 0 && _vertexSizes.id() != 0) {
+        glBindVertexArray(_pointVao);
         glBindBuffer(GL_ARRAY_BUFFER, _vertexColors.id());
         glEnableVertexAttribArray(1);
         glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Rgba8), nullptr);
         glBindBuffer(GL_ARRAY_BUFFER, _vertexSizes.id());
         glEnableVertexAttribArray(2);
         glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    } else {
+        glDisableVertexAttribArray(1);
+        glDisableVertexAttribArray(2);
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -161,7 +166,7 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             *name = 0;
         }
     }
-    _vertexCount = _edgeCount = _triangleCount = 0;
+    _vertexCount = _vertexAttributeCount = _edgeCount = _triangleCount = 0;
     _boundGenerations = ~std::uint64_t{0};
 }
 

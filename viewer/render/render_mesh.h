@@ -70,8 +70,13 @@ public:
     RenderMeshStyle style;
 
     /// Sets the number of vertex slots; slots below the old count keep their data.
-    void resizeVertices(std::uint32_t count);
+    /// Without `withAttributes` only positions are kept (colors and sizes are freed): a
+    /// mesh that does not show its vertices needs no point data on the GPU.
+    void resizeVertices(std::uint32_t count, bool withAttributes = true);
+    /// Whether vertex colors and sizes exist for every vertex slot (points can be drawn).
+    bool hasVertexAttributes() const { return _vertexAttributeCount == _vertexCount; }
     void writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions);
+    /// Colors and sizes expect hasVertexAttributes().
     void writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors);
     void writeVertexSizes(std::uint32_t first, std::span<const float> sizesPx);
 
@@ -109,6 +114,7 @@ private:
     std::uint64_t bufferGenerations() const;
 
     std::uint32_t _vertexCount = 0;
+    std::uint32_t _vertexAttributeCount = 0;
     std::uint32_t _edgeCount = 0;
     std::uint32_t _triangleCount = 0;
 

@@ -160,7 +160,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT,
                        nullptr);
     }
-    if (style.showVertices && mesh.vertexCount() > 0) {
+    if (style.showVertices && mesh.vertexCount() > 0 && mesh.hasVertexAttributes()) {
         _points.use();
         setMatrices(_points, viewFromLocal, params.clipFromView);
         glUniform2fv(_points.uniform("uViewportPx"), 1, glm::value_ptr(viewport));

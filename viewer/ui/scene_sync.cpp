@@ -41,6 +41,11 @@ render::Rgba8 elementColor(std::span<const std::uint32_t> colors, std::uint8_t s
 }
 
 constexpr std::uint8_t kColorBits = kChangedColor | kChangedState;
+constexpr std::uint8_t kAllBits = 0xFF;
+
+// Elements converted per step: big enough for one glBufferSubData per range (the GPU
+// buffer joins consecutive writes), small enough that scratch memory stays ~1 MB.
+constexpr std::uint32_t kChunk = 1u << 16;
 
 render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     render::RenderMeshStyle style;
@@ -118,33 +123,50 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     tracked.vertexSize = properties.defaultVertexSize;
 
     const bool full = since == 0 || changes.full;
-    if (full || changes.topology) {
-        target.resizeVertices(graph.vertexSlotCount());
-        target.resizeEdges(graph.edgeSlotCount());
+    const bool wantEdges = properties.renderMode & kRenderEdges;
+    const bool wantVertexAttributes = properties.renderMode & kRenderVertices;
+    const bool edgesFull = wantEdges && (full || !tracked.edgesSynced);
+    const bool vertexAttributesFull =
+        wantVertexAttributes && (full || !tracked.vertexAttributesSynced);
+    if (full || changes.topology || wantEdges != tracked.edgesSynced ||
+        wantVertexAttributes != tracked.vertexAttributesSynced) {
+        target.resizeVertices(graph.vertexSlotCount(), wantVertexAttributes);
+        target.resizeEdges(wantEdges ? graph.edgeSlotCount() : 0);
         target.resizeTriangles(graph.triangleCount());
     }
+    tracked.edgesSynced = wantEdges;
+    tracked.vertexAttributesSynced = wantVertexAttributes;
+    const std::uint8_t vertexMask =
+        wantVertexAttributes ? kAllBits : std::uint8_t(kChangedPosition);
     if (full) {
-        constexpr std::uint8_t kAll = 0xFF;
-        writeVertices(mesh, target, 0, graph.vertexSlotCount(), kAll);
-        writeEdges(mesh, target, 0, graph.edgeSlotCount(), kAll);
-        writeTriangles(mesh, target, 0, graph.triangleCount(), kAll);
+        writeVertices(mesh, target, 0, graph.vertexSlotCount(), vertexMask);
+        writeTriangles(mesh, target, 0, graph.triangleCount(), kAllBits);
         ++stats.meshesFullyRead;
     } else {
         for (const SlotRange& range : changes.vertices) {
-            writeVertices(mesh, target, range.begin, range.end, changes.vertexBits);
+            writeVertices(mesh, target, range.begin, range.end, changes.vertexBits & vertexMask);
         }
-        for (const SlotRange& range : changes.edges) {
-            writeEdges(mesh, target, range.begin, range.end, changes.edgeBits);
+        if (wantEdges && !edgesFull) {
+            for (const SlotRange& range : changes.edges) {
+                writeEdges(mesh, target, range.begin, range.end, changes.edgeBits);
+            }
         }
         for (const SlotRange& range : changes.triangles) {
             writeTriangles(mesh, target, range.begin, range.end, changes.triangleBits);
         }
-        if (defaultsChanged) {
+        if (vertexAttributesFull || (defaultsChanged && wantVertexAttributes)) {
             writeVertices(mesh, target, 0, graph.vertexSlotCount(), kColorBits | kChangedSize);
-            writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits);
+        }
+        if (defaultsChanged) {
+            if (wantEdges && !edgesFull) {
+                writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits);
+            }
             writeTriangles(mesh, target, 0, graph.triangleCount(), kColorBits);
         }
         ++stats.meshesUpdated;
+    }
+    if (edgesFull) {
+        writeEdges(mesh, target, 0, graph.edgeSlotCount(), kAllBits);
     }
     tracked.revision = changes.revision;
     tracked.createdRevision = mesh.createdRevision();
@@ -152,6 +174,13 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
 
 void SceneSync::writeVertices(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                               std::uint32_t end, std::uint8_t bits) {
+    for (std::uint32_t first = begin; first < end; first += std::min(kChunk, end - first)) {
+        writeVerticesChunk(mesh, target, first, first + std::min(kChunk, end - first), bits);
+    }
+}
+
+void SceneSync::writeVerticesChunk(const Mesh& mesh, render::RenderMesh& target,
+                                   std::uint32_t begin, std::uint32_t end, std::uint8_t bits) {
     const MeshGraph& graph = mesh.graph();
     end = std::min(end, graph.vertexSlotCount());
     if (begin >= end) {
@@ -199,6 +228,13 @@ void SceneSync::writeVertices(const Mesh& mesh, render::RenderMesh& target, std:
 
 void SceneSync::writeEdges(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                            std::uint32_t end, std::uint8_t bits) {
+    for (std::uint32_t first = begin; first < end; first += std::min(kChunk, end - first)) {
+        writeEdgesChunk(mesh, target, first, first + std::min(kChunk, end - first), bits);
+    }
+}
+
+void SceneSync::writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                                std::uint32_t end, std::uint8_t bits) {
     const MeshGraph& graph = mesh.graph();
     end = std::min(end, graph.edgeSlotCount());
     if (begin >= end) {
@@ -229,6 +265,13 @@ void SceneSync::writeEdges(const Mesh& mesh, render::RenderMesh& target, std::ui
 
 void SceneSync::writeTriangles(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                                std::uint32_t end, std::uint8_t bits) {
+    for (std::uint32_t first = begin; first < end; first += std::min(kChunk, end - first)) {
+        writeTrianglesChunk(mesh, target, first, first + std::min(kChunk, end - first), bits);
+    }
+}
+
+void SceneSync::writeTrianglesChunk(const Mesh& mesh, render::RenderMesh& target,
+                                    std::uint32_t begin, std::uint32_t end, std::uint8_t bits) {
     const MeshGraph& graph = mesh.graph();
     end = std::min(end, graph.triangleCount());
     if (begin >= end) {

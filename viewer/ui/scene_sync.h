@@ -32,6 +32,10 @@ struct SceneSyncStats {
 /// ignorant of the world and the world of the renderer; this class is the one place that
 /// knows both.
 ///
+/// Edges and vertex colors and sizes are only kept on the GPU while the mesh's render mode
+/// shows them; switching them on reads them in full. A faces-only mesh thus costs 22
+/// bytes per triangle of GPU memory (closed triangle mesh), one with everything 44.
+///
 /// Not thread-safe; call from the thread that owns the world.
 class SceneSync {
 public:
@@ -62,15 +66,25 @@ private:
         glm::vec4 edgeColor{0.0f};
         glm::vec4 faceColor{0.0f};
         float vertexSize = -1.0f;
+        // Edges and vertex colors/sizes live on the GPU only while the mesh shows them.
+        bool edgesSynced = false;
+        bool vertexAttributesSynced = false;
     };
 
     void syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats);
+    // Each writes [begin, end) in chunks, so the scratch buffers stay small.
     void writeVertices(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                        std::uint32_t end, std::uint8_t bits);
+    void writeVerticesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                            std::uint32_t end, std::uint8_t bits);
     void writeEdges(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                     std::uint32_t end, std::uint8_t bits);
+    void writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                         std::uint32_t end, std::uint8_t bits);
     void writeTriangles(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                         std::uint32_t end, std::uint8_t bits);
+    void writeTrianglesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
+                             std::uint32_t end, std::uint8_t bits);
 
     render::RenderScene& _scene;
     std::map<MeshKey, Tracked> _tracked;
