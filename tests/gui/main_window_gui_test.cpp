@@ -13,7 +13,9 @@
 #include "viewer/app/viewer_core.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
 #include <QMenu>
@@ -124,6 +126,30 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
         const QImage frame = _window->renderView()->grabFramebuffer();
         QVERIFY(frame.pixelColor(frame.width() / 2, frame.height() / 2) != frame.pixelColor(2, 2));
+    }
+
+    void outlinerEditsChangeTheWorld() {
+        sendCube();
+        QTRY_COMPARE_WITH_TIMEOUT(_window->outliner()->rowCount(), 1, 10000);
+        QTreeWidgetItem* row = _window->outliner()->topLevelItem(0);
+        auto* visible = qobject_cast<QCheckBox*>(
+            _window->outliner()->itemWidget(row, nb::viewer::ui::Outliner::VisibleColumn));
+        QVERIFY(visible != nullptr);
+        QVERIFY(visible->isChecked());
+        visible->click();
+        const auto& mesh = *_core->world().meshes().begin()->second;
+        QVERIFY(!mesh.properties().visible);
+        auto* transparency = qobject_cast<QDoubleSpinBox*>(
+            _window->outliner()->itemWidget(row, nb::viewer::ui::Outliner::TransparencyColumn));
+        QVERIFY(transparency != nullptr);
+        transparency->setValue(0.25);
+        QCOMPARE(mesh.properties().opacity, 0.75f);
+        // A client's change shows in the outliner.
+        nubuck::v1::Envelope show;
+        show.mutable_set_mesh_properties()->set_mesh(1);
+        show.mutable_set_mesh_properties()->mutable_properties()->set_visible(true);
+        _peer->send(show);
+        QTRY_VERIFY_WITH_TIMEOUT(visible->isChecked(), 10000);
     }
 
     void dragOrbitsAndNumpad7GivesTheTopView() {

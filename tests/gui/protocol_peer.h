@@ -1,7 +1,7 @@
 #pragma once
-// A raw protocol v1 client for GUI tests: a real ZeroMQ DEALER socket that speaks
-// protobuf envelopes to the viewer core under test. While it waits it keeps the Qt
-// event loop running, because the core under test lives in the same thread.
+// A raw protocol v1 client for tests: a real ZeroMQ DEALER socket that speaks protobuf
+// envelopes to the viewer core under test. The core lives in the same thread, so while
+// the peer waits it runs `idle` (by default the Qt event loop, which pumps the core).
 
 #include "nubuck/v1/envelope.pb.h"
 
@@ -18,8 +18,11 @@ namespace nb::viewer::testing {
 
 class ProtocolPeer {
 public:
-    explicit ProtocolPeer(const std::string& endpoint)
-        : _socket(_context, zmq::socket_type::dealer) {
+    explicit ProtocolPeer(const std::string& endpoint, std::function<void()> idle = {})
+        : _socket(_context, zmq::socket_type::dealer), _idle(std::move(idle)) {
+        if (!_idle) {
+            _idle = [] { QCoreApplication::processEvents(QEventLoop::AllEvents, 10); };
+        }
         _socket.set(zmq::sockopt::linger, 0);
         _socket.connect(endpoint);
     }
@@ -38,7 +41,7 @@ public:
         QElapsedTimer timer;
         timer.start();
         while (timer.elapsed() < timeoutMs) {
-            QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+            _idle();
             zmq::message_t message;
             if (!_socket.recv(message, zmq::recv_flags::dontwait)) {
                 zmq::pollitem_t item{_socket.handle(), 0, ZMQ_POLLIN, 0};
@@ -83,6 +86,7 @@ private:
     zmq::socket_t _socket;
     std::uint32_t _session = 0;
     std::uint64_t _seq = 0;
+    std::function<void()> _idle;
 };
 
 }  // namespace nb::viewer::testing

@@ -21,3 +21,10 @@ nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   LIBRARIES nb_viewer_scene_sync)
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
+# The headless host behind the real core, driven by a ZeroMQ client (no display needed).
+find_package(cppzmq REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Gui)
+nubuck_add_gtest(nb_render_headless_host_test LABELS render
+  SOURCES headless_host_test.cpp
+  LIBRARIES nb_viewer_headless nb_viewer_app nb_proto cppzmq Qt6::Gui)
+target_include_directories(nb_render_headless_host_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/gui")

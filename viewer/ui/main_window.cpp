@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QStatusBar>
+#include <QTimer>
 
 namespace nb::viewer::ui {
 
@@ -50,6 +51,11 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     buildMenus();
     resize(1100, 760);
+    // The endpoint is known only once the core is started, which may be after the window
+    // exists; sessions also time out without an event to the host. Refresh the status.
+    auto* statusTimer = new QTimer(this);
+    connect(statusTimer, &QTimer::timeout, this, &MainWindow::connectionsChanged);
+    statusTimer->start(1000);
     // Whatever happened before the window existed.
     _log->appendNew(_core.log());
     operatorsChanged();
