@@ -18,3 +18,26 @@ target_include_directories(nb_ops PUBLIC geometry/include)
 target_include_directories(nb_ops PRIVATE ${PROJECT_SOURCE_DIR}/libnbclient/include)
 target_link_libraries(nb_ops PRIVATE CGAL::CGAL PUBLIC gmpxx gmp)
 nubuck_set_defaults(nb_ops)
+
+
+# The operator host: operators and their lifecycle on top of libnbclient (no CGAL here).
+if(NOT TARGET nbclient)
+  message(STATUS "libnbclient is not in this tree: the operator host is not built")
+  return()
+endif()
+add_library(nb_operator_host STATIC
+  host/src/builtin_operator.cpp
+  host/src/file_operators.cpp
+  host/src/generator_operators.cpp
+  host/src/graph_conversion.cpp
+  host/src/mesh_operators.cpp
+  host/src/operator_host.cpp
+  host/src/operator_paths.cpp)
+target_include_directories(nb_operator_host PUBLIC host/include PRIVATE host/src)
+target_link_libraries(nb_operator_host PUBLIC nb_ops nbclient)
+nubuck_set_defaults(nb_operator_host)
+
+add_executable(nubuck-operators host/src/main.cpp)
+target_link_libraries(nubuck-operators PRIVATE nb_operator_host)
+nubuck_set_defaults(nubuck-operators)
+install(TARGETS nubuck-operators RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

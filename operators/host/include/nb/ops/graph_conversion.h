@@ -1,0 +1,37 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nb/graph.h"
+#include "nb/mesh_properties.h"
+#include "nb/ops/poly_mesh.h"
+
+// Conversions between the geometry library's PolyMesh/PointSet and libnbclient's
+// nb::Graph. Exact coordinates travel as text both ways, so nothing is rounded.
+namespace nb::ops {
+
+/// A graph for a PolyMesh: vertex i becomes VertexId(i), face k FaceId(k); exact
+/// coordinates, explicit edges and colours carry over.
+Graph toGraph(const PolyMesh& mesh);
+
+/// The PolyMesh of a graph (vertex ids compacted in ascending order). Vertices without an
+/// exact position get the exact value of their double when any vertex has an exact one,
+/// so the result is all-exact or all-double. Faces and free edges carry over.
+PolyMesh toPolyMesh(const Graph& graph);
+
+/// An input mesh for an algorithm: its graph and where it sits in the world.
+struct InputMesh {
+    const Graph* graph = nullptr;
+    MeshProperties properties;  ///< world position and scale are applied
+    /// Only these vertices (empty: all of them).
+    std::vector<VertexId> vertices;
+};
+
+/// The world-space points of several meshes: each vertex is scaled and translated by its
+/// mesh's world scale and position, exactly (the transform's doubles are exact rationals).
+/// Every point has an exact value (from the graph or from its double).
+PointSet worldPoints(const std::vector<InputMesh>& meshes);
+
+}  // namespace nb::ops

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+
+// The built-in operators' registration order and panel widget ids: what a test or a
+// script driving the viewer sends in WidgetEvents. The host registers the operators in
+// the order of BuiltinOperatorIndex, so a fresh host session gets operator ids 1..7 in
+// that order (Session numbers operators from 1); look them up by label to be safe.
+namespace nb::ops {
+
+enum class BuiltinOperatorIndex : std::uint32_t {
+    RandomPoints = 1,   // Scene > "Random Points", Ctrl+Shift+R, generator
+    PlatonicSolid = 2,  // Scene > "Platonic Solid", Ctrl+Shift+P, generator
+    ConvexHull = 3,     // Object > "Convex Hull", Ctrl+H, mesh operator
+    Delaunay = 4,       // Object > "Delaunay Triangulation", Ctrl+D, mesh operator
+    Voronoi = 5,        // Object > "Voronoi Diagram", Ctrl+Shift+D, mesh operator
+    LoadMesh = 6,       // Scene > "Load Mesh", Ctrl+O, generator
+    SaveMesh = 7,       // Scene > "Save Mesh", Ctrl+S, mesh operator
+};
+
+namespace widgets {
+
+// Every panel has a status label with this id: a one-line summary of the result.
+inline constexpr std::uint32_t kStatus = 100;
+
+// Random Points
+inline constexpr std::uint32_t kPointsDomain =
+    1;  // combo: Box Ball Sphere Hemisphere Disc Paraboloid
+inline constexpr std::uint32_t kPointsCount = 2;   // int spin box
+inline constexpr std::uint32_t kPointsRadius = 3;  // decimal spin box
+inline constexpr std::uint32_t kPointsSeed = 4;    // int spin box
+
+// Platonic Solid
+inline constexpr std::uint32_t kSolidKind =
+    1;  // combo: Tetrahedron Cube Octahedron Dodecahedron Icosahedron
+inline constexpr std::uint32_t kSolidScale = 2;  // decimal spin box, taken as an exact decimal
+
+// Convex Hull, Delaunay Triangulation
+inline constexpr std::uint32_t kKernel = 1;  // combo: "Exact (Epeck)", "Inexact (Epick)"
+
+// Voronoi Diagram
+inline constexpr std::uint32_t kVoronoiMargin = 2;  // decimal spin box: box margin / extent
+
+// Load Mesh
+inline constexpr std::uint32_t kLoadFile = 1;    // combo: the mesh files of the mesh folder
+inline constexpr std::uint32_t kLoadRescan = 2;  // button: list the folder again
+
+// Save Mesh
+inline constexpr std::uint32_t kSaveFormat = 1;  // combo: .geom .obj .off
+
+}  // namespace widgets
+}  // namespace nb::ops

@@ -1,0 +1,137 @@
+#include "nb/ops/graph_conversion.h"
+
+#include <stdexcept>
+
+#include "nb/ops/rational_text.h"
+
+namespace nb::ops {
+namespace {
+
+nb::ExactPoint3 toNb(const ops::ExactPoint3& p) {
+    auto parse = [](const std::string& text) {
+        auto r = Rational::parse(text);
+        if (!r) {
+            throw std::invalid_argument("invalid exact coordinate '" + text + "'");
+        }
+        return r.value();
+    };
+    return {parse(p.x), parse(p.y), parse(p.z)};
+}
+
+ops::ExactPoint3 toOps(const nb::ExactPoint3& p) {
+    return {p.x.text(), p.y.text(), p.z.text()};
+}
+
+}  // namespace
+
+Graph toGraph(const PolyMesh& mesh) {
+    if (const auto problem = mesh.validate(); !problem.empty()) {
+        throw std::invalid_argument("invalid mesh: " + problem);
+    }
+    Graph graph;
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) {
+        const Vec3& p = mesh.positions[i];
+        const VertexId v = mesh.hasExact() ? graph.addVertex(toNb(mesh.exact[i]))
+                                           : graph.addVertex(nb::Vec3{p.x, p.y, p.z});
+        if (!mesh.vertexColors.empty()) {
+            graph.setColor(v, Color::fromRgba8(mesh.vertexColors[i]));
+        }
+    }
+    std::vector<VertexId> cycle;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        cycle.clear();
+        for (auto v : mesh.faces[f]) {
+            cycle.push_back(VertexId(v));
+        }
+        const FaceId face = graph.addFace(cycle);
+        if (!mesh.faceColors.empty()) {
+            graph.setColor(face, Color::fromRgba8(mesh.faceColors[f]));
+        }
+    }
+    for (const auto& e : mesh.edges) {
+        if (!graph.findEdge(VertexId(e[0]), VertexId(e[1]))) {
+            graph.addEdge(VertexId(e[0]), VertexId(e[1]));
+        }
+    }
+    return graph;
+}
+
+PolyMesh toPolyMesh(const Graph& graph) {
+    PolyMesh mesh;
+    const auto vertices = graph.vertices();
+    bool anyExact = false;
+    for (VertexId v : vertices) {
+        anyExact = anyExact || graph.hasExactPosition(v);
+    }
+    std::vector<std::uint32_t> index(graph.vertexIdBound(), 0);
+    bool anyColor = false;
+    for (VertexId v : vertices) {
+        anyColor = anyColor || graph.color(v).has_value();
+    }
+    for (VertexId v : vertices) {
+        const nb::Vec3 p = graph.position(v);
+        std::optional<ops::ExactPoint3> exact;
+        if (anyExact) {
+            const auto e = graph.exactPosition(v);
+            exact = e ? toOps(*e) : rational::exactFromDoubles({p.x, p.y, p.z});
+        }
+        index[v.value()] = mesh.addVertex({p.x, p.y, p.z}, exact);
+        if (anyColor) {
+            mesh.vertexColors.push_back(graph.color(v).value_or(Color{}).toRgba8());
+        }
+    }
+    bool anyFaceColor = false;
+    const auto faces = graph.faces();
+    for (FaceId f : faces) {
+        anyFaceColor = anyFaceColor || graph.color(f).has_value();
+    }
+    for (FaceId f : faces) {
+        std::vector<std::uint32_t> cycle;
+        for (VertexId v : graph.faceVertices(f)) {
+            cycle.push_back(index[v.value()]);
+        }
+        mesh.faces.push_back(std::move(cycle));
+        if (anyFaceColor) {
+            mesh.faceColors.push_back(graph.color(f).value_or(Color{}).toRgba8());
+        }
+    }
+    for (EdgeId e : graph.edges()) {
+        const auto [u, v] = graph.endpoints(e);
+        if (!graph.leftFace(u, v) && !graph.leftFace(v, u)) {
+            mesh.edges.push_back({index[u.value()], index[v.value()]});
+        }
+    }
+    return mesh;
+}
+
+PointSet worldPoints(const std::vector<InputMesh>& meshes) {
+    PointSet points;
+    for (const auto& input : meshes) {
+        const nb::Vec3 scale = input.properties.worldScale.value_or(nb::Vec3{1, 1, 1});
+        const nb::Vec3 offset = input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0});
+        const bool identity = scale == nb::Vec3{1, 1, 1} && offset == nb::Vec3{0, 0, 0};
+        const ops::ExactPoint3 s = rational::exactFromDoubles({scale.x, scale.y, scale.z});
+        const ops::ExactPoint3 o = rational::exactFromDoubles({offset.x, offset.y, offset.z});
+        const auto vertices = input.vertices.empty() ? input.graph->vertices() : input.vertices;
+        for (VertexId v : vertices) {
+            if (!input.graph->contains(v)) {
+                continue;
+            }
+            const nb::Vec3 p = input.graph->position(v);
+            const auto e = input.graph->exactPosition(v);
+            ops::ExactPoint3 exact = e ? toOps(*e) : rational::exactFromDoubles({p.x, p.y, p.z});
+            Vec3 drawn{p.x, p.y, p.z};
+            if (!identity) {
+                exact = {rational::add(rational::multiply(exact.x, s.x), o.x),
+                         rational::add(rational::multiply(exact.y, s.y), o.y),
+                         rational::add(rational::multiply(exact.z, s.z), o.z)};
+                drawn = rational::doublesFromExact(exact);
+            }
+            points.positions.push_back(drawn);
+            points.exact.push_back(std::move(exact));
+        }
+    }
+    return points;
+}
+
+}  // namespace nb::ops

@@ -1,0 +1,80 @@
+// nubuck-operators: the built-in operator host. The viewer starts it; it connects as an
+// ordinary client (role: operator host), registers the built-in operators and runs them.
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "nb/ops/operator_host.h"
+#include "nb/session.h"
+
+namespace {
+
+std::atomic<bool> gStop{false};
+
+void requestStop(int) {
+    gStop.store(true);
+}
+
+void usage(std::ostream& out) {
+    out << "usage: nubuck-operators [--viewer ENDPOINT] [--mesh-dir DIR] [--stay]\n"
+           "  --viewer ENDPOINT  the viewer to connect to (default: $NUBUCK_VIEWER, else "
+        << nb::kDefaultEndpoint
+        << ")\n"
+           "  --mesh-dir DIR     where Load Mesh looks and Save Mesh writes (default:\n"
+           "                     $NUBUCK_MESH_DIR, else the working directory)\n"
+           "  --stay             keep waiting for a viewer after losing it (default: exit\n"
+           "                     10 s after the viewer went away)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    nb::ConnectOptions options;
+    options.clientName = "nubuck-operators";
+    options.role = nb::ClientRole::OperatorHost;
+    options.waitForViewer = false;  // connect in the background; the viewer may start later
+    std::filesystem::path meshFolder;
+    if (const char* dir = std::getenv("NUBUCK_MESH_DIR"); dir != nullptr && *dir != '\0') {
+        meshFolder = dir;
+    }
+    bool stay = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--viewer" && i + 1 < argc) {
+            options.endpoint = argv[++i];
+        } else if (arg == "--mesh-dir" && i + 1 < argc) {
+            meshFolder = argv[++i];
+        } else if (arg == "--stay") {
+            stay = true;
+        } else if (arg == "--help" || arg == "-h") {
+            usage(std::cout);
+            return 0;
+        } else {
+            std::cerr << "nubuck-operators: unknown argument '" << arg << "'\n";
+            usage(std::cerr);
+            return 2;
+        }
+    }
+    std::error_code ec;
+    if (meshFolder.empty()) {
+        meshFolder = std::filesystem::current_path(ec);
+    }
+    if (!std::filesystem::is_directory(meshFolder, ec)) {
+        std::cerr << "nubuck-operators: mesh folder '" << meshFolder.string()
+                  << "' is not a directory\n";
+        return 2;
+    }
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+
+    nb::Session session = nb::Session::connect(options);
+    nb::ops::OperatorHost host(session);
+    host.addBuiltinOperators(meshFolder);
+    const auto code =
+        host.run(gStop, stay ? std::nullopt : std::optional(std::chrono::milliseconds(10000)));
+    session.close();
+    return code;
+}
