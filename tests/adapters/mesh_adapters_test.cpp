@@ -213,6 +213,7 @@ struct ToyMap {
     std::uint64_t dartKey(int d) const { return static_cast<std::uint64_t>(d); }
     adapters::VertexPosition position(int v) const { return nodes[v]; }
     int source(int d) const { return darts[d].source; }
+    int target(int d) const { return darts[d].target; }
     int next(int d) const { return darts[d].next; }
     int twin(int d) const { return darts[d].twin < 0 ? d : darts[d].twin; }
     bool inFace(int d) const { return darts[d].twin >= 0; }

@@ -11,6 +11,7 @@
 namespace nb::ops {
 namespace {
 
+constexpr const char* kNoFiles = "(no mesh files)";
 constexpr std::array<const char*, 3> kSaveExtensions = {".geom", ".obj", ".off"};
 
 // A file name from a mesh name: letters, digits, '-', '_' and '.'; never empty, never
@@ -38,9 +39,13 @@ OperatorSpec LoadMeshOperator::spec() const {
 }
 
 Panel LoadMeshOperator::panel() const {
+    auto files = scan();
+    if (files.empty()) {
+        files.push_back(kNoFiles);  // a combo box needs an item
+    }
     Panel p;
     p.label(WidgetId(101), "Folder: " + _folder.string())
-        .comboBox(WidgetId(widgets::kLoadFile), "File", scan(), 0)
+        .comboBox(WidgetId(widgets::kLoadFile), "File", std::move(files), 0)
         .button(WidgetId(widgets::kLoadRescan), "Rescan folder")
         .label(WidgetId(widgets::kStatus), "");
     return p;
@@ -61,7 +66,7 @@ std::vector<std::string> LoadMeshOperator::scan() const {
 
 void LoadMeshOperator::publishFiles(OperatorContext& context) {
     WidgetUpdate update;
-    update.items = _files.empty() ? std::vector<std::string>{"(no mesh files)"} : _files;
+    update.items = _files.empty() ? std::vector<std::string>{kNoFiles} : _files;
     update.value =
         std::min<std::uint32_t>(_current, static_cast<std::uint32_t>(update.items.size() - 1));
     context.session().updateWidget(id(), WidgetId(widgets::kLoadFile), update);

@@ -11,11 +11,32 @@ namespace nb::ops {
 
 OperatorHost::OperatorHost(Session& session)
     : _session(session), _context(std::make_unique<OperatorContext>(session)) {
-    _session.onOperatorInvoked([this](const OperatorInvokedEvent& e) { invoked(e.op); });
-    _session.onOperatorFinishRequest(
-        [this](const OperatorFinishRequestEvent& e) { finishRequested(e.op); });
-    _session.onWidget([this](const WidgetEvent& e) { widget(e); });
-    _session.onSelectionChanged([this](const SelectionChangedEvent& e) { selection(e.selection); });
+    _session.onOperatorInvoked(
+        [this](const OperatorInvokedEvent& e) { dispatch([this, e] { invoked(e.op); }); });
+    _session.onOperatorFinishRequest([this](const OperatorFinishRequestEvent& e) {
+        dispatch([this, e] { finishRequested(e.op); });
+    });
+    _session.onWidget([this](const WidgetEvent& e) { dispatch([this, e] { widget(e); }); });
+    _session.onSelectionChanged([this](const SelectionChangedEvent& e) {
+        dispatch([this, e] { selection(e.selection); });
+    });
+}
+
+void OperatorHost::dispatch(std::function<void()> handler) {
+    // Queries made inside an operator deliver events meanwhile; running those handlers
+    // nested would let a second operator start in the middle of the first. Queue them
+    // and run them in order once the current one returns.
+    _pending.push_back(std::move(handler));
+    if (_dispatching) {
+        return;
+    }
+    _dispatching = true;
+    while (!_pending.empty()) {
+        auto next = std::move(_pending.front());
+        _pending.pop_front();
+        next();
+    }
+    _dispatching = false;
 }
 
 OperatorHost::~OperatorHost() = default;
@@ -33,7 +54,13 @@ void OperatorHost::addBuiltinOperators(const std::filesystem::path& meshFolder) 
 OperatorId OperatorHost::add(std::unique_ptr<BuiltinOperator> op) {
     const OperatorId id = _session.registerOperator(op->spec());
     op->setId(id);
-    _session.definePanel(id, op->panel());
+    const Panel panel = op->panel();
+    if (auto valid = panel.validate(); !valid) {
+        // A bug in a built-in panel: say so loudly rather than run without a panel.
+        _session.log(op->spec().label + ": invalid panel: " + valid.error().describe(),
+                     LogLevel::Error);
+    }
+    _session.definePanel(id, panel);
     _operators.push_back(std::move(op));
     return id;
 }

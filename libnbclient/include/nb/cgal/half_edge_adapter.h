@@ -21,8 +21,9 @@ namespace nb::adapters {
 ///   - `template <class F> void forEachDart(F f)` calls `f(dart)` for every dart;
 ///   - `std::uint64_t vertexKey(vertex)`, `std::uint64_t dartKey(dart)`: stable, unique;
 ///   - `VertexPosition position(vertex)`;
-///   - `vertex source(dart)`, `dart next(dart)` (next dart of the same face cycle),
-///     `dart twin(dart)`, `bool inFace(dart)`.
+///   - `vertex source(dart)`, `vertex target(dart)`, `dart next(dart)` (next dart of the
+///     same face cycle), `dart twin(dart)` (the reverse dart; may be the dart itself when it
+///     has none), `bool inFace(dart)`.
 template <class Traits>
 class HalfEdgeAdapter {
 public:
@@ -44,7 +45,7 @@ public:
                 const auto t = traits.twin(d);
                 if (!traits.inFace(t)) {
                     visited.insert(traits.dartKey(t));
-                    _sync.edge(idOf(traits.source(d)), idOf(traits.source(t)));
+                    _sync.edge(idOf(traits.source(d)), idOf(traits.target(d)));
                 }
                 visited.insert(traits.dartKey(d));
                 return;

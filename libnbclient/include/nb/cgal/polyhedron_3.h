@@ -34,6 +34,7 @@ struct PolyhedronTraits {
     std::uint64_t dartKey(Halfedge h) const { return reinterpret_cast<std::uintptr_t>(&*h); }
     adapters::VertexPosition position(Vertex v) const { return position3(v->point()); }
     Vertex source(Halfedge h) const { return h->opposite()->vertex(); }
+    Vertex target(Halfedge h) const { return h->vertex(); }
     Halfedge next(Halfedge h) const { return h->next(); }
     Halfedge twin(Halfedge h) const { return h->opposite(); }
     bool inFace(Halfedge h) const { return !h->is_border(); }

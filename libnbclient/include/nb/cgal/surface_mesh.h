@@ -34,6 +34,7 @@ struct SurfaceMeshTraits {
         return position3(mesh.point(v));
     }
     auto source(typename Mesh::Halfedge_index h) const { return mesh.source(h); }
+    auto target(typename Mesh::Halfedge_index h) const { return mesh.target(h); }
     auto next(typename Mesh::Halfedge_index h) const { return mesh.next(h); }
     auto twin(typename Mesh::Halfedge_index h) const { return mesh.opposite(h); }
     bool inFace(typename Mesh::Halfedge_index h) const { return !mesh.is_border(h); }

@@ -42,6 +42,7 @@ struct GraphTraits {
     }
     adapters::VertexPosition position(::leda::node v) const { return leda::position(graph[v]); }
     ::leda::node source(::leda::edge e) const { return graph.source(e); }
+    ::leda::node target(::leda::edge e) const { return graph.target(e); }
     ::leda::edge next(::leda::edge e) const { return graph.face_cycle_succ(e); }
     ::leda::edge twin(::leda::edge e) const {
         const ::leda::edge r = graph.reversal(e);

@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,6 +54,7 @@ public:
             std::optional<std::chrono::milliseconds> exitAfterViewerLoss = std::nullopt);
 
 private:
+    void dispatch(std::function<void()> handler);
     BuiltinOperator* find(OperatorId op);
     void invoked(OperatorId op);
     void finishRequested(OperatorId op);
@@ -62,6 +65,8 @@ private:
     std::unique_ptr<OperatorContext> _context;
     std::vector<std::unique_ptr<BuiltinOperator>> _operators;
     std::optional<OperatorId> _active;
+    std::deque<std::function<void()>> _pending;
+    bool _dispatching = false;
 };
 
 }  // namespace nb::ops

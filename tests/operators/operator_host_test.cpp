@@ -1,0 +1,413 @@
+// The operator host over real sockets against a fake viewer: registration, the active
+// operator, declines with reasons, live generators, selection-driven mesh operators, and
+// the nubuck-operators process itself.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "fake_viewer.h"
+#include "nb/ops/mesh_io.h"
+#include "nb/ops/operator_host.h"
+#include "nb/ops/operator_ids.h"
+#include "nb/ops/platonic_solids.h"
+
+extern char** environ;
+
+namespace nb::ops {
+namespace {
+
+using test::FakeViewer;
+namespace pb = test::pb;
+
+std::filesystem::path privateFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "nb_host_XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) {
+        throw std::runtime_error("mkdtemp failed");
+    }
+    return pattern;
+}
+
+// Runs an OperatorHost with its own session on a thread, as the process would.
+class HostThread {
+public:
+    HostThread(const std::string& endpoint, const std::filesystem::path& folder) {
+        _thread = std::thread([this, endpoint, folder] {
+            ConnectOptions options;
+            options.endpoint = endpoint;
+            options.clientName = "nubuck-operators";
+            options.role = ClientRole::OperatorHost;
+            options.waitForViewer = false;
+            Session session = Session::connect(options);
+            OperatorHost host(session);
+            host.addBuiltinOperators(folder);
+            host.run(_stop);
+        });
+    }
+    ~HostThread() {
+        _stop = true;
+        _thread.join();
+    }
+
+private:
+    std::atomic<bool> _stop{false};
+    std::thread _thread;
+};
+
+class OperatorHostTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        folder = privateFolder();
+        endpoint = "ipc://" + (folder / "viewer.sock").string();
+        viewer = std::make_unique<FakeViewer>(endpoint);
+    }
+    void TearDown() override {
+        host.reset();
+        viewer.reset();
+        std::filesystem::remove_all(folder);
+    }
+
+    // Starts the host and collects its seven registrations and panels (in whatever order
+    // the session sends them).
+    void startHost() {
+        host = std::make_unique<HostThread>(endpoint, folder);
+        int panels = 0;
+        while (ops.size() < 7 || panels < 7) {
+            auto e = viewer->waitFor([](const pb::Envelope& x) {
+                return x.has_register_operator() || x.has_define_panel();
+            });
+            ASSERT_TRUE(e) << ops.size() << " registrations, " << panels << " panels";
+            if (e->has_register_operator()) {
+                ops[e->register_operator().label()] = e->register_operator();
+            } else {
+                ++panels;
+            }
+        }
+    }
+
+    std::uint32_t op(const std::string& label) { return ops.at(label).op(); }
+
+    void invoke(const std::string& label) {
+        pb::Event e;
+        e.mutable_operator_invoked()->set_op(op(label));
+        viewer->sendEvent(e);
+    }
+
+    void widget(const std::string& label, std::uint32_t widgetId, double number) {
+        pb::Event e;
+        e.mutable_widget()->set_op(op(label));
+        e.mutable_widget()->set_widget(widgetId);
+        e.mutable_widget()->mutable_value()->set_number(number);
+        viewer->sendEvent(e);
+    }
+
+    void comboWidget(const std::string& label, std::uint32_t widgetId, std::uint32_t index) {
+        pb::Event e;
+        e.mutable_widget()->set_op(op(label));
+        e.mutable_widget()->set_widget(widgetId);
+        e.mutable_widget()->mutable_value()->set_index(index);
+        viewer->sendEvent(e);
+    }
+
+    std::optional<pb::OperatorFinished> finished(const std::string& label) {
+        const auto id = op(label);
+        auto e = viewer->waitFor([id](const pb::Envelope& x) {
+            return x.has_operator_finished() && x.operator_finished().op() == id;
+        });
+        if (!e) {
+            return std::nullopt;
+        }
+        return e->operator_finished();
+    }
+
+    std::optional<pb::GraphDiff> nextGraph() {
+        auto e = viewer->waitFor([](const pb::Envelope& x) { return x.has_graph_diff(); });
+        if (!e) {
+            return std::nullopt;
+        }
+        return e->graph_diff();
+    }
+
+    std::filesystem::path folder;
+    std::string endpoint;
+    std::unique_ptr<FakeViewer> viewer;
+    std::unique_ptr<HostThread> host;
+    std::map<std::string, pb::RegisterOperator> ops;
+};
+
+TEST_F(OperatorHostTest, RegistersTheBuiltInOperatorsWithMenusAndShortcuts) {
+    startHost();
+    ASSERT_EQ(ops.size(), 7u);
+    EXPECT_EQ(ops.at("Random Points").kind(), pb::OPERATOR_KIND_GENERATOR);
+    EXPECT_EQ(ops.at("Random Points").menu(), pb::MENU_SCENE);
+    EXPECT_EQ(ops.at("Convex Hull").shortcut(), "Ctrl+H");
+    EXPECT_EQ(ops.at("Convex Hull").menu(), pb::MENU_OBJECT);
+    EXPECT_EQ(ops.at("Convex Hull").kind(), pb::OPERATOR_KIND_MESH);
+    for (const char* label : {"Platonic Solid", "Delaunay Triangulation", "Voronoi Diagram",
+                              "Load Mesh", "Save Mesh"}) {
+        EXPECT_TRUE(ops.count(label)) << label;
+    }
+    EXPECT_EQ(op("Random Points"), static_cast<std::uint32_t>(BuiltinOperatorIndex::RandomPoints));
+    EXPECT_EQ(op("Save Mesh"), static_cast<std::uint32_t>(BuiltinOperatorIndex::SaveMesh));
+}
+
+TEST_F(OperatorHostTest, HullWithNothingSelectedDeclinesWithAReason) {
+    startHost();
+    invoke("Convex Hull");
+    const auto f = finished("Convex Hull");
+    ASSERT_TRUE(f);
+    EXPECT_TRUE(f->declined());
+    EXPECT_NE(f->reason().find("nothing is selected"), std::string::npos) << f->reason();
+    // The reason is logged too.
+    bool logged = false;
+    for (const auto& e : viewer->received) {
+        logged = logged ||
+                 (e.has_log() && e.log().text().find("nothing is selected") != std::string::npos);
+    }
+    EXPECT_TRUE(logged);
+}
+
+TEST_F(OperatorHostTest, RandomPointsAppearAtOnceAndFollowThePanelLive) {
+    startHost();
+    invoke("Random Points");
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    EXPECT_EQ(create->create_mesh().properties().name(), "Random Points");
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->added_vertices().positions_size(), 100 * 3);
+    EXPECT_EQ(graph->added_vertices().exact_size(), 100 * 3);  // exact coordinates on the wire
+    const auto f = finished("Random Points");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined());
+
+    // Fewer points, same seed: the first ten stay put, ninety are removed; nothing else.
+    widget("Random Points", widgets::kPointsCount, 10);
+    graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->mesh(), create->create_mesh().mesh());
+    EXPECT_EQ(graph->removed_vertices_size(), 90);
+    EXPECT_EQ(graph->added_vertices().positions_size(), 0);
+    EXPECT_EQ(graph->moved_vertices().ids_size(), 0);
+
+    // A new seed moves all ten.
+    widget("Random Points", widgets::kPointsSeed, 99);
+    graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->moved_vertices().ids_size(), 10);
+    EXPECT_EQ(graph->moved_vertices().exact_size(), 30);
+    auto status = viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_update_widget() && e.update_widget().widget() == widgets::kStatus &&
+               e.update_widget().value().text() == "10 points";
+    });
+    EXPECT_TRUE(status);
+}
+
+TEST_F(OperatorHostTest, PlatonicSolidHasPolygonalFacesAndSwitchesLive) {
+    startHost();
+    invoke("Platonic Solid");
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->added_vertices().positions_size(), 8 * 3);  // the cube
+    const auto& faces = graph->added_faces();
+    EXPECT_EQ(faces.uniform_size() == 4 ? faces.vertex_ids_size() / 4 : faces.sizes_size(), 6);
+    comboWidget("Platonic Solid", widgets::kSolidKind,
+                static_cast<std::uint32_t>(PlatonicSolid::Dodecahedron));
+    auto rename = viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_set_mesh_properties() &&
+               e.set_mesh_properties().properties().name() == "Dodecahedron";
+    });
+    EXPECT_TRUE(rename);
+    graph = nextGraph();
+    ASSERT_TRUE(graph);
+    int pentagons = 0;
+    const auto& df = graph->added_faces();
+    if (df.uniform_size() == 5) {
+        pentagons = df.vertex_ids_size() / 5;
+    } else {
+        for (auto s : df.sizes()) {
+            pentagons += s == 5;
+        }
+    }
+    EXPECT_EQ(pentagons, 12);
+}
+
+pb::Snapshot cubeSnapshot(std::uint32_t mesh, std::uint64_t owner) {
+    pb::Snapshot snap;
+    auto* m = snap.add_meshes();
+    m->set_mesh(mesh);
+    m->set_owner(owner);
+    m->mutable_properties()->set_name("input cube");
+    auto* g = m->mutable_graph();
+    g->set_mesh(mesh);
+    g->set_reset(true);
+    const auto cube = *platonicSolid(PlatonicSolid::Cube, "1/3");
+    auto* vb = g->mutable_added_vertices();
+    for (std::size_t i = 0; i < cube.vertexCount(); ++i) {
+        vb->add_positions(cube.positions[i].x);
+        vb->add_positions(cube.positions[i].y);
+        vb->add_positions(cube.positions[i].z);
+        for (const auto* t : {&cube.exact[i].x, &cube.exact[i].y, &cube.exact[i].z}) {
+            vb->add_exact()->set_value(*t);
+        }
+    }
+    // An interior point: not on the hull.
+    for (int k = 0; k < 3; ++k) {
+        vb->add_positions(0.0);
+        vb->add_exact()->set_value("0");
+    }
+    return snap;
+}
+
+TEST_F(OperatorHostTest, HullOfTheSelectedMeshIsExactWithSquareFaces) {
+    viewer->selection = [] {
+        pb::Selection s;
+        auto* e = s.add_entities();
+        e->set_kind(pb::ENTITY_KIND_MESH);
+        e->set_id(5);
+        s.add_owners(77);
+        return s;
+    };
+    viewer->snapshot = [] { return cubeSnapshot(5, 77); };
+    startHost();
+    invoke("Convex Hull");
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    EXPECT_EQ(create->create_mesh().properties().name(), "Convex Hull");
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->added_vertices().positions_size(), 8 * 3);
+    ASSERT_EQ(graph->added_vertices().exact_size(), 8 * 3);
+    for (const auto& r : graph->added_vertices().exact()) {
+        EXPECT_TRUE(r.value() == "1/3" || r.value() == "-1/3") << r.value();
+    }
+    const auto& faces = graph->added_faces();
+    EXPECT_EQ(faces.vertex_ids_size(), 6 * 4);  // six squares
+    if (faces.uniform_size() == 0) {
+        ASSERT_EQ(faces.sizes_size(), 6);
+    } else {
+        EXPECT_EQ(faces.uniform_size(), 4u);
+    }
+    const auto f = finished("Convex Hull");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined());
+
+    // Switching to the inexact kernel recomputes in place: same hull, nothing to send but
+    // the status line.
+    comboWidget("Convex Hull", widgets::kKernel, 1);
+    EXPECT_TRUE(viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_update_widget() && e.update_widget().widget() == widgets::kStatus;
+    }));
+
+    // Popping the operator: the host acknowledges.
+    pb::Event pop;
+    pop.mutable_operator_finish()->set_op(op("Convex Hull"));
+    viewer->sendEvent(pop);
+    const auto ack = finished("Convex Hull");
+    ASSERT_TRUE(ack);
+    EXPECT_FALSE(ack->declined());
+}
+
+TEST_F(OperatorHostTest, DeclinedInvocationKeepsThePreviousOperatorActive) {
+    startHost();
+    invoke("Random Points");
+    ASSERT_TRUE(finished("Random Points"));
+    invoke("Delaunay Triangulation");  // nothing selected
+    const auto f = finished("Delaunay Triangulation");
+    ASSERT_TRUE(f);
+    EXPECT_TRUE(f->declined());
+    // Random Points is still the active operator: its panel still works.
+    widget("Random Points", widgets::kPointsCount, 3);
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->removed_vertices_size(), 97);
+}
+
+TEST_F(OperatorHostTest, LoadingAMalformedFileDeclinesNamingTheLine) {
+    {
+        std::ofstream bad(folder / "broken.off");
+        bad << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n";
+    }
+    startHost();
+    invoke("Load Mesh");
+    const auto f = finished("Load Mesh");
+    ASSERT_TRUE(f);
+    EXPECT_TRUE(f->declined());
+    EXPECT_NE(f->reason().find("broken.off:5:"), std::string::npos) << f->reason();
+}
+
+TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
+    writeMesh(*platonicSolid(PlatonicSolid::Octahedron, "2/7"), folder / "octa.geom");
+    viewer->selection = [] {
+        pb::Selection s;
+        auto* e = s.add_entities();
+        e->set_kind(pb::ENTITY_KIND_MESH);
+        e->set_id(5);
+        s.add_owners(77);
+        return s;
+    };
+    viewer->snapshot = [] { return cubeSnapshot(5, 77); };
+    startHost();
+    invoke("Load Mesh");
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    ASSERT_EQ(graph->added_vertices().exact_size(), 6 * 3);
+    EXPECT_EQ(graph->added_vertices().exact(0).value(), "2/7");
+    ASSERT_TRUE(finished("Load Mesh"));
+
+    invoke("Save Mesh");  // saves the selected "input cube"
+    const auto f = finished("Save Mesh");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined()) << f->reason();
+    const auto saved = readMesh(folder / "input_cube.geom");
+    EXPECT_EQ(saved.vertexCount(), 9u);
+    EXPECT_EQ(saved.exact[0].x, "-1/3");
+}
+
+// The real executable: registers, declines, and exits cleanly on SIGTERM.
+TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
+    // NUBUCK_OPERATORS_BINARY, else next to this test (every executable is in bin/).
+    std::string binary;
+    if (const char* env = std::getenv("NUBUCK_OPERATORS_BINARY"); env != nullptr && *env) {
+        binary = env;
+    } else {
+        binary = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "nubuck-operators")
+                     .string();
+    }
+    ASSERT_TRUE(std::filesystem::exists(binary)) << binary;
+    std::vector<std::string> args = {binary, "--viewer", endpoint, "--mesh-dir", folder.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) {
+        argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+    int registrations = 0;
+    while (registrations < 7 &&
+           viewer->waitFor([](const pb::Envelope& e) { return e.has_register_operator(); })) {
+        ++registrations;
+    }
+    EXPECT_EQ(registrations, 7);
+    pb::Event e;
+    e.mutable_operator_invoked()->set_op(3);  // Convex Hull, nothing selected
+    viewer->sendEvent(e);
+    auto f = viewer->waitFor([](const pb::Envelope& x) { return x.has_operator_finished(); });
+    ASSERT_TRUE(f);
+    EXPECT_TRUE(f->operator_finished().declined());
+    kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+}  // namespace
+}  // namespace nb::ops
