@@ -17,6 +17,7 @@
 #include "nb/ops/mesh_io.h"
 #include "nb/ops/operator_host.h"
 #include "nb/ops/operator_ids.h"
+#include "builtin_operator.h"
 #include "nb/ops/platonic_solids.h"
 
 extern char** environ;
@@ -407,6 +408,67 @@ TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     EXPECT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+}  // namespace
+}  // namespace nb::ops
+
+namespace nb::ops {
+namespace {
+
+// A blocking operator (an algorithm): invoke returns Running, so the host replies only
+// when it is popped.
+class CountingAlgorithm final : public BuiltinOperator {
+public:
+    explicit CountingAlgorithm(std::atomic<int>& finishes) : _finishes(finishes) {}
+    OperatorSpec spec() const override {
+        return {Menu::Algorithm, "Counting Algorithm", "", OperatorKind::Algorithm, "", ""};
+    }
+    InvokeOutcome invoke(OperatorContext&) override { return InvokeOutcome::running(); }
+    void finish(OperatorContext&) override { ++_finishes; }
+
+private:
+    std::atomic<int>& _finishes;
+};
+
+TEST(OperatorHostLifecycle, BlockingOperatorRepliesOnlyWhenPopped) {
+    const auto folder = privateFolder();
+    const std::string endpoint = "ipc://" + (folder / "viewer.sock").string();
+    test::FakeViewer viewer(endpoint);
+    std::atomic<int> finishes{0};
+    std::atomic<bool> stop{false};
+    std::thread hostThread([&] {
+        ConnectOptions options;
+        options.endpoint = endpoint;
+        options.role = ClientRole::OperatorHost;
+        options.waitForViewer = false;
+        Session session = Session::connect(options);
+        OperatorHost host(session);
+        host.add(std::make_unique<CountingAlgorithm>(finishes));
+        host.run(stop);
+    });
+    auto reg = viewer.waitFor([](const pb::Envelope& e) { return e.has_register_operator(); });
+    ASSERT_TRUE(reg);
+    EXPECT_EQ(reg->register_operator().kind(), pb::OPERATOR_KIND_ALGORITHM);
+    const auto op = reg->register_operator().op();
+    pb::Event invoke;
+    invoke.mutable_operator_invoked()->set_op(op);
+    viewer.sendEvent(invoke);
+    // While it runs there is no OperatorFinished.
+    auto early = viewer.waitFor([](const pb::Envelope& e) { return e.has_operator_finished(); },
+                                std::chrono::milliseconds(1500));
+    EXPECT_FALSE(early);
+    EXPECT_EQ(finishes.load(), 0);
+    pb::Event pop;
+    pop.mutable_operator_finish()->set_op(op);
+    viewer.sendEvent(pop);
+    auto done = viewer.waitFor([](const pb::Envelope& e) { return e.has_operator_finished(); });
+    ASSERT_TRUE(done);
+    EXPECT_FALSE(done->operator_finished().declined());
+    EXPECT_EQ(finishes.load(), 1);
+    stop = true;
+    hostThread.join();
+    std::filesystem::remove_all(folder);
 }
 
 }  // namespace
