@@ -20,18 +20,21 @@ std::variant<std::vector<SelectedMesh>, std::string> OperatorContext::selectedMe
     }
     // (owner, mesh id) -> selected vertices (empty = the whole mesh).
     std::map<std::pair<ClientInstance, std::uint32_t>, std::vector<VertexId>> wanted;
+    // Owner 0 means this session; a viewer may also name this session's own instance.
+    const ClientInstance self = _session.clientInstance();
+    auto normal = [self](ClientInstance owner) { return owner == self ? 0 : owner; };
     auto ours = [&](ClientInstance owner, std::uint32_t id) {
-        return owner == 0 && exclude.count(MeshId(id)) > 0;
+        return normal(owner) == 0 && exclude.count(MeshId(id)) > 0;
     };
     for (const auto& e : selection.entities) {
         if (e.kind == EntityKind::Mesh && !ours(e.owner, e.id)) {
-            wanted[{e.owner, e.id}];
+            wanted[{normal(e.owner), e.id}];
         }
     }
     if (wanted.empty()) {
         for (const auto& sv : selection.vertices) {
             if (!sv.vertices.empty() && !ours(sv.owner, sv.mesh.value())) {
-                wanted[{sv.owner, sv.mesh.value()}] = sv.vertices;
+                wanted[{normal(sv.owner), sv.mesh.value()}] = sv.vertices;
             }
         }
     }
@@ -47,7 +50,7 @@ std::variant<std::vector<SelectedMesh>, std::string> OperatorContext::selectedMe
     }
     std::vector<SelectedMesh> out;
     for (auto& m : snapshot.value().meshes) {
-        const auto it = wanted.find({m.owner, m.mesh.value()});
+        const auto it = wanted.find({normal(m.owner), m.mesh.value()});
         if (it == wanted.end()) {
             continue;
         }
