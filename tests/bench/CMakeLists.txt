@@ -1,0 +1,29 @@
+# nubuck-bench, the benchmark program (see README.md), and its smoke test (label `bench`):
+# the program runs on the small size and writes JSON that the test parses. The figures
+# themselves are not pass/fail.
+if(NOT NUBUCK_BUILD_BENCH OR NOT NUBUCK_BUILD_VIEWER)
+  return()
+endif()
+find_package(cppzmq REQUIRED)
+
+add_executable(nubuck-bench
+  bench_main.cpp
+  bench_report.cpp bench_report.h
+  event_benchmark.cpp event_benchmark.h
+  frame_benchmark.cpp frame_benchmark.h
+  raw_zmq_baseline.cpp raw_zmq_baseline.h
+  viewer_benchmarks.cpp viewer_benchmarks.h
+  bench_config.h child_process.h torus_mesh.h)
+nubuck_set_defaults(nubuck-bench)
+target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_app nb_viewer_scene_sync cppzmq)
+# The benchmark needs the viewer it measures.
+add_dependencies(nubuck-bench nubuck)
+
+if(NUBUCK_BUILD_TESTS)
+  nubuck_add_test(bench_smoke
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:nubuck-bench>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/smoke
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.cmake
+    LABELS bench TIMEOUT 180)
+endif()

@@ -1,0 +1,31 @@
+#pragma once
+// What one run of nubuck-bench measures and with which sizes.
+
+#include <cstddef>
+#include <string>
+
+namespace nb::bench {
+
+struct BenchConfig {
+    std::string sizeName = "full";
+    // Metrics 1-2: a closed triangle mesh (torus grid) with this many vertices
+    // (faces = 2 x vertices).
+    std::size_t graphVertices = 1000000;
+    // Metric 3: the one-vertex move at a small and a large mesh.
+    std::size_t moveSmallVertices = 1000;
+    std::size_t moveLargeVertices = 1000000;
+    int moveRepeats = 200;
+    // Metric 4.
+    int eventRoundTrips = 300;
+    // Metrics 5-6: triangles of the memory and frame-time mesh.
+    std::size_t meshTriangles = 1000000;
+    int frames = 10;
+    // Repeats of the full-graph transfer (the median is reported).
+    int graphRepeats = 3;
+    std::string viewerBinary;     // the real `nubuck`
+    std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)
+    std::string selfBinary;       // this program, for the helper processes
+    bool verbose = false;
+};
+
+}  // namespace nb::bench

@@ -1,0 +1,120 @@
+#include "frame_benchmark.h"
+
+#include <string>
+#include <vector>
+
+#include "input/camera.h"
+#include "render/egl_headless_context.h"
+#include "render/frame_timing.h"
+#include "render/renderer.h"
+#include "torus_mesh.h"
+#include "ui/scene_sync.h"
+#include "viewer/world/world.h"
+
+namespace nb::bench {
+
+void runFrameBenchmark(const BenchConfig& config, Report& report) {
+    namespace v = nb::viewer;
+    const char* name = "frame_time.faces_only_ratio";
+    const char* description = "faces-only frame time / bare one-draw-call GL program";
+    auto fail = [&](const std::string& why) {
+        report.notMeasured(name, description, "x", GoalKind::AtMost, 1.25, why);
+    };
+    std::string error;
+    std::unique_ptr<v::render::EglHeadlessContext> context =
+        v::render::EglHeadlessContext::create(error);
+    if (!context)
+        return fail("no EGL headless context: " + error);
+    const glm::ivec2 viewport{1280, 960};
+    const TorusGrid grid = TorusGrid::withTriangles(config.meshTriangles);
+    const std::vector<double> positions = grid.positions();
+    const std::vector<std::uint32_t> triangles = grid.triangles();
+
+    v::World world;
+    const v::MeshKey key{v::ClientInstance{1}, 1};
+    world.clientConnected(key.owner, "nubuck-bench");
+    v::MeshPropertiesUpdate facesOnly;
+    facesOnly.renderMode = v::kRenderFaces;
+    if (auto e = world.createMesh(key, facesOnly))
+        return fail("createMesh: " + e->message);
+    v::GraphDiffView diff;
+    diff.reset = true;
+    diff.addedVertices.positions = positions;
+    diff.addedFaces.uniformSize = 3;
+    diff.addedFaces.vertexIds = triangles;
+    if (auto e = world.applyGraphDiff(key, diff))
+        return fail("applyGraphDiff: " + e->message);
+
+    v::render::Renderer renderer;
+    if (!renderer.initialize(error))
+        return fail("renderer: " + error);
+    v::render::RenderScene scene;
+    v::ui::SceneSync sync(scene);
+    sync.update(world);
+    v::input::Camera camera;
+    camera.frame(v::ui::SceneSync::worldBounds(world), float(viewport.x) / float(viewport.y));
+    v::render::FrameParams params;
+    params.viewFromWorld = camera.viewFromWorld();
+    params.clipFromView = camera.clipFromView(float(viewport.x) / float(viewport.y));
+    params.viewportPx = viewport;
+
+    // Alternate the two a few times so a burst of load on the machine hits both alike.
+    const int rounds = 3;
+    double rendererSecs = 0, bareSecs = 0;
+    std::vector<glm::vec3> bareVertices;
+    bareVertices.reserve(positions.size() / 3);
+    for (std::size_t k = 0; k < positions.size(); k += 3)
+        bareVertices.emplace_back(positions[k], positions[k + 1], positions[k + 2]);
+    std::vector<glm::uvec3> bareTriangles;
+    bareTriangles.reserve(triangles.size() / 3);
+    for (std::size_t k = 0; k < triangles.size(); k += 3)
+        bareTriangles.emplace_back(triangles[k], triangles[k + 1], triangles[k + 2]);
+    v::render::BareTriangleBaseline bare;
+    if (!bare.initialize(bareVertices, bareTriangles, error))
+        return fail("bare baseline: " + error);
+    std::vector<double> rendererFrames, bareFrames;
+    for (int r = 0; r < rounds; ++r) {
+        const v::render::FrameTiming t =
+            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames);
+        const v::render::FrameTiming b = bare.measureFrameTimeSecs(
+            params.clipFromView * params.viewFromWorld, viewport, config.frames);
+        rendererFrames.push_back(t.minSecs);
+        bareFrames.push_back(b.minSecs);
+        rendererSecs += t.meanSecs;
+        bareSecs += b.meanSecs;
+    }
+    const v::render::GlLimits limits = v::render::Renderer::queryLimits();
+    bare.releaseGl();
+    scene.releaseGl();
+    renderer.releaseGl();
+
+    const double rendererBest = *std::min_element(rendererFrames.begin(), rendererFrames.end());
+    const double bareBest = *std::min_element(bareFrames.begin(), bareFrames.end());
+    const std::string shape = std::to_string(grid.triangleCount()) + " triangles, " +
+                              std::to_string(viewport.x) + "x" + std::to_string(viewport.y);
+    Figure t;
+    t.name = "frame_time.faces_only";
+    t.description = "faces-only frame of the renderer (" + shape + ")";
+    t.value = rendererBest;
+    t.unit = "s";
+    t.baselineName = "BareTriangleBaseline: same triangles, one glDrawElements, same context";
+    t.baseline = bareBest;
+    t.baselineUnit = "s";
+    t.note = "best of " + std::to_string(rounds) + " x " + std::to_string(config.frames) +
+             " frames (means " + std::to_string(rendererSecs / rounds) + " s vs " +
+             std::to_string(bareSecs / rounds) + " s); GL: " + limits.renderer;
+    report.add(t);
+    Figure r;
+    r.name = name;
+    r.description = description;
+    r.value = rendererBest / bareBest;
+    r.unit = "x";
+    r.baselineName = t.baselineName;
+    r.baseline = bareBest;
+    r.baselineUnit = "s";
+    r.goalKind = GoalKind::AtMost;
+    r.goal = 1.25;
+    report.add(r);
+}
+
+}  // namespace nb::bench

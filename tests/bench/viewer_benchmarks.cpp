@@ -1,0 +1,336 @@
+#include "viewer_benchmarks.h"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "child_process.h"
+#include "nb/session.h"
+#include "nb/testing.h"
+#include "raw_zmq_baseline.h"
+#include "torus_mesh.h"
+
+namespace nb::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A running viewer process and a session connected to it.
+struct ViewerUnderTest {
+    harness::TempDir dir;
+    std::optional<harness::ChildProcess> process;
+    nb::Session session;
+    std::string error;
+
+    bool start(const BenchConfig& config) {
+        const std::string endpoint = dir.ipc("v");
+        process = harness::ChildProcess::spawn({config.viewerBinary, "--headless",
+                                                "--no-operators", "--quiet", "--listen",
+                                                endpoint});
+        if (!process) {
+            error = "cannot start the viewer " + config.viewerBinary;
+            return false;
+        }
+        nb::ConnectOptions options;
+        options.endpoint = endpoint;
+        options.clientName = "nubuck-bench";
+        options.connectTimeout = std::chrono::milliseconds(30000);
+        // A million-vertex graph on a loaded two-core machine takes a while to apply.
+        options.requestTimeout = std::chrono::milliseconds(300000);
+        options.reconnect = false;
+        options.errorHandler = [this](const nb::Error& e) {
+            if (error.empty())
+                error = e.describe();
+        };
+        nb::Result<nb::Session> connected = nb::Session::tryConnect(options);
+        if (!connected) {
+            error = "cannot connect to the viewer: " + connected.error().describe();
+            return false;
+        }
+        session = std::move(connected).value();
+        return true;
+    }
+
+    // Bytes a lone SyncQuery puts on the wire (to subtract from "update + sync").
+    std::optional<std::uint64_t> syncBytes() {
+        const std::uint64_t before = session.stats().bytesSent;
+        if (!sync())
+            return std::nullopt;
+        return session.stats().bytesSent - before;
+    }
+
+    bool sync() {
+        const nb::Result<void> r = session.trySync();
+        if (!r && error.empty())
+            error = "sync failed: " + r.error().describe();
+        return r.ok();
+    }
+};
+
+Figure ratioFigure(std::string name, std::string description, double value, std::string baselineName,
+                   double baseline, std::string baselineUnit, GoalKind kind, double goal,
+                   std::string note) {
+    Figure f;
+    f.name = std::move(name);
+    f.description = std::move(description);
+    f.value = value;
+    f.unit = "x";
+    f.baselineName = std::move(baselineName);
+    f.baseline = baseline;
+    f.baselineUnit = std::move(baselineUnit);
+    f.goalKind = kind;
+    f.goal = goal;
+    f.note = std::move(note);
+    return f;
+}
+
+void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& report) {
+    const TorusGrid grid = TorusGrid::withVertices(config.graphVertices);
+    const nb::Graph graph = grid.graph();
+    const std::size_t rawBytes = nb::testing::rawPayloadBytes(graph);
+    const char* names[] = {"full_graph.client_to_world", "full_graph.throughput_ratio",
+                           "full_graph.wire_bytes", "full_graph.wire_ratio"};
+    auto fail = [&](const std::string& why) {
+        report.notMeasured(names[1], "full graph, client call to applied in the world", "x",
+                           GoalKind::AtLeast, 0.7, why);
+        report.notMeasured(names[3], "wire bytes of the full graph / raw payload", "x",
+                           GoalKind::AtMost, 1.15, why);
+    };
+    const std::optional<std::uint64_t> syncBytes = viewer.syncBytes();
+    if (!syncBytes)
+        return fail(viewer.error);
+
+    std::vector<double> times;
+    std::uint64_t wireBytes = 0;
+    for (int r = 0; r < config.graphRepeats; ++r) {
+        const nb::MeshId mesh = viewer.session.createMesh();
+        if (!viewer.sync())
+            return fail(viewer.error);
+        const std::uint64_t before = viewer.session.stats().bytesSent;
+        const auto start = Clock::now();
+        const nb::Result<nb::UpdateStats> update = viewer.session.tryUpdateMesh(mesh, graph);
+        if (!update)
+            return fail("updateMesh failed: " + update.error().describe());
+        if (!viewer.sync())
+            return fail(viewer.error);
+        times.push_back(secondsSince(start));
+        const std::uint64_t bytes = viewer.session.stats().bytesSent - before - *syncBytes;
+        // Every repeat goes to a new mesh, so each must carry the whole graph.
+        if (bytes < rawBytes / 2)
+            return fail("repeat " + std::to_string(r) + " sent only " + std::to_string(bytes) +
+                        " bytes for a new mesh");
+        wireBytes = bytes;
+        viewer.session.destroy(mesh);
+        if (!viewer.sync())
+            return fail(viewer.error);
+    }
+    const harness::TempDir rawDir;
+    std::string error;
+    const std::vector<double> raw = measureRawTransferSecs(
+        config.selfBinary, rawDir.ipc("raw"), wireBytes, 4u << 20, config.graphRepeats, error);
+    if (raw.empty())
+        return fail("raw ZeroMQ baseline: " + error);
+
+    const double nubuckSecs = median(times);
+    const double rawSecs = median(raw);
+    const std::string shape = std::to_string(graph.vertexCount()) + " vertices, " +
+                              std::to_string(graph.faceCount()) + " faces";
+    Figure t;
+    t.name = names[0];
+    t.description = "full graph (" + shape + "), updateMesh until trySync returns";
+    t.value = nubuckSecs;
+    t.unit = "s";
+    t.baselineName = "raw ZeroMQ DEALER->ROUTER over ipc, same bytes in 4 MiB frames";
+    t.baseline = rawSecs;
+    t.baselineUnit = "s";
+    t.note = "median of " + std::to_string(times.size()) + " (" + shape + ")";
+    report.add(t);
+    report.add(ratioFigure(names[1], "full graph throughput / raw ZeroMQ throughput",
+                           rawSecs / nubuckSecs, t.baselineName, rawSecs, "s", GoalKind::AtLeast,
+                           0.7, "raw seconds / Nubuck seconds, both medians"));
+    Figure b;
+    b.name = names[2];
+    b.description = "bytes on the wire for the full graph";
+    b.value = double(wireBytes);
+    b.unit = "B";
+    b.baselineName = "raw payload (3 doubles per vertex, 3 uint32 per triangle)";
+    b.baseline = double(rawBytes);
+    b.baselineUnit = "B";
+    report.add(b);
+    report.add(ratioFigure(names[3], "wire bytes / raw payload bytes",
+                           double(wireBytes) / double(rawBytes), b.baselineName, double(rawBytes),
+                           "B", GoalKind::AtMost, 1.15, "whole frames incl. envelope headers"));
+}
+
+struct MoveResult {
+    double medianSecs = 0;
+    double medianBytes = 0;
+    std::size_t vertices = 0;
+};
+
+std::optional<MoveResult> oneVertexMove(const BenchConfig& config, ViewerUnderTest& viewer,
+                                        std::size_t vertices, std::string& error) {
+    const TorusGrid grid = TorusGrid::withVertices(vertices);
+    nb::Graph graph = grid.graph();
+    const nb::MeshId mesh = viewer.session.createMesh(graph);
+    if (!viewer.sync()) {
+        error = viewer.error;
+        return std::nullopt;
+    }
+    std::vector<double> times;
+    std::vector<double> bytes;
+    const std::uint32_t count = std::uint32_t(graph.vertexCount());
+    for (int k = 0; k < config.moveRepeats; ++k) {
+        const std::optional<std::uint64_t> syncBytes = viewer.syncBytes();
+        if (!syncBytes) {
+            error = viewer.error;
+            return std::nullopt;
+        }
+        // Spread the moved vertex over the whole id range (large ids cost more varint bytes).
+        const nb::VertexId v{std::uint32_t((std::uint64_t(k) * 7919u + count - 1) % count)};
+        const nb::Vec3 p = graph.position(v);
+        const std::uint64_t before = viewer.session.stats().bytesSent;
+        const auto start = Clock::now();
+        graph.setPosition(v, nb::Vec3{p.x + 0.001, p.y, p.z});
+        viewer.session.updateMesh(mesh, graph);
+        if (!viewer.sync()) {
+            error = viewer.error;
+            return std::nullopt;
+        }
+        times.push_back(secondsSince(start));
+        bytes.push_back(double(viewer.session.stats().bytesSent - before - *syncBytes));
+    }
+    viewer.session.destroy(mesh);
+    viewer.sync();
+    return MoveResult{median(times), median(bytes), graph.vertexCount()};
+}
+
+void vertexMoves(const BenchConfig& config, ViewerUnderTest& viewer, Report& report) {
+    std::string error;
+    const std::optional<MoveResult> small =
+        oneVertexMove(config, viewer, config.moveSmallVertices, error);
+    const std::optional<MoveResult> large =
+        small ? oneVertexMove(config, viewer, config.moveLargeVertices, error) : std::nullopt;
+    if (!small || !large) {
+        report.notMeasured("vertex_move.latency_ratio", "one-vertex move, large / small mesh", "x",
+                           GoalKind::AtMost, 1.5, error);
+        report.notMeasured("vertex_move.wire_bytes", "bytes on the wire for a one-vertex move",
+                           "B", GoalKind::AtMost, 64, error);
+        return;
+    }
+    const std::string sizes = std::to_string(large->vertices) + " vs " +
+                              std::to_string(small->vertices) + " vertices";
+    Figure t;
+    t.name = "vertex_move.client_to_world";
+    t.description = "one-vertex move, setPosition+updateMesh until trySync returns (" +
+                    std::to_string(large->vertices) + " vertices)";
+    t.value = large->medianSecs;
+    t.unit = "s";
+    t.baselineName = "the same at " + std::to_string(small->vertices) + " vertices";
+    t.baseline = small->medianSecs;
+    t.baselineUnit = "s";
+    t.note = "median of " + std::to_string(config.moveRepeats) + " moves each";
+    report.add(t);
+    report.add(ratioFigure("vertex_move.latency_ratio", "one-vertex move latency, " + sizes,
+                           large->medianSecs / small->medianSecs, t.baselineName,
+                           small->medianSecs, "s", GoalKind::AtMost, 1.5, ""));
+    Figure b;
+    b.name = "vertex_move.wire_bytes";
+    b.description = "bytes on the wire for one moved vertex (" + std::to_string(large->vertices) +
+                    " vertices)";
+    b.value = std::max(large->medianBytes, small->medianBytes);
+    b.unit = "B";
+    b.goalKind = GoalKind::AtMost;
+    b.goal = 64;
+    b.note = "whole frame incl. envelope; " + std::to_string(small->vertices) +
+             " vertices: " + std::to_string(int(small->medianBytes)) + " B, " +
+             std::to_string(large->vertices) + ": " + std::to_string(int(large->medianBytes)) +
+             " B";
+    report.add(b);
+}
+
+}  // namespace
+
+void runGraphBenchmarks(const BenchConfig& config, Report& report) {
+    ViewerUnderTest viewer;
+    if (!viewer.start(config)) {
+        report.notMeasured("full_graph.throughput_ratio", "full graph", "x", GoalKind::AtLeast,
+                           0.7, viewer.error);
+        report.notMeasured("full_graph.wire_ratio", "wire / raw payload", "x", GoalKind::AtMost,
+                           1.15, viewer.error);
+        report.notMeasured("vertex_move.latency_ratio", "one-vertex move", "x", GoalKind::AtMost,
+                           1.5, viewer.error);
+        report.notMeasured("vertex_move.wire_bytes", "one-vertex move bytes", "B",
+                           GoalKind::AtMost, 64, viewer.error);
+        return;
+    }
+    fullGraph(config, viewer, report);
+    vertexMoves(config, viewer, report);
+    viewer.session.close();
+    viewer.process->signal(SIGTERM);
+    if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))
+        viewer.process->killAndWait();
+}
+
+void runMemoryBenchmark(const BenchConfig& config, Report& report) {
+    const char* name = "viewer_memory.bytes_per_triangle";
+    const char* description = "viewer process VmRSS growth per triangle";
+    ViewerUnderTest viewer;
+    if (!viewer.start(config) || !viewer.sync())
+        return report.notMeasured(name, description, "B", GoalKind::AtMost, 150, viewer.error);
+    // A first screenshot brings up the renderer (context, programs) before the baseline.
+    nb::ScreenshotRequest shot;
+    shot.width = 64;
+    shot.height = 64;
+    const nb::Result<nb::Screenshot> warm = viewer.session.tryScreenshot(shot);
+    const std::optional<std::uint64_t> before = harness::residentBytes(viewer.process->pid());
+
+    const TorusGrid grid = TorusGrid::withTriangles(config.meshTriangles);
+    nb::MeshId mesh;
+    {
+        const nb::Graph graph = grid.graph();
+        mesh = viewer.session.createMesh(graph);
+    }
+    if (!viewer.sync())
+        return report.notMeasured(name, description, "B", GoalKind::AtMost, 150, viewer.error);
+    // The screenshot makes the viewer upload the mesh to its (software) GPU, whose buffers
+    // live in the viewer's address space too.
+    const nb::Result<nb::Screenshot> upload = viewer.session.tryScreenshot(shot);
+    const std::optional<std::uint64_t> after = harness::residentBytes(viewer.process->pid());
+    if (!before || !after)
+        return report.notMeasured(name, description, "B", GoalKind::AtMost, 150,
+                                  "cannot read VmRSS of the viewer");
+    Figure f;
+    f.name = name;
+    f.description = description + std::string(" (") + std::to_string(grid.triangleCount()) +
+                    " triangles, " + std::to_string(grid.vertexCount()) + " vertices)";
+    f.value = (double(*after) - double(*before)) / double(grid.triangleCount());
+    f.unit = "B";
+    f.baselineName = "viewer VmRSS before the mesh";
+    f.baseline = double(*before);
+    f.baselineUnit = "B";
+    f.goalKind = GoalKind::AtMost;
+    f.goal = 150;
+    if (warm && upload) {
+        f.note = "world + renderer: a screenshot forced the GPU upload";
+    } else {
+        const nb::Error& e = upload ? warm.error() : upload.error();
+        f.note = "world only, renderer NOT included: the viewer's screenshot failed (" +
+                 e.describe() + ")";
+    }
+    report.add(f);
+    (void)mesh;
+    viewer.session.close();
+    viewer.process->signal(SIGTERM);
+    if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))
+        viewer.process->killAndWait();
+}
+
+}  // namespace nb::bench
