@@ -1,7 +1,20 @@
 # The test suite. Each folder holds one component's tests and labels them with its name
 # (client, viewer, render, gui, operators, integration, robustness, package, bench), so
-# `ctest -L <label>` runs one part on its own.
-set(NUBUCK_TEST_DIRS support client adapters viewer render gui operators integration samples robustness package bench fuzz)
+# `ctest -L <label>` runs one part on its own. Folders whose component is not built
+# (NUBUCK_BUILD_VIEWER / NUBUCK_BUILD_OPERATORS off) are left out.
+set(NUBUCK_TEST_DIRS support client)
+if(NUBUCK_BUILD_OPERATORS)
+  list(APPEND NUBUCK_TEST_DIRS adapters operators)
+endif()
+if(NUBUCK_BUILD_VIEWER)
+  list(APPEND NUBUCK_TEST_DIRS viewer render gui integration robustness fuzz package)
+  if(NUBUCK_BUILD_SAMPLES AND NUBUCK_BUILD_OPERATORS)
+    list(APPEND NUBUCK_TEST_DIRS samples)
+  endif()
+  if(NUBUCK_BUILD_BENCH)
+    list(APPEND NUBUCK_TEST_DIRS bench)
+  endif()
+endif()
 foreach(dir IN LISTS NUBUCK_TEST_DIRS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
