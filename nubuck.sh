@@ -4,7 +4,7 @@
 #   ./nubuck.sh run     build, start the viewer with the built-in operators and the demo
 #                       (no display: render the demo headless to PNG files)
 #   ./nubuck.sh test    build, run the whole test suite headless (exit 0 = all passed)
-#   ./nubuck.sh asan    the test suite under AddressSanitizer + UBSan
+#   ./nubuck.sh asan    the test suite under AddressSanitizer + UBSan (preset asan)
 #   ./nubuck.sh bench   build, run the benchmark program and print its table
 #   ./nubuck.sh deps    only install the Debian packages
 #
@@ -80,6 +80,7 @@ case "$cmd" in
   test)
     ensure_packages
     build ci
+    build fuzz   # only the libFuzzer target, which the robustness tests run
     run_tests ci "$@" ;;
   asan)
     ensure_packages
