@@ -95,7 +95,8 @@ public:
     static void setFaceRgba(Graph& g, std::uint32_t id, std::uint32_t rgba);
 
     /// Makes `target`'s element `id` equal to `source`'s (adding, replacing or removing
-    /// it). Used to keep a session's mirror equal to what the viewer has, in O(changes).
+    /// it; for a vertex alive in both, only its position). Used to keep a session's
+    /// mirror equal to what the viewer has, in O(changes).
     static void copyVertex(Graph& target, const Graph& source, std::uint32_t id);
     static void copyEdge(Graph& target, const Graph& source, std::uint32_t id);
     static void copyFace(Graph& target, const Graph& source, std::uint32_t id);

@@ -285,13 +285,13 @@ void GraphAccess::copyVertex(Graph& t, const Graph& s, std::uint32_t id) {
     bool inSource = vertexAlive(s, id);
     if (vertexAlive(t, id)) {
         if (inSource) {
-            // Same vertex: take position and attributes, keep the incidences.
+            // Same vertex, moved: take the position only (attribute changes come as their
+            // own entries), keep the incidences.
             if (const ExactPoint3* e = exact(s, id)) {
                 t.setPosition(VertexId{id}, *e);
             } else {
                 t.setPosition(VertexId{id}, s._vPos[id]);
             }
-            copyVertexAttributes(t, s, id);
             return;
         }
         t.removeVertex(VertexId{id});
