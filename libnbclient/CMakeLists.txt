@@ -1,4 +1,4 @@
-# libnbclient: the client library algorithms link to talk to a Nubuck viewer.
+# libnbclient: the client library algorithms link to talk to a Nubuck viewer (README.md).
 # Public headers (include/nb/) use only the standard library; protobuf, ZeroMQ and GMP
 # are private dependencies (tests/client checks that no public header pulls them in).
 # GLOBAL: nbclient is static, so consumers in other directories link these too.
