@@ -23,7 +23,7 @@ target_compile_definitions(nbclient_unit_tests PRIVATE
   NB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 nubuck_add_gtest(nbclient_session_tests LABELS client
-  SOURCES session_test.cpp
+  SOURCES session_test.cpp session_wait_test.cpp
   LIBRARIES nbclient_test_peer
   TIMEOUT 60)
 target_compile_definitions(nbclient_session_tests PRIVATE

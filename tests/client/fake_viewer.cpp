@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: %s --listen <endpoint> [--exit-on-goodbye]\n", argv[0]);
         return 2;
     }
-    nb::test::TestPeer peer({endpoint, 1, true, 1});
+    nb::test::TestPeer peer({endpoint, 1, true, 1, true});
     // Never outlive a test run by much.
     peer.waitUntil(
         [&](const nb::test::TestPeer::State& s) { return exitOnGoodbye && s.goodbyes > 0; },

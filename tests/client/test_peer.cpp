@@ -280,6 +280,10 @@ void TestPeer::handle(const std::string& routing, const pb::Envelope& envelope, 
             world.panels[envelope.define_panel().op()] = envelope.define_panel();
             break;
         case pb::Envelope::kQuery: {
+            if (!_options.answerQueries) {
+                _state.other.push_back(envelope);
+                break;
+            }
             const pb::Query& q = envelope.query();
             pb::Envelope e;
             auto* r = e.mutable_query_reply();

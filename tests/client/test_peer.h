@@ -30,6 +30,7 @@ public:
         std::uint32_t protocolMajor = 1;
         bool sendHeartbeats = true;
         std::uint32_t firstSession = 1;
+        bool answerQueries = true;
     };
 
     struct Mesh {
