@@ -191,6 +191,7 @@ public:
     }
 
     std::uint64_t implicitEdges() const { return _implicitCount; }
+    void setPlan(DiffPlan* plan) { _plan = plan; }
 
 private:
     // --- The state after removals --------------------------------------------------------
@@ -466,6 +467,8 @@ private:
             return error(ErrorCode::OutOfRange, "added_faces.first_id",
                          "ids first_id + count overflow 32 bits");
         }
+        if (_plan)
+            _plan->newEdgeAt.assign(b.vertexIds.size(), false);
         std::vector<std::uint32_t> refs;
         std::size_t offset = 0;
         std::uint64_t implicitCount = 0;
@@ -517,6 +520,8 @@ private:
                                  "implicit edge id " + std::to_string(edgeId) + " (face " +
                                      std::to_string(id) + ") is already used by an edge");
                 }
+                if (_plan)
+                    _plan->newEdgeAt[offset + k] = true;
                 ++implicitCount;
             }
             offset += size;
@@ -632,14 +637,18 @@ private:
     KeySet _newFaceIds;
     KeySet _newPairs;  // vertex-ref pairs of new edges (explicit and implicit)
     std::uint64_t _implicitCount = 0;
+    DiffPlan* _plan = nullptr;
     mutable std::vector<Slot> _cycle;
 };
 
 CommandResult MeshGraph::validate(const GraphDiffView& diff, DiffPlan* plan) const {
     Validation validation(*this, diff);
+    validation.setPlan(plan);
     CommandResult result = validation.run();
     if (plan) {
         plan->implicitEdges = validation.implicitEdges();
+        if (result)
+            plan->newEdgeAt.clear();
     }
     return result;
 }

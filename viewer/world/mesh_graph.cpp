@@ -503,13 +503,14 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
             for (std::size_t k = 0; k < n; ++k) {
                 cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));
             }
-            offset += n;
+            const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
             for (std::size_t k = 0; k < n; ++k) {
                 const Slot a = cycle[k], b = cycle[(k + 1) % n];
-                if (edgeBetween(a, b) == kNoSlot) {
+                if (planned ? bool(plan->newEdgeAt[offset + k]) : edgeBetween(a, b) == kNoSlot) {
                     addEdge(implicitId++, a, b);
                 }
             }
+            offset += n;
             addFace(af.idAt(i), cycle);
         }
     }

@@ -43,6 +43,9 @@ enum ElementStateBits : std::uint8_t {
 // What validate() learned about a diff that apply() can use to allocate exactly.
 struct DiffPlan {
     std::uint64_t implicitEdges = 0;  // edges the added faces create
+    // Per entry of added_faces.vertex_ids: the edge to the next cycle vertex is new, so
+    // apply() need not look it up.
+    std::vector<bool> newEdgeAt;
 };
 
 class MeshGraph {
