@@ -179,6 +179,22 @@ TEST_F(MeshGraphTest, MovesAndExactText) {
     EXPECT_EQ(graph().exact(s), "");  // a double-only move invalidates the exact text
 }
 
+TEST_F(MeshGraphTest, ThreeEmptyExactTextsMeanNone) {
+    DiffBuilder d;
+    d.vertex(0, 0.5, 0, 0);
+    d.vertex(1, 1, 1, 1);
+    d.exact = {"1/2", "0", "0", "", "", ""};
+    ASSERT_FALSE(apply(d));
+    EXPECT_EQ(graph().exact(graph().vertexSlot(VertexId{0})), "1/2\n0\n0");
+    EXPECT_EQ(graph().exact(graph().vertexSlot(VertexId{1})), "");
+    DiffBuilder partial;
+    partial.vertex(2, 0, 0, 0);
+    partial.exact = {"1", "", "3"};
+    const CommandResult r = apply(partial);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->field, "added_vertices.exact[1]");
+}
+
 TEST_F(MeshGraphTest, Attributes) {
     ASSERT_FALSE(apply(tetrahedronDiff()));
     DiffBuilder d;

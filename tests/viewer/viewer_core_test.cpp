@@ -238,6 +238,15 @@ TEST_F(ViewerCoreTest, QueriesAnswerHashSyncSnapshotSelection) {
     auto peer = connect("c", 1);
     peer->send(test::createMesh(3, "tet"));
     peer->send(test::tetrahedron(3));
+    Envelope exact;  // one exact vertex beside the double-only ones
+    exact.mutable_graph_diff()->set_mesh(3);
+    test::pb::VertexBlock* vb = exact.mutable_graph_diff()->mutable_added_vertices();
+    vb->set_first_id(10);
+    for (double c : {1.0 / 3, 0.0, 0.0})
+        vb->add_positions(c);
+    for (const char* t : {"1/3", "0", "0"})
+        vb->add_exact()->set_value(t);
+    peer->send(exact);
     ASSERT_TRUE(peer->sync());
     EXPECT_EQ(host.synced.size(), 1u);
     EXPECT_GT(host.worldChanges, 0);
@@ -250,7 +259,10 @@ TEST_F(ViewerCoreTest, QueriesAnswerHashSyncSnapshotSelection) {
     EXPECT_EQ(mesh.owner(), 1u);
     EXPECT_TRUE(mesh.owner_connected());
     EXPECT_EQ(mesh.properties().name(), "tet");
-    EXPECT_EQ(mesh.graph().added_vertices().ids_size(), 4);
+    ASSERT_EQ(mesh.graph().added_vertices().ids_size(), 5);
+    ASSERT_EQ(mesh.graph().added_vertices().exact_size(), 15);
+    EXPECT_EQ(mesh.graph().added_vertices().exact(0).value(), "");  // vertex 0: none
+    EXPECT_EQ(mesh.graph().added_vertices().exact(12).value(), "1/3");
     EXPECT_EQ(mesh.graph().added_edges().ids_size(), 6);
     EXPECT_EQ(mesh.graph().added_faces().uniform_size(), 3u);
     EXPECT_EQ(snapshot->world_hash(), core->world().hash());

@@ -4,7 +4,6 @@
 #include <set>
 
 #include "nubuck/v1/envelope.pb.h"
-#include "viewer/world/exact_number.h"
 
 namespace nb::viewer::net {
 
@@ -124,7 +123,8 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
 }
 
 // The complete graph as a reset diff: every edge explicit (so no implicit-edge ids are
-// needed), elements in id order, exact text for every vertex when the mesh has any.
+// needed), elements in id order, exact text for every vertex when the mesh has any
+// (empty for the vertices without).
 void encodeGraph(const MeshGraph& g, pb::GraphDiff* out) {
     out->set_reset(true);
     const auto vIds = g.vertexIds();
@@ -141,10 +141,9 @@ void encodeGraph(const MeshGraph& g, pb::GraphDiff* out) {
         if (exact) {
             std::string_view text = g.exact(s);
             if (text.empty()) {
-                for (int k = 0; k < 3; ++k) {
-                    vb->add_exact()->set_value(
-                        exactTextOfDouble(positions[3 * std::size_t(s) + k]));
-                }
+                // PROTOCOL.md: three empty texts = this vertex has no exact coordinates.
+                for (int k = 0; k < 3; ++k)
+                    vb->add_exact();
             } else {
                 for (int k = 0; k < 3; ++k) {
                     const std::size_t end = k < 2 ? text.find('\n') : text.size();

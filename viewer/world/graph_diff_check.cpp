@@ -328,6 +328,12 @@ private:
                              std::to_string(count) + " vertices (need 3 per vertex)");
         }
         for (std::size_t i = 0; i < exact.size(); ++i) {
+            // Three empty texts: this vertex has no exact coordinates (a block that mixes
+            // exact and double-only vertices, e.g. a snapshot).
+            const std::size_t first = i - i % 3;
+            if (exact[first].empty() && exact[first + 1].empty() && exact[first + 2].empty()) {
+                continue;
+            }
             if (!isRational(exact[i])) {
                 return error(ErrorCode::Malformed, indexed(path, i),
                              "\"" + std::string(exact[i].substr(0, 64)) +

@@ -452,7 +452,7 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         std::string joined;
         for (std::size_t i = 0; i < nv; ++i) {
             const Slot s = addVertex(av.idAt(i), &av.positions[3 * i]);
-            if (!av.exact.empty()) {
+            if (!av.exact.empty() && !av.exact[3 * i].empty()) {  // "", "", "" = none
                 joined.assign(av.exact[3 * i]);
                 joined.push_back('\n');
                 joined.append(av.exact[3 * i + 1]);
@@ -523,7 +523,7 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         const Slot s = vertexSlot(VertexId{mv.ids[i]});
         std::copy(&mv.positions[3 * i], &mv.positions[3 * i] + 3,
                   _positions.begin() + std::ptrdiff_t(s) * 3);
-        if (!mv.exact.empty()) {
+        if (!mv.exact.empty() && !mv.exact[3 * i].empty()) {  // "", "", "" = none
             std::string joined(mv.exact[3 * i]);
             joined.push_back('\n');
             joined.append(mv.exact[3 * i + 1]);
