@@ -44,7 +44,8 @@ public:
 
     // Binds the endpoint. Returns false with a message (e.g. address in use) on failure.
     bool start(std::string* error);
-    // Says Goodbye-less farewell: closes the socket (linger 100 ms). Idempotent.
+    // Closes the socket (linger 100 ms); clients notice through their heartbeat timeout
+    // and reconnect with resync to the next viewer. Idempotent.
     void stop();
     bool running() const;
     // The bound endpoint (resolves tcp port 0 / wildcards), empty before start().
