@@ -452,7 +452,7 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         std::string joined;
         for (std::size_t i = 0; i < nv; ++i) {
             const Slot s = addVertex(av.idAt(i), &av.positions[3 * i]);
-            if (!av.exact.empty()) {
+            if (!av.exact.empty() && !av.exact[3 * i].empty()) {  // "", "", "" = none
                 joined.assign(av.exact[3 * i]);
                 joined.push_back('\n');
                 joined.append(av.exact[3 * i + 1]);
@@ -503,13 +503,14 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
             for (std::size_t k = 0; k < n; ++k) {
                 cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));
             }
-            offset += n;
+            const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
             for (std::size_t k = 0; k < n; ++k) {
                 const Slot a = cycle[k], b = cycle[(k + 1) % n];
-                if (edgeBetween(a, b) == kNoSlot) {
+                if (planned ? bool(plan->newEdgeAt[offset + k]) : edgeBetween(a, b) == kNoSlot) {
                     addEdge(implicitId++, a, b);
                 }
             }
+            offset += n;
             addFace(af.idAt(i), cycle);
         }
     }
@@ -522,7 +523,7 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         const Slot s = vertexSlot(VertexId{mv.ids[i]});
         std::copy(&mv.positions[3 * i], &mv.positions[3 * i] + 3,
                   _positions.begin() + std::ptrdiff_t(s) * 3);
-        if (!mv.exact.empty()) {
+        if (!mv.exact.empty() && !mv.exact[3 * i].empty()) {  // "", "", "" = none
             std::string joined(mv.exact[3 * i]);
             joined.push_back('\n');
             joined.append(mv.exact[3 * i + 1]);
