@@ -204,6 +204,10 @@ QString MainWindow::saveScreenshot() {
 
 ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
     ScreenshotResult result;
+    if ((request.width == 0) != (request.height == 0)) {
+        result.error = "screenshot width and height must both be 0 or both positive";
+        return result;
+    }
     std::string error;
     const auto image =
         _renderView->renderScreenshot({int(std::min<std::uint32_t>(request.width, 1u << 16)),
