@@ -32,4 +32,4 @@ add_library(nb_viewer_ui STATIC
   main_window.cpp main_window.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets)
+target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets nb_viewer_app)
