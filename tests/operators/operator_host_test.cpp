@@ -13,11 +13,11 @@
 #include <map>
 #include <thread>
 
+#include "builtin_operator.h"
 #include "fake_viewer.h"
 #include "nb/ops/mesh_io.h"
 #include "nb/ops/operator_host.h"
 #include "nb/ops/operator_ids.h"
-#include "builtin_operator.h"
 #include "nb/ops/platonic_solids.h"
 
 extern char** environ;
@@ -372,25 +372,56 @@ TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
     EXPECT_EQ(saved.exact[0].x, "-1/3");
 }
 
-// The real executable: registers, declines, and exits cleanly on SIGTERM.
-TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
+// Starts the real executable against `endpoint` with extra arguments.
+pid_t spawnHostProcess(const std::string& endpoint, const std::filesystem::path& folder,
+                       std::vector<std::string> extra = {}) {
     // NUBUCK_OPERATORS_BINARY, else next to this test (every executable is in bin/).
     std::string binary;
     if (const char* env = std::getenv("NUBUCK_OPERATORS_BINARY"); env != nullptr && *env) {
         binary = env;
     } else {
-        binary = (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "nubuck-operators")
-                     .string();
+        binary =
+            (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "nubuck-operators")
+                .string();
     }
-    ASSERT_TRUE(std::filesystem::exists(binary)) << binary;
+    if (!std::filesystem::exists(binary)) {
+        ADD_FAILURE() << "no operator host binary at " << binary;
+        return -1;
+    }
     std::vector<std::string> args = {binary, "--viewer", endpoint, "--mesh-dir", folder.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
     std::vector<char*> argv;
     for (auto& a : args) {
         argv.push_back(a.data());
     }
     argv.push_back(nullptr);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+    pid_t pid = -1;
+    if (posix_spawn(&pid, binary.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+        ADD_FAILURE() << "cannot start " << binary;
+        return -1;
+    }
+    return pid;
+}
+
+// Waits up to `timeout` for the process to exit; returns its wait status.
+std::optional<int> waitForExit(pid_t pid, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+            return status;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    return std::nullopt;
+}
+
+// The real executable: registers, declines, and exits cleanly on SIGTERM.
+TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
+    const pid_t pid = spawnHostProcess(endpoint, folder);
+    ASSERT_GT(pid, 0);
     int registrations = 0;
     while (registrations < 7 &&
            viewer->waitFor([](const pb::Envelope& e) { return e.has_register_operator(); })) {
@@ -404,10 +435,22 @@ TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
     ASSERT_TRUE(f);
     EXPECT_TRUE(f->operator_finished().declined());
     kill(pid, SIGTERM);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    EXPECT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 0);
+    const auto status = waitForExit(pid, std::chrono::seconds(20));
+    ASSERT_TRUE(status) << "the host did not exit on SIGTERM";
+    EXPECT_TRUE(WIFEXITED(*status));
+    EXPECT_EQ(WEXITSTATUS(*status), 0);
+}
+
+TEST_F(OperatorHostTest, TheProcessExitsWhenTheViewerIsGone) {
+    const pid_t pid = spawnHostProcess(endpoint, folder, {"--exit-after-loss", "0.5"});
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(viewer->waitFor([](const pb::Envelope& e) { return e.has_register_operator(); }));
+    viewer.reset();  // the viewer disappears: no more heartbeats
+    // Heartbeat timeout (3 s) plus the 0.5 s grace, with room for a loaded machine.
+    const auto status = waitForExit(pid, std::chrono::seconds(30));
+    ASSERT_TRUE(status) << "the host kept running without a viewer";
+    EXPECT_TRUE(WIFEXITED(*status));
+    EXPECT_EQ(WEXITSTATUS(*status), 0);
 }
 
 }  // namespace

@@ -19,14 +19,16 @@ void requestStop(int) {
 }
 
 void usage(std::ostream& out) {
-    out << "usage: nubuck-operators [--viewer ENDPOINT] [--mesh-dir DIR] [--stay]\n"
+    out << "usage: nubuck-operators [--viewer ENDPOINT] [--mesh-dir DIR] [--stay | "
+           "--exit-after-loss SECONDS]\n"
            "  --viewer ENDPOINT  the viewer to connect to (default: $NUBUCK_VIEWER, else "
         << nb::kDefaultEndpoint
         << ")\n"
            "  --mesh-dir DIR     where Load Mesh looks and Save Mesh writes (default:\n"
            "                     $NUBUCK_MESH_DIR, else the working directory)\n"
-           "  --stay             keep waiting for a viewer after losing it (default: exit\n"
-           "                     10 s after the viewer went away)\n";
+           "  --stay             keep waiting for a viewer after losing it\n"
+           "  --exit-after-loss SECONDS\n"
+           "                     exit this long after the viewer went away (default 10)\n";
 }
 
 }  // namespace
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
         meshFolder = dir;
     }
     bool stay = false;
+    double exitAfterLossSecs = 10.0;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--viewer" && i + 1 < argc) {
@@ -49,6 +52,14 @@ int main(int argc, char** argv) {
             meshFolder = argv[++i];
         } else if (arg == "--stay") {
             stay = true;
+        } else if (arg == "--exit-after-loss" && i + 1 < argc) {
+            char* end = nullptr;
+            exitAfterLossSecs = std::strtod(argv[++i], &end);
+            if (end == argv[i] || *end != '\0' || !(exitAfterLossSecs > 0.0) ||
+                exitAfterLossSecs > 86400.0) {
+                std::cerr << "nubuck-operators: --exit-after-loss needs seconds in (0, 86400]\n";
+                return 2;
+            }
         } else if (arg == "--help" || arg == "-h") {
             usage(std::cout);
             return 0;

@@ -159,8 +159,7 @@ void OperatorHost::selection(const Selection& selection) {
 int OperatorHost::run(const std::atomic<bool>& stop,
                       std::optional<std::chrono::milliseconds> exitAfterViewerLoss) {
     using Clock = std::chrono::steady_clock;
-    bool everConnected = false;
-    auto lostSince = Clock::now();
+    std::optional<Clock::time_point> lostSince;
     while (!stop.load()) {
         const auto state = _session.state();
         if (state == ConnectionState::Refused) {
@@ -170,11 +169,15 @@ int OperatorHost::run(const std::atomic<bool>& stop,
             return 0;
         }
         if (state == ConnectionState::Connected) {
-            everConnected = true;
-            lostSince = Clock::now();
-        } else if (everConnected && exitAfterViewerLoss &&
-                   Clock::now() - lostSince > *exitAfterViewerLoss) {
-            return 0;
+            lostSince.reset();
+        } else if (exitAfterViewerLoss && _session.stats().connects > 0) {
+            // Counted by handshakes, not by sampling the state: a connection shorter than
+            // one loop turn still counts.
+            if (!lostSince) {
+                lostSince = Clock::now();
+            } else if (Clock::now() - *lostSince > *exitAfterViewerLoss) {
+                return 0;
+            }
         }
         _session.processEvents(std::chrono::milliseconds(100));
     }
