@@ -14,8 +14,8 @@ std::optional<bool> Figure::goalMet() const {
     return goalKind == GoalKind::AtMost ? *value <= goal : *value >= goal;
 }
 
-void Report::notMeasured(std::string name, std::string description, std::string unit,
-                         GoalKind kind, double goal, std::string reason) {
+void Report::notMeasured(std::string name, std::string description, std::string unit, GoalKind kind,
+                         double goal, std::string reason) {
     Figure f;
     f.name = std::move(name);
     f.description = std::move(description);
@@ -96,8 +96,8 @@ std::string jsonNumber(const std::optional<double>& v) {
 }  // namespace
 
 void Report::printTable(std::FILE* out) const {
-    std::fprintf(out, "%-34s %14s %-6s %14s %-6s %-9s %s\n", "figure", "value", "unit",
-                 "baseline", "unit", "goal", "met");
+    std::fprintf(out, "%-34s %14s %-6s %14s %-6s %-9s %s\n", "figure", "value", "unit", "baseline",
+                 "unit", "goal", "met");
     std::fprintf(out, "%s\n", std::string(100, '-').c_str());
     for (const Figure& f : _figures) {
         const std::optional<bool> met = f.goalMet();
@@ -128,9 +128,9 @@ bool Report::writeJson(const std::string& path, std::string& error) const {
              << ", \"baseline_name\": " << jsonString(f.baselineName)
              << ", \"baseline\": " << jsonNumber(f.baseline)
              << ", \"baseline_unit\": " << jsonString(f.baselineUnit)
-             << ", \"goal\": " << jsonString(goalText(f)) << ", \"goal_met\": "
-             << (met ? (*met ? "true" : "false") : "null") << ", \"note\": " << jsonString(f.note)
-             << "}";
+             << ", \"goal\": " << jsonString(goalText(f))
+             << ", \"goal_met\": " << (met ? (*met ? "true" : "false") : "null")
+             << ", \"note\": " << jsonString(f.note) << "}";
     }
     json << "\n  ]\n}\n";
     std::ofstream out(path, std::ios::binary | std::ios::trunc);

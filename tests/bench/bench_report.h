@@ -33,8 +33,8 @@ class Report {
 public:
     void add(Figure figure) { _figures.push_back(std::move(figure)); }
     // A figure that was not measured, with the reason.
-    void notMeasured(std::string name, std::string description, std::string unit,
-                     GoalKind kind, double goal, std::string reason);
+    void notMeasured(std::string name, std::string description, std::string unit, GoalKind kind,
+                     double goal, std::string reason);
 
     const std::vector<Figure>& figures() const { return _figures; }
     void setContext(std::string key, std::string value);

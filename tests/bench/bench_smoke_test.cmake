@@ -2,6 +2,7 @@
 # finish within 60 s, and checks that the file is valid JSON with every figure named, with
 # a unit, and either measured (a number) or explained (a note saying why not).
 # Usage: cmake -DBENCH=<nubuck-bench> -DWORK_DIR=<dir> -P bench_smoke_test.cmake
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(json "${WORK_DIR}/bench.json")

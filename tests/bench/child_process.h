@@ -4,6 +4,7 @@
 // fork() in a process that already runs ZeroMQ threads), waiting with a deadline, kill -9,
 // and the resident memory of a process.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -56,6 +57,47 @@ private:
     std::string _path;
 };
 
+// Children still running, so a SIGINT/SIGTERM of this process (Ctrl-C, a test timeout)
+// takes them along instead of leaving orphans. Only async-signal-safe calls touch it.
+namespace detail {
+inline constexpr int kMaxChildren = 64;
+inline std::atomic<pid_t> gChildren[kMaxChildren];
+
+inline void onTerminate(int sig) {
+    for (auto& child : gChildren) {
+        const pid_t pid = child.load();
+        if (pid > 0)
+            ::kill(pid, SIGKILL);
+    }
+    ::_exit(128 + sig);
+}
+
+inline void track(pid_t pid) {
+    static const bool installed = [] {
+        struct sigaction action {};
+        action.sa_handler = onTerminate;
+        sigemptyset(&action.sa_mask);
+        ::sigaction(SIGINT, &action, nullptr);
+        ::sigaction(SIGTERM, &action, nullptr);
+        return true;
+    }();
+    (void)installed;
+    for (auto& child : gChildren) {
+        pid_t empty = 0;
+        if (child.compare_exchange_strong(empty, pid))
+            return;
+    }
+}
+
+inline void untrack(pid_t pid) {
+    for (auto& child : gChildren) {
+        pid_t expected = pid;
+        if (child.compare_exchange_strong(expected, 0))
+            return;
+    }
+}
+}  // namespace detail
+
 // A child process started with posix_spawn. The destructor kills (SIGKILL) and reaps a
 // child that is still running, so a failing test never leaves processes behind.
 class ChildProcess {
@@ -100,6 +142,7 @@ public:
             std::fprintf(stderr, "cannot start %s: %s\n", argv[0].c_str(), std::strerror(rc));
             return std::nullopt;
         }
+        detail::track(pid);
         ChildProcess child;
         child._pid = pid;
         return child;
@@ -112,6 +155,7 @@ public:
         int status = 0;
         const pid_t r = ::waitpid(_pid, &status, WNOHANG);
         if (r == _pid) {
+            detail::untrack(_pid);
             _status = status;
             _pid = -1;
             return false;
@@ -141,6 +185,7 @@ public:
             ::kill(_pid, SIGKILL);
             int status = 0;
             ::waitpid(_pid, &status, 0);
+            detail::untrack(_pid);
             _status = status;
             _pid = -1;
         }

@@ -63,6 +63,10 @@ int runEventClient(const std::string& endpoint) {
     nb::OperatorSpec spec;
     spec.label = "event round trip";
     const nb::OperatorId op = session.registerOperator(spec);
+    nb::Panel panel;
+    panel.decimalSpinBox(nb::WidgetId{kMoveWidget}, "x", 0.0, 0.0, 1e9, 1.0, 0)
+        .button(nb::WidgetId{kQuitWidget}, "Quit");
+    session.definePanel(op, panel);
     double handlerSecs = 0;
     int handled = 0;
     bool quit = false;
@@ -116,7 +120,7 @@ void runEventBenchmark(const BenchConfig& config, Report& report) {
     const bool ready = pumpUntil(
         core,
         [&] {
-            if (core.operators().operators().empty() || core.world().meshes().empty())
+            if (core.panels().panels().empty() || core.world().meshes().empty())
                 return false;
             mesh = core.world().meshes().begin()->second.get();
             return mesh->graph().vertexCount() > 0;
@@ -125,7 +129,7 @@ void runEventBenchmark(const BenchConfig& config, Report& report) {
     if (!ready)
         return fail("the event client did not register its operator and mesh");
     const viewer::MeshKey meshKey = mesh->key();
-    const viewer::OperatorKey op = core.operators().operators().begin()->first;
+    const viewer::OperatorKey op = core.panels().panels().begin()->first;
 
     std::vector<double> times;
     for (int i = 0; i < config.eventRoundTrips; ++i) {
@@ -168,8 +172,8 @@ void runEventBenchmark(const BenchConfig& config, Report& report) {
     if (handlerSecs < 0 || handled <= 0)
         return fail("the event client did not report its handler time");
 
-    const std::vector<double> raw = measureRawPingPongSecs(
-        config.selfBinary, dir.ipc("raw"), 32, config.eventRoundTrips, error);
+    const std::vector<double> raw = measureRawPingPongSecs(config.selfBinary, dir.ipc("raw"), 32,
+                                                           config.eventRoundTrips, error);
     if (raw.empty())
         return fail("raw ping-pong: " + error);
     const double nubuckSecs = median(times);

@@ -14,8 +14,8 @@ namespace nb::bench {
 void runEventBenchmark(const BenchConfig& config, Report& report);
 
 // Helper mode "event-client": connects to `endpoint`, creates a mesh, registers an
-// operator and answers widget 1 events by moving vertex 0 to (value, 0, 0); widget 2
-// makes it log its total handler time and quit.
+// operator with a panel (spin box 1, button 2) and answers spin box events by moving
+// vertex 0 to (value, 0, 0); button 2 makes it log its total handler time and quit.
 int runEventClient(const std::string& endpoint);
 
 }  // namespace nb::bench

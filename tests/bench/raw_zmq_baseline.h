@@ -23,8 +23,7 @@ int runRawEcho(const std::string& endpoint);
 // per repeat.
 std::vector<double> measureRawTransferSecs(const std::string& selfBinary,
                                            const std::string& endpoint, std::size_t totalBytes,
-                                           std::size_t chunkBytes, int repeats,
-                                           std::string& error);
+                                           std::size_t chunkBytes, int repeats, std::string& error);
 
 // Seconds of one raw ping-pong of `frameBytes` with an echo child, one value per round.
 std::vector<double> measureRawPingPongSecs(const std::string& selfBinary,

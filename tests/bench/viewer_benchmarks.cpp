@@ -31,9 +31,8 @@ struct ViewerUnderTest {
 
     bool start(const BenchConfig& config) {
         const std::string endpoint = dir.ipc("v");
-        process = harness::ChildProcess::spawn({config.viewerBinary, "--headless",
-                                                "--no-operators", "--quiet", "--listen",
-                                                endpoint});
+        process = harness::ChildProcess::spawn(
+            {config.viewerBinary, "--headless", "--no-operators", "--quiet", "--listen", endpoint});
         if (!process) {
             error = "cannot start the viewer " + config.viewerBinary;
             return false;
@@ -43,7 +42,7 @@ struct ViewerUnderTest {
         options.clientName = "nubuck-bench";
         options.connectTimeout = std::chrono::milliseconds(30000);
         // A million-vertex graph on a loaded two-core machine takes a while to apply.
-        options.requestTimeout = std::chrono::milliseconds(300000);
+        options.requestTimeout = std::chrono::milliseconds(120000);
         options.reconnect = false;
         options.errorHandler = [this](const nb::Error& e) {
             if (error.empty())
@@ -74,9 +73,9 @@ struct ViewerUnderTest {
     }
 };
 
-Figure ratioFigure(std::string name, std::string description, double value, std::string baselineName,
-                   double baseline, std::string baselineUnit, GoalKind kind, double goal,
-                   std::string note) {
+Figure ratioFigure(std::string name, std::string description, double value,
+                   std::string baselineName, double baseline, std::string baselineUnit,
+                   GoalKind kind, double goal, std::string note) {
     Figure f;
     f.name = std::move(name);
     f.description = std::move(description);
@@ -221,12 +220,12 @@ void vertexMoves(const BenchConfig& config, ViewerUnderTest& viewer, Report& rep
     if (!small || !large) {
         report.notMeasured("vertex_move.latency_ratio", "one-vertex move, large / small mesh", "x",
                            GoalKind::AtMost, 1.5, error);
-        report.notMeasured("vertex_move.wire_bytes", "bytes on the wire for a one-vertex move",
-                           "B", GoalKind::AtMost, 64, error);
+        report.notMeasured("vertex_move.wire_bytes", "bytes on the wire for a one-vertex move", "B",
+                           GoalKind::AtMost, 64, error);
         return;
     }
-    const std::string sizes = std::to_string(large->vertices) + " vs " +
-                              std::to_string(small->vertices) + " vertices";
+    const std::string sizes =
+        std::to_string(large->vertices) + " vs " + std::to_string(small->vertices) + " vertices";
     Figure t;
     t.name = "vertex_move.client_to_world";
     t.description = "one-vertex move, setPosition+updateMesh until trySync returns (" +
@@ -239,12 +238,12 @@ void vertexMoves(const BenchConfig& config, ViewerUnderTest& viewer, Report& rep
     t.note = "median of " + std::to_string(config.moveRepeats) + " moves each";
     report.add(t);
     report.add(ratioFigure("vertex_move.latency_ratio", "one-vertex move latency, " + sizes,
-                           large->medianSecs / small->medianSecs, t.baselineName,
-                           small->medianSecs, "s", GoalKind::AtMost, 1.5, ""));
+                           large->medianSecs / small->medianSecs, t.baselineName, small->medianSecs,
+                           "s", GoalKind::AtMost, 1.5, ""));
     Figure b;
     b.name = "vertex_move.wire_bytes";
-    b.description = "bytes on the wire for one moved vertex (" + std::to_string(large->vertices) +
-                    " vertices)";
+    b.description =
+        "bytes on the wire for one moved vertex (" + std::to_string(large->vertices) + " vertices)";
     b.value = std::max(large->medianBytes, small->medianBytes);
     b.unit = "B";
     b.goalKind = GoalKind::AtMost;
@@ -261,14 +260,14 @@ void vertexMoves(const BenchConfig& config, ViewerUnderTest& viewer, Report& rep
 void runGraphBenchmarks(const BenchConfig& config, Report& report) {
     ViewerUnderTest viewer;
     if (!viewer.start(config)) {
-        report.notMeasured("full_graph.throughput_ratio", "full graph", "x", GoalKind::AtLeast,
-                           0.7, viewer.error);
+        report.notMeasured("full_graph.throughput_ratio", "full graph", "x", GoalKind::AtLeast, 0.7,
+                           viewer.error);
         report.notMeasured("full_graph.wire_ratio", "wire / raw payload", "x", GoalKind::AtMost,
                            1.15, viewer.error);
         report.notMeasured("vertex_move.latency_ratio", "one-vertex move", "x", GoalKind::AtMost,
                            1.5, viewer.error);
-        report.notMeasured("vertex_move.wire_bytes", "one-vertex move bytes", "B",
-                           GoalKind::AtMost, 64, viewer.error);
+        report.notMeasured("vertex_move.wire_bytes", "one-vertex move bytes", "B", GoalKind::AtMost,
+                           64, viewer.error);
         return;
     }
     fullGraph(config, viewer, report);
@@ -289,6 +288,7 @@ void runMemoryBenchmark(const BenchConfig& config, Report& report) {
     nb::ScreenshotRequest shot;
     shot.width = 64;
     shot.height = 64;
+    shot.returnPng = true;
     const nb::Result<nb::Screenshot> warm = viewer.session.tryScreenshot(shot);
     const std::optional<std::uint64_t> before = harness::residentBytes(viewer.process->pid());
 

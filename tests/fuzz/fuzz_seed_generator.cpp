@@ -32,9 +32,7 @@ public:
     }
     void invalid(const std::string& name, const std::string& frame) { write("x-" + name, frame); }
     // Handshakes belong to the viewer core: the fuzz entry decodes them and applies nothing.
-    void handshake(const std::string& name, const std::string& frame) {
-        write("h-" + name, frame);
-    }
+    void handshake(const std::string& name, const std::string& frame) { write("h-" + name, frame); }
     bool ok() const { return _ok; }
 
 private:

@@ -15,7 +15,9 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string robustnessClient() { return binDir() + "/nubuck-robustness-client"; }
+std::string robustnessClient() {
+    return binDir() + "/nubuck-robustness-client";
+}
 
 // The meshes of a snapshot that `owner` does not own.
 std::vector<nb::MeshSnapshot> othersMeshes(const nb::Snapshot& s, nb::ClientInstance owner) {
@@ -149,8 +151,8 @@ TEST(FaultInjectionTest, KilledViewerRestartedAtTheSameEndpointGetsTheSameWorld)
     ASSERT_TRUE(second.start());
     const std::uint64_t connectsBefore = 1;
     ASSERT_TRUE(waitUntil(
-        session,
-        [&] { return session.isConnected() && session.stats().connects > connectsBefore; }, 30s))
+        session, [&] { return session.isConnected() && session.stats().connects > connectsBefore; },
+        30s))
         << "the client did not reconnect by itself";
     ASSERT_TRUE(session.trySync().ok());
     const nb::Result<nb::WorldHash> h = session.tryWorldHash();

@@ -74,8 +74,7 @@ std::string createTextFrame(std::uint32_t session, std::uint64_t seq, std::uint3
 }
 
 std::string setMeshPropertiesFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t mesh,
-                                   std::optional<float> opacity,
-                                   std::optional<double> uniformScale,
+                                   std::optional<float> opacity, std::optional<double> uniformScale,
                                    std::optional<std::uint32_t> renderMode) {
     pb::Envelope e = envelope(session, seq);
     pb::SetMeshProperties* s = e.mutable_set_mesh_properties();
@@ -101,8 +100,7 @@ std::string destroyMeshFrame(std::uint32_t session, std::uint64_t seq, std::uint
     return serialize(e);
 }
 
-std::string applyTransformationFrame(std::uint32_t session, std::uint64_t seq,
-                                     std::uint32_t mesh) {
+std::string applyTransformationFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t mesh) {
     pb::Envelope e = envelope(session, seq);
     e.mutable_apply_transformation()->set_mesh(mesh);
     return serialize(e);

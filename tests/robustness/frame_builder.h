@@ -56,12 +56,10 @@ std::string createTextFrame(std::uint32_t session, std::uint64_t seq, std::uint3
                             const std::string& content, double size);
 // Opacity and world scale are written as given (NaN, negative, ... included).
 std::string setMeshPropertiesFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t mesh,
-                                   std::optional<float> opacity,
-                                   std::optional<double> uniformScale,
+                                   std::optional<float> opacity, std::optional<double> uniformScale,
                                    std::optional<std::uint32_t> renderMode);
 std::string destroyMeshFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t mesh);
-std::string applyTransformationFrame(std::uint32_t session, std::uint64_t seq,
-                                     std::uint32_t mesh);
+std::string applyTransformationFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t mesh);
 std::string graphDiffFrame(std::uint32_t session, std::uint64_t seq, const GraphDiffSpec& diff);
 std::string logFrame(std::uint32_t session, std::uint64_t seq, const std::string& text);
 std::string registerOperatorFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t op,
@@ -74,11 +72,11 @@ std::string queryFrame(std::uint32_t session, std::uint64_t seq, std::uint32_t q
 struct Reply {
     enum class Kind { Welcome, Refused, Error, QueryReply, Heartbeat, Event, Other, Unparseable };
     Kind kind = Kind::Unparseable;
-    std::uint32_t session = 0;     // Welcome
-    std::uint32_t errorCode = 0;   // Error: nubuck.v1.ErrorCode
+    std::uint32_t session = 0;    // Welcome
+    std::uint32_t errorCode = 0;  // Error: nubuck.v1.ErrorCode
     std::uint64_t offendingSeq = 0;
-    std::string text;              // Error.message, Refused.reason, QueryReply.error
-    std::uint32_t query = 0;       // QueryReply
+    std::string text;         // Error.message, Refused.reason, QueryReply.error
+    std::uint32_t query = 0;  // QueryReply
     std::optional<std::uint64_t> worldHash;
 };
 Reply parseReply(const std::string& frame);

@@ -67,7 +67,9 @@ public:
         zmq::message_t m;
         if (!_socket.recv(m, zmq::recv_flags::none))
             return std::nullopt;
-        return parseReply(m.to_string());
+        Reply r = parseReply(m.to_string());
+        _errors += r.kind == Reply::Kind::Error;
+        return r;
     }
 
     // Sends a SyncQuery and collects every reply up to its answer: the errors the viewer
@@ -104,6 +106,8 @@ public:
     }
 
     std::uint32_t session() const { return _session; }
+    // Error replies received so far.
+    std::size_t errorCount() const { return _errors; }
     std::uint64_t nextSeq() { return ++_seq; }
 
 private:
@@ -114,6 +118,7 @@ private:
             if (!_socket.recv(m, zmq::recv_flags::dontwait))
                 return;
             _pending.push_back(parseReply(m.to_string()));
+            _errors += _pending.back().kind == Reply::Kind::Error;
             if (_pending.size() > 2000)
                 _pending.erase(_pending.begin(), _pending.begin() + 1000);
         }
@@ -124,6 +129,7 @@ private:
     std::uint64_t _seq = 0;
     std::uint32_t _queries = 0;
     bool _synced = false;
+    std::size_t _errors = 0;
     std::vector<Reply> _pending;
 };
 
@@ -217,6 +223,9 @@ TEST_F(HostileInputTest, TenThousandRandomFrames) {
         _attacker->send(frame);
     }
     _attacker->syncAndCollect();
+    // Nearly every random frame is malformed and must be answered with an error (a few
+    // may decode, e.g. as an empty heartbeat).
+    EXPECT_GT(_attacker->errorCount(), 9000u);
     // Random bytes may parse as a Goodbye; then the attacker is disconnected, which is
     // fine. A new handshake must work either way.
     RawPeer again(_context, _viewer->endpoint());
@@ -244,7 +253,8 @@ TEST_F(HostileInputTest, TruncatedFramesAndWrongVersions) {
             ASSERT_TRUE(_attacker->lastSyncAnswered());
             if (!errors.empty()) {
                 ++rejected;
-                ASSERT_EQ(worldHash(), before) << "a rejected prefix of " << n << " bytes changed the world";
+                ASSERT_EQ(worldHash(), before)
+                    << "a rejected prefix of " << n << " bytes changed the world";
             } else {
                 // A prefix can be a complete valid message (protobuf fields are optional);
                 // it then applies, and the promise below is about the rejected ones. Undo it
@@ -404,10 +414,14 @@ TEST_F(HostileInputTest, FrameOverTheSizeLimit) {
     d.vertexIds.clear();
     d.firstVertexId = 1000;
     d.positions.assign((65u << 20) / 8, 0.5);
-    const std::string frame = graphDiffFrame(s(), seq(), d);
+    const std::string frame = graphDiffFrame(1, 2, d);
     ASSERT_GT(frame.size(), 64u << 20);
-    const std::vector<Reply> errors = _attacker->errorsFor(frame);
-    ASSERT_TRUE(_attacker->lastSyncAnswered()) << "the attacker was dropped";
+    // Building the frame takes longer than the heartbeat timeout on a slow machine, so a
+    // fresh connection sends it right after its handshake.
+    RawPeer big(_context, _viewer->endpoint());
+    ASSERT_TRUE(big.handshake(0xB16B16ull, "big sender"));
+    const std::vector<Reply> errors = big.errorsFor(frame);
+    ASSERT_TRUE(big.lastSyncAnswered()) << "the sender was dropped";
     ASSERT_EQ(errors.size(), 1u);
     EXPECT_EQ(errors[0].errorCode, kErrorFrameTooLarge) << errors[0].text;
     expectViewerUnharmed();

@@ -15,7 +15,9 @@
 
 namespace {
 std::atomic<bool> gStop{false};
-void onTerm(int) { gStop = true; }
+void onTerm(int) {
+    gStop = true;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
             side = std::atoi(argv[i + 1]);
     }
     if (endpoint.empty() || side < 2) {
-        std::fprintf(stderr, "usage: nubuck-robustness-client --endpoint E [--name N] [--side S]\n");
+        std::fprintf(stderr,
+                     "usage: nubuck-robustness-client --endpoint E [--name N] [--side S]\n");
         return 2;
     }
     std::signal(SIGTERM, onTerm);

@@ -86,8 +86,8 @@ bool waitUntil(nb::Session& session, Condition condition, std::chrono::milliseco
 // A small closed mesh (octahedron) the tests send and check.
 inline nb::Graph octahedron(double scale = 1.0) {
     nb::Graph g;
-    const nb::Vec3 p[6] = {{scale, 0, 0}, {-scale, 0, 0}, {0, scale, 0},
-                           {0, -scale, 0}, {0, 0, scale}, {0, 0, -scale}};
+    const nb::Vec3 p[6] = {{scale, 0, 0},  {-scale, 0, 0}, {0, scale, 0},
+                           {0, -scale, 0}, {0, 0, scale},  {0, 0, -scale}};
     nb::VertexId v[6];
     for (int i = 0; i < 6; ++i)
         v[i] = g.addVertex(p[i]);
