@@ -200,3 +200,33 @@ TEST(FaultInjectionTest, ClientOfADeadViewerExitsWithinTwoSeconds) {
 
 }  // namespace
 }  // namespace nb::harness
+
+namespace nb::harness {
+namespace {
+
+// Known bug, disabled so the suite stays green: when the viewer rejects a query (here a
+// screenshot that names neither a path nor asks for the PNG: "query.screenshot.path: ...
+// the screenshot would go nowhere"), the viewer answers with Error{offending_seq}, but
+// Session::tryScreenshot keeps waiting for a QueryReply until the request timeout
+// instead of returning the viewer's error. Enable with --gtest_also_run_disabled_tests.
+TEST(FaultInjectionTest, DISABLED_RejectedQueryFailsPromptly) {
+    TempDir dir;
+    ViewerProcess viewer(dir.ipc("v"));
+    ASSERT_TRUE(viewer.start());
+    nb::Result<nb::Session> c = connectClient(viewer.endpoint(), "asker");
+    ASSERT_TRUE(c.ok()) << c.error().describe();
+    nb::ScreenshotRequest nowhere;
+    nowhere.width = 16;
+    nowhere.height = 16;
+    const auto start = Clock::now();
+    const nb::Result<nb::Screenshot> shot = c.value().tryScreenshot(nowhere);
+    EXPECT_FALSE(shot.ok());
+    EXPECT_LT(Clock::now() - start, 5s) << "waited for the whole request timeout";
+    if (!shot.ok()) {
+        EXPECT_EQ(shot.error().code, nb::ErrorCode::ViewerError) << shot.error().describe();
+    }
+    EXPECT_TRUE(viewer.stop());
+}
+
+}  // namespace
+}  // namespace nb::harness
