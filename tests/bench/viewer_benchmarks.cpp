@@ -111,6 +111,7 @@ void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& repor
         return fail(viewer.error);
 
     std::vector<double> times;
+    std::vector<double> callTimes;  // until tryUpdateMesh returned (encoded and queued)
     std::uint64_t wireBytes = 0;
     for (int r = 0; r < config.graphRepeats; ++r) {
         const nb::MeshId mesh = viewer.session.createMesh();
@@ -121,6 +122,7 @@ void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& repor
         const nb::Result<nb::UpdateStats> update = viewer.session.tryUpdateMesh(mesh, graph);
         if (!update)
             return fail("updateMesh failed: " + update.error().describe());
+        callTimes.push_back(secondsSince(start));
         if (!viewer.sync())
             return fail(viewer.error);
         times.push_back(secondsSince(start));
@@ -153,7 +155,9 @@ void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& repor
     t.baselineName = "raw ZeroMQ DEALER->ROUTER over ipc, same bytes in 4 MiB frames";
     t.baseline = rawSecs;
     t.baselineUnit = "s";
-    t.note = "median of " + std::to_string(times.size()) + " (" + shape + ")";
+    t.note = "median of " + std::to_string(times.size()) + " (" + shape +
+             "); of which the updateMesh call itself (encode + queue) took " +
+             std::to_string(median(callTimes)) + " s";
     report.add(t);
     report.add(ratioFigure(names[1], "full graph throughput / raw ZeroMQ throughput",
                            rawSecs / nubuckSecs, t.baselineName, rawSecs, "s", GoalKind::AtLeast,

@@ -416,14 +416,21 @@ TEST_F(HostileInputTest, FrameOverTheSizeLimit) {
     d.positions.assign((65u << 20) / 8, 0.5);
     const std::string frame = graphDiffFrame(1, 2, d);
     ASSERT_GT(frame.size(), 64u << 20);
-    // Building the frame takes longer than the heartbeat timeout on a slow machine, so a
-    // fresh connection sends it right after its handshake.
+    // The size is checked before anything else, handshake included. A peer without a
+    // handshake is used on purpose: moving 65 MiB on a loaded machine can take longer than
+    // the heartbeat timeout, which would drop a handshaken peer before its frame is in.
     RawPeer big(_context, _viewer->endpoint());
-    ASSERT_TRUE(big.handshake(0xB16B16ull, "big sender"));
-    const std::vector<Reply> errors = big.errorsFor(frame);
-    ASSERT_TRUE(big.lastSyncAnswered()) << "the sender was dropped";
-    ASSERT_EQ(errors.size(), 1u);
-    EXPECT_EQ(errors[0].errorCode, kErrorFrameTooLarge) << errors[0].text;
+    big.send(frame);
+    std::optional<Reply> error;
+    const auto deadline = std::chrono::steady_clock::now() + 120s;
+    while (!error && std::chrono::steady_clock::now() < deadline) {
+        const std::optional<Reply> r = big.receive(1000ms);
+        if (r && r->kind == Reply::Kind::Error)
+            error = r;
+    }
+    ASSERT_TRUE(error.has_value()) << "no answer to the oversize frame";
+    EXPECT_EQ(error->errorCode, kErrorFrameTooLarge) << error->text;
+    EXPECT_NE(error->text.find("exceeds"), std::string::npos) << error->text;
     expectViewerUnharmed();
 }
 
