@@ -35,7 +35,7 @@ cmake --build "$work/hello" >"$work/build.log" || { cat "$work/build.log"; exit 
 echo "== pkg-config nubuck-client"
 export PKG_CONFIG_PATH
 PKG_CONFIG_PATH=$(dirname "$pc")
-flags=$(pkg-config --cflags --libs --static nubuck-client)
+flags=$(pkg-config --cflags --libs nubuck-client)
 # shellcheck disable=SC2086
 g++ -std=c++20 "$source_dir/samples/hello_mesh/main.cpp" -o "$work/hello_pc" $flags
 
