@@ -150,6 +150,18 @@ public:
             }
             now = Clock::now();
             handleFrame(std::string(static_cast<const char*>(id.data()), id.size()), parts);
+            sendDueHeartbeats();
+        }
+    }
+
+    // Between the frames of a long backlog (a large graph arriving in chunks) the event
+    // loop does not tick, so heartbeats that fell due go out here: clients keep seeing a
+    // live viewer while it is busy applying their data.
+    void sendDueHeartbeats() {
+        for (auto& entry : peers) {
+            Peer& peer = entry.second;
+            if (peer.session && now - peer.lastSent >= options.heartbeatInterval)
+                send(peer, encoder.heartbeat(header(peer)));
         }
     }
 
@@ -344,7 +356,7 @@ public:
 
     void tick(Clock::time_point t) {
         drain();
-        now = t;
+        now = std::max(now, t);  // drain() may have run past t
         for (auto it = peers.begin(); it != peers.end();) {
             Peer& peer = it->second;
             if (now - peer.lastReceived > options.heartbeatTimeout) {
@@ -354,11 +366,9 @@ public:
                 it = peers.erase(it);
                 continue;
             }
-            if (peer.session && now - peer.lastSent >= options.heartbeatInterval) {
-                send(peer, encoder.heartbeat(header(peer)));
-            }
             ++it;
         }
+        sendDueHeartbeats();
         for (const AnimationBarrier& b : animator.advance(world, now)) {
             if (Peer* p = peerOf(b.session)) {
                 send(*p,
