@@ -1,12 +1,13 @@
 // The real main window with the real viewer core and a real client over ZeroMQ: menus
 // filled by operator registrations send the invoke event back; the outliner and status
 // bar follow the world; F12 and the protocol take screenshots; numpad and drags move the
-// camera.
+// camera; an operator's panel sends widget events and follows UpdateWidget.
 #include "protocol_peer.h"
 
 #include "ui/core_event_pump.h"
 #include "ui/log_widget.h"
 #include "ui/main_window.h"
+#include "ui/operator_panel.h"
 #include "ui/outliner.h"
 #include "ui/render_view.h"
 
@@ -14,12 +15,15 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QLabel>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -118,6 +122,63 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Test Hull") == nullptr, 10000);
     }
 
+    void operatorPanelSendsWidgetEventsAndAppliesUpdates() {
+        nb::viewer::ui::OperatorPanel* panel = _window->operatorPanel();
+        QVERIFY(panel != nullptr);
+        QCOMPARE(panel->emptyText(), QString("No operator is active."));
+        sendPanelOperator();
+        QMenu* menu = _window->operatorMenu(OperatorMenu::Algorithm);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Panel Op") != nullptr, 10000);
+        findAction(menu, "Panel Op")->trigger();
+        QVERIFY(_peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_operator_invoked();
+        }));
+        QCOMPARE(_window->operatorDock()->windowTitle(), QString("Panel Op"));
+        QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QSpinBox*>("widget2") != nullptr, 10000);
+        auto* spin = panel->findChild<QSpinBox*>("widget2");
+        auto* check = panel->findChild<QCheckBox*>("widget3");
+        auto* combo = panel->findChild<QComboBox*>("widget4");
+        QVERIFY(check != nullptr && combo != nullptr);
+        QCOMPARE(spin->value(), 3);
+        QCOMPARE(spin->maximum(), 10);
+        QVERIFY(!check->isChecked());
+        QCOMPARE(combo->count(), 3);
+
+        spin->setFocus();
+        spin->selectAll();
+        QTest::keyClicks(spin, "7");
+        const auto number = nextWidgetEvent();
+        QVERIFY2(number.has_value(), "no Event.widget for the spin box");
+        QCOMPARE(number->op(), 9u);
+        QCOMPARE(number->widget(), 2u);
+        QCOMPARE(number->value().number(), 7.0);
+
+        combo->setCurrentIndex(2);
+        const auto index = nextWidgetEvent();
+        QVERIFY2(index.has_value(), "no Event.widget for the combo box");
+        QCOMPARE(index->widget(), 4u);
+        QCOMPARE(index->value().index(), 2u);
+
+        // The client's update shows, and is not echoed back as a user change.
+        nubuck::v1::Envelope update;
+        update.mutable_update_widget()->set_op(9);
+        update.mutable_update_widget()->set_widget(3);
+        update.mutable_update_widget()->mutable_value()->set_checked(true);
+        _peer->send(update);
+        nubuck::v1::Envelope sync;
+        sync.mutable_query()->set_query(11);
+        sync.mutable_query()->mutable_sync();
+        _peer->send(sync);
+        // The reply follows anything the update made the viewer send.
+        const auto next = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return (e.has_event() && e.event().has_widget()) ||
+                   (e.has_query_reply() && e.query_reply().query() == 11);
+        });
+        QVERIFY(next.has_value());
+        QVERIFY2(next->has_query_reply(), "the update was echoed as a widget event");
+        QVERIFY(check->isChecked());
+    }
+
     void meshAppearsInOutlinerAndView() {
         sendCube();
         QTRY_COMPARE_WITH_TIMEOUT(_window->outliner()->rowCount(), 1, 10000);
@@ -213,6 +274,43 @@ private slots:
     }
 
 private:
+    // Operator 9 with a panel: spin box 2 (0..10), checkbox 3, combo box 4.
+    void sendPanelOperator() {
+        nubuck::v1::Envelope registration;
+        auto* op = registration.mutable_register_operator();
+        op->set_op(9);
+        op->set_menu(nubuck::v1::MENU_ALGORITHM);
+        op->set_label("Panel Op");
+        _peer->send(registration);
+        nubuck::v1::Envelope define;
+        auto* root = define.mutable_define_panel()->mutable_root();
+        define.mutable_define_panel()->set_op(9);
+        root->set_id(1);
+        auto* spin = root->mutable_box()->add_children();
+        spin->set_id(2);
+        spin->set_text("Count");
+        spin->mutable_spin_box()->set_value(3);
+        spin->mutable_spin_box()->set_maximum(10);
+        spin->mutable_spin_box()->set_step(1);
+        auto* check = root->mutable_box()->add_children();
+        check->set_id(3);
+        check->set_text("Show");
+        check->mutable_checkbox();
+        auto* combo = root->mutable_box()->add_children();
+        combo->set_id(4);
+        combo->set_text("Mode");
+        for (const char* item : {"a", "b", "c"}) {
+            combo->mutable_combo_box()->add_items(item);
+        }
+        _peer->send(define);
+    }
+
+    std::optional<nubuck::v1::WidgetEvent> nextWidgetEvent() {
+        const auto event = _peer->waitFor(
+            [](const nubuck::v1::Envelope& e) { return e.has_event() && e.event().has_widget(); });
+        return event ? std::optional(event->event().widget()) : std::nullopt;
+    }
+
     void sendCube() {
         nubuck::v1::Envelope create;
         create.mutable_create_mesh()->set_mesh(1);

@@ -2,7 +2,8 @@
 #   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own)
 #   nb_viewer_headless    the ViewerHost of `nubuck --headless` (EGL surfaceless)
 #   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
-#   nb_viewer_ui          the main window (a ViewerHost) and the core's event pump
+#   nb_viewer_ui          the main window (a ViewerHost), its operator panel (sends widget
+#                         events through the core) and the core's event pump
 # ViewerCore itself comes from viewer/app; the executable links it.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
@@ -29,7 +30,8 @@ target_link_libraries(nb_viewer_widgets
 
 add_library(nb_viewer_ui STATIC
   core_event_pump.cpp core_event_pump.h
-  main_window.cpp main_window.h)
+  main_window.cpp main_window.h
+  operator_panel.cpp operator_panel.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets nb_viewer_app)

@@ -3,6 +3,7 @@
 #include "render/rgba_image.h"
 #include "ui/camera_state.h"
 #include "ui/log_widget.h"
+#include "ui/operator_panel.h"
 #include "ui/outliner.h"
 #include "ui/render_view.h"
 
@@ -44,6 +45,13 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     logDock->setObjectName(QStringLiteral("logDock"));
     logDock->setWidget(_log);
     addDockWidget(Qt::BottomDockWidgetArea, logDock);
+
+    _operatorPanel = new OperatorPanel(_core, this);
+    _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
+    _operatorDock = new QDockWidget(tr("Operator"), this);
+    _operatorDock->setObjectName(QStringLiteral("operatorDock"));
+    _operatorDock->setWidget(_operatorPanel);
+    addDockWidget(Qt::RightDockWidgetArea, _operatorDock);
 
     _connections = new QLabel(this);
     _connections->setObjectName(QStringLiteral("connections"));
@@ -142,7 +150,32 @@ void MainWindow::invokeOperator(OperatorKey key) {
     if (!_core.sendEvent(OperatorInvokedEvent{key}, &error)) {
         _core.logMessage(LogLevel::Error, "cannot invoke operator: " + error);
     }
+    _lastInvoked = key;
     rebuildOperatorMenus();  // the invoked operator is now the active one
+    showOperatorPanel();
+}
+
+void MainWindow::showOperatorPanel() {
+    const OperatorRegistry& registry = _core.operators();
+    std::optional<OperatorKey> shown = registry.active();
+    if (!shown && _lastInvoked && registry.operators().contains(*_lastInvoked)) {
+        shown = _lastInvoked;
+    }
+    if (shown != _operatorPanel->shownOperator()) {
+        _operatorPanel->showOperator(shown);
+    }
+    const auto spec = shown ? registry.operators().find(*shown) : registry.operators().end();
+    _operatorDock->setWindowTitle(spec == registry.operators().end()
+                                      ? tr("Operator")
+                                      : QString::fromStdString(spec->second.label));
+}
+
+void MainWindow::panelChanged(OperatorKey op) {
+    _operatorPanel->panelChanged(op);
+}
+
+void MainWindow::widgetUpdated(const WidgetUpdate& update) {
+    _operatorPanel->widgetUpdated(update);
 }
 
 void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
@@ -163,6 +196,7 @@ void MainWindow::logAppended(const LogEntry& entry) {
 
 void MainWindow::operatorsChanged() {
     rebuildOperatorMenus();
+    showOperatorPanel();
 }
 
 void MainWindow::connectionsChanged() {

@@ -8,7 +8,9 @@
 #include <QString>
 
 #include <map>
+#include <optional>
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 
@@ -19,6 +21,7 @@ class ViewerCore;
 namespace nb::viewer::ui {
 
 class LogWidget;
+class OperatorPanel;
 class Outliner;
 class RenderView;
 
@@ -33,7 +36,9 @@ struct MainWindowOptions {
 /// outliner and the log docked beside it, the connections in the status bar, and the
 /// Scene, Object, Vertex and Algorithms menus filled with the operators that clients
 /// registered. Choosing one sends Event.operator_invoked to its client through
-/// ViewerCore::sendEvent. A View menu holds the camera actions and the screenshot (F12).
+/// ViewerCore::sendEvent. The "Operator" dock shows the panel of the active operator (or,
+/// when none is active, of the most recently invoked one that is still registered). A View menu
+/// holds the camera actions and the screenshot (F12).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
 /// models there. `core` must outlive the window. The owner installs the window as the
@@ -51,6 +56,8 @@ public:
     Outliner* outliner() const { return _outliner; }
     LogWidget* logWidget() const { return _log; }
     QLabel* connectionsLabel() const { return _connections; }
+    OperatorPanel* operatorPanel() const { return _operatorPanel; }
+    QDockWidget* operatorDock() const { return _operatorDock; }
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
 
@@ -62,6 +69,8 @@ public:
     void worldChanged() override;
     void logAppended(const LogEntry& entry) override;
     void operatorsChanged() override;
+    void panelChanged(OperatorKey op) override;
+    void widgetUpdated(const WidgetUpdate& update) override;
     void connectionsChanged() override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
     std::optional<CameraState> camera() const override;
@@ -71,6 +80,7 @@ private:
     void buildMenus();
     void rebuildOperatorMenus();
     void invokeOperator(OperatorKey key);
+    void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
 
     ViewerCore& _core;
@@ -79,6 +89,9 @@ private:
     Outliner* _outliner = nullptr;
     LogWidget* _log = nullptr;
     QLabel* _connections = nullptr;
+    OperatorPanel* _operatorPanel = nullptr;
+    QDockWidget* _operatorDock = nullptr;
+    std::optional<OperatorKey> _lastInvoked;
     std::map<OperatorMenu, QMenu*> _menus;
 };
 
