@@ -23,6 +23,9 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
@@ -134,6 +137,7 @@ private slots:
             return e.has_event() && e.event().has_operator_invoked();
         }));
         QCOMPARE(_window->operatorDock()->windowTitle(), QString("Panel Op"));
+        QCOMPARE(panel->emptyText(), QString());
         QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QSpinBox*>("widget2") != nullptr, 10000);
         auto* spin = panel->findChild<QSpinBox*>("widget2");
         auto* check = panel->findChild<QCheckBox*>("widget3");
@@ -177,6 +181,75 @@ private slots:
         QVERIFY(next.has_value());
         QVERIFY2(next->has_query_reply(), "the update was echoed as a widget event");
         QVERIFY(check->isChecked());
+    }
+
+    void panelSlidersButtonsAndRangeUpdates() {
+        nubuck::v1::Envelope registration;
+        registration.mutable_register_operator()->set_op(5);
+        registration.mutable_register_operator()->set_label("Sliders");
+        _peer->send(registration);
+        nubuck::v1::Envelope define;
+        define.mutable_define_panel()->set_op(5);
+        auto* row = define.mutable_define_panel()->mutable_root();
+        row->set_id(1);
+        row->mutable_box()->set_orientation(nubuck::v1::ORIENTATION_HORIZONTAL);
+        auto* slider = row->mutable_box()->add_children();
+        slider->set_id(2);
+        slider->set_text("Radius");
+        slider->mutable_slider()->set_minimum(-1);
+        slider->mutable_slider()->set_maximum(1);
+        slider->mutable_slider()->set_step(0.25);
+        auto* button = row->mutable_box()->add_children();
+        button->set_id(3);
+        button->set_text("Run");
+        auto* progress = row->mutable_box()->add_children();
+        progress->set_id(4);
+        auto* spin = progress->mutable_spin_box();
+        spin->set_decimal(true);
+        spin->set_decimals(2);
+        spin->set_maximum(2);
+        spin->set_value(0.5);
+        spin->set_progress_bar(true);
+        button->mutable_button();
+        _peer->send(define);
+        QMenu* menu = _window->operatorMenu(OperatorMenu::Algorithm);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Sliders") != nullptr, 10000);
+        findAction(menu, "Sliders")->trigger();
+        nb::viewer::ui::OperatorPanel* panel = _window->operatorPanel();
+        QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QSlider*>("widget2") != nullptr, 10000);
+        auto* qslider = panel->findChild<QSlider*>("widget2");
+        QCOMPARE(qslider->maximum(), 8);  // (1 - -1) / 0.25 steps
+        QCOMPARE(qslider->value(), 4);    // 0 lies in the middle
+        QCOMPARE(panel->findChild<QProgressBar*>("widget4Bar")->value(), 250);
+        qslider->setValue(7);
+        auto event = nextWidgetEvent();
+        QVERIFY(event.has_value());
+        QCOMPARE(event->widget(), 2u);
+        QCOMPARE(event->value().number(), 0.75);
+        QTest::mouseClick(panel->findChild<QPushButton*>("widget3"), Qt::LeftButton);
+        event = nextWidgetEvent();
+        QVERIFY(event.has_value());
+        QCOMPARE(event->widget(), 3u);
+        QVERIFY(!event->has_value());
+
+        nubuck::v1::Envelope update;
+        update.mutable_update_widget()->set_op(5);
+        update.mutable_update_widget()->set_widget(4);
+        update.mutable_update_widget()->mutable_value()->set_number(1.5);
+        update.mutable_update_widget()->set_disabled(true);
+        _peer->send(update);
+        auto* qspin = panel->findChild<QDoubleSpinBox*>("widget4");
+        QTRY_VERIFY_WITH_TIMEOUT(!qspin->isEnabled(), 10000);
+        QCOMPARE(qspin->value(), 1.5);
+        QCOMPARE(panel->findChild<QProgressBar*>("widget4Bar")->value(), 750);
+
+        // The operator goes away: the dock shows its empty state again.
+        nubuck::v1::Envelope removal;
+        removal.mutable_unregister_operator()->set_op(5);
+        _peer->send(removal);
+        QTRY_COMPARE_WITH_TIMEOUT(panel->emptyText(), QString("No operator is active."), 10000);
+        QCOMPARE(_window->operatorDock()->windowTitle(), QString("Operator"));
+        QVERIFY(panel->widgetFor(2) == nullptr);
     }
 
     void meshAppearsInOutlinerAndView() {

@@ -98,7 +98,7 @@ QWidget* OperatorPanel::widgetFor(std::uint32_t id) const {
 }
 
 QString OperatorPanel::emptyText() const {
-    return _empty->text();
+    return _empty->isHidden() ? QString() : _empty->text();
 }
 
 void OperatorPanel::rebuild() {

@@ -46,7 +46,7 @@ public:
 
     /// The Qt widget built for widget `id`, or nullptr.
     QWidget* widgetFor(std::uint32_t id) const;
-    /// The text shown when there is no panel (empty state).
+    /// The text shown when there is no panel (empty state), or empty while a panel shows.
     QString emptyText() const;
 
 private:
