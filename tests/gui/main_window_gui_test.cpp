@@ -157,6 +157,17 @@ private slots:
         QCOMPARE(number->widget(), 2u);
         QCOMPARE(number->value().number(), 7.0);
 
+        // Disabling keeps the user's value; a new maximum shows.
+        nubuck::v1::Envelope disable;
+        disable.mutable_update_widget()->set_op(9);
+        disable.mutable_update_widget()->set_widget(2);
+        disable.mutable_update_widget()->set_disabled(true);
+        disable.mutable_update_widget()->set_maximum(20);
+        _peer->send(disable);
+        QTRY_VERIFY_WITH_TIMEOUT(!spin->isEnabled(), 10000);
+        QCOMPARE(spin->value(), 7);
+        QCOMPARE(spin->maximum(), 20);
+
         combo->setCurrentIndex(2);
         const auto index = nextWidgetEvent();
         QVERIFY2(index.has_value(), "no Event.widget for the combo box");
@@ -242,6 +253,11 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!qspin->isEnabled(), 10000);
         QCOMPARE(qspin->value(), 1.5);
         QCOMPARE(panel->findChild<QProgressBar*>("widget4Bar")->value(), 750);
+        qspin->setValue(1.0);  // the bar follows the user's edits too
+        QCOMPARE(panel->findChild<QProgressBar*>("widget4Bar")->value(), 500);
+        event = nextWidgetEvent();
+        QVERIFY(event.has_value());
+        QCOMPARE(event->value().number(), 1.0);
 
         // The operator goes away: the dock shows its empty state again.
         nubuck::v1::Envelope removal;

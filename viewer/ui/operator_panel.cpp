@@ -42,6 +42,14 @@ int clampToInt(double value) {
     return int(std::clamp(std::round(value), double(INT_MIN), double(INT_MAX)));
 }
 
+// The progress-bar look: the bar shows where `value` lies in [minimum, maximum].
+void showProgress(QProgressBar* bar, double value, double minimum, double maximum) {
+    if (bar != nullptr) {
+        const double span = maximum - minimum;
+        bar->setValue(span > 0 ? int(std::round(1000 * (value - minimum) / span)) : 0);
+    }
+}
+
 QString qs(const std::string& text) {
     return QString::fromStdString(text);
 }
@@ -87,8 +95,37 @@ void OperatorPanel::widgetUpdated(const WidgetUpdate& update) {
     if (panel == nullptr || built == _built.end()) {
         return;
     }
-    if (const WidgetSpec* spec = findWidget(panel->root, update.widget)) {
-        applyState(built->second, *spec);
+    const WidgetSpec* spec = findWidget(panel->root, update.widget);
+    if (spec == nullptr) {
+        return;
+    }
+    // The model holds the client's last value, not the user's edits since: an update
+    // without a value (e.g. only disabling) keeps what the widget shows.
+    WidgetSpec state = *spec;
+    if (std::holds_alternative<std::monostate>(update.value)) {
+        keepShownValue(built->second, state);
+    }
+    applyState(built->second, state);
+}
+
+void OperatorPanel::keepShownValue(const Built& built, WidgetSpec& spec) const {
+    if (auto* check = std::get_if<CheckboxSpec>(&spec.kind)) {
+        check->checked = static_cast<QCheckBox*>(built.widget)->isChecked();
+    } else if (auto* spin = std::get_if<SpinBoxSpec>(&spec.kind)) {
+        if (auto* box = qobject_cast<QDoubleSpinBox*>(built.widget)) {
+            spin->value = box->value();
+        } else if (auto* ibox = qobject_cast<QSpinBox*>(built.widget)) {
+            spin->value = ibox->value();
+        }
+    } else if (auto* slider = std::get_if<SliderSpec>(&spec.kind)) {
+        // Positions are relative to the old minimum, which the model no longer holds.
+        const auto* old = static_cast<QSlider*>(built.widget);
+        slider->value = old->property("nbValue").toDouble();
+    } else if (auto* combo = std::get_if<ComboBoxSpec>(&spec.kind)) {
+        const int index = static_cast<QComboBox*>(built.widget)->currentIndex();
+        if (index >= 0 && std::size_t(index) < combo->items.size()) {
+            combo->current = std::uint32_t(index);
+        }
     }
 }
 
@@ -178,22 +215,27 @@ QWidget* OperatorPanel::buildField(const WidgetSpec& spec) {
         connect(box, &QCheckBox::toggled, this, [this, id](bool on) { send(id, on); });
         built.widget = box;
     } else if (const auto* spin = std::get_if<SpinBoxSpec>(&spec.kind)) {
+        QProgressBar* bar = spin->progressBar ? new QProgressBar : nullptr;
         if (spin->decimal) {
             auto* box = new QDoubleSpinBox;
-            connect(box, &QDoubleSpinBox::valueChanged, this,
-                    [this, id](double value) { send(id, value); });
+            connect(box, &QDoubleSpinBox::valueChanged, this, [this, id, box, bar](double value) {
+                showProgress(bar, value, box->minimum(), box->maximum());
+                send(id, value);
+            });
             built.widget = box;
         } else {
             auto* box = new QSpinBox;
-            connect(box, &QSpinBox::valueChanged, this,
-                    [this, id](int value) { send(id, double(value)); });
+            connect(box, &QSpinBox::valueChanged, this, [this, id, box, bar](int value) {
+                showProgress(bar, value, box->minimum(), box->maximum());
+                send(id, double(value));
+            });
             built.widget = box;
         }
-        if (spin->progressBar) {
+        if (bar != nullptr) {
             outer = new QWidget;
             auto* row = new QHBoxLayout(outer);
             row->setContentsMargins(0, 0, 0, 0);
-            built.bar = new QProgressBar;
+            built.bar = bar;
             built.bar->setObjectName(QStringLiteral("widget%1Bar").arg(id));
             built.bar->setRange(0, 1000);
             row->addWidget(built.widget);
@@ -206,7 +248,10 @@ QWidget* OperatorPanel::buildField(const WidgetSpec& spec) {
             const PanelSpec* panel = _op ? _core.panels().find(*_op) : nullptr;
             const WidgetSpec* current = panel ? findWidget(panel->root, id) : nullptr;
             if (const auto* s = current ? std::get_if<SliderSpec>(&current->kind) : nullptr) {
-                send(id, std::min(s->maximum, s->minimum + position * sliderSteps(*s).step));
+                const double value =
+                    std::min(s->maximum, s->minimum + position * sliderSteps(*s).step);
+                widgetFor(id)->setProperty("nbValue", value);
+                send(id, value);
             }
         });
         built.widget = widget;
@@ -246,15 +291,12 @@ void OperatorPanel::applyState(const Built& built, const WidgetSpec& spec) {
             ibox->setSingleStep(std::max(1, clampToInt(spin->step)));
             ibox->setValue(clampToInt(spin->value));
         }
-        if (built.bar != nullptr) {
-            const double span = spin->maximum - spin->minimum;
-            built.bar->setValue(
-                span > 0 ? int(std::round(1000 * (spin->value - spin->minimum) / span)) : 0);
-        }
+        showProgress(built.bar, spin->value, spin->minimum, spin->maximum);
     } else if (const auto* slider = std::get_if<SliderSpec>(&spec.kind)) {
         auto* widget = static_cast<QSlider*>(built.widget);
         const SliderSteps steps = sliderSteps(*slider);
         widget->setRange(0, steps.ticks);
+        widget->setProperty("nbValue", slider->value);
         widget->setValue(steps.step > 0 ? clampToInt((slider->value - slider->minimum) / steps.step)
                                         : 0);
     } else if (const auto* combo = std::get_if<ComboBoxSpec>(&spec.kind)) {

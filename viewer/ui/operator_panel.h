@@ -60,6 +60,7 @@ private:
     QWidget* buildField(const WidgetSpec& spec);
     void buildBox(const BoxLayoutSpec& box, QLayout* layout);
     void applyState(const Built& built, const WidgetSpec& spec);
+    void keepShownValue(const Built& built, WidgetSpec& spec) const;
     void send(std::uint32_t widget, WidgetValue value);
 
     ViewerCore& _core;
