@@ -192,6 +192,16 @@ private slots:
         QVERIFY(next.has_value());
         QVERIFY2(next->has_query_reply(), "the update was echoed as a widget event");
         QVERIFY(check->isChecked());
+
+        nubuck::v1::Envelope items;
+        items.mutable_update_widget()->set_op(9);
+        items.mutable_update_widget()->set_widget(4);
+        items.mutable_update_widget()->add_items("x");
+        items.mutable_update_widget()->add_items("y");
+        items.mutable_update_widget()->mutable_value()->set_index(1);
+        _peer->send(items);
+        QTRY_COMPARE_WITH_TIMEOUT(combo->count(), 2, 10000);
+        QCOMPARE(combo->currentText(), QString("y"));
     }
 
     void panelSlidersButtonsAndRangeUpdates() {

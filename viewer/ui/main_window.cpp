@@ -16,6 +16,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTimer>
 
@@ -50,7 +51,12 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
     _operatorDock = new QDockWidget(tr("Operator"), this);
     _operatorDock->setObjectName(QStringLiteral("operatorDock"));
-    _operatorDock->setWidget(_operatorPanel);
+    // Long panels scroll instead of stretching the dock past the window.
+    auto* operatorScroll = new QScrollArea(this);
+    operatorScroll->setWidgetResizable(true);
+    operatorScroll->setFrameShape(QFrame::NoFrame);
+    operatorScroll->setWidget(_operatorPanel);
+    _operatorDock->setWidget(operatorScroll);
     addDockWidget(Qt::RightDockWidgetArea, _operatorDock);
 
     _connections = new QLabel(this);
