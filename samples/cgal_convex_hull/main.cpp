@@ -12,9 +12,9 @@
 #include <iterator>
 #include <vector>
 
-#include "nb/cgal/point_range.h"  // Nubuck
-#include "nb/cgal/polyhedron_3.h" // Nubuck
-#include "nb/nb.h"                // Nubuck
+#include "nb/cgal/point_range.h"   // Nubuck
+#include "nb/cgal/polyhedron_3.h"  // Nubuck
+#include "nb/nb.h"                 // Nubuck
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Point = Kernel::Point_3;
@@ -33,14 +33,14 @@ int main(int argc, char** argv) {
     std::printf("hull: %zu vertices, %zu faces\n", hull.size_of_vertices(), hull.size_of_facets());
 
     nb::Session viewer = nb::Session::connect({.clientName = "cgal_convex_hull"});  // Nubuck
-    viewer.createMesh(nb::cgal::pointsToGraph(points),                               // Nubuck
+    viewer.createMesh(nb::cgal::pointsToGraph(points),                              // Nubuck
                       {.name = "Input points", .renderMode = nb::RenderMode::Vertices});
-    viewer.createMesh(nb::cgal::toGraph(hull),                                       // Nubuck
+    viewer.createMesh(nb::cgal::toGraph(hull),  // Nubuck
                       {.name = "Convex hull",
                        .renderMode = nb::RenderMode::All,
                        .transparencyMode = nb::TransparencyMode::BackFront,
                        .opacity = 0.6f});
-    viewer.createText({.text = "convex hull of 200 points (exact kernel)",         // Nubuck
+    viewer.createText({.text = "convex hull of 200 points (exact kernel)",  // Nubuck
                        .worldPosition = nb::Vec3{-1, -1, 1.3}});
     if (nb::Result<void> synced = viewer.trySync(); !synced) {
         std::fprintf(stderr, "cgal_convex_hull: %s\n", synced.error().message.c_str());

@@ -54,7 +54,8 @@ Options parseOptions(int argc, char** argv) {
         } else if (arg == "--no-wait") {
             options.wait = false;
         } else {
-            std::fprintf(stderr, "usage: vdh_demo [--sites N] [--seed S] [--screenshots DIR] [--no-wait]\n");
+            std::fprintf(
+                stderr, "usage: vdh_demo [--sites N] [--seed S] [--screenshots DIR] [--no-wait]\n");
             std::exit(2);
         }
     }
@@ -63,7 +64,9 @@ Options parseOptions(int argc, char** argv) {
 
 // Lifts a site onto the paraboloid z = x^2 + y^2: the lower hull of the lifted sites
 // projects to the Delaunay triangulation, exactly.
-Point3 lift(const Point2& p) { return {p.x(), p.y(), p.x() * p.x() + p.y() * p.y()}; }
+Point3 lift(const Point2& p) {
+    return {p.x(), p.y(), p.x() * p.x() + p.y() * p.y()};
+}
 
 const nb::WidgetId kSitesSpinBox{1};
 const nb::WidgetId kShowVoronoi{2};
@@ -84,8 +87,9 @@ public:
         _delaunayMesh = session.createMesh({.name = "Delaunay triangulation",
                                             .renderMode = nb::RenderMode::Edges,
                                             .worldPosition = nb::Vec3{0, 0, 0.01}});
-        _voronoiMesh = session.createMesh({.name = "Voronoi diagram",
-                                           .renderMode = nb::RenderMode::Faces | nb::RenderMode::Edges});
+        _voronoiMesh =
+            session.createMesh({.name = "Voronoi diagram",
+                                .renderMode = nb::RenderMode::Faces | nb::RenderMode::Edges});
         _hullMesh = session.createMesh({.name = "Lifted convex hull",
                                         .renderMode = nb::RenderMode::All,
                                         .transparencyMode = nb::TransparencyMode::BackFront,
@@ -104,8 +108,8 @@ public:
         _handles.clear();
         for (int i = 0; i < count; ++i, ++generator) {
             _sites.push_back(*generator);
-            _sitesGraph.addVertex(nb::Vec3{CGAL::to_double(generator->x()),
-                                           CGAL::to_double(generator->y()), 0.0});
+            _sitesGraph.addVertex(
+                nb::Vec3{CGAL::to_double(generator->x()), CGAL::to_double(generator->y()), 0.0});
             _handles.push_back(_delaunay.insert(*generator));
         }
         update();
@@ -117,8 +121,8 @@ public:
             if (site >= _sites.size())
                 continue;
             _sites[site] = Point2(event.positions[k].x, event.positions[k].y);
-            _sitesGraph.setPosition(event.vertices[k], nb::Vec3{event.positions[k].x,
-                                                                event.positions[k].y, 0.0});
+            _sitesGraph.setPosition(event.vertices[k],
+                                    nb::Vec3{event.positions[k].x, event.positions[k].y, 0.0});
             _handles[site] = _delaunay.move(_handles[site], _sites[site]);
         }
         update();
@@ -177,7 +181,8 @@ int saveScreenshots(nb::Session& session, const std::string& dir) {
     for (const View& view : views) {
         session.setCamera(view.camera);
         const std::string path = dir + "/" + view.name + ".png";
-        nb::Result<nb::Screenshot> shot = session.tryScreenshot({.width = 1600, .height = 1200, .path = path});
+        nb::Result<nb::Screenshot> shot =
+            session.tryScreenshot({.width = 1600, .height = 1200, .path = path});
         if (!shot) {
             std::fprintf(stderr, "vdh_demo: screenshot %s failed: %s\n", path.c_str(),
                          shot.error().message.c_str());

@@ -15,8 +15,8 @@
 namespace {
 
 using nb::testsupport::ChildProcess;
-using nb::testsupport::TempDir;
 using nb::testsupport::requiredEnv;
+using nb::testsupport::TempDir;
 using namespace std::chrono_literals;
 
 class SamplesTest : public ::testing::Test {

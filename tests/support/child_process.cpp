@@ -85,7 +85,9 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     return *this;
 }
 
-bool ChildProcess::running() { return _pid > 0 && !wait(std::chrono::milliseconds{0}); }
+bool ChildProcess::running() {
+    return _pid > 0 && !wait(std::chrono::milliseconds{0});
+}
 
 std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
     if (_exitCode || _pid <= 0)

@@ -52,7 +52,9 @@ public:
     TempDir& operator=(const TempDir&) = delete;
     const std::string& path() const { return _path; }
     /// An ipc:// endpoint inside the directory.
-    std::string endpoint(const std::string& name = "viewer") const { return "ipc://" + _path + "/" + name; }
+    std::string endpoint(const std::string& name = "viewer") const {
+        return "ipc://" + _path + "/" + name;
+    }
 
 private:
     std::string _path;
@@ -63,6 +65,7 @@ private:
 std::string requiredEnv(const char* name);
 
 /// Starts the real viewer headless on `endpoint`, without the operator host unless asked.
-ChildProcess startViewer(const TempDir& dir, const std::string& endpoint, bool withOperators = false);
+ChildProcess startViewer(const TempDir& dir, const std::string& endpoint,
+                         bool withOperators = false);
 
 }  // namespace nb::testsupport

@@ -213,14 +213,16 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
         std::string error;
         setup.host = ui::HeadlessHost::create(core.world(), {}, error);
         if (!setup.host) {
-            std::fprintf(stderr, "nubuck: headless rendering unavailable (%s); serving clients without it\n",
-                         error.c_str());
+            std::fprintf(
+                stderr, "nubuck: headless rendering unavailable (%s); serving clients without it\n",
+                error.c_str());
             setup.host = std::make_unique<CoreOnlyHost>();
         }
         return setup;
     }
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
-        std::fprintf(stderr, "nubuck: no display (DISPLAY is not set); use --headless to run without one\n");
+        std::fprintf(
+            stderr, "nubuck: no display (DISPLAY is not set); use --headless to run without one\n");
         return setup;
     }
     setup.app = std::make_unique<QApplication>(argc, argv);
