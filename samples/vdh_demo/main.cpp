@@ -1,7 +1,8 @@
 // vdh_demo: the Voronoi diagram, the Delaunay triangulation and the lifted convex hull
-// of the same sites, side by side (the first example of the 2015 thesis). Drag a site in
-// the viewer and all three structures follow; the panel of the "Voronoi / Delaunay /
-// Hull" operator changes the number of sites and what is shown.
+// of the same sites, side by side (the first example of the 2015 thesis). The panel of
+// the "Voronoi / Delaunay / Hull" operator changes the number of sites and what is
+// shown; vertex edits of the sites (VertexEdited events from the viewer's vertex editor)
+// move them, and all three structures follow.
 //
 //   vdh_demo [--sites N] [--seed S] [--screenshots DIR] [--no-wait]
 //
@@ -234,7 +235,8 @@ int main(int argc, char** argv) {
         }
     });
     session.onVertexEdited([&](const nb::VertexEditedEvent& event) { demo.moveSites(event); });
-    session.log("vdh_demo: drag a site (G in the vertex editor) and watch all three follow");
+    session.log(
+        "vdh_demo: change the sites in the panel of Algorithms > Voronoi / Delaunay / Hull");
 
     if (nb::Result<void> synced = session.trySync(); !synced) {
         std::fprintf(stderr, "vdh_demo: %s\n", synced.error().message.c_str());
