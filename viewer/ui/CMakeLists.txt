@@ -9,6 +9,7 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 add_library(nb_viewer_scene_sync STATIC
   camera_state.cpp camera_state.h
+  screenshot_delivery.cpp screenshot_delivery.h
   scene_sync.cpp scene_sync.h)
 nubuck_set_defaults(nb_viewer_scene_sync)
 target_include_directories(nb_viewer_scene_sync PUBLIC "${PROJECT_SOURCE_DIR}/viewer")

@@ -5,6 +5,7 @@
 #include "render/renderer.h"
 #include "ui/camera_state.h"
 #include "ui/scene_sync.h"
+#include "ui/screenshot_delivery.h"
 
 #include "viewer/world/world.h"
 
@@ -74,19 +75,7 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
         result.error = error;
         return result;
     }
-    result.width = std::uint32_t(image->width);
-    result.height = std::uint32_t(image->height);
-    if (!request.path.empty()) {
-        if (!render::writePng(*image, request.path, error)) {
-            result.error = error;
-            return result;
-        }
-        result.path = request.path;
-    }
-    if (request.returnPng) {
-        result.png = render::encodePng(*image);
-    }
-    return result;
+    return deliverScreenshot(*image, request);
 }
 
 std::optional<CameraState> HeadlessHost::camera() const {

@@ -6,6 +6,7 @@
 #include "ui/operator_panel.h"
 #include "ui/outliner.h"
 #include "ui/render_view.h"
+#include "ui/screenshot_delivery.h"
 
 #include "viewer/app/viewer_core.h"
 
@@ -257,19 +258,7 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
         result.error = error;
         return result;
     }
-    result.width = std::uint32_t(image->width);
-    result.height = std::uint32_t(image->height);
-    if (!request.path.empty()) {
-        if (!render::writePng(*image, request.path, error)) {
-            result.error = error;
-            return result;
-        }
-        result.path = request.path;
-    }
-    if (request.returnPng) {
-        result.png = render::encodePng(*image);
-    }
-    return result;
+    return deliverScreenshot(*image, request);
 }
 
 std::optional<CameraState> MainWindow::camera() const {
