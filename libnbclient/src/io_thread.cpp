@@ -37,8 +37,16 @@ struct IoThread::Impl {
     std::uint32_t session = 0;
     std::uint64_t dropUpTo = 0;  // queued stateful frames up to this version are re-sent
     Clock::time_point helloSentAt{}, lastSent{}, lastReceived{};
-    std::deque<std::string> backlog;          // re-send frames, sent before the queue
-    std::deque<std::string> pendingVolatile;  // volatile frames queued while not connected
+    struct Body {
+        std::string bytes;
+        std::uint32_t request = 0;
+    };
+    std::deque<Body> backlog;          // re-send frames, sent before the queue
+    std::deque<Body> pendingVolatile;  // volatile frames queued while not connected
+    // (seq, request) of the requests sent on this connection, oldest first, so a viewer
+    // error naming a seq can be routed to the request waiting for it.
+    static constexpr std::size_t kRememberedRequests = 1024;
+    std::deque<std::pair<std::uint64_t, std::uint32_t>> sentRequests;
 
     explicit Impl(IoThread& o) : owner(o) {}
 
@@ -64,6 +72,7 @@ struct IoThread::Impl {
         sendBlocked = false;
         seq = 0;
         session = 0;
+        sentRequests.clear();
     }
 
     void closeSocket() {
@@ -79,7 +88,7 @@ struct IoThread::Impl {
     }
 
     // Sends one body; false when the socket is full (the caller retries later).
-    bool sendBody(const std::string& body) {
+    bool sendBody(const std::string& body, std::uint32_t request = 0) {
         auto* frame = new std::string(stampFrame(session, seq + 1, body));
         zmq::message_t message(
             frame->data(), frame->size(),
@@ -95,6 +104,11 @@ struct IoThread::Impl {
             return false;
         }
         ++seq;
+        if (request != 0) {
+            sentRequests.emplace_back(seq, request);
+            if (sentRequests.size() > kRememberedRequests)
+                sentRequests.pop_front();
+        }
         sendBlocked = false;
         lastSent = Clock::now();
         channel().framesSent.fetch_add(1, std::memory_order_relaxed);
@@ -114,6 +128,7 @@ struct IoThread::Impl {
             Notice notice;
             notice.kind = Notice::Kind::Lost;
             notice.error = Error{ErrorCode::NotConnected, why, {}, 0};
+            notice.connection = channel().connects.load();
             channel().notify(std::move(notice));
         }
     }
@@ -131,15 +146,16 @@ struct IoThread::Impl {
             std::lock_guard lock(owner._state.mutex);
             dropUpTo = owner._state.version;
             for (auto& frame : owner._state.encodeAll())
-                backlog.push_back(std::move(frame));
+                backlog.push_back({std::move(frame), 0});
         }
         for (auto& frame : pendingVolatile)
             backlog.push_back(std::move(frame));
         pendingVolatile.clear();
-        channel().connects.fetch_add(1);
+        std::uint64_t connection = channel().connects.fetch_add(1) + 1;
         channel().state = ConnectionState::Connected;
         Notice notice;
         notice.kind = Notice::Kind::Connected;
+        notice.connection = connection;
         channel().notify(std::move(notice));
     }
 
@@ -188,10 +204,17 @@ struct IoThread::Impl {
             lose("the viewer said goodbye");
             return;
         }
-        if (auto* e = std::get_if<ViewerErrorMessage>(&m); e && e->noHandshake) {
-            // The viewer does not know this connection: it restarted. Handshake again.
-            lose("the viewer lost this connection (no handshake)");
-            return;
+        if (auto* e = std::get_if<ViewerErrorMessage>(&m)) {
+            if (e->noHandshake) {
+                // The viewer does not know this connection: it restarted. Handshake again.
+                lose("the viewer lost this connection (no handshake)");
+                return;
+            }
+            auto sent = std::find_if(sentRequests.begin(), sentRequests.end(), [&](auto& entry) {
+                return entry.first == e->error.offendingSeq;
+            });
+            if (sent != sentRequests.end())
+                e->request = sent->second;
         }
         Notice notice;
         notice.kind = Notice::Kind::Message;
@@ -205,7 +228,7 @@ struct IoThread::Impl {
         while (true) {
             if (phase == Phase::Connected) {
                 while (!backlog.empty()) {
-                    if (!sendBody(backlog.front()))
+                    if (!sendBody(backlog.front().bytes, backlog.front().request))
                         return;
                     backlog.pop_front();
                 }
@@ -224,9 +247,9 @@ struct IoThread::Impl {
             if (phase == Phase::Connected) {
                 if (stateful && frame.version <= dropUpTo)
                     continue;
-                backlog.push_back(std::move(frame.body));
+                backlog.push_back({std::move(frame.body), frame.request});
             } else if (!stateful && phase != Phase::Refused) {
-                pendingVolatile.push_back(std::move(frame.body));
+                pendingVolatile.push_back({std::move(frame.body), frame.request});
                 if (pendingVolatile.size() > SessionChannel::kMaxQueuedFrames) {
                     pendingVolatile.pop_front();
                 }

@@ -85,7 +85,8 @@ struct GoodbyeMessage {
 };
 struct ViewerErrorMessage {
     Error error;
-    bool noHandshake = false;  ///< the viewer does not know this connection (restarted)
+    bool noHandshake = false;   ///< the viewer does not know this connection (restarted)
+    std::uint32_t request = 0;  ///< set by the I/O thread: the request the error answers
 };
 using EventMessage = std::variant<OperatorInvokedEvent, OperatorFinishRequestEvent, WidgetEvent,
                                   MouseEvent, KeyEvent, SelectionChangedEvent, VertexEditedEvent,

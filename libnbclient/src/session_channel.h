@@ -24,6 +24,9 @@ struct OutgoingFrame {
     Kind kind = Kind::Volatile;
     std::uint64_t version = 0;
     std::string body;
+    /// Non-zero for a request (query, sync, barrier, step): the I/O thread remembers the
+    /// seq it went out with, so a viewer error naming that seq reaches the waiting request.
+    std::uint32_t request = 0;
 };
 
 /// What the I/O thread tells the user's thread.
@@ -31,7 +34,8 @@ struct Notice {
     enum class Kind : std::uint8_t { Message, Connected, Lost, Refused, Error };
     Kind kind = Kind::Message;
     std::unique_ptr<IncomingMessage> message;  // Kind::Message
-    Error error;                               // Kind::Refused, Kind::Error
+    Error error;                               // Kind::Refused, Kind::Error, Kind::Lost
+    std::uint64_t connection = 0;              // Kind::Connected, Kind::Lost: which one
 };
 
 /// Mutex-protected queues plus the I/O thread's ZeroMQ wakeup: ZeroMQ sockets stay in

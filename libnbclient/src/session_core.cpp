@@ -191,29 +191,63 @@ std::size_t SessionCore::processEvents(std::chrono::milliseconds timeout) {
     return delivered;
 }
 
-std::optional<Notice> SessionCore::waitFor(const Matcher& match,
-                                           std::optional<std::chrono::milliseconds> timeout,
-                                           const std::function<void()>& resend) {
+Result<Notice> SessionCore::request(std::string body, const Matcher& match,
+                                    std::optional<std::chrono::milliseconds> timeout,
+                                    const char* what) {
     auto deadline = timeout ? Clock::now() + *timeout : Clock::time_point::max();
+    std::uint32_t tag = nextRequest++;
+    // The connection the request goes out on; 0 while none is up (the I/O thread keeps
+    // the request and sends it after the next handshake).
+    std::uint64_t connection =
+        _channel.state == ConnectionState::Connected ? _channel.connects.load() : 0;
+    push(OutgoingFrame{OutgoingFrame::Kind::Volatile, 0, std::move(body), tag});
     while (true) {
         Notice notice;
         {
             std::unique_lock lock(_channel.mutex);
             bool ready = _channel.toUserReady.wait_until(lock, deadline,
                                                          [&] { return !_channel.toUser.empty(); });
-            if (!ready)
-                return std::nullopt;
+            if (!ready) {
+                std::string text = std::string("no ") + what;
+                if (timeout)
+                    text += " within " + millis(*timeout);
+                if (_channel.state != ConnectionState::Connected)
+                    text += " (no viewer connected)";
+                return Error{ErrorCode::Timeout, text, {}, 0};
+            }
             notice = std::move(_channel.toUser.front());
             _channel.toUser.pop_front();
         }
         if (match(notice))
             return notice;
-        if (notice.kind == Notice::Kind::Connected && resend)
-            resend();
-        bool fatal = notice.kind == Notice::Kind::Refused;
+        switch (notice.kind) {
+            case Notice::Kind::Connected:
+                if (connection == 0)
+                    connection = notice.connection;
+                break;
+            case Notice::Kind::Lost:
+                if (connection != 0 && notice.connection == connection) {
+                    Error lost = notice.error;
+                    lost.message = std::string(
+                                       "the connection to the viewer was lost while "
+                                       "waiting for ") +
+                                   what + ": " + lost.message;
+                    return lost;
+                }
+                break;
+            case Notice::Kind::Refused:
+                dispatch(notice);
+                return _channel.refusedError;
+            case Notice::Kind::Message:
+                if (auto* e = std::get_if<ViewerErrorMessage>(notice.message.get());
+                    e && e->request == tag) {
+                    return e->error;
+                }
+                break;
+            case Notice::Kind::Error:
+                break;
+        }
         dispatch(notice);
-        if (fatal)
-            return std::nullopt;
     }
 }
 
@@ -224,26 +258,18 @@ Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotReq
     std::string body = encodeQuery(id, kind, screenshot);
     if (auto ok = checkSize(body.size(), "the query"); !ok)
         return ok.error();
-    pushVolatile(body);
-    auto notice = waitFor(
+    auto notice = request(
+        std::move(body),
         [&](Notice& n) {
             if (n.kind != Notice::Kind::Message)
                 return false;
             auto* r = std::get_if<QueryReplyMessage>(n.message.get());
             return r && r->query == id;
         },
-        _options.requestTimeout, [&] { pushVolatile(body); });
-    if (!notice) {
-        if (_channel.state == ConnectionState::Refused)
-            return _channel.refusedError;
-        return Error{ErrorCode::Timeout,
-                     "no reply to the query within " + millis(_options.requestTimeout) +
-                         (_channel.state == ConnectionState::Connected ? std::string()
-                                                                       : " (no viewer connected)"),
-                     {},
-                     0};
-    }
-    auto reply = std::get<QueryReplyMessage>(std::move(*notice->message));
+        _options.requestTimeout, "reply to the query");
+    if (!notice)
+        return notice.error();
+    auto reply = std::get<QueryReplyMessage>(std::move(*notice.value().message));
     if (!reply.error.empty())
         return Error{ErrorCode::ViewerError, reply.error, "query", 0};
     return reply;

@@ -53,7 +53,7 @@ public:
 
     std::uint32_t nextId(std::uint32_t& counter) { return counter++; }
     std::uint32_t nextMesh = 1, nextText = 1, nextOperator = 1, nextAnimation = 1, nextBarrier = 1,
-                  nextCheckpoint = 1, nextQuery = 1;
+                  nextCheckpoint = 1, nextQuery = 1, nextRequest = 1;
 
     // Handlers.
     using AnyHandler =
@@ -71,13 +71,15 @@ public:
 
     std::size_t processEvents(std::chrono::milliseconds timeout);
 
-    /// Waits for the first notice `match` accepts (dispatching the others) until the
-    /// deadline; `resend` runs after every reconnect (a re-handshake loses volatile
-    /// requests). An empty result means timeout or a refused/closed session.
+    /// Sends `body` as a request the viewer answers and waits for the first notice
+    /// `match` accepts, dispatching the others. Fails with the viewer's error when it
+    /// rejects the frame, with NotConnected when the connection the request went out on
+    /// is lost (a request queued while no viewer is connected waits for one), with
+    /// Refused, or with Timeout after `timeout` (none: no limit). `what` names the
+    /// awaited answer in the timeout message ("no <what> within 200 ms").
     using Matcher = std::function<bool(Notice&)>;
-    std::optional<Notice> waitFor(const Matcher& match,
-                                  std::optional<std::chrono::milliseconds> timeout,
-                                  const std::function<void()>& resend);
+    Result<Notice> request(std::string body, const Matcher& match,
+                           std::optional<std::chrono::milliseconds> timeout, const char* what);
 
     /// Sends a query and waits for its reply.
     Result<QueryReplyMessage> query(QueryKind kind, const ScreenshotRequest& screenshot = {});

@@ -163,9 +163,9 @@ Result<void> Session::tryWaitForAnimations(std::span<const AnimationId> animatio
     SessionCore& core = *_core;
     std::uint32_t barrier = core.nextBarrier++;
     std::string body = detail::encodeWaitForAnimations(barrier, animations);
-    core.pushVolatile(body);
     auto wait = timeout.count() > 0 ? timeout : core.options().requestTimeout;
-    auto notice = core.waitFor(
+    auto notice = core.request(
+        std::move(body),
         [&](Notice& n) {
             if (n.kind != Notice::Kind::Message)
                 return false;
@@ -173,13 +173,9 @@ Result<void> Session::tryWaitForAnimations(std::span<const AnimationId> animatio
             auto* done = e ? std::get_if<AnimationsDoneEvent>(e) : nullptr;
             return done && done->barrier.value() == barrier;
         },
-        wait, [&] { core.pushVolatile(body); });
-    if (!notice) {
-        return Error{ErrorCode::Timeout,
-                     "animations did not finish within " + std::to_string(wait.count()) + " ms",
-                     {},
-                     0};
-    }
+        wait, "end of the animations");
+    if (!notice)
+        return notice.error();
     return {};
 }
 
@@ -200,9 +196,9 @@ Result<StepMode> Session::tryStep(const StepCheckpoint& checkpoint,
     std::string body = detail::encodeStepCheckpoint(id, checkpoint, true);
     if (auto ok = core.checkSize(body.size(), "the checkpoint"); !ok)
         return ok.error();
-    core.pushVolatile(body);
     StepMode mode = StepMode::Step;
-    auto notice = core.waitFor(
+    auto notice = core.request(
+        std::move(body),
         [&](Notice& n) {
             if (n.kind != Notice::Kind::Message)
                 return false;
@@ -213,16 +209,9 @@ Result<StepMode> Session::tryStep(const StepCheckpoint& checkpoint,
             mode = permission->mode;
             return true;
         },
-        timeout.count() > 0 ? std::optional(timeout) : std::nullopt,
-        [&] { core.pushVolatile(body); });
-    if (!notice) {
-        if (core.channel().state == ConnectionState::Refused)
-            return core.channel().refusedError;
-        return Error{ErrorCode::Timeout,
-                     "no step permission within " + std::to_string(timeout.count()) + " ms",
-                     {},
-                     0};
-    }
+        timeout.count() > 0 ? std::optional(timeout) : std::nullopt, "step permission");
+    if (!notice)
+        return notice.error();
     return mode;
 }
 

@@ -114,5 +114,43 @@ TEST(SessionWait, RequestTimeout) {
     EXPECT_EQ(session.tryWaitForAnimations({}, 200ms).error().code, ErrorCode::Timeout);
 }
 
+// A step without a timeout waits as long as the viewer is there, not longer: a viewer
+// that stops answering heartbeats ends the wait with NotConnected after the timeout.
+TEST(SessionWait, StepEndsWhenViewerGoesSilent) {
+    test::TempDir dir;
+    TestPeer peer({dir.endpoint(), 1, /*sendHeartbeats=*/false, 1});
+    ConnectOptions o = optionsFor(dir.endpoint());
+    o.heartbeatInterval = 100ms;
+    o.heartbeatTimeout = 500ms;
+    auto session = Session::tryConnect(o).value();
+    auto start = Clock::now();
+    auto mode = session.tryStep({"p", "d", 0});
+    ASSERT_FALSE(mode.ok());
+    EXPECT_EQ(mode.error().code, ErrorCode::NotConnected) << mode.error().describe();
+    EXPECT_NE(mode.error().message.find("step permission"), std::string::npos);
+    EXPECT_LT(Clock::now() - start, 5s);
+}
+
+// A viewer that goes away while a query waits ends the query at once, well before the
+// request timeout.
+TEST(SessionWait, QueryEndsWhenViewerCloses) {
+    test::TempDir dir;
+    auto peer = std::make_unique<TestPeer>(
+        TestPeer::Options{dir.endpoint(), 1, true, 1, /*answerQueries=*/false});
+    ConnectOptions o = optionsFor(dir.endpoint());
+    o.requestTimeout = 30s;
+    auto session = Session::tryConnect(o).value();
+    std::thread closer([&] {
+        peer->waitUntil([](const TestPeer::State& s) { return !s.other.empty(); }, 10s);
+        peer->stop();
+    });
+    auto start = Clock::now();
+    auto sync = session.trySync();
+    closer.join();
+    ASSERT_FALSE(sync.ok());
+    EXPECT_EQ(sync.error().code, ErrorCode::NotConnected) << sync.error().describe();
+    EXPECT_LT(Clock::now() - start, 10s);
+}
+
 }  // namespace
 }  // namespace nb

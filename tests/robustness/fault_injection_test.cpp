@@ -204,12 +204,10 @@ TEST(FaultInjectionTest, ClientOfADeadViewerExitsWithinTwoSeconds) {
 namespace nb::harness {
 namespace {
 
-// Known bug, disabled so the suite stays green: when the viewer rejects a query (here a
-// screenshot that names neither a path nor asks for the PNG: "query.screenshot.path: ...
-// the screenshot would go nowhere"), the viewer answers with Error{offending_seq}, but
-// Session::tryScreenshot keeps waiting for a QueryReply until the request timeout
-// instead of returning the viewer's error. Enable with --gtest_also_run_disabled_tests.
-TEST(FaultInjectionTest, DISABLED_RejectedQueryFailsPromptly) {
+// A query the viewer rejects (here a screenshot that names neither a path nor asks for
+// the PNG: "the screenshot would go nowhere") is answered with Error{offending_seq}; the
+// waiting call returns that error at once instead of waiting for the request timeout.
+TEST(FaultInjectionTest, RejectedQueryFailsPromptly) {
     TempDir dir;
     ViewerProcess viewer(dir.ipc("v"));
     ASSERT_TRUE(viewer.start());

@@ -72,6 +72,12 @@ struct UpdateStats {
 /// `processEvents` (and the waiting calls: `step`, `waitForAnimations`, queries), on the
 /// calling thread, so handlers need no locking.
 ///
+/// The waiting calls never outlive the viewer: they fail with `ErrorCode::ViewerError`
+/// as soon as the viewer rejects the request, and with `ErrorCode::NotConnected` when the
+/// connection the request went out on is lost (the viewer closed, or was silent for the
+/// heartbeat timeout). A request made while no viewer is connected is sent after the
+/// next handshake and waits for its timeout.
+///
 /// Thread-safety: use a session from one thread at a time (it is not synchronized, like
 /// a std::vector); moving it to another thread between calls is fine. Handlers run on
 /// the thread that calls `processEvents`. Ids, graphs and specs are plain values.
@@ -210,7 +216,8 @@ public:
     /// Sends a checkpoint without waiting.
     CheckpointId checkpoint(const StepCheckpoint& checkpoint);
     /// Sends a checkpoint and blocks until the viewer permits the next step, delivering
-    /// other events meanwhile. A zero timeout waits for ever (the user may be thinking).
+    /// other events meanwhile. A zero timeout waits as long as the viewer is there (the
+    /// user may be thinking).
     Result<StepMode> tryStep(const StepCheckpoint& checkpoint,
                              std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
 
