@@ -3,8 +3,10 @@
 #
 #   ./nubuck.sh run     build, start the viewer with the built-in operators and the demo
 #                       (no display: render the demo headless to PNG files)
-#   ./nubuck.sh test    build, run the whole test suite headless (exit 0 = all passed)
-#   ./nubuck.sh asan    the test suite under AddressSanitizer + UBSan (preset asan)
+#   ./nubuck.sh test    build, run the whole test suite headless, then again under
+#                       AddressSanitizer + UBSan (exit 0 = all passed in both);
+#                       NUBUCK_TEST_SANITIZERS=0 skips the sanitizer pass
+#   ./nubuck.sh asan    only the sanitizer pass (preset asan)
 #   ./nubuck.sh bench   build, run the benchmark program and print its table
 #   ./nubuck.sh deps    only install the Debian packages
 #
@@ -72,6 +74,14 @@ run_tests() {
   with_display ctest --preset "$preset" "$@"
 }
 
+# The suite again, built with AddressSanitizer + UBSan (preset asan). Left out: the
+# benchmark (not built there), the package test (a project built against the installed
+# library does not link the sanitizer runtime) and the bounded fuzzer run (the fuzz
+# build is sanitized already, and the first pass ran it).
+run_sanitized_tests() {
+  run_tests asan --label-exclude 'bench|package' --exclude-regex '^fuzz_frame_bounded$' "$@"
+}
+
 cmd=${1:-help}
 shift || true
 case "$cmd" in
@@ -81,11 +91,15 @@ case "$cmd" in
     ensure_packages
     build ci
     build fuzz   # only the libFuzzer target, which the robustness tests run
-    run_tests ci "$@" ;;
+    run_tests ci "$@"
+    if [ "${NUBUCK_TEST_SANITIZERS:-1}" != 0 ]; then
+      build asan
+      run_sanitized_tests "$@"
+    fi ;;
   asan)
     ensure_packages
     build asan
-    run_tests asan --label-exclude 'bench|package' "$@" ;;
+    run_sanitized_tests "$@" ;;
   bench)
     ensure_packages
     build ci
@@ -95,7 +109,7 @@ case "$cmd" in
     build ci
     exec "$top/samples/run_demo.sh" "$top/build/ci/bin" "$@" ;;
   help|-h|--help)
-    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' ;;
+    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)
     say "unknown command '$cmd' (try: run, test, asan, bench, deps)"
     exit 2 ;;

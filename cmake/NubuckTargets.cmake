@@ -18,6 +18,12 @@ function(nubuck_set_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=${sanitizers} -fno-omit-frame-pointer
       -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=${sanitizers})
+    # A program that links a sanitized static library of this tree needs the runtime
+    # too, even when it is built like a user's project (the samples).
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "STATIC_LIBRARY")
+      target_link_options(${target} INTERFACE $<BUILD_INTERFACE:-fsanitize=${sanitizers}>)
+    endif()
   endif()
 endfunction()
 
