@@ -8,6 +8,7 @@ uniform vec3 uLightDirections[3];  // view space, pointing towards the light
 uniform vec3 uLightColors[3];
 uniform vec3 uAmbient;
 uniform float uOpacity;            // 1 - the mesh's transparency
+uniform vec4 uTint;                // highlight: rgb, amount (0 = none)
 uniform bool uLit;                 // false: unlit (the face color as is)
 out vec4 fragColor;
 
@@ -26,5 +27,5 @@ void main() {
         }
         color *= light;
     }
-    fragColor = vec4(color, base.a * uOpacity);
+    fragColor = vec4(mix(color, uTint.rgb, uTint.a), base.a * uOpacity);
 }

@@ -4,13 +4,13 @@
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 
 function(nubuck_add_gui_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   nubuck_set_defaults(${name})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} Qt6::Test Qt6::Widgets)
   # xcb (not offscreen: that platform has no GL, see ENVIRONMENT.md).
-  nubuck_add_test(${name} COMMAND ${name} -platform xcb LABELS gui TIMEOUT 120)
+  nubuck_add_test(${name} COMMAND ${name} -platform xcb LABELS gui ${ARG_LABELS} TIMEOUT 120)
 endfunction()
 
 nubuck_add_gui_test(nb_gui_render_view_test
@@ -19,5 +19,16 @@ nubuck_add_gui_test(nb_gui_render_view_test
 
 find_package(cppzmq REQUIRED)
 nubuck_add_gui_test(nb_gui_main_window_test
-  SOURCES main_window_gui_test.cpp protocol_peer.h
+  SOURCES main_window_gui_test.cpp protocol_peer.h window_rig.h
   LIBRARIES nb_viewer_ui nb_viewer_app nb_proto cppzmq)
+
+# The built-in operators end to end: the main window with the real operator host process.
+if(TARGET nubuck-operators)
+  nubuck_add_gui_test(nb_gui_operators_test
+    SOURCES operators_gui_test.cpp window_rig.h
+    LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
+    LABELS operators integration)
+  target_compile_definitions(nb_gui_operators_test PRIVATE
+    NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
+  add_dependencies(nb_gui_operators_test nubuck-operators)
+endif()

@@ -1,8 +1,11 @@
 // The real main window with the real viewer core and a real client over ZeroMQ: menus
 // filled by operator registrations send the invoke event back; the outliner and status
 // bar follow the world; F12 and the protocol take screenshots; numpad and drags move the
-// camera; an operator's panel sends widget events and follows UpdateWidget.
+// camera; an operator's panel sends widget events and follows UpdateWidget; the right
+// button and the outliner select meshes (tinted in the view), and a vertex editor drag
+// sends VertexEdited to its client.
 #include "protocol_peer.h"
+#include "window_rig.h"
 
 #include "ui/core_event_pump.h"
 #include "ui/log_widget.h"
@@ -10,6 +13,8 @@
 #include "ui/operator_panel.h"
 #include "ui/outliner.h"
 #include "ui/render_view.h"
+
+#include "input/picking.h"
 
 #include "viewer/app/viewer_core.h"
 
@@ -34,60 +39,28 @@
 
 using nb::viewer::OperatorMenu;
 using nb::viewer::ViewerCore;
-using nb::viewer::ViewerCoreOptions;
 using nb::viewer::testing::ProtocolPeer;
-using nb::viewer::ui::CoreEventPump;
 using nb::viewer::ui::MainWindow;
-using nb::viewer::ui::MainWindowOptions;
 
-namespace {
-
-QAction* findAction(QMenu* menu, const QString& text) {
-    for (QAction* action : menu->actions()) {
-        if (action->menu() != nullptr) {
-            if (QAction* inner = findAction(action->menu(), text)) {
-                return inner;
-            }
-        } else if (action->text() == text) {
-            return action;
-        }
-    }
-    return nullptr;
-}
-
-}  // namespace
+using nb::viewer::testing::findAction;
 
 class MainWindowGuiTest : public QObject {
     Q_OBJECT
 
 private slots:
     void init() {
-        _dir = std::make_unique<QTemporaryDir>();
-        QVERIFY(_dir->isValid());
-        ViewerCoreOptions options;
-        options.endpoint = "ipc://" + _dir->filePath("viewer.sock").toStdString();
-        _core = std::make_unique<ViewerCore>(options);
-        std::string error;
-        QVERIFY2(_core->start(&error), error.c_str());
-        MainWindowOptions windowOptions;
-        windowOptions.screenshotDir = _dir->path();
-        _window = std::make_unique<MainWindow>(*_core, windowOptions);
-        _core->setHost(_window.get());
-        _pump = std::make_unique<CoreEventPump>(*_core);
-        _window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(_window.get()));
-        _peer = std::make_unique<ProtocolPeer>(options.endpoint);
+        const std::string error = _rig.start();
+        QVERIFY2(error.empty(), error.c_str());
+        _dir = _rig.dir.get();
+        _core = _rig.core.get();
+        _window = _rig.window.get();
+        _peer = std::make_unique<ProtocolPeer>(_core->endpoint());
         QVERIFY(_peer->handshake("gui-test", 0x5eed));
     }
 
     void cleanup() {
         _peer.reset();
-        _pump.reset();
-        _core->setHost(nullptr);
-        _window.reset();
-        _core->stop();
-        _core.reset();
-        _dir.reset();
+        _rig.stop();
     }
 
     void statusBarShowsTheClient() {
@@ -339,7 +312,7 @@ private slots:
         sendCube();
         QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
         _window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(_window.get()));
+        QVERIFY(QTest::qWaitForWindowActive(_window));
         QTest::keyClick(_window->renderView(), Qt::Key_F12);
         const QStringList pngs = QDir(_dir->path()).entryList({"nubuck-*.png"}, QDir::Files);
         QCOMPARE(pngs.size(), 1);
@@ -370,6 +343,122 @@ private slots:
             image.loadFromData(reinterpret_cast<const uchar*>(png.data()), int(png.size()), "PNG"));
         QCOMPARE(image.width(), 1600);
         QCOMPARE(image.height(), 1200);
+    }
+
+    void rightClickSelectsShiftAddsEmptySpaceClears() {
+        sendCube(1);
+        sendCube(2, 2.0);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->frameScene();
+        const QImage before = freshFrame();
+        const QPoint first = widgetPointOf({0, 0, 0});
+        const QPoint second = widgetPointOf({2, 0, 0});
+        QVERIFY(view->rect().contains(first) && view->rect().contains(second));
+        const qreal ratio = view->devicePixelRatioF();
+        const QColor unselected = before.pixelColor(first * ratio);
+
+        QTest::mouseClick(view, Qt::RightButton, {}, first);
+        QVERIFY(isSelected(1));
+        QVERIFY(!isSelected(2));
+        QVERIFY(_window->outliner()->isRowSelected(0));
+        QVERIFY(!_window->outliner()->isRowSelected(1));
+        // Selected meshes are drawn tinted.
+        const QColor tinted = freshFrame().pixelColor(first * ratio);
+        QVERIFY2(tinted != unselected, qPrintable(tinted.name() + " vs " + unselected.name()));
+        QVERIFY(tinted.red() > unselected.red() || tinted.blue() < unselected.blue());
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{1}));
+
+        QTest::mouseClick(view, Qt::RightButton, Qt::ShiftModifier, second);
+        QVERIFY(isSelected(1) && isSelected(2));
+        QVERIFY(_window->outliner()->isRowSelected(1));
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{1, 2}));
+        QTest::mouseClick(view, Qt::RightButton, Qt::ShiftModifier, first);  // toggles off
+        QVERIFY(!isSelected(1) && isSelected(2));
+
+        QTest::mouseClick(view, Qt::RightButton, {}, QPoint(3, 3));  // empty space
+        QVERIFY(!isSelected(1) && !isSelected(2));
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{}));
+        // Unselected, the mesh looks as it did before.
+        QCOMPARE(freshFrame().pixelColor(first * ratio), unselected);
+    }
+
+    void outlinerClickSelects() {
+        sendCube(1);
+        sendCube(2, 2.0);
+        nb::viewer::ui::Outliner* outliner = _window->outliner();
+        QTRY_COMPARE_WITH_TIMEOUT(outliner->rowCount(), 2, 10000);
+        auto clickRow = [&](int row, Qt::KeyboardModifiers modifiers) {
+            const QRect rect = outliner->visualItemRect(outliner->topLevelItem(row));
+            QTest::mouseClick(outliner->viewport(), Qt::LeftButton, modifiers,
+                              QPoint(rect.left() + 10, rect.center().y()));
+        };
+        clickRow(1, {});
+        QVERIFY(isSelected(2) && !isSelected(1));
+        QVERIFY(outliner->isRowSelected(1) && !outliner->isRowSelected(0));
+        clickRow(0, Qt::ShiftModifier);
+        QVERIFY(isSelected(1) && isSelected(2));
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{1, 2}));
+        clickRow(0, {});
+        QVERIFY(isSelected(1) && !isSelected(2));
+        QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
+    }
+
+    void vertexEditorDragSendsVertexEdited() {
+        sendCube(1);
+        nubuck::v1::Envelope editor;
+        editor.mutable_enable_vertex_editor()->set_mesh(1);
+        editor.mutable_enable_vertex_editor()->set_enabled(true);
+        _peer->send(editor);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->vertexEditors().size(), std::size_t(1), 10000);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->frameScene();
+        freshFrame();
+        // The corner nearest the eye is drawn in front of every face.
+        const auto& graph = _core->world().mesh(meshKey(1))->graph();
+        const glm::vec3 eye = view->camera().eye();
+        std::uint32_t nearest = 0;
+        float nearestDistance = 1e30f;
+        for (std::uint32_t v = 0; v < 8; ++v) {
+            const auto p = graph.positions().subspan(3 * graph.vertexSlot({v}), 3);
+            const float d = glm::length(glm::vec3(p[0], p[1], p[2]) - eye);
+            if (d < nearestDistance) {
+                nearest = v;
+                nearestDistance = d;
+            }
+        }
+        const auto slot = graph.vertexSlot({nearest});
+        const glm::vec3 start(graph.positions()[3 * slot], graph.positions()[3 * slot + 1],
+                              graph.positions()[3 * slot + 2]);
+        const QPoint at = widgetPointOf(start);
+        rightDrag(view, at, at + QPoint(40, 0));
+
+        const auto select = nextVertexEdit();
+        QVERIFY(select.has_value());
+        QCOMPARE(select->reason(), nubuck::v1::EDIT_REASON_SELECT);
+        QCOMPARE(select->vertex_ids_size(), 1);
+        QCOMPARE(select->vertex_ids(0), nearest);
+        const auto begin = nextVertexEdit();
+        QVERIFY(begin.has_value());
+        QCOMPARE(begin->reason(), nubuck::v1::EDIT_REASON_BEGIN_DRAG);
+        std::optional<nubuck::v1::VertexEdited> last;
+        while (const auto edit = nextVertexEdit()) {
+            last = edit;
+            if (edit->reason() != nubuck::v1::EDIT_REASON_DRAG) {
+                break;
+            }
+        }
+        QVERIFY(last.has_value());
+        QCOMPARE(last->reason(), nubuck::v1::EDIT_REASON_END_DRAG);
+        // The vertex moved in the view plane: 40 pixels to the right on screen.
+        const glm::vec3 moved(last->positions(0), last->positions(1), last->positions(2));
+        QVERIFY(glm::length(moved - start) > 0.05f);
+        QVERIFY(std::abs(glm::dot(moved - start, view->camera().forward())) < 1e-3f);
+        const QPoint shown = widgetPointOf(moved);
+        QVERIFY2(std::abs(shown.x() - (at.x() + 40)) <= 2 && std::abs(shown.y() - at.y()) <= 2,
+                 qPrintable(QString("%1,%2").arg(shown.x()).arg(shown.y())));
+        // The world shows the new position.
+        const auto after = graph.positions().subspan(3 * slot, 3);
+        QCOMPARE(float(after[0]), moved.x);
     }
 
 private:
@@ -410,14 +499,19 @@ private:
         return event ? std::optional(event->event().widget()) : std::nullopt;
     }
 
-    void sendCube() {
+    // A unit cube as mesh `id` (vertex ids 0..7), `offsetX` along x in world space.
+    void sendCube(std::uint32_t id = 1, double offsetX = 0.0) {
         nubuck::v1::Envelope create;
-        create.mutable_create_mesh()->set_mesh(1);
-        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
+        create.mutable_create_mesh()->set_mesh(id);
+        auto* properties = create.mutable_create_mesh()->mutable_properties();
+        properties->set_name(id == 1 ? "cube" : "cube " + std::to_string(id));
+        if (offsetX != 0.0) {
+            properties->mutable_world_position()->set_x(offsetX);
+        }
         _peer->send(create);
         nubuck::v1::Envelope diff;
         auto* graph = diff.mutable_graph_diff();
-        graph->set_mesh(1);
+        graph->set_mesh(id);
         graph->set_reset(true);
         const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
                                     -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
@@ -432,16 +526,70 @@ private:
             graph->mutable_added_faces()->add_vertex_ids(v);
         }
         _peer->send(diff);
-        QTRY_VERIFY_WITH_TIMEOUT(
-            !_core->world().meshes().empty() &&
-                _core->world().meshes().begin()->second->graph().faceCount() == 6,
-            10000);
+        QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(meshKey(id)) != nullptr &&
+                                     _core->world().mesh(meshKey(id))->graph().faceCount() == 6,
+                                 10000);
     }
 
-    std::unique_ptr<QTemporaryDir> _dir;
-    std::unique_ptr<ViewerCore> _core;
-    std::unique_ptr<MainWindow> _window;
-    std::unique_ptr<CoreEventPump> _pump;
+    static nb::viewer::MeshKey meshKey(std::uint32_t id) {
+        return {nb::viewer::ClientInstance{0x5eed}, id};
+    }
+    bool isSelected(std::uint32_t id) const {
+        return _core->world().isSelected(nb::viewer::EntityKey::mesh(meshKey(id)));
+    }
+    // Where a world point appears in the render view, in widget coordinates.
+    QPoint widgetPointOf(const glm::vec3& world) const {
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        const nb::viewer::ui::PickView pick = view->pickView();
+        const auto px =
+            nb::viewer::input::projectToPixel(pick.clipFromWorld, world, pick.viewportPx);
+        const qreal ratio = view->devicePixelRatioF();
+        return px ? QPoint(int(px->x / ratio), int(px->y / ratio)) : QPoint(-1, -1);
+    }
+    // Paints a new frame and returns it.
+    QImage freshFrame() {
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        const std::uint64_t frames = view->frameCount();
+        view->update();
+        [&] { QTRY_VERIFY_WITH_TIMEOUT(view->frameCount() > frames, 10000); }();
+        return view->grabFramebuffer();
+    }
+    std::optional<std::vector<std::uint32_t>> lastSelectionEvent() {
+        std::optional<std::vector<std::uint32_t>> last;
+        while (const auto event = _peer->waitFor(
+                   [](const nubuck::v1::Envelope& e) {
+                       return e.has_event() && e.event().has_selection_changed();
+                   },
+                   300)) {
+            std::vector<std::uint32_t> ids;
+            for (const auto& entity : event->event().selection_changed().selection().entities()) {
+                ids.push_back(entity.id());
+            }
+            last = ids;
+        }
+        return last;
+    }
+    std::optional<nubuck::v1::VertexEdited> nextVertexEdit() {
+        const auto event = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_vertex_edited();
+        });
+        return event ? std::optional(event->event().vertex_edited()) : std::nullopt;
+    }
+    void rightDrag(nb::viewer::ui::RenderView* view, QPoint from, QPoint to) {
+        QTest::mousePress(view, Qt::RightButton, {}, from);
+        for (int step = 1; step <= 5; ++step) {
+            const QPointF at = QPointF(from) + (QPointF(to - from) * step / 5.0);
+            QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton,
+                             Qt::RightButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+        }
+        QTest::mouseRelease(view, Qt::RightButton, {}, to);
+    }
+
+    nb::viewer::testing::WindowRig _rig;
+    QTemporaryDir* _dir = nullptr;
+    ViewerCore* _core = nullptr;
+    MainWindow* _window = nullptr;
     std::unique_ptr<ProtocolPeer> _peer;
 };
 

@@ -174,5 +174,24 @@ TEST(PickingTest, NearestPointWithinRadiusFrontMostWins) {
     EXPECT_EQ(pickNearestPoint(points, clipFromWorld, {0, 0}, {100, 100}, 5.0f), std::nullopt);
 }
 
+TEST(PickingTest, RayTriangleHitsInsideEitherSideAndMissesOutside) {
+    const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+    const Ray down{{0.25f, 0.25f, 2.0f}, {0, 0, -1}};
+    EXPECT_NEAR(intersectTriangle(down, a, b, c).value_or(-1.0f), 2.0f, 1e-6f);
+    EXPECT_NEAR(intersectTriangle(down, a, c, b).value_or(-1.0f), 2.0f, 1e-6f);  // back side
+    EXPECT_FALSE(intersectTriangle({{0.75f, 0.75f, 2.0f}, {0, 0, -1}}, a, b, c));  // outside
+    EXPECT_FALSE(intersectTriangle({{0.25f, 0.25f, 2.0f}, {0, 0, 1}}, a, b, c));   // behind
+    EXPECT_FALSE(intersectTriangle({{0.25f, 0.25f, 0.0f}, {1, 0, 0}}, a, b, c));   // parallel
+}
+
+TEST(PickingTest, RayPlaneMeetsInFrontOnly) {
+    const Ray ray{{1, 2, 5}, {0, 0, -1}};
+    const auto hit = intersectPlane(ray, {0, 0, 1}, {0, 0, 1});
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_NEAR(glm::length(*hit - glm::vec3(1, 2, 1)), 0.0f, 1e-6f);
+    EXPECT_FALSE(intersectPlane(ray, {0, 0, 9}, {0, 0, 1}));  // behind the origin
+    EXPECT_FALSE(intersectPlane(ray, {0, 0, 0}, {1, 0, 0}));  // parallel
+}
+
 }  // namespace
 }  // namespace nb::viewer::input

@@ -3,9 +3,6 @@
 
 #include <QApplication>
 #include <QCoreApplication>
-#include <QFileInfo>
-#include <QProcess>
-#include <QProcessEnvironment>
 #include <QSocketNotifier>
 #include <QTimer>
 
@@ -19,6 +16,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "viewer/app/operator_host_process.h"
 #include "viewer/app/viewer_core.h"
 #include "viewer/ui/headless_host.h"
 #include "viewer/ui/main_window.h"
@@ -241,72 +239,6 @@ void onSignal(int) {
     const char byte = 1;
     [[maybe_unused]] const auto n = ::write(gSignalPipe[1], &byte, 1);
 }
-
-// Starts the built-in operator host (an ordinary client) and restarts it when it dies,
-// at most a few times a minute so a crashing host cannot spin.
-class OperatorHostProcess {
-public:
-    OperatorHostProcess(ViewerCore& core, std::string endpoint)
-        : _core(core), _endpoint(std::move(endpoint)) {}
-
-    void start() {
-        const QString program = QCoreApplication::applicationDirPath() + "/nubuck-operators";
-        if (!QFileInfo(program).isExecutable()) {
-            _core.logMessage(LogLevel::Warning,
-                             "operator host " + program.toStdString() +
-                                 " not found: built-in operators are unavailable");
-            return;
-        }
-        _process = std::make_unique<QProcess>();
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert("NUBUCK_VIEWER", QString::fromStdString(_endpoint));
-        _process->setProcessEnvironment(env);
-        _process->setProgram(program);
-        _process->setProcessChannelMode(QProcess::ForwardedChannels);
-        QObject::connect(
-            _process.get(), &QProcess::finished, [this](int code, QProcess::ExitStatus) {
-                if (_stopping)
-                    return;
-                _core.logMessage(LogLevel::Warning,
-                                 "operator host exited with status " + std::to_string(code));
-                const auto now = std::chrono::steady_clock::now();
-                if (now - _windowStart > std::chrono::minutes(1)) {
-                    _windowStart = now;
-                    _restarts = 0;
-                }
-                if (++_restarts > 5) {
-                    _core.logMessage(LogLevel::Error,
-                                     "operator host keeps dying; not restarting it");
-                    return;
-                }
-                QTimer::singleShot(1000, [this] {
-                    if (!_stopping)
-                        _process->start();
-                });
-            });
-        _windowStart = std::chrono::steady_clock::now();
-        _process->start();
-    }
-
-    void stop() {
-        _stopping = true;
-        if (_process && _process->state() != QProcess::NotRunning) {
-            _process->terminate();
-            if (!_process->waitForFinished(2000)) {
-                _process->kill();
-                _process->waitForFinished(1000);
-            }
-        }
-    }
-
-private:
-    ViewerCore& _core;
-    std::string _endpoint;
-    std::unique_ptr<QProcess> _process;
-    bool _stopping = false;
-    int _restarts = 0;
-    std::chrono::steady_clock::time_point _windowStart;
-};
 
 int run(int argc, char** argv) {
     Options options;

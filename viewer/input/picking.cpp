@@ -66,4 +66,44 @@ std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoin
     return best;
 }
 
+std::optional<float> intersectTriangle(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
+                                       const glm::vec3& c) {
+    const glm::vec3 ab = b - a;
+    const glm::vec3 ac = c - a;
+    const glm::vec3 p = glm::cross(ray.direction, ac);
+    const float determinant = glm::dot(ab, p);
+    if (std::abs(determinant) < 1e-12f) {
+        return std::nullopt;
+    }
+    const float inverse = 1.0f / determinant;
+    const glm::vec3 toOrigin = ray.origin - a;
+    const float u = glm::dot(toOrigin, p) * inverse;
+    if (u < 0.0f || u > 1.0f) {
+        return std::nullopt;
+    }
+    const glm::vec3 q = glm::cross(toOrigin, ab);
+    const float v = glm::dot(ray.direction, q) * inverse;
+    if (v < 0.0f || u + v > 1.0f) {
+        return std::nullopt;
+    }
+    const float t = glm::dot(ac, q) * inverse;
+    if (!(t >= 0.0f)) {
+        return std::nullopt;
+    }
+    return t;
+}
+
+std::optional<glm::vec3> intersectPlane(const Ray& ray, const glm::vec3& point,
+                                        const glm::vec3& normal) {
+    const float denominator = glm::dot(ray.direction, normal);
+    if (std::abs(denominator) < 1e-12f) {
+        return std::nullopt;
+    }
+    const float t = glm::dot(point - ray.origin, normal) / denominator;
+    if (!(t >= 0.0f) || !std::isfinite(t)) {
+        return std::nullopt;
+    }
+    return ray.origin + t * ray.direction;
+}
+
 }  // namespace nb::viewer::input

@@ -33,4 +33,14 @@ std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoin
                                             const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
                                             glm::ivec2 viewportPx, float radiusPx);
 
+/// The distance along `ray` at which it hits the triangle (a, b, c), either side, or
+/// nothing when it misses (Moeller-Trumbore).
+std::optional<float> intersectTriangle(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
+                                       const glm::vec3& c);
+
+/// Where `ray` meets the plane through `point` with normal `normal`; nothing when the ray
+/// runs parallel to it or points away from it.
+std::optional<glm::vec3> intersectPlane(const Ray& ray, const glm::vec3& point,
+                                        const glm::vec3& normal);
+
 }  // namespace nb::viewer::input

@@ -38,6 +38,8 @@ struct RenderMeshStyle {
     float edgeWidthPx = 1.5f;      ///< edge width in pixels
     float vertexSizeScale = 1.0f;  ///< multiplies every vertex's size (pixels)
     glm::mat4 worldFromLocal{1.0f};
+    /// Highlight: every drawn color becomes mix(color, tint.rgb, tint.a); alpha 0 = none.
+    glm::vec4 tint{0.0f};
 };
 
 /// Bytes the mesh occupies in GL buffers, and what it has uploaded so far.

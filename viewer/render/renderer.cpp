@@ -137,6 +137,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glUniform3fv(_faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
         glUniform3fv(_faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
         glUniform1f(_faces.uniform("uOpacity"), opacity);
+        glUniform4fv(_faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
         glUniform1i(_faces.uniform("uLit"), style.shading == FaceShading::Lit ? 1 : 0);
         glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
         glBindVertexArray(mesh.faceVertexArray());
@@ -155,6 +156,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glUniform1f(_lines.uniform("uWidthPx"), style.edgeWidthPx * params.pixelScale);
         glUniform1f(_lines.uniform("uDepthBias"), 0.0f);
         glUniform1f(_lines.uniform("uOpacity"), opacity);
+        glUniform4fv(_lines.uniform("uTint"), 1, glm::value_ptr(style.tint));
         glBindTexture(GL_TEXTURE_BUFFER, mesh.edgeColorTexture());
         glBindVertexArray(mesh.edgeVertexArray());
         glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT,
@@ -167,6 +169,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glUniform1f(_points.uniform("uSizeScale"), style.vertexSizeScale * params.pixelScale);
         glUniform1f(_points.uniform("uDepthBias"), kPointDepthBias);
         glUniform1f(_points.uniform("uOpacity"), opacity);
+        glUniform4fv(_points.uniform("uTint"), 1, glm::value_ptr(style.tint));
         glBindVertexArray(mesh.pointVertexArray());
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
     }

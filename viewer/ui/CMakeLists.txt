@@ -1,5 +1,8 @@
-# The viewer's hosts of the renderer, in three libraries:
+# The viewer's hosts of the renderer, in these libraries:
 #   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own)
+#   nb_viewer_picking     what is drawn under the cursor (world + picking math; no Qt, no GL)
+#   nb_viewer_selection   the selection tool: right button, outliner clicks, vertex editor
+#                         drags, sent to clients through the core (no Qt)
 #   nb_viewer_headless    the ViewerHost of `nubuck --headless` (EGL surfaceless)
 #   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
 #   nb_viewer_ui          the main window (a ViewerHost), its operator panel (sends widget
@@ -19,6 +22,15 @@ add_library(nb_viewer_headless STATIC headless_host.cpp headless_host.h)
 nubuck_set_defaults(nb_viewer_headless)
 target_link_libraries(nb_viewer_headless PUBLIC nb_viewer_scene_sync)
 
+add_library(nb_viewer_picking STATIC world_picking.cpp world_picking.h)
+nubuck_set_defaults(nb_viewer_picking)
+target_include_directories(nb_viewer_picking PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
+target_link_libraries(nb_viewer_picking PUBLIC nb_viewer_world nb_viewer_input)
+
+add_library(nb_viewer_selection STATIC selection_tool.cpp selection_tool.h)
+nubuck_set_defaults(nb_viewer_selection)
+target_link_libraries(nb_viewer_selection PUBLIC nb_viewer_picking nb_viewer_app)
+
 add_library(nb_viewer_widgets STATIC
   log_widget.cpp log_widget.h
   outliner.cpp outliner.h
@@ -26,7 +38,7 @@ add_library(nb_viewer_widgets STATIC
 nubuck_set_defaults(nb_viewer_widgets)
 set_target_properties(nb_viewer_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_widgets
-  PUBLIC nb_viewer_scene_sync Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC nb_viewer_scene_sync nb_viewer_picking Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE Qt6::OpenGL)
 
 add_library(nb_viewer_ui STATIC
@@ -35,4 +47,4 @@ add_library(nb_viewer_ui STATIC
   operator_panel.cpp operator_panel.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets nb_viewer_app)
+target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets nb_viewer_selection nb_viewer_app)

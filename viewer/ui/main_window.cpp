@@ -7,6 +7,7 @@
 #include "ui/outliner.h"
 #include "ui/render_view.h"
 #include "ui/screenshot_delivery.h"
+#include "ui/selection_tool.h"
 
 #include "viewer/app/viewer_core.h"
 
@@ -40,6 +41,23 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     outlinerDock->setWidget(_outliner);
     addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
+
+    _selection = std::make_unique<SelectionTool>(_core);
+    connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
+        if (_selection->press(_renderView->pickView(), {float(at.x()), float(at.y())}, shift)) {
+            worldChanged();
+        }
+    });
+    connect(_renderView, &RenderView::rightDragged, this, [this](QPointF at) {
+        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
+            worldChanged();
+        }
+    });
+    connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
+    connect(_outliner, &Outliner::meshClicked, this, [this](MeshKey mesh, bool shift) {
+        _selection->selectMesh(mesh, shift);
+        worldChanged();
+    });
 
     _log = new LogWidget(this);
     _log->setObjectName(QStringLiteral("log"));

@@ -8,6 +8,7 @@
 #include <QString>
 
 #include <map>
+#include <memory>
 #include <optional>
 
 class QDockWidget;
@@ -24,6 +25,7 @@ class LogWidget;
 class OperatorPanel;
 class Outliner;
 class RenderView;
+class SelectionTool;
 
 struct MainWindowOptions {
     /// Where F12 saves screenshots; empty = the current directory.
@@ -36,7 +38,9 @@ struct MainWindowOptions {
 /// outliner and the log docked beside it, the connections in the status bar, and the
 /// Scene, Object, Vertex and Algorithms menus filled with the operators that clients
 /// registered. Choosing one sends Event.operator_invoked to its client through
-/// ViewerCore::sendEvent. The "Operator" dock shows the panel of the active operator (or,
+/// ViewerCore::sendEvent. The right mouse button in the render view and clicks in the
+/// outliner select meshes, and drag vertices of meshes with a vertex editor (see
+/// SelectionTool). The "Operator" dock shows the panel of the active operator (or,
 /// when none is active, of the most recently invoked one that is still registered). A View menu
 /// holds the camera actions and the screenshot (F12).
 ///
@@ -91,6 +95,7 @@ private:
     QLabel* _connections = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
+    std::unique_ptr<SelectionTool> _selection;
     std::optional<OperatorKey> _lastInvoked;
     std::map<OperatorMenu, QMenu*> _menus;
 };

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHeaderView>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 
 #include <array>
@@ -56,6 +57,26 @@ Outliner::Outliner(QWidget* parent) : QTreeWidget(parent) {
     for (int column = VisibleColumn; column <= TransparencyColumn; ++column) {
         header()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     }
+    // Rows show the world's selection; clicks only report, refresh() shows the result.
+    setSelectionMode(QAbstractItemView::MultiSelection);
+    connect(this, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item, int) {
+        const int row = indexOfTopLevelItem(item);
+        if (row >= 0 && row < int(_rows.size())) {
+            emit meshClicked(_rows[std::size_t(row)], _shiftClick);
+        }
+    });
+}
+
+void Outliner::mouseReleaseEvent(QMouseEvent* event) {
+    // itemClicked comes from inside the release; it reads the modifiers noted here.
+    _shiftClick = event->modifiers() & Qt::ShiftModifier;
+    QTreeWidget::mouseReleaseEvent(event);
+    _shiftClick = false;
+}
+
+bool Outliner::isRowSelected(int row) const {
+    const QTreeWidgetItem* item = topLevelItem(row);
+    return item != nullptr && item->isSelected();
 }
 
 void Outliner::refresh(const World& world) {
@@ -79,6 +100,10 @@ void Outliner::refresh(const World& world) {
     for (int row = 0; row < int(_rows.size()); ++row) {
         if (const Mesh* mesh = world.mesh(_rows[std::size_t(row)])) {
             showProperties(row, mesh->properties());
+        }
+        if (QTreeWidgetItem* item = topLevelItem(row)) {
+            const QSignalBlocker blocker(this);
+            item->setSelected(world.isSelected(EntityKey::mesh(_rows[std::size_t(row)])));
         }
     }
 }

@@ -12,7 +12,9 @@ namespace nb::viewer::ui {
 /// The list of meshes with their display settings: name, visible, render mode (which
 /// of vertices / edges / faces are drawn), shading and transparency. Edits are reported
 /// as property updates; the window applies them to the world, so the outliner itself
-/// never changes anything and always shows what the world holds.
+/// never changes anything and always shows what the world holds. Rows of selected meshes
+/// are shown selected; a click on a row's name reports meshClicked (with Shift held:
+/// add or remove), and the window changes the world's selection.
 class Outliner : public QTreeWidget {
     Q_OBJECT
 
@@ -27,9 +29,15 @@ public:
     /// The mesh shown in `row`.
     MeshKey meshAt(int row) const { return _rows.at(std::size_t(row)); }
     int rowCount() const { return int(_rows.size()); }
+    /// Whether `row` shows a selected mesh.
+    bool isRowSelected(int row) const;
 
 signals:
     void propertiesEdited(nb::viewer::MeshKey mesh, const nb::viewer::MeshPropertiesUpdate& update);
+    void meshClicked(nb::viewer::MeshKey mesh, bool shift);
+
+protected:
+    void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
     void buildRow(int row, MeshKey key);
@@ -37,6 +45,7 @@ private:
 
     std::vector<MeshKey> _rows;
     std::uint64_t _shownRevision = ~std::uint64_t{0};
+    bool _shiftClick = false;
 };
 
 }  // namespace nb::viewer::ui

@@ -195,9 +195,25 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     return image;
 }
 
+PickView RenderView::pickView() const {
+    const glm::ivec2 size = devicePixels();
+    PickView view;
+    view.clipFromWorld =
+        _camera.clipFromView(float(size.x) / float(size.y)) * _camera.viewFromWorld();
+    view.viewportPx = size;
+    view.viewDirection = _camera.forward();
+    return view;
+}
+
 void RenderView::mousePressEvent(QMouseEvent* event) {
     const auto button = buttonOf(event->button());
     const QPointF position = event->position() * devicePixelRatioF();
+    if (event->button() == Qt::RightButton) {
+        _rightHeld = true;
+        emit rightPressed(position, event->modifiers() & Qt::ShiftModifier);
+        event->accept();
+        return;
+    }
     if (button && _controller.press(*button, modifiersOf(event->modifiers()),
                                     {float(position.x()), float(position.y())})) {
         event->accept();
@@ -208,6 +224,10 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
 
 void RenderView::mouseMoveEvent(QMouseEvent* event) {
     const QPointF position = event->position() * devicePixelRatioF();
+    if (_rightHeld) {
+        emit rightDragged(position);
+        return;
+    }
     if (_controller.move({float(position.x()), float(position.y())})) {
         emit cameraChanged();
         update();
@@ -215,6 +235,11 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void RenderView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() == Qt::RightButton && _rightHeld) {
+        _rightHeld = false;
+        emit rightReleased();
+        return;
+    }
     if (const auto button = buttonOf(event->button())) {
         _controller.release(*button);
     }

@@ -3,6 +3,7 @@
 #include "input/camera.h"
 #include "input/camera_controller.h"
 #include "render/rgba_image.h"
+#include "ui/world_picking.h"
 
 #include <QOpenGLWidget>
 
@@ -24,8 +25,10 @@ namespace nb::viewer::ui {
 /// after the scene sync copied what changed in the world. Mouse and keys drive the
 /// camera (input::CameraController): left drag orbits, middle or Shift + left drag pans,
 /// the wheel zooms, numpad 1/3/7 (Shift: opposite side) choose views, numpad 5 toggles
-/// the projection, Home frames the scene. Screenshots render into an offscreen
-/// framebuffer of any size with the same context.
+/// the projection, Home frames the scene. The right button is for selection: the view
+/// reports presses, drags and releases of it (rightPressed, ...), and pickView() gives
+/// the projection to pick with. Screenshots render into an offscreen framebuffer of any
+/// size with the same context.
 class RenderView : public QOpenGLWidget {
     Q_OBJECT
 
@@ -51,11 +54,19 @@ public:
     QString glDescription() const { return _glDescription; }
     /// Whether the renderer initialized (shaders built) on this view's context.
     bool isRendererReady() const;
+    /// The projection on screen and the viewport in device pixels, for picking.
+    PickView pickView() const;
+
     /// Frames painted so far.
     std::uint64_t frameCount() const { return _frameCount; }
 
 signals:
     void cameraChanged();
+    /// The right button went down at `devicePx` (device pixels from the top-left corner).
+    void rightPressed(QPointF devicePx, bool shift);
+    /// The cursor moved with the right button held.
+    void rightDragged(QPointF devicePx);
+    void rightReleased();
     /// GL could not be initialized (message for the log).
     void renderError(const QString& message);
 
@@ -82,6 +93,7 @@ private:
     QString _glDescription;
     std::uint64_t _frameCount = 0;
     bool _framedOnce = false;
+    bool _rightHeld = false;
 };
 
 }  // namespace nb::viewer::ui

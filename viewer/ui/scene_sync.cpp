@@ -92,6 +92,8 @@ SceneSyncStats SceneSync::update(const World& world) {
             ++stats.meshesCreated;
         }
         syncMesh(*mesh, found->second, stats);
+        _scene.mesh(found->second.id).style.tint =
+            world.isSelected(EntityKey::mesh(key)) ? kSelectedMeshTint : glm::vec4(0.0f);
     }
     return stats;
 }

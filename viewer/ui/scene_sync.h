@@ -56,6 +56,8 @@ public:
 
     /// The color shown for selected vertices.
     static constexpr render::Rgba8 kSelectedColor{255, 150, 20, 255};
+    /// The tint of selected meshes (rgb, amount): every drawn color leans towards it.
+    static constexpr glm::vec4 kSelectedMeshTint{1.0f, 0.55f, 0.1f, 0.45f};
 
 private:
     struct Tracked {

@@ -323,6 +323,13 @@ void World::setVerticesSelected(MeshKey key, std::span<const VertexId> vertices,
     }
 }
 
+void World::clearEntitySelection() {
+    if (!_selectedEntities.empty()) {
+        _selectedEntities.clear();
+        nextRevision();
+    }
+}
+
 void World::clearSelection() {
     _selectedEntities.clear();
     const std::uint64_t rev = nextRevision();

@@ -130,7 +130,12 @@ public:
 
     // --- Selection and viewer-side edits -------------------------------------------------
     Selection selection() const;
+    bool isSelected(EntityKey entity) const { return _selectedEntities.count(entity) > 0; }
+    // Selected entities in key order (cheap: no vertex scan, unlike selection()).
+    const std::set<EntityKey>& selectedEntities() const { return _selectedEntities; }
     void setEntitySelected(EntityKey entity, bool selected);
+    // Clears the selected entities; vertex selections stay.
+    void clearEntitySelection();
     // Expects an existing mesh; unknown vertex ids are ignored.
     void setVerticesSelected(MeshKey mesh, std::span<const VertexId> vertices, bool selected);
     void clearSelection();

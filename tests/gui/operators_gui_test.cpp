@@ -1,0 +1,256 @@
+// The built-in operators end to end: the real main window and viewer core with the real
+// operator host process (nubuck-operators, started and restarted by the viewer's
+// OperatorHostProcess), driven like a user: menus, the operator panel's spin box, a right
+// click on the points. Random Points follows its count spin box without anything else
+// pressed; Convex Hull of the selected points is their closed convex hull with the bare
+// CGAL hull's vertex count; a host killed with SIGKILL comes back and its operators work.
+#include "window_rig.h"
+
+#include "ui/operator_panel.h"
+#include "ui/render_view.h"
+
+#include "input/picking.h"
+#include "nb/ops/operator_ids.h"
+#include "nb/ops/operator_paths.h"
+#include "viewer/app/operator_host_process.h"
+#include "viewer/app/viewer_core.h"
+
+#include <QSpinBox>
+
+#include <glm/geometric.hpp>
+
+#include <csignal>
+#include <map>
+#include <set>
+
+#include <signal.h>
+
+using nb::viewer::Mesh;
+using nb::viewer::MeshGraph;
+using nb::viewer::MeshKey;
+using nb::viewer::OperatorMenu;
+using nb::viewer::ViewerCore;
+using nb::viewer::testing::findAction;
+using nb::viewer::ui::MainWindow;
+
+namespace {
+
+glm::dvec3 positionOf(const MeshGraph& graph, nb::viewer::Slot slot) {
+    return {graph.positions()[3 * slot], graph.positions()[3 * slot + 1],
+            graph.positions()[3 * slot + 2]};
+}
+
+// Live vertex positions of a mesh (no transform: the operators create meshes at the origin).
+std::vector<glm::dvec3> livePositions(const Mesh& mesh) {
+    std::vector<glm::dvec3> out;
+    const MeshGraph& graph = mesh.graph();
+    for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+        if (graph.vertexStates()[s] & nb::viewer::kStateAlive) {
+            out.push_back(positionOf(graph, s));
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+class OperatorsGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        const std::string error = _rig.start();
+        QVERIFY2(error.empty(), error.c_str());
+        _core = _rig.core.get();
+        _window = _rig.window.get();
+        _host = std::make_unique<nb::viewer::OperatorHostProcess>(
+            *_core, _core->endpoint(), QStringLiteral(NUBUCK_OPERATORS_PROGRAM));
+        _host->start();
+        QTRY_VERIFY_WITH_TIMEOUT(operatorCount() == 7, 20000);
+    }
+
+    void cleanup() {
+        _host.reset();
+        _rig.stop();
+    }
+
+    void randomPointsFollowTheCountSpinBox() {
+        const MeshKey points = invokeRandomPoints();
+        const std::uint64_t hash = _core->world().hash();
+        QSpinBox* count = countSpinBox();
+        const int before = int(_core->world().mesh(points)->graph().vertexCount());
+        QCOMPARE(count->value(), before);
+        const int wanted = before == 250 ? 260 : 250;
+        count->setFocus();
+        count->selectAll();
+        QTest::keyClicks(count, QString::number(wanted));
+        // Nothing else is pressed: the world follows the spin box.
+        QTRY_COMPARE_WITH_TIMEOUT(int(_core->world().mesh(points)->graph().vertexCount()), wanted,
+                                  10000);
+        QVERIFY(_core->world().hash() != hash);
+        QCOMPARE(_core->world().meshes().size(), std::size_t(1));
+    }
+
+    void convexHullOfTheSelectedPoints() {
+        const MeshKey points = invokeRandomPoints();
+        QSpinBox* count = countSpinBox();
+        count->setFocus();
+        count->selectAll();
+        QTest::keyClicks(count, "300");
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(points)->graph().vertexCount(),
+                                  std::size_t(300), 10000);
+        selectByRightClick(points);
+
+        QAction* hull = findAction(_window->operatorMenu(OperatorMenu::Object), "Convex Hull");
+        QVERIFY(hull != nullptr);
+        hull->trigger();
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 20000);
+        MeshKey hullKey{};
+        for (const auto& [key, mesh] : _core->world().meshes()) {
+            if (key != points) {
+                hullKey = key;
+            }
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(hullKey)->graph().faceCount() > 0, 20000);
+        const Mesh& mesh = *_core->world().mesh(hullKey);
+        const MeshGraph& graph = mesh.graph();
+        const std::vector<glm::dvec3> input = livePositions(*_core->world().mesh(points));
+
+        // Closed: every undirected edge of the face cycles is used by exactly two faces.
+        std::map<std::pair<nb::viewer::Slot, nb::viewer::Slot>, int> uses;
+        std::vector<nb::viewer::Slot> cycle;
+        double minExtent = 1e30;
+        for (nb::viewer::Slot f = 0; f < graph.faceSlotCount(); ++f) {
+            if (!(graph.faceStates()[f] & nb::viewer::kStateAlive)) {
+                continue;
+            }
+            graph.faceCycle(f, cycle);
+            QVERIFY(cycle.size() >= 3);
+            for (std::size_t i = 0; i < cycle.size(); ++i) {
+                const auto a = cycle[i];
+                const auto b = cycle[(i + 1) % cycle.size()];
+                ++uses[{std::min(a, b), std::max(a, b)}];
+            }
+            // Convex: every input point lies on the inner side of every face's plane
+            // (outward normals, counter-clockwise cycles).
+            const glm::dvec3 p0 = positionOf(graph, cycle[0]);
+            glm::dvec3 normal(0.0);
+            for (std::size_t i = 0; i < cycle.size(); ++i) {
+                normal += glm::cross(positionOf(graph, cycle[i]) - p0,
+                                     positionOf(graph, cycle[(i + 1) % cycle.size()]) - p0);
+            }
+            QVERIFY(glm::length(normal) > 0.0);
+            normal = glm::normalize(normal);
+            for (const glm::dvec3& p : input) {
+                const double side = glm::dot(p - p0, normal);
+                QVERIFY2(side <= 1e-9, qPrintable(QString::number(side)));
+                minExtent = std::min(minExtent, -side);
+            }
+        }
+        for (const auto& [edge, n] : uses) {
+            QCOMPARE(n, 2);
+        }
+        QCOMPARE(uses.size(), graph.edgeCount());
+        // Euler characteristic 2, and the bare CGAL hull's vertex count.
+        QCOMPARE(long(graph.vertexCount()) - long(graph.edgeCount()) + long(graph.faceCount()), 2L);
+        nb::ops::PointSet set;
+        for (const glm::dvec3& p : input) {
+            set.positions.push_back({p.x, p.y, p.z});
+        }
+        QCOMPARE(graph.vertexCount(), nb::ops::bareCgalHull(set));
+        // Every hull vertex is an input point.
+        for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+            if (!(graph.vertexStates()[s] & nb::viewer::kStateAlive)) {
+                continue;
+            }
+            const glm::dvec3 v = positionOf(graph, s);
+            QVERIFY(std::any_of(input.begin(), input.end(),
+                                [&](const glm::dvec3& p) { return glm::length(p - v) < 1e-12; }));
+        }
+    }
+
+    void killedHostComesBackWithItsOperators() {
+        const qint64 pid = _host->processId();
+        QVERIFY(pid > 0);
+        const std::set<std::uint32_t> oldSessions = operatorSessions();
+        QCOMPARE(oldSessions.size(), std::size_t(1));
+        QCOMPARE(::kill(pid_t(pid), SIGKILL), 0);
+        // The viewer restarts the host; the new session registers all seven operators and
+        // the dead session's operators go when it times out.
+        QTRY_VERIFY_WITH_TIMEOUT(_host->starts() == 2 && _host->processId() > 0, 20000);
+        QVERIFY(_host->processId() != pid);
+        QTRY_VERIFY_WITH_TIMEOUT(operatorCount() == 7 && operatorSessions() != oldSessions, 20000);
+        QVERIFY(_window->logWidget() != nullptr);
+        // The restarted host's operators work.
+        invokeRandomPoints();
+    }
+
+private:
+    std::size_t operatorCount() const { return _core->operators().operators().size(); }
+    std::set<std::uint32_t> operatorSessions() const {
+        std::set<std::uint32_t> sessions;
+        for (const auto& [key, spec] : _core->operators().operators()) {
+            sessions.insert(key.session.value);
+        }
+        return sessions;
+    }
+
+    // Scene > Random Points; returns its mesh once it has points.
+    MeshKey invokeRandomPoints() {
+        QAction* action = nullptr;
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(
+                (action = findAction(_window->operatorMenu(OperatorMenu::Scene), "Random Points")),
+                10000);
+        }();
+        const std::size_t meshes = _core->world().meshes().size();
+        action->trigger();
+        MeshKey key{};
+        auto hasPoints = [&] {
+            for (const auto& [k, mesh] : _core->world().meshes()) {
+                if (mesh->graph().vertexCount() > 0 && _core->world().isClientConnected(k.owner) &&
+                    (_core->world().meshes().size() > meshes)) {
+                    key = k;
+                    return true;
+                }
+            }
+            return false;
+        };
+        [&] { QTRY_VERIFY_WITH_TIMEOUT(hasPoints(), 20000); }();
+        return key;
+    }
+
+    QSpinBox* countSpinBox() {
+        const QString name = QStringLiteral("widget%1").arg(nb::ops::widgets::kPointsCount);
+        QSpinBox* count = nullptr;
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(
+                (count = _window->operatorPanel()->findChild<QSpinBox*>(name)) != nullptr, 10000);
+        }();
+        return count;
+    }
+
+    // A right click on one of the mesh's points selects the mesh.
+    void selectByRightClick(MeshKey mesh) {
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->frameScene();
+        const nb::viewer::ui::PickView pick = view->pickView();
+        const MeshGraph& graph = _core->world().mesh(mesh)->graph();
+        const glm::vec3 first(positionOf(graph, 0));
+        const auto px =
+            nb::viewer::input::projectToPixel(pick.clipFromWorld, first, pick.viewportPx);
+        QVERIFY(px.has_value());
+        const qreal ratio = view->devicePixelRatioF();
+        QTest::mouseClick(view, Qt::RightButton, {},
+                          QPoint(int(px->x / ratio), int(px->y / ratio)));
+        QVERIFY(_core->world().isSelected(nb::viewer::EntityKey::mesh(mesh)));
+    }
+
+    nb::viewer::testing::WindowRig _rig;
+    ViewerCore* _core = nullptr;
+    MainWindow* _window = nullptr;
+    std::unique_ptr<nb::viewer::OperatorHostProcess> _host;
+};
+
+QTEST_MAIN(OperatorsGuiTest)
+#include "operators_gui_test.moc"

@@ -1,0 +1,80 @@
+#pragma once
+// What the main-window GUI tests start from: the real viewer core on an ipc endpoint in a
+// temporary folder, the real main window as its host (screenshots go to that folder), and
+// the core pumped by the Qt event loop. Also finds menu actions by their text.
+
+#include "ui/core_event_pump.h"
+#include "ui/main_window.h"
+
+#include "viewer/app/viewer_core.h"
+
+#include <QAction>
+#include <QMenu>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+#include <string>
+
+namespace nb::viewer::testing {
+
+/// The action labelled `text` in `menu` or its submenus.
+inline QAction* findAction(QMenu* menu, const QString& text) {
+    for (QAction* action : menu->actions()) {
+        if (action->menu() != nullptr) {
+            if (QAction* inner = findAction(action->menu(), text)) {
+                return inner;
+            }
+        } else if (action->text() == text) {
+            return action;
+        }
+    }
+    return nullptr;
+}
+
+struct WindowRig {
+    std::unique_ptr<QTemporaryDir> dir;
+    std::unique_ptr<ViewerCore> core;
+    std::unique_ptr<ui::MainWindow> window;
+    std::unique_ptr<ui::CoreEventPump> pump;
+
+    /// Starts everything and shows the window; returns why not, or empty.
+    std::string start() {
+        dir = std::make_unique<QTemporaryDir>();
+        if (!dir->isValid()) {
+            return "no temporary folder";
+        }
+        ViewerCoreOptions options;
+        options.endpoint = "ipc://" + dir->filePath("viewer.sock").toStdString();
+        core = std::make_unique<ViewerCore>(options);
+        std::string error;
+        if (!core->start(&error)) {
+            return error;
+        }
+        ui::MainWindowOptions windowOptions;
+        windowOptions.screenshotDir = dir->path();
+        window = std::make_unique<ui::MainWindow>(*core, windowOptions);
+        core->setHost(window.get());
+        pump = std::make_unique<ui::CoreEventPump>(*core);
+        window->show();
+        if (!QTest::qWaitForWindowExposed(window.get())) {
+            return "the main window was not exposed";
+        }
+        return {};
+    }
+
+    void stop() {
+        pump.reset();
+        if (core) {
+            core->setHost(nullptr);
+        }
+        window.reset();
+        if (core) {
+            core->stop();
+        }
+        core.reset();
+        dir.reset();
+    }
+};
+
+}  // namespace nb::viewer::testing

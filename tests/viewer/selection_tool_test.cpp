@@ -1,0 +1,241 @@
+// Picking and the selection tool against the real ViewerCore, with a real DEALER peer as
+// the client that owns the meshes: right click selects one mesh, Shift adds and toggles,
+// a click on empty space clears, every change reaches the client as SelectionChanged;
+// with the client's vertex editor, a click selects a vertex and a drag moves it (world
+// and VertexEdited Select / BeginDrag / Drag / EndDrag), restricted to the editor's axes.
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <thread>
+
+#include "test_peer.h"
+#include "ui/selection_tool.h"
+#include "ui/world_picking.h"
+#include "viewer/app/viewer_core.h"
+
+namespace nb::viewer {
+namespace {
+
+using namespace std::chrono_literals;
+using test::TestPeer;
+using test::pb::Envelope;
+using ui::PickView;
+using ui::SelectionTool;
+
+// Looking down -z at the xy-plane, orthographic, 4 x 4 world units on 400 x 400 pixels:
+// the world point (x, y) is drawn at pixel ((x + 2) * 100, (2 - y) * 100).
+PickView topView() {
+    PickView view;
+    view.clipFromWorld = glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 0.1f, 20.0f) *
+                         glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
+    view.viewportPx = {400, 400};
+    return view;
+}
+
+glm::vec2 pixelOf(double x, double y) {
+    return {float((x + 2.0) * 100.0), float((2.0 - y) * 100.0)};
+}
+
+// Two points (ids 0, 1) at (-1, -1, 0) and (-1.5, -1, 0), no faces.
+Envelope points(std::uint32_t mesh) {
+    Envelope e;
+    auto* d = e.mutable_graph_diff();
+    d->set_mesh(mesh);
+    d->set_reset(true);
+    for (double c : {-1.0, -1.0, 0.0, -1.5, -1.0, 0.0})
+        d->mutable_added_vertices()->add_positions(c);
+    return e;
+}
+
+class SelectionToolTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ViewerCoreOptions options;
+        options.endpoint = dir.endpoint();
+        core = std::make_unique<ViewerCore>(options);
+        std::string error;
+        ASSERT_TRUE(core->start(&error)) << error;
+        peer = std::make_unique<TestPeer>(context, core->endpoint(),
+                                          [this] { core->processIncoming(); });
+        ASSERT_TRUE(peer->hello("picker", 1));
+        peer->send(test::createMesh(1, "tetrahedron"));  // (0,0,0) (1,0,0) (0,1,0) (0,0,1)
+        peer->send(test::tetrahedron(1));
+        peer->send(test::createMesh(2, "points"));
+        peer->send(points(2));
+        ASSERT_TRUE(peer->sync());
+        tool = std::make_unique<SelectionTool>(*core);
+    }
+
+    MeshKey mesh(std::uint32_t id) const { return {ClientInstance{1}, id}; }
+    bool selected(std::uint32_t id) const {
+        return core->world().isSelected(EntityKey::mesh(mesh(id)));
+    }
+    // The next SelectionChanged event's mesh ids.
+    std::vector<std::uint32_t> nextSelection() {
+        std::vector<std::uint32_t> ids;
+        for (;;) {
+            auto event = peer->receiveBody(Envelope::kEvent, 2000ms);
+            if (!event)
+                return {99999};
+            if (event->event().has_selection_changed()) {
+                for (const auto& e : event->event().selection_changed().selection().entities())
+                    ids.push_back(e.id());
+                return ids;
+            }
+        }
+    }
+    std::optional<test::pb::VertexEdited> nextVertexEdit() {
+        for (;;) {
+            auto event = peer->receiveBody(Envelope::kEvent, 2000ms);
+            if (!event)
+                return std::nullopt;
+            if (event->event().has_vertex_edited())
+                return event->event().vertex_edited();
+        }
+    }
+    void enableEditor(std::uint32_t axisFlags) {
+        Envelope editor;
+        editor.mutable_enable_vertex_editor()->set_mesh(1);
+        editor.mutable_enable_vertex_editor()->set_enabled(true);
+        editor.mutable_enable_vertex_editor()->set_axis_flags(axisFlags);
+        peer->send(editor);
+        ASSERT_TRUE(peer->sync());
+    }
+    glm::dvec3 position(std::uint32_t vertex) const {
+        const MeshGraph& g = core->world().mesh(mesh(1))->graph();
+        const Slot s = g.vertexSlot(VertexId{vertex});
+        return {g.positions()[3 * s], g.positions()[3 * s + 1], g.positions()[3 * s + 2]};
+    }
+
+    test::TempDir dir;
+    zmq::context_t context;
+    std::unique_ptr<ViewerCore> core;
+    std::unique_ptr<TestPeer> peer;
+    std::unique_ptr<SelectionTool> tool;
+};
+
+TEST_F(SelectionToolTest, PickFindsFacesPointsAndNothing) {
+    const World& world = core->world();
+    const auto face = ui::pickWorld(world, topView(), pixelOf(0.3, 0.3));
+    ASSERT_TRUE(face);
+    EXPECT_EQ(face->mesh, mesh(1));
+    EXPECT_FALSE(face->vertex);
+    // A corner of the tetrahedron is a drawn vertex: the vertex wins against its faces.
+    const auto corner = ui::pickWorld(world, topView(), pixelOf(1.0, 0.0) + glm::vec2(3, -2));
+    ASSERT_TRUE(corner);
+    EXPECT_EQ(corner->mesh, mesh(1));
+    ASSERT_TRUE(corner->vertex);
+    EXPECT_EQ(corner->vertex->value, 1u);
+    // (0,0,0) and (0,0,1) fall on the same pixel: the one nearer the eye.
+    const auto stacked = ui::pickWorld(world, topView(), pixelOf(0.0, 0.0));
+    ASSERT_TRUE(stacked && stacked->vertex);
+    EXPECT_EQ(stacked->vertex->value, 3u);
+    const auto point = ui::pickWorld(world, topView(), pixelOf(-1.5, -1.0));
+    ASSERT_TRUE(point && point->vertex);
+    EXPECT_EQ(point->mesh, mesh(2));
+    EXPECT_EQ(point->vertex->value, 1u);
+    EXPECT_FALSE(ui::pickWorld(world, topView(), pixelOf(-1.5, 1.5)));
+    EXPECT_FALSE(ui::pickWorld(world, topView(), pixelOf(-1.25, -1.0)));  // 25 px off both
+}
+
+TEST_F(SelectionToolTest, HiddenMeshesAreNotPicked) {
+    Envelope hide;
+    hide.mutable_set_mesh_properties()->set_mesh(1);
+    hide.mutable_set_mesh_properties()->mutable_properties()->set_visible(false);
+    peer->send(hide);
+    ASSERT_TRUE(peer->sync());
+    EXPECT_FALSE(ui::pickWorld(core->world(), topView(), pixelOf(0.3, 0.3)));
+}
+
+TEST_F(SelectionToolTest, RightClickSelectsShiftTogglesEmptyClears) {
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.3, 0.3), false));
+    tool->release();
+    EXPECT_TRUE(selected(1));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{1});
+
+    EXPECT_TRUE(tool->press(topView(), pixelOf(-1.0, -1.0), true));
+    EXPECT_TRUE(selected(1) && selected(2));
+    EXPECT_EQ(nextSelection(), (std::vector<std::uint32_t>{1, 2}));
+
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.3, 0.3), true));  // Shift again: removes
+    EXPECT_FALSE(selected(1));
+    EXPECT_TRUE(selected(2));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{2});
+
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.3, 0.3), false));  // alone
+    EXPECT_TRUE(selected(1));
+    EXPECT_FALSE(selected(2));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{1});
+    EXPECT_FALSE(tool->press(topView(), pixelOf(0.3, 0.3), false));  // no change, no event
+
+    EXPECT_TRUE(tool->press(topView(), pixelOf(-1.5, 1.5), false));  // empty space
+    EXPECT_TRUE(core->world().selectedEntities().empty());
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{});
+
+    tool->selectMesh(mesh(2), false);  // the outliner
+    tool->selectMesh(mesh(1), true);
+    EXPECT_TRUE(selected(1) && selected(2));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{2});
+    EXPECT_EQ(nextSelection(), (std::vector<std::uint32_t>{1, 2}));
+}
+
+TEST_F(SelectionToolTest, VertexEditorSelectsAndDragsInItsPlane) {
+    enableEditor(0b011);  // x and y only
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    auto select = nextVertexEdit();
+    ASSERT_TRUE(select);
+    EXPECT_EQ(select->reason(), test::pb::EDIT_REASON_SELECT);
+    ASSERT_EQ(select->vertex_ids_size(), 1);
+    EXPECT_EQ(select->vertex_ids(0), 1u);
+    EXPECT_FALSE(selected(1));  // a vertex editor's click is not a mesh selection
+
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(1.5, 0.5)));
+    EXPECT_TRUE(tool->dragging());
+    EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+    EXPECT_NEAR(position(1).y, 0.5, 1e-4);
+    EXPECT_EQ(position(1).z, 0.0);
+    auto begin = nextVertexEdit();
+    ASSERT_TRUE(begin);
+    EXPECT_EQ(begin->reason(), test::pb::EDIT_REASON_BEGIN_DRAG);
+    EXPECT_EQ(begin->positions(0), 1.0);
+    auto drag = nextVertexEdit();
+    ASSERT_TRUE(drag);
+    EXPECT_EQ(drag->reason(), test::pb::EDIT_REASON_DRAG);
+    ASSERT_EQ(drag->positions_size(), 3);
+    EXPECT_NEAR(drag->positions(0), 1.5, 1e-4);
+    EXPECT_NEAR(drag->positions(1), 0.5, 1e-4);
+    EXPECT_EQ(drag->positions(2), 0.0);
+    tool->release();
+    auto end = nextVertexEdit();
+    ASSERT_TRUE(end);
+    EXPECT_EQ(end->reason(), test::pb::EDIT_REASON_END_DRAG);
+    EXPECT_FALSE(tool->dragging());
+
+    // Shift adds a second vertex; dragging then moves both by the same amount.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), true));
+    select = nextVertexEdit();
+    ASSERT_TRUE(select);
+    EXPECT_EQ(select->vertex_ids_size(), 2);
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.0, 0.5)));
+    tool->release();
+    EXPECT_NEAR(position(1).y, 0.0, 1e-4);
+    EXPECT_NEAR(position(2).y, 0.5, 1e-4);
+    EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+}
+
+TEST_F(SelectionToolTest, DragWithoutEditorOrOffVertexMovesNothing) {
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));  // selects the mesh
+    EXPECT_TRUE(selected(1));
+    EXPECT_FALSE(tool->drag(topView(), pixelOf(1.5, 0.5)));
+    EXPECT_EQ(position(1), glm::dvec3(1, 0, 0));
+    tool->release();
+    enableEditor(0);
+    tool->press(topView(), pixelOf(0.3, 0.3), false);  // a face, not a vertex
+    EXPECT_FALSE(tool->drag(topView(), pixelOf(1.5, 0.5)));
+    EXPECT_EQ(position(1), glm::dvec3(1, 0, 0));
+}
+
+}  // namespace
+}  // namespace nb::viewer

@@ -1,0 +1,206 @@
+#include "ui/selection_tool.h"
+
+#include "input/picking.h"
+
+#include "viewer/app/viewer_core.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace nb::viewer::ui {
+namespace {
+
+// The enabled vertex editor on `mesh`, if any.
+const VertexEditorSpec* editorOn(const ViewerCore& core, MeshKey mesh) {
+    for (const VertexEditorSpec& editor : core.vertexEditors()) {
+        if (editor.enabled && editor.mesh == mesh) {
+            return &editor;
+        }
+    }
+    return nullptr;
+}
+
+// The selected vertices of a mesh, by slot order, with their positions (mesh coordinates).
+void selectedVertices(const Mesh& mesh, std::vector<std::uint32_t>& ids,
+                      std::vector<double>& positions) {
+    ids.clear();
+    positions.clear();
+    const MeshGraph& graph = mesh.graph();
+    const auto states = graph.vertexStates();
+    const auto all = graph.positions();
+    for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+        if ((states[s] & (kStateAlive | kStateSelected)) == (kStateAlive | kStateSelected)) {
+            ids.push_back(graph.vertexIds()[s]);
+            positions.insert(positions.end(), all.begin() + 3 * s, all.begin() + 3 * s + 3);
+        }
+    }
+}
+
+// The plane a drag moves in: with exactly one axis locked, the plane of the two free
+// axes; otherwise the view plane. Either way the vertex stays under the cursor.
+glm::dvec3 dragPlaneNormal(std::uint32_t axisFlags, const glm::vec3& viewDirection) {
+    const std::uint32_t free = axisFlags & 7u;
+    if (std::popcount(free) == 2) {
+        glm::dvec3 normal(0.0);
+        normal[std::countr_zero(~free & 7u)] = 1.0;
+        if (std::abs(glm::dot(glm::dvec3(viewDirection), normal)) > 0.05) {
+            return normal;
+        }
+    }
+    return glm::dvec3(viewDirection);
+}
+
+}  // namespace
+
+bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) {
+    _drag.reset();
+    World& world = _core.world();
+    const auto pick = pickWorld(world, view, cursorPx);
+    if (pick && pick->vertex) {
+        if (const VertexEditorSpec* editor = editorOn(_core, pick->mesh)) {
+            return pressVertex(view, cursorPx, pick->mesh, *pick->vertex, shift, editor->axisFlags);
+        }
+    }
+    const std::uint64_t before = world.revision();
+    if (!pick) {
+        if (!shift) {
+            world.clearEntitySelection();
+        }
+    } else if (shift) {
+        const EntityKey entity = EntityKey::mesh(pick->mesh);
+        world.setEntitySelected(entity, !world.isSelected(entity));
+    } else {
+        const EntityKey entity = EntityKey::mesh(pick->mesh);
+        if (world.selectedEntities().size() != 1 || !world.isSelected(entity)) {
+            world.clearEntitySelection();
+            world.setEntitySelected(entity, true);
+        }
+    }
+    if (world.revision() == before) {
+        return false;
+    }
+    selectionChanged();
+    return true;
+}
+
+bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey key,
+                                VertexId vertex, bool shift, std::uint32_t axisFlags) {
+    World& world = _core.world();
+    const Mesh* mesh = world.mesh(key);
+    const Slot slot = mesh->graph().vertexSlot(vertex);
+    const bool wasSelected = mesh->graph().vertexStates()[slot] & kStateSelected;
+    if (!shift) {
+        std::vector<std::uint32_t> ids;
+        std::vector<double> positions;
+        selectedVertices(*mesh, ids, positions);
+        if (!wasSelected) {
+            std::vector<VertexId> others;
+            for (std::uint32_t id : ids) {
+                others.push_back(VertexId{id});
+            }
+            world.setVerticesSelected(key, others, false);
+        }
+        world.setVerticesSelected(key, std::span(&vertex, 1), true);
+    } else {
+        world.setVerticesSelected(key, std::span(&vertex, 1), !wasSelected);
+    }
+    Drag drag;
+    drag.mesh = key;
+    drag.axisFlags = axisFlags == 0 ? 7u : axisFlags;
+    selectedVertices(*mesh, drag.ids, drag.start);
+    sendVertexEdit(key, EditReason::Select, drag.ids, drag.start);
+    const bool nowSelected = mesh->graph().vertexStates()[slot] & kStateSelected;
+    const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
+    if (nowSelected && ray) {
+        // The drag plane passes through the vertex; the anchor is the cursor's point on it.
+        const glm::dvec3 at = worldPositionOf(*mesh, slot);
+        drag.planeNormal = dragPlaneNormal(drag.axisFlags, view.viewDirection);
+        if (const auto anchor =
+                input::intersectPlane(*ray, glm::vec3(at), glm::vec3(drag.planeNormal))) {
+            drag.anchor = glm::dvec3(*anchor);
+            drag.current = drag.start;
+            _drag = std::move(drag);
+        }
+    }
+    return true;
+}
+
+bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx) {
+    if (!_drag) {
+        return false;
+    }
+    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
+    if (!mesh || !ray) {
+        return false;
+    }
+    const auto point =
+        input::intersectPlane(*ray, glm::vec3(_drag->anchor), glm::vec3(_drag->planeNormal));
+    if (!point) {
+        return false;
+    }
+    glm::dvec3 delta = glm::dvec3(*point) - _drag->anchor;
+    const glm::dvec3 scale = mesh->properties().worldScale;
+    for (int axis = 0; axis < 3; ++axis) {
+        delta[axis] = (_drag->axisFlags & (1u << axis)) && scale[axis] != 0.0
+                          ? delta[axis] / scale[axis]
+                          : 0.0;
+    }
+    for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
+        for (int axis = 0; axis < 3; ++axis) {
+            _drag->current[3 * k + axis] = _drag->start[3 * k + axis] + delta[axis];
+        }
+    }
+    if (!_drag->moved) {
+        _drag->moved = true;
+        sendVertexEdit(_drag->mesh, EditReason::BeginDrag, _drag->ids, _drag->start);
+    }
+    if (const CommandResult error =
+            _core.world().moveVertices(_drag->mesh, _drag->ids, _drag->current)) {
+        _core.logMessage(LogLevel::Error, "cannot move vertices: " + error->message);
+        _drag.reset();
+        return false;
+    }
+    sendVertexEdit(_drag->mesh, EditReason::Drag, _drag->ids, _drag->current);
+    return true;
+}
+
+void SelectionTool::release() {
+    if (_drag && _drag->moved) {
+        sendVertexEdit(_drag->mesh, EditReason::EndDrag, _drag->ids, _drag->current);
+    }
+    _drag.reset();
+}
+
+void SelectionTool::selectMesh(MeshKey mesh, bool shift) {
+    World& world = _core.world();
+    const EntityKey entity = EntityKey::mesh(mesh);
+    if (shift) {
+        world.setEntitySelected(entity, !world.isSelected(entity));
+    } else {
+        world.clearEntitySelection();
+        world.setEntitySelected(entity, true);
+    }
+    selectionChanged();
+}
+
+void SelectionTool::selectionChanged() {
+    // Without connected clients there is nobody to tell; the world holds the selection.
+    _core.sendEvent(SelectionChangedEvent{});
+}
+
+void SelectionTool::sendVertexEdit(MeshKey mesh, EditReason reason,
+                                   const std::vector<std::uint32_t>& ids,
+                                   const std::vector<double>& positions) {
+    VertexEditedEvent event;
+    event.mesh = mesh;
+    event.reason = reason;
+    event.vertexIds = ids;
+    event.positions = positions;
+    std::string error;
+    if (!_core.sendEvent(event, &error)) {
+        _core.logMessage(LogLevel::Warning, "vertex edit not delivered: " + error);
+    }
+}
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,74 @@
+#pragma once
+
+#include "ui/world_picking.h"
+
+#include "viewer/world/viewer_event.h"
+#include "viewer/world/world.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace nb::viewer {
+class ViewerCore;
+}
+
+namespace nb::viewer::ui {
+
+/// The right mouse button in the render view, and clicks in the outliner: selection and
+/// the vertex editor.
+///
+/// - A right click on a mesh selects it alone; Shift + right click adds it to the
+///   selection or removes it again; a right click on empty space clears the selection.
+///   Every change is sent to the clients as Event.selection_changed, and operators act on
+///   what is selected.
+/// - On a mesh with a client's vertex editor, a right click on a vertex selects that
+///   vertex instead (Shift adds or removes it) and reports Event.vertex_edited (Select) to
+///   the editor's client. Dragging with the right button held, starting on a selected
+///   vertex, moves the editor's selected vertices in the view plane (restricted to the
+///   editor's axes): the world follows at once, and the client gets BeginDrag, Drag for
+///   each move, and EndDrag, with the vertices' new positions in mesh coordinates.
+///
+/// Knows no Qt: the render view and the outliner translate their events into these calls.
+class SelectionTool {
+public:
+    explicit SelectionTool(ViewerCore& core) : _core(core) {}
+
+    /// A right button press at `cursorPx`. Returns true when the world's selection changed.
+    bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
+    /// The cursor moved with the right button held. Returns true when vertices moved.
+    bool drag(const PickView& view, glm::vec2 cursorPx);
+    /// The right button was released.
+    void release();
+    /// A click on a mesh in the outliner: selects it alone, or with Shift toggles it.
+    void selectMesh(MeshKey mesh, bool shift);
+
+    /// Whether a vertex drag is in progress (the button is held after a vertex press).
+    bool dragging() const { return _drag && _drag->moved; }
+
+private:
+    struct Drag {
+        MeshKey mesh;
+        std::uint32_t axisFlags = 0;
+        glm::dvec3 anchor{0.0};  // world point under the cursor at the press
+        glm::dvec3 planeNormal{0.0, 0.0, 1.0};
+        std::vector<std::uint32_t> ids;
+        std::vector<double> start;  // mesh coordinates at the press, xyz per id
+        std::vector<double> current;
+        bool moved = false;
+    };
+
+    bool pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey mesh, VertexId vertex,
+                     bool shift, std::uint32_t axisFlags);
+    void selectionChanged();
+    void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
+                        const std::vector<double>& positions);
+
+    ViewerCore& _core;
+    std::optional<Drag> _drag;
+};
+
+}  // namespace nb::viewer::ui

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "viewer/world/world.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+
+namespace nb::viewer::ui {
+
+/// What a click hit: a mesh, and the vertex under the cursor when one is drawn there.
+struct WorldPick {
+    MeshKey mesh;
+    std::optional<VertexId> vertex;
+};
+
+/// The projection of the view being clicked.
+struct PickView {
+    glm::mat4 clipFromWorld{1.0f};
+    glm::ivec2 viewportPx{1, 1};
+    glm::vec3 viewDirection{0.0f, 0.0f, -1.0f};  ///< the camera's forward axis, unit length
+};
+
+/// What is drawn under `cursorPx` (pixels from the top-left corner): the nearest vertex
+/// drawn within `vertexRadiusPx` of the cursor (meshes that show vertices, or have no
+/// faces), unless a face lies in front of it, else the nearest face the cursor's ray
+/// hits. Hidden and fully transparent meshes are not picked. Costs one pass over the
+/// visible meshes' vertices and triangles.
+std::optional<WorldPick> pickWorld(const World& world, const PickView& view, glm::vec2 cursorPx,
+                                   float vertexRadiusPx = 8.0f);
+
+/// The world-space position of a vertex slot: its position with the mesh's scale and
+/// offset applied.
+glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex);
+
+}  // namespace nb::viewer::ui
