@@ -32,3 +32,13 @@ if(TARGET nubuck-operators)
     NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
   add_dependencies(nb_gui_operators_test nubuck-operators)
 endif()
+
+# The vertex editor with the vdh_demo sample as the client.
+if(TARGET vdh_demo)
+  nubuck_add_gui_test(nb_gui_vertex_editor_test
+    SOURCES vertex_editor_gui_test.cpp window_rig.h
+    LIBRARIES nb_viewer_ui)
+  target_compile_definitions(nb_gui_vertex_editor_test PRIVATE
+    VDH_DEMO_PROGRAM="$<TARGET_FILE:vdh_demo>")
+  add_dependencies(nb_gui_vertex_editor_test vdh_demo)
+endif()

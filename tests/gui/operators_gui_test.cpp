@@ -15,6 +15,7 @@
 #include "viewer/app/operator_host_process.h"
 #include "viewer/app/viewer_core.h"
 
+#include <QComboBox>
 #include <QSpinBox>
 
 #include <glm/geometric.hpp>
@@ -93,6 +94,11 @@ private slots:
 
     void convexHullOfTheSelectedPoints() {
         const MeshKey points = invokeRandomPoints();
+        // Points in the ball: most are inside, so the hull has fewer vertices than points.
+        auto* domain = _window->operatorPanel()->findChild<QComboBox*>(
+            QStringLiteral("widget%1").arg(nb::ops::widgets::kPointsDomain));
+        QVERIFY(domain != nullptr);
+        domain->setCurrentIndex(int(nb::ops::PointDomain::Ball));
         QSpinBox* count = countSpinBox();
         count->setFocus();
         count->selectAll();
@@ -158,6 +164,7 @@ private slots:
             set.positions.push_back({p.x, p.y, p.z});
         }
         QCOMPARE(graph.vertexCount(), nb::ops::bareCgalHull(set));
+        QVERIFY(graph.vertexCount() < input.size());
         // Every hull vertex is an input point.
         for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
             if (!(graph.vertexStates()[s] & nb::viewer::kStateAlive)) {

@@ -95,9 +95,9 @@ protected:
                 return event->event().vertex_edited();
         }
     }
-    void enableEditor(std::uint32_t axisFlags) {
+    void enableEditor(std::uint32_t axisFlags, std::uint32_t mesh = 1) {
         Envelope editor;
-        editor.mutable_enable_vertex_editor()->set_mesh(1);
+        editor.mutable_enable_vertex_editor()->set_mesh(mesh);
         editor.mutable_enable_vertex_editor()->set_enabled(true);
         editor.mutable_enable_vertex_editor()->set_axis_flags(axisFlags);
         peer->send(editor);
@@ -235,6 +235,34 @@ TEST_F(SelectionToolTest, DragWithoutEditorOrOffVertexMovesNothing) {
     tool->press(topView(), pixelOf(0.3, 0.3), false);  // a face, not a vertex
     EXPECT_FALSE(tool->drag(topView(), pixelOf(1.5, 0.5)));
     EXPECT_EQ(position(1), glm::dvec3(1, 0, 0));
+}
+
+TEST_F(SelectionToolTest, EditorVerticesAreFoundBehindOtherMeshes) {
+    // A triangle at z = 1 in front of the points at z = 0.
+    Envelope cover;
+    auto* d = cover.mutable_graph_diff();
+    d->set_mesh(3);
+    d->set_reset(true);
+    for (double c : {-2.0, -2.0, 1.0, 0.0, -2.0, 1.0, -2.0, 0.0, 1.0})
+        d->mutable_added_vertices()->add_positions(c);
+    d->mutable_added_faces()->set_uniform_size(3);
+    for (std::uint32_t v : {0u, 1u, 2u})
+        d->mutable_added_faces()->add_vertex_ids(v);
+    peer->send(test::createMesh(3, "cover"));
+    peer->send(cover);
+    ASSERT_TRUE(peer->sync());
+    const auto front = ui::pickWorld(core->world(), topView(), pixelOf(-1.0, -1.0));
+    ASSERT_TRUE(front);
+    EXPECT_EQ(front->mesh, mesh(3));
+
+    enableEditor(0, 2);
+    EXPECT_TRUE(tool->press(topView(), pixelOf(-1.0, -1.0), false));
+    const auto select = nextVertexEdit();
+    ASSERT_TRUE(select);
+    EXPECT_EQ(select->mesh(), 2u);
+    ASSERT_EQ(select->vertex_ids_size(), 1);
+    EXPECT_EQ(select->vertex_ids(0), 0u);
+    EXPECT_FALSE(selected(3));
 }
 
 }  // namespace

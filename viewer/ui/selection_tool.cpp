@@ -10,16 +10,6 @@
 namespace nb::viewer::ui {
 namespace {
 
-// The enabled vertex editor on `mesh`, if any.
-const VertexEditorSpec* editorOn(const ViewerCore& core, MeshKey mesh) {
-    for (const VertexEditorSpec& editor : core.vertexEditors()) {
-        if (editor.enabled && editor.mesh == mesh) {
-            return &editor;
-        }
-    }
-    return nullptr;
-}
-
 // The selected vertices of a mesh, by slot order, with their positions (mesh coordinates).
 void selectedVertices(const Mesh& mesh, std::vector<std::uint32_t>& ids,
                       std::vector<double>& positions) {
@@ -55,12 +45,17 @@ glm::dvec3 dragPlaneNormal(std::uint32_t axisFlags, const glm::vec3& viewDirecti
 bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) {
     _drag.reset();
     World& world = _core.world();
-    const auto pick = pickWorld(world, view, cursorPx);
-    if (pick && pick->vertex) {
-        if (const VertexEditorSpec* editor = editorOn(_core, pick->mesh)) {
-            return pressVertex(view, cursorPx, pick->mesh, *pick->vertex, shift, editor->axisFlags);
+    // Vertex editors get the click first: a vertex of their mesh under the cursor counts
+    // even when other meshes are drawn in front of it.
+    for (const VertexEditorSpec& editor : _core.vertexEditors()) {
+        const Mesh* mesh = editor.enabled ? world.mesh(editor.mesh) : nullptr;
+        if (mesh && mesh->properties().visible) {
+            if (const auto vertex = pickVertexOf(*mesh, view, cursorPx)) {
+                return pressVertex(view, cursorPx, editor.mesh, *vertex, shift, editor.axisFlags);
+            }
         }
     }
+    const auto pick = pickWorld(world, view, cursorPx);
     const std::uint64_t before = world.revision();
     if (!pick) {
         if (!shift) {

@@ -26,7 +26,8 @@ namespace nb::viewer::ui {
 ///   Every change is sent to the clients as Event.selection_changed, and operators act on
 ///   what is selected.
 /// - On a mesh with a client's vertex editor, a right click on a vertex selects that
-///   vertex instead (Shift adds or removes it) and reports Event.vertex_edited (Select) to
+///   vertex instead (Shift adds or removes it; the editor's vertices are found even behind
+///   other meshes) and reports Event.vertex_edited (Select) to
 ///   the editor's client. Dragging with the right button held, starting on a selected
 ///   vertex, moves the editor's selected vertices in the view plane (restricted to the
 ///   editor's axes): the world follows at once, and the client gets BeginDrag, Drag for

@@ -82,6 +82,16 @@ void pickFaces(const Mesh& mesh, const PickView& view, const input::Ray& ray,
 
 }  // namespace
 
+std::optional<VertexId> pickVertexOf(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx,
+                                     float radiusPx) {
+    std::optional<Candidate> vertex;
+    pickVertices(mesh, view, cursorPx, radiusPx, vertex);
+    if (!vertex) {
+        return std::nullopt;
+    }
+    return VertexId{mesh.graph().vertexIds()[vertex->slot]};
+}
+
 std::optional<WorldPick> pickWorld(const World& world, const PickView& view, glm::vec2 cursorPx,
                                    float vertexRadiusPx) {
     const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);

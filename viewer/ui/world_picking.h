@@ -31,6 +31,11 @@ struct PickView {
 std::optional<WorldPick> pickWorld(const World& world, const PickView& view, glm::vec2 cursorPx,
                                    float vertexRadiusPx = 8.0f);
 
+/// The vertex of `mesh` drawn nearest to `cursorPx` within `radiusPx` (the one nearer the
+/// eye among equally near ones), whatever is drawn in front of it.
+std::optional<VertexId> pickVertexOf(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx,
+                                     float radiusPx = 8.0f);
+
 /// The world-space position of a vertex slot: its position with the mesh's scale and
 /// offset applied.
 glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex);
