@@ -37,7 +37,7 @@ void expectConvexHullOf(const HullResult& hull, const PointSet& input) {
     EXPECT_TRUE(test::isConvexPolyhedron(hull.mesh, allExact(input)));
     ASSERT_EQ(hull.inputIndex.size(), hull.mesh.vertexCount());
     for (std::uint32_t v = 0; v < hull.mesh.vertexCount(); ++v) {
-        EXPECT_EQ(hull.mesh.exact[v], input.exact[hull.inputIndex[v]]);
+        EXPECT_EQ(test::exactOf(hull.mesh, v), test::exactOf(input, hull.inputIndex[v]));
     }
 }
 

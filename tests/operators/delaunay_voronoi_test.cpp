@@ -28,7 +28,6 @@ class Delaunay : public ::testing::TestWithParam<Kernel> {};
 void expectDelaunay(const TriangulationResult& dt) {
     const auto& m = dt.mesh;
     EXPECT_EQ(m.validate(), "");
-    ASSERT_TRUE(m.hasExact());
     for (const auto& f : m.faces) {
         const auto a = test::exactOf(m, f[0]), b = test::exactOf(m, f[1]),
                    c = test::exactOf(m, f[2]);
@@ -58,8 +57,8 @@ TEST_P(Delaunay, ProjectsToTheXyPlane) {
     const auto dt = delaunay2(points, GetParam());
     expectDelaunay(dt);
     for (std::uint32_t v = 0; v < dt.mesh.vertexCount(); ++v) {
-        EXPECT_EQ(dt.mesh.exact[v].z, "0");
-        EXPECT_EQ(dt.mesh.exact[v].x, points.exact[dt.inputIndex[v]].x);
+        EXPECT_EQ(test::exactOf(dt.mesh, v)[2], 0);
+        EXPECT_EQ(test::exactOf(dt.mesh, v)[0], test::exactOf(points, dt.inputIndex[v])[0]);
     }
 }
 

@@ -20,11 +20,20 @@ inline mpq_class q(const std::string& text) {
 
 using Q3 = std::array<mpq_class, 3>;
 
+// The exact coordinates of point i: its exact text, or its doubles when there is none.
 inline Q3 exactOf(const PolyMesh& m, std::uint32_t i) {
+    if (m.exact.empty()) {
+        const Vec3& p = m.positions[i];
+        return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)};
+    }
     return {q(m.exact[i].x), q(m.exact[i].y), q(m.exact[i].z)};
 }
 
 inline Q3 exactOf(const PointSet& s, std::uint32_t i) {
+    if (s.exact.empty()) {
+        const Vec3& p = s.positions[i];
+        return {mpq_class(p.x), mpq_class(p.y), mpq_class(p.z)};
+    }
     return {q(s.exact[i].x), q(s.exact[i].y), q(s.exact[i].z)};
 }
 

@@ -45,7 +45,7 @@ TEST(GeomFormat, RoundTripKeepsExactCoordinatesColoursEdgesAndFaces) {
 }
 
 TEST(GeomFormat, RoundTripOfRandomPointsIsBitExact) {
-    const auto mesh = randomPoints({PointDomain::Ball, 200, 3.0, 17}).mesh;
+    const auto mesh = randomPoints({PointDomain::Paraboloid, 200, 3.0, 17}).mesh;  // exact heights
     const auto back = roundTrip(mesh, MeshFormat::Geom);
     EXPECT_EQ(back.positions, mesh.positions);
     EXPECT_EQ(back.exact, mesh.exact);

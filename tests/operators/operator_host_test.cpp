@@ -184,7 +184,8 @@ TEST_F(OperatorHostTest, RandomPointsAppearAtOnceAndFollowThePanelLive) {
     auto graph = nextGraph();
     ASSERT_TRUE(graph);
     EXPECT_EQ(graph->added_vertices().positions_size(), 100 * 3);
-    EXPECT_EQ(graph->added_vertices().exact_size(), 100 * 3);  // exact coordinates on the wire
+    // The doubles are the exact coordinates: no exact text on the wire.
+    EXPECT_EQ(graph->added_vertices().exact_size(), 0);
     const auto f = finished("Random Points");
     ASSERT_TRUE(f);
     EXPECT_FALSE(f->declined());
@@ -203,7 +204,7 @@ TEST_F(OperatorHostTest, RandomPointsAppearAtOnceAndFollowThePanelLive) {
     graph = nextGraph();
     ASSERT_TRUE(graph);
     EXPECT_EQ(graph->moved_vertices().ids_size(), 10);
-    EXPECT_EQ(graph->moved_vertices().exact_size(), 30);
+    EXPECT_EQ(graph->moved_vertices().exact_size(), 0);
     auto status = viewer->waitFor([](const pb::Envelope& e) {
         return e.has_update_widget() && e.update_widget().widget() == widgets::kStatus &&
                e.update_widget().value().text() == "10 points";

@@ -51,8 +51,16 @@ TEST(OperatorPaths, HullPathMatchesTheBareHull) {
     EXPECT_EQ(static_cast<long>(hull.vertexCount()) - static_cast<long>(hull.edgeCount()) +
                   static_cast<long>(hull.faceCount()),
               2);
+    // The input's doubles are exact, so the hull's vertices (input points) need no text ...
     for (VertexId v : hull.vertices()) {
-        ASSERT_TRUE(hull.hasExactPosition(v));
+        ASSERT_FALSE(hull.hasExactPosition(v));
+    }
+    // ... while exact input (paraboloid heights) keeps its exact text.
+    const Graph lifted =
+        hullOperatorPath(randomPointsOperatorPath(300, 3, PointDomain::Paraboloid));
+    EXPECT_GT(lifted.vertexCount(), 3u);
+    for (VertexId v : lifted.vertices()) {
+        ASSERT_TRUE(lifted.hasExactPosition(v));
     }
 }
 

@@ -23,7 +23,8 @@ TEST_P(RandomPointsDomain, PointsLieInTheDomainWithExactCoordinates) {
     const auto& mesh = result.mesh;
     ASSERT_TRUE(result.message.empty()) << result.message;
     ASSERT_EQ(mesh.vertexCount(), 500u);
-    ASSERT_EQ(mesh.exact.size(), 500u);
+    // Doubles are exact: only the paraboloid's heights need exact text.
+    ASSERT_EQ(mesh.exact.size(), domain == PointDomain::Paraboloid ? 500u : 0u);
     EXPECT_EQ(mesh.validate(), "");
     const double eps = 1e-12 * radius;
     for (std::uint32_t i = 0; i < mesh.vertexCount(); ++i) {
@@ -54,9 +55,6 @@ TEST_P(RandomPointsDomain, PointsLieInTheDomainWithExactCoordinates) {
                 EXPECT_EQ(e[2] * test::q(rational::fromDouble(radius)), e[0] * e[0] + e[1] * e[1]);
                 break;
             }
-        }
-        if (domain != PointDomain::Paraboloid) {
-            EXPECT_EQ(mesh.exact[i], rational::exactFromDoubles(p));  // the double, exactly
         }
     }
 }

@@ -1,5 +1,10 @@
 // The inexact-kernel (CGAL::Epick) instantiation of the geometry algorithms.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/point_generators_3.h>
+
+#include <algorithm>
+#include <iterator>
+#include <vector>
 
 #include "cgal_algorithms_impl.h"
 #include "kernel_dispatch.h"
@@ -44,6 +49,20 @@ VoronoiResult voronoi2(const PointSet& points, Kernel kernel, double marginFract
 std::size_t bareCgalHullVertexCount(const PointSet& points, Kernel kernel) {
     return kernel == Kernel::Exact ? detail::bareHullExact(points)
                                    : detail::bareHullInexact(points);
+}
+
+double bareCgalRandomPointsInCube(std::size_t count, std::uint64_t seed) {
+    using Point = detail::Epick::Point_3;
+    CGAL::Random random(static_cast<unsigned int>(seed));
+    CGAL::Random_points_in_cube_3<Point> generator(1.0, random);
+    std::vector<Point> points;
+    points.reserve(count);
+    std::copy_n(generator, count, std::back_inserter(points));
+    double sum = 0.0;
+    for (const Point& p : points) {
+        sum += p.x();
+    }
+    return sum;
 }
 
 }  // namespace nb::ops

@@ -73,7 +73,11 @@ RandomPointsResult randomPoints(const RandomPointsParams& params) {
     UnitRandom rng(params.seed);
     PolyMesh& mesh = result.mesh;
     mesh.positions.reserve(static_cast<std::size_t>(count));
-    mesh.exact.reserve(static_cast<std::size_t>(count));
+    // Doubles are exact rationals already: only paraboloid heights need exact text.
+    const bool paraboloid = params.domain == PointDomain::Paraboloid;
+    if (paraboloid) {
+        mesh.exact.reserve(static_cast<std::size_t>(count));
+    }
     const std::string exactRadius = rational::fromDouble(radius);
     for (std::int64_t i = 0; i < count; ++i) {
         Vec3 p;
@@ -97,16 +101,16 @@ RandomPointsResult randomPoints(const RandomPointsParams& params) {
                 break;
         }
         p = {p.x * radius, p.y * radius, p.z * radius};
-        ExactPoint3 e = rational::exactFromDoubles(p);
-        if (params.domain == PointDomain::Paraboloid) {
+        if (paraboloid) {
             // Exactly on the paraboloid, so lifting-map demonstrations stay exact.
+            ExactPoint3 e = rational::exactFromDoubles(p);
             const std::string r2 =
                 rational::add(rational::multiply(e.x, e.x), rational::multiply(e.y, e.y));
             e.z = rational::divide(r2, exactRadius);
             p.z = rational::toDouble(e.z);
+            mesh.exact.push_back(std::move(e));
         }
         mesh.positions.push_back(p);
-        mesh.exact.push_back(std::move(e));
     }
     return result;
 }

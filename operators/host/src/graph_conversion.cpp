@@ -106,6 +106,21 @@ PolyMesh toPolyMesh(const Graph& graph) {
 
 PointSet worldPoints(const std::vector<InputMesh>& meshes) {
     PointSet points;
+    // Without exact text and transforms the doubles are the exact points: no text needed.
+    bool needExact = false;
+    for (const auto& input : meshes) {
+        const bool identity =
+            input.properties.worldScale.value_or(nb::Vec3{1, 1, 1}) == nb::Vec3{1, 1, 1} &&
+            input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0}) == nb::Vec3{0, 0, 0};
+        needExact = needExact || !identity;
+        const auto vertices = input.vertices.empty() ? input.graph->vertices() : input.vertices;
+        for (VertexId v : vertices) {
+            if (needExact) {
+                break;
+            }
+            needExact = input.graph->contains(v) && input.graph->hasExactPosition(v);
+        }
+    }
     for (const auto& input : meshes) {
         const nb::Vec3 scale = input.properties.worldScale.value_or(nb::Vec3{1, 1, 1});
         const nb::Vec3 offset = input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0});
@@ -118,6 +133,10 @@ PointSet worldPoints(const std::vector<InputMesh>& meshes) {
                 continue;
             }
             const nb::Vec3 p = input.graph->position(v);
+            if (!needExact) {
+                points.positions.push_back({p.x, p.y, p.z});
+                continue;
+            }
             const auto e = input.graph->exactPosition(v);
             ops::ExactPoint3 exact = e ? toOps(*e) : rational::exactFromDoubles({p.x, p.y, p.z});
             Vec3 drawn{p.x, p.y, p.z};

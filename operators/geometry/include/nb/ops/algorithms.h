@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "nb/ops/poly_mesh.h"
@@ -58,5 +60,9 @@ VoronoiResult voronoi2(const PointSet& points, Kernel kernel, double marginFract
 // else) of the doubles, returning the number of hull vertices so the work is not elided;
 // compare with convexHull(), which adds exact input, face merging and conversion.
 std::size_t bareCgalHullVertexCount(const PointSet& points, Kernel kernel);
+// ... and the bare CGAL generator (CGAL::Random_points_in_cube_3 of radius 1 into a
+// vector of Epick points), returning the sum of the x coordinates so the work is not
+// elided; compare with randomPoints(), which adds exact coordinates.
+double bareCgalRandomPointsInCube(std::size_t count, std::uint64_t seed);
 
 }  // namespace nb::ops

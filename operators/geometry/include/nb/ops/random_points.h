@@ -33,13 +33,14 @@ struct RandomPointsParams {
 inline constexpr std::int64_t kMaxRandomPoints = 1'000'000;
 
 struct RandomPointsResult {
-    PolyMesh mesh;        // vertices only, exact coordinates for every point
+    PolyMesh mesh;        // vertices only; exact text only for the paraboloid
     std::string message;  // non-empty when a parameter was adjusted, says which and why
 };
 
 // Draws points deterministically from `seed` (std::mt19937_64 and explicit transforms, so
-// the same seed gives the same points on every platform). Exact coordinates are the exact
-// values of the doubles (paraboloid heights are computed exactly from them). Counts below
+// the same seed gives the same points on every platform). The doubles are the exact
+// coordinates (a double is an exact rational), so `exact` stays empty, except on the
+// paraboloid, whose heights are computed exactly from the doubles and kept as text. Counts below
 // zero or above kMaxRandomPoints and non-positive or non-finite radii are clamped and
 // explained in `message`; nothing throws.
 RandomPointsResult randomPoints(const RandomPointsParams& params);
