@@ -11,6 +11,7 @@ add_executable(nubuck-bench
   bench_report.cpp bench_report.h
   event_benchmark.cpp event_benchmark.h
   frame_benchmark.cpp frame_benchmark.h
+  operator_benchmark.cpp operator_benchmark.h
   raw_zmq_baseline.cpp raw_zmq_baseline.h
   viewer_benchmarks.cpp viewer_benchmarks.h
   bench_config.h child_process.h torus_mesh.h)
@@ -19,6 +20,12 @@ target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_app nb_viewer_scene_sync cppzmq)
 # The benchmark needs the viewer it measures.
 add_dependencies(nubuck-bench nubuck)
+# The operator figures: the operator host process and its bare CGAL baselines.
+if(TARGET nb_operator_host)
+  target_link_libraries(nubuck-bench PRIVATE nb_operator_host)
+  target_compile_definitions(nubuck-bench PRIVATE NUBUCK_BENCH_OPERATORS=1)
+  add_dependencies(nubuck-bench nubuck-operators)
+endif()
 
 if(NUBUCK_BUILD_TESTS)
   nubuck_add_test(bench_smoke

@@ -14,6 +14,7 @@
 #include "child_process.h"
 #include "event_benchmark.h"
 #include "frame_benchmark.h"
+#include "operator_benchmark.h"
 #include "raw_zmq_baseline.h"
 #include "viewer_benchmarks.h"
 
@@ -171,16 +172,8 @@ int run(int argc, char** argv) {
         runFrameBenchmark(config, report);
     }
     if (selected("operators")) {
-        const std::string reason =
-            std::filesystem::exists(config.operatorsBinary)
-                ? "nubuck-bench does not drive the operator host's panels yet"
-                : "no operator host binary (" + config.operatorsBinary + ")";
-        report.notMeasured("operators.random_points_overhead",
-                           "spin box -> world with 10,000 random points / bare CGAL time", "x",
-                           GoalKind::AtMost, 1.3, reason);
-        report.notMeasured("operators.convex_hull_overhead",
-                           "Convex Hull of 100,000 points invoked -> hull in world / bare CGAL",
-                           "x", GoalKind::AtMost, 1.3, reason);
+        say("operator host: spin box and Convex Hull to the world");
+        runOperatorBenchmarks(config, report);
     }
 
     report.printTable(stdout);
@@ -192,10 +185,11 @@ int run(int argc, char** argv) {
             return 1;
         }
     }
-    // The issue-4 operator figures are reported as not measured by design; anything else
-    // missing is a failure of this run.
+    // The operator figures need the operator host, which a build may leave out; anything
+    // else missing is a failure of this run.
+    const bool haveOperators = std::filesystem::exists(config.operatorsBinary);
     for (const Figure& f : report.figures()) {
-        if (!f.value && f.name.rfind("operators.", 0) != 0)
+        if (!f.value && (haveOperators || f.name.rfind("operators.", 0) != 0))
             return 1;
     }
     return 0;
