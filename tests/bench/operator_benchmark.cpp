@@ -1,6 +1,7 @@
 #include "operator_benchmark.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +11,10 @@
 #include <thread>
 #include <vector>
 
+#include <poll.h>
+
 #include "child_process.h"
+#include "nb/session.h"
 #include "viewer/app/viewer_core.h"
 
 #ifdef NUBUCK_BENCH_OPERATORS
@@ -126,7 +130,9 @@ public:
             }
             _core->processIncoming();
             if (!done()) {
-                std::this_thread::sleep_for(std::chrono::microseconds(100));
+                // Sleep until the socket has news (or 1 ms): the operator host needs the CPU.
+                pollfd fd{_core->pollFd(), POLLIN, 0};
+                ::poll(&fd, 1, 1);
             }
         }
         return true;
@@ -147,6 +153,39 @@ private:
     std::unique_ptr<ViewerCore> _core;
     std::optional<harness::ChildProcess> _host;
 };
+
+// What an operator asks for before it can compute: the selection and the world snapshot,
+// timed from a libnbclient session (in a worker thread, while this thread runs the core).
+// Nothing (negative) unless the snapshot holds the `points`-vertex input mesh.
+double selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t points) {
+    std::atomic<bool> done{false};
+    double seconds = -1.0;
+    std::thread worker([&] {
+        nb::ConnectOptions options;
+        options.endpoint = rig.core().endpoint();
+        options.clientName = "nubuck-bench-snapshot";
+        options.reconnect = false;
+        options.requestTimeout = std::chrono::milliseconds(120000);
+        auto session = nb::Session::tryConnect(options);
+        if (session) {
+            const auto start = Clock::now();
+            const bool selected = session.value().trySelection().ok();
+            auto snapshot = session.value().trySnapshot();
+            const double elapsed = secondsSince(start);
+            if (selected && snapshot) {
+                for (const auto& mesh : snapshot.value().meshes) {
+                    if (mesh.graph.vertexCount() == points) {
+                        seconds = elapsed;
+                    }
+                }
+            }
+        }
+        done = true;
+    });
+    rig.pumpUntil([&] { return done.load(); }, 180.0);
+    worker.join();
+    return seconds;
+}
 
 struct Sizes {
     std::size_t points = 10000;
@@ -209,7 +248,7 @@ void measure(const BenchConfig& config, Report& report) {
             ops::randomPointsOperatorPath(std::int64_t(sizes.points), 1, ops::PointDomain::Box)
                 .vertexCount());
     });
-    char note[512];
+    char note[768];
     std::snprintf(note, sizeof note,
                   "N = %zu (from N/2: the first N/2 points stay, N/2 are added), median of %d: "
                   "spin box -> world %.2f ms; the operator's generation of all N points "
@@ -269,12 +308,14 @@ void measure(const BenchConfig& config, Report& report) {
         medianSeconds(hullRepeats, [&] { hullVertices = ops::bareCgalHull(set); });
     const double hullPath = medianSeconds(
         hullRepeats, [&] { sink += double(ops::hullOperatorPath(graph).vertexCount()); });
+    const double query = selectionAndSnapshotSeconds(rig, set.size());
     std::snprintf(note, sizeof note,
                   "N = %zu (%zu hull vertices), median of %d: invoke -> hull in world %.1f ms; "
-                  "the operator's own path (exact input, exact hull, merged faces, graph) "
-                  "%.1f ms; bare CGAL %.1f ms",
-                  set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, hullPath * 1e3,
-                  bareHull * 1e3);
+                  "of that, the selection + world snapshot queries the operator makes %.1f ms "
+                  "and its own path (input, exact hull, merged faces, graph) %.1f ms; bare "
+                  "CGAL %.1f ms",
+                  set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, query * 1e3,
+                  hullPath * 1e3, bareHull * 1e3);
     report.add(overheadFigure(kHullName, kHullDescription, hullSeconds,
                               "CGAL convex_hull_3 (Epeck)", bareHull, note));
     static volatile double observed;  // keeps the timed work from being elided
