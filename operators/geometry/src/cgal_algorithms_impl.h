@@ -19,6 +19,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -121,7 +122,13 @@ HullResult convexHull(const PointSet& ps) {
     HullResult result;
     const auto pts = toPoints3<K>(ps);
     auto less = [](const P& a, const P& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; };
-    const auto distinct = distinctSorted(pts, less);
+    // Without exact text the points are their doubles: sorting the doubles gives the same
+    // order (and the same duplicates) at a fraction of the cost of exact comparisons.
+    auto lessDoubles = [](const Vec3& a, const Vec3& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
+    const auto distinct =
+        ps.exact.empty() ? distinctSorted(ps.positions, lessDoubles) : distinctSorted(pts, less);
     if (distinct.size() < pts.size()) {
         result.message =
             std::to_string(pts.size() - distinct.size()) + " duplicate point(s) ignored. ";
