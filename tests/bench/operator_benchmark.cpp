@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -309,12 +310,15 @@ void measure(const BenchConfig& config, Report& report) {
     const double hullPath = medianSeconds(
         hullRepeats, [&] { sink += double(ops::hullOperatorPath(graph).vertexCount()); });
     const double query = selectionAndSnapshotSeconds(rig, set.size());
+    const std::string queryText = query < 0.0
+                                      ? std::string("(not measured: the snapshot failed)")
+                                      : std::to_string(int(std::lround(query * 1e3))) + " ms";
     std::snprintf(note, sizeof note,
                   "N = %zu (%zu hull vertices), median of %d: invoke -> hull in world %.1f ms; "
-                  "of that, the selection + world snapshot queries the operator makes %.1f ms "
+                  "of that, the selection + world snapshot queries the operator makes %s "
                   "and its own path (input, exact hull, merged faces, graph) %.1f ms; bare "
                   "CGAL %.1f ms",
-                  set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, query * 1e3,
+                  set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, queryText.c_str(),
                   hullPath * 1e3, bareHull * 1e3);
     report.add(overheadFigure(kHullName, kHullDescription, hullSeconds,
                               "CGAL convex_hull_3 (Epeck)", bareHull, note));
