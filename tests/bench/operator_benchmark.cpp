@@ -157,26 +157,34 @@ private:
 
 // What an operator asks for before it can compute: the selection and the world snapshot,
 // timed from a libnbclient session (in a worker thread, while this thread runs the core).
-// Nothing (negative) unless the snapshot holds the `points`-vertex input mesh.
-double selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t points) {
+// Nothing, with the reason in `why`, unless the snapshot holds the `points`-vertex mesh.
+std::optional<double> selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t points,
+                                                  std::string& why) {
     std::atomic<bool> done{false};
-    double seconds = -1.0;
+    std::optional<double> seconds;
+    const std::string endpoint = rig.core().endpoint();
     std::thread worker([&] {
         nb::ConnectOptions options;
-        options.endpoint = rig.core().endpoint();
+        options.endpoint = endpoint;
         options.clientName = "nubuck-bench-snapshot";
         options.reconnect = false;
         options.requestTimeout = std::chrono::milliseconds(120000);
         auto session = nb::Session::tryConnect(options);
-        if (session) {
+        if (!session) {
+            why = session.error().describe();
+        } else {
             const auto start = Clock::now();
-            const bool selected = session.value().trySelection().ok();
+            const auto selection = session.value().trySelection();
             auto snapshot = session.value().trySnapshot();
             const double elapsed = secondsSince(start);
-            if (selected && snapshot) {
+            if (!selection || !snapshot) {
+                why = (!selection ? selection.error() : snapshot.error()).describe();
+            } else {
+                why = "the snapshot has no mesh of " + std::to_string(points) + " vertices";
                 for (const auto& mesh : snapshot.value().meshes) {
                     if (mesh.graph.vertexCount() == points) {
                         seconds = elapsed;
+                        why.clear();
                     }
                 }
             }
@@ -309,10 +317,10 @@ void measure(const BenchConfig& config, Report& report) {
         medianSeconds(hullRepeats, [&] { hullVertices = ops::bareCgalHull(set); });
     const double hullPath = medianSeconds(
         hullRepeats, [&] { sink += double(ops::hullOperatorPath(graph).vertexCount()); });
-    const double query = selectionAndSnapshotSeconds(rig, set.size());
-    const std::string queryText = query < 0.0
-                                      ? std::string("(not measured: the snapshot failed)")
-                                      : std::to_string(int(std::lround(query * 1e3))) + " ms";
+    std::string why;
+    const auto query = selectionAndSnapshotSeconds(rig, set.size(), why);
+    const std::string queryText = query ? std::to_string(int(std::lround(*query * 1e3))) + " ms"
+                                        : "(not measured: " + why + ")";
     std::snprintf(note, sizeof note,
                   "N = %zu (%zu hull vertices), median of %d: invoke -> hull in world %.1f ms; "
                   "of that, the selection + world snapshot queries the operator makes %s "

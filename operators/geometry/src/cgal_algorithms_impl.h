@@ -174,8 +174,13 @@ HullResult convexHull(const PointSet& ps) {
             break;
         }
     }
+    // In input order, not sorted: in nubuck-bench's hull figure (100,000 random points)
+    // convex_hull_3 took longer on the lexicographically sorted points.
+    std::vector<std::uint32_t> inputOrder = distinct;
+    std::sort(inputOrder.begin(), inputOrder.end());
     std::vector<P> distinctPoints;
-    for (std::uint32_t i : distinct) {
+    distinctPoints.reserve(inputOrder.size());
+    for (std::uint32_t i : inputOrder) {
         distinctPoints.push_back(pts[i]);
     }
     if (!spatial) {
