@@ -61,8 +61,10 @@ std::string encodeStepCheckpoint(std::uint32_t checkpoint, const StepCheckpoint&
 std::string encodeSetCamera(const Camera& camera, bool frameScene);
 
 enum class QueryKind : std::uint8_t { Selection, Snapshot, WorldHash, Camera, Sync, Screenshot };
+/// `entities` limits a snapshot query to those entities (empty: the whole world).
 std::string encodeQuery(std::uint32_t query, QueryKind kind,
-                        const ScreenshotRequest& screenshot = {});
+                        const ScreenshotRequest& screenshot = {},
+                        std::span<const EntityRef> entities = {});
 
 // --- viewer -> client ---------------------------------------------------------------
 struct WelcomeMessage {

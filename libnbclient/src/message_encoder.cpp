@@ -575,7 +575,8 @@ std::string encodeSetCamera(const Camera& camera, bool frameScene) {
     return serialize(e);
 }
 
-std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotRequest& screenshot) {
+std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotRequest& screenshot,
+                        std::span<const EntityRef> entities) {
     pb::Envelope e;
     auto* q = e.mutable_query();
     q->set_query(query);
@@ -583,9 +584,17 @@ std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotReq
         case QueryKind::Selection:
             q->mutable_selection();
             break;
-        case QueryKind::Snapshot:
-            q->mutable_snapshot();
+        case QueryKind::Snapshot: {
+            auto* s = q->mutable_snapshot();
+            for (const EntityRef& entity : entities) {
+                auto* ref = s->add_entities();
+                ref->set_kind(entity.kind == EntityKind::Mesh ? pb::ENTITY_KIND_MESH
+                                                              : pb::ENTITY_KIND_TEXT);
+                ref->set_id(entity.id);
+                s->add_owners(entity.owner);
+            }
             break;
+        }
         case QueryKind::WorldHash:
             q->mutable_world_hash();
             break;

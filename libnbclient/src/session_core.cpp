@@ -251,11 +251,12 @@ Result<Notice> SessionCore::request(std::string body, const Matcher& match,
     }
 }
 
-Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotRequest& screenshot) {
+Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotRequest& screenshot,
+                                             std::span<const EntityRef> entities) {
     if (_closed)
         return closedError();
     std::uint32_t id = nextQuery++;
-    std::string body = encodeQuery(id, kind, screenshot);
+    std::string body = encodeQuery(id, kind, screenshot, entities);
     if (auto ok = checkSize(body.size(), "the query"); !ok)
         return ok.error();
     auto notice = request(

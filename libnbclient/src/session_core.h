@@ -82,7 +82,8 @@ public:
                            std::optional<std::chrono::milliseconds> timeout, const char* what);
 
     /// Sends a query and waits for its reply.
-    Result<QueryReplyMessage> query(QueryKind kind, const ScreenshotRequest& screenshot = {});
+    Result<QueryReplyMessage> query(QueryKind kind, const ScreenshotRequest& screenshot = {},
+                                    std::span<const EntityRef> entities = {});
 
     void close();
 

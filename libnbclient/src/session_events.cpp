@@ -245,6 +245,14 @@ Result<Snapshot> Session::trySnapshot() {
     return resultOf<Snapshot>(_core->query(detail::QueryKind::Snapshot), "snapshot");
 }
 
+Result<Snapshot> Session::trySnapshot(std::span<const EntityRef> entities) {
+    if (!_core)
+        return SessionCore::closedError();
+    if (entities.empty())
+        return Snapshot{};  // on the wire, no entities would mean the whole world
+    return resultOf<Snapshot>(_core->query(detail::QueryKind::Snapshot, {}, entities), "snapshot");
+}
+
 Result<WorldHash> Session::tryWorldHash() {
     if (!_core)
         return SessionCore::closedError();

@@ -118,6 +118,17 @@ TEST(RoundTrip, Animation) {
 TEST(RoundTrip, QueriesAndCamera) {
     EXPECT_TRUE(parse(encodeQuery(1, QueryKind::Sync)).query().has_sync());
     EXPECT_TRUE(parse(encodeQuery(2, QueryKind::Snapshot)).query().has_snapshot());
+    const EntityRef some[] = {{EntityKind::Mesh, 4, 0}, {EntityKind::Text, 9, 0x77}};
+    pb::SnapshotQuery part =
+        parse(encodeQuery(2, QueryKind::Snapshot, {}, some)).query().snapshot();
+    ASSERT_EQ(part.entities_size(), 2);
+    ASSERT_EQ(part.owners_size(), 2);
+    EXPECT_EQ(part.entities(0).kind(), pb::ENTITY_KIND_MESH);
+    EXPECT_EQ(part.entities(0).id(), 4u);
+    EXPECT_EQ(part.owners(0), 0u);
+    EXPECT_EQ(part.entities(1).kind(), pb::ENTITY_KIND_TEXT);
+    EXPECT_EQ(part.entities(1).id(), 9u);
+    EXPECT_EQ(part.owners(1), 0x77u);
     pb::Envelope shot = parse(encodeQuery(3, QueryKind::Screenshot, {640, 480, "/x.png", false}));
     EXPECT_EQ(shot.query().screenshot().width(), 640u);
     Camera c{{1, 2, 3}, {4, 5, 6}, {0, 1, 0}, 33, true};

@@ -225,6 +225,10 @@ public:
     /// Each waits up to the request timeout, delivering events meanwhile.
     Result<Selection> trySelection();
     Result<Snapshot> trySnapshot();
+    /// Only the named entities (e.g. a selection's), each with its owner (0: this
+    /// session); entities that do not exist are left out, an empty list gives an empty
+    /// snapshot.
+    Result<Snapshot> trySnapshot(std::span<const EntityRef> entities);
     Result<WorldHash> tryWorldHash();
     /// Returns once the viewer has applied every message sent before.
     Result<void> trySync();

@@ -44,7 +44,10 @@ std::variant<std::vector<SelectedMesh>, std::string> OperatorContext::selectedMe
                                : "only this operator's own results are selected: select "
                                  "input meshes");
     }
-    auto snapshot = _session.trySnapshot();
+    std::vector<EntityRef> entities;
+    for (const auto& entry : wanted)
+        entities.push_back(EntityRef{EntityKind::Mesh, entry.first.second, entry.first.first});
+    auto snapshot = _session.trySnapshot(entities);
     if (!snapshot) {
         return "cannot query the world: " + snapshot.error().describe();
     }
