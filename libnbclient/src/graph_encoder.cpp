@@ -1,7 +1,6 @@
 // Graph deltas to GraphDiff chunks (the only place that writes graph protobufs).
 #include "graph_encoder.h"
 
-#include <deque>
 #include <unordered_map>
 #include <utility>
 
@@ -184,7 +183,11 @@ public:
             if (haveImplicit)
                 b->set_first_implicit_edge_id(_firstImplicit);
         }
-        _chunks.push_back(std::move(_envelope));
+        // A chunk is serialized as soon as the next one exists (then more follow), so only
+        // one chunk is ever held as a message beside the encoded bytes.
+        serializeHeld(true);
+        _held = std::move(_envelope);
+        _holding = true;
     }
 
     /// Changes whenever a new chunk starts (attribute messages are per chunk).
@@ -198,17 +201,21 @@ public:
 
     std::vector<std::string> finish() {
         flush();
-        std::vector<std::string> out;
-        out.reserve(_chunks.size());
-        for (std::size_t i = 0; i < _chunks.size(); ++i) {
-            _chunks[i].mutable_graph_diff()->set_more_follows(i + 1 < _chunks.size());
-            out.emplace_back();
-            _chunks[i].SerializeToString(&out.back());
-        }
-        return out;
+        serializeHeld(false);
+        return std::move(_out);
     }
 
 private:
+    void serializeHeld(bool moreFollows) {
+        if (!_holding)
+            return;
+        _held.mutable_graph_diff()->set_more_follows(moreFollows);
+        _out.emplace_back();
+        _held.SerializeToString(&_out.back());
+        _held.Clear();
+        _holding = false;
+    }
+
     static std::size_t exactBytes(const ExactPoint3& e) {
         return e.x.text().size() + e.y.text().size() + e.z.text().size() + 12;
     }
@@ -238,7 +245,9 @@ private:
     int _vertexMode = -1, _moveMode = -1;
     std::uint32_t _firstImplicit = 0;
     std::uint64_t _generation = 0;
-    std::deque<pb::Envelope> _chunks;
+    pb::Envelope _held;  // the last flushed chunk, serialized once it is known whether more follow
+    bool _holding = false;
+    std::vector<std::string> _out;
 };
 
 // Edge decisions during encoding.

@@ -44,10 +44,6 @@ struct ViewerUnderTest {
         // A million-vertex graph on a loaded two-core machine takes a while to apply.
         options.requestTimeout = std::chrono::milliseconds(120000);
         options.reconnect = false;
-        // The viewer sends no heartbeats while it applies a long backlog of graph chunks;
-        // on a loaded machine that exceeds the default 3 s and the session gives up in the
-        // middle of the transfer. Liveness is not what is measured here.
-        options.heartbeatTimeout = std::chrono::milliseconds(60000);
         options.errorHandler = [this](const nb::Error& e) {
             if (error.empty())
                 error = e.describe();

@@ -59,6 +59,85 @@ TEST_F(MeshGraphTest, ClosedTriangleMeshGetsImplicitEdgesInCycleOrder) {
     EXPECT_EQ(graph().liveTriangleCount(), 4u);
 }
 
+TEST_F(MeshGraphTest, DenseIdsThenScatteredIdsStayFindable) {
+    // Ids 10..13 follow their slots; 7, 1000 and a reused slot with a new id do not.
+    DiffBuilder dense;
+    for (std::uint32_t i = 0; i < 4; ++i)
+        dense.vertex(10 + i, i, 0, 0);
+    ASSERT_FALSE(apply(dense));
+    EXPECT_EQ(graph().vertexSlot(VertexId{12}), 2u);
+    EXPECT_EQ(graph().vertexSlot(VertexId{9}), kNoSlot);
+    EXPECT_EQ(graph().vertexSlot(VertexId{14}), kNoSlot);
+
+    DiffBuilder scattered;
+    scattered.removedVertices = {11};
+    scattered.vertex(7, 0, 1, 0);     // reuses slot 1 under another id
+    scattered.vertex(1000, 0, 2, 0);  // a new slot far from its id
+    ASSERT_FALSE(apply(scattered));
+    for (std::uint32_t id : {10u, 12u, 13u, 7u, 1000u}) {
+        const Slot s = graph().vertexSlot(VertexId{id});
+        ASSERT_NE(s, kNoSlot) << id;
+        EXPECT_EQ(graph().vertexIds()[s], id);
+    }
+    EXPECT_EQ(graph().vertexSlot(VertexId{11}), kNoSlot);
+    EXPECT_EQ(graph().vertexCount(), 5u);
+
+    // Duplicate checks still see every id.
+    DiffBuilder again;
+    again.vertex(1000, 0, 0, 0);
+    ASSERT_TRUE(apply(again));
+}
+
+TEST_F(MeshGraphTest, GraphInChunksEqualsGraphInOneDiff) {
+    // A strip of triangles sent in several diffs (later chunks reuse earlier vertices
+    // and edges) ends up exactly like the same strip sent at once.
+    auto strip = [](std::uint32_t firstFace, std::uint32_t faces, bool vertices) {
+        DiffBuilder d;
+        if (vertices) {
+            for (std::uint32_t i = 0; i < 2002; ++i)
+                d.vertex(i, i / 2, i % 2, 0);
+        }
+        for (std::uint32_t f = firstFace; f < firstFace + faces; ++f) {
+            d.face(f, f % 2 == 0 ? std::initializer_list<std::uint32_t>{f, f + 1, f + 2}
+                                 : std::initializer_list<std::uint32_t>{f + 1, f, f + 2});
+        }
+        d.firstImplicitEdgeId = 100000 + firstFace * 2;
+        return d;
+    };
+    DiffBuilder whole = strip(0, 2000, true);
+    ASSERT_FALSE(apply(whole));
+    const std::uint64_t wholeHash = world.hash();
+    const std::size_t wholeEdges = graph().edgeCount();
+
+    World chunked;
+    chunked.clientConnected(kClient, "test");
+    ASSERT_FALSE(chunked.createMesh(kMesh, {}));
+    DiffBuilder vertices = strip(0, 0, true);
+    ASSERT_FALSE(chunked.applyGraphDiff(kMesh, vertices.view()));
+    // Implicit edge ids of each chunk: the edges that chunk creates, numbered on.
+    std::uint32_t nextEdgeId = 100000;
+    for (std::uint32_t first = 0; first < 2000; first += 300) {
+        DiffBuilder d = strip(first, std::min<std::uint32_t>(300, 2000 - first), false);
+        d.firstImplicitEdgeId = nextEdgeId;
+        const std::size_t edgesBefore = chunked.mesh(kMesh)->graph().edgeCount();
+        ASSERT_FALSE(chunked.applyGraphDiff(kMesh, d.view())) << first;
+        nextEdgeId += std::uint32_t(chunked.mesh(kMesh)->graph().edgeCount() - edgesBefore);
+    }
+    const MeshGraph& g = chunked.mesh(kMesh)->graph();
+    EXPECT_EQ(g.faceCount(), 2000u);
+    EXPECT_EQ(g.edgeCount(), wholeEdges);
+    EXPECT_EQ(g.liveTriangleCount(), 2000u);
+    // Every edge of every face is found between its vertex slots.
+    std::vector<Slot> cycle;
+    for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+        g.faceCycle(f, cycle);
+        for (std::size_t k = 0; k < cycle.size(); ++k)
+            EXPECT_NE(g.edgeBetween(cycle[k], cycle[(k + 1) % cycle.size()]), kNoSlot);
+    }
+    // The same implicit edge ids in the same order: the two worlds hash alike.
+    EXPECT_EQ(chunked.hash(), wholeHash);
+}
+
 TEST_F(MeshGraphTest, PolygonFacesAreFanTriangulated) {
     DiffBuilder d;
     for (std::uint32_t i = 0; i < 5; ++i)

@@ -365,15 +365,17 @@ private:
             return e;
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint32_t id = b.idAt(i);
-            const char* path = b.ids.empty() ? "added_vertices.first_id" : nullptr;
-            std::string field = path ? std::string(path) : indexed("added_vertices.ids", i);
+            auto field = [&] {
+                return b.ids.empty() ? std::string("added_vertices.first_id")
+                                     : indexed("added_vertices.ids", i);
+            };
             const Slot s = existingVertex(id);
             if (s != kNoSlot && vertexRemains(s)) {
-                return error(ErrorCode::DuplicateId, field,
+                return error(ErrorCode::DuplicateId, field(),
                              "vertex " + std::to_string(id) + " already exists in this mesh");
             }
             if (!_newVertices.insert(id, std::uint32_t(i))) {
-                return error(ErrorCode::DuplicateId, field,
+                return error(ErrorCode::DuplicateId, field(),
                              "vertex " + std::to_string(id) + " is added twice");
             }
         }
@@ -397,8 +399,10 @@ private:
         }
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint32_t id = b.idAt(i);
-            std::string idField =
-                b.ids.empty() ? std::string("added_edges.first_id") : indexed("added_edges.ids", i);
+            auto idField = [&] {
+                return b.ids.empty() ? std::string("added_edges.first_id")
+                                     : indexed("added_edges.ids", i);
+            };
             std::uint32_t refs[2];
             for (int k = 0; k < 2; ++k) {
                 refs[k] = vertexRef(b.endpoints[2 * i + k]);
@@ -414,11 +418,11 @@ private:
                                  std::to_string(b.endpoints[2 * i]) + " to itself");
             }
             if (remainingEdge(id) != kNoSlot) {
-                return error(ErrorCode::DuplicateId, idField,
+                return error(ErrorCode::DuplicateId, idField(),
                              "edge " + std::to_string(id) + " already exists in this mesh");
             }
             if (!_newEdgeIds.insert(id)) {
-                return error(ErrorCode::DuplicateId, idField,
+                return error(ErrorCode::DuplicateId, idField(),
                              "edge " + std::to_string(id) + " is added twice");
             }
             if (oldEdgeRemainsBetween(refs[0], refs[1]) ||
@@ -500,14 +504,16 @@ private:
                                      std::to_string(b.vertexIds[at]) + " consecutively");
                 }
             }
-            std::string idField =
-                b.ids.empty() ? std::string("added_faces.first_id") : indexed("added_faces.ids", i);
+            auto idField = [&] {
+                return b.ids.empty() ? std::string("added_faces.first_id")
+                                     : indexed("added_faces.ids", i);
+            };
             if (remainingFace(id) != kNoSlot) {
-                return error(ErrorCode::DuplicateId, idField,
+                return error(ErrorCode::DuplicateId, idField(),
                              "face " + std::to_string(id) + " already exists in this mesh");
             }
             if (!_newFaceIds.insert(id)) {
-                return error(ErrorCode::DuplicateId, idField,
+                return error(ErrorCode::DuplicateId, idField(),
                              "face " + std::to_string(id) + " is added twice");
             }
             for (std::size_t k = 0; k < size; ++k) {

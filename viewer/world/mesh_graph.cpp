@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <string>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace nb::viewer {
 
 namespace {
@@ -66,7 +70,29 @@ std::uint64_t MeshGraph::pairHash(Slot a, Slot b) {
 }
 
 Slot MeshGraph::findId(const Elements& e, std::uint32_t id) const {
+    if (e.identity) {
+        const Slot s = id - e.identityBase;  // wraps to a huge value below the base
+        return s < e.ids.size() && e.ids[s] == id && (e.states[s] & kStateAlive) ? s : kNoSlot;
+    }
     return e.index.find(idHash(id), [&](Slot s) { return e.ids[s] == id; });
+}
+
+void MeshGraph::reserveElements(Elements& e, std::size_t count) {
+    growFor(e.ids, count);
+    growFor(e.states, count);
+    if (!e.identity) {
+        e.index.reserve(count, [&](Slot s) { return idHash(e.ids[s]); });
+    }
+}
+
+void MeshGraph::leaveIdentity(Elements& e) {
+    e.identity = false;
+    e.index.reserve(e.alive + 1, [&](Slot s) { return idHash(e.ids[s]); });
+    for (Slot s = 0; s < e.ids.size(); ++s) {
+        if (e.states[s] & kStateAlive) {
+            e.index.insert(idHash(e.ids[s]), s, [&](Slot t) { return idHash(e.ids[t]); });
+        }
+    }
 }
 
 Slot MeshGraph::vertexSlot(VertexId id) const {
@@ -109,14 +135,26 @@ Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
             e.sizes.push_back(0);
         }
     }
+    if (e.identity && slot == 0 && e.ids.size() == 1) {
+        e.identityBase = id;
+    }
+    if (e.identity && id - e.identityBase != slot) {
+        e.states[slot] = 0;  // not yet alive: leaveIdentity() indexes live slots only
+        leaveIdentity(e);
+        e.states[slot] = kNewElementState;
+    }
     e.ids[slot] = id;
-    e.index.insert(idHash(id), slot, [&](Slot s) { return idHash(e.ids[s]); });
+    if (!e.identity) {
+        e.index.insert(idHash(id), slot, [&](Slot s) { return idHash(e.ids[s]); });
+    }
     ++e.alive;
     return slot;
 }
 
 void MeshGraph::release(Elements& e, Slot slot) {
-    e.index.erase(idHash(e.ids[slot]), slot);
+    if (!e.identity) {
+        e.index.erase(idHash(e.ids[slot]), slot);
+    }
     e.states[slot] = 0;
     e.labels.clear(slot);
     e.freeSlots.push_back(slot);
@@ -445,10 +483,8 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     const std::size_t nv = av.count();
     if (nv > 0) {
         const std::size_t total = _vertices.alive + nv;
-        growFor(_vertices.ids, total);
-        growFor(_vertices.states, total);
+        reserveElements(_vertices, total);
         growFor(_positions, total * 3);
-        _vertices.index.reserve(total, [&](Slot s) { return idHash(_vertices.ids[s]); });
         std::string joined;
         for (std::size_t i = 0; i < nv; ++i) {
             const Slot s = addVertex(av.idAt(i), &av.positions[3 * i]);
@@ -471,10 +507,8 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     const std::size_t implicitEdges = plan ? std::size_t(plan->implicitEdges) : (nf * 3) / 2;
     const std::size_t expectedEdges = _edges.alive + ne + implicitEdges;
     if (ne > 0 || nf > 0) {
-        growFor(_edges.ids, expectedEdges);
-        growFor(_edges.states, expectedEdges);
+        reserveElements(_edges, expectedEdges);
         growFor(_edgeEndpoints, expectedEdges * 2);
-        _edges.index.reserve(expectedEdges, [&](Slot s) { return idHash(_edges.ids[s]); });
         _edgePairs.reserve(expectedEdges, [&](Slot s) {
             return pairHash(_edgeEndpoints[2 * s], _edgeEndpoints[2 * s + 1]);
         });
@@ -485,11 +519,9 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     }
     if (nf > 0) {
         const std::size_t total = _faces.alive + nf;
-        growFor(_faces.ids, total);
-        growFor(_faces.states, total);
+        reserveElements(_faces, total);
         growFor(_faceFirstTriangle, total);
         growFor(_faceTriangleCount, total);
-        _faces.index.reserve(total, [&](Slot s) { return idHash(_faces.ids[s]); });
         // Validation guarantees at least three vertices per face.
         const std::size_t triangles = _triangleFaces.size() + af.vertexIds.size() - 2 * nf;
         growFor(_triangles, triangles * 3);
@@ -589,6 +621,42 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     if (dead > 4096 && dead > _liveTriangles) {
         compactTriangles();
     }
+    // At the end of an update that added a good part of the mesh (a bulk load, often in
+    // many chunks), drop the growth reserve. Shrinking costs O(mesh), so it waits until
+    // the additions since the last shrink pay for it.
+    _addedSinceShrink += nv + ne + nf;
+    const std::size_t slots = _vertices.ids.size() + _edges.ids.size() + _faces.ids.size();
+    if (!diff.moreFollows && _addedSinceShrink > 4096 && _addedSinceShrink * 4 >= slots) {
+        shrinkToFit();
+    }
+}
+
+void MeshGraph::shrinkToFit() {
+    _addedSinceShrink = 0;
+    for (Elements* e : {&_vertices, &_edges, &_faces}) {
+        e->ids.shrink_to_fit();
+        e->states.shrink_to_fit();
+        e->colors.shrink_to_fit();
+        e->sizes.shrink_to_fit();
+        e->freeSlots.shrink_to_fit();
+        e->index.shrinkToFit([&](Slot s) { return idHash(e->ids[s]); });
+    }
+    _positions.shrink_to_fit();
+    _edgeEndpoints.shrink_to_fit();
+    _edgePairs.shrinkToFit(
+        [&](Slot s) { return pairHash(_edgeEndpoints[2 * s], _edgeEndpoints[2 * s + 1]); });
+    _faceFirstTriangle.shrink_to_fit();
+    _faceTriangleCount.shrink_to_fit();
+    _triangles.shrink_to_fit();
+    _triangleFaces.shrink_to_fit();
+    _freeTriangles.shrink_to_fit();
+    _vertexFirstEdge.shrink_to_fit();
+    _edgeNext.shrink_to_fit();
+    _edgeFaces.shrink_to_fit();
+#ifdef __GLIBC__
+    // The old blocks went back to malloc; hand the pages to the system too.
+    malloc_trim(0);
+#endif
 }
 
 // --- Direct edits ---------------------------------------------------------------------

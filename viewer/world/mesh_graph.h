@@ -143,6 +143,12 @@ private:
         std::vector<std::uint32_t> colors;  // lazy
         std::vector<float> sizes;           // lazy
         std::vector<Slot> freeSlots;
+        // Id -> slot. While every slot s holds id identityBase + s (clients number their
+        // elements densely, and slots are handed out in the same order), the lookup is
+        // arithmetic and the hash table stays empty; the first element that breaks the
+        // pattern moves every live slot into the hash table.
+        bool identity = true;
+        std::uint32_t identityBase = 0;
         SlotHashTable index;
         TextColumn labels;
         std::size_t alive = 0;
@@ -156,6 +162,9 @@ private:
     static std::uint64_t idHash(std::uint32_t id) { return mixHash(id); }
     static std::uint64_t pairHash(Slot a, Slot b);
     Slot findId(const Elements& e, std::uint32_t id) const;
+    // Makes room for `count` live elements in e's arrays and index.
+    void reserveElements(Elements& e, std::size_t count);
+    void leaveIdentity(Elements& e);
     Slot allocate(Elements& e, std::uint32_t id);
     void release(Elements& e, Slot slot);
 
@@ -171,6 +180,8 @@ private:
     void addEdgeFace(Slot edge, Slot face);
     void removeEdgeFace(Slot edge, Slot face);
     void compactTriangles();
+    // Gives back the spare capacity that geometric growth left after a bulk load.
+    void shrinkToFit();
     void mark(ChangeJournal::Target target, Slot slot, std::uint8_t bits);
     void markTopology();
 
@@ -197,7 +208,8 @@ private:
 
     ChangeJournal _journal;
     std::uint64_t _revision = 0;
-    std::uint64_t _applyRevision = 0;  // stamp of the change being applied
+    std::uint64_t _applyRevision = 0;   // stamp of the change being applied
+    std::size_t _addedSinceShrink = 0;  // elements added since the last shrinkToFit()
 };
 
 }  // namespace nb::viewer

@@ -1,8 +1,9 @@
 #pragma once
-// An open-addressing hash table that stores only slot numbers; the keys live in the
-// caller's dense arrays (an id array, an endpoint array) and are compared through a
-// callback. That makes an id -> slot index cost about 8 bytes per element instead of
-// the 40+ of a node-based map, which matters for million-element meshes.
+// An open-addressing hash table that stores slot numbers with 32 bits of their key's hash;
+// the keys live in the caller's dense arrays (an id array, an endpoint array) and are
+// compared through a callback. That makes an index cost about 11 bytes per element
+// instead of the 40+ of a node-based map, which matters for million-element meshes, and
+// the stored hash bits spare almost every probe the random access into the key arrays.
 
 #include <algorithm>
 #include <cstddef>
@@ -30,13 +31,14 @@ public:
         if (_table.empty()) {
             return kNoSlot;
         }
+        const std::uint32_t tag = tagOf(hash);
         for (std::size_t i = home(hash);; i = next(i)) {
-            const Slot s = _table[i];
-            if (s == kEmpty) {
+            const Entry& e = _table[i];
+            if (e.slot == kEmpty) {
                 return kNoSlot;
             }
-            if (s != kTombstone && matches(s)) {
-                return s;
+            if (e.tag == tag && e.slot != kTombstone && matches(e.slot)) {
+                return e.slot;
             }
         }
     }
@@ -49,13 +51,13 @@ public:
             rehash(std::max<std::size_t>(16, (_size + 1) * 2), hashOf);
         }
         std::size_t i = home(hash);
-        while (_table[i] != kEmpty && _table[i] != kTombstone) {
+        while (_table[i].slot != kEmpty && _table[i].slot != kTombstone) {
             i = next(i);
         }
-        if (_table[i] == kEmpty) {
+        if (_table[i].slot == kEmpty) {
             ++_used;
         }
-        _table[i] = slot;
+        _table[i] = Entry{slot, tagOf(hash)};
         ++_size;
     }
 
@@ -65,23 +67,35 @@ public:
             return false;
         }
         for (std::size_t i = home(hash);; i = next(i)) {
-            const Slot s = _table[i];
+            const Slot s = _table[i].slot;
             if (s == kEmpty) {
                 return false;
             }
             if (s == slot) {
-                _table[i] = kTombstone;
+                _table[i].slot = kTombstone;
                 --_size;
                 return true;
             }
         }
     }
 
-    // Grows the table so that `count` entries fit without rehashing.
+    // Grows the table so that `count` entries fit without rehashing. Growth is
+    // geometric (at least 1.5x), so a graph that arrives in many chunks, each reserving
+    // for its own additions, rehashes O(log n) times rather than once per chunk.
     template <class HashOf>
     void reserve(std::size_t count, HashOf&& hashOf) {
         if ((count + 1) * 4 > _table.size() * 3) {
-            rehash(count * 4 / 3 + 16, hashOf);
+            rehash(std::max(count * 4 / 3 + 16, _table.size() + _table.size() / 2), hashOf);
+        }
+    }
+
+    // Shrinks a table that grew well beyond its entries (after a bulk load).
+    template <class HashOf>
+    void shrinkToFit(HashOf&& hashOf) {
+        const std::size_t exact = _size * 4 / 3 + 16;
+        if (_table.size() > exact + exact / 8) {
+            rehash(exact, hashOf);
+            _table.shrink_to_fit();
         }
     }
 
@@ -93,11 +107,17 @@ public:
     }
 
     std::size_t size() const { return _size; }
-    std::size_t memoryBytes() const { return _table.capacity() * sizeof(Slot); }
+    std::size_t memoryBytes() const { return _table.capacity() * sizeof(Entry); }
 
 private:
     static constexpr Slot kEmpty = 0xFFFFFFFFu;
     static constexpr Slot kTombstone = 0xFFFFFFFEu;
+
+    struct Entry {
+        Slot slot = kEmpty;
+        std::uint32_t tag = 0;  // the low half of the key's hash (home() uses the high bits)
+    };
+    static std::uint32_t tagOf(std::uint64_t hash) { return std::uint32_t(hash); }
 
     // Any capacity works (not only powers of two): the home position is the hash scaled
     // to the table size, so a reserved table is sized to exactly 4/3 of its entries.
@@ -110,24 +130,24 @@ private:
     template <class HashOf>
     void rehash(std::size_t minCapacity, HashOf&& hashOf) {
         const std::size_t capacity = std::max<std::size_t>(16, minCapacity);
-        std::vector<Slot> old;
+        std::vector<Entry> old;
         old.swap(_table);
-        _table.assign(capacity, kEmpty);
+        _table.assign(capacity, Entry{});
         _used = 0;
-        for (Slot s : old) {
-            if (s == kEmpty || s == kTombstone) {
+        for (const Entry& e : old) {
+            if (e.slot == kEmpty || e.slot == kTombstone) {
                 continue;
             }
-            std::size_t i = home(hashOf(s));
-            while (_table[i] != kEmpty) {
+            std::size_t i = home(hashOf(e.slot));
+            while (_table[i].slot != kEmpty) {
                 i = next(i);
             }
-            _table[i] = s;
+            _table[i] = e;
             ++_used;
         }
     }
 
-    std::vector<Slot> _table;
+    std::vector<Entry> _table;
     std::size_t _size = 0;  // live entries
     std::size_t _used = 0;  // live entries + tombstones
 };
