@@ -44,6 +44,11 @@ struct ViewerUnderTest {
         // A million-vertex graph on a loaded two-core machine takes a while to apply.
         options.requestTimeout = std::chrono::milliseconds(120000);
         options.reconnect = false;
+        // The viewer sends due heartbeats between the frames of a long backlog, but not
+        // while it renders one screenshot of a million triangles (on a loaded machine,
+        // longer than the default 3 s), so the memory figure's session would give up.
+        // Liveness is not what is measured here.
+        options.heartbeatTimeout = std::chrono::milliseconds(60000);
         options.errorHandler = [this](const nb::Error& e) {
             if (error.empty())
                 error = e.describe();

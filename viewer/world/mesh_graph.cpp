@@ -12,11 +12,13 @@ namespace nb::viewer {
 namespace {
 
 // Grows a vector's capacity geometrically, so that many small additions stay amortized
-// O(1) while one large block allocates exactly once.
+// O(1) while one large block allocates exactly once. Doubling copies and first-touches
+// less than smaller factors when a big graph arrives in chunks; shrinkToFit() gives the
+// reserve back at the end of such a load.
 template <class T>
 void growFor(std::vector<T>& v, std::size_t needed) {
     if (needed > v.capacity()) {
-        v.reserve(std::max(needed, v.capacity() + v.capacity() / 2));
+        v.reserve(std::max(needed, 2 * v.capacity()));
     }
 }
 
@@ -106,6 +108,9 @@ Slot MeshGraph::faceSlot(FaceId id) const {
 }
 
 Slot MeshGraph::edgeBetween(Slot a, Slot b) const {
+    if (!(_vertices.states[a] & _vertices.states[b] & kStateHadEdge)) {
+        return kNoSlot;
+    }
     return _edgePairs.find(pairHash(a, b), [&](Slot s) {
         const Slot u = _edgeEndpoints[2 * s], v = _edgeEndpoints[2 * s + 1];
         return (u == a && v == b) || (u == b && v == a);
@@ -196,6 +201,8 @@ Slot MeshGraph::addEdge(std::uint32_t id, Slot a, Slot b) {
     }
     _edgeEndpoints[2 * slot] = a;
     _edgeEndpoints[2 * slot + 1] = b;
+    _vertices.states[a] |= kStateHadEdge;
+    _vertices.states[b] |= kStateHadEdge;
     _edgePairs.insert(pairHash(a, b), slot, [&](Slot s) {
         return pairHash(_edgeEndpoints[2 * s], _edgeEndpoints[2 * s + 1]);
     });

@@ -38,6 +38,10 @@ enum ElementStateBits : std::uint8_t {
     kStateSelected = 8,
     kStateOwnColor = 16,  // colors()[slot] is valid; otherwise the mesh default applies
     kStateOwnSize = 32,   // sizes()[slot] is valid; otherwise the mesh default applies
+    // Vertices only: an edge was added at this vertex since it was added (removing the
+    // edge leaves the bit set). Edge lookups between vertices without it need no hashing,
+    // which makes the faces of a large graph arriving in chunks cheap to check.
+    kStateHadEdge = 64,
 };
 
 // What validate() learned about a diff that apply() can use to allocate exactly.

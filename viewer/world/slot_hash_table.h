@@ -80,12 +80,12 @@ public:
     }
 
     // Grows the table so that `count` entries fit without rehashing. Growth is
-    // geometric (at least 1.5x), so a graph that arrives in many chunks, each reserving
+    // geometric (at least 2x), so a graph that arrives in many chunks, each reserving
     // for its own additions, rehashes O(log n) times rather than once per chunk.
     template <class HashOf>
     void reserve(std::size_t count, HashOf&& hashOf) {
         if ((count + 1) * 4 > _table.size() * 3) {
-            rehash(std::max(count * 4 / 3 + 16, _table.size() + _table.size() / 2), hashOf);
+            rehash(std::max(count * 4 / 3 + 16, 2 * _table.size()), hashOf);
         }
     }
 
