@@ -1,9 +1,10 @@
 #pragma once
 // The graph of one mesh: vertices, edges and faces in dense slot arrays, addressed by the
-// client's element ids through compact hash indices. Graph diffs are validated against
-// the current state first and applied only when valid, so a bad diff changes nothing;
-// applying costs time proportional to the diff, not to the mesh (a one-vertex move on a
-// million-vertex mesh touches one slot and one journal entry).
+// client's element ids through compact indices (plain arithmetic while the ids follow the
+// slots, as a client's dense ids do; an open-addressing hash table otherwise). Graph
+// diffs are validated against the current state first and applied only when valid, so a
+// bad diff changes nothing; applying costs time proportional to the diff, not to the mesh
+// (a one-vertex move on a million-vertex mesh touches one slot and one journal entry).
 //
 // The renderer reads the flat arrays directly: positions (double xyz per vertex slot),
 // edge endpoints (two vertex slots per edge slot), a fan triangulation of every face
