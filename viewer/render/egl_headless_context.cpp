@@ -3,6 +3,7 @@
 #include <epoxy/egl.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace nb::viewer::render {
 namespace {
@@ -28,6 +29,13 @@ std::unique_ptr<EglHeadlessContext> EglHeadlessContext::create(std::string& erro
         error = "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless)";
         return nullptr;
     }
+    // Mesa's software rasterizer (llvmpipe) with its rasterizer threads kept about 380
+    // bytes per drawn triangle resident after a frame of a million-triangle mesh (the
+    // binned triangles of the frame); rasterizing on the calling thread frees them, and on
+    // the two-core machines this runs on the frame took as long (0.19 s vs 0.20 s).
+    // Headless rendering makes single images, so it takes the memory; a user's own
+    // LP_NUM_THREADS wins.
+    setenv("LP_NUM_THREADS", "0", 0);
     EGLDisplay display =
         eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY) {
