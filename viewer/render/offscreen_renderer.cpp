@@ -170,6 +170,7 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previousDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
+    renderer.releaseFreedMemory();  // the readback finished the frame
     return image;
 }
 

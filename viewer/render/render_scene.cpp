@@ -53,6 +53,14 @@ std::uint64_t RenderScene::gpuBytes() const {
     return sum;
 }
 
+std::uint64_t RenderScene::uploadedBytes() const {
+    std::uint64_t sum = 0;
+    for (const auto& [id, mesh] : _meshes) {
+        sum += mesh->stats().uploadedBytes;
+    }
+    return sum;
+}
+
 void RenderScene::prepareGpu() {
     if (!_deadBuffers.empty()) {
         glDeleteBuffers(static_cast<GLsizei>(_deadBuffers.size()), _deadBuffers.data());

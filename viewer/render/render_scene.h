@@ -43,6 +43,8 @@ public:
 
     /// Sum of every mesh's GL buffer bytes.
     std::uint64_t gpuBytes() const;
+    /// Sum of every mesh's CPU→GL payload bytes so far.
+    std::uint64_t uploadedBytes() const;
 
     /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes.
     /// Expects the rendering context to be current. Called by Renderer::render.

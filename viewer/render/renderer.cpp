@@ -2,6 +2,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace nb::viewer::render {
 namespace {
 
@@ -12,6 +16,10 @@ constexpr ShaderProgramSpec kPrograms[] = {
     {"points", "points.vert", "points.geom", "points.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
 };
+
+// Frames that upload more than this are followed by releaseFreedMemory(); trimming the
+// heap then costs little next to the upload.
+constexpr std::uint64_t kLargeUploadBytes = 16u << 20;
 
 // Points are pulled towards the eye by this much NDC depth so a vertex disc wins against
 // the edges that end in it.
@@ -56,6 +64,16 @@ void Renderer::releaseGl() {
     _initialized = false;
 }
 
+void Renderer::releaseFreedMemory() {
+    if (!_freedMemoryPending) {
+        return;
+    }
+    _freedMemoryPending = false;
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+}
+
 GlLimits Renderer::queryLimits() {
     GlLimits limits;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &limits.maxRenderbufferSize);
@@ -84,7 +102,10 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     if (!_initialized) {
         return;
     }
+    releaseFreedMemory();  // of the previous frame, which is finished by now
+    const std::uint64_t uploadedBefore = scene.uploadedBytes();
     scene.prepareGpu();
+    _freedMemoryPending = scene.uploadedBytes() - uploadedBefore >= kLargeUploadBytes;
 
     const glm::vec2 imageSize =
         params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);

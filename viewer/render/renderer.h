@@ -84,6 +84,13 @@ public:
     /// Deletes the renderer's GL objects (not the scene's). Context must be current.
     void releaseGl();
 
+    /// After a frame that uploaded a large mesh, gives the heap memory that the upload
+    /// freed (the queued bytes, the GL implementation's temporaries) back to the system;
+    /// with a software GL both live in this process and would otherwise stay resident.
+    /// Expects the frame to be finished (read back or presented): render() calls it for
+    /// the previous frame itself, offscreen rendering after its readback.
+    void releaseFreedMemory();
+
     /// Reads the limits of the current context.
     static GlLimits queryLimits();
 
@@ -95,7 +102,8 @@ private:
     ShaderProgram _faces;
     ShaderProgram _lines;
     ShaderProgram _points;
-    GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
+    GLuint _emptyVertexArray = 0;      // core profile needs a bound VAO even for no attributes
+    bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
 };
 
 }  // namespace nb::viewer::render
