@@ -1,9 +1,10 @@
 #pragma once
 // The graph of one mesh: vertices, edges and faces in dense slot arrays, addressed by the
-// client's element ids through compact hash indices. Graph diffs are validated against
-// the current state first and applied only when valid, so a bad diff changes nothing;
-// applying costs time proportional to the diff, not to the mesh (a one-vertex move on a
-// million-vertex mesh touches one slot and one journal entry).
+// client's element ids through compact indices (plain arithmetic while the ids follow the
+// slots, as a client's dense ids do; an open-addressing hash table otherwise). Graph
+// diffs are validated against the current state first and applied only when valid, so a
+// bad diff changes nothing; applying costs time proportional to the diff, not to the mesh
+// (a one-vertex move on a million-vertex mesh touches one slot and one journal entry).
 //
 // The renderer reads the flat arrays directly: positions (double xyz per vertex slot),
 // edge endpoints (two vertex slots per edge slot), a fan triangulation of every face
@@ -38,6 +39,10 @@ enum ElementStateBits : std::uint8_t {
     kStateSelected = 8,
     kStateOwnColor = 16,  // colors()[slot] is valid; otherwise the mesh default applies
     kStateOwnSize = 32,   // sizes()[slot] is valid; otherwise the mesh default applies
+    // Vertices only: an edge was added at this vertex since it was added (removing the
+    // edge leaves the bit set). Edge lookups between vertices without it need no hashing,
+    // which makes the faces of a large graph arriving in chunks cheap to check.
+    kStateHadEdge = 64,
 };
 
 // What validate() learned about a diff that apply() can use to allocate exactly.
@@ -143,6 +148,12 @@ private:
         std::vector<std::uint32_t> colors;  // lazy
         std::vector<float> sizes;           // lazy
         std::vector<Slot> freeSlots;
+        // Id -> slot. While every slot s holds id identityBase + s (clients number their
+        // elements densely, and slots are handed out in the same order), the lookup is
+        // arithmetic and the hash table stays empty; the first element that breaks the
+        // pattern moves every live slot into the hash table.
+        bool identity = true;
+        std::uint32_t identityBase = 0;
         SlotHashTable index;
         TextColumn labels;
         std::size_t alive = 0;
@@ -156,6 +167,9 @@ private:
     static std::uint64_t idHash(std::uint32_t id) { return mixHash(id); }
     static std::uint64_t pairHash(Slot a, Slot b);
     Slot findId(const Elements& e, std::uint32_t id) const;
+    // Makes room for `count` live elements in e's arrays and index.
+    void reserveElements(Elements& e, std::size_t count);
+    void leaveIdentity(Elements& e);
     Slot allocate(Elements& e, std::uint32_t id);
     void release(Elements& e, Slot slot);
 
@@ -171,6 +185,8 @@ private:
     void addEdgeFace(Slot edge, Slot face);
     void removeEdgeFace(Slot edge, Slot face);
     void compactTriangles();
+    // Gives back the spare capacity that geometric growth left after a bulk load.
+    void shrinkToFit();
     void mark(ChangeJournal::Target target, Slot slot, std::uint8_t bits);
     void markTopology();
 
@@ -197,7 +213,8 @@ private:
 
     ChangeJournal _journal;
     std::uint64_t _revision = 0;
-    std::uint64_t _applyRevision = 0;  // stamp of the change being applied
+    std::uint64_t _applyRevision = 0;   // stamp of the change being applied
+    std::size_t _addedSinceShrink = 0;  // elements added since the last shrinkToFit()
 };
 
 }  // namespace nb::viewer
