@@ -174,11 +174,14 @@ std::optional<double> selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t 
             why = session.error().describe();
         } else {
             const auto start = Clock::now();
+            // What the operator asks: the selection, then a snapshot of the selected meshes.
             const auto selection = session.value().trySelection();
-            auto snapshot = session.value().trySnapshot();
+            nb::Result<nb::Snapshot> snapshot =
+                selection.ok() ? session.value().trySnapshot(selection.value().entities)
+                               : nb::Result<nb::Snapshot>(selection.error());
             const double elapsed = secondsSince(start);
-            if (!selection || !snapshot) {
-                why = (!selection ? selection.error() : snapshot.error()).describe();
+            if (!snapshot) {
+                why = snapshot.error().describe();
             } else {
                 why = "the snapshot has no mesh of " + std::to_string(points) + " vertices";
                 for (const auto& mesh : snapshot.value().meshes) {

@@ -427,8 +427,7 @@ private slots:
             }
         }
         const auto slot = graph.vertexSlot({nearest});
-        const glm::vec3 start(graph.positions()[3 * slot], graph.positions()[3 * slot + 1],
-                              graph.positions()[3 * slot + 2]);
+        const glm::vec3 start(graph.position(slot));
         const QPoint at = widgetPointOf(start);
         rightDrag(view, at, at + QPoint(40, 0));
 

@@ -36,18 +36,13 @@ using nb::viewer::ui::MainWindow;
 
 namespace {
 
-glm::dvec3 positionOf(const MeshGraph& graph, nb::viewer::Slot slot) {
-    return {graph.positions()[3 * slot], graph.positions()[3 * slot + 1],
-            graph.positions()[3 * slot + 2]};
-}
-
 // Live vertex positions of a mesh (no transform: the operators create meshes at the origin).
 std::vector<glm::dvec3> livePositions(const Mesh& mesh) {
     std::vector<glm::dvec3> out;
     const MeshGraph& graph = mesh.graph();
     for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
         if (graph.vertexStates()[s] & nb::viewer::kStateAlive) {
-            out.push_back(positionOf(graph, s));
+            out.push_back(graph.position(s));
         }
     }
     return out;
@@ -139,11 +134,11 @@ private slots:
             }
             // Convex: every input point lies on the inner side of every face's plane
             // (outward normals, counter-clockwise cycles).
-            const glm::dvec3 p0 = positionOf(graph, cycle[0]);
+            const glm::dvec3 p0 = graph.position(cycle[0]);
             glm::dvec3 normal(0.0);
             for (std::size_t i = 0; i < cycle.size(); ++i) {
-                normal += glm::cross(positionOf(graph, cycle[i]) - p0,
-                                     positionOf(graph, cycle[(i + 1) % cycle.size()]) - p0);
+                normal += glm::cross(graph.position(cycle[i]) - p0,
+                                     graph.position(cycle[(i + 1) % cycle.size()]) - p0);
             }
             QVERIFY(glm::length(normal) > 0.0);
             normal = glm::normalize(normal);
@@ -170,7 +165,7 @@ private slots:
             if (!(graph.vertexStates()[s] & nb::viewer::kStateAlive)) {
                 continue;
             }
-            const glm::dvec3 v = positionOf(graph, s);
+            const glm::dvec3 v = graph.position(s);
             QVERIFY(std::any_of(input.begin(), input.end(),
                                 [&](const glm::dvec3& p) { return glm::length(p - v) < 1e-12; }));
         }
@@ -243,7 +238,7 @@ private:
         view->frameScene();
         const nb::viewer::ui::PickView pick = view->pickView();
         const MeshGraph& graph = _core->world().mesh(mesh)->graph();
-        const glm::vec3 first(positionOf(graph, 0));
+        const glm::vec3 first(graph.position(0));
         const auto px =
             nb::viewer::input::projectToPixel(pick.clipFromWorld, first, pick.viewportPx);
         QVERIFY(px.has_value());

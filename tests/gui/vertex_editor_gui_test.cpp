@@ -19,15 +19,10 @@ using nb::viewer::Slot;
 
 namespace {
 
-glm::dvec3 positionOf(const MeshGraph& graph, Slot slot) {
-    return {graph.positions()[3 * slot], graph.positions()[3 * slot + 1],
-            graph.positions()[3 * slot + 2]};
-}
-
 // Whether a live vertex of `graph` lies at (x, y).
 bool hasVertexAt(const MeshGraph& graph, double x, double y) {
     for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
-        const glm::dvec3 p = positionOf(graph, s);
+        const glm::dvec3 p = graph.position(s);
         if ((graph.vertexStates()[s] & nb::viewer::kStateAlive) && std::abs(p.x - x) < 1e-9 &&
             std::abs(p.y - y) < 1e-9) {
             return true;
@@ -87,7 +82,7 @@ private slots:
         nb::viewer::ui::RenderView* view = _rig.window->renderView();
         const MeshGraph& sitesGraph = world.mesh(sites)->graph();
         const Slot slot = sitesGraph.vertexSlot({0});
-        const glm::dvec3 start = positionOf(sitesGraph, slot);
+        const glm::dvec3 start = sitesGraph.position(slot);
         const nb::viewer::ui::PickView pick = view->pickView();
         const auto px = nb::viewer::input::projectToPixel(pick.clipFromWorld, glm::vec3(start),
                                                           pick.viewportPx);
@@ -106,15 +101,20 @@ private slots:
         QTest::mouseRelease(view, Qt::RightButton, {}, to);
 
         // The site moved right and up in the plane z = 0 (the editor's axes are x and y),
-        // and the demo's triangulation follows it. (The client's diffs for earlier drag
-        // steps may still arrive after the release; the world settles on the last one.)
+        // and the demo's triangulation follows it. The client's diffs for earlier drag
+        // steps may still arrive after the release, each putting the site back where that
+        // step had it, with the triangulation to match: wait for the whole way.
+        auto movedFar = [&] {
+            const glm::dvec3 p = sitesGraph.position(slot);
+            return p.x > start.x + 0.05 && p.y > start.y + 0.05;
+        };
         auto settled = [&] {
-            const glm::dvec3 p = positionOf(sitesGraph, slot);
+            const glm::dvec3 p = sitesGraph.position(slot);
             return hasVertexAt(delaunay->graph(), p.x, p.y) &&
                    !hasVertexAt(delaunay->graph(), start.x, start.y);
         };
-        QTRY_VERIFY_WITH_TIMEOUT(settled(), 20000);
-        const glm::dvec3 moved = positionOf(sitesGraph, slot);
+        QTRY_VERIFY_WITH_TIMEOUT(movedFar() && settled(), 20000);
+        const glm::dvec3 moved = sitesGraph.position(slot);
         QVERIFY2(
             moved.x > start.x + 0.05 && moved.y > start.y + 0.05,
             qPrintable(

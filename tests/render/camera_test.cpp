@@ -178,7 +178,7 @@ TEST(PickingTest, RayTriangleHitsInsideEitherSideAndMissesOutside) {
     const glm::vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
     const Ray down{{0.25f, 0.25f, 2.0f}, {0, 0, -1}};
     EXPECT_NEAR(intersectTriangle(down, a, b, c).value_or(-1.0f), 2.0f, 1e-6f);
-    EXPECT_NEAR(intersectTriangle(down, a, c, b).value_or(-1.0f), 2.0f, 1e-6f);  // back side
+    EXPECT_NEAR(intersectTriangle(down, a, c, b).value_or(-1.0f), 2.0f, 1e-6f);    // back side
     EXPECT_FALSE(intersectTriangle({{0.75f, 0.75f, 2.0f}, {0, 0, -1}}, a, b, c));  // outside
     EXPECT_FALSE(intersectTriangle({{0.25f, 0.25f, 2.0f}, {0, 0, 1}}, a, b, c));   // behind
     EXPECT_FALSE(intersectTriangle({{0.25f, 0.25f, 0.0f}, {1, 0, 0}}, a, b, c));   // parallel

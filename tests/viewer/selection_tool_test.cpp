@@ -106,7 +106,7 @@ protected:
     glm::dvec3 position(std::uint32_t vertex) const {
         const MeshGraph& g = core->world().mesh(mesh(1))->graph();
         const Slot s = g.vertexSlot(VertexId{vertex});
-        return {g.positions()[3 * s], g.positions()[3 * s + 1], g.positions()[3 * s + 2]};
+        return g.position(s);
     }
 
     test::TempDir dir;

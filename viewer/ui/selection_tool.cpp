@@ -56,16 +56,21 @@ bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) 
         }
     }
     const auto pick = pickWorld(world, view, cursorPx);
+    return applyMeshClick(pick ? std::optional(pick->mesh) : std::nullopt, shift);
+}
+
+bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
+    World& world = _core.world();
     const std::uint64_t before = world.revision();
-    if (!pick) {
+    if (!mesh) {
         if (!shift) {
             world.clearEntitySelection();
         }
     } else if (shift) {
-        const EntityKey entity = EntityKey::mesh(pick->mesh);
+        const EntityKey entity = EntityKey::mesh(*mesh);
         world.setEntitySelected(entity, !world.isSelected(entity));
     } else {
-        const EntityKey entity = EntityKey::mesh(pick->mesh);
+        const EntityKey entity = EntityKey::mesh(*mesh);
         if (world.selectedEntities().size() != 1 || !world.isSelected(entity)) {
             world.clearEntitySelection();
             world.setEntitySelected(entity, true);
@@ -141,21 +146,22 @@ bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx) {
                           ? delta[axis] / scale[axis]
                           : 0.0;
     }
+    std::vector<double> next(_drag->start.size());
     for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
         for (int axis = 0; axis < 3; ++axis) {
-            _drag->current[3 * k + axis] = _drag->start[3 * k + axis] + delta[axis];
+            next[3 * k + axis] = _drag->start[3 * k + axis] + delta[axis];
         }
     }
     if (!_drag->moved) {
         _drag->moved = true;
         sendVertexEdit(_drag->mesh, EditReason::BeginDrag, _drag->ids, _drag->start);
     }
-    if (const CommandResult error =
-            _core.world().moveVertices(_drag->mesh, _drag->ids, _drag->current)) {
+    if (const CommandResult error = _core.world().moveVertices(_drag->mesh, _drag->ids, next)) {
         _core.logMessage(LogLevel::Error, "cannot move vertices: " + error->message);
-        _drag.reset();
+        release();  // the client hears the drag end where the vertices last were
         return false;
     }
+    _drag->current = std::move(next);
     sendVertexEdit(_drag->mesh, EditReason::Drag, _drag->ids, _drag->current);
     return true;
 }
@@ -168,15 +174,7 @@ void SelectionTool::release() {
 }
 
 void SelectionTool::selectMesh(MeshKey mesh, bool shift) {
-    World& world = _core.world();
-    const EntityKey entity = EntityKey::mesh(mesh);
-    if (shift) {
-        world.setEntitySelected(entity, !world.isSelected(entity));
-    } else {
-        world.clearEntitySelection();
-        world.setEntitySelected(entity, true);
-    }
-    selectionChanged();
+    applyMeshClick(mesh, shift);
 }
 
 void SelectionTool::selectionChanged() {

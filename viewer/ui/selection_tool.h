@@ -62,6 +62,9 @@ private:
         bool moved = false;
     };
 
+    // Selects `mesh` alone (Shift: toggles it); no mesh clears unless Shift. Tells the
+    // clients and returns true when the selection changed.
+    bool applyMeshClick(std::optional<MeshKey> mesh, bool shift);
     bool pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey mesh, VertexId vertex,
                      bool shift, std::uint32_t axisFlags);
     void selectionChanged();

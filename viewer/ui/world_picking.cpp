@@ -7,11 +7,8 @@
 namespace nb::viewer::ui {
 
 glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex) {
-    const auto positions = mesh.graph().positions();
     const MeshProperties& properties = mesh.properties();
-    const glm::dvec3 local(positions[3 * vertex], positions[3 * vertex + 1],
-                           positions[3 * vertex + 2]);
-    return local * properties.worldScale + properties.worldPosition;
+    return mesh.graph().position(vertex) * properties.worldScale + properties.worldPosition;
 }
 
 namespace {

@@ -23,6 +23,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "viewer/world/graph_diff.h"
 #include "viewer/world/mesh_changes.h"
 #include "viewer/world/slot_hash_table.h"
@@ -101,6 +103,9 @@ public:
     std::uint32_t triangleCount() const { return std::uint32_t(_triangleFaces.size()); }
 
     std::span<const double> positions() const { return _positions; }  // xyz per vertex slot
+    glm::dvec3 position(Slot vertex) const {
+        return {_positions[3 * vertex], _positions[3 * vertex + 1], _positions[3 * vertex + 2]};
+    }
     std::span<const std::uint32_t> vertexIds() const { return _vertices.ids; }
     std::span<const std::uint8_t> vertexStates() const { return _vertices.states; }
     // Empty until some vertex gets its own colour; then one 0xRRGGBBAA per slot, valid

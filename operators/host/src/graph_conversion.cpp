@@ -1,5 +1,6 @@
 #include "nb/ops/graph_conversion.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "nb/ops/rational_text.h"
@@ -104,31 +105,50 @@ PolyMesh toPolyMesh(const Graph& graph) {
     return mesh;
 }
 
+namespace {
+
+bool hasIdentityTransform(const InputMesh& input) {
+    return input.properties.worldScale.value_or(nb::Vec3{1, 1, 1}) == nb::Vec3{1, 1, 1} &&
+           input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0}) == nb::Vec3{0, 0, 0};
+}
+
+// The vertices an input names (all of its graph's when it names none).
+std::vector<VertexId> inputVertices(const InputMesh& input) {
+    return input.vertices.empty() ? input.graph->vertices() : input.vertices;
+}
+
+// Whether any input point differs from its doubles: exact text or a transform.
+bool needsExactPoints(const std::vector<InputMesh>& meshes,
+                      const std::vector<std::vector<VertexId>>& vertices) {
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const InputMesh& input = meshes[i];
+        if (!hasIdentityTransform(input) ||
+            std::any_of(vertices[i].begin(), vertices[i].end(), [&](VertexId v) {
+                return input.graph->contains(v) && input.graph->hasExactPosition(v);
+            })) {
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
 PointSet worldPoints(const std::vector<InputMesh>& meshes) {
     PointSet points;
     // Without exact text and transforms the doubles are the exact points: no text needed.
-    bool needExact = false;
-    for (const auto& input : meshes) {
-        const bool identity =
-            input.properties.worldScale.value_or(nb::Vec3{1, 1, 1}) == nb::Vec3{1, 1, 1} &&
-            input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0}) == nb::Vec3{0, 0, 0};
-        needExact = needExact || !identity;
-        const auto vertices = input.vertices.empty() ? input.graph->vertices() : input.vertices;
-        for (VertexId v : vertices) {
-            if (needExact) {
-                break;
-            }
-            needExact = input.graph->contains(v) && input.graph->hasExactPosition(v);
-        }
-    }
-    for (const auto& input : meshes) {
+    std::vector<std::vector<VertexId>> vertices;
+    for (const auto& input : meshes)
+        vertices.push_back(inputVertices(input));
+    const bool needExact = needsExactPoints(meshes, vertices);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const InputMesh& input = meshes[i];
         const nb::Vec3 scale = input.properties.worldScale.value_or(nb::Vec3{1, 1, 1});
         const nb::Vec3 offset = input.properties.worldPosition.value_or(nb::Vec3{0, 0, 0});
-        const bool identity = scale == nb::Vec3{1, 1, 1} && offset == nb::Vec3{0, 0, 0};
+        const bool identity = hasIdentityTransform(input);
         const ops::ExactPoint3 s = rational::exactFromDoubles({scale.x, scale.y, scale.z});
         const ops::ExactPoint3 o = rational::exactFromDoubles({offset.x, offset.y, offset.z});
-        const auto vertices = input.vertices.empty() ? input.graph->vertices() : input.vertices;
-        for (VertexId v : vertices) {
+        for (VertexId v : vertices[i]) {
             if (!input.graph->contains(v)) {
                 continue;
             }
