@@ -34,6 +34,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <glm/geometric.hpp>
 
@@ -401,6 +402,15 @@ private slots:
         clickRow(0, {});
         QVERIFY(isSelected(1) && !isSelected(2));
         QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
+        // Keys select nothing behind the world's back: the rows keep showing the world.
+        outliner->setFocus();
+        outliner->setCurrentItem(outliner->topLevelItem(1));
+        QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
+        QTest::keyClick(outliner, Qt::Key_A, Qt::ControlModifier);
+        QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
+        QTest::keyClick(outliner, Qt::Key_Space);
+        QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
+        QVERIFY(isSelected(1) && !isSelected(2));
     }
 
     void vertexEditorDragSendsVertexEdited() {
@@ -458,6 +468,97 @@ private slots:
         // The world shows the new position.
         const auto after = graph.positions().subspan(3 * slot, 3);
         QCOMPARE(float(after[0]), moved.x);
+    }
+
+    void mouseAndKeysReachTheActiveOperator() {
+        sendCube(1);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->frameScene();
+        freshFrame();
+        const QPoint center = widgetPointOf({0, 0, 0});
+        // No operator is active: the right click only selects.
+        QTest::mouseClick(view, Qt::RightButton, {}, center);
+        QVERIFY(isSelected(1));
+        QVERIFY(!nextMouseEvent(300).has_value());
+
+        nubuck::v1::Envelope registration;
+        registration.mutable_register_operator()->set_op(7);
+        registration.mutable_register_operator()->set_menu(nubuck::v1::MENU_ALGORITHM);
+        registration.mutable_register_operator()->set_label("Input Op");
+        _peer->send(registration);
+        QMenu* menu = _window->operatorMenu(OperatorMenu::Algorithm);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Input Op") != nullptr, 10000);
+        findAction(menu, "Input Op")->trigger();
+        QVERIFY(_peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_operator_invoked();
+        }));
+
+        // A right click: press and release, with the pick ray and the mesh under it.
+        const qreal ratio = view->devicePixelRatioF();
+        QTest::mouseClick(view, Qt::RightButton, Qt::ShiftModifier, center);
+        const auto press = nextMouseEvent();
+        QVERIFY(press.has_value());
+        QCOMPARE(press->action(), nubuck::v1::MOUSE_ACTION_PRESS);
+        QCOMPARE(press->button(), nubuck::v1::MOUSE_BUTTON_RIGHT);
+        QCOMPARE(press->modifiers(), std::uint32_t(nubuck::v1::MODIFIER_BIT_SHIFT));
+        QVERIFY(std::abs(press->x() - center.x() * ratio) < 1.0);
+        QVERIFY(std::abs(press->y() - center.y() * ratio) < 1.0);
+        QVERIFY(press->has_picked());
+        QCOMPARE(press->picked().id(), 1u);
+        QCOMPARE(press->picked_owner(), std::uint64_t(0x5eed));
+        // The ray through the cube's center passes the origin.
+        const glm::dvec3 origin(press->ray_origin().x(), press->ray_origin().y(),
+                                press->ray_origin().z());
+        const glm::dvec3 direction(press->ray_direction().x(), press->ray_direction().y(),
+                                   press->ray_direction().z());
+        QVERIFY(std::abs(glm::length(direction) - 1.0) < 1e-4);
+        const glm::dvec3 toOrigin = -origin;
+        const double off = glm::length(toOrigin - glm::dot(toOrigin, direction) * direction);
+        QVERIFY2(off < 0.05, qPrintable(QString::number(off)));
+        const auto release = nextMouseEvent();
+        QVERIFY(release.has_value());
+        QCOMPARE(release->action(), nubuck::v1::MOUSE_ACTION_RELEASE);
+        QCOMPARE(release->button(), nubuck::v1::MOUSE_BUTTON_RIGHT);
+
+        // Left clicks are the camera's; the wheel both zooms and is reported.
+        QTest::mouseClick(view, Qt::LeftButton, {}, center);
+        QWheelEvent wheel(QPointF(center), view->mapToGlobal(QPointF(center)), QPoint(),
+                          QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &wheel);
+        const auto turned = nextMouseEvent();
+        QVERIFY(turned.has_value());
+        QCOMPARE(turned->action(), nubuck::v1::MOUSE_ACTION_WHEEL);
+        QCOMPARE(turned->wheel_delta(), 2.0);
+        QVERIFY(!turned->has_picked());
+
+        // Moves without a button are coalesced; the last position arrives.
+        const int moves = 20;
+        for (int step = 1; step <= moves; ++step) {
+            const QPointF at(center.x() + step, center.y());
+            QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton,
+                             Qt::NoButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+        }
+        int received = 0;
+        std::optional<nubuck::v1::MouseEvent> lastMove;
+        while (const auto move = nextMouseEvent(500)) {
+            QCOMPARE(move->action(), nubuck::v1::MOUSE_ACTION_MOVE);
+            QCOMPARE(move->button(), nubuck::v1::MOUSE_BUTTON_UNSPECIFIED);
+            lastMove = move;
+            ++received;
+        }
+        QVERIFY(lastMove.has_value());
+        QVERIFY(received < moves);
+        QVERIFY(std::abs(lastMove->x() - (center.x() + moves) * ratio) < 1.0);
+
+        // Keys the view does not use itself: press and release.
+        QTest::keyClick(view, Qt::Key_G);
+        const auto key = _peer->waitFor(
+            [](const nubuck::v1::Envelope& e) { return e.has_event() && e.event().has_key(); });
+        QVERIFY(key.has_value());
+        QCOMPARE(key->event().key().action(), nubuck::v1::KEY_ACTION_PRESS);
+        QCOMPARE(key->event().key().key(), std::uint32_t(Qt::Key_G));
+        QCOMPARE(key->event().key().text(), std::string("g"));
     }
 
 private:
@@ -567,6 +668,12 @@ private:
             last = ids;
         }
         return last;
+    }
+    std::optional<nubuck::v1::MouseEvent> nextMouseEvent(int timeoutMs = 10000) {
+        const auto event = _peer->waitFor(
+            [](const nubuck::v1::Envelope& e) { return e.has_event() && e.event().has_mouse(); },
+            timeoutMs);
+        return event ? std::optional(event->event().mouse()) : std::nullopt;
     }
     std::optional<nubuck::v1::VertexEdited> nextVertexEdit() {
         const auto event = _peer->waitFor([](const nubuck::v1::Envelope& e) {

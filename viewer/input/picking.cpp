@@ -42,25 +42,35 @@ std::optional<glm::vec3> projectToPixel(const glm::mat4& clipFromWorld, const gl
                      (1.0f - ndc.y) * 0.5f * static_cast<float>(viewportPx.y), ndc.z);
 }
 
+std::optional<PointHit> hitPoint(const glm::mat4& clipFromWorld, const glm::vec3& point,
+                                 glm::vec2 cursorPx, glm::ivec2 viewportPx, float radiusPx) {
+    const auto projected = projectToPixel(clipFromWorld, point, viewportPx);
+    if (!projected || projected->z < -1.0f || projected->z > 1.0f) {
+        return std::nullopt;
+    }
+    const float distance = glm::length(glm::vec2(*projected) - cursorPx);
+    if (distance > radiusPx) {
+        return std::nullopt;
+    }
+    return PointHit{distance, projected->z};
+}
+
+bool beats(const PointHit& hit, const PointHit& best) {
+    constexpr float kSamePx = 1e-4f;
+    return hit.distancePx < best.distancePx - kSamePx ||
+           (hit.distancePx <= best.distancePx + kSamePx && hit.depth < best.depth);
+}
+
 std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoints,
                                             const glm::mat4& clipFromWorld, glm::vec2 cursorPx,
                                             glm::ivec2 viewportPx, float radiusPx) {
     std::optional<std::size_t> best;
-    float bestDistance = radiusPx;
-    float bestDepth = 2.0f;
+    PointHit bestHit;
     for (std::size_t i = 0; i < worldPoints.size(); ++i) {
-        const auto projected = projectToPixel(clipFromWorld, worldPoints[i], viewportPx);
-        if (!projected || projected->z < -1.0f || projected->z > 1.0f) {
-            continue;
-        }
-        const float distance = glm::length(glm::vec2(*projected) - cursorPx);
-        if (distance < bestDistance - 1e-4f ||
-            (distance <= bestDistance + 1e-4f && projected->z < bestDepth)) {
-            if (distance <= radiusPx) {
-                best = i;
-                bestDistance = distance;
-                bestDepth = projected->z;
-            }
+        const auto hit = hitPoint(clipFromWorld, worldPoints[i], cursorPx, viewportPx, radiusPx);
+        if (hit && (!best || beats(*hit, bestHit))) {
+            best = i;
+            bestHit = *hit;
         }
     }
     return best;

@@ -27,6 +27,19 @@ std::optional<Ray> rayThroughPixel(const glm::mat4& clipFromWorld, glm::vec2 cur
 std::optional<glm::vec3> projectToPixel(const glm::mat4& clipFromWorld, const glm::vec3& point,
                                         glm::ivec2 viewportPx);
 
+/// How a point is drawn relative to the cursor: its distance in pixels and its NDC depth.
+struct PointHit {
+    float distancePx = 0.0f;
+    float depth = 2.0f;
+};
+
+/// `point`'s hit when it is drawn inside the view volume within `radiusPx` of `cursorPx`.
+std::optional<PointHit> hitPoint(const glm::mat4& clipFromWorld, const glm::vec3& point,
+                                 glm::vec2 cursorPx, glm::ivec2 viewportPx, float radiusPx);
+
+/// Whether `hit` wins against `best`: nearer the cursor, or as near and nearer the eye.
+bool beats(const PointHit& hit, const PointHit& best);
+
 /// The index of the point drawn closest to `cursorPx`, within `radiusPx`; among equally
 /// close points the one nearest the eye wins. Nothing when no point is that close.
 std::optional<std::size_t> pickNearestPoint(std::span<const glm::vec3> worldPoints,

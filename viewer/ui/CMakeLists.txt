@@ -1,8 +1,9 @@
 # The viewer's hosts of the renderer, in these libraries:
 #   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own)
 #   nb_viewer_picking     what is drawn under the cursor (world + picking math; no Qt, no GL)
-#   nb_viewer_selection   the selection tool: right button, outliner clicks, vertex editor
-#                         drags, sent to clients through the core (no Qt)
+#   nb_viewer_selection   the selection tool (right button, outliner clicks, vertex editor
+#                         drags) and the mouse/key input forwarded to the active operator,
+#                         sent to clients through the core (no Qt)
 #   nb_viewer_headless    the ViewerHost of `nubuck --headless` (EGL surfaceless)
 #   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
 #   nb_viewer_ui          the main window (a ViewerHost), its operator panel (sends widget
@@ -27,7 +28,9 @@ nubuck_set_defaults(nb_viewer_picking)
 target_include_directories(nb_viewer_picking PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_picking PUBLIC nb_viewer_world nb_viewer_input)
 
-add_library(nb_viewer_selection STATIC selection_tool.cpp selection_tool.h)
+add_library(nb_viewer_selection STATIC
+  operator_input.cpp operator_input.h
+  selection_tool.cpp selection_tool.h)
 nubuck_set_defaults(nb_viewer_selection)
 target_link_libraries(nb_viewer_selection PUBLIC nb_viewer_picking nb_viewer_app)
 

@@ -3,6 +3,7 @@
 #include "render/rgba_image.h"
 #include "ui/camera_state.h"
 #include "ui/log_widget.h"
+#include "ui/operator_input.h"
 #include "ui/operator_panel.h"
 #include "ui/outliner.h"
 #include "ui/render_view.h"
@@ -54,6 +55,18 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         }
     });
     connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
+    _operatorInput = std::make_unique<OperatorInput>(_core);
+    _moveFlush = new QTimer(this);
+    _moveFlush->setSingleShot(true);
+    _moveFlush->setInterval(16);
+    connect(_moveFlush, &QTimer::timeout, this, [this] { _operatorInput->flushMove(); });
+    connect(_renderView, &RenderView::operatorMouse, this, [this](const MouseEventData& event) {
+        if (_operatorInput->mouse(_renderView->pickView(), event)) {
+            _moveFlush->start();
+        }
+    });
+    connect(_renderView, &RenderView::operatorKey, this,
+            [this](const KeyEventData& event) { _operatorInput->key(event); });
     connect(_outliner, &Outliner::meshClicked, this, [this](MeshKey mesh, bool shift) {
         _selection->selectMesh(mesh, shift);
         worldChanged();

@@ -13,6 +13,7 @@
 
 class QDockWidget;
 class QLabel;
+class QTimer;
 class QMenu;
 
 namespace nb::viewer {
@@ -25,6 +26,7 @@ class LogWidget;
 class OperatorPanel;
 class Outliner;
 class RenderView;
+class OperatorInput;
 class SelectionTool;
 
 struct MainWindowOptions {
@@ -40,7 +42,8 @@ struct MainWindowOptions {
 /// registered. Choosing one sends Event.operator_invoked to its client through
 /// ViewerCore::sendEvent. The right mouse button in the render view and clicks in the
 /// outliner select meshes, and drag vertices of meshes with a vertex editor (see
-/// SelectionTool). The "Operator" dock shows the panel of the active operator (or,
+/// SelectionTool); mouse and keys in the render view also reach the active operator's
+/// client (OperatorInput). The "Operator" dock shows the panel of the active operator (or,
 /// when none is active, of the most recently invoked one that is still registered). A View menu
 /// holds the camera actions and the screenshot (F12).
 ///
@@ -96,6 +99,8 @@ private:
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
     std::unique_ptr<SelectionTool> _selection;
+    std::unique_ptr<OperatorInput> _operatorInput;
+    QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move
     std::optional<OperatorKey> _lastInvoked;
     std::map<OperatorMenu, QMenu*> _menus;
 };

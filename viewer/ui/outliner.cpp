@@ -74,6 +74,11 @@ void Outliner::mouseReleaseEvent(QMouseEvent* event) {
     _shiftClick = false;
 }
 
+QItemSelectionModel::SelectionFlags Outliner::selectionCommand(const QModelIndex&,
+                                                               const QEvent*) const {
+    return QItemSelectionModel::NoUpdate;
+}
+
 bool Outliner::isRowSelected(int row) const {
     const QTreeWidgetItem* item = topLevelItem(row);
     return item != nullptr && item->isSelected();

@@ -31,6 +31,8 @@ public:
     int rowCount() const { return int(_rows.size()); }
     /// Whether `row` shows a selected mesh.
     bool isRowSelected(int row) const;
+    /// Does nothing: the world's selection decides which rows are selected.
+    void selectAll() override {}
 
 signals:
     void propertiesEdited(nb::viewer::MeshKey mesh, const nb::viewer::MeshPropertiesUpdate& update);
@@ -38,6 +40,10 @@ signals:
 
 protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
+    /// The user's clicks, drags and keys never select rows themselves: only refresh()
+    /// shows the world's selection.
+    QItemSelectionModel::SelectionFlags selectionCommand(const QModelIndex& index,
+                                                         const QEvent* event) const override;
 
 private:
     void buildRow(int row, MeshKey key);

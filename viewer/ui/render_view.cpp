@@ -32,6 +32,27 @@ input::Modifiers modifiersOf(Qt::KeyboardModifiers modifiers) {
     return result;
 }
 
+std::uint32_t modifierBitsOf(Qt::KeyboardModifiers modifiers) {
+    std::uint32_t bits = 0;
+    bits |= (modifiers & Qt::ShiftModifier) ? kModifierShift : 0u;
+    bits |= (modifiers & Qt::ControlModifier) ? kModifierCtrl : 0u;
+    bits |= (modifiers & Qt::AltModifier) ? kModifierAlt : 0u;
+    return bits;
+}
+
+MouseButton eventButtonOf(Qt::MouseButton button) {
+    switch (button) {
+        case Qt::LeftButton:
+            return MouseButton::Left;
+        case Qt::RightButton:
+            return MouseButton::Right;
+        case Qt::MiddleButton:
+            return MouseButton::Middle;
+        default:
+            return MouseButton::None;
+    }
+}
+
 std::optional<input::MouseButton> buttonOf(Qt::MouseButton button) {
     switch (button) {
         case Qt::LeftButton:
@@ -88,6 +109,7 @@ RenderView::RenderView(const World& world, QWidget* parent) : QOpenGLWidget(pare
     format.setDepthBufferSize(24);
     setFormat(format);
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);  // moves without a button held reach the active operator
     setMinimumSize(160, 120);
 }
 
@@ -205,9 +227,36 @@ PickView RenderView::pickView() const {
     return view;
 }
 
+void RenderView::reportMouse(MouseAction action, MouseButton button,
+                             Qt::KeyboardModifiers modifiers, QPointF position, double wheelDelta) {
+    MouseEventData forwarded;
+    forwarded.action = action;
+    forwarded.button = button;
+    forwarded.modifiers = modifierBitsOf(modifiers);
+    const QPointF device = position * devicePixelRatioF();
+    forwarded.x = device.x();
+    forwarded.y = device.y();
+    forwarded.wheelDelta = wheelDelta;
+    emit operatorMouse(forwarded);
+}
+
+void RenderView::reportKey(KeyAction action, const QKeyEvent& event) {
+    KeyEventData forwarded;
+    forwarded.action = action;
+    forwarded.key = std::uint32_t(event.key());
+    forwarded.text = event.text().toStdString();
+    forwarded.modifiers = modifierBitsOf(event.modifiers());
+    forwarded.autoRepeat = event.isAutoRepeat();
+    emit operatorKey(forwarded);
+}
+
 void RenderView::mousePressEvent(QMouseEvent* event) {
     const auto button = buttonOf(event->button());
     const QPointF position = event->position() * devicePixelRatioF();
+    if (event->button() != Qt::LeftButton) {
+        reportMouse(MouseAction::Press, eventButtonOf(event->button()), event->modifiers(),
+                    event->position());
+    }
     if (event->button() == Qt::RightButton) {
         _rightHeld = true;
         emit rightPressed(position, event->modifiers() & Qt::ShiftModifier);
@@ -224,6 +273,12 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
 
 void RenderView::mouseMoveEvent(QMouseEvent* event) {
     const QPointF position = event->position() * devicePixelRatioF();
+    if (!(event->buttons() & Qt::LeftButton)) {
+        const MouseButton held = (event->buttons() & Qt::RightButton)    ? MouseButton::Right
+                                 : (event->buttons() & Qt::MiddleButton) ? MouseButton::Middle
+                                                                         : MouseButton::None;
+        reportMouse(MouseAction::Move, held, event->modifiers(), event->position());
+    }
     if (_rightHeld) {
         emit rightDragged(position);
         return;
@@ -235,6 +290,10 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void RenderView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) {
+        reportMouse(MouseAction::Release, eventButtonOf(event->button()), event->modifiers(),
+                    event->position());
+    }
     if (event->button() == Qt::RightButton && _rightHeld) {
         _rightHeld = false;
         emit rightReleased();
@@ -245,10 +304,22 @@ void RenderView::mouseReleaseEvent(QMouseEvent* event) {
     }
 }
 
+void RenderView::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        QOpenGLWidget::mouseDoubleClickEvent(event);  // a second press for the camera
+        return;
+    }
+    reportMouse(MouseAction::DoubleClick, eventButtonOf(event->button()), event->modifiers(),
+                event->position());
+    event->accept();
+}
+
 void RenderView::wheelEvent(QWheelEvent* event) {
     // One notch is 120 eighths of a degree; touchpads send fractions.
     const float notches = float(event->angleDelta().y()) / 120.0f;
     if (notches != 0.0f) {
+        reportMouse(MouseAction::Wheel, MouseButton::None, event->modifiers(), event->position(),
+                    notches);
         _controller.wheel(notches);
         emit cameraChanged();
         update();
@@ -270,7 +341,15 @@ void RenderView::keyPressEvent(QKeyEvent* event) {
         event->accept();
         return;
     }
+    reportKey(KeyAction::Press, *event);
     QOpenGLWidget::keyPressEvent(event);
+}
+
+void RenderView::keyReleaseEvent(QKeyEvent* event) {
+    if (!numpadKey(*event)) {
+        reportKey(KeyAction::Release, *event);
+    }
+    QOpenGLWidget::keyReleaseEvent(event);
 }
 
 }  // namespace nb::viewer::ui

@@ -5,6 +5,8 @@
 #include "render/rgba_image.h"
 #include "ui/world_picking.h"
 
+#include "viewer/world/viewer_event.h"
+
 #include <QOpenGLWidget>
 
 #include <glm/vec2.hpp>
@@ -27,8 +29,10 @@ namespace nb::viewer::ui {
 /// the wheel zooms, numpad 1/3/7 (Shift: opposite side) choose views, numpad 5 toggles
 /// the projection, Home frames the scene. The right button is for selection: the view
 /// reports presses, drags and releases of it (rightPressed, ...), and pickView() gives
-/// the projection to pick with. Screenshots render into an offscreen framebuffer of any
-/// size with the same context.
+/// the projection to pick with. Mouse input other than the camera's left button, and
+/// keys the view does not use, are reported as operatorMouse / operatorKey for the
+/// active operator. Screenshots render into an offscreen framebuffer of any size with
+/// the same context.
 class RenderView : public QOpenGLWidget {
     Q_OBJECT
 
@@ -67,6 +71,12 @@ signals:
     /// The cursor moved with the right button held.
     void rightDragged(QPointF devicePx);
     void rightReleased();
+    /// Mouse input for the active operator: every press, release, double click, wheel
+    /// turn and move except the left button's (the camera's), in device pixels; a move
+    /// names the button held (right before middle), or none.
+    void operatorMouse(const nb::viewer::MouseEventData& event);
+    /// A key press or release the view did not use itself.
+    void operatorKey(const nb::viewer::KeyEventData& event);
     /// GL could not be initialized (message for the log).
     void renderError(const QString& message);
 
@@ -77,14 +87,19 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
     struct Gl;  // renderer, scene and sync: GL types stay out of this Qt header
     glm::ivec2 devicePixels() const;
     void releaseGl();
     void releaseGlOfDyingContext();
+    void reportMouse(MouseAction action, MouseButton button, Qt::KeyboardModifiers modifiers,
+                     QPointF position, double wheelDelta = 0.0);
+    void reportKey(KeyAction action, const QKeyEvent& event);
 
     const World& _world;
     input::Camera _camera;

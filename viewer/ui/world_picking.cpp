@@ -32,18 +32,10 @@ void pickVertices(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx, fl
         if ((states[s] & kDrawn) != kDrawn) {
             continue;
         }
-        const glm::vec3 world(worldPositionOf(mesh, s));
-        const auto projected = input::projectToPixel(view.clipFromWorld, world, view.viewportPx);
-        if (!projected || projected->z < -1.0f || projected->z > 1.0f) {
-            continue;
-        }
-        const float distance = glm::length(glm::vec2(*projected) - cursorPx);
-        if (distance > radiusPx) {
-            continue;
-        }
-        if (!best || distance < best->distancePx - 1e-4f ||
-            (distance <= best->distancePx + 1e-4f && projected->z < best->depth)) {
-            best = Candidate{mesh.key(), s, distance, projected->z};
+        const auto hit = input::hitPoint(view.clipFromWorld, glm::vec3(worldPositionOf(mesh, s)),
+                                         cursorPx, view.viewportPx, radiusPx);
+        if (hit && (!best || input::beats(*hit, {best->distancePx, best->depth}))) {
+            best = Candidate{mesh.key(), s, hit->distancePx, hit->depth};
         }
     }
 }
