@@ -470,6 +470,47 @@ private slots:
         QCOMPARE(float(after[0]), moved.x);
     }
 
+    void runningAlgorithmBlocksUntilPopped() {
+        auto registerOp = [&](std::uint32_t id, const char* label, nubuck::v1::OperatorKind kind) {
+            nubuck::v1::Envelope registration;
+            auto* op = registration.mutable_register_operator();
+            op->set_op(id);
+            op->set_menu(nubuck::v1::MENU_ALGORITHM);
+            op->set_label(label);
+            op->set_kind(kind);
+            _peer->send(registration);
+        };
+        registerOp(7, "Slow Algorithm", nubuck::v1::OPERATOR_KIND_ALGORITHM);
+        registerOp(8, "Generator", nubuck::v1::OPERATOR_KIND_GENERATOR);
+        QMenu* menu = _window->operatorMenu(OperatorMenu::Algorithm);
+        QTRY_VERIFY_WITH_TIMEOUT(findAction(menu, "Generator") != nullptr, 10000);
+        auto invokedOp = [&]() -> std::optional<std::uint32_t> {
+            const auto event = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+                return e.has_event() && e.event().has_operator_invoked();
+            });
+            return event ? std::optional(event->event().operator_invoked().op()) : std::nullopt;
+        };
+        QPushButton* pop = _window->popButton();
+        QVERIFY(pop->isHidden());
+
+        findAction(menu, "Slow Algorithm")->trigger();
+        QCOMPARE(invokedOp(), std::optional(7u));
+        QVERIFY(!pop->isHidden());
+        QVERIFY(!findAction(menu, "Generator")->isEnabled());
+        QVERIFY(findAction(menu, "Slow Algorithm")->isEnabled());
+
+        QTest::mouseClick(pop, Qt::LeftButton);
+        const auto finish = _peer->waitFor([](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_operator_finish();
+        });
+        QVERIFY(finish.has_value());
+        QCOMPARE(finish->event().operator_finish().op(), 7u);
+        QVERIFY(pop->isHidden());
+        QVERIFY(findAction(menu, "Generator")->isEnabled());
+        findAction(menu, "Generator")->trigger();
+        QCOMPARE(invokedOp(), std::optional(8u));
+    }
+
     void mouseAndKeysReachTheActiveOperator() {
         sendCube(1);
         nb::viewer::ui::RenderView* view = _window->renderView();

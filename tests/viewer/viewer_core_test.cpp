@@ -454,6 +454,74 @@ TEST_F(ViewerCoreTest, OperatorsPanelsAndEventsReachTheRightSession) {
     EXPECT_EQ(core->panels().find(key), nullptr);
 }
 
+TEST_F(ViewerCoreTest, AlgorithmBlocksOtherOperatorsUntilFinishedOrPopped) {
+    auto a = connect("ops", 1);
+    auto registerOp = [&](std::uint32_t op, test::pb::OperatorKind kind) {
+        Envelope reg;
+        reg.mutable_register_operator()->set_op(op);
+        reg.mutable_register_operator()->set_label("op " + std::to_string(op));
+        reg.mutable_register_operator()->set_menu(test::pb::MENU_ALGORITHM);
+        reg.mutable_register_operator()->set_kind(kind);
+        a->send(reg);
+    };
+    registerOp(5, test::pb::OPERATOR_KIND_ALGORITHM);
+    registerOp(6, test::pb::OPERATOR_KIND_GENERATOR);
+    ASSERT_TRUE(a->sync());
+    const SessionId session{a->session()};
+    const OperatorKey algorithm{session, 5}, generator{session, 6};
+    auto invoke = [&](OperatorKey key, std::string* why) {
+        const bool sent = core->sendEvent(OperatorInvokedEvent{key}, why);
+        if (sent) {
+            EXPECT_TRUE(a->receiveBody(Envelope::kEvent));
+        }
+        return sent;
+    };
+    auto finish = [&](std::uint32_t op, bool declined) {
+        Envelope done;
+        done.mutable_operator_finished()->set_op(op);
+        done.mutable_operator_finished()->set_declined(declined);
+        a->send(done);
+        ASSERT_TRUE(a->sync());
+    };
+    std::string why;
+
+    // A generator does not block.
+    ASSERT_TRUE(invoke(generator, &why)) << why;
+    EXPECT_EQ(core->operators().running(), std::nullopt);
+    // The algorithm runs until its client finishes it.
+    ASSERT_TRUE(invoke(algorithm, &why)) << why;
+    EXPECT_EQ(core->operators().running(), algorithm);
+    EXPECT_FALSE(invoke(generator, &why));
+    EXPECT_NE(why.find("'op 5' is running"), std::string::npos) << why;
+    EXPECT_EQ(core->operators().active(), algorithm);
+    finish(5, false);
+    EXPECT_EQ(core->operators().running(), std::nullopt);
+    ASSERT_TRUE(invoke(generator, &why)) << why;
+
+    // Popped: the finish request goes out and the viewer is free at once.
+    ASSERT_TRUE(invoke(algorithm, &why)) << why;
+    ASSERT_TRUE(core->sendEvent(OperatorFinishRequestEvent{algorithm}, &why)) << why;
+    const auto request = a->receiveBody(Envelope::kEvent);
+    ASSERT_TRUE(request);
+    EXPECT_EQ(request->event().operator_finish().op(), 5u);
+    EXPECT_EQ(core->operators().running(), std::nullopt);
+    EXPECT_EQ(core->operators().active(), std::nullopt);
+    ASSERT_TRUE(invoke(generator, &why)) << why;
+
+    // Declined: the previous operator is active again and nothing runs.
+    ASSERT_TRUE(invoke(algorithm, &why)) << why;
+    finish(5, true);
+    EXPECT_EQ(core->operators().running(), std::nullopt);
+    EXPECT_EQ(core->operators().active(), generator);
+
+    // A running algorithm ends with its client.
+    ASSERT_TRUE(invoke(algorithm, &why)) << why;
+    Envelope bye;
+    bye.mutable_goodbye();
+    a->send(bye);
+    ASSERT_TRUE(waitFor([&] { return !core->operators().running(); }));
+}
+
 TEST_F(ViewerCoreTest, StepCheckpointsRunOnWithoutAnswerer) {
     auto peer = connect("c", 1);
     Envelope step;

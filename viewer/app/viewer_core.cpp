@@ -427,6 +427,9 @@ public:
             return CommandError{ErrorCode::UnknownId, "op",
                                 "operator " + std::to_string(m.op) + " is not registered"};
         }
+        if (operators.running() == key) {
+            operators.setRunning(std::nullopt);  // the algorithm is done (or never ran)
+        }
         if (m.declined) {
             if (operators.active() == key) {
                 operators.setActive(previousActive);
@@ -695,21 +698,30 @@ bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
         [&](const auto& ev) -> bool {
             using T = std::decay_t<decltype(ev)>;
             if constexpr (std::is_same_v<T, OperatorInvokedEvent>) {
-                if (!needOperator(ev.op))
+                const OperatorSpec* spec = d.operators.find(ev.op);
+                if (!spec)
                     return fail("no such operator");
+                if (!d.operators.canInvoke(ev.op))
+                    return fail("the algorithm '" +
+                                d.operators.find(*d.operators.running())->label +
+                                "' is running: pop it first");
                 d.previousActive = d.operators.active();
                 d.operators.setActive(ev.op);
+                if (spec->kind == OperatorKind::Algorithm)
+                    d.operators.setRunning(ev.op);
                 if (d.host)
                     d.host->operatorsChanged();
                 return sendTo(ev.op.session);
             } else if constexpr (std::is_same_v<T, OperatorFinishRequestEvent>) {
                 if (!needOperator(ev.op))
                     return fail("no such operator");
-                if (d.operators.active() == ev.op) {
+                // Popping does not wait for the client: the viewer is free at once.
+                if (d.operators.running() == ev.op)
+                    d.operators.setRunning(std::nullopt);
+                if (d.operators.active() == ev.op)
                     d.operators.setActive(std::nullopt);
-                    if (d.host)
-                        d.host->operatorsChanged();
-                }
+                if (d.host)
+                    d.host->operatorsChanged();
                 return sendTo(ev.op.session);
             } else if constexpr (std::is_same_v<T, WidgetEventData>) {
                 if (!d.panels.find(ev.op))

@@ -78,7 +78,9 @@ public:
 
     // Sends an event to the session it belongs to:
     // OperatorInvoked, OperatorFinishRequest, WidgetEvent -> the operator's session
-    //   (OperatorInvoked also makes it the active operator);
+    //   (OperatorInvoked also makes it the active operator, and an algorithm the running
+    //   one: while it runs, invoking another operator fails until the algorithm finishes
+    //   or OperatorFinishRequest pops it, which frees the viewer at once);
     // Mouse, Key -> the active operator's session;
     // SelectionChanged -> every connected session (carries the world's selection);
     // VertexEdited -> the session whose vertex editor is enabled on that mesh;

@@ -19,9 +19,11 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTimer>
+#include <QVBoxLayout>
 
 namespace nb::viewer::ui {
 
@@ -88,7 +90,17 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     operatorScroll->setWidgetResizable(true);
     operatorScroll->setFrameShape(QFrame::NoFrame);
     operatorScroll->setWidget(_operatorPanel);
-    _operatorDock->setWidget(operatorScroll);
+    // While an algorithm runs, every other operator is blocked until it is popped.
+    _popButton = new QPushButton(tr("Pop operator"), this);
+    _popButton->setObjectName(QStringLiteral("popOperator"));
+    _popButton->setVisible(false);
+    connect(_popButton, &QPushButton::clicked, this, &MainWindow::popRunningOperator);
+    auto* operatorArea = new QWidget(this);
+    auto* operatorLayout = new QVBoxLayout(operatorArea);
+    operatorLayout->setContentsMargins(0, 0, 0, 0);
+    operatorLayout->addWidget(_popButton);
+    operatorLayout->addWidget(operatorScroll, 1);
+    _operatorDock->setWidget(operatorArea);
     addDockWidget(Qt::RightDockWidgetArea, _operatorDock);
 
     _connections = new QLabel(this);
@@ -178,6 +190,7 @@ void MainWindow::rebuildOperatorMenus() {
         const std::optional<OperatorKey> active = _core.operators().active();
         action->setCheckable(true);
         action->setChecked(active && *active == key);
+        action->setEnabled(_core.operators().canInvoke(key));  // a running algorithm blocks
         const OperatorKey invoked = key;
         connect(action, &QAction::triggered, this, [this, invoked] { invokeOperator(invoked); });
     }
@@ -235,6 +248,26 @@ void MainWindow::logAppended(const LogEntry& entry) {
 void MainWindow::operatorsChanged() {
     rebuildOperatorMenus();
     showOperatorPanel();
+    const std::optional<OperatorKey> running = _core.operators().running();
+    const OperatorSpec* spec = running ? _core.operators().find(*running) : nullptr;
+    _popButton->setVisible(spec != nullptr);
+    if (spec != nullptr) {
+        _popButton->setToolTip(tr("Stop the algorithm \u201c%1\u201d; until then no other "
+                                  "operator can be invoked")
+                                   .arg(QString::fromStdString(spec->label)));
+    }
+}
+
+void MainWindow::popRunningOperator() {
+    const std::optional<OperatorKey> running = _core.operators().running();
+    if (!running) {
+        return;
+    }
+    std::string error;
+    if (!_core.sendEvent(OperatorFinishRequestEvent{*running}, &error)) {
+        _core.logMessage(LogLevel::Error, "cannot pop the operator: " + error);
+    }
+    operatorsChanged();
 }
 
 void MainWindow::connectionsChanged() {

@@ -15,6 +15,7 @@ class QDockWidget;
 class QLabel;
 class QTimer;
 class QMenu;
+class QPushButton;
 
 namespace nb::viewer {
 class ViewerCore;
@@ -44,7 +45,9 @@ struct MainWindowOptions {
 /// outliner select meshes, and drag vertices of meshes with a vertex editor (see
 /// SelectionTool); mouse and keys in the render view also reach the active operator's
 /// client (OperatorInput). The "Operator" dock shows the panel of the active operator (or,
-/// when none is active, of the most recently invoked one that is still registered). A View menu
+/// when none is active, of the most recently invoked one that is still registered). An
+/// invoked algorithm blocks the other operators' menu entries until it finishes or the
+/// "Pop operator" button above its panel ends it. A View menu
 /// holds the camera actions and the screenshot (F12).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
@@ -65,6 +68,8 @@ public:
     QLabel* connectionsLabel() const { return _connections; }
     OperatorPanel* operatorPanel() const { return _operatorPanel; }
     QDockWidget* operatorDock() const { return _operatorDock; }
+    /// "Pop operator" above the panel: visible while an algorithm runs; ends it.
+    QPushButton* popButton() const { return _popButton; }
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
 
@@ -87,6 +92,7 @@ private:
     void buildMenus();
     void rebuildOperatorMenus();
     void invokeOperator(OperatorKey key);
+    void popRunningOperator();
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
 
@@ -98,6 +104,7 @@ private:
     QLabel* _connections = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
+    QPushButton* _popButton = nullptr;  // shown while an algorithm runs
     std::unique_ptr<SelectionTool> _selection;
     std::unique_ptr<OperatorInput> _operatorInput;
     QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move

@@ -11,12 +11,18 @@ bool OperatorRegistry::remove(OperatorKey key) {
     if (_active == key) {
         _active.reset();
     }
+    if (_running == key) {
+        _running.reset();
+    }
     return _operators.erase(key) > 0;
 }
 
 void OperatorRegistry::removeSession(SessionId session) {
     if (_active && _active->session == session) {
         _active.reset();
+    }
+    if (_running && _running->session == session) {
+        _running.reset();
     }
     for (auto it = _operators.begin(); it != _operators.end();) {
         it = it->first.session == session ? _operators.erase(it) : std::next(it);

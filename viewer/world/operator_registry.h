@@ -1,5 +1,6 @@
 #pragma once
-// Operators registered by clients (menu entries with shortcuts) and which one is active.
+// Operators registered by clients (menu entries with shortcuts), which one is active, and
+// the algorithm that runs (blocks every other operator until it finishes or is popped).
 // Operators belong to the session that registered them and disappear with it; the
 // client re-registers them after a reconnect.
 
@@ -59,9 +60,17 @@ public:
     std::optional<OperatorKey> active() const { return _active; }
     void setActive(std::optional<OperatorKey> key) { _active = key; }
 
+    // The algorithm invoked and not yet finished or popped: while it runs, no other
+    // operator can be invoked. Removing it (or its session) ends it.
+    std::optional<OperatorKey> running() const { return _running; }
+    void setRunning(std::optional<OperatorKey> key) { _running = key; }
+    // Whether `key` may be invoked now: nothing runs, or `key` itself does.
+    bool canInvoke(OperatorKey key) const { return !_running || *_running == key; }
+
 private:
     std::map<OperatorKey, OperatorSpec> _operators;
     std::optional<OperatorKey> _active;
+    std::optional<OperatorKey> _running;
 };
 
 }  // namespace nb::viewer
