@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.h"
@@ -29,10 +31,14 @@ struct ViewerUnderTest {
     nb::Session session;
     std::string error;
 
-    bool start(const BenchConfig& config) {
+    // `headless` false: the viewer's main window on the display of $DISPLAY.
+    bool start(const BenchConfig& config, bool headless = true) {
         const std::string endpoint = dir.ipc("v");
-        process = harness::ChildProcess::spawn(
-            {config.viewerBinary, "--headless", "--no-operators", "--quiet", "--listen", endpoint});
+        std::vector<std::string> command = {config.viewerBinary, "--no-operators", "--quiet",
+                                            "--listen", endpoint};
+        if (headless)
+            command.insert(command.begin() + 1, "--headless");
+        process = harness::ChildProcess::spawn(command);
         if (!process) {
             error = "cannot start the viewer " + config.viewerBinary;
             return false;
@@ -287,11 +293,19 @@ void runGraphBenchmarks(const BenchConfig& config, Report& report) {
         viewer.process->killAndWait();
 }
 
-void runMemoryBenchmark(const BenchConfig& config, Report& report) {
-    const char* name = "viewer_memory.bytes_per_triangle";
-    const char* description = "viewer process VmRSS growth per triangle";
+namespace {
+
+void measureViewerMemory(const BenchConfig& config, Report& report, bool headless) {
+    const char* name =
+        headless ? "viewer_memory.bytes_per_triangle" : "viewer_memory.windowed_bytes_per_triangle";
+    const char* description = headless ? "viewer process VmRSS growth per triangle (--headless)"
+                                       : "viewer process VmRSS growth per triangle (main window)";
+    if (!headless && std::getenv("DISPLAY") == nullptr)
+        return report.notMeasured(
+            name, description, "B", GoalKind::AtMost, 150,
+            "no display: DISPLAY is not set (./nubuck.sh bench provides one)");
     ViewerUnderTest viewer;
-    if (!viewer.start(config) || !viewer.sync())
+    if (!viewer.start(config, headless) || !viewer.sync())
         return report.notMeasured(name, description, "B", GoalKind::AtMost, 150, viewer.error);
     // A first screenshot brings up the renderer (context, programs) before the baseline.
     nb::ScreenshotRequest shot;
@@ -312,6 +326,12 @@ void runMemoryBenchmark(const BenchConfig& config, Report& report) {
     // The screenshot makes the viewer upload the mesh to its (software) GPU, whose buffers
     // live in the viewer's address space too.
     const nb::Result<nb::Screenshot> upload = viewer.session.tryScreenshot(shot);
+    // Resident memory once it is steady: the window may still be painting the frames the
+    // mesh's arrival asked for, and the frames after the upload allocate and free
+    // temporaries of their own; the figure is read after a pause and two more frames.
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    for (int frame = 0; frame < 2; ++frame)
+        (void)viewer.session.tryScreenshot(shot);
     const std::optional<std::uint64_t> after = harness::residentBytes(viewer.process->pid());
     if (!before || !after)
         return report.notMeasured(name, description, "B", GoalKind::AtMost, 150,
@@ -340,6 +360,13 @@ void runMemoryBenchmark(const BenchConfig& config, Report& report) {
     viewer.process->signal(SIGTERM);
     if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))
         viewer.process->killAndWait();
+}
+
+}  // namespace
+
+void runMemoryBenchmark(const BenchConfig& config, Report& report) {
+    measureViewerMemory(config, report, true);
+    measureViewerMemory(config, report, false);
 }
 
 }  // namespace nb::bench

@@ -14,6 +14,9 @@
 #include <string>
 
 #include <fcntl.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <unistd.h>
 
 #include "viewer/app/operator_host_process.h"
@@ -240,7 +243,24 @@ void onSignal(int) {
     [[maybe_unused]] const auto n = ::write(gSignalPipe[1], &byte, 1);
 }
 
+// Memory settings for big meshes, made before any thread or GL context exists.
+// - glibc raises its mmap threshold each time a large mapped block is freed, so the
+//   renderer's per-frame temporaries of a million-triangle mesh (tens of MB) soon come
+//   from the heap and stay resident after they are freed (about 40 B per triangle from
+//   the second frame on). A fixed threshold keeps large blocks mapped: freed, they go back.
+// - Mesa's software rasterizer (llvmpipe, when there is no GPU) keeps its binned triangles
+//   per rasterizer thread resident after a frame, over 200 B per drawn triangle; on one
+//   thread it frees them, and on two cores a frame took as long (0.19 s vs 0.20 s).
+//   GPU drivers ignore the variable, and a user's own LP_NUM_THREADS wins.
+void configureMemory() {
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
+    setenv("LP_NUM_THREADS", "0", 0);
+}
+
 int run(int argc, char** argv) {
+    configureMemory();
     Options options;
     if (const int code = parseArguments(argc, argv, options); code >= 0) {
         return code;
