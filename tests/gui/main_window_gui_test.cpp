@@ -423,19 +423,8 @@ private slots:
         nb::viewer::ui::RenderView* view = _window->renderView();
         view->frameScene();
         freshFrame();
-        // The corner nearest the eye is drawn in front of every face.
         const auto& graph = _core->world().mesh(meshKey(1))->graph();
-        const glm::vec3 eye = view->camera().eye();
-        std::uint32_t nearest = 0;
-        float nearestDistance = 1e30f;
-        for (std::uint32_t v = 0; v < 8; ++v) {
-            const auto p = graph.positions().subspan(3 * graph.vertexSlot({v}), 3);
-            const float d = glm::length(glm::vec3(p[0], p[1], p[2]) - eye);
-            if (d < nearestDistance) {
-                nearest = v;
-                nearestDistance = d;
-            }
-        }
+        const std::uint32_t nearest = nearestCorner();
         const auto slot = graph.vertexSlot({nearest});
         const glm::vec3 start(graph.position(slot));
         const QPoint at = widgetPointOf(start);
@@ -509,6 +498,62 @@ private slots:
         QVERIFY(findAction(menu, "Generator")->isEnabled());
         findAction(menu, "Generator")->trigger();
         QCOMPARE(invokedOp(), std::optional(8u));
+    }
+
+    void gGrabsSelectedVerticesClickKeepsEscapeCancels() {
+        sendCube(1);
+        nubuck::v1::Envelope editor;
+        editor.mutable_enable_vertex_editor()->set_mesh(1);
+        editor.mutable_enable_vertex_editor()->set_enabled(true);
+        _peer->send(editor);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->vertexEditors().size(), std::size_t(1), 10000);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->frameScene();
+        freshFrame();
+        const auto& graph = _core->world().mesh(meshKey(1))->graph();
+        const auto slot = graph.vertexSlot({nearestCorner()});
+        const glm::vec3 start(graph.position(slot));
+        const QPoint at = widgetPointOf(start);
+        QTest::mouseClick(view, Qt::RightButton, {}, at);
+        const auto select = nextVertexEdit();
+        QVERIFY(select.has_value());
+        QCOMPARE(select->reason(), nubuck::v1::EDIT_REASON_SELECT);
+        auto hover = [&](QPoint to) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)),
+                             Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+            QApplication::sendEvent(view, &move);
+        };
+        // G with the cursor somewhere else: the vertex follows the cursor's movement.
+        const QPoint from = at + QPoint(-20, 10);
+        hover(from);
+        QTest::keyClick(view, Qt::Key_G);
+        QVERIFY(view->grabbing());
+        hover(from + QPoint(30, 0));
+        QCOMPARE(nextVertexEdit().value_or(nubuck::v1::VertexEdited{}).reason(),
+                 nubuck::v1::EDIT_REASON_BEGIN_DRAG);
+        QTest::mouseClick(view, Qt::LeftButton, {}, from + QPoint(30, 0));
+        QVERIFY(!view->grabbing());
+        std::optional<nubuck::v1::VertexEdited> last;
+        while (const auto edit = nextVertexEdit()) {
+            last = edit;
+            if (edit->reason() != nubuck::v1::EDIT_REASON_DRAG) {
+                break;
+            }
+        }
+        QVERIFY(last.has_value());
+        QCOMPARE(last->reason(), nubuck::v1::EDIT_REASON_END_DRAG);
+        const glm::vec3 kept(graph.position(slot));
+        const QPoint shown = widgetPointOf(kept);
+        QVERIFY2(std::abs(shown.x() - (at.x() + 30)) <= 2 && std::abs(shown.y() - at.y()) <= 2,
+                 qPrintable(QString("%1,%2").arg(shown.x()).arg(shown.y())));
+
+        // Escape puts the vertex back where the grab found it.
+        QTest::keyClick(view, Qt::Key_G);
+        hover(from + QPoint(60, 20));
+        QVERIFY(glm::length(glm::vec3(graph.position(slot)) - kept) > 0.01f);
+        QTest::keyClick(view, Qt::Key_Escape);
+        QVERIFY(!view->grabbing());
+        QVERIFY(glm::length(glm::vec3(graph.position(slot)) - kept) < 1e-5f);
     }
 
     void mouseAndKeysReachTheActiveOperator() {
@@ -709,6 +754,21 @@ private:
             last = ids;
         }
         return last;
+    }
+    // Vertex id of the unit cube's corner nearest the eye: drawn in front of every face.
+    std::uint32_t nearestCorner() const {
+        const auto& graph = _core->world().mesh(meshKey(1))->graph();
+        const glm::vec3 eye = _window->renderView()->camera().eye();
+        std::uint32_t nearest = 0;
+        float nearestDistance = 1e30f;
+        for (std::uint32_t v = 0; v < 8; ++v) {
+            const float d = glm::length(glm::vec3(graph.position(graph.vertexSlot({v}))) - eye);
+            if (d < nearestDistance) {
+                nearest = v;
+                nearestDistance = d;
+            }
+        }
+        return nearest;
     }
     std::optional<nubuck::v1::MouseEvent> nextMouseEvent(int timeoutMs = 10000) {
         const auto event = _peer->waitFor(

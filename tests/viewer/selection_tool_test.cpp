@@ -95,6 +95,9 @@ protected:
                 return event->event().vertex_edited();
         }
     }
+    test::pb::EditReason nextReason() {
+        return nextVertexEdit().value_or(test::pb::VertexEdited{}).reason();
+    }
     void enableEditor(std::uint32_t axisFlags, std::uint32_t mesh = 1) {
         Envelope editor;
         editor.mutable_enable_vertex_editor()->set_mesh(mesh);
@@ -223,6 +226,45 @@ TEST_F(SelectionToolTest, VertexEditorSelectsAndDragsInItsPlane) {
     EXPECT_NEAR(position(1).y, 0.0, 1e-4);
     EXPECT_NEAR(position(2).y, 0.5, 1e-4);
     EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+}
+
+TEST_F(SelectionToolTest, GrabMovesTheSelectionAndCancelPutsItBack) {
+    EXPECT_FALSE(tool->grab(topView(), pixelOf(0.0, 0.0)));  // no editor: nothing to grab
+    enableEditor(0b111);
+    EXPECT_FALSE(tool->grab(topView(), pixelOf(0.0, 0.0)));  // nothing selected
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    tool->release();
+    ASSERT_TRUE(nextVertexEdit());  // Select
+
+    // Grabbed anywhere: the vertex follows the cursor's movement, not its position.
+    EXPECT_TRUE(tool->grab(topView(), pixelOf(-1.0, 1.0)));
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(-0.5, 0.75)));
+    EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+    EXPECT_NEAR(position(1).y, -0.25, 1e-4);
+    EXPECT_EQ(nextReason(), test::pb::EDIT_REASON_BEGIN_DRAG);
+    EXPECT_EQ(nextReason(), test::pb::EDIT_REASON_DRAG);
+    tool->release();  // kept
+    EXPECT_EQ(nextReason(), test::pb::EDIT_REASON_END_DRAG);
+    EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+
+    // Cancelled: back at the start, and the client hears it.
+    EXPECT_TRUE(tool->grab(topView(), pixelOf(0.0, 0.0)));
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.5, 0.5)));
+    EXPECT_NEAR(position(1).x, 2.0, 1e-4);
+    EXPECT_TRUE(tool->cancel());
+    EXPECT_NEAR(position(1).x, 1.5, 1e-4);
+    EXPECT_NEAR(position(1).y, -0.25, 1e-4);
+    EXPECT_EQ(nextReason(), test::pb::EDIT_REASON_BEGIN_DRAG);
+    EXPECT_EQ(nextReason(), test::pb::EDIT_REASON_DRAG);
+    const auto back = nextVertexEdit();
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->reason(), test::pb::EDIT_REASON_DRAG);
+    EXPECT_NEAR(back->positions(0), 1.5, 1e-4);
+    const auto end = nextVertexEdit();
+    ASSERT_TRUE(end);
+    EXPECT_EQ(end->reason(), test::pb::EDIT_REASON_END_DRAG);
+    EXPECT_NEAR(end->positions(0), 1.5, 1e-4);
+    EXPECT_FALSE(tool->cancel());  // nothing left to cancel
 }
 
 TEST_F(SelectionToolTest, DragWithoutEditorOrOffVertexMovesNothing) {

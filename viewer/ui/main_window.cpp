@@ -57,6 +57,23 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         }
     });
     connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
+    connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
+        _renderView->setGrabbing(
+            _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
+    });
+    connect(_renderView, &RenderView::grabMoved, this, [this](QPointF at) {
+        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
+            worldChanged();
+        }
+    });
+    connect(_renderView, &RenderView::grabEnded, this, [this](bool keep) {
+        _renderView->setGrabbing(false);
+        if (keep) {
+            _selection->release();
+        } else if (_selection->cancel()) {
+            worldChanged();
+        }
+    });
     _operatorInput = std::make_unique<OperatorInput>(_core);
     _moveFlush = new QTimer(this);
     _moveFlush->setSingleShot(true);

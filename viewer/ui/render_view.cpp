@@ -253,6 +253,11 @@ void RenderView::reportKey(KeyAction action, const QKeyEvent& event) {
 void RenderView::mousePressEvent(QMouseEvent* event) {
     const auto button = buttonOf(event->button());
     const QPointF position = event->position() * devicePixelRatioF();
+    if (_grabbing && (event->button() == Qt::LeftButton || event->button() == Qt::RightButton)) {
+        emit grabEnded(event->button() == Qt::LeftButton);  // the click belongs to the grab
+        event->accept();
+        return;
+    }
     if (event->button() != Qt::LeftButton) {
         reportMouse(MouseAction::Press, eventButtonOf(event->button()), event->modifiers(),
                     event->position());
@@ -273,11 +278,16 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
 
 void RenderView::mouseMoveEvent(QMouseEvent* event) {
     const QPointF position = event->position() * devicePixelRatioF();
+    _cursorPx = position;
     if (!(event->buttons() & Qt::LeftButton)) {
         const MouseButton held = (event->buttons() & Qt::RightButton)    ? MouseButton::Right
                                  : (event->buttons() & Qt::MiddleButton) ? MouseButton::Middle
                                                                          : MouseButton::None;
         reportMouse(MouseAction::Move, held, event->modifiers(), event->position());
+    }
+    if (_grabbing) {
+        emit grabMoved(position);
+        return;
     }
     if (_rightHeld) {
         emit rightDragged(position);
@@ -328,6 +338,17 @@ void RenderView::wheelEvent(QWheelEvent* event) {
 }
 
 void RenderView::keyPressEvent(QKeyEvent* event) {
+    const int pressed = event->key();
+    if (_grabbing &&
+        (pressed == Qt::Key_Escape || pressed == Qt::Key_Return || pressed == Qt::Key_Enter)) {
+        emit grabEnded(pressed != Qt::Key_Escape);
+        event->accept();
+        return;
+    }
+    if (pressed == Qt::Key_G && !event->isAutoRepeat() &&
+        !(event->modifiers() & (Qt::ControlModifier | Qt::AltModifier))) {
+        emit grabKey(_cursorPx);  // and the operator hears the key too
+    }
     if (const auto key = numpadKey(*event)) {
         if (key->first == input::CameraKey::Frame) {
             frameScene();

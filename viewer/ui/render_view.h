@@ -29,10 +29,10 @@ namespace nb::viewer::ui {
 /// the wheel zooms, numpad 1/3/7 (Shift: opposite side) choose views, numpad 5 toggles
 /// the projection, Home frames the scene. The right button is for selection: the view
 /// reports presses, drags and releases of it (rightPressed, ...), and pickView() gives
-/// the projection to pick with. Mouse input other than the camera's left button, and
-/// keys the view does not use, are reported as operatorMouse / operatorKey for the
-/// active operator. Screenshots render into an offscreen framebuffer of any size with
-/// the same context.
+/// the projection to pick with; G starts a grab (grabKey, see setGrabbing). Mouse input other than
+/// the camera's left button, and keys the view does not use, are reported as operatorMouse /
+/// operatorKey for the active operator. Screenshots render into an offscreen framebuffer of any
+/// size with the same context.
 class RenderView : public QOpenGLWidget {
     Q_OBJECT
 
@@ -61,6 +61,11 @@ public:
     /// The projection on screen and the viewport in device pixels, for picking.
     PickView pickView() const;
 
+    /// While on, the cursor moves what G grabbed: moves report grabMoved, a left click or
+    /// Enter grabEnded(true), a right click or Escape grabEnded(false).
+    void setGrabbing(bool on) { _grabbing = on; }
+    bool grabbing() const { return _grabbing; }
+
     /// Frames painted so far.
     std::uint64_t frameCount() const { return _frameCount; }
 
@@ -71,6 +76,10 @@ signals:
     /// The cursor moved with the right button held.
     void rightDragged(QPointF devicePx);
     void rightReleased();
+    /// G was pressed with the cursor at `devicePx` (its last position in the view).
+    void grabKey(QPointF devicePx);
+    void grabMoved(QPointF devicePx);
+    void grabEnded(bool keep);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
     /// names the button held (right before middle), or none.
@@ -109,6 +118,8 @@ private:
     std::uint64_t _frameCount = 0;
     bool _framedOnce = false;
     bool _rightHeld = false;
+    bool _grabbing = false;
+    QPointF _cursorPx;  // the cursor's last position in the view, device pixels
 };
 
 }  // namespace nb::viewer::ui

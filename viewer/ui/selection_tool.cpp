@@ -109,19 +109,71 @@ bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKe
     drag.axisFlags = axisFlags == 0 ? 7u : axisFlags;
     selectedVertices(*mesh, drag.ids, drag.start);
     sendVertexEdit(key, EditReason::Select, drag.ids, drag.start);
-    const bool nowSelected = mesh->graph().vertexStates()[slot] & kStateSelected;
-    const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
-    if (nowSelected && ray) {
-        // The drag plane passes through the vertex; the anchor is the cursor's point on it.
-        const glm::dvec3 at = worldPositionOf(*mesh, slot);
-        drag.planeNormal = dragPlaneNormal(drag.axisFlags, view.viewDirection);
-        if (const auto anchor =
-                input::intersectPlane(*ray, glm::vec3(at), glm::vec3(drag.planeNormal))) {
-            drag.anchor = glm::dvec3(*anchor);
-            drag.current = drag.start;
-            _drag = std::move(drag);
-        }
+    if (mesh->graph().vertexStates()[slot] & kStateSelected) {
+        // The drag plane passes through the pressed vertex.
+        beginDrag(std::move(drag), view, cursorPx, worldPositionOf(*mesh, slot));
     }
+    return true;
+}
+
+bool SelectionTool::beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx,
+                              glm::dvec3 through) {
+    const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
+    if (!ray) {
+        return false;
+    }
+    // The anchor is the cursor's point on the plane; moves are measured from it.
+    drag.planeNormal = dragPlaneNormal(drag.axisFlags, view.viewDirection);
+    const auto anchor =
+        input::intersectPlane(*ray, glm::vec3(through), glm::vec3(drag.planeNormal));
+    if (!anchor) {
+        return false;
+    }
+    drag.anchor = glm::dvec3(*anchor);
+    drag.current = drag.start;
+    _drag = std::move(drag);
+    return true;
+}
+
+bool SelectionTool::grab(const PickView& view, glm::vec2 cursorPx) {
+    release();
+    const World& world = _core.world();
+    for (const VertexEditorSpec& editor : _core.vertexEditors()) {
+        const Mesh* mesh = editor.enabled ? world.mesh(editor.mesh) : nullptr;
+        if (!mesh || !mesh->properties().visible) {
+            continue;
+        }
+        Drag drag;
+        drag.mesh = editor.mesh;
+        drag.axisFlags = editor.axisFlags == 0 ? 7u : editor.axisFlags;
+        selectedVertices(*mesh, drag.ids, drag.start);
+        if (drag.ids.empty()) {
+            continue;
+        }
+        // The plane passes through the selection's center.
+        glm::dvec3 center(0.0);
+        for (std::size_t k = 0; k < drag.ids.size(); ++k) {
+            center += glm::dvec3(drag.start[3 * k], drag.start[3 * k + 1], drag.start[3 * k + 2]);
+        }
+        center /= double(drag.ids.size());
+        return beginDrag(std::move(drag), view, cursorPx, worldPointOf(*mesh, center));
+    }
+    return false;
+}
+
+bool SelectionTool::cancel() {
+    if (!_drag || !_drag->moved) {
+        _drag.reset();
+        return false;
+    }
+    if (const CommandResult error =
+            _core.world().moveVertices(_drag->mesh, _drag->ids, _drag->start)) {
+        _core.logMessage(LogLevel::Error, "cannot move vertices back: " + error->message);
+    } else {
+        _drag->current = _drag->start;
+        sendVertexEdit(_drag->mesh, EditReason::Drag, _drag->ids, _drag->current);
+    }
+    release();
     return true;
 }
 

@@ -32,6 +32,8 @@ namespace nb::viewer::ui {
 ///   vertex, moves the editor's selected vertices in the view plane (restricted to the
 ///   editor's axes): the world follows at once, and the client gets BeginDrag, Drag for
 ///   each move, and EndDrag, with the vertices' new positions in mesh coordinates.
+///   G grabs the selected vertices the same way without a button held (the 2015 tool's
+///   grab): a left click or Enter keeps them, a right click or Escape puts them back.
 ///
 /// Knows no Qt: the render view and the outliner translate their events into these calls.
 class SelectionTool {
@@ -42,8 +44,16 @@ public:
     bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
     /// The cursor moved with the right button held. Returns true when vertices moved.
     bool drag(const PickView& view, glm::vec2 cursorPx);
-    /// The right button was released.
+    /// The right button was released (or a grab confirmed): ends a drag where it is.
     void release();
+    /// G: grabs the selected vertices of the first mesh with a vertex editor that has
+    /// any, anchored at the cursor; drag() then moves them with the cursor (no button
+    /// held), release() keeps them where they are and cancel() puts them back. Returns
+    /// false when nothing is selected to grab.
+    bool grab(const PickView& view, glm::vec2 cursorPx);
+    /// Ends a drag or grab with the vertices back at their start (the client hears a
+    /// Drag and an EndDrag there). Returns true when vertices moved back.
+    bool cancel();
     /// A click on a mesh in the outliner: selects it alone, or with Shift toggles it.
     void selectMesh(MeshKey mesh, bool shift);
 
@@ -67,6 +77,9 @@ private:
     bool applyMeshClick(std::optional<MeshKey> mesh, bool shift);
     bool pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey mesh, VertexId vertex,
                      bool shift, std::uint32_t axisFlags);
+    // Starts a drag of `drag.ids` (positions in `drag.start`) in the plane through
+    // `through` (world space) under the cursor. False when the cursor's ray misses it.
+    bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
     void selectionChanged();
     void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
                         const std::vector<double>& positions);

@@ -6,9 +6,13 @@
 
 namespace nb::viewer::ui {
 
-glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex) {
+glm::dvec3 worldPointOf(const Mesh& mesh, const glm::dvec3& meshPoint) {
     const MeshProperties& properties = mesh.properties();
-    return mesh.graph().position(vertex) * properties.worldScale + properties.worldPosition;
+    return meshPoint * properties.worldScale + properties.worldPosition;
+}
+
+glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex) {
+    return worldPointOf(mesh, mesh.graph().position(vertex));
 }
 
 namespace {

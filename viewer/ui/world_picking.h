@@ -36,8 +36,10 @@ std::optional<WorldPick> pickWorld(const World& world, const PickView& view, glm
 std::optional<VertexId> pickVertexOf(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx,
                                      float radiusPx = 8.0f);
 
-/// The world-space position of a vertex slot: its position with the mesh's scale and
-/// offset applied.
+/// A point in mesh coordinates in world space: the mesh's scale and offset applied.
+glm::dvec3 worldPointOf(const Mesh& mesh, const glm::dvec3& meshPoint);
+
+/// The world-space position of a vertex slot.
 glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex);
 
 }  // namespace nb::viewer::ui
