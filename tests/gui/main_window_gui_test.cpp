@@ -414,15 +414,8 @@ private slots:
     }
 
     void vertexEditorDragSendsVertexEdited() {
-        sendCube(1);
-        nubuck::v1::Envelope editor;
-        editor.mutable_enable_vertex_editor()->set_mesh(1);
-        editor.mutable_enable_vertex_editor()->set_enabled(true);
-        _peer->send(editor);
-        QTRY_COMPARE_WITH_TIMEOUT(_core->vertexEditors().size(), std::size_t(1), 10000);
+        sendEditableCube();
         nb::viewer::ui::RenderView* view = _window->renderView();
-        view->frameScene();
-        freshFrame();
         const auto& graph = _core->world().mesh(meshKey(1))->graph();
         const std::uint32_t nearest = nearestCorner();
         const auto slot = graph.vertexSlot({nearest});
@@ -438,13 +431,7 @@ private slots:
         const auto begin = nextVertexEdit();
         QVERIFY(begin.has_value());
         QCOMPARE(begin->reason(), nubuck::v1::EDIT_REASON_BEGIN_DRAG);
-        std::optional<nubuck::v1::VertexEdited> last;
-        while (const auto edit = nextVertexEdit()) {
-            last = edit;
-            if (edit->reason() != nubuck::v1::EDIT_REASON_DRAG) {
-                break;
-            }
-        }
+        const std::optional<nubuck::v1::VertexEdited> last = lastEditOfDrag();
         QVERIFY(last.has_value());
         QCOMPARE(last->reason(), nubuck::v1::EDIT_REASON_END_DRAG);
         // The vertex moved in the view plane: 40 pixels to the right on screen.
@@ -501,15 +488,8 @@ private slots:
     }
 
     void gGrabsSelectedVerticesClickKeepsEscapeCancels() {
-        sendCube(1);
-        nubuck::v1::Envelope editor;
-        editor.mutable_enable_vertex_editor()->set_mesh(1);
-        editor.mutable_enable_vertex_editor()->set_enabled(true);
-        _peer->send(editor);
-        QTRY_COMPARE_WITH_TIMEOUT(_core->vertexEditors().size(), std::size_t(1), 10000);
+        sendEditableCube();
         nb::viewer::ui::RenderView* view = _window->renderView();
-        view->frameScene();
-        freshFrame();
         const auto& graph = _core->world().mesh(meshKey(1))->graph();
         const auto slot = graph.vertexSlot({nearestCorner()});
         const glm::vec3 start(graph.position(slot));
@@ -533,13 +513,7 @@ private slots:
                  nubuck::v1::EDIT_REASON_BEGIN_DRAG);
         QTest::mouseClick(view, Qt::LeftButton, {}, from + QPoint(30, 0));
         QVERIFY(!view->grabbing());
-        std::optional<nubuck::v1::VertexEdited> last;
-        while (const auto edit = nextVertexEdit()) {
-            last = edit;
-            if (edit->reason() != nubuck::v1::EDIT_REASON_DRAG) {
-                break;
-            }
-        }
+        const std::optional<nubuck::v1::VertexEdited> last = lastEditOfDrag();
         QVERIFY(last.has_value());
         QCOMPARE(last->reason(), nubuck::v1::EDIT_REASON_END_DRAG);
         const glm::vec3 kept(graph.position(slot));
@@ -752,6 +726,28 @@ private:
                 ids.push_back(entity.id());
             }
             last = ids;
+        }
+        return last;
+    }
+    // The cube as mesh 1 with a vertex editor on it, framed in the view.
+    void sendEditableCube() {
+        sendCube(1);
+        nubuck::v1::Envelope editor;
+        editor.mutable_enable_vertex_editor()->set_mesh(1);
+        editor.mutable_enable_vertex_editor()->set_enabled(true);
+        _peer->send(editor);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->vertexEditors().size(), std::size_t(1), 10000);
+        _window->renderView()->frameScene();
+        freshFrame();
+    }
+    // Skips the Drag edits; the first other one (EndDrag when all went well).
+    std::optional<nubuck::v1::VertexEdited> lastEditOfDrag() {
+        std::optional<nubuck::v1::VertexEdited> last;
+        while (const auto edit = nextVertexEdit()) {
+            last = edit;
+            if (edit->reason() != nubuck::v1::EDIT_REASON_DRAG) {
+                break;
+            }
         }
         return last;
     }
