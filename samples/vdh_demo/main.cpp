@@ -234,6 +234,11 @@ int main(int argc, char** argv) {
                 demo.show(demo.hullMesh(), on);
         }
     });
+    // An algorithm blocks the viewer's other operators until it finishes: popped, it does.
+    session.onOperatorFinishRequest([&](const nb::OperatorFinishRequestEvent& event) {
+        if (event.op == op)
+            session.finishOperator(op);
+    });
     session.onVertexEdited([&](const nb::VertexEditedEvent& event) { demo.moveSites(event); });
     session.log(
         "vdh_demo: change the sites in the panel of Algorithms > Voronoi / Delaunay / Hull");

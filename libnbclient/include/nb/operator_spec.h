@@ -9,7 +9,9 @@ namespace nb {
 enum class Menu : std::uint8_t { Scene, Object, Vertex, Algorithm };
 
 /// Generators and mesh/vertex operators take effect at once and update live; algorithms
-/// block until finished or popped.
+/// block until finished or popped: from the invoke until the client calls
+/// Session::finishOperator (or the user presses "Pop operator", which sends a finish
+/// request), the viewer lets no other operator be invoked.
 enum class OperatorKind : std::uint8_t { Generator, Mesh, Vertex, Algorithm };
 
 /// A menu entry that invokes the operator. Expects a non-empty label.
