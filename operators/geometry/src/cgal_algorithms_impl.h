@@ -17,12 +17,14 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
 #include <type_traits>
 #include <vector>
 
+#include "distinct_points.h"
 #include "nb/cgal/voronoi_cells.h"
 #include "nb/ops/algorithms.h"
 #include "nb/ops/rational_text.h"
@@ -66,6 +68,13 @@ template <class K>
 std::vector<typename K::Point_3> toPoints3(const PointSet& ps) {
     std::vector<typename K::Point_3> out;
     out.reserve(ps.size());
+    if (ps.exact.empty() || !kExactConstructions<K>) {
+        // The doubles are the points: one construction per point, as from any doubles.
+        for (const Vec3& p : ps.positions) {
+            out.emplace_back(p.x, p.y, p.z);
+        }
+        return out;
+    }
     for (std::size_t i = 0; i < ps.size(); ++i) {
         out.emplace_back(toFt<K>(ps, i, 0), toFt<K>(ps, i, 1), toFt<K>(ps, i, 2));
     }
@@ -122,13 +131,20 @@ HullResult convexHull(const PointSet& ps) {
     HullResult result;
     const auto pts = toPoints3<K>(ps);
     auto less = [](const P& a, const P& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; };
-    // Without exact text the points are their doubles: sorting the doubles gives the same
-    // order (and the same duplicates) at a fraction of the cost of exact comparisons.
-    auto lessDoubles = [](const Vec3& a, const Vec3& b) {
-        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    // Without exact text the points are their doubles: equal doubles are equal points, so
+    // hashing them finds the duplicates, in input order and without a sort. `distinct` is
+    // then in input order (sorted below only for lower-dimensional input); with exact text
+    // it is in lexicographic order.
+    std::optional<DistinctPoints> hashed;
+    if (ps.exact.empty()) {
+        hashed.emplace(ps.positions);
+    }
+    std::vector<std::uint32_t> distinct = hashed ? hashed->order() : distinctSorted(pts, less);
+    auto inputIndexOf = [&](const P& p) {
+        return hashed ? hashed->find({CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                      CGAL::to_double(p.z())})
+                      : indexOf(pts, distinct, p, less);
     };
-    const auto distinct =
-        ps.exact.empty() ? distinctSorted(ps.positions, lessDoubles) : distinctSorted(pts, less);
     if (distinct.size() < pts.size()) {
         result.message =
             std::to_string(pts.size() - distinct.size()) + " duplicate point(s) ignored. ";
@@ -150,15 +166,41 @@ HullResult convexHull(const PointSet& ps) {
         emit({distinct[0]});
         return result;
     }
+    // The first point of `distinct` off the line through its first two, if any, and
+    // whether some point lies off their plane: whether the points span space does not
+    // depend on the order, the lower-dimensional results below do.
+    auto span = [&](const P*& p2, bool& spatial) {
+        p2 = nullptr;
+        spatial = false;
+        for (std::uint32_t i : distinct) {
+            if (!CGAL::collinear(pts[distinct[0]], pts[distinct[1]], pts[i])) {
+                p2 = &pts[i];
+                break;
+            }
+        }
+        for (std::size_t k = 0; p2 != nullptr && k < distinct.size(); ++k) {
+            if (!CGAL::coplanar(pts[distinct[0]], pts[distinct[1]], *p2, pts[distinct[k]])) {
+                spatial = true;
+                break;
+            }
+        }
+    };
+    const P* p2 = nullptr;
+    bool spatial = false;
+    span(p2, spatial);
+    if (hashed && !spatial) {
+        // Lexicographic order, as with exact text: the choice of p0, p1, p2 fixes the
+        // segment's ends and the polygon's orientation.
+        auto lessDoubles = [&](std::uint32_t a, std::uint32_t b) {
+            const Vec3& u = ps.positions[a];
+            const Vec3& v = ps.positions[b];
+            return std::tie(u.x, u.y, u.z) < std::tie(v.x, v.y, v.z);
+        };
+        std::sort(distinct.begin(), distinct.end(), lessDoubles);
+        span(p2, spatial);
+    }
     const P& p0 = pts[distinct[0]];
     const P& p1 = pts[distinct[1]];
-    const P* p2 = nullptr;
-    for (std::uint32_t i : distinct) {
-        if (!CGAL::collinear(p0, p1, pts[i])) {
-            p2 = &pts[i];
-            break;
-        }
-    }
     if (p2 == nullptr) {
         // Lexicographic order is the order along the line: the ends are the extremes.
         result.dimension = 1;
@@ -167,22 +209,19 @@ HullResult convexHull(const PointSet& ps) {
         result.mesh.edges.push_back({0, 1});
         return result;
     }
-    bool spatial = false;
-    for (std::uint32_t i : distinct) {
-        if (!CGAL::coplanar(p0, p1, *p2, pts[i])) {
-            spatial = true;
-            break;
+    // In input order, not sorted: in nubuck-bench's hull figure (100,000 random points)
+    // convex_hull_3 took longer on the lexicographically sorted points. Without
+    // duplicates that is `pts` itself.
+    std::vector<P> distinctPoints;
+    if (distinct.size() < pts.size()) {
+        std::vector<std::uint32_t> inputOrder = distinct;
+        std::sort(inputOrder.begin(), inputOrder.end());
+        distinctPoints.reserve(inputOrder.size());
+        for (std::uint32_t i : inputOrder) {
+            distinctPoints.push_back(pts[i]);
         }
     }
-    // In input order, not sorted: in nubuck-bench's hull figure (100,000 random points)
-    // convex_hull_3 took longer on the lexicographically sorted points.
-    std::vector<std::uint32_t> inputOrder = distinct;
-    std::sort(inputOrder.begin(), inputOrder.end());
-    std::vector<P> distinctPoints;
-    distinctPoints.reserve(inputOrder.size());
-    for (std::uint32_t i : inputOrder) {
-        distinctPoints.push_back(pts[i]);
-    }
+    const std::vector<P>& hullInput = distinct.size() < pts.size() ? distinctPoints : pts;
     if (!spatial) {
         result.dimension = 2;
         result.message += "the points are coplanar: the hull is a polygon";
@@ -190,14 +229,14 @@ HullResult convexHull(const PointSet& ps) {
         const auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
         std::vector<P> polygon;
         if (az >= ax && az >= ay) {
-            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
-                                std::back_inserter(polygon), CGAL::Projection_traits_xy_3<K>());
+            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                                CGAL::Projection_traits_xy_3<K>());
         } else if (ax >= ay) {
-            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
-                                std::back_inserter(polygon), CGAL::Projection_traits_yz_3<K>());
+            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                                CGAL::Projection_traits_yz_3<K>());
         } else {
-            CGAL::convex_hull_2(distinctPoints.begin(), distinctPoints.end(),
-                                std::back_inserter(polygon), CGAL::Projection_traits_xz_3<K>());
+            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                                CGAL::Projection_traits_xz_3<K>());
         }
         // Orient the face so its normal agrees with n (counter-clockwise seen from n's tip).
         if (polygon.size() >= 3 &&
@@ -206,7 +245,7 @@ HullResult convexHull(const PointSet& ps) {
         }
         std::vector<std::uint32_t> face;
         for (const P& p : polygon) {
-            const auto i = indexOf(pts, distinct, p, less);
+            const auto i = inputIndexOf(p);
             result.inputIndex.push_back(i);
             face.push_back(copyVertex(result.mesh, ps, i, false));
         }
@@ -217,7 +256,7 @@ HullResult convexHull(const PointSet& ps) {
     result.dimension = 3;
     using Mesh = CGAL::Surface_mesh<P>;
     Mesh sm;
-    CGAL::convex_hull_3(distinctPoints.begin(), distinctPoints.end(), sm);
+    CGAL::convex_hull_3(hullInput.begin(), hullInput.end(), sm);
 
     // Union-find over the hull's triangles: neighbours across an edge join when coplanar.
     std::vector<std::uint32_t> parent(sm.number_of_faces());
@@ -266,7 +305,7 @@ HullResult convexHull(const PointSet& ps) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> extreme;  // (input index, sm index)
     for (auto v : sm.vertices()) {
         if (faceCount[v.idx()] >= 3) {
-            extreme.emplace_back(indexOf(pts, distinct, sm.point(v), less), v.idx());
+            extreme.emplace_back(inputIndexOf(sm.point(v)), v.idx());
         }
     }
     std::sort(extreme.begin(), extreme.end());

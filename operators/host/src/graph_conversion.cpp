@@ -141,6 +141,13 @@ PointSet worldPoints(const std::vector<InputMesh>& meshes) {
     for (const auto& input : meshes)
         vertices.push_back(inputVertices(input));
     const bool needExact = needsExactPoints(meshes, vertices);
+    std::size_t total = 0;
+    for (const auto& v : vertices)
+        total += v.size();
+    points.positions.reserve(total);
+    if (needExact) {
+        points.exact.reserve(total);
+    }
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         const InputMesh& input = meshes[i];
         const nb::Vec3 scale = input.properties.worldScale.value_or(nb::Vec3{1, 1, 1});

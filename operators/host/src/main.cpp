@@ -1,5 +1,7 @@
 // nubuck-operators: the built-in operator host. The viewer starts it; it connects as an
 // ordinary client (role: operator host), registers the built-in operators and runs them.
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +20,17 @@ void requestStop(int) {
     gStop.store(true);
 }
 
+// The host builds and drops large arrays on every run (a snapshot of 100,000 points, its
+// point set, the kernel's points, the result graph). With glibc's defaults each array over
+// the dynamic mmap threshold is a fresh mapping, faulted in page by page and unmapped on
+// free: most of the time of decoding a snapshot or building a graph went into page faults.
+// Keep freed memory in the heap for the next run instead.
+void keepFreedMemory() {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // the largest glibc accepts
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);  // give memory back only beyond this much free
+    mallopt(M_TOP_PAD, 16 << 20);          // grow the heap in steps of 16 MiB
+}
+
 void usage(std::ostream& out) {
     out << "usage: nubuck-operators [--viewer ENDPOINT] [--mesh-dir DIR] [--stay | "
            "--exit-after-loss SECONDS]\n"
@@ -34,6 +47,7 @@ void usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    keepFreedMemory();
     nb::ConnectOptions options;
     options.clientName = "nubuck-operators";
     options.role = nb::ClientRole::OperatorHost;
