@@ -89,6 +89,19 @@ public:
         return it == map.end() ? nullptr : &it->second;
     }
 
+    /// Makes room for vertex ids below `bound` and `count` new vertices, so a decoder
+    /// that knows a block's size allocates once instead of growing per vertex.
+    static void reserveVertices(Graph& g, std::size_t bound, std::size_t count) {
+        g._vPos.reserve(bound);
+        g._vExact.reserve(bound);
+        g._vColor.reserve(bound);
+        g._vSize.reserve(bound);
+        g._vFlags.reserve(bound);
+        g._vEdges.reserve(bound);
+        g._vDirty.reserve(bound);
+        g._vDirtyList.reserve(g._vDirtyList.size() + count);
+    }
+
     /// Sets colour bits directly (0xRRGGBBAA) -- the decoder receives 8-bit colours.
     static void setVertexRgba(Graph& g, std::uint32_t id, std::uint32_t rgba);
     static void setEdgeRgba(Graph& g, std::uint32_t id, std::uint32_t rgba);

@@ -1,5 +1,6 @@
 // GraphDiff -> nb::Graph with the viewer's rules. Used for snapshot replies and by the
 // round-trip tests (the same rules the viewer implements from PROTOCOL.md).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -120,6 +121,13 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
     auto vIds = blockIds(vb, vCount, "added_vertices");
     if (!vIds)
         return vIds.error();
+    if (vCount > 0) {
+        // Room for the block at once (a snapshot holds whole meshes), unless its ids are
+        // far sparser than its count: those grow as they come.
+        const std::size_t bound = std::size_t{*std::max_element(vIds->begin(), vIds->end())} + 1;
+        if (bound <= std::size_t{g.vertexIdBound()} + 2 * vCount + 1024)
+            A::reserveVertices(g, bound, vCount);
+    }
     for (std::size_t i = 0; i < vCount; ++i) {
         Vec3 p{vb.positions(3 * i), vb.positions(3 * i + 1), vb.positions(3 * i + 2)};
         if (!p.isFinite()) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include <google/protobuf/arena.h>
+
 #include "nubuck/v1/envelope.pb.h"
 
 namespace nb::viewer::net {
@@ -59,7 +61,8 @@ std::vector<std::pair<std::uint32_t, Slot>> aliveById(std::span<const std::uint3
         if (states[s] & kStateAlive)
             order.emplace_back(ids[s], s);
     }
-    std::sort(order.begin(), order.end());
+    if (!std::is_sorted(order.begin(), order.end()))
+        std::sort(order.begin(), order.end());
     return order;
 }
 
@@ -131,26 +134,36 @@ void encodeGraph(const MeshGraph& g, pb::GraphDiff* out) {
     const auto positions = g.positions();
     const auto vertices = aliveById(vIds, g.vertexStates());
     pb::VertexBlock* vb = out->mutable_added_vertices();
-    vb->mutable_ids()->Reserve(int(vertices.size()));
+    // Ids as first_id when they are consecutive (the common case), positions written in
+    // place: a snapshot of a large point set is mostly this block.
+    const bool consecutive =
+        !vertices.empty() && vertices.back().first - vertices.front().first == vertices.size() - 1;
+    if (consecutive) {
+        vb->set_first_id(vertices.front().first);
+    } else {
+        vb->mutable_ids()->Reserve(int(vertices.size()));
+        std::uint32_t* ids = vb->mutable_ids()->AddNAlreadyReserved(int(vertices.size()));
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+            ids[i] = vertices[i].first;
+    }
     vb->mutable_positions()->Reserve(int(vertices.size() * 3));
-    const bool exact = g.hasExact();
+    double* xyz = vb->mutable_positions()->AddNAlreadyReserved(int(vertices.size() * 3));
     for (auto [id, s] : vertices) {
-        vb->add_ids(id);
         for (int k = 0; k < 3; ++k)
-            vb->add_positions(positions[3 * std::size_t(s) + k]);
-        if (exact) {
-            std::string_view text = g.exact(s);
-            if (text.empty()) {
-                // PROTOCOL.md: three empty texts = this vertex has no exact coordinates.
-                for (int k = 0; k < 3; ++k)
-                    vb->add_exact();
-            } else {
-                for (int k = 0; k < 3; ++k) {
-                    const std::size_t end = k < 2 ? text.find('\n') : text.size();
-                    vb->add_exact()->set_value(std::string(text.substr(0, end)));
-                    if (k < 2)
-                        text.remove_prefix(end + 1);
-                }
+            *xyz++ = positions[3 * std::size_t(s) + k];
+    }
+    for (std::size_t i = 0; g.hasExact() && i < vertices.size(); ++i) {
+        std::string_view text = g.exact(vertices[i].second);
+        if (text.empty()) {
+            // PROTOCOL.md: three empty texts = this vertex has no exact coordinates.
+            for (int k = 0; k < 3; ++k)
+                vb->add_exact();
+        } else {
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t end = k < 2 ? text.find('\n') : text.size();
+                vb->add_exact()->set_value(std::string(text.substr(0, end)));
+                if (k < 2)
+                    text.remove_prefix(end + 1);
             }
         }
     }
@@ -205,6 +218,32 @@ void encodeSelection(const World& world, pb::Selection* out) {
     }
 }
 
+void encodeSnapshot(const World& world, const std::vector<EntityKey>& entities, pb::Snapshot* s) {
+    const std::set<EntityKey> wanted(entities.begin(), entities.end());
+    for (const auto& [key, mesh] : world.meshes()) {
+        if (!wanted.empty() && !wanted.count(EntityKey::mesh(key)))
+            continue;
+        pb::MeshSnapshot* m = s->add_meshes();
+        m->set_mesh(key.id);
+        m->set_owner(key.owner.value);
+        m->set_owner_connected(world.isClientConnected(key.owner));
+        encodeMeshProperties(mesh->properties(), m->mutable_properties());
+        m->mutable_graph()->set_mesh(key.id);
+        m->mutable_graph()->set_owner(key.owner.value);
+        encodeGraph(mesh->graph(), m->mutable_graph());
+    }
+    for (const auto& [key, text] : world.texts()) {
+        if (!wanted.empty() && !wanted.count(EntityKey::text(key)))
+            continue;
+        pb::TextSnapshot* t = s->add_texts();
+        t->set_text(key.id);
+        t->set_owner(key.owner.value);
+        t->set_owner_connected(world.isClientConnected(key.owner));
+        encodeTextProperties(text->properties(), t->mutable_properties());
+    }
+    s->set_world_hash(world.hash());
+}
+
 void encodeWidgetValue(const WidgetValue& value, pb::WidgetValue* out) {
     std::visit(
         [&](const auto& v) {
@@ -244,6 +283,13 @@ public:
         r->set_query(query);
         return r;
     }
+
+    // A snapshot of a large mesh is megabytes. Its message is built on an arena whose
+    // first block is kept from one snapshot to the next, and serialized into a kept
+    // buffer, so the next one reuses memory already paged in instead of mapping (and
+    // faulting in) fresh pages for the message, its copy and the bytes each time.
+    std::vector<char> snapshotBlock;
+    std::string snapshotBytes;
 };
 
 FrameEncoder::FrameEncoder() : _impl(std::make_unique<Impl>()) {}
@@ -301,33 +347,30 @@ std::string FrameEncoder::worldHash(OutgoingHeader header, std::uint32_t query,
     return _impl->finish();
 }
 
-std::string FrameEncoder::snapshot(OutgoingHeader header, std::uint32_t query, const World& world,
-                                   const std::vector<EntityKey>& entities) {
-    pb::Snapshot* s = _impl->reply(header, query)->mutable_snapshot();
-    const std::set<EntityKey> wanted(entities.begin(), entities.end());
-    for (const auto& [key, mesh] : world.meshes()) {
-        if (!wanted.empty() && !wanted.count(EntityKey::mesh(key)))
-            continue;
-        pb::MeshSnapshot* m = s->add_meshes();
-        m->set_mesh(key.id);
-        m->set_owner(key.owner.value);
-        m->set_owner_connected(world.isClientConnected(key.owner));
-        encodeMeshProperties(mesh->properties(), m->mutable_properties());
-        m->mutable_graph()->set_mesh(key.id);
-        m->mutable_graph()->set_owner(key.owner.value);
-        encodeGraph(mesh->graph(), m->mutable_graph());
+const std::string& FrameEncoder::snapshot(OutgoingHeader header, std::uint32_t query,
+                                          const World& world,
+                                          const std::vector<EntityKey>& entities) {
+    std::size_t used = 0;
+    {
+        google::protobuf::ArenaOptions options;
+        options.initial_block =
+            _impl->snapshotBlock.empty() ? nullptr : _impl->snapshotBlock.data();
+        options.initial_block_size = _impl->snapshotBlock.size();
+        google::protobuf::Arena arena(options);
+        auto* envelope = google::protobuf::Arena::CreateMessage<pb::Envelope>(&arena);
+        envelope->set_session(header.session);
+        envelope->set_seq(header.seq);
+        pb::QueryReply* reply = envelope->mutable_query_reply();
+        reply->set_query(query);
+        encodeSnapshot(world, entities, reply->mutable_snapshot());
+        envelope->SerializeToString(&_impl->snapshotBytes);
+        used = arena.SpaceAllocated();
     }
-    for (const auto& [key, text] : world.texts()) {
-        if (!wanted.empty() && !wanted.count(EntityKey::text(key)))
-            continue;
-        pb::TextSnapshot* t = s->add_texts();
-        t->set_text(key.id);
-        t->set_owner(key.owner.value);
-        t->set_owner_connected(world.isClientConnected(key.owner));
-        encodeTextProperties(text->properties(), t->mutable_properties());
+    // Up to 64 MiB kept (about 2.5 million vertices); beyond, each reply allocates anew.
+    if (used > _impl->snapshotBlock.size() && used <= (std::size_t{64} << 20)) {
+        _impl->snapshotBlock.assign(used + used / 4, 0);
     }
-    s->set_world_hash(world.hash());
-    return _impl->finish();
+    return _impl->snapshotBytes;
 }
 
 std::string FrameEncoder::selection(OutgoingHeader header, std::uint32_t query,

@@ -41,9 +41,10 @@ public:
 
     std::string queryError(OutgoingHeader header, std::uint32_t query, const std::string& error);
     std::string worldHash(OutgoingHeader header, std::uint32_t query, const World& world);
-    // `entities` empty = the whole world; unknown entities are skipped.
-    std::string snapshot(OutgoingHeader header, std::uint32_t query, const World& world,
-                         const std::vector<EntityKey>& entities);
+    // `entities` empty = the whole world; unknown entities are skipped. The bytes stay
+    // valid until the next snapshot(): the encoder keeps its buffers for the next reply.
+    const std::string& snapshot(OutgoingHeader header, std::uint32_t query, const World& world,
+                                const std::vector<EntityKey>& entities);
     std::string selection(OutgoingHeader header, std::uint32_t query, const World& world);
     std::string camera(OutgoingHeader header, std::uint32_t query, const CameraState& camera);
     std::string synced(OutgoingHeader header, std::uint32_t query, std::uint64_t seq);
