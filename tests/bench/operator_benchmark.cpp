@@ -156,9 +156,10 @@ private:
 };
 
 // What an operator asks for before it can compute: the selection and the world snapshot,
-// timed from a libnbclient session (in a worker thread, while this thread runs the core).
+// timed from a libnbclient session (in a worker thread, while this thread runs the core),
+// median of `repeats` in one session, as the operator asks them on every invoke.
 // Nothing, with the reason in `why`, unless the snapshot holds the `points`-vertex mesh.
-std::optional<double> selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t points,
+std::optional<double> selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t points, int repeats,
                                                   std::string& why) {
     std::atomic<bool> done{false};
     std::optional<double> seconds;
@@ -173,23 +174,26 @@ std::optional<double> selectionAndSnapshotSeconds(OperatorRig& rig, std::size_t 
         if (!session) {
             why = session.error().describe();
         } else {
-            const auto start = Clock::now();
-            // What the operator asks: the selection, then a snapshot of the selected meshes.
-            const auto selection = session.value().trySelection();
-            nb::Result<nb::Snapshot> snapshot =
-                selection.ok() ? session.value().trySnapshot(selection.value().entities)
-                               : nb::Result<nb::Snapshot>(selection.error());
-            const double elapsed = secondsSince(start);
-            if (!snapshot) {
-                why = snapshot.error().describe();
-            } else {
-                why = "the snapshot has no mesh of " + std::to_string(points) + " vertices";
-                for (const auto& mesh : snapshot.value().meshes) {
-                    if (mesh.graph.vertexCount() == points) {
-                        seconds = elapsed;
-                        why.clear();
-                    }
+            std::vector<double> times;
+            for (int i = 0; i < repeats && why.empty(); ++i) {
+                const auto start = Clock::now();
+                // What the operator asks: the selection, then a snapshot of the selected meshes.
+                const auto selection = session.value().trySelection();
+                nb::Result<nb::Snapshot> snapshot =
+                    selection.ok() ? session.value().trySnapshot(selection.value().entities)
+                                   : nb::Result<nb::Snapshot>(selection.error());
+                times.push_back(secondsSince(start));
+                if (!snapshot) {
+                    why = snapshot.error().describe();
+                } else if (std::none_of(snapshot.value().meshes.begin(),
+                                        snapshot.value().meshes.end(), [&](const auto& mesh) {
+                                            return mesh.graph.vertexCount() == points;
+                                        })) {
+                    why = "the snapshot has no mesh of " + std::to_string(points) + " vertices";
                 }
+            }
+            if (why.empty()) {
+                seconds = median(times);
             }
         }
         done = true;
@@ -321,16 +325,17 @@ void measure(const BenchConfig& config, Report& report) {
     const double hullPath = medianSeconds(
         hullRepeats, [&] { sink += double(ops::hullOperatorPath(graph).vertexCount()); });
     std::string why;
-    const auto query = selectionAndSnapshotSeconds(rig, set.size(), why);
+    const auto query = selectionAndSnapshotSeconds(rig, set.size(), hullRepeats, why);
     const std::string queryText = query ? std::to_string(int(std::lround(*query * 1e3))) + " ms"
                                         : "(not measured: " + why + ")";
-    std::snprintf(note, sizeof note,
-                  "N = %zu (%zu hull vertices), median of %d: invoke -> hull in world %.1f ms; "
-                  "of that, the selection + world snapshot queries the operator makes %s "
-                  "and its own path (input, exact hull, merged faces, graph) %.1f ms; bare "
-                  "CGAL %.1f ms",
-                  set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, queryText.c_str(),
-                  hullPath * 1e3, bareHull * 1e3);
+    std::snprintf(
+        note, sizeof note,
+        "N = %zu (%zu hull vertices), median of %d: invoke -> hull in world %.1f ms; "
+        "of that, the selection + world snapshot queries the operator makes %s "
+        "and its own path (input, exact hull, merged faces, graph; timed in this process) "
+        "%.1f ms; bare CGAL %.1f ms",
+        set.size(), hullVertices, hullRepeats, hullSeconds * 1e3, queryText.c_str(), hullPath * 1e3,
+        bareHull * 1e3);
     report.add(overheadFigure(kHullName, kHullDescription, hullSeconds,
                               "CGAL convex_hull_3 (Epeck)", bareHull, note));
     static volatile double observed;  // keeps the timed work from being elided
