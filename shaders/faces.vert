@@ -1,12 +1,52 @@
 #version 330 core
-// Faces: indexed triangles sharing the mesh's vertex positions (no de-indexing).
-layout(location = 0) in vec3 aPosition;
+// Faces without an index buffer or per-face vertices: vertex k of the draw is corner k % 3
+// of triangle k / 3. It reads its triangle's three vertex slots, their positions and the
+// face color from texture buffers, so vertices stay shared between faces in memory, and
+// shades the whole face here: the flat normal comes from the three corners, and the
+// fragment shader only writes the resulting flat color. Hidden faces (alpha 0) are moved
+// outside the view volume, where clipping drops them before any pixel is touched.
+uniform usamplerBuffer uTriangleCorners;  // vertex slots, one per texel
+uniform samplerBuffer uPositions;         // x, y, z per vertex slot, one float per texel
+uniform samplerBuffer uTriangleColors;    // RGBA8 per triangle
 uniform mat4 uViewFromLocal;
 uniform mat4 uClipFromView;
-out vec3 vViewPosition;
+uniform vec4 uEyeInView;           // homogeneous; w = 0 for an orthographic projection
+uniform vec3 uLightDirections[3];  // view space, pointing towards the light
+uniform vec3 uLightColors[3];
+uniform vec3 uAmbient;
+uniform float uOpacity;            // 1 - the mesh's transparency
+uniform vec4 uTint;                // highlight: rgb, amount (0 = none)
+uniform bool uLit;                 // false: unlit (the face color as is)
+flat out vec4 vColor;
+
+vec3 position(int slot) {
+    return vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
+                texelFetch(uPositions, 3 * slot + 2).r);
+}
 
 void main() {
-    vec4 viewPosition = uViewFromLocal * vec4(aPosition, 1.0);
-    vViewPosition = viewPosition.xyz;
-    gl_Position = uClipFromView * viewPosition;
+    int triangle = gl_VertexID / 3;
+    int corner = gl_VertexID - 3 * triangle;
+    vec4 base = texelFetch(uTriangleColors, triangle);
+    vec3 p0 = position(int(texelFetch(uTriangleCorners, 3 * triangle).r));
+    vec3 p1 = position(int(texelFetch(uTriangleCorners, 3 * triangle + 1).r));
+    vec3 p2 = position(int(texelFetch(uTriangleCorners, 3 * triangle + 2).r));
+    vec3 own = corner == 0 ? p0 : (corner == 1 ? p1 : p2);
+    vec4 viewPosition = uViewFromLocal * vec4(own, 1.0);
+    gl_Position = base.a > 0.0 ? uClipFromView * viewPosition : vec4(2.0, 2.0, 2.0, 1.0);
+    vec3 color = base.rgb;
+    if (uLit) {
+        // Turned towards the eye, so both sides of a face are lit alike.
+        vec3 normal = normalize(mat3(uViewFromLocal) * cross(p1 - p0, p2 - p0));
+        vec3 towardsEye = uEyeInView.xyz - viewPosition.xyz * uEyeInView.w;
+        if (dot(normal, towardsEye) < 0.0) {
+            normal = -normal;
+        }
+        vec3 light = uAmbient;
+        for (int i = 0; i < 3; ++i) {
+            light += uLightColors[i] * max(dot(normal, uLightDirections[i]), 0.0);
+        }
+        color *= light;
+    }
+    vColor = vec4(mix(color, uTint.rgb, uTint.a), base.a * uOpacity);
 }

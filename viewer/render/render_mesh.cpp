@@ -13,14 +13,15 @@ void writeSlots(GpuBuffer& buffer, std::uint32_t first, std::span<const T> value
     buffer.write(std::size_t{first} * sizeof(T), std::as_bytes(values));
 }
 
-// Re-points a texture buffer at `buffer`. An empty buffer has no GL name yet; a texture
-// buffer without storage reads zeros (alpha 0 = hidden), which is what an empty mesh needs.
-void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer) {
+// Re-points a texture buffer at `buffer`, read as `format`. An empty buffer has no GL name
+// yet; a texture buffer without storage reads zeros (alpha 0 = hidden), which is what an
+// empty mesh needs.
+void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer, GLenum format) {
     if (texture == 0) {
         glGenTextures(1, &texture);
     }
     glBindTexture(GL_TEXTURE_BUFFER, texture);
-    glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA8, buffer.id());
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer.id());
     glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
@@ -95,24 +96,26 @@ std::uint64_t RenderMesh::bufferGenerations() const {
     return sum;
 }
 
-void RenderMesh::prepareGpu() {
+std::uint64_t RenderMesh::prepareGpu() {
+    std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
                          &_triangles, &_triangleColors}) {
         if (b->hasPendingWrites()) {
+            const std::uint64_t before = b->uploadedBytes();
             b->flush();
+            uploaded += b->uploadedBytes() - before;
         }
     }
     const std::uint64_t generations = bufferGenerations();
     if (generations == _boundGenerations) {
-        return;
+        return uploaded;
     }
     _boundGenerations = generations;
-    if (_faceVao == 0) {
-        GLuint arrays[3];
-        glGenVertexArrays(3, arrays);
-        _faceVao = arrays[0];
-        _edgeVao = arrays[1];
-        _pointVao = arrays[2];
+    if (_edgeVao == 0) {
+        GLuint arrays[2];
+        glGenVertexArrays(2, arrays);
+        _edgeVao = arrays[0];
+        _pointVao = arrays[1];
     }
     auto bindPositions = [&](GLuint vao, const GpuBuffer& indices) {
         glBindVertexArray(vao);
@@ -125,7 +128,6 @@ void RenderMesh::prepareGpu() {
         }
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
     };
-    bindPositions(_faceVao, _triangles);
     bindPositions(_edgeVao, _edges);
     bindPositions(_pointVao, GpuBuffer{});
     if (_vertexColors.id() != 0 && _vertexSizes.id() != 0) {
@@ -142,8 +144,13 @@ void RenderMesh::prepareGpu() {
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    attachTextureBuffer(_triangleColorTexture, _triangleColors);
-    attachTextureBuffer(_edgeColorTexture, _edgeColors);
+    attachTextureBuffer(_triangleColorTexture, _triangleColors, GL_RGBA8);
+    attachTextureBuffer(_edgeColorTexture, _edgeColors, GL_RGBA8);
+    // Faces read their corners and positions themselves (see faces.vert): one float or
+    // one slot per texel, so the buffers keep their tight layout.
+    attachTextureBuffer(_triangleCornerTexture, _triangles, GL_R32UI);
+    attachTextureBuffer(_positionTexture, _positions, GL_R32F);
+    return uploaded;
 }
 
 void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
@@ -154,13 +161,14 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             buffers.push_back(name);
         }
     }
-    for (GLuint* name : {&_faceVao, &_edgeVao, &_pointVao}) {
+    for (GLuint* name : {&_edgeVao, &_pointVao}) {
         if (*name != 0) {
             vertexArrays.push_back(*name);
             *name = 0;
         }
     }
-    for (GLuint* name : {&_triangleColorTexture, &_edgeColorTexture}) {
+    for (GLuint* name :
+         {&_triangleColorTexture, &_edgeColorTexture, &_triangleCornerTexture, &_positionTexture}) {
         if (*name != 0) {
             textures.push_back(*name);
             *name = 0;

@@ -55,10 +55,11 @@ struct RenderMeshStats {
 /// fills the mesh (the scene sync maps the world's element ids to slots). Every write is
 /// queued and reaches the GPU at the next frame as glBufferSubData of just the written
 /// bytes. Layout per element, compact on purpose: vertex = float position (12 B) + RGBA8
-/// color (4 B) + float size (4 B); triangle = three uint32 slots (12 B) + RGBA8 color in a
-/// texture buffer (4 B, looked up by gl_PrimitiveID, so vertices are never duplicated per
-/// face); edge = two uint32 slots (8 B) + RGBA8 color (4 B). Flat normals are computed in
-/// the fragment shader. Triangle and edge slots must name vertex slots below
+/// color (4 B) + float size (4 B); triangle = three uint32 slots (12 B) + RGBA8 color (4 B);
+/// edge = two uint32 slots (8 B) + RGBA8 color (4 B). Faces are drawn without an index
+/// buffer or per-face vertices: the vertex shader reads its triangle's slots, positions and
+/// color through texture buffers, so vertices are never duplicated per face and the flat
+/// normal costs no memory. Triangle and edge slots must name vertex slots below
 /// vertexCount(); alpha 0 hides an element.
 ///
 /// Not thread-safe. GL work happens only in prepareGpu()/releaseGl() with the renderer's
@@ -96,9 +97,9 @@ public:
 
     RenderMeshStats stats() const;
 
-    /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed.
-    /// Expects the renderer's context to be current.
-    void prepareGpu();
+    /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed;
+    /// returns the bytes uploaded. Expects the renderer's context to be current.
+    std::uint64_t prepareGpu();
 
     /// Appends every GL buffer, vertex array and texture name this mesh owns to the
     /// lists, forgets them and empties the mesh. The caller deletes them with the context
@@ -106,11 +107,14 @@ public:
     void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
                      std::vector<GLuint>& textures);
 
-    GLuint faceVertexArray() const { return _faceVao; }
     GLuint edgeVertexArray() const { return _edgeVao; }
     GLuint pointVertexArray() const { return _pointVao; }
     GLuint triangleColorTexture() const { return _triangleColorTexture; }
     GLuint edgeColorTexture() const { return _edgeColorTexture; }
+    /// The triangles' vertex slots, one per texel (R32UI): corner k of triangle t is 3t + k.
+    GLuint triangleCornerTexture() const { return _triangleCornerTexture; }
+    /// The vertex positions, one coordinate per texel (R32F): slot s is 3s, 3s + 1, 3s + 2.
+    GLuint positionTexture() const { return _positionTexture; }
 
 private:
     std::uint64_t bufferGenerations() const;
@@ -128,11 +132,12 @@ private:
     GpuBuffer _triangles;
     GpuBuffer _triangleColors;
 
-    GLuint _faceVao = 0;
     GLuint _edgeVao = 0;
     GLuint _pointVao = 0;
     GLuint _triangleColorTexture = 0;
     GLuint _edgeColorTexture = 0;
+    GLuint _triangleCornerTexture = 0;
+    GLuint _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
 };
 

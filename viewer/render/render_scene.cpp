@@ -53,15 +53,7 @@ std::uint64_t RenderScene::gpuBytes() const {
     return sum;
 }
 
-std::uint64_t RenderScene::uploadedBytes() const {
-    std::uint64_t sum = 0;
-    for (const auto& [id, mesh] : _meshes) {
-        sum += mesh->stats().uploadedBytes;
-    }
-    return sum;
-}
-
-void RenderScene::prepareGpu() {
+std::uint64_t RenderScene::prepareGpu() {
     if (!_deadBuffers.empty()) {
         glDeleteBuffers(static_cast<GLsizei>(_deadBuffers.size()), _deadBuffers.data());
         _deadBuffers.clear();
@@ -75,9 +67,11 @@ void RenderScene::prepareGpu() {
         glDeleteTextures(static_cast<GLsizei>(_deadTextures.size()), _deadTextures.data());
         _deadTextures.clear();
     }
+    std::uint64_t uploaded = 0;
     for (auto& [id, mesh] : _meshes) {
-        mesh->prepareGpu();
+        uploaded += mesh->prepareGpu();
     }
+    return uploaded;
 }
 
 void RenderScene::releaseGl() {

@@ -43,12 +43,10 @@ public:
 
     /// Sum of every mesh's GL buffer bytes.
     std::uint64_t gpuBytes() const;
-    /// Sum of every mesh's CPU→GL payload bytes so far.
-    std::uint64_t uploadedBytes() const;
-
-    /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes.
-    /// Expects the rendering context to be current. Called by Renderer::render.
-    void prepareGpu();
+    /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes;
+    /// returns the bytes uploaded. Expects the rendering context to be current. Called by
+    /// Renderer::render.
+    std::uint64_t prepareGpu();
 
     /// Deletes every GL object of the scene and every mesh with them (the scene is then
     /// empty). Call with the context current before the context goes away; whoever fills

@@ -32,6 +32,14 @@ void setMatrices(ShaderProgram& program, const glm::mat4& viewFromLocal,
     glUniformMatrix4fv(program.uniform("uClipFromView"), 1, GL_FALSE, glm::value_ptr(clipFromView));
 }
 
+// Where the eye is in view space, homogeneous: the origin for a perspective projection,
+// the direction +z (a point at infinity) for an orthographic one. Faces turn their normal
+// towards it, so both sides of a face are lit alike.
+glm::vec4 eyeInView(const FrameParams& params) {
+    const bool orthographic = params.clipFromView[2][3] == 0.0f;
+    return orthographic ? glm::vec4(0.0f, 0.0f, 1.0f, 0.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
 }  // namespace
 
 std::span<const ShaderProgramSpec> Renderer::programSpecs() {
@@ -103,9 +111,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         return;
     }
     releaseFreedMemory();  // of the previous frame, which is finished by now
-    const std::uint64_t uploadedBefore = scene.uploadedBytes();
-    scene.prepareGpu();
-    _freedMemoryPending = scene.uploadedBytes() - uploadedBefore >= kLargeUploadBytes;
+    _freedMemoryPending = scene.prepareGpu() >= kLargeUploadBytes;
 
     const glm::vec2 imageSize =
         params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);
@@ -134,7 +140,10 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+        glActiveTexture(unit);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
     glUseProgram(0);
 }
 
@@ -160,13 +169,21 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glUniform1f(_faces.uniform("uOpacity"), opacity);
         glUniform4fv(_faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
         glUniform1i(_faces.uniform("uLit"), style.shading == FaceShading::Lit ? 1 : 0);
+        glUniform4fv(_faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
+        glUniform1i(_faces.uniform("uTriangleCorners"), 1);
+        glUniform1i(_faces.uniform("uPositions"), 2);
         glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
-        glBindVertexArray(mesh.faceVertexArray());
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleCornerTexture());
+        glActiveTexture(GL_TEXTURE2);
+        glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
+        glActiveTexture(GL_TEXTURE0);
+        // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
+        glBindVertexArray(_emptyVertexArray);
         // Faces go slightly back in depth so edges drawn on them do not stitch.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.triangleCount() * 3),
-                       GL_UNSIGNED_INT, nullptr);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (style.showEdges && mesh.edgeCount() > 0) {

@@ -87,6 +87,8 @@ public:
     /// After a frame that uploaded a large mesh, gives the heap memory that the upload
     /// freed (the queued bytes, the GL implementation's temporaries) back to the system;
     /// with a software GL both live in this process and would otherwise stay resident.
+    /// This is the one heap trim of a bulk load: it also returns what the world freed when
+    /// it dropped its growth reserve at the end of the graph update that the frame shows.
     /// Expects the frame to be finished (read back or presented): render() calls it for
     /// the previous frame itself, offscreen rendering after its readback.
     void releaseFreedMemory();

@@ -3,10 +3,6 @@
 #include <algorithm>
 #include <string>
 
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
-
 namespace nb::viewer {
 
 namespace {
@@ -660,10 +656,6 @@ void MeshGraph::shrinkToFit() {
     _vertexFirstEdge.shrink_to_fit();
     _edgeNext.shrink_to_fit();
     _edgeFaces.shrink_to_fit();
-#ifdef __GLIBC__
-    // The old blocks went back to malloc; hand the pages to the system too.
-    malloc_trim(0);
-#endif
 }
 
 // --- Direct edits ---------------------------------------------------------------------
