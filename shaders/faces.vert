@@ -19,27 +19,29 @@ uniform vec4 uTint;                // highlight: rgb, amount (0 = none)
 uniform bool uLit;                 // false: unlit (the face color as is)
 flat out vec4 vColor;
 
-vec3 position(int slot) {
-    return vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
-                texelFetch(uPositions, 3 * slot + 2).r);
+vec3 viewPosition(int slot) {
+    vec3 p = vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
+                  texelFetch(uPositions, 3 * slot + 2).r);
+    return (uViewFromLocal * vec4(p, 1.0)).xyz;
 }
 
 void main() {
     int triangle = gl_VertexID / 3;
     int corner = gl_VertexID - 3 * triangle;
     vec4 base = texelFetch(uTriangleColors, triangle);
-    vec3 p0 = position(int(texelFetch(uTriangleCorners, 3 * triangle).r));
-    vec3 p1 = position(int(texelFetch(uTriangleCorners, 3 * triangle + 1).r));
-    vec3 p2 = position(int(texelFetch(uTriangleCorners, 3 * triangle + 2).r));
+    vec3 p0 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle).r));
+    vec3 p1 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle + 1).r));
+    vec3 p2 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle + 2).r));
     vec3 own = corner == 0 ? p0 : (corner == 1 ? p1 : p2);
-    vec4 viewPosition = uViewFromLocal * vec4(own, 1.0);
-    gl_Position = base.a > 0.0 ? uClipFromView * viewPosition : vec4(2.0, 2.0, 2.0, 1.0);
+    gl_Position = uClipFromView * vec4(own, 1.0);
+    if (base.a <= 0.0) {
+        gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+    }
     vec3 color = base.rgb;
     if (uLit) {
         // Turned towards the eye, so both sides of a face are lit alike.
-        vec3 normal = normalize(mat3(uViewFromLocal) * cross(p1 - p0, p2 - p0));
-        vec3 towardsEye = uEyeInView.xyz - viewPosition.xyz * uEyeInView.w;
-        if (dot(normal, towardsEye) < 0.0) {
+        vec3 normal = normalize(cross(p1 - p0, p2 - p0));
+        if (dot(normal, uEyeInView.xyz - own * uEyeInView.w) < 0.0) {
             normal = -normal;
         }
         vec3 light = uAmbient;
