@@ -172,6 +172,26 @@ TEST_F(RendererGlTest, HiddenAndDestroyedMeshesDrawNothing) {
     EXPECT_EQ(_scene.meshCount(), 0u);
 }
 
+TEST_F(RendererGlTest, BothSidesOfAFaceAreLitAlike) {
+    const RgbaImage empty = render({64, 64});
+    RenderMesh& mesh = _scene.mesh({1});
+    mesh.style.showEdges = mesh.style.showVertices = false;
+    const std::vector<glm::vec3> corners{
+        {-0.4f, -0.4f, 0.1f}, {0.4f, -0.3f, -0.1f}, {0.3f, 0.4f, 0.0f}, {-0.4f, 0.3f, 0.2f}};
+    mesh.resizeVertices(4, false);
+    mesh.writeVertexPositions(0, corners);
+    mesh.resizeTriangles(2);
+    mesh.writeTriangleColors(0, std::vector<Rgba8>(2, Rgba8{200, 120, 60, 255}));
+    for (bool orthographic : {false, true}) {
+        _camera.setOrthographic(orthographic);
+        mesh.writeTriangles(0, std::vector<glm::uvec3>{{0, 1, 2}, {0, 2, 3}});
+        const RgbaImage front = render({64, 64});
+        EXPECT_GT(pixelsDifferentFrom(empty, front), 100) << orthographic;
+        mesh.writeTriangles(0, std::vector<glm::uvec3>{{0, 2, 1}, {0, 3, 2}});
+        EXPECT_EQ(pixelsDifferentFrom(front, render({64, 64})), 0) << orthographic;
+    }
+}
+
 TEST_F(RendererGlTest, BadImageSizesAreRefused) {
     std::string error;
     const FrameParams params = testing::frameFor(_camera, {10, 10});
