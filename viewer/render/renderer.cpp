@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #ifdef __GLIBC__
@@ -56,6 +58,7 @@ bool Renderer::initialize(std::string& error) {
         }
     }
     glGenVertexArrays(1, &_emptyVertexArray);
+    _maxTextureBufferTexels = std::size_t(std::max(0, queryLimits().maxTextureBufferTexels));
     _initialized = true;
     return true;
 }
@@ -89,6 +92,7 @@ GlLimits Renderer::queryLimits() {
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
     limits.maxViewportWidth = dims[0];
     limits.maxViewportHeight = dims[1];
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limits.maxTextureBufferTexels);
     auto text = [](GLenum name) {
         const auto* s = reinterpret_cast<const char*>(glGetString(name));
         return std::string(s ? s : "");
@@ -158,7 +162,11 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
     const glm::vec2 viewport(params.viewportPx);
     glActiveTexture(GL_TEXTURE0);
 
-    if (style.showFaces && mesh.triangleCount() > 0) {
+    // Beyond the buffer textures' reach (tens of millions of triangles on common GL
+    // implementations) the faces would read garbage: they are left out instead.
+    const bool facesFit = 3 * std::size_t(mesh.triangleCount()) <= _maxTextureBufferTexels &&
+                          3 * std::size_t(mesh.vertexCount()) <= _maxTextureBufferTexels;
+    if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
         _faces.use();
         setMatrices(_faces, viewFromLocal, params.clipFromView);
         glUniform1i(_faces.uniform("uTriangleColors"), 0);

@@ -49,6 +49,8 @@ struct GlLimits {
     int maxRenderbufferSize = 0;
     int maxViewportWidth = 0;
     int maxViewportHeight = 0;
+    /// Texels a buffer texture may hold; faces need 3 per vertex slot and per triangle.
+    int maxTextureBufferTexels = 0;
     std::string renderer;
     std::string version;
 };
@@ -104,7 +106,9 @@ private:
     ShaderProgram _faces;
     ShaderProgram _lines;
     ShaderProgram _points;
-    GLuint _emptyVertexArray = 0;      // core profile needs a bound VAO even for no attributes
+    GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
+    // Faces of a mesh larger than its buffer textures can address are not drawn.
+    std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
 };
 
