@@ -528,6 +528,7 @@ public:
                     send(peer, encoder.worldHash(header(peer), q.query, world));
                 } else if constexpr (std::is_same_v<T, net::SnapshotQuery>) {
                     send(peer, encoder.snapshot(header(peer), q.query, world, kind.entities));
+                    encoder.releaseLargeBuffers();
                 } else if constexpr (std::is_same_v<T, net::SelectionQuery>) {
                     send(peer, encoder.selection(header(peer), q.query, world));
                 } else if constexpr (std::is_same_v<T, net::SyncQuery>) {

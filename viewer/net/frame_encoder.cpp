@@ -366,11 +366,18 @@ const std::string& FrameEncoder::snapshot(OutgoingHeader header, std::uint32_t q
         envelope->SerializeToString(&_impl->snapshotBytes);
         used = arena.SpaceAllocated();
     }
-    // Up to 64 MiB kept (about 2.5 million vertices); beyond, each reply allocates anew.
-    if (used > _impl->snapshotBlock.size() && used <= (std::size_t{64} << 20)) {
+    // Kept up to kKeptSnapshotBytes (a selection of several hundred thousand points);
+    // beyond, each reply allocates anew and releaseLargeBuffers() gives the memory back.
+    if (used > _impl->snapshotBlock.size() && used + used / 4 <= kKeptSnapshotBytes) {
         _impl->snapshotBlock.assign(used + used / 4, 0);
     }
     return _impl->snapshotBytes;
+}
+
+void FrameEncoder::releaseLargeBuffers() {
+    if (_impl->snapshotBytes.capacity() > kKeptSnapshotBytes) {
+        std::string().swap(_impl->snapshotBytes);
+    }
 }
 
 std::string FrameEncoder::selection(OutgoingHeader header, std::uint32_t query,

@@ -3,6 +3,7 @@
 // events) into serialized nubuck.v1.Envelopes. With the decoder, the only place that
 // sees protobuf types.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -45,6 +46,10 @@ public:
     // valid until the next snapshot(): the encoder keeps its buffers for the next reply.
     const std::string& snapshot(OutgoingHeader header, std::uint32_t query, const World& world,
                                 const std::vector<EntityKey>& entities);
+    // Frees what the last snapshot() left beyond the memory kept for the next one (call
+    // once its bytes are sent): a big world's snapshot does not stay resident.
+    void releaseLargeBuffers();
+    static constexpr std::size_t kKeptSnapshotBytes = std::size_t{16} << 20;
     std::string selection(OutgoingHeader header, std::uint32_t query, const World& world);
     std::string camera(OutgoingHeader header, std::uint32_t query, const CameraState& camera);
     std::string synced(OutgoingHeader header, std::uint32_t query, std::uint64_t seq);
