@@ -154,8 +154,9 @@ protected:
     void TearDown() override {
         _attacker.reset();
         _good.close();
-        if (_viewer)
+        if (_viewer) {
             EXPECT_TRUE(_viewer->stop()) << "the viewer did not exit on SIGTERM";
+        }
     }
 
     void createBait() {

@@ -38,8 +38,10 @@ protected:
     }
 
     nb::Snapshot snapshot() {
-        nb::Result<nb::Session> session =
-            nb::Session::tryConnect({.endpoint = _endpoint, .clientName = "samples-test"});
+        nb::ConnectOptions options;
+        options.endpoint = _endpoint;
+        options.clientName = "samples-test";
+        nb::Result<nb::Session> session = nb::Session::tryConnect(options);
         if (!session)
             throw std::runtime_error(session.error().message);
         nb::Result<nb::Snapshot> shot = session.value().trySnapshot();
