@@ -32,23 +32,8 @@ using nb::viewer::MeshKey;
 using nb::viewer::OperatorMenu;
 using nb::viewer::ViewerCore;
 using nb::viewer::testing::findAction;
+using nb::viewer::testing::livePositions;
 using nb::viewer::ui::MainWindow;
-
-namespace {
-
-// Live vertex positions of a mesh (no transform: the operators create meshes at the origin).
-std::vector<glm::dvec3> livePositions(const Mesh& mesh) {
-    std::vector<glm::dvec3> out;
-    const MeshGraph& graph = mesh.graph();
-    for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
-        if (graph.vertexStates()[s] & nb::viewer::kStateAlive) {
-            out.push_back(graph.position(s));
-        }
-    }
-    return out;
-}
-
-}  // namespace
 
 class OperatorsGuiTest : public QObject {
     Q_OBJECT
@@ -115,7 +100,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(hullKey)->graph().faceCount() > 0, 20000);
         const Mesh& mesh = *_core->world().mesh(hullKey);
         const MeshGraph& graph = mesh.graph();
-        const std::vector<glm::dvec3> input = livePositions(*_core->world().mesh(points));
+        const std::vector<glm::dvec3> input = livePositions(_core->world().mesh(points)->graph());
 
         // Closed: every undirected edge of the face cycles is used by exactly two faces.
         std::map<std::pair<nb::viewer::Slot, nb::viewer::Slot>, int> uses;

@@ -10,6 +10,8 @@
 
 #include <QProcess>
 
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 using nb::viewer::Mesh;
@@ -21,14 +23,10 @@ namespace {
 
 // Whether a live vertex of `graph` lies at (x, y).
 bool hasVertexAt(const MeshGraph& graph, double x, double y) {
-    for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
-        const glm::dvec3 p = graph.position(s);
-        if ((graph.vertexStates()[s] & nb::viewer::kStateAlive) && std::abs(p.x - x) < 1e-9 &&
-            std::abs(p.y - y) < 1e-9) {
-            return true;
-        }
-    }
-    return false;
+    const std::vector<glm::dvec3> live = nb::viewer::testing::livePositions(graph);
+    return std::any_of(live.begin(), live.end(), [&](const glm::dvec3& p) {
+        return std::abs(p.x - x) < 1e-9 && std::abs(p.y - y) < 1e-9;
+    });
 }
 
 }  // namespace

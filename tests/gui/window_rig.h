@@ -1,7 +1,8 @@
 #pragma once
 // What the main-window GUI tests start from: the real viewer core on an ipc endpoint in a
 // temporary folder, the real main window as its host (screenshots go to that folder), and
-// the core pumped by the Qt event loop. Also finds menu actions by their text.
+// the core pumped by the Qt event loop. Also finds menu actions by their text and lists a
+// mesh's live vertex positions.
 
 #include "ui/core_event_pump.h"
 #include "ui/main_window.h"
@@ -15,6 +16,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace nb::viewer::testing {
 
@@ -30,6 +32,17 @@ inline QAction* findAction(QMenu* menu, const QString& text) {
         }
     }
     return nullptr;
+}
+
+/// The positions of the live vertices of `graph`, in slot order (mesh coordinates).
+inline std::vector<glm::dvec3> livePositions(const MeshGraph& graph) {
+    std::vector<glm::dvec3> out;
+    for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+        if (graph.vertexStates()[s] & kStateAlive) {
+            out.push_back(graph.position(s));
+        }
+    }
+    return out;
 }
 
 struct WindowRig {
