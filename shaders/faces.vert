@@ -6,7 +6,8 @@
 // fragment shader only writes the resulting flat color. Hidden faces (alpha 0) are moved
 // outside the view volume, where clipping drops them before any pixel is touched.
 uniform usamplerBuffer uTriangleCorners;  // vertex slots, one per texel
-uniform samplerBuffer uPositions;         // x, y, z per vertex slot, one float per texel
+uniform samplerBuffer uPositions;         // per vertex slot: xyz in one texel (RGB32F) with
+                                          // NB_POSITION_TEXELS_XYZ, else one float per texel
 uniform samplerBuffer uTriangleColors;    // RGBA8 per triangle
 uniform mat4 uViewFromLocal;
 uniform mat4 uClipFromView;
@@ -20,8 +21,12 @@ uniform bool uLit;                 // false: unlit (the face color as is)
 flat out vec4 vColor;
 
 vec3 viewPosition(int slot) {
+#ifdef NB_POSITION_TEXELS_XYZ
+    vec3 p = texelFetch(uPositions, slot).xyz;
+#else
     vec3 p = vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
                   texelFetch(uPositions, 3 * slot + 2).r);
+#endif
     return (uViewFromLocal * vec4(p, 1.0)).xyz;
 }
 

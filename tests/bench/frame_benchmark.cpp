@@ -72,14 +72,29 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
     v::render::BareTriangleBaseline bare;
     if (!bare.initialize(bareVertices, bareTriangles, error))
         return fail("bare baseline: " + error);
-    std::vector<double> rendererFrames, bareFrames;
+    // The torus is closed and seen from outside, so the renderer culls its back faces
+    // (RenderMeshStyle::culling, set by the scene sync). The same frame with culling off,
+    // as for an open surface or an eye inside the mesh, is reported beside it.
+    v::render::FaceCulling culling = v::render::FaceCulling::None;
+    scene.forEachMesh(
+        [&](v::render::RenderMeshId, v::render::RenderMesh& m) { culling = m.style.culling; });
+    auto setCulling = [&](v::render::FaceCulling c) {
+        scene.forEachMesh(
+            [&](v::render::RenderMeshId, v::render::RenderMesh& m) { m.style.culling = c; });
+    };
+    std::vector<double> rendererFrames, bareFrames, unculledFrames;
     for (int r = 0; r < rounds; ++r) {
+        setCulling(culling);
         const v::render::FrameTiming t =
             v::render::measureFrameTimeSecs(renderer, scene, params, config.frames);
         const v::render::FrameTiming b = bare.measureFrameTimeSecs(
             params.clipFromView * params.viewFromWorld, viewport, config.frames);
+        setCulling(v::render::FaceCulling::None);
+        const v::render::FrameTiming u =
+            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames);
         rendererFrames.push_back(t.minSecs);
         bareFrames.push_back(b.minSecs);
+        unculledFrames.push_back(u.minSecs);
         rendererSecs += t.meanSecs;
         bareSecs += b.meanSecs;
     }
@@ -90,6 +105,7 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
 
     const double rendererBest = *std::min_element(rendererFrames.begin(), rendererFrames.end());
     const double bareBest = *std::min_element(bareFrames.begin(), bareFrames.end());
+    const double unculledBest = *std::min_element(unculledFrames.begin(), unculledFrames.end());
     const std::string shape = std::to_string(grid.triangleCount()) + " triangles, " +
                               std::to_string(viewport.x) + "x" + std::to_string(viewport.y);
     Figure t;
@@ -100,9 +116,14 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
     t.baselineName = "BareTriangleBaseline: same triangles, one glDrawElements, same context";
     t.baseline = bareBest;
     t.baselineUnit = "s";
-    t.note = "best of " + std::to_string(rounds) + " x " + std::to_string(config.frames) +
-             " frames (means " + std::to_string(rendererSecs / rounds) + " s vs " +
-             std::to_string(bareSecs / rounds) + " s); GL: " + limits.renderer;
+    t.note =
+        "best of " + std::to_string(rounds) + " x " + std::to_string(config.frames) +
+        " frames (means " + std::to_string(rendererSecs / rounds) + " s vs " +
+        std::to_string(bareSecs / rounds) + " s); back faces culled: " +
+        (culling == v::render::FaceCulling::None ? "no" : "yes (closed mesh seen from outside)") +
+        "; positions read as " +
+        (renderer.usesXyzPositionTexels() ? "xyz texels" : "float texels") +
+        "; GL: " + limits.renderer;
     report.add(t);
     Figure r;
     r.name = name;
@@ -115,6 +136,15 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
     r.goalKind = GoalKind::AtMost;
     r.goal = 1.25;
     report.add(r);
+    Figure u;
+    u.name = "frame_time.faces_only_unculled_ratio";
+    u.description = "the same frame with back-face culling off (open mesh, eye inside) / bare";
+    u.value = unculledBest / bareBest;
+    u.unit = "x";
+    u.baselineName = t.baselineName;
+    u.baseline = bareBest;
+    u.baselineUnit = "s";
+    report.add(u);
 }
 
 }  // namespace nb::bench

@@ -338,7 +338,7 @@ void measure(const BenchConfig& config, Report& report) {
         bareHull * 1e3);
     report.add(overheadFigure(kHullName, kHullDescription, hullSeconds,
                               "CGAL convex_hull_3 (Epeck)", bareHull, note));
-    static volatile double observed;  // keeps the timed work from being elided
+    [[maybe_unused]] static volatile double observed;  // keeps the timed work from being elided
     observed = sink;
 }
 

@@ -6,6 +6,8 @@
 #include "render/offscreen_renderer.h"
 #include "test_scenes.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace nb::viewer::render {
 namespace {
 
@@ -190,6 +192,71 @@ TEST_F(RendererGlTest, BothSidesOfAFaceAreLitAlike) {
         mesh.writeTriangles(0, std::vector<glm::uvec3>{{0, 2, 1}, {0, 3, 2}});
         EXPECT_EQ(pixelsDifferentFrom(front, render({64, 64})), 0) << orthographic;
     }
+}
+
+TEST_F(RendererGlTest, CullingSkipsTheInsideOnlyWhileTheMeshIsBeyondTheNearPlane) {
+    const RgbaImage empty = render({64, 64});
+    RenderMesh& mesh = _scene.mesh({1});
+    mesh.style.showEdges = mesh.style.showVertices = false;
+    mesh.resizeVertices(3, false);
+    mesh.writeVertexPositions(
+        0, std::vector<glm::vec3>{{-0.4f, -0.4f, 0.0f}, {0.4f, -0.4f, 0.0f}, {0.0f, 0.4f, 0.0f}});
+    mesh.resizeTriangles(1);
+    mesh.writeTriangleColors(0, std::vector<Rgba8>{{200, 120, 60, 255}});
+    auto drawn = [&](glm::uvec3 corners, FaceCulling culling) {
+        mesh.writeTriangles(0, std::vector<glm::uvec3>{corners});
+        mesh.style.culling = culling;
+        return pixelsDifferentFrom(empty, render({64, 64})) > 100;
+    };
+    const glm::uvec3 one{0, 1, 2}, other{0, 2, 1};
+    for (bool orthographic : {false, true}) {
+        _camera.setOrthographic(orthographic);
+        ASSERT_TRUE(drawn(one, FaceCulling::None) && drawn(other, FaceCulling::None));
+        // Exactly one winding faces the eye; each culling mode keeps the matching one.
+        const bool oneIsCcw = drawn(one, FaceCulling::BackOfCcw);
+        EXPECT_NE(oneIsCcw, drawn(other, FaceCulling::BackOfCcw)) << orthographic;
+        EXPECT_EQ(!oneIsCcw, drawn(one, FaceCulling::BackOfCw)) << orthographic;
+        EXPECT_EQ(oneIsCcw, drawn(other, FaceCulling::BackOfCw)) << orthographic;
+        // A mirror turns the winding on screen around, and the renderer with it.
+        mesh.style.worldFromLocal = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+        EXPECT_EQ(oneIsCcw, drawn(one, FaceCulling::BackOfCcw)) << orthographic;
+        EXPECT_NE(oneIsCcw, drawn(other, FaceCulling::BackOfCcw)) << orthographic;
+        mesh.style.worldFromLocal = glm::mat4(1.0f);
+        // Transparent meshes show both sides.
+        mesh.style.transparency = 0.5f;
+        EXPECT_TRUE(drawn(one, FaceCulling::BackOfCcw) && drawn(other, FaceCulling::BackOfCcw));
+        mesh.style.transparency = 0.0f;
+        if (orthographic) {
+            continue;
+        }
+        // A mesh reaching behind the eye (here one unused vertex) may be seen from inside.
+        mesh.resizeVertices(4, false);
+        mesh.writeVertexPositions(3, std::vector<glm::vec3>{2.0f * _camera.eye()});
+        EXPECT_TRUE(drawn(one, FaceCulling::BackOfCcw) && drawn(other, FaceCulling::BackOfCcw));
+        mesh.resizeVertices(3, false);
+        mesh.clearPositionBounds();
+        mesh.writeVertexPositions(
+            0,
+            std::vector<glm::vec3>{{-0.4f, -0.4f, 0.0f}, {0.4f, -0.4f, 0.0f}, {0.0f, 0.4f, 0.0f}});
+    }
+}
+
+TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithPositionsInOneOrThreeTexels) {
+    RenderMesh& mesh = _scene.mesh({1});
+    testing::fillCube(mesh);  // counter-clockwise seen from outside
+    _camera.orbit(0.5f, 0.4f);
+    mesh.style.culling = FaceCulling::None;
+    const RgbaImage both = render({96, 96});
+    mesh.style.culling = FaceCulling::BackOfCcw;
+    EXPECT_EQ(pixelsDifferentFrom(both, render({96, 96})), 0);
+    mesh.style.culling = FaceCulling::BackOfCw;  // the wrong inside: the far faces show
+    EXPECT_GT(pixelsDifferentFrom(both, render({96, 96})), 100);
+
+    mesh.style.culling = FaceCulling::None;
+    std::string error;
+    ASSERT_TRUE(_renderer.initialize(error, false)) << error;
+    EXPECT_FALSE(_renderer.usesXyzPositionTexels());
+    EXPECT_EQ(pixelsDifferentFrom(both, render({96, 96})), 0);
 }
 
 TEST_F(RendererGlTest, BadImageSizesAreRefused) {

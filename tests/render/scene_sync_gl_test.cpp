@@ -148,6 +148,46 @@ TEST_F(SceneSyncGlTest, ColorsHidingAndProperties) {
     EXPECT_GT(differing(recolored, noFaces), 200);
 }
 
+TEST_F(SceneSyncGlTest, ClosedMeshesWithAKnownOutsideMayBeCulled) {
+    addCube(_world, kCube);
+    _sync.update(_world);
+    auto culling = [&] {
+        _sync.update(_world);
+        return _sync.renderMesh(kCube)->style.culling;
+    };
+    EXPECT_EQ(culling(), render::FaceCulling::BackOfCcw);
+    auto apply = [&](auto&& edit) {
+        GraphDiffView diff;
+        edit(diff);
+        const CommandResult result = _world.applyGraphDiff(kCube, diff);
+        ASSERT_FALSE(result.has_value()) << result->message;
+    };
+    // A hidden face opens the cube to view.
+    const std::uint32_t top[] = {1};
+    apply([&](GraphDiffView& d) {
+        d.flags.push_back({ElementKind::Face, ElementFlag::Visible, {}, top});
+    });
+    EXPECT_EQ(culling(), render::FaceCulling::None);
+    apply([&](GraphDiffView& d) {
+        d.flags.push_back({ElementKind::Face, ElementFlag::Visible, top, {}});
+    });
+    EXPECT_EQ(culling(), render::FaceCulling::BackOfCcw);
+    // Mirrored through z = 0 it is inside out.
+    const std::uint32_t ids[] = {0, 1, 2, 3, 4, 5, 6, 7};
+    static const double mirrored[] = {-0.5, -0.5, 0.5, 0.5, -0.5, 0.5,  0.5,  0.5,
+                                      0.5,  -0.5, 0.5, 0.5, -0.5, -0.5, -0.5, 0.5,
+                                      -0.5, -0.5, 0.5, 0.5, -0.5, -0.5, 0.5,  -0.5};
+    apply([&](GraphDiffView& d) {
+        d.movedVertices.ids = ids;
+        d.movedVertices.positions = mirrored;
+    });
+    EXPECT_EQ(culling(), render::FaceCulling::BackOfCw);
+    // Without a face it is open.
+    const std::uint32_t face[] = {0};
+    apply([&](GraphDiffView& d) { d.removedFaces = face; });
+    EXPECT_EQ(culling(), render::FaceCulling::None);
+}
+
 TEST_F(SceneSyncGlTest, DestroyAndRecreateUnderTheSameKey) {
     const render::RgbaImage empty = draw();
     addCube(_world, kCube);

@@ -557,6 +557,138 @@ TEST_F(MeshGraphTest, AddingManyFacesStaysIncremental) {
     EXPECT_EQ(changes.triangles[0].end - changes.triangles[0].begin, 20000u);
 }
 
+TEST_F(MeshGraphTest, ClosedSurfaceFollowsAddedAndRemovedFaces) {
+    EXPECT_FALSE(graph().isClosedSurface());  // no faces
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    EXPECT_TRUE(graph().isClosedSurface());
+    EXPECT_EQ(graph().orientation(), 1);  // face (0 2 1) faces -z, away from the others
+
+    DiffBuilder open;
+    open.removedFaces = {3};
+    ASSERT_FALSE(apply(open));
+    EXPECT_FALSE(graph().isClosedSurface());
+
+    DiffBuilder reversed;  // runs its edges the same way as its neighbours
+    reversed.face(3, {1, 3, 2});
+    ASSERT_FALSE(apply(reversed));
+    EXPECT_FALSE(graph().isClosedSurface());
+
+    DiffBuilder mended;
+    mended.removedFaces = {3};
+    mended.face(3, {1, 2, 3});
+    ASSERT_FALSE(apply(mended));
+    EXPECT_TRUE(graph().isClosedSurface());
+
+    DiffBuilder extraEdge;  // an edge no face borders leaves the surface open
+    extraEdge.vertex(4, 5, 5, 5);
+    extraEdge.edge(200, 0, 4);
+    ASSERT_FALSE(apply(extraEdge));
+    EXPECT_FALSE(graph().isClosedSurface());
+    DiffBuilder withoutIt;
+    withoutIt.removedVertices = {4};
+    ASSERT_FALSE(apply(withoutIt));
+    EXPECT_TRUE(graph().isClosedSurface());
+
+    DiffBuilder cut;  // removing a vertex removes its edges and faces
+    cut.removedVertices = {3};
+    ASSERT_FALSE(apply(cut));
+    EXPECT_FALSE(graph().isClosedSurface());
+    EXPECT_EQ(graph().faceCount(), 1u);
+}
+
+TEST_F(MeshGraphTest, HiddenFacesAreCounted) {
+    ASSERT_FALSE(apply(tetrahedronDiff()));
+    auto setVisible = [&](std::vector<std::uint32_t> on, std::vector<std::uint32_t> off) {
+        DiffBuilder d;
+        d.flags.push_back({ElementKind::Face, ElementFlag::Visible, std::move(on), std::move(off)});
+        return apply(d);
+    };
+    ASSERT_FALSE(setVisible({}, {0, 2}));
+    EXPECT_EQ(graph().hiddenFaceCount(), 2u);
+    ASSERT_FALSE(setVisible({}, {0}));  // already hidden
+    EXPECT_EQ(graph().hiddenFaceCount(), 2u);
+    ASSERT_FALSE(setVisible({0}, {}));
+    EXPECT_EQ(graph().hiddenFaceCount(), 1u);
+    DiffBuilder remove;
+    remove.removedFaces = {2};
+    ASSERT_FALSE(apply(remove));
+    EXPECT_EQ(graph().hiddenFaceCount(), 0u);
+}
+
+TEST_F(MeshGraphTest, OrientationIsTheSignOfTheEnclosedVolume) {
+    DiffBuilder insideOut = tetrahedronDiff();
+    for (std::size_t f = 0; f < 4; ++f)
+        std::swap(insideOut.faceVertices[3 * f + 1], insideOut.faceVertices[3 * f + 2]);
+    ASSERT_FALSE(apply(insideOut));
+    EXPECT_TRUE(graph().isClosedSurface());
+    EXPECT_EQ(graph().orientation(), -1);
+
+    // Pushing the apex through the opposite face turns the (small) tetrahedron around.
+    DiffBuilder through;
+    through.move(3, 0, 0, -1);
+    ASSERT_FALSE(apply(through));
+    EXPECT_EQ(graph().orientation(), 1);
+    // Far from the origin the sign is still found.
+    DiffBuilder far = tetrahedronDiff();
+    far.reset = true;
+    for (std::size_t k = 0; k < far.positions.size(); ++k)
+        far.positions[k] = far.positions[k] * 1e-3 + 1e6;
+    ASSERT_FALSE(apply(far));
+    EXPECT_EQ(graph().orientation(), 1);
+
+    // Both sides of one triangle enclose nothing.
+    DiffBuilder flat;
+    flat.reset = true;
+    flat.vertex(0, 0, 0, 0);
+    flat.vertex(1, 1, 0, 0);
+    flat.vertex(2, 0, 1, 0);
+    flat.face(0, {0, 1, 2});
+    flat.face(1, {0, 2, 1});
+    ASSERT_FALSE(apply(flat));
+    EXPECT_TRUE(graph().isClosedSurface());
+    EXPECT_EQ(graph().orientation(), 0);
+}
+
+TEST(MeshGraphSurfaceTest, LargeMeshKeepsItsOrientationUnderMovesAndFlipsWhenMirrored) {
+    // A torus grid of 2 x 200 x 180 = 72,000 triangles: beyond the recheck size.
+    const std::uint32_t n = 200, m = 180;
+    test::DiffBuilder d;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        for (std::uint32_t j = 0; j < m; ++j) {
+            const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+            const double r = 1.0 + 0.3 * std::cos(v);
+            d.vertex(i * m + j, r * std::cos(u), r * std::sin(u), 0.3 * std::sin(v));
+        }
+    }
+    d.uniformSize = 3;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        for (std::uint32_t j = 0; j < m; ++j) {
+            auto at = [&](std::uint32_t a, std::uint32_t b) { return (a % n) * m + b % m; };
+            const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1),
+                                e = at(i, j + 1);
+            d.faceIds.push_back(std::uint32_t(d.faceIds.size()));
+            d.faceVertices.insert(d.faceVertices.end(), {a, b, c});
+            d.faceIds.push_back(std::uint32_t(d.faceIds.size()));
+            d.faceVertices.insert(d.faceVertices.end(), {a, c, e});
+        }
+    }
+    d.sizes.clear();
+    MeshGraph g;
+    const GraphDiffView view = d.view();
+    ASSERT_FALSE(g.validate(view));
+    g.apply(view, 1);
+    ASSERT_GT(g.liveTriangleCount(), MeshGraph::kOrientationRecheckTriangles);
+    ASSERT_TRUE(g.isClosedSurface());
+    const int sign = g.orientation();
+    ASSERT_NE(sign, 0);
+    // Moving a vertex does not cost a pass over the mesh: the sign is kept.
+    g.setPosition(0, 0, 0, 0, 2);
+    EXPECT_EQ(g.orientation(), sign);
+    const double mirror[3] = {-1, 1, 1}, none[3] = {0, 0, 0};
+    g.transformPositions(mirror, none, 3);
+    EXPECT_EQ(g.orientation(), -sign);
+}
+
 TEST_F(MeshGraphTest, JournalOverflowCollapsesToFull) {
     DiffBuilder d;
     for (std::uint32_t i = 0; i < 3 * ChangeJournal::kMaxEntries; ++i)

@@ -1,6 +1,9 @@
 #include "render/render_mesh.h"
 
 #include <cassert>
+#include <limits>
+
+#include <glm/common.hpp>
 
 namespace nb::viewer::render {
 namespace {
@@ -37,6 +40,15 @@ void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
 
 void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions) {
     writeSlots(_positions, first, positions, _vertexCount);
+    for (const glm::vec3& p : positions) {
+        _boundsMin = glm::min(_boundsMin, p);
+        _boundsMax = glm::max(_boundsMax, p);
+    }
+}
+
+void RenderMesh::clearPositionBounds() {
+    _boundsMin = glm::vec3(std::numeric_limits<float>::infinity());
+    _boundsMax = -_boundsMin;
 }
 
 void RenderMesh::writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors) {
@@ -96,7 +108,7 @@ std::uint64_t RenderMesh::bufferGenerations() const {
     return sum;
 }
 
-std::uint64_t RenderMesh::prepareGpu() {
+std::uint64_t RenderMesh::prepareGpu(bool xyzPositionTexels) {
     std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
                          &_triangles, &_triangleColors}) {
@@ -107,10 +119,11 @@ std::uint64_t RenderMesh::prepareGpu() {
         }
     }
     const std::uint64_t generations = bufferGenerations();
-    if (generations == _boundGenerations) {
+    if (generations == _boundGenerations && xyzPositionTexels == _xyzPositionTexels) {
         return uploaded;
     }
     _boundGenerations = generations;
+    _xyzPositionTexels = xyzPositionTexels;
     if (_edgeVao == 0) {
         GLuint arrays[2];
         glGenVertexArrays(2, arrays);
@@ -146,10 +159,10 @@ std::uint64_t RenderMesh::prepareGpu() {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     attachTextureBuffer(_triangleColorTexture, _triangleColors, GL_RGBA8);
     attachTextureBuffer(_edgeColorTexture, _edgeColors, GL_RGBA8);
-    // Faces read their corners and positions themselves (see faces.vert): one float or
-    // one slot per texel, so the buffers keep their tight layout.
+    // Faces read their corners and positions themselves (see faces.vert): one slot per
+    // texel, one position (or coordinate) per texel, so the buffers keep their tight layout.
     attachTextureBuffer(_triangleCornerTexture, _triangles, GL_R32UI);
-    attachTextureBuffer(_positionTexture, _positions, GL_R32F);
+    attachTextureBuffer(_positionTexture, _positions, xyzPositionTexels ? GL_RGB32F : GL_R32F);
     return uploaded;
 }
 
@@ -176,6 +189,7 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
     }
     _vertexCount = _vertexAttributeCount = _edgeCount = _triangleCount = 0;
     _boundGenerations = ~std::uint64_t{0};
+    clearPositionBounds();
 }
 
 }  // namespace nb::viewer::render

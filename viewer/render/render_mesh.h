@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,20 @@ enum class FaceShading : std::uint8_t {
     Unlit,  ///< the face color as is
 };
 
+/// Which faces may be skipped when the whole mesh lies beyond the near plane.
+///
+/// A closed, consistently oriented surface seen from outside shows only the faces turned
+/// towards the eye, so the others can be culled without changing the image; that halves
+/// the triangles the GPU rasterizes. Whoever knows the topology (the scene sync) says which
+/// side is the outside; the renderer still draws both sides of a mesh that is transparent
+/// or that the near plane cuts into (the eye inside it), and swaps the sides under a
+/// mirroring transform.
+enum class FaceCulling : std::uint8_t {
+    None,       ///< draw every face (open surfaces, inconsistent winding, hidden faces)
+    BackOfCcw,  ///< faces run counter-clockwise seen from outside: skip the clockwise ones
+    BackOfCw,   ///< inside out: faces run clockwise seen from outside
+};
+
 /// Per-mesh drawing settings; cheap to change every frame.
 struct RenderMeshStyle {
     bool visible = true;
@@ -34,6 +49,7 @@ struct RenderMeshStyle {
     bool showEdges = true;
     bool showFaces = true;
     FaceShading shading = FaceShading::Lit;
+    FaceCulling culling = FaceCulling::None;
     float transparency = 0.0f;     ///< 0 opaque … 1 invisible
     float edgeWidthPx = 1.5f;      ///< edge width in pixels
     float vertexSizeScale = 1.0f;  ///< multiplies every vertex's size (pixels)
@@ -91,6 +107,13 @@ public:
     void writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots);
     void writeTriangleColors(std::uint32_t first, std::span<const Rgba8> colors);
 
+    /// A box around every position written since the last clearPositionBounds(); it only
+    /// grows, so it may be larger than the mesh but never smaller. Empty: min > max.
+    glm::vec3 positionBoundsMin() const { return _boundsMin; }
+    glm::vec3 positionBoundsMax() const { return _boundsMax; }
+    /// Forgets the box; the caller is about to write every position again.
+    void clearPositionBounds();
+
     std::uint32_t vertexCount() const { return _vertexCount; }
     std::uint32_t edgeCount() const { return _edgeCount; }
     std::uint32_t triangleCount() const { return _triangleCount; }
@@ -98,8 +121,10 @@ public:
     RenderMeshStats stats() const;
 
     /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed;
-    /// returns the bytes uploaded. Expects the renderer's context to be current.
-    std::uint64_t prepareGpu();
+    /// returns the bytes uploaded. The position texture reads a whole xyz per texel
+    /// (RGB32F, GL 4.0 or ARB_texture_buffer_object_rgb32) with `xyzPositionTexels`, one
+    /// coordinate per texel otherwise. Expects the renderer's context to be current.
+    std::uint64_t prepareGpu(bool xyzPositionTexels = false);
 
     /// Appends every GL buffer, vertex array and texture name this mesh owns to the
     /// lists, forgets them and empties the mesh. The caller deletes them with the context
@@ -113,7 +138,8 @@ public:
     GLuint edgeColorTexture() const { return _edgeColorTexture; }
     /// The triangles' vertex slots, one per texel (R32UI): corner k of triangle t is 3t + k.
     GLuint triangleCornerTexture() const { return _triangleCornerTexture; }
-    /// The vertex positions, one coordinate per texel (R32F): slot s is 3s, 3s + 1, 3s + 2.
+    /// The vertex positions: texel s is slot s's xyz (RGB32F), or, without xyz texels,
+    /// texels 3s, 3s + 1, 3s + 2 are its coordinates (R32F); see prepareGpu().
     GLuint positionTexture() const { return _positionTexture; }
 
 private:
@@ -139,6 +165,9 @@ private:
     GLuint _triangleCornerTexture = 0;
     GLuint _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
+    bool _xyzPositionTexels = false;
+    glm::vec3 _boundsMin{std::numeric_limits<float>::infinity()};
+    glm::vec3 _boundsMax{-std::numeric_limits<float>::infinity()};
 };
 
 }  // namespace nb::viewer::render

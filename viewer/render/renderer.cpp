@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -14,6 +15,7 @@ namespace {
 constexpr ShaderProgramSpec kPrograms[] = {
     {"background", "background.vert", "", "background.frag"},
     {"faces", "faces.vert", "", "faces.frag"},
+    {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_POSITION_TEXELS_XYZ 1\n"},
     {"lines", "lines.vert", "lines.geom", "lines.frag"},
     {"points", "points.vert", "points.geom", "points.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
@@ -42,17 +44,69 @@ glm::vec4 eyeInView(const FrameParams& params) {
     return orthographic ? glm::vec4(0.0f, 0.0f, 1.0f, 0.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
 }
 
+// The face side GL may skip for `mesh` this frame (see FaceCulling), or GL_NONE. Skipping is
+// only safe while every corner of the mesh's box lies beyond the near plane: then every
+// eye ray meets the surface from outside first, wherever the eye is. GL's projections map
+// local to clip space with a negative determinant; a positive one means a mirroring
+// transform, which turns the window-space winding around.
+GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
+    const RenderMeshStyle& style = mesh.style;
+    if (style.culling == FaceCulling::None || style.transparency > 0.0f) {
+        return GL_NONE;
+    }
+    const glm::vec3 lo = mesh.positionBoundsMin();
+    const glm::vec3 hi = mesh.positionBoundsMax();
+    if (!(lo.x <= hi.x)) {
+        return GL_NONE;
+    }
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec4 p =
+            clipFromLocal * glm::vec4(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y,
+                                      corner & 4 ? hi.z : lo.z, 1.0f);
+        if (!(p.z > -p.w)) {  // on or before the near plane, or behind the eye
+            return GL_NONE;
+        }
+    }
+    const bool mirrored = glm::determinant(clipFromLocal) > 0.0f;
+    const bool outsideRunsCcw = (style.culling == FaceCulling::BackOfCcw) != mirrored;
+    return outsideRunsCcw ? GL_BACK : GL_FRONT;
+}
+
+// RGB32F buffer textures: core since GL 4.0, an extension before.
+bool hasRgb32TextureBuffers() {
+    GLint major = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    if (major >= 4) {
+        return true;
+    }
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+        if (name && std::string_view(name) == "GL_ARB_texture_buffer_object_rgb32") {
+            return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
 std::span<const ShaderProgramSpec> Renderer::programSpecs() {
     return kPrograms;
 }
 
-bool Renderer::initialize(std::string& error) {
+bool Renderer::initialize(std::string& error, bool allowXyzPositionTexels) {
     releaseGl();
+    _xyzPositionTexels = allowXyzPositionTexels && hasRgb32TextureBuffers();
     ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points};
+    const std::string_view names[] = {"background", _xyzPositionTexels ? "faces_xyz" : "faces",
+                                      "lines", "points"};
     for (std::size_t i = 0; i < 4; ++i) {
-        if (!targets[i]->build(kPrograms[i], error)) {
+        const auto spec =
+            std::find_if(std::begin(kPrograms), std::end(kPrograms),
+                         [&](const ShaderProgramSpec& s) { return s.name == names[i]; });
+        if (!targets[i]->build(*spec, error)) {
             releaseGl();
             return false;
         }
@@ -115,7 +169,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         return;
     }
     releaseFreedMemory();  // of the previous frame, which is finished by now
-    _freedMemoryPending = scene.prepareGpu() >= kLargeUploadBytes;
+    _freedMemoryPending = scene.prepareGpu(_xyzPositionTexels) >= kLargeUploadBytes;
 
     const glm::vec2 imageSize =
         params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);
@@ -164,8 +218,10 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
 
     // Beyond the buffer textures' reach (tens of millions of triangles on common GL
     // implementations) the faces would read garbage: they are left out instead.
-    const bool facesFit = 3 * std::size_t(mesh.triangleCount()) <= _maxTextureBufferTexels &&
-                          3 * std::size_t(mesh.vertexCount()) <= _maxTextureBufferTexels;
+    const std::size_t texelsPerPosition = _xyzPositionTexels ? 1 : 3;
+    const bool facesFit =
+        3 * std::size_t(mesh.triangleCount()) <= _maxTextureBufferTexels &&
+        texelsPerPosition * std::size_t(mesh.vertexCount()) <= _maxTextureBufferTexels;
     if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
         _faces.use();
         setMatrices(_faces, viewFromLocal, params.clipFromView);
@@ -191,7 +247,13 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         // Faces go slightly back in depth so edges drawn on them do not stitch.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
+        const GLenum culled = culledFace(mesh, params.clipFromView * viewFromLocal);
+        if (culled != GL_NONE) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(culled);
+        }
         glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
+        glDisable(GL_CULL_FACE);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (style.showEdges && mesh.edgeCount() > 0) {

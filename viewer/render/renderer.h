@@ -75,9 +75,14 @@ public:
     static std::span<const ShaderProgramSpec> programSpecs();
 
     /// Builds the shader programs. Expects a current GL >= 3.3 core context. On failure
-    /// returns false with the reason in `error`; the renderer then draws nothing.
-    bool initialize(std::string& error);
+    /// returns false with the reason in `error`; the renderer then draws nothing. Faces
+    /// read a vertex position in one texel where the context can (RGB32F buffer textures:
+    /// GL 4.0 or ARB_texture_buffer_object_rgb32), in three otherwise;
+    /// `allowXyzPositionTexels = false` forces the three (tests compare both).
+    bool initialize(std::string& error, bool allowXyzPositionTexels = true);
     bool isInitialized() const { return _initialized; }
+    /// Whether faces read positions as one RGB32F texel (see initialize).
+    bool usesXyzPositionTexels() const { return _xyzPositionTexels; }
 
     /// Draws the scene into the currently bound draw framebuffer, viewport (0, 0,
     /// params.viewportPx), clearing it first. Uploads the scene's pending writes.
@@ -110,6 +115,7 @@ private:
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
+    bool _xyzPositionTexels = false;
 };
 
 }  // namespace nb::viewer::render

@@ -29,16 +29,22 @@ std::string infoLog(GLuint object, bool isProgram) {
     return log;
 }
 
-GLuint compileStage(GLenum stage, std::string_view file, std::string& error) {
+GLuint compileStage(GLenum stage, std::string_view file, std::string_view defines,
+                    std::string& error) {
     const auto source = nb::shaders::findShaderSource(file);
     if (!source) {
         error = "shader file " + std::string(file) + " is not embedded";
         return 0;
     }
     GLuint shader = glCreateShader(stage);
-    const char* text = source->data();
-    const auto length = static_cast<GLint>(source->size());
-    glShaderSource(shader, 1, &text, &length);
+    // #version must stay first: the defines go right after its line.
+    const std::size_t lineEnd = source->find('\n');
+    const std::size_t split = lineEnd == std::string_view::npos ? source->size() : lineEnd + 1;
+    const char* texts[] = {source->data(), defines.empty() ? "" : defines.data(),
+                           source->data() + split};
+    const GLint lengths[] = {static_cast<GLint>(split), static_cast<GLint>(defines.size()),
+                             static_cast<GLint>(source->size() - split)};
+    glShaderSource(shader, 3, texts, lengths);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -75,7 +81,7 @@ bool ShaderProgram::build(const ShaderProgramSpec& spec, std::string& error) {
         if (file.empty()) {
             return true;
         }
-        GLuint shader = compileStage(stage, file, error);
+        GLuint shader = compileStage(stage, file, spec.defines, error);
         if (shader == 0) {
             return false;
         }

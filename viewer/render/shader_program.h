@@ -14,6 +14,9 @@ struct ShaderProgramSpec {
     std::string_view vertexFile;
     std::string_view geometryFile;  ///< empty: no geometry stage
     std::string_view fragmentFile;
+    /// Lines inserted after each stage's #version line (e.g. "#define X 1\n"): one file,
+    /// several programs.
+    std::string_view defines = {};
 };
 
 /// A linked GL program built from embedded shader files. Owns the GL name; must be

@@ -47,6 +47,22 @@ constexpr std::uint8_t kAllBits = 0xFF;
 // buffer joins consecutive writes), small enough that scratch memory stays ~1 MB.
 constexpr std::uint32_t kChunk = 1u << 16;
 
+// Faces seen only from outside may be culled: a closed, consistently oriented surface with
+// every face shown, and a known inside (see render::FaceCulling).
+render::FaceCulling cullingOf(const MeshGraph& graph) {
+    if (!graph.isClosedSurface() || graph.hiddenFaceCount() > 0) {
+        return render::FaceCulling::None;
+    }
+    switch (graph.orientation()) {
+        case 1:
+            return render::FaceCulling::BackOfCcw;
+        case -1:
+            return render::FaceCulling::BackOfCw;
+        default:
+            return render::FaceCulling::None;
+    }
+}
+
 render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     render::RenderMeshStyle style;
     style.visible = properties.visible;
@@ -113,6 +129,7 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const MeshGraph& graph = mesh.graph();
     const MeshProperties& properties = mesh.properties();
     target.style = styleOf(properties);
+    target.style.culling = cullingOf(graph);
 
     // New default colors or sizes change every element that has none of its own.
     const bool defaultsChanged = properties.defaultVertexColor != tracked.vertexColor ||
@@ -141,6 +158,7 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const std::uint8_t vertexMask =
         wantVertexAttributes ? kAllBits : std::uint8_t(kChangedPosition);
     if (full) {
+        target.clearPositionBounds();
         writeVertices(mesh, target, 0, graph.vertexSlotCount(), vertexMask);
         writeTriangles(mesh, target, 0, graph.triangleCount(), kAllBits);
         ++stats.meshesFullyRead;

@@ -1,7 +1,10 @@
 #include "viewer/world/mesh_graph.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+
+#include <glm/geometric.hpp>
 
 namespace nb::viewer {
 
@@ -168,6 +171,63 @@ void MeshGraph::mark(ChangeJournal::Target target, Slot slot, std::uint8_t bits)
 
 void MeshGraph::markTopology() {
     _journal.recordTopology(_applyRevision);
+    _orientationStale = true;
+}
+
+// --- Surface --------------------------------------------------------------------------
+
+std::uint64_t MeshGraph::sideHash(Slot from, Slot to) {
+    return mixHash((std::uint64_t(from) << 32) | to);
+}
+
+void MeshGraph::addFaceSides(std::span<const Slot> cycle, bool add) {
+    std::uint64_t sum = 0;
+    for (std::size_t k = 0; k < cycle.size(); ++k) {
+        sum += sideHash(cycle[k], cycle[(k + 1) % cycle.size()]);
+    }
+    _faceSideSum = add ? _faceSideSum + sum : _faceSideSum - sum;
+}
+
+void MeshGraph::positionsMoved() {
+    if (_triangleFaces.size() <= kOrientationRecheckTriangles) {
+        _orientationStale = true;
+    }
+}
+
+int MeshGraph::orientation() const {
+    if (!_orientationStale) {
+        return _orientation;
+    }
+    _orientationStale = false;
+    _orientation = 0;
+    if (_liveTriangles == 0) {
+        return 0;
+    }
+    // Six times the signed volume: the sum of det(p0, p1, p2) over the triangles, taken
+    // relative to one corner so that far-off meshes keep their precision. Dead triangles
+    // are three times slot 0 and add nothing.
+    glm::dvec3 origin(0.0);
+    for (std::size_t t = 0; t < _triangleFaces.size(); ++t) {
+        if (_triangleFaces[t] != kNoSlot) {
+            origin = position(_triangles[3 * t]);
+            break;
+        }
+    }
+    double volume = 0.0;
+    double magnitude = 0.0;
+    for (std::size_t t = 0; t < _triangleFaces.size(); ++t) {
+        const glm::dvec3 a = position(_triangles[3 * t]) - origin;
+        const glm::dvec3 b = position(_triangles[3 * t + 1]) - origin;
+        const glm::dvec3 c = position(_triangles[3 * t + 2]) - origin;
+        const double det = glm::dot(a, glm::cross(b, c));
+        volume += det;
+        magnitude += std::abs(det);
+    }
+    // A flat surface (both sides of a polygon) sums to rounding noise.
+    if (std::abs(volume) > 1e-9 * magnitude) {
+        _orientation = volume > 0.0 ? 1 : -1;
+    }
+    return _orientation;
 }
 
 // --- Additions ------------------------------------------------------------------------
@@ -197,6 +257,7 @@ Slot MeshGraph::addEdge(std::uint32_t id, Slot a, Slot b) {
     }
     _edgeEndpoints[2 * slot] = a;
     _edgeEndpoints[2 * slot + 1] = b;
+    _edgeSideSum += sideHash(a, b) + sideHash(b, a);
     _vertices.states[a] |= kStateHadEdge;
     _vertices.states[b] |= kStateHadEdge;
     _edgePairs.insert(pairHash(a, b), slot, [&](Slot s) {
@@ -244,6 +305,7 @@ void MeshGraph::addFace(std::uint32_t id, std::span<const Slot> cycle) {
     _faceFirstTriangle[slot] = first;
     _faceTriangleCount[slot] = count;
     _liveTriangles += count;
+    addFaceSides(cycle, true);
     if (_hasIncidence) {
         for (std::size_t k = 0; k < cycle.size(); ++k) {
             addEdgeFace(edgeBetween(cycle[k], cycle[(k + 1) % cycle.size()]), slot);
@@ -358,9 +420,13 @@ void MeshGraph::removeFace(Slot face) {
     if (!(_faces.states[face] & kStateAlive)) {
         return;
     }
+    std::vector<Slot> cycle;
+    faceCycle(face, cycle);
+    addFaceSides(cycle, false);
+    if (!(_faces.states[face] & kStateVisible)) {
+        --_hiddenFaces;
+    }
     if (_hasIncidence) {
-        std::vector<Slot> cycle;
-        faceCycle(face, cycle);
         for (std::size_t k = 0; k < cycle.size(); ++k) {
             removeEdgeFace(edgeBetween(cycle[k], cycle[(k + 1) % cycle.size()]), face);
         }
@@ -401,7 +467,9 @@ void MeshGraph::removeEdge(Slot edge) {
         removeFace(f);  // ignores faces already removed (a face may use an edge twice)
     }
     unlinkEdge(edge);
-    _edgePairs.erase(pairHash(_edgeEndpoints[2 * edge], _edgeEndpoints[2 * edge + 1]), edge);
+    const Slot a = _edgeEndpoints[2 * edge], b = _edgeEndpoints[2 * edge + 1];
+    _edgeSideSum -= sideHash(a, b) + sideHash(b, a);
+    _edgePairs.erase(pairHash(a, b), edge);
     _edgeEndpoints[2 * edge] = _edgeEndpoints[2 * edge + 1] = 0;
     _edgeFaces[2 * edge] = _edgeFaces[2 * edge + 1] = kNoSlot;
     release(_edges, edge);
@@ -571,6 +639,9 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         }
         mark(ChangeJournal::Target::Vertex, s, kChangedPosition);
     }
+    if (!mv.ids.empty()) {
+        positionsMoved();
+    }
 
     auto slotOf = [&](ElementKind kind, std::uint32_t id) { return findId(elements(kind), id); };
     for (const ColorAttributeView& c : diff.colors) {
@@ -588,6 +659,10 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         Elements& e = elements(fl.kind);
         auto setBit = [&](std::uint32_t id, bool on) {
             const Slot s = slotOf(fl.kind, id);
+            if (fl.kind == ElementKind::Face && bit == kStateVisible &&
+                bool(e.states[s] & kStateVisible) != on) {
+                _hiddenFaces = on ? _hiddenFaces - 1 : _hiddenFaces + 1;
+            }
             e.states[s] = std::uint8_t(on ? (e.states[s] | bit) : (e.states[s] & ~bit));
             if (fl.kind == ElementKind::Face) {
                 _journal.record(revision, ChangeJournal::Target::Triangle, _faceFirstTriangle[s],
@@ -666,6 +741,7 @@ void MeshGraph::setPosition(Slot vertex, double x, double y, double z, std::uint
     _positions[3 * std::size_t(vertex) + 1] = y;
     _positions[3 * std::size_t(vertex) + 2] = z;
     mark(ChangeJournal::Target::Vertex, vertex, kChangedPosition);
+    positionsMoved();
 }
 
 void MeshGraph::setExact(Slot vertex, std::string_view joinedXyz, std::uint64_t revision) {
@@ -726,6 +802,13 @@ void MeshGraph::transformPositions(const double scale[3], const double offset[3]
     if (!_vertices.ids.empty()) {
         _journal.record(revision, ChangeJournal::Target::Vertex, 0,
                         std::uint32_t(_vertices.ids.size()), kChangedPosition);
+    }
+    // The volume scales by the product of the scales: a mirror turns the surface inside out.
+    const double determinant = scale[0] * scale[1] * scale[2];
+    if (determinant == 0.0) {
+        _orientationStale = true;
+    } else if (determinant < 0.0) {
+        _orientation = -_orientation;
     }
 }
 

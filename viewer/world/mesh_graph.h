@@ -137,6 +137,25 @@ public:
     bool hasExact() const { return !_exact.empty(); }
     std::string_view label(ElementKind kind, Slot slot) const;
 
+    // --- Surface -----------------------------------------------------------------------
+
+    // Whether the faces form closed, consistently oriented surfaces: every live edge
+    // borders exactly two faces, which run along it in opposite directions. Kept in O(1)
+    // per added or removed element through two sums of hashed directed edges (one over the
+    // faces' sides, one over both directions of every edge), which agree exactly when each
+    // edge is used once each way; a false "closed" needs a 64-bit hash collision.
+    bool isClosedSurface() const { return _faces.alive > 0 && _faceSideSum == _edgeSideSum; }
+    // Live faces whose visible flag is cleared (a closed surface with one is open to view).
+    std::size_t hiddenFaceCount() const { return _hiddenFaces; }
+    // For a closed surface, the sign of the volume it encloses: +1 when the faces run
+    // counter-clockwise seen from outside, -1 when it is inside out, 0 when flat or
+    // empty. Computed in O(triangles) when asked after the faces changed or, on meshes of
+    // at most kOrientationRecheckTriangles triangles, after vertices moved; a larger mesh
+    // whose vertices move keeps its sign (turning a big surface inside out takes moving
+    // almost all of it), and a mirroring transformPositions() flips it.
+    int orientation() const;
+    static constexpr std::size_t kOrientationRecheckTriangles = 1u << 16;
+
     // --- Change tracking -----------------------------------------------------------------
 
     // The revision of the last change of this graph.
@@ -194,6 +213,9 @@ private:
     void shrinkToFit();
     void mark(ChangeJournal::Target target, Slot slot, std::uint8_t bits);
     void markTopology();
+    static std::uint64_t sideHash(Slot from, Slot to);
+    void addFaceSides(std::span<const Slot> cycle, bool add);
+    void positionsMoved();
 
     Elements _vertices;
     Elements _edges;
@@ -215,6 +237,13 @@ private:
     std::vector<Slot> _edgeNext;         // per edge slot: next edge around endpoint 0 and 1
     std::vector<Slot> _edgeFaces;        // per edge slot: up to two faces
     std::unordered_multimap<Slot, Slot> _edgeExtraFaces;  // faces beyond two (non-manifold)
+
+    // See isClosedSurface() and orientation().
+    std::uint64_t _faceSideSum = 0;
+    std::uint64_t _edgeSideSum = 0;
+    std::size_t _hiddenFaces = 0;
+    mutable int _orientation = 0;
+    mutable bool _orientationStale = true;
 
     ChangeJournal _journal;
     std::uint64_t _revision = 0;
