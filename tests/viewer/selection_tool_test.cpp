@@ -65,7 +65,7 @@ protected:
         peer->send(test::createMesh(2, "points"));
         peer->send(points(2));
         ASSERT_TRUE(peer->sync());
-        tool = std::make_unique<SelectionTool>(*core);
+        tool = std::make_unique<SelectionTool>(*core, picker);
     }
 
     MeshKey mesh(std::uint32_t id) const { return {ClientInstance{1}, id}; }
@@ -116,6 +116,7 @@ protected:
     zmq::context_t context;
     std::unique_ptr<ViewerCore> core;
     std::unique_ptr<TestPeer> peer;
+    ui::WorldPicker picker;
     std::unique_ptr<SelectionTool> tool;
 };
 
@@ -150,6 +151,32 @@ TEST_F(SelectionToolTest, HiddenMeshesAreNotPicked) {
     peer->send(hide);
     ASSERT_TRUE(peer->sync());
     EXPECT_FALSE(ui::pickWorld(core->world(), topView(), pixelOf(0.3, 0.3)));
+}
+
+TEST_F(SelectionToolTest, PickerAnswersTheSameQuestionFromMemory) {
+    const World& world = core->world();
+    ui::WorldPicker shared;
+    const auto first = shared.pick(world, topView(), pixelOf(0.3, 0.3));
+    ASSERT_TRUE(first);
+    EXPECT_EQ(first->mesh, mesh(1));
+    EXPECT_EQ(shared.pick(world, topView(), pixelOf(0.3, 0.3))->mesh, mesh(1));
+    EXPECT_EQ(shared.passes(), 1u);
+    EXPECT_EQ(shared.pick(world, topView(), pixelOf(-1.5, -1.0))->mesh, mesh(2));  // elsewhere
+    EXPECT_EQ(shared.passes(), 2u);
+    // A change of the world asks again: hidden, the tetrahedron is not picked any more.
+    Envelope hide;
+    hide.mutable_set_mesh_properties()->set_mesh(1);
+    hide.mutable_set_mesh_properties()->mutable_properties()->set_visible(false);
+    peer->send(hide);
+    ASSERT_TRUE(peer->sync());
+    EXPECT_FALSE(shared.pick(world, topView(), pixelOf(0.3, 0.3)));
+    EXPECT_EQ(shared.passes(), 3u);
+    // The selection tool and the operator input share one picker in the window: a
+    // right click that both look at costs one pass.
+    const std::uint64_t before = picker.passes();
+    EXPECT_TRUE(tool->press(topView(), pixelOf(-1.5, -1.0), false));
+    tool->release();
+    EXPECT_EQ(picker.passes(), before + 1);
 }
 
 TEST_F(SelectionToolTest, RightClickSelectsShiftTogglesEmptyClears) {

@@ -45,7 +45,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
 
-    _selection = std::make_unique<SelectionTool>(_core);
+    _selection = std::make_unique<SelectionTool>(_core, _picker);
     connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
         if (_selection->press(_renderView->pickView(), {float(at.x()), float(at.y())}, shift)) {
             worldChanged();
@@ -74,7 +74,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             worldChanged();
         }
     });
-    _operatorInput = std::make_unique<OperatorInput>(_core);
+    _operatorInput = std::make_unique<OperatorInput>(_core, _picker);
     _moveFlush = new QTimer(this);
     _moveFlush->setSingleShot(true);
     _moveFlush->setInterval(16);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ui/world_picking.h"
 #include "viewer/app/viewer_host.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
@@ -105,6 +106,7 @@ private:
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
     QPushButton* _popButton = nullptr;  // shown while an algorithm runs
+    WorldPicker _picker;  // one pick per click for the selection and the operator's input
     std::unique_ptr<SelectionTool> _selection;
     std::unique_ptr<OperatorInput> _operatorInput;
     QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move

@@ -34,7 +34,7 @@ bool OperatorInput::mouse(const PickView& view, MouseEventData event) {
     if (event.action == MouseAction::Press || event.action == MouseAction::Release ||
         event.action == MouseAction::DoubleClick) {
         // A pick costs a pass over the visible meshes: done for clicks, not for moves.
-        if (const auto pick = pickWorld(_core.world(), view, cursor)) {
+        if (const auto pick = _picker.pick(_core.world(), view, cursor)) {
             event.picked = EntityKey::mesh(pick->mesh);
             event.pickedVertex = pick->vertex;
         }

@@ -26,7 +26,8 @@ namespace nb::viewer::ui {
 /// Knows no Qt: the render view translates its events into these calls.
 class OperatorInput {
 public:
-    explicit OperatorInput(ViewerCore& core) : _core(core) {}
+    /// `picker` is shared with the selection, which looks at the same clicks.
+    OperatorInput(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
 
     /// A mouse event of the render view, with action, button, modifiers, position (device
     /// pixels) and wheel delta set. Returns true when a move was kept back: the caller
@@ -42,6 +43,7 @@ private:
     void send(const ViewerEvent& event);
 
     ViewerCore& _core;
+    WorldPicker& _picker;
     std::optional<MouseEventData> _pendingMove;
 };
 

@@ -55,7 +55,7 @@ bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) 
             }
         }
     }
-    const auto pick = pickWorld(world, view, cursorPx);
+    const auto pick = _picker.pick(world, view, cursorPx);
     return applyMeshClick(pick ? std::optional(pick->mesh) : std::nullopt, shift);
 }
 

@@ -38,7 +38,8 @@ namespace nb::viewer::ui {
 /// Knows no Qt: the render view and the outliner translate their events into these calls.
 class SelectionTool {
 public:
-    explicit SelectionTool(ViewerCore& core) : _core(core) {}
+    /// `picker` is shared with the other tools that look at the same clicks.
+    SelectionTool(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
 
     /// A right button press at `cursorPx`. Returns true when the world's selection changed.
     bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
@@ -85,6 +86,7 @@ private:
                         const std::vector<double>& positions);
 
     ViewerCore& _core;
+    WorldPicker& _picker;
     std::optional<Drag> _drag;
 };
 

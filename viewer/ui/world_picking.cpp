@@ -116,4 +116,15 @@ std::optional<WorldPick> pickWorld(const World& world, const PickView& view, glm
     return std::nullopt;
 }
 
+std::optional<WorldPick> WorldPicker::pick(const World& world, const PickView& view,
+                                           glm::vec2 cursorPx) {
+    const Question question{&world, world.revision(), view, cursorPx};
+    if (_question != question) {
+        _answer = pickWorld(world, view, cursorPx);
+        _question = question;
+        ++_passes;
+    }
+    return _answer;
+}
+
 }  // namespace nb::viewer::ui
