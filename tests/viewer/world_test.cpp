@@ -120,6 +120,38 @@ TEST(WorldTest, HashSeesEveryChange) {
     EXPECT_EQ(std::unique(hashes.begin(), hashes.end()), hashes.end());
 }
 
+TEST(WorldTest, HashFollowsTheContentOfEachMesh) {
+    // Each mesh's part is remembered per revision: every kind of change still shows, and
+    // putting the content back gives the old hash back.
+    World world;
+    const ClientInstance c{5};
+    world.clientConnected(c, "a");
+    for (std::uint32_t id : {1u, 2u}) {
+        ASSERT_FALSE(world.createMesh({c, id}, {}));
+        ASSERT_FALSE(world.applyGraphDiff({c, id}, tetrahedronDiff().view()));
+    }
+    const std::uint64_t start = world.hash();
+    EXPECT_EQ(world.hash(), start);
+    DiffBuilder away, back;
+    away.move(1, 2, 0, 0);
+    back.move(1, 1, 0, 0);
+    ASSERT_FALSE(world.applyGraphDiff({c, 2}, away.view()));
+    const std::uint64_t moved = world.hash();
+    EXPECT_NE(moved, start);
+    ASSERT_FALSE(world.applyGraphDiff({c, 2}, back.view()));
+    EXPECT_EQ(world.hash(), start);
+    // A viewer-side edit (animations, the vertex editor) goes through editableGraph.
+    std::uint64_t revision = 0;
+    MeshGraph* graph = world.editableGraph({c, 1}, &revision);
+    ASSERT_NE(graph, nullptr);
+    graph->setPosition(graph->vertexSlot(VertexId{1}), 2, 0, 0, revision);
+    EXPECT_NE(world.hash(), start);
+    EXPECT_NE(world.hash(), moved);  // the other mesh moved this time
+    graph = world.editableGraph({c, 1}, &revision);
+    graph->setPosition(graph->vertexSlot(VertexId{1}), 1, 0, 0, revision);
+    EXPECT_EQ(world.hash(), start);
+}
+
 TEST(WorldTest, DisconnectKeepsEntitiesAndResyncRemovesThem) {
     World world;
     const ClientInstance c{5};

@@ -39,6 +39,10 @@ public:
     std::uint64_t createdRevision() const { return _createdRevision; }
     // The changes after revision `since` (0 = everything).
     MeshChanges changesSince(std::uint64_t since) const;
+    // The mesh's part of the canonical world hash (world_hash.cpp): what the client sent,
+    // not the viewer's state. Computed once per revision, so hashing a world after a
+    // change costs a pass over the changed meshes only.
+    std::uint64_t contentHash() const;
 
 private:
     friend class World;
@@ -47,6 +51,9 @@ private:
     MeshGraph _graph;
     std::uint64_t _createdRevision = 0;
     std::uint64_t _propertiesRevision = 0;
+    mutable bool _hashed = false;
+    mutable std::uint64_t _hashedRevision = 0;
+    mutable std::uint64_t _hash = 0;
 };
 
 class TextEntity {

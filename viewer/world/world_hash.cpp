@@ -158,6 +158,15 @@ struct Keyed {
 
 }  // namespace
 
+std::uint64_t Mesh::contentHash() const {
+    if (!_hashed || _hashedRevision != revision()) {
+        _hash = meshHash(*this);
+        _hashedRevision = revision();
+        _hashed = true;
+    }
+    return _hash;
+}
+
 std::uint64_t World::hash() const {
     static const std::string kUnknown;
     auto nameOf = [&](ClientInstance c) -> std::string_view {
@@ -168,7 +177,7 @@ std::uint64_t World::hash() const {
     std::vector<Keyed> entities;
     entities.reserve(entityCount());
     for (const auto& [key, mesh] : _meshes) {
-        entities.push_back(Keyed{nameOf(key.owner), EntityKind::Mesh, key.id, meshHash(*mesh)});
+        entities.push_back(Keyed{nameOf(key.owner), EntityKind::Mesh, key.id, mesh->contentHash()});
     }
     for (const auto& [key, text] : _texts) {
         entities.push_back(Keyed{nameOf(key.owner), EntityKind::Text, key.id, textHash(*text)});
