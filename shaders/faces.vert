@@ -5,9 +5,9 @@
 // shades the whole face here: the flat normal comes from the three corners, and the
 // fragment shader only writes the resulting flat color. Hidden faces (alpha 0) are moved
 // outside the view volume, where clipping drops them before any pixel is touched.
-uniform usamplerBuffer uTriangleCorners;  // vertex slots, one per texel
-uniform samplerBuffer uPositions;         // per vertex slot: xyz in one texel (RGB32F) with
-                                          // NB_POSITION_TEXELS_XYZ, else one float per texel
+// With NB_XYZ_TEXELS a texel holds three values (RGB32UI, RGB32F), else one (R32UI, R32F).
+uniform usamplerBuffer uTriangleCorners;  // the vertex slots of each triangle
+uniform samplerBuffer uPositions;         // x, y, z per vertex slot
 uniform samplerBuffer uTriangleColors;    // RGBA8 per triangle
 uniform mat4 uViewFromLocal;
 uniform mat4 uClipFromView;
@@ -21,7 +21,7 @@ uniform bool uLit;                 // false: unlit (the face color as is)
 flat out vec4 vColor;
 
 vec3 viewPosition(int slot) {
-#ifdef NB_POSITION_TEXELS_XYZ
+#ifdef NB_XYZ_TEXELS
     vec3 p = texelFetch(uPositions, slot).xyz;
 #else
     vec3 p = vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
@@ -30,13 +30,24 @@ vec3 viewPosition(int slot) {
     return (uViewFromLocal * vec4(p, 1.0)).xyz;
 }
 
+ivec3 cornerSlots(int triangle) {
+#ifdef NB_XYZ_TEXELS
+    return ivec3(texelFetch(uTriangleCorners, triangle).xyz);
+#else
+    return ivec3(texelFetch(uTriangleCorners, 3 * triangle).r,
+                 texelFetch(uTriangleCorners, 3 * triangle + 1).r,
+                 texelFetch(uTriangleCorners, 3 * triangle + 2).r);
+#endif
+}
+
 void main() {
     int triangle = gl_VertexID / 3;
     int corner = gl_VertexID - 3 * triangle;
     vec4 base = texelFetch(uTriangleColors, triangle);
-    vec3 p0 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle).r));
-    vec3 p1 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle + 1).r));
-    vec3 p2 = viewPosition(int(texelFetch(uTriangleCorners, 3 * triangle + 2).r));
+    ivec3 slots = cornerSlots(triangle);
+    vec3 p0 = viewPosition(slots.x);
+    vec3 p1 = viewPosition(slots.y);
+    vec3 p2 = viewPosition(slots.z);
     vec3 own = corner == 0 ? p0 : (corner == 1 ? p1 : p2);
     gl_Position = uClipFromView * vec4(own, 1.0);
     if (base.a <= 0.0) {

@@ -121,8 +121,8 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
         " frames (means " + std::to_string(rendererSecs / rounds) + " s vs " +
         std::to_string(bareSecs / rounds) + " s); back faces culled: " +
         (culling == v::render::FaceCulling::None ? "no" : "yes (closed mesh seen from outside)") +
-        "; positions read as " +
-        (renderer.usesXyzPositionTexels() ? "xyz texels" : "float texels") +
+        "; corners and positions read " +
+        (renderer.usesXyzTexels() ? "three values per texel" : "one value per texel") +
         "; GL: " + limits.renderer;
     report.add(t);
     Figure r;

@@ -241,7 +241,7 @@ TEST_F(RendererGlTest, CullingSkipsTheInsideOnlyWhileTheMeshIsBeyondTheNearPlane
     }
 }
 
-TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithPositionsInOneOrThreeTexels) {
+TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithOneOrThreeValuesPerTexel) {
     RenderMesh& mesh = _scene.mesh({1});
     testing::fillCube(mesh);  // counter-clockwise seen from outside
     _camera.orbit(0.5f, 0.4f);
@@ -255,7 +255,7 @@ TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithPositionsInOneOrThreeT
     mesh.style.culling = FaceCulling::None;
     std::string error;
     ASSERT_TRUE(_renderer.initialize(error, false)) << error;
-    EXPECT_FALSE(_renderer.usesXyzPositionTexels());
+    EXPECT_FALSE(_renderer.usesXyzTexels());
     EXPECT_EQ(pixelsDifferentFrom(both, render({96, 96})), 0);
 }
 

@@ -108,7 +108,7 @@ std::uint64_t RenderMesh::bufferGenerations() const {
     return sum;
 }
 
-std::uint64_t RenderMesh::prepareGpu(bool xyzPositionTexels) {
+std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
     std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
                          &_triangles, &_triangleColors}) {
@@ -119,11 +119,11 @@ std::uint64_t RenderMesh::prepareGpu(bool xyzPositionTexels) {
         }
     }
     const std::uint64_t generations = bufferGenerations();
-    if (generations == _boundGenerations && xyzPositionTexels == _xyzPositionTexels) {
+    if (generations == _boundGenerations && xyzTexels == _xyzTexels) {
         return uploaded;
     }
     _boundGenerations = generations;
-    _xyzPositionTexels = xyzPositionTexels;
+    _xyzTexels = xyzTexels;
     if (_edgeVao == 0) {
         GLuint arrays[2];
         glGenVertexArrays(2, arrays);
@@ -159,10 +159,11 @@ std::uint64_t RenderMesh::prepareGpu(bool xyzPositionTexels) {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     attachTextureBuffer(_triangleColorTexture, _triangleColors, GL_RGBA8);
     attachTextureBuffer(_edgeColorTexture, _edgeColors, GL_RGBA8);
-    // Faces read their corners and positions themselves (see faces.vert): one slot per
-    // texel, one position (or coordinate) per texel, so the buffers keep their tight layout.
-    attachTextureBuffer(_triangleCornerTexture, _triangles, GL_R32UI);
-    attachTextureBuffer(_positionTexture, _positions, xyzPositionTexels ? GL_RGB32F : GL_R32F);
+    // Faces read their corners and positions themselves (see faces.vert): a triangle's three
+    // slots and a vertex's xyz each in one texel, or one value per texel, so the buffers
+    // keep their tight layout either way.
+    attachTextureBuffer(_triangleCornerTexture, _triangles, xyzTexels ? GL_RGB32UI : GL_R32UI);
+    attachTextureBuffer(_positionTexture, _positions, xyzTexels ? GL_RGB32F : GL_R32F);
     return uploaded;
 }
 

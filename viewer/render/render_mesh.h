@@ -121,10 +121,10 @@ public:
     RenderMeshStats stats() const;
 
     /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed;
-    /// returns the bytes uploaded. The position texture reads a whole xyz per texel
-    /// (RGB32F, GL 4.0 or ARB_texture_buffer_object_rgb32) with `xyzPositionTexels`, one
-    /// coordinate per texel otherwise. Expects the renderer's context to be current.
-    std::uint64_t prepareGpu(bool xyzPositionTexels = false);
+    /// returns the bytes uploaded. With `xyzTexels` the corner and position textures read
+    /// three values per texel (RGB32UI / RGB32F: GL 4.0 or ARB_texture_buffer_object_rgb32),
+    /// one otherwise. Expects the renderer's context to be current.
+    std::uint64_t prepareGpu(bool xyzTexels = false);
 
     /// Appends every GL buffer, vertex array and texture name this mesh owns to the
     /// lists, forgets them and empties the mesh. The caller deletes them with the context
@@ -136,7 +136,8 @@ public:
     GLuint pointVertexArray() const { return _pointVao; }
     GLuint triangleColorTexture() const { return _triangleColorTexture; }
     GLuint edgeColorTexture() const { return _edgeColorTexture; }
-    /// The triangles' vertex slots, one per texel (R32UI): corner k of triangle t is 3t + k.
+    /// The triangles' vertex slots: texel t is triangle t's three (RGB32UI), or, without
+    /// xyz texels, texel 3t + k is its corner k (R32UI); see prepareGpu().
     GLuint triangleCornerTexture() const { return _triangleCornerTexture; }
     /// The vertex positions: texel s is slot s's xyz (RGB32F), or, without xyz texels,
     /// texels 3s, 3s + 1, 3s + 2 are its coordinates (R32F); see prepareGpu().
@@ -165,7 +166,7 @@ private:
     GLuint _triangleCornerTexture = 0;
     GLuint _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
-    bool _xyzPositionTexels = false;
+    bool _xyzTexels = false;
     glm::vec3 _boundsMin{std::numeric_limits<float>::infinity()};
     glm::vec3 _boundsMax{-std::numeric_limits<float>::infinity()};
 };

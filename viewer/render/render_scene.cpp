@@ -53,7 +53,7 @@ std::uint64_t RenderScene::gpuBytes() const {
     return sum;
 }
 
-std::uint64_t RenderScene::prepareGpu(bool xyzPositionTexels) {
+std::uint64_t RenderScene::prepareGpu(bool xyzTexels) {
     if (!_deadBuffers.empty()) {
         glDeleteBuffers(static_cast<GLsizei>(_deadBuffers.size()), _deadBuffers.data());
         _deadBuffers.clear();
@@ -69,7 +69,7 @@ std::uint64_t RenderScene::prepareGpu(bool xyzPositionTexels) {
     }
     std::uint64_t uploaded = 0;
     for (auto& [id, mesh] : _meshes) {
-        uploaded += mesh->prepareGpu(xyzPositionTexels);
+        uploaded += mesh->prepareGpu(xyzTexels);
     }
     return uploaded;
 }

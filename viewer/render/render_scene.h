@@ -45,8 +45,8 @@ public:
     std::uint64_t gpuBytes() const;
     /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes;
     /// returns the bytes uploaded. Expects the rendering context to be current. Called by
-    /// Renderer::render (see RenderMesh::prepareGpu for `xyzPositionTexels`).
-    std::uint64_t prepareGpu(bool xyzPositionTexels = false);
+    /// Renderer::render (see RenderMesh::prepareGpu for `xyzTexels`).
+    std::uint64_t prepareGpu(bool xyzTexels = false);
 
     /// Deletes every GL object of the scene and every mesh with them (the scene is then
     /// empty). Call with the context current before the context goes away; whoever fills

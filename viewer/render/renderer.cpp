@@ -15,7 +15,7 @@ namespace {
 constexpr ShaderProgramSpec kPrograms[] = {
     {"background", "background.vert", "", "background.frag"},
     {"faces", "faces.vert", "", "faces.frag"},
-    {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_POSITION_TEXELS_XYZ 1\n"},
+    {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_XYZ_TEXELS 1\n"},
     {"lines", "lines.vert", "lines.geom", "lines.frag"},
     {"points", "points.vert", "points.geom", "points.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
@@ -72,7 +72,7 @@ GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
     return outsideRunsCcw ? GL_BACK : GL_FRONT;
 }
 
-// RGB32F buffer textures: core since GL 4.0, an extension before.
+// Three-component (RGB32F, RGB32UI) buffer textures: core since GL 4.0, an extension before.
 bool hasRgb32TextureBuffers() {
     GLint major = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
@@ -96,12 +96,12 @@ std::span<const ShaderProgramSpec> Renderer::programSpecs() {
     return kPrograms;
 }
 
-bool Renderer::initialize(std::string& error, bool allowXyzPositionTexels) {
+bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     releaseGl();
-    _xyzPositionTexels = allowXyzPositionTexels && hasRgb32TextureBuffers();
+    _xyzTexels = allowXyzTexels && hasRgb32TextureBuffers();
     ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points};
-    const std::string_view names[] = {"background", _xyzPositionTexels ? "faces_xyz" : "faces",
-                                      "lines", "points"};
+    const std::string_view names[] = {"background", _xyzTexels ? "faces_xyz" : "faces", "lines",
+                                      "points"};
     for (std::size_t i = 0; i < 4; ++i) {
         const auto spec =
             std::find_if(std::begin(kPrograms), std::end(kPrograms),
@@ -169,7 +169,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         return;
     }
     releaseFreedMemory();  // of the previous frame, which is finished by now
-    _freedMemoryPending = scene.prepareGpu(_xyzPositionTexels) >= kLargeUploadBytes;
+    _freedMemoryPending = scene.prepareGpu(_xyzTexels) >= kLargeUploadBytes;
 
     const glm::vec2 imageSize =
         params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);
@@ -218,10 +218,10 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
 
     // Beyond the buffer textures' reach (tens of millions of triangles on common GL
     // implementations) the faces would read garbage: they are left out instead.
-    const std::size_t texelsPerPosition = _xyzPositionTexels ? 1 : 3;
+    const std::size_t valuesPerTexel = _xyzTexels ? 3 : 1;
     const bool facesFit =
-        3 * std::size_t(mesh.triangleCount()) <= _maxTextureBufferTexels &&
-        texelsPerPosition * std::size_t(mesh.vertexCount()) <= _maxTextureBufferTexels;
+        3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
+        3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
     if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
         _faces.use();
         setMatrices(_faces, viewFromLocal, params.clipFromView);

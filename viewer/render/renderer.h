@@ -76,13 +76,14 @@ public:
 
     /// Builds the shader programs. Expects a current GL >= 3.3 core context. On failure
     /// returns false with the reason in `error`; the renderer then draws nothing. Faces
-    /// read a vertex position in one texel where the context can (RGB32F buffer textures:
-    /// GL 4.0 or ARB_texture_buffer_object_rgb32), in three otherwise;
-    /// `allowXyzPositionTexels = false` forces the three (tests compare both).
-    bool initialize(std::string& error, bool allowXyzPositionTexels = true);
+    /// read a triangle's corners and a vertex's position in one texel each where the
+    /// context can (RGB32UI / RGB32F buffer textures: GL 4.0 or
+    /// ARB_texture_buffer_object_rgb32), one value per texel otherwise;
+    /// `allowXyzTexels = false` forces the latter (tests compare both).
+    bool initialize(std::string& error, bool allowXyzTexels = true);
     bool isInitialized() const { return _initialized; }
-    /// Whether faces read positions as one RGB32F texel (see initialize).
-    bool usesXyzPositionTexels() const { return _xyzPositionTexels; }
+    /// Whether faces read three values per texel (see initialize).
+    bool usesXyzTexels() const { return _xyzTexels; }
 
     /// Draws the scene into the currently bound draw framebuffer, viewport (0, 0,
     /// params.viewportPx), clearing it first. Uploads the scene's pending writes.
@@ -115,7 +116,7 @@ private:
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
-    bool _xyzPositionTexels = false;
+    bool _xyzTexels = false;
 };
 
 }  // namespace nb::viewer::render
