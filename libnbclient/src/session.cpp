@@ -11,6 +11,7 @@
 namespace nb {
 
 using detail::SessionCore;
+using detail::SessionState;
 
 namespace {
 
@@ -162,13 +163,13 @@ Result<MeshId> Session::tryCreateMesh(const MeshProperties& properties) {
     if (auto ok = core.checkSize(body.size(), "CreateMesh"); !ok)
         return ok.error();
     ++core.nextMesh;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        core.state().meshes[id].properties = properties;
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
+    if (auto ok = core.commitStateful(std::move(body),
+                                      [&](SessionState& state) {
+                                          state.meshes[id].properties = properties;
+                                          return Result<void>{};
+                                      });
+        !ok)
+        return ok.error();
     return MeshId{id};
 }
 
@@ -194,13 +195,13 @@ Result<TextId> Session::tryCreateText(const TextProperties& properties) {
     if (auto ok = core.checkSize(body.size(), "CreateText"); !ok)
         return ok.error();
     ++core.nextText;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        core.state().texts[id] = properties;
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
+    if (auto ok = core.commitStateful(std::move(body),
+                                      [&](SessionState& state) {
+                                          state.texts[id] = properties;
+                                          return Result<void>{};
+                                      });
+        !ok)
+        return ok.error();
     return TextId{id};
 }
 
@@ -212,28 +213,22 @@ TextId Session::createText(const TextProperties& properties) {
 
 Result<void> Session::tryDestroy(MeshId mesh) {
     NB_CORE_OR_CLOSED();
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        if (!core.state().meshes.erase(mesh.value()))
-            return unknown("mesh", mesh.value());
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, detail::encodeDestroy(EntityKind::Mesh, mesh.value()));
-    return {};
+    return core.commitStateful(detail::encodeDestroy(EntityKind::Mesh, mesh.value()),
+                               [&](SessionState& state) -> Result<void> {
+                                   if (!state.meshes.erase(mesh.value()))
+                                       return unknown("mesh", mesh.value());
+                                   return {};
+                               });
 }
 
 Result<void> Session::tryDestroy(TextId text) {
     NB_CORE_OR_CLOSED();
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        if (!core.state().texts.erase(text.value()))
-            return unknown("text", text.value());
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, detail::encodeDestroy(EntityKind::Text, text.value()));
-    return {};
+    return core.commitStateful(detail::encodeDestroy(EntityKind::Text, text.value()),
+                               [&](SessionState& state) -> Result<void> {
+                                   if (!state.texts.erase(text.value()))
+                                       return unknown("text", text.value());
+                                   return {};
+                               });
 }
 
 void Session::destroy(MeshId mesh) {
@@ -250,17 +245,13 @@ Result<void> Session::trySetMeshProperties(MeshId mesh, const MeshProperties& pr
     std::string body = detail::encodeSetMeshProperties(mesh.value(), properties);
     if (auto ok = core.checkSize(body.size(), "SetMeshProperties"); !ok)
         return ok;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        auto it = core.state().meshes.find(mesh.value());
-        if (it == core.state().meshes.end())
+    return core.commitStateful(std::move(body), [&](SessionState& state) -> Result<void> {
+        auto it = state.meshes.find(mesh.value());
+        if (it == state.meshes.end())
             return unknown("mesh", mesh.value());
         it->second.properties.merge(properties);
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
-    return {};
+        return {};
+    });
 }
 
 void Session::setMeshProperties(MeshId mesh, const MeshProperties& properties) {
@@ -311,17 +302,13 @@ Result<void> Session::trySetTextProperties(TextId text, const TextProperties& pr
     std::string body = detail::encodeSetTextProperties(text.value(), properties);
     if (auto ok = core.checkSize(body.size(), "SetTextProperties"); !ok)
         return ok;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        auto it = core.state().texts.find(text.value());
-        if (it == core.state().texts.end())
+    return core.commitStateful(std::move(body), [&](SessionState& state) -> Result<void> {
+        auto it = state.texts.find(text.value());
+        if (it == state.texts.end())
             return unknown("text", text.value());
         it->second.merge(properties);
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
-    return {};
+        return {};
+    });
 }
 
 void Session::setTextProperties(TextId text, const TextProperties& properties) {
@@ -330,16 +317,13 @@ void Session::setTextProperties(TextId text, const TextProperties& properties) {
 
 Result<void> Session::tryApplyTransformation(MeshId mesh) {
     NB_CORE_OR_CLOSED();
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        if (!core.state().meshes.count(mesh.value()))
-            return unknown("mesh", mesh.value());
-        core.state().applyTransformation(mesh.value());
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, detail::encodeApplyTransformation(mesh.value()));
-    return {};
+    return core.commitStateful(detail::encodeApplyTransformation(mesh.value()),
+                               [&](SessionState& state) -> Result<void> {
+                                   if (!state.meshes.count(mesh.value()))
+                                       return unknown("mesh", mesh.value());
+                                   state.applyTransformation(mesh.value());
+                                   return {};
+                               });
 }
 
 void Session::applyTransformation(MeshId mesh) {
@@ -443,13 +427,13 @@ Result<OperatorId> Session::tryRegisterOperator(const OperatorSpec& spec) {
     if (auto ok = core.checkSize(body.size(), "RegisterOperator"); !ok)
         return ok.error();
     ++core.nextOperator;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        core.state().operators[id].spec = spec;
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
+    if (auto ok = core.commitStateful(std::move(body),
+                                      [&](SessionState& state) {
+                                          state.operators[id].spec = spec;
+                                          return Result<void>{};
+                                      });
+        !ok)
+        return ok.error();
     return OperatorId{id};
 }
 
@@ -462,15 +446,12 @@ OperatorId Session::registerOperator(const OperatorSpec& spec) {
 void Session::unregisterOperator(OperatorId op) {
     if (!_core || _core->closed())
         return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    std::uint64_t version;
-    {
-        std::lock_guard lock(_core->state().mutex);
-        if (!_core->state().operators.erase(op.value())) {
-            return _core->report(unknown("operator", op.value()));
-        }
-        version = ++_core->state().version;
-    }
-    _core->pushStateful(version, detail::encodeUnregisterOperator(op.value()));
+    reportIfError(_core.get(), _core->commitStateful(detail::encodeUnregisterOperator(op.value()),
+                                                     [&](SessionState& state) -> Result<void> {
+                                                         if (!state.operators.erase(op.value()))
+                                                             return unknown("operator", op.value());
+                                                         return {};
+                                                     }));
 }
 
 namespace {
@@ -507,17 +488,13 @@ Result<void> Session::tryDefinePanel(OperatorId op, const Panel& panel) {
     std::string body = detail::encodeDefinePanel(op.value(), panel.root());
     if (auto ok = core.checkSize(body.size(), "DefinePanel"); !ok)
         return ok;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        auto it = core.state().operators.find(op.value());
-        if (it == core.state().operators.end())
+    return core.commitStateful(std::move(body), [&](SessionState& state) -> Result<void> {
+        auto it = state.operators.find(op.value());
+        if (it == state.operators.end())
             return unknown("operator", op.value());
         it->second.panel = panel.root();
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
-    return {};
+        return {};
+    });
 }
 
 void Session::definePanel(OperatorId op, const Panel& panel) {
@@ -537,11 +514,9 @@ Result<void> Session::tryUpdateWidget(OperatorId op, WidgetId widget, const Widg
     std::string body = detail::encodeUpdateWidget(op.value(), widget.value(), update);
     if (auto ok = core.checkSize(body.size(), "UpdateWidget"); !ok)
         return ok;
-    std::uint64_t version;
-    {
-        std::lock_guard lock(core.state().mutex);
-        auto it = core.state().operators.find(op.value());
-        if (it == core.state().operators.end())
+    return core.commitStateful(std::move(body), [&](SessionState& state) -> Result<void> {
+        auto it = state.operators.find(op.value());
+        if (it == state.operators.end())
             return unknown("operator", op.value());
         if (!it->second.panel || !findWidget(*it->second.panel, widget.value())) {
             return Error{ErrorCode::UnknownId,
@@ -550,11 +525,9 @@ Result<void> Session::tryUpdateWidget(OperatorId op, WidgetId widget, const Widg
                          {},
                          0};
         }
-        core.state().applyWidgetValue(op.value(), widget.value(), update);
-        version = ++core.state().version;
-    }
-    core.pushStateful(version, std::move(body));
-    return {};
+        state.applyWidgetValue(op.value(), widget.value(), update);
+        return {};
+    });
 }
 
 void Session::updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update) {
@@ -564,18 +537,16 @@ void Session::updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& u
 void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags) {
     if (!_core || _core->closed())
         return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    std::uint64_t version;
-    {
-        std::lock_guard lock(_core->state().mutex);
-        auto it = _core->state().meshes.find(mesh.value());
-        if (it == _core->state().meshes.end())
-            return _core->report(unknown("mesh", mesh.value()));
-        it->second.vertexEditor = enabled;
-        it->second.vertexEditorAxes = axisFlags;
-        version = ++_core->state().version;
-    }
-    _core->pushStateful(version,
-                        detail::encodeEnableVertexEditor(mesh.value(), 0, enabled, axisFlags));
+    reportIfError(_core.get(), _core->commitStateful(detail::encodeEnableVertexEditor(
+                                                         mesh.value(), 0, enabled, axisFlags),
+                                                     [&](SessionState& state) -> Result<void> {
+                                                         auto it = state.meshes.find(mesh.value());
+                                                         if (it == state.meshes.end())
+                                                             return unknown("mesh", mesh.value());
+                                                         it->second.vertexEditor = enabled;
+                                                         it->second.vertexEditorAxes = axisFlags;
+                                                         return {};
+                                                     }));
 }
 
 #undef NB_CORE_OR_CLOSED

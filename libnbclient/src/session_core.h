@@ -47,6 +47,22 @@ public:
 
     /// Expects `body` to fit; call checkSize first.
     void pushStateful(std::uint64_t version, std::string body);
+    /// Records a change of the state that is re-sent after a reconnect, and queues its
+    /// message: `record(state)` runs under the state's lock and returns an error to refuse
+    /// the change (nothing is queued then); the message goes out stamped with the state's
+    /// new version. Expects `body` to fit (checkSize).
+    template <class Record>
+    Result<void> commitStateful(std::string body, Record&& record) {
+        std::uint64_t version;
+        {
+            std::lock_guard lock(_state.mutex);
+            if (Result<void> ok = record(_state); !ok)
+                return ok;
+            version = ++_state.version;
+        }
+        pushStateful(version, std::move(body));
+        return {};
+    }
     void pushVolatile(std::string body);
     /// An error when `bodyBytes` plus the frame header exceeds the frame limit.
     Result<void> checkSize(std::size_t bodyBytes, const char* what) const;
