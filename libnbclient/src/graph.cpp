@@ -303,6 +303,27 @@ void Graph::placeVertex(std::uint32_t id, const Vec3& position, const ExactPoint
     markVertex(id, detail::kAdded);
 }
 
+void detail::GraphAccess::appendVertices(Graph& g, std::uint32_t first,
+                                         std::span<const double> xyz) {
+    const std::size_t count = xyz.size() / 3;
+    const std::size_t size = std::size_t{first} + count;
+    g._vPos.resize(size, Vec3{});
+    g._vExact.resize(size, Graph::kNone);
+    g._vColor.resize(size, 0u);
+    g._vSize.resize(size, 0.0f);
+    g._vFlags.resize(size, std::uint8_t{0});  // ids skipped below `first` stay dead
+    g._vEdges.resize(size);
+    g._vDirty.resize(size, std::uint8_t{0});
+    g._vDirtyList.reserve(g._vDirtyList.size() + count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto id = static_cast<std::uint32_t>(first + i);
+        g._vPos[id] = Vec3{xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+        g._vFlags[id] = Graph::kAlive | Graph::kVisible;
+        g.markVertex(id, detail::kAdded);
+    }
+    g._vertexCount += count;
+}
+
 Result<VertexId> Graph::tryAddVertex(const Vec3& position) {
     if (auto ok = checkPosition(position); !ok)
         return ok.error();

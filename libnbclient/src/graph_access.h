@@ -102,6 +102,12 @@ public:
         g._vDirtyList.reserve(g._vDirtyList.size() + count);
     }
 
+    /// Adds vertices first, first + 1, ... with the finite double positions `xyz` (three
+    /// per vertex), exactly as insertVertex would one by one, but with every array sized
+    /// once: how a snapshot of a large point set decodes. Expects no vertex id at or above
+    /// `first` (first >= vertexIdBound()) and first + count below the invalid id.
+    static void appendVertices(Graph& g, std::uint32_t first, std::span<const double> xyz);
+
     /// Sets colour bits directly (0xRRGGBBAA) -- the decoder receives 8-bit colours.
     static void setVertexRgba(Graph& g, std::uint32_t id, std::uint32_t rgba);
     static void setEdgeRgba(Graph& g, std::uint32_t id, std::uint32_t rgba);

@@ -118,36 +118,54 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
         return fieldError(ErrorCode::InvalidArgument, "added_vertices.exact",
                           "must be empty or 3 per vertex");
     }
-    auto vIds = blockIds(vb, vCount, "added_vertices");
-    if (!vIds)
-        return vIds.error();
-    if (vCount > 0) {
-        // Room for the block at once (a snapshot holds whole meshes), unless its ids are
-        // far sparser than its count: those grow as they come.
-        const std::size_t bound = std::size_t{*std::max_element(vIds->begin(), vIds->end())} + 1;
-        if (bound <= std::size_t{g.vertexIdBound()} + 2 * vCount + 1024)
-            A::reserveVertices(g, bound, vCount);
-    }
-    for (std::size_t i = 0; i < vCount; ++i) {
-        Vec3 p{vb.positions(3 * i), vb.positions(3 * i + 1), vb.positions(3 * i + 2)};
-        if (!p.isFinite()) {
-            return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * i),
-                              "position is NaN or infinite");
+    // A dense block above every id so far and without exact text (a snapshot of a point
+    // set, a first upload) is checked and added in one pass; anything else vertex by vertex.
+    const bool dense = vCount > 0 && vb.ids_size() == 0 && vb.exact_size() == 0 &&
+                       vb.first_id() >= g.vertexIdBound() &&
+                       std::uint64_t{vb.first_id()} + vCount < 0xffffffffull;
+    if (dense) {
+        const std::span<const double> xyz(vb.positions().data(), 3 * vCount);
+        for (std::size_t k = 0; k < xyz.size(); ++k) {
+            if (!std::isfinite(xyz[k])) {
+                return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * (k / 3)),
+                                  "position is NaN or infinite");
+            }
         }
-        VertexId id{(*vIds)[i]};
-        if (g.contains(id)) {
-            return fieldError(ErrorCode::DuplicateId, at("added_vertices.ids", i),
-                              "vertex " + std::to_string(id.value()) + " exists");
+        A::appendVertices(g, vb.first_id(), xyz);
+    } else {
+        auto vIds = blockIds(vb, vCount, "added_vertices");
+        if (!vIds)
+            return vIds.error();
+        if (vCount > 0) {
+            // Room for the block at once (a snapshot holds whole meshes), unless its ids are
+            // far sparser than its count: those grow as they come.
+            const std::size_t bound =
+                std::size_t{*std::max_element(vIds->begin(), vIds->end())} + 1;
+            if (bound <= std::size_t{g.vertexIdBound()} + 2 * vCount + 1024)
+                A::reserveVertices(g, bound, vCount);
         }
-        ExactPoint3 e;
-        auto hasExact = vb.exact_size() > 0 ? readExact(vb.exact(), i, "added_vertices.exact", e)
-                                            : Result<bool>(false);
-        if (!hasExact)
-            return hasExact.error();
-        if (hasExact.value()) {
-            g.insertVertex(id, e);
-        } else {
-            g.insertVertex(id, p);
+        for (std::size_t i = 0; i < vCount; ++i) {
+            Vec3 p{vb.positions(3 * i), vb.positions(3 * i + 1), vb.positions(3 * i + 2)};
+            if (!p.isFinite()) {
+                return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * i),
+                                  "position is NaN or infinite");
+            }
+            VertexId id{(*vIds)[i]};
+            if (g.contains(id)) {
+                return fieldError(ErrorCode::DuplicateId, at("added_vertices.ids", i),
+                                  "vertex " + std::to_string(id.value()) + " exists");
+            }
+            ExactPoint3 e;
+            auto hasExact = vb.exact_size() > 0
+                                ? readExact(vb.exact(), i, "added_vertices.exact", e)
+                                : Result<bool>(false);
+            if (!hasExact)
+                return hasExact.error();
+            if (hasExact.value()) {
+                g.insertVertex(id, e);
+            } else {
+                g.insertVertex(id, p);
+            }
         }
     }
 

@@ -2,6 +2,7 @@
 // them) -> nb values again where the client has the reverse conversion.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "graph_encoder.h"
@@ -155,6 +156,63 @@ TEST(RoundTrip, EmptyExactTextMeansNoExactValue) {
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().field, "graph_diff.added_vertices.exact[3]");
     EXPECT_EQ(h.vertexCount(), 0u);  // all or nothing
+}
+
+TEST(RoundTrip, DenseVertexBlocksDecodeLikeListedIds) {
+    // A block numbered from first_id above every id takes the one-pass path; the same
+    // vertices with their ids listed go one by one. Both must give the same graph, the
+    // same pending changes, and the same errors.
+    auto blocks = [](std::uint32_t first, std::size_t count) {
+        pb::GraphDiff dense, listed;
+        dense.mutable_added_vertices()->set_first_id(first);
+        for (std::size_t i = 0; i < count; ++i) {
+            listed.mutable_added_vertices()->add_ids(first + std::uint32_t(i));
+            for (double v : {double(i), 0.5 * double(i), -1.0}) {
+                dense.mutable_added_vertices()->add_positions(v);
+                listed.mutable_added_vertices()->add_positions(v);
+            }
+        }
+        return std::pair{dense, listed};
+    };
+    auto [dense, listed] = blocks(5, 100);
+    Graph a, b;
+    ASSERT_TRUE(applyGraphDiff(a, dense).ok());
+    ASSERT_TRUE(applyGraphDiff(b, listed).ok());
+    EXPECT_TRUE(a.sameContentAs(b));
+    EXPECT_EQ(a.vertexCount(), 100u);
+    EXPECT_EQ(a.vertexIdBound(), 105u);
+    EXPECT_FALSE(a.contains(VertexId{4}));
+    EXPECT_EQ(a.position(VertexId{104}), (Vec3{99, 49.5, -1}));
+    EXPECT_EQ(a.pendingChangeCount(), b.pendingChangeCount());
+    // A second dense block above the first, and edges and faces on the new vertices.
+    auto [more, moreListed] = blocks(105, 3);
+    for (pb::GraphDiff* d : {&more, &moreListed}) {
+        d->mutable_added_faces()->set_uniform_size(3);
+        for (std::uint32_t v : {105u, 106u, 107u})
+            d->mutable_added_faces()->add_vertex_ids(v);
+    }
+    ASSERT_TRUE(applyGraphDiff(a, more).ok());
+    ASSERT_TRUE(applyGraphDiff(b, moreListed).ok());
+    EXPECT_TRUE(a.sameContentAs(b));
+    EXPECT_EQ(a.faceCount(), 1u);
+    // Below existing ids a dense block goes one by one, and finds the duplicate.
+    auto [clash, clashListed] = blocks(100, 2);
+    auto refused = applyGraphDiff(a, clash);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().code, ErrorCode::DuplicateId);
+    EXPECT_EQ(a.vertexCount(), 103u);
+    // A NaN is named by its vertex on both paths, and nothing is added.
+    auto [bad, badListed] = blocks(0, 4);
+    bad.mutable_added_vertices()->set_positions(7, std::nan(""));
+    badListed.mutable_added_vertices()->set_positions(7, std::nan(""));
+    Graph c, d;
+    auto badDense = applyGraphDiff(c, bad);
+    auto badOne = applyGraphDiff(d, badListed);
+    ASSERT_FALSE(badDense.ok());
+    ASSERT_FALSE(badOne.ok());
+    EXPECT_EQ(badDense.error().field, badOne.error().field);
+    EXPECT_EQ(badDense.error().field, "graph_diff.added_vertices.positions[6]");
+    EXPECT_EQ(c.vertexCount(), 0u);
 }
 
 TEST(RoundTrip, DecoderRejectsGarbage) {
