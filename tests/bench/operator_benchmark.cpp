@@ -284,7 +284,21 @@ void measure(const BenchConfig& config, Report& report) {
     core.world().clearEntitySelection();
     core.world().setEntitySelected(viewer::EntityKey::mesh(*input), true);
     core.sendEvent(viewer::SelectionChangedEvent{});
-    const int hullRepeats = std::max(1, sizes.repeats / 2);
+    // The same doubles the world holds, for the bare hull and the operator's path.
+    ops::PointSet set;
+    nb::Graph graph;
+    const viewer::MeshGraph& world = core.world().mesh(*input)->graph();
+    for (viewer::Slot s = 0; s < world.vertexSlotCount(); ++s) {
+        if (world.vertexStates()[s] & viewer::kStateAlive) {
+            const auto p = world.positions().subspan(3 * s, 3);
+            set.positions.push_back({p[0], p[1], p[2]});
+            graph.addVertex(nb::Vec3{p[0], p[1], p[2]});
+        }
+    }
+    // Invokes and bare hulls alternate, so a burst of load on the machine hits both alike.
+    const int hullRepeats = std::max(1, sizes.repeats - 2);
+    std::size_t hullVertices = 0;
+    std::vector<double> bareTimes;
     times.clear();
     for (int i = 0; i < hullRepeats; ++i) {
         // Each invoke replaces the previous hull mesh: wait for a revision after the invoke.
@@ -306,22 +320,12 @@ void measure(const BenchConfig& config, Report& report) {
             return fail("Convex Hull showed no hull within 300 s");
         }
         times.push_back(secondsSince(start));
+        const auto bareStart = Clock::now();
+        hullVertices = ops::bareCgalHull(set);
+        bareTimes.push_back(secondsSince(bareStart));
     }
     const double hullSeconds = median(times);
-    // The same doubles the world holds, for the bare hull and the operator's path.
-    ops::PointSet set;
-    nb::Graph graph;
-    const viewer::MeshGraph& world = core.world().mesh(*input)->graph();
-    for (viewer::Slot s = 0; s < world.vertexSlotCount(); ++s) {
-        if (world.vertexStates()[s] & viewer::kStateAlive) {
-            const auto p = world.positions().subspan(3 * s, 3);
-            set.positions.push_back({p[0], p[1], p[2]});
-            graph.addVertex(nb::Vec3{p[0], p[1], p[2]});
-        }
-    }
-    std::size_t hullVertices = 0;
-    const double bareHull =
-        medianSeconds(hullRepeats, [&] { hullVertices = ops::bareCgalHull(set); });
+    const double bareHull = median(bareTimes);
     const double hullPath = medianSeconds(
         hullRepeats, [&] { sink += double(ops::hullOperatorPath(graph).vertexCount()); });
     std::string why;
