@@ -260,6 +260,15 @@ void encodeWidgetValue(const WidgetValue& value, pb::WidgetValue* out) {
         value);
 }
 
+// Stamps `envelope` with the header and makes it the reply to `query`.
+pb::QueryReply* startReply(pb::Envelope& envelope, OutgoingHeader header, std::uint32_t query) {
+    envelope.set_session(header.session);
+    envelope.set_seq(header.seq);
+    pb::QueryReply* r = envelope.mutable_query_reply();
+    r->set_query(query);
+    return r;
+}
+
 }  // namespace
 
 class FrameEncoder::Impl {
@@ -279,9 +288,8 @@ public:
         return bytes;
     }
     pb::QueryReply* reply(OutgoingHeader header, std::uint32_t query) {
-        pb::QueryReply* r = start(header).mutable_query_reply();
-        r->set_query(query);
-        return r;
+        envelope.Clear();
+        return startReply(envelope, header, query);
     }
 
     // A snapshot of a large mesh is megabytes. Its message is built on an arena whose
@@ -358,11 +366,7 @@ const std::string& FrameEncoder::snapshot(OutgoingHeader header, std::uint32_t q
         options.initial_block_size = _impl->snapshotBlock.size();
         google::protobuf::Arena arena(options);
         auto* envelope = google::protobuf::Arena::CreateMessage<pb::Envelope>(&arena);
-        envelope->set_session(header.session);
-        envelope->set_seq(header.seq);
-        pb::QueryReply* reply = envelope->mutable_query_reply();
-        reply->set_query(query);
-        encodeSnapshot(world, entities, reply->mutable_snapshot());
+        encodeSnapshot(world, entities, startReply(*envelope, header, query)->mutable_snapshot());
         envelope->SerializeToString(&_impl->snapshotBytes);
         used = arena.SpaceAllocated();
     }

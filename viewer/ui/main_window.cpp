@@ -51,21 +51,19 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             worldChanged();
         }
     });
-    connect(_renderView, &RenderView::rightDragged, this, [this](QPointF at) {
+    // A drag with the right button held and a grab's cursor moves do the same.
+    auto dragTo = [this](QPointF at) {
         if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
             worldChanged();
         }
-    });
+    };
+    connect(_renderView, &RenderView::rightDragged, this, dragTo);
     connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
     connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
         _renderView->setGrabbing(
             _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
     });
-    connect(_renderView, &RenderView::grabMoved, this, [this](QPointF at) {
-        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
-            worldChanged();
-        }
-    });
+    connect(_renderView, &RenderView::grabMoved, this, dragTo);
     connect(_renderView, &RenderView::grabEnded, this, [this](bool keep) {
         _renderView->setGrabbing(false);
         if (keep) {
