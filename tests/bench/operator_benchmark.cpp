@@ -259,16 +259,26 @@ void measure(const BenchConfig& config, Report& report) {
     const double bareGenerator = medianSeconds(sizes.repeats, [&] {
         sink += ops::bareCgalRandomPointsInCube(sizes.points, std::uint64_t(sink) + 1);
     });
-    const double pointsPath = medianSeconds(sizes.repeats, [&] {
-        sink += double(
-            ops::randomPointsOperatorPath(std::int64_t(sizes.points), 1, ops::PointDomain::Box)
-                .vertexCount());
-    });
+    // The operator's own part of the timed change: drawing the N points and bringing the
+    // graph it keeps from N/2 to N points (one graph throughout, like the operator's).
+    std::vector<double> pathTimes;
+    ops::PointGraph kept;
+    const auto params = [&](std::size_t count) {
+        return ops::RandomPointsParams{ops::PointDomain::Box, std::int64_t(count), 1.0, 1};
+    };
+    for (int i = 0; i < sizes.repeats; ++i) {
+        ops::randomPointsInto(params(sizes.points / 2), kept);
+        const auto start = Clock::now();
+        ops::randomPointsInto(params(sizes.points), kept);
+        pathTimes.push_back(secondsSince(start));
+        sink += double(kept.graph().vertexCount());
+    }
+    const double pointsPath = median(pathTimes);
     char note[768];
     std::snprintf(note, sizeof note,
                   "N = %zu (from N/2: the first N/2 points stay, N/2 are added), median of %d: "
-                  "spin box -> world %.2f ms; the operator's generation of all N points "
-                  "into a fresh nb::Graph %.2f ms; bare CGAL %.3f ms",
+                  "spin box -> world %.2f ms; of that, the operator's drawing of the N points "
+                  "and update of its graph %.2f ms; bare CGAL %.3f ms",
                   sizes.points, sizes.repeats, pointsSeconds * 1e3, pointsPath * 1e3,
                   bareGenerator * 1e3);
     report.add(overheadFigure(kPointsName, kPointsDescription, pointsSeconds,

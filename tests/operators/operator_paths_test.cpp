@@ -5,6 +5,7 @@
 
 #include "nb/ops/graph_conversion.h"
 #include "nb/ops/platonic_solids.h"
+#include "nb/testing.h"
 
 namespace nb::ops {
 namespace {
@@ -24,6 +25,81 @@ TEST(GraphConversion, RoundTripKeepsExactTextFacesEdgesAndColours) {
     EXPECT_EQ(back.faces, mesh.faces);
     EXPECT_EQ(back.edges, mesh.edges);
     EXPECT_EQ(back.faceColors, mesh.faceColors);
+}
+
+PolyMesh randomCloud(PointDomain domain, std::int64_t count, std::uint64_t seed) {
+    return randomPoints({domain, count, 1.0, seed}).mesh;
+}
+
+TEST(GraphConversion, PointGraphSendsOnlyWhatChanged) {
+    PointGraph points;
+    testing::MeshUpdateEncoder encoder;
+    points.assign(randomCloud(PointDomain::Box, 1000, 1));
+    ASSERT_GT(encoder.updateBytes(points.graph()).value(), 1000u * 24);
+    const std::vector<VertexId> first = points.graph().vertices();
+    // The same points again: nothing to send.
+    points.assign(randomCloud(PointDomain::Box, 1000, 1));
+    EXPECT_EQ(encoder.updateBytes(points.graph()).value(), 0u);
+    // Twice as many: the first thousand keep their ids and positions, only the new ones go.
+    const PolyMesh more = randomCloud(PointDomain::Box, 2000, 1);
+    points.assign(more);
+    const std::size_t grown = encoder.updateBytes(points.graph()).value();
+    EXPECT_GT(grown, 1000u * 24);
+    EXPECT_LT(grown, 1000u * 24 * 12 / 10);
+    ASSERT_EQ(points.graph().vertexCount(), 2000u);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+        const nb::Vec3 p = points.graph().position(first[i]);
+        EXPECT_EQ(p, (nb::Vec3{more.positions[i].x, more.positions[i].y, more.positions[i].z}));
+    }
+    // Back to a thousand: removals only, far smaller than the points.
+    points.assign(randomCloud(PointDomain::Box, 1000, 1));
+    EXPECT_EQ(points.graph().vertices(), first);
+    EXPECT_LT(encoder.updateBytes(points.graph()).value(), 1000u * 8);
+    // Up again: the same ids as the first time, so they stay dense.
+    const std::vector<VertexId> grownIds = [&] {
+        points.assign(more);
+        return points.graph().vertices();
+    }();
+    EXPECT_EQ(grownIds.back(), VertexId(1999));
+    EXPECT_EQ(points.graph().vertexIdBound(), 2000u);
+    EXPECT_LT(encoder.updateBytes(points.graph()).value(), 1000u * 24 * 12 / 10);
+    points.assign(randomCloud(PointDomain::Box, 1000, 1));
+    encoder.updateBytes(points.graph()).value();
+    // Another seed moves every point, under the same ids.
+    const PolyMesh moved = randomCloud(PointDomain::Box, 1000, 2);
+    points.assign(moved);
+    EXPECT_EQ(points.graph().vertices(), first);
+    EXPECT_EQ(points.graph().position(first[7]),
+              (nb::Vec3{moved.positions[7].x, moved.positions[7].y, moved.positions[7].z}));
+    EXPECT_GT(encoder.updateBytes(points.graph()).value(), 1000u * 24);
+}
+
+TEST(GraphConversion, PointGraphKeepsExactCoordinatesAndColours) {
+    PointGraph points;
+    const PolyMesh lifted = randomCloud(PointDomain::Paraboloid, 50, 4);
+    ASSERT_TRUE(lifted.hasExact());
+    points.assign(lifted);
+    const VertexId v = points.graph().vertices()[9];
+    EXPECT_EQ(points.graph().exactPosition(v)->z.text(), lifted.exact[9].z);
+    // Doubles replace the exact coordinates.
+    PolyMesh flat = randomCloud(PointDomain::Disc, 50, 4);
+    points.assign(flat);
+    EXPECT_FALSE(points.graph().hasExactPosition(v));
+    // Colours are set, and a vertex that loses its colour loses it in the graph too.
+    flat.vertexColors.assign(50, 0x336699ffu);
+    points.assign(flat);
+    EXPECT_EQ(points.graph().color(v)->toRgba8(), 0x336699ffu);
+    flat.vertexColors.clear();
+    testing::MeshUpdateEncoder encoder;
+    points.assign(flat);
+    ASSERT_TRUE(encoder.update(points.graph()));
+    ASSERT_EQ(points.graph().vertexCount(), 50u);
+    EXPECT_EQ(points.graph().vertexIdBound(), 50u);
+    for (VertexId w : points.graph().vertices()) {
+        EXPECT_FALSE(points.graph().color(w).has_value());
+    }
+    points.clear();
+    EXPECT_EQ(points.graph().vertexCount(), 0u);
 }
 
 TEST(GraphConversion, WorldPointsApplyTheTransformExactly) {
@@ -71,8 +147,9 @@ TEST(OperatorPaths, DegenerateInputsGiveMessagesNotErrors) {
     const auto bad = platonicSolidOutput(PlatonicSolid::Cube, "-2");
     EXPECT_EQ(bad.graph.vertexCount(), 0u);
     EXPECT_NE(bad.message.find("not a positive"), std::string::npos);
-    const auto capped = randomPointsOutput({PointDomain::Box, -3, 1.0, 1});
-    EXPECT_EQ(capped.graph.vertexCount(), 0u);
+    PointGraph none;
+    const auto capped = randomPointsInto({PointDomain::Box, -3, 1.0, 1}, none);
+    EXPECT_EQ(none.graph().vertexCount(), 0u);
     EXPECT_FALSE(capped.message.empty());
     const auto vd = voronoiOutput({}, Kernel::Exact, 0.25);
     EXPECT_EQ(vd.graph.faceCount(), 0u);

@@ -75,17 +75,25 @@ private:
     std::size_t _size = 0;
 };
 
-// A map from 32-bit ids to an index, for the vertices added by a diff.
+// A map from 32-bit ids to an index, for the vertices added by a diff. A block without
+// listed ids is the range first_id, first_id + 1, ...: it needs no table (on these sizes
+// the table's fresh pages cost more than everything else the check does).
 class IdToIndex {
 public:
-    explicit IdToIndex(std::size_t expected) {
-        std::size_t capacity = 16;
-        while (capacity < expected * 2)
-            capacity *= 2;
-        _table.assign(capacity, Entry{});
-        _mask = capacity - 1;
+    explicit IdToIndex(const VertexBlockView& block) : _first(block.firstId) {
+        if (!block.ids.empty()) {
+            std::size_t capacity = 16;
+            while (capacity < block.ids.size() * 2)
+                capacity *= 2;
+            _table.assign(capacity, Entry{});
+            _mask = capacity - 1;
+        } else {
+            _rangeSize = block.count();
+        }
     }
     bool insert(std::uint32_t id, std::uint32_t index) {
+        if (_table.empty())
+            return true;  // the ids of a range are distinct
         for (std::size_t i = mixHash(id) & _mask;; i = (i + 1) & _mask) {
             if (_table[i].used && _table[i].id == id)
                 return false;
@@ -96,6 +104,10 @@ public:
         }
     }
     std::uint32_t find(std::uint32_t id) const {
+        if (_table.empty()) {
+            const std::uint32_t offset = id - _first;  // wraps to a huge value below first
+            return offset < _rangeSize ? offset : kNoSlot;
+        }
         for (std::size_t i = mixHash(id) & _mask;; i = (i + 1) & _mask) {
             if (!_table[i].used)
                 return kNoSlot;
@@ -112,6 +124,8 @@ private:
     };
     std::vector<Entry> _table;
     std::size_t _mask = 0;
+    std::uint32_t _first = 0;
+    std::size_t _rangeSize = 0;
 };
 
 std::string indexed(const char* path, std::size_t i) {
@@ -169,7 +183,7 @@ public:
           _removedFaces(diff.removedFaces.size()),
           _removedEdges(diff.removedEdges.size()),
           _removedVertices(diff.removedVertices.size()),
-          _newVertices(diff.addedVertices.count()),
+          _newVertices(diff.addedVertices),
           _newEdgeIds(diff.addedEdges.count()),
           _newFaceIds(diff.addedFaces.count()),
           _newPairs(diff.addedEdges.count() + diff.addedFaces.vertexIds.size() / 2) {}

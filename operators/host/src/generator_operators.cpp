@@ -68,6 +68,7 @@ Panel RandomPointsOperator::panel() const {
 
 InvokeOutcome RandomPointsOperator::invoke(OperatorContext& context) {
     _result.reset();
+    _points.clear();
     generate(context);
     return InvokeOutcome::done();
 }
@@ -102,7 +103,7 @@ void RandomPointsOperator::widgetChanged(OperatorContext& context, const WidgetE
 }
 
 void RandomPointsOperator::generate(OperatorContext& context) {
-    auto out = randomPointsOutput(_params);
+    const OperatorNotes out = randomPointsInto(_params, _points);
     if (!out.message.empty()) {
         context.warning("Random Points: " + out.message);
         if (_params.count > kMaxRandomPoints) {
@@ -112,7 +113,7 @@ void RandomPointsOperator::generate(OperatorContext& context) {
             _params.count = kMaxRandomPoints;
         }
     }
-    _result.show(context.session(), out.graph);
+    _result.show(context.session(), _points.graph());
     track(_result, _made);
     setStatus(context, WidgetId(widgets::kStatus), out.summary);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "builtin_operator.h"
+#include "nb/ops/graph_conversion.h"
 #include "nb/ops/platonic_solids.h"
 #include "nb/ops/random_points.h"
 
@@ -21,6 +22,7 @@ private:
 
     RandomPointsParams _params{PointDomain::Sphere, 100, 1.0, 1};
     ResultMesh _result{"Random Points", RenderMode::Vertices};
+    PointGraph _points;  // what _result shows, kept so that a change sends only a diff
     std::set<MeshId> _made;
 };
 

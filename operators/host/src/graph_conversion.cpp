@@ -57,6 +57,62 @@ Graph toGraph(const PolyMesh& mesh) {
     return graph;
 }
 
+void PointGraph::assign(const PolyMesh& points) {
+    const std::size_t count = points.vertexCount();
+    // List entry i always gets the same id, so the ids stay 0, 1, ... however the count
+    // goes up and down (the viewer and the diffs are cheapest for dense ids).
+    auto place = [&](std::size_t i) {
+        const Vec3& p = points.positions[i];
+        if (i == _ids.size()) {
+            _ids.push_back(points.hasExact() ? _graph.addVertex(toNb(points.exact[i]))
+                                             : _graph.addVertex(nb::Vec3{p.x, p.y, p.z}));
+        } else if (points.hasExact()) {
+            _graph.insertVertex(_ids[i], toNb(points.exact[i]));
+        } else {
+            _graph.insertVertex(_ids[i], nb::Vec3{p.x, p.y, p.z});
+        }
+    };
+    const std::size_t kept = std::min(count, _count);
+    for (std::size_t i = 0; i < kept; ++i) {
+        const VertexId v = _ids[i];
+        if (points.vertexColors.empty() && _graph.color(v)) {
+            // A colour cannot be unset: the vertex comes back without one.
+            _graph.removeVertex(v);
+            place(i);
+        } else if (points.hasExact()) {
+            const nb::ExactPoint3 exact = toNb(points.exact[i]);
+            if (_graph.exactPosition(v) != exact) {
+                _graph.setPosition(v, exact);
+            }
+        } else {
+            const nb::Vec3 p{points.positions[i].x, points.positions[i].y, points.positions[i].z};
+            if (_graph.hasExactPosition(v) || _graph.position(v) != p) {
+                _graph.setPosition(v, p);
+            }
+        }
+    }
+    for (std::size_t i = kept; i < _count; ++i) {
+        _graph.removeVertex(_ids[i]);
+    }
+    _ids.reserve(count);
+    for (std::size_t i = kept; i < count; ++i) {
+        place(i);
+    }
+    _count = count;
+    for (std::size_t i = 0; i < count && !points.vertexColors.empty(); ++i) {
+        const Color color = Color::fromRgba8(points.vertexColors[i]);
+        if (_graph.color(_ids[i]) != color) {
+            _graph.setColor(_ids[i], color);
+        }
+    }
+}
+
+void PointGraph::clear() {
+    _graph = Graph();
+    _ids.clear();
+    _count = 0;
+}
+
 PolyMesh toPolyMesh(const Graph& graph) {
     PolyMesh mesh;
     const auto vertices = graph.vertices();

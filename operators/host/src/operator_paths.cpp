@@ -12,11 +12,10 @@ std::string counts(const PolyMesh& mesh) {
 
 }  // namespace
 
-OperatorOutput randomPointsOutput(const RandomPointsParams& params) {
+OperatorNotes randomPointsInto(const RandomPointsParams& params, PointGraph& points) {
     auto result = randomPoints(params);
-    OperatorOutput out{toGraph(result.mesh), std::move(result.message), {}};
-    out.summary = std::to_string(result.mesh.vertexCount()) + " points";
-    return out;
+    points.assign(result.mesh);
+    return {std::move(result.message), std::to_string(result.mesh.vertexCount()) + " points"};
 }
 
 OperatorOutput platonicSolidOutput(PlatonicSolid solid, const std::string& scale) {
@@ -60,7 +59,9 @@ Graph hullOperatorPath(const Graph& input) {
 }
 
 Graph randomPointsOperatorPath(std::int64_t count, std::uint64_t seed, PointDomain domain) {
-    return randomPointsOutput({domain, count, 1.0, seed}).graph;
+    PointGraph points;
+    randomPointsInto({domain, count, 1.0, seed}, points);
+    return points.graph();
 }
 
 }  // namespace nb::ops

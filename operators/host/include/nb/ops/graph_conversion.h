@@ -16,6 +16,25 @@ namespace nb::ops {
 /// coordinates, explicit edges and colours carry over.
 Graph toGraph(const PolyMesh& mesh);
 
+/// A graph of points that follows a changing list of points: assign() changes only the
+/// vertices that differ from the last list (moves, and added or removed ones at the end),
+/// so a live generator whose count grows sends only the new points. Entry i of the list
+/// is always the same vertex id (0, 1, ... in a new PointGraph), whatever the counts.
+class PointGraph {
+public:
+    /// Makes the graph hold exactly the vertices of `points` (positions, exact
+    /// coordinates and colours; faces and edges are ignored), in their order.
+    void assign(const PolyMesh& points);
+    /// Starts over with a new, empty graph.
+    void clear();
+    const Graph& graph() const { return _graph; }
+
+private:
+    Graph _graph;
+    std::vector<VertexId> _ids;  // list index -> vertex id, also past _count for reuse
+    std::size_t _count = 0;      // entries in the graph now
+};
+
 /// The PolyMesh of a graph (vertex ids compacted in ascending order). Vertices without an
 /// exact position get the exact value of their double when any vertex has an exact one,
 /// so the result is all-exact or all-double. Faces and free edges carry over.

@@ -5,6 +5,7 @@
 
 #include "nb/graph.h"
 #include "nb/ops/algorithms.h"
+#include "nb/ops/graph_conversion.h"
 #include "nb/ops/platonic_solids.h"
 #include "nb/ops/random_points.h"
 
@@ -21,7 +22,16 @@ struct OperatorOutput {
     std::string summary;
 };
 
-OperatorOutput randomPointsOutput(const RandomPointsParams& params);
+/// A note for the log and a summary, as in OperatorOutput, for an operator that keeps its
+/// graph between runs.
+struct OperatorNotes {
+    std::string message;
+    std::string summary;
+};
+
+/// Random Points draws into the graph it keeps between panel changes, so a new count
+/// sends only the added or removed points, a new seed only moves (see PointGraph).
+OperatorNotes randomPointsInto(const RandomPointsParams& params, PointGraph& points);
 /// `scale` is exact rational text; an invalid one gives an empty graph and a message.
 OperatorOutput platonicSolidOutput(PlatonicSolid solid, const std::string& scale);
 OperatorOutput convexHullOutput(const PointSet& points, Kernel kernel);
@@ -34,7 +44,8 @@ std::size_t bareCgalHull(const PointSet& points);
 /// ... against the operator path: graph -> exact world points -> exact hull with merged
 /// faces -> graph (everything the Convex Hull operator does except the socket).
 Graph hullOperatorPath(const Graph& input);
-/// The Random Points operator's path: generation with exact coordinates -> graph.
+/// The Random Points operator's path into a new graph: generation with exact coordinates
+/// -> graph.
 Graph randomPointsOperatorPath(std::int64_t count, std::uint64_t seed,
                                PointDomain domain = PointDomain::Ball);
 
