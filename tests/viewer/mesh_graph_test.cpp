@@ -88,6 +88,43 @@ TEST_F(MeshGraphTest, DenseIdsThenScatteredIdsStayFindable) {
     ASSERT_TRUE(apply(again));
 }
 
+TEST_F(MeshGraphTest, RemovedIdsThatComeBackGetTheirSlotsBack) {
+    // A live generator shrinks and grows the same dense ids: they keep their own slots.
+    DiffBuilder all;
+    for (std::uint32_t i = 0; i < 100; ++i)
+        all.vertex(i, i, 0, 0);
+    ASSERT_FALSE(apply(all));
+    for (int round = 0; round < 3; ++round) {
+        DiffBuilder shrink;
+        for (std::uint32_t i = 50; i < 100; ++i)
+            shrink.removedVertices.push_back(i);
+        ASSERT_FALSE(apply(shrink));
+        DiffBuilder grow;
+        for (std::uint32_t i = 50; i < 100; ++i)
+            grow.vertex(i, i, 1, 0);
+        ASSERT_FALSE(apply(grow));
+    }
+    EXPECT_EQ(graph().vertexSlotCount(), 100u);
+    for (std::uint32_t id = 0; id < 100; ++id)
+        ASSERT_EQ(graph().vertexSlot(VertexId{id}), id);
+
+    // Ids out of the pattern take the free slots, and every id stays findable.
+    DiffBuilder other;
+    for (std::uint32_t i = 20; i < 30; ++i) {
+        other.removedVertices.push_back(i);
+        other.vertex(200 + i, i, 2, 0);
+    }
+    ASSERT_FALSE(apply(other));
+    EXPECT_EQ(graph().vertexSlotCount(), 100u);
+    for (std::uint32_t id = 0; id < 100; ++id) {
+        const std::uint32_t shown = id >= 20 && id < 30 ? 200 + id : id;
+        const Slot s = graph().vertexSlot(VertexId{shown});
+        ASSERT_NE(s, kNoSlot) << shown;
+        EXPECT_EQ(graph().vertexIds()[s], shown);
+        EXPECT_EQ(graph().vertexSlot(VertexId{id >= 20 && id < 30 ? id : 200 + id}), kNoSlot);
+    }
+}
+
 TEST_F(MeshGraphTest, GraphInChunksEqualsGraphInOneDiff) {
     // A strip of triangles sent in several diffs (later chunks reuse earlier vertices
     // and edges) ends up exactly like the same strip sent at once.

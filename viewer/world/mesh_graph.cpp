@@ -89,9 +89,14 @@ void MeshGraph::reserveElements(Elements& e, std::size_t count) {
 void MeshGraph::leaveIdentity(Elements& e) {
     e.identity = false;
     e.index.reserve(e.alive + 1, [&](Slot s) { return idHash(e.ids[s]); });
-    for (Slot s = 0; s < e.ids.size(); ++s) {
+    // Dead slots were not listed as free while the slot was the id: list them now, the
+    // lowest on top.
+    e.freeSlots.clear();
+    for (Slot s = Slot(e.ids.size()); s-- > 0;) {
         if (e.states[s] & kStateAlive) {
             e.index.insert(idHash(e.ids[s]), s, [&](Slot t) { return idHash(e.ids[t]); });
+        } else {
+            e.freeSlots.push_back(s);
         }
     }
 }
@@ -121,6 +126,21 @@ std::string_view MeshGraph::label(ElementKind kind, Slot slot) const {
 }
 
 Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
+    if (e.identity) {
+        if (e.ids.empty()) {
+            e.identityBase = id;
+        }
+        const Slot own = id - e.identityBase;  // wraps to a huge value below the base
+        if (own < e.ids.size() && !(e.states[own] & kStateAlive)) {
+            // The id comes back (removed, now added again): it gets its own slot back.
+            e.states[own] = kNewElementState;
+            ++e.alive;
+            return own;
+        }
+        if (own != e.ids.size()) {
+            leaveIdentity(e);
+        }
+    }
     Slot slot;
     if (!e.freeSlots.empty()) {
         slot = e.freeSlots.back();
@@ -139,14 +159,6 @@ Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
             e.sizes.push_back(0);
         }
     }
-    if (e.identity && slot == 0 && e.ids.size() == 1) {
-        e.identityBase = id;
-    }
-    if (e.identity && id - e.identityBase != slot) {
-        e.states[slot] = 0;  // not yet alive: leaveIdentity() indexes live slots only
-        leaveIdentity(e);
-        e.states[slot] = kNewElementState;
-    }
     e.ids[slot] = id;
     if (!e.identity) {
         e.index.insert(idHash(id), slot, [&](Slot s) { return idHash(e.ids[s]); });
@@ -158,10 +170,10 @@ Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
 void MeshGraph::release(Elements& e, Slot slot) {
     if (!e.identity) {
         e.index.erase(idHash(e.ids[slot]), slot);
+        e.freeSlots.push_back(slot);  // while the slot is the id, the id alone reuses it
     }
     e.states[slot] = 0;
     e.labels.clear(slot);
-    e.freeSlots.push_back(slot);
     --e.alive;
 }
 

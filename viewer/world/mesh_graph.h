@@ -171,10 +171,10 @@ private:
         std::vector<std::uint8_t> states;
         std::vector<std::uint32_t> colors;  // lazy
         std::vector<float> sizes;           // lazy
-        std::vector<Slot> freeSlots;
+        std::vector<Slot> freeSlots;        // empty while `identity`
         // Id -> slot. While every slot s holds id identityBase + s (clients number their
-        // elements densely, and slots are handed out in the same order), the lookup is
-        // arithmetic and the hash table stays empty; the first element that breaks the
+        // elements densely; a removed id that comes back gets its slot back), the lookup
+        // is arithmetic and the hash table stays empty; the first element that breaks the
         // pattern moves every live slot into the hash table.
         bool identity = true;
         std::uint32_t identityBase = 0;
