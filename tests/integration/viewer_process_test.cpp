@@ -3,7 +3,11 @@
 // shutdown on SIGTERM.
 
 #include <fcntl.h>
+
 #include <gtest/gtest.h>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "test_peer.h"
 #include "viewer/net/fuzz_entry.h"
@@ -50,6 +54,33 @@ TEST_F(ViewerProcessTest, EndpointInUseExitsWithFailure) {
     ViewerProcess viewer({"--listen", endpoint, "--no-operators"}, dir.path() / "busy.log");
     EXPECT_EQ(viewer.waitExit(15s), 1);
     EXPECT_NE(viewer.log().find("cannot listen"), std::string::npos) << viewer.log();
+}
+
+std::string environmentOf(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/environ", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST_F(ViewerProcessTest, HugePagesOnRequestRestartTheViewerWithTheTunable) {
+    std::ifstream modeFile("/sys/kernel/mm/transparent_hugepage/enabled");
+    const std::string mode(std::istreambuf_iterator<char>(modeFile), {});
+    if (mode.find("[madvise]") == std::string::npos) {
+        GTEST_SKIP() << "this kernel's transparent huge page mode is not madvise: " << mode;
+    }
+    ::unsetenv("GLIBC_TUNABLES");
+    {
+        auto viewer = startViewer({"--headless"});
+        EXPECT_EQ(environmentOf(viewer->pid()).find("glibc.malloc.hugetlb"), std::string::npos);
+    }
+    std::filesystem::remove(dir.path() / "v");  // wait for the next viewer's own socket
+    ::setenv("NUBUCK_HUGE_PAGES", "1", 1);
+    auto viewer = startViewer({"--headless"});
+    ::unsetenv("NUBUCK_HUGE_PAGES");
+    // The same process (exec keeps the pid), now with the tunable, serving as before.
+    EXPECT_NE(environmentOf(viewer->pid()).find("GLIBC_TUNABLES=glibc.malloc.hugetlb=1"),
+              std::string::npos);
+    TestPeer peer(context, dir.endpoint());
+    ASSERT_TRUE(peer.hello("huge pages", 0x1234)) << viewer->log();
 }
 
 TEST_F(ViewerProcessTest, ServesMeshesAndReportsTheCanonicalHash) {

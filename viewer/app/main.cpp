@@ -259,7 +259,47 @@ void configureMemory() {
     setenv("LP_NUM_THREADS", "0", 0);
 }
 
+// Big meshes are hundreds of MB of freshly touched memory, and with 4 KiB pages every
+// first touch is a page fault: on virtual machines 10 us or more each, a large part of
+// loading a million-triangle graph. Where the kernel gives transparent huge pages to the
+// memory a program asks for ("madvise" mode, the common default), glibc asks for them
+// when its `glibc.malloc.hugetlb` tunable is 1, but reads tunables only at start. With
+// NUBUCK_HUGE_PAGES=1 the viewer therefore starts itself once more with the tunable
+// added to GLIBC_TUNABLES (which the operator host it launches inherits): a 1M-vertex,
+// 2M-face graph then loaded in 3.3 s instead of 4.4 s on a VM, but the resident size
+// after the load varied more (126-164 instead of 127-140 B per triangle), so it is not
+// the default. Skipped when GLIBC_TUNABLES already names the tunable (so also after the
+// restart) and where the kernel's mode is not "madvise"; if the restart fails, the
+// viewer runs on as it is.
+void useHugePages(char** argv) {
+#ifdef __GLIBC__
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    const char* wanted = std::getenv("NUBUCK_HUGE_PAGES");
+    if (wanted == nullptr || std::strcmp(wanted, "1") != 0 ||
+        (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr)) {
+        return;
+    }
+    char mode[128] = {};
+    if (FILE* f = std::fopen("/sys/kernel/mm/transparent_hugepage/enabled", "r")) {
+        const std::size_t n = std::fread(mode, 1, sizeof mode - 1, f);
+        mode[n] = '\0';
+        std::fclose(f);
+    }
+    if (std::strstr(mode, "[madvise]") == nullptr) {
+        return;  // "always" needs no asking, "never" gives nothing
+    }
+    std::string value = "glibc.malloc.hugetlb=1";
+    if (tunables != nullptr && *tunables != '\0') {
+        value = std::string(tunables) + ":" + value;
+    }
+    setenv("GLIBC_TUNABLES", value.c_str(), 1);
+    ::execv("/proc/self/exe", argv);
+    // Still here: the restart failed; go on with small pages.
+#endif
+}
+
 int run(int argc, char** argv) {
+    useHugePages(argv);
     configureMemory();
     Options options;
     if (const int code = parseArguments(argc, argv, options); code >= 0) {
