@@ -342,12 +342,23 @@ int run(int argc, char** argv) {
 
     // ZMQ_FD signals "something changed" edge-triggered: drain on every activation, and
     // tick on a timer too, which also catches an edge consumed by one of our own sends.
+    // Animations advance on ticks, so while one runs the timer keeps a display's pace.
     QSocketNotifier socketNotifier(core.pollFd(), QSocketNotifier::Read);
-    QObject::connect(&socketNotifier, &QSocketNotifier::activated,
-                     [&core] { core.processIncoming(); });
     QTimer tickTimer;
-    QObject::connect(&tickTimer, &QTimer::timeout,
-                     [&core] { core.tick(std::chrono::steady_clock::now()); });
+    const auto pace = [&core, &tickTimer] {
+        const int interval = core.animations().empty() ? 50 : 16;
+        if (tickTimer.interval() != interval) {
+            tickTimer.setInterval(interval);  // restarts the timer: only on a change
+        }
+    };
+    QObject::connect(&socketNotifier, &QSocketNotifier::activated, [&core, pace] {
+        core.processIncoming();
+        pace();
+    });
+    QObject::connect(&tickTimer, &QTimer::timeout, [&core, pace] {
+        core.tick(std::chrono::steady_clock::now());
+        pace();
+    });
     tickTimer.start(50);
 
     OperatorHostProcess operatorHost(core, core.endpoint());
