@@ -12,6 +12,8 @@ set(NUBUCK_SHADER_FILES
   points.vert
   points.geom
   points.frag
+  labels.vert
+  labels.frag
   bare.vert
   bare.frag)
 

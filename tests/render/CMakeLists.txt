@@ -16,9 +16,10 @@ foreach(test_target nb_render_golden_test nb_render_renderer_test)
   target_compile_definitions(${test_target} PRIVATE
     "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 endforeach()
+find_package(Qt6 REQUIRED COMPONENTS Gui)
 nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   SOURCES scene_sync_gl_test.cpp
-  LIBRARIES nb_viewer_scene_sync)
+  LIBRARIES nb_viewer_scene_sync Qt6::Gui)
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 # The headless host behind the real core, driven by a ZeroMQ client (no display needed).

@@ -8,6 +8,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstring>
+
 namespace nb::viewer::render {
 namespace {
 
@@ -257,6 +259,62 @@ TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithOneOrThreeValuesPerTex
     ASSERT_TRUE(_renderer.initialize(error, false)) << error;
     EXPECT_FALSE(_renderer.usesXyzTexels());
     EXPECT_EQ(pixelsDifferentFrom(both, render({96, 96})), 0);
+}
+
+TEST_F(RendererGlTest, LabelsFaceTheCameraAndHideBehindMeshes) {
+    constexpr glm::ivec2 kSize{96, 96};
+    const FrameParams frame = testing::frameFor(_camera, kSize);
+    const glm::mat4 worldFromView = glm::inverse(frame.viewFromWorld);
+    const glm::vec3 towardsEye = glm::normalize(glm::vec3(worldFromView[3]));
+    RenderLabel label;
+    label.image.width = 8;
+    label.image.height = 4;
+    label.image.pixels.assign(8 * 4 * 4, 255);
+    label.height = 0.2f;
+    label.color = {1.0f, 0.0f, 0.0f, 1.0f};
+    // The label centred on `centre` (world): its anchor is its lower-left corner, and its
+    // sides run along the view's axes.
+    auto labelAround = [&](glm::vec3 centre) {
+        const glm::vec4 inView = frame.viewFromWorld * glm::vec4(centre, 1.0f);
+        label.anchor = glm::vec3(worldFromView * (inView - glm::vec4(0.2f, 0.1f, 0.0f, 0.0f)));
+        return label;
+    };
+    auto pixelOf = [&](glm::vec3 world) {
+        const glm::vec4 clip = frame.clipFromView * frame.viewFromWorld * glm::vec4(world, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        return glm::ivec2(int((ndc.x * 0.5f + 0.5f) * kSize.x),
+                          int((0.5f - ndc.y * 0.5f) * kSize.y));
+    };
+    auto isRed = [](const std::uint8_t* p) { return p[0] > 200 && p[1] < 40 && p[2] < 40; };
+
+    const RgbaImage empty = render(kSize);
+    _scene.setLabel({1}, labelAround(glm::vec3(0.0f)));
+    const RgbaImage alone = render(kSize);
+    const glm::ivec2 centre = pixelOf(glm::vec3(0.0f));
+    EXPECT_TRUE(isRed(alone.pixel(centre.x, centre.y)));
+    // 0.4 x 0.2 world units: a few pixels beside the centre is still the label, the corners
+    // of the image are not.
+    EXPECT_TRUE(isRed(alone.pixel(centre.x + 3, centre.y + 1)));
+    EXPECT_EQ(pixelsDifferentFrom(alone, empty) > 20, true);
+    EXPECT_EQ(std::memcmp(alone.pixel(1, 1), empty.pixel(1, 1), 4), 0);
+
+    testing::fillCube(_scene.mesh({2}));
+    const glm::vec3 front = towardsEye * 1.0f;  // outside the cube, between it and the eye
+    _scene.setLabel({1}, labelAround(front));
+    const RgbaImage inFront = render(kSize);
+    const glm::ivec2 frontPixel = pixelOf(front);
+    EXPECT_TRUE(isRed(inFront.pixel(frontPixel.x, frontPixel.y)));
+    const glm::vec3 behind = -towardsEye * 1.0f;
+    _scene.setLabel({1}, labelAround(behind));
+    const RgbaImage hidden = render(kSize);
+    const glm::ivec2 behindPixel = pixelOf(behind);
+    EXPECT_FALSE(isRed(hidden.pixel(behindPixel.x, behindPixel.y)));
+
+    _scene.destroyLabel({1});
+    EXPECT_EQ(_scene.labelCount(), 0u);
+    _scene.mesh({2});
+    const RgbaImage cubeOnly = render(kSize);
+    EXPECT_EQ(pixelsDifferentFrom(cubeOnly, hidden), 0);
 }
 
 TEST_F(RendererGlTest, BadImageSizesAreRefused) {

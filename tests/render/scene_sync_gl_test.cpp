@@ -4,9 +4,12 @@
 #include "image_compare.h"
 #include "render/offscreen_renderer.h"
 #include "test_scenes.h"
+#include "ui/label_image.h"
 #include "ui/scene_sync.h"
 
 #include "viewer/world/world.h"
+
+#include <QGuiApplication>
 
 namespace nb::viewer::ui {
 namespace {
@@ -186,6 +189,57 @@ TEST_F(SceneSyncGlTest, ClosedMeshesWithAKnownOutsideMayBeCulled) {
     const std::uint32_t face[] = {0};
     apply([&](GraphDiffView& d) { d.removedFaces = face; });
     EXPECT_EQ(culling(), render::FaceCulling::None);
+}
+
+TEST_F(SceneSyncGlTest, TextsBecomeLabelsThatFollowTheirProperties) {
+    const TextKey key{ClientInstance{42}, 5};
+    TextPropertiesUpdate props;
+    props.text = "hull";
+    props.worldPosition = glm::dvec3(-0.25, -0.125, 0.0);
+    props.size = 0.3f;
+    props.color = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
+    ASSERT_FALSE(_world.createText(key, props).has_value());
+
+    // The labels' fonts come from Qt, which needs a QGuiApplication (no display).
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "nb_render_scene_sync_test";
+    static char* argv[] = {name, nullptr};
+    static QGuiApplication app(argc, argv);
+    _sync.update(_world);
+    ASSERT_EQ(_scene.labelCount(), 1u);
+    const render::RenderLabel* label = _scene.findLabel({1});
+    ASSERT_NE(label, nullptr);
+    EXPECT_EQ(label->anchor, glm::vec3(-0.25f, -0.125f, 0.0f));
+    EXPECT_EQ(label->height, 0.3f);
+    EXPECT_EQ(label->color, glm::vec4(0.9f, 0.1f, 0.1f, 1.0f));
+    EXPECT_EQ(label->image.height, kLabelPixelHeight);
+    const int shortWidth = label->image.width;
+    const auto inked = std::count_if(label->image.pixels.begin() + 3, label->image.pixels.end(),
+                                     [i = 0](std::uint8_t) mutable { return ++i % 4 == 1; });
+    EXPECT_GT(inked, 0);
+    const render::RgbaImage withLabel = draw();
+
+    // A longer text makes a wider image; hiding or destroying the text removes the label.
+    TextPropertiesUpdate longer;
+    longer.text = "convex hull of the points";
+    ASSERT_FALSE(_world.setTextProperties(key, longer).has_value());
+    _sync.update(_world);
+    ASSERT_NE(_scene.findLabel({1}), nullptr);
+    EXPECT_GT(_scene.findLabel({1})->image.width, 3 * shortWidth);
+    TextPropertiesUpdate hide;
+    hide.visible = false;
+    ASSERT_FALSE(_world.setTextProperties(key, hide).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(_scene.labelCount(), 0u);
+    EXPECT_GT(differing(withLabel, draw()), 0);
+    hide.visible = true;
+    ASSERT_FALSE(_world.setTextProperties(key, hide).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(_scene.labelCount(), 1u);
+    ASSERT_FALSE(_world.destroyEntity(EntityKey::text(key)).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(_scene.labelCount(), 0u);
 }
 
 TEST_F(SceneSyncGlTest, DestroyAndRecreateUnderTheSameKey) {

@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QSocketNotifier>
 #include <QTimer>
 
@@ -210,7 +211,10 @@ struct HostSetup {
 HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore& core) {
     HostSetup setup;
     if (options.headless) {
-        setup.app = std::make_unique<QCoreApplication>(argc, argv);
+        // Qt's offscreen platform needs no display and gives the fonts of the text
+        // labels; the GL context comes from EGL (see HeadlessHost).
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        setup.app = std::make_unique<QGuiApplication>(argc, argv);
         std::string error;
         setup.host = ui::HeadlessHost::create(core.world(), {}, error);
         if (!setup.host) {

@@ -37,6 +37,40 @@ void RenderScene::clear() {
     while (!_meshes.empty()) {
         destroyMesh(_meshes.begin()->first);
     }
+    while (!_labels.empty()) {
+        destroyLabel(_labels.begin()->first);
+    }
+}
+
+void RenderScene::setLabel(RenderLabelId id, RenderLabel label) {
+    LabelEntry& entry = _labels[id];
+    entry.label = std::move(label);
+    entry.uploaded = false;
+}
+
+const RenderLabel* RenderScene::findLabel(RenderLabelId id) const {
+    auto found = _labels.find(id);
+    return found == _labels.end() ? nullptr : &found->second.label;
+}
+
+void RenderScene::destroyLabel(RenderLabelId id) {
+    auto found = _labels.find(id);
+    if (found == _labels.end()) {
+        return;
+    }
+    if (found->second.texture != 0) {
+        _deadTextures.push_back(found->second.texture);
+    }
+    _labels.erase(found);
+}
+
+void RenderScene::forEachLabel(
+    const std::function<void(const RenderLabel&, GLuint texture)>& visit) const {
+    for (const auto& [id, entry] : _labels) {
+        if (entry.uploaded) {
+            visit(entry.label, entry.texture);
+        }
+    }
 }
 
 void RenderScene::forEachMesh(const std::function<void(RenderMeshId, RenderMesh&)>& visit) {
@@ -70,6 +104,29 @@ std::uint64_t RenderScene::prepareGpu(bool xyzTexels) {
     std::uint64_t uploaded = 0;
     for (auto& [id, mesh] : _meshes) {
         uploaded += mesh->prepareGpu(xyzTexels);
+    }
+    for (auto& [id, entry] : _labels) {
+        const RgbaImage& image = entry.label.image;
+        if (entry.uploaded || image.width <= 0 || image.height <= 0 ||
+            image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
+            continue;  // drawn once it has an image
+        }
+        if (entry.texture == 0) {
+            glGenTextures(1, &entry.texture);
+        }
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, entry.texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, image.pixels.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        entry.uploaded = true;
+        uploaded += image.pixels.size();
     }
     return uploaded;
 }

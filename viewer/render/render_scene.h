@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/render_label.h"
 #include "render/render_mesh.h"
 
 #include <cstdint>
@@ -16,9 +17,15 @@ struct RenderMeshId {
     friend auto operator<=>(const RenderMeshId&, const RenderMeshId&) = default;
 };
 
-/// What the renderer draws: a set of RenderMeshes, independent of the viewer's world
-/// (the scene sync in the UI layer fills it from the world). Meshes are drawn in id
-/// order, which makes images reproducible.
+/// Names a label of a RenderScene. Chosen by whoever fills the scene.
+struct RenderLabelId {
+    std::uint64_t value = 0;
+    friend auto operator<=>(const RenderLabelId&, const RenderLabelId&) = default;
+};
+
+/// What the renderer draws: a set of RenderMeshes and RenderLabels, independent of the viewer's
+/// world (the scene sync in the UI layer fills it from the world). Meshes are drawn in id order,
+/// which makes images reproducible.
 ///
 /// GL names of destroyed meshes are kept until the next frame (or releaseGl), because a
 /// mesh may be destroyed while no context is current. Not thread-safe.
@@ -41,6 +48,14 @@ public:
     std::size_t meshCount() const { return _meshes.size(); }
     void forEachMesh(const std::function<void(RenderMeshId, RenderMesh&)>& visit);
 
+    /// Creates or replaces label `id`; its image goes to the GPU at the next frame.
+    void setLabel(RenderLabelId id, RenderLabel label);
+    const RenderLabel* findLabel(RenderLabelId id) const;
+    void destroyLabel(RenderLabelId id);
+    std::size_t labelCount() const { return _labels.size(); }
+    /// Visits every label with its texture (uploaded by prepareGpu), in id order.
+    void forEachLabel(const std::function<void(const RenderLabel&, GLuint texture)>& visit) const;
+
     /// Sum of every mesh's GL buffer bytes.
     std::uint64_t gpuBytes() const;
     /// Uploads pending writes of every mesh and deletes the GL names of destroyed meshes;
@@ -48,13 +63,20 @@ public:
     /// Renderer::render (see RenderMesh::prepareGpu for `xyzTexels`).
     std::uint64_t prepareGpu(bool xyzTexels = false);
 
-    /// Deletes every GL object of the scene and every mesh with them (the scene is then
-    /// empty). Call with the context current before the context goes away; whoever fills
+    /// Deletes every GL object of the scene and every mesh and label with them (the scene
+    /// is then empty). Call with the context current before the context goes away; whoever fills
     /// the scene must fill it again for a new context.
     void releaseGl();
 
 private:
+    struct LabelEntry {
+        RenderLabel label;
+        GLuint texture = 0;
+        bool uploaded = false;
+    };
+
     std::map<RenderMeshId, std::unique_ptr<RenderMesh>> _meshes;
+    std::map<RenderLabelId, LabelEntry> _labels;
     std::vector<GLuint> _deadBuffers;
     std::vector<GLuint> _deadVertexArrays;
     std::vector<GLuint> _deadTextures;

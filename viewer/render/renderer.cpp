@@ -18,6 +18,7 @@ constexpr ShaderProgramSpec kPrograms[] = {
     {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_XYZ_TEXELS 1\n"},
     {"lines", "lines.vert", "lines.geom", "lines.frag"},
     {"points", "points.vert", "points.geom", "points.frag"},
+    {"labels", "labels.vert", "", "labels.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
 };
 
@@ -99,10 +100,10 @@ std::span<const ShaderProgramSpec> Renderer::programSpecs() {
 bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     releaseGl();
     _xyzTexels = allowXyzTexels && hasRgb32TextureBuffers();
-    ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points};
+    ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points, &_labels};
     const std::string_view names[] = {"background", _xyzTexels ? "faces_xyz" : "faces", "lines",
-                                      "points"};
-    for (std::size_t i = 0; i < 4; ++i) {
+                                      "points", "labels"};
+    for (std::size_t i = 0; i < std::size(targets); ++i) {
         const auto spec =
             std::find_if(std::begin(kPrograms), std::end(kPrograms),
                          [&](const ShaderProgramSpec& s) { return s.name == names[i]; });
@@ -122,6 +123,7 @@ void Renderer::releaseGl() {
     _faces.release();
     _lines.release();
     _points.release();
+    _labels.release();
     if (_emptyVertexArray != 0) {
         glDeleteVertexArrays(1, &_emptyVertexArray);
         _emptyVertexArray = 0;
@@ -195,6 +197,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         scene.forEachMesh(
             [&](RenderMeshId, RenderMesh& mesh) { drawMesh(mesh, params, transparentPass); });
     }
+    drawLabels(scene, params);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
@@ -203,6 +206,30 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
     glUseProgram(0);
+}
+
+// Labels come last, blended over everything and depth-tested without writing depth (the
+// transparent pass left blending on and depth writes off).
+void Renderer::drawLabels(const RenderScene& scene, const FrameParams& params) {
+    if (scene.labelCount() == 0) {
+        return;
+    }
+    _labels.use();
+    glUniformMatrix4fv(_labels.uniform("uClipFromView"), 1, GL_FALSE,
+                       glm::value_ptr(params.clipFromView));
+    glUniform1i(_labels.uniform("uImage"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(_emptyVertexArray);
+    scene.forEachLabel([&](const RenderLabel& label, GLuint texture) {
+        const glm::vec4 anchor = params.viewFromWorld * glm::vec4(label.anchor, 1.0f);
+        const float aspect = float(label.image.width) / float(label.image.height);
+        glUniform3f(_labels.uniform("uAnchorInView"), anchor.x, anchor.y, anchor.z);
+        glUniform2f(_labels.uniform("uSizeInView"), label.height * aspect, label.height);
+        glUniform4fv(_labels.uniform("uColor"), 1, glm::value_ptr(label.color));
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    });
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass) {

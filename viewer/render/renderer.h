@@ -60,8 +60,8 @@ struct GlLimits {
 /// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
 /// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
 /// faces (flat, lit, polygon-offset behind the edges), edges (screen-space quads) and
-/// vertices (discs), opaque meshes first, then transparent ones blended. GL calls go
-/// through libepoxy, which resolves them for GLX and EGL contexts alike.
+/// vertices (discs), opaque meshes first, then transparent ones blended, then the labels. GL calls
+/// go through libepoxy, which resolves them for GLX and EGL contexts alike.
 ///
 /// Not thread-safe; every call expects the same context to be current.
 class Renderer {
@@ -106,12 +106,14 @@ public:
 
 private:
     void drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass);
+    void drawLabels(const RenderScene& scene, const FrameParams& params);
 
     bool _initialized = false;
     ShaderProgram _background;
     ShaderProgram _faces;
     ShaderProgram _lines;
     ShaderProgram _points;
+    ShaderProgram _labels;
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;

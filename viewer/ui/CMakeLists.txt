@@ -1,5 +1,6 @@
 # The viewer's hosts of the renderer, in these libraries:
-#   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own)
+#   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own;
+#                         Qt's painter rasterizes the text labels)
 #   nb_viewer_picking     what is drawn under the cursor (world + picking math; no Qt, no GL)
 #   nb_viewer_selection   the selection tool (right button, outliner clicks, vertex editor
 #                         drags) and the mouse/key input forwarded to the active operator,
@@ -13,11 +14,13 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 add_library(nb_viewer_scene_sync STATIC
   camera_state.cpp camera_state.h
+  label_image.cpp label_image.h
   screenshot_delivery.cpp screenshot_delivery.h
   scene_sync.cpp scene_sync.h)
 nubuck_set_defaults(nb_viewer_scene_sync)
 target_include_directories(nb_viewer_scene_sync PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
-target_link_libraries(nb_viewer_scene_sync PUBLIC nb_viewer_world nb_viewer_render nb_viewer_input)
+target_link_libraries(nb_viewer_scene_sync PUBLIC nb_viewer_world nb_viewer_render nb_viewer_input
+  PRIVATE Qt6::Gui)
 
 add_library(nb_viewer_headless STATIC headless_host.cpp headless_host.h)
 nubuck_set_defaults(nb_viewer_headless)

@@ -1,5 +1,7 @@
 #include "ui/scene_sync.h"
 
+#include "ui/label_image.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -82,6 +84,7 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
 
 void SceneSync::invalidate() {
     _tracked.clear();
+    _labels.clear();
 }
 
 const render::RenderMesh* SceneSync::renderMesh(MeshKey mesh) const {
@@ -111,7 +114,42 @@ SceneSyncStats SceneSync::update(const World& world) {
         _scene.mesh(found->second.id).style.tint =
             world.isSelected(EntityKey::mesh(key)) ? kSelectedMeshTint : glm::vec4(0.0f);
     }
+    syncLabels(world);
     return stats;
+}
+
+void SceneSync::syncLabels(const World& world) {
+    for (auto it = _labels.begin(); it != _labels.end();) {
+        if (world.texts().count(it->first) == 0) {
+            _scene.destroyLabel(it->second.id);
+            it = _labels.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    for (const auto& [key, text] : world.texts()) {
+        auto found = _labels.find(key);
+        if (found == _labels.end()) {
+            found = _labels.emplace(key, TrackedLabel{render::RenderLabelId{_nextLabelId++}}).first;
+        }
+        TrackedLabel& tracked = found->second;
+        if (tracked.revision == text->revision()) {
+            continue;
+        }
+        tracked.revision = text->revision();
+        const TextProperties& p = text->properties();
+        auto image = p.visible && p.size > 0.0f ? labelImage(p.text) : std::nullopt;
+        if (!image) {
+            _scene.destroyLabel(tracked.id);
+            continue;
+        }
+        render::RenderLabel label;
+        label.image = std::move(*image);
+        label.anchor = glm::vec3(p.worldPosition);
+        label.height = p.size;
+        label.color = p.color;
+        _scene.setLabel(tracked.id, std::move(label));
+    }
 }
 
 void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats) {

@@ -22,7 +22,7 @@ struct SceneSyncStats {
     std::uint32_t meshesUpdated = 0;
 };
 
-/// Keeps a render::RenderScene equal to the world's meshes, incrementally.
+/// Keeps a render::RenderScene equal to the world's meshes and text labels, incrementally.
 ///
 /// The world stores each mesh in dense slot arrays (positions, edge endpoints, a fan
 /// triangulation of the faces) and journals which slot ranges changed at which revision.
@@ -73,7 +73,14 @@ private:
         bool vertexAttributesSynced = false;
     };
 
+    struct TrackedLabel {
+        render::RenderLabelId id;
+        std::uint64_t revision = 0;
+    };
+
     void syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats);
+    // Texts are rasterized again whenever they changed (they are few and small).
+    void syncLabels(const World& world);
     // Each writes [begin, end) in chunks, so the scratch buffers stay small.
     void writeVertices(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                        std::uint32_t end, std::uint8_t bits);
@@ -91,6 +98,8 @@ private:
     render::RenderScene& _scene;
     std::map<MeshKey, Tracked> _tracked;
     std::uint64_t _nextRenderId = 1;
+    std::map<TextKey, TrackedLabel> _labels;
+    std::uint64_t _nextLabelId = 1;
     // Scratch buffers reused between updates, so small updates allocate nothing.
     std::vector<glm::vec3> _positions;
     std::vector<render::Rgba8> _colors;

@@ -1,0 +1,50 @@
+#include "ui/label_image.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QGuiApplication>
+#include <QImage>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace nb::viewer::ui {
+
+std::optional<render::RgbaImage> labelImage(const std::string& text) {
+    if (text.empty() || qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
+        return std::nullopt;
+    }
+    const QString line = QString::fromUtf8(text.data(), qsizetype(text.size()));
+    QFont font;
+    font.setStyleHint(QFont::SansSerif);
+    // The font's ascent + descent fill the image's height.
+    font.setPixelSize(int(std::lround(kLabelPixelHeight * 0.8)));
+    const QFontMetricsF metrics(font);
+    const double scale = kLabelPixelHeight / std::max(1.0, metrics.ascent() + metrics.descent());
+    font.setPixelSize(std::max(1, int(std::floor(font.pixelSize() * scale))));
+    const QFontMetricsF fitted(font);
+    const int width = std::clamp(int(std::ceil(fitted.horizontalAdvance(line))) + 2, 1, 4096);
+
+    QImage image(width, kLabelPixelHeight, QImage::Format_RGBA8888);
+    image.fill(Qt::transparent);
+    {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::TextAntialiasing);
+        painter.setFont(font);
+        painter.setPen(Qt::white);
+        painter.drawText(QPointF(1.0, fitted.ascent()), line);
+    }
+    render::RgbaImage out;
+    out.width = image.width();
+    out.height = image.height();
+    out.pixels.resize(std::size_t(out.width) * std::size_t(out.height) * 4);
+    for (int y = 0; y < out.height; ++y) {
+        std::memcpy(out.pixels.data() + std::size_t(y) * std::size_t(out.width) * 4,
+                    image.constScanLine(y), std::size_t(out.width) * 4);
+    }
+    return out;
+}
+
+}  // namespace nb::viewer::ui
