@@ -6,9 +6,15 @@
 // fragment shader only writes the resulting flat color. Hidden faces (alpha 0) are moved
 // outside the view volume, where clipping drops them before any pixel is touched.
 // With NB_XYZ_TEXELS a texel holds three values (RGB32UI, RGB32F), else one (R32UI, R32F).
+// With NB_SORTED_TRIANGLES the k-th triangle drawn is the one uTriangleOrder names (a
+// transparent mesh's triangles back to front). With NB_SPECULAR the fragment shader adds
+// a highlight per pixel and applies the tint, so the normal and the view position go there.
 uniform usamplerBuffer uTriangleCorners;  // the vertex slots of each triangle
 uniform samplerBuffer uPositions;         // x, y, z per vertex slot
 uniform samplerBuffer uTriangleColors;    // RGBA8 per triangle
+#ifdef NB_SORTED_TRIANGLES
+uniform usamplerBuffer uTriangleOrder;    // triangle slots in drawing order
+#endif
 uniform mat4 uViewFromLocal;
 uniform mat4 uClipFromView;
 uniform vec4 uEyeInView;           // homogeneous; w = 0 for an orthographic projection
@@ -17,8 +23,12 @@ uniform vec3 uLightColors[3];
 uniform vec3 uAmbient;
 uniform float uOpacity;            // 1 - the mesh's transparency
 uniform vec4 uTint;                // highlight: rgb, amount (0 = none)
-uniform bool uLit;                 // false: unlit (the face color as is)
+uniform int uShading;              // 0 unlit (the face color as is), else Lambert (+ specular)
 flat out vec4 vColor;
+#ifdef NB_SPECULAR
+flat out vec3 vNormal;             // view space, turned towards the eye
+out vec3 vViewPosition;
+#endif
 
 vec3 viewPosition(int slot) {
 #ifdef NB_XYZ_TEXELS
@@ -41,8 +51,13 @@ ivec3 cornerSlots(int triangle) {
 }
 
 void main() {
-    int triangle = gl_VertexID / 3;
-    int corner = gl_VertexID - 3 * triangle;
+    int drawn = gl_VertexID / 3;
+    int corner = gl_VertexID - 3 * drawn;
+#ifdef NB_SORTED_TRIANGLES
+    int triangle = int(texelFetch(uTriangleOrder, drawn).r);
+#else
+    int triangle = drawn;
+#endif
     vec4 base = texelFetch(uTriangleColors, triangle);
     ivec3 slots = cornerSlots(triangle);
     vec3 p0 = viewPosition(slots.x);
@@ -54,17 +69,23 @@ void main() {
         gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
     }
     vec3 color = base.rgb;
-    if (uLit) {
-        // Turned towards the eye, so both sides of a face are lit alike.
-        vec3 normal = normalize(cross(p1 - p0, p2 - p0));
-        if (dot(normal, uEyeInView.xyz - own * uEyeInView.w) < 0.0) {
-            normal = -normal;
-        }
+    // Turned towards the eye, so both sides of a face are lit alike.
+    vec3 normal = normalize(cross(p1 - p0, p2 - p0));
+    if (dot(normal, uEyeInView.xyz - own * uEyeInView.w) < 0.0) {
+        normal = -normal;
+    }
+    if (uShading != 0) {
         vec3 light = uAmbient;
         for (int i = 0; i < 3; ++i) {
             light += uLightColors[i] * max(dot(normal, uLightDirections[i]), 0.0);
         }
         color *= light;
     }
+#ifdef NB_SPECULAR
+    vNormal = normal;
+    vViewPosition = own;
+    vColor = vec4(color, base.a * uOpacity);
+#else
     vColor = vec4(mix(color, uTint.rgb, uTint.a), base.a * uOpacity);
+#endif
 }

@@ -188,6 +188,58 @@ TEST_F(SceneSyncGlTest, ClosedMeshesWithAKnownOutsideMayBeCulled) {
     EXPECT_EQ(culling(), render::FaceCulling::None);
 }
 
+TEST_F(SceneSyncGlTest, TransparencyAndShadingModesChooseTheDrawing) {
+    addCube(_world, kCube);
+    auto styleWith = [&](MeshPropertiesUpdate update) {
+        EXPECT_FALSE(_world.setMeshProperties(kCube, update).has_value());
+        _sync.update(_world);
+        return _sync.renderMesh(kCube)->style;
+    };
+    using Order = render::TransparencyOrder;
+    MeshPropertiesUpdate half;
+    half.opacity = 0.5f;
+    // Without a mode a closed surface blends its back faces first.
+    EXPECT_EQ(styleWith(half).transparencyOrder, Order::BackThenFront);
+    EXPECT_FLOAT_EQ(styleWith(half).transparency, 0.5f);
+    const std::pair<TransparencyMode, Order> modes[] = {
+        {TransparencyMode::Opaque, Order::BackThenFront},
+        {TransparencyMode::BackFront, Order::BackThenFront},
+        {TransparencyMode::Sorted, Order::SortedTriangles},
+        {TransparencyMode::DepthPeeling, Order::SortedTriangles},
+    };
+    for (const auto& [mode, order] : modes) {
+        MeshPropertiesUpdate update;
+        update.transparency = mode;
+        EXPECT_EQ(styleWith(update).transparencyOrder, order) << int(mode);
+    }
+    const std::pair<ShadingMode, render::FaceShading> shadings[] = {
+        {ShadingMode::Default, render::FaceShading::Lit},
+        {ShadingMode::Flat, render::FaceShading::Lit},
+        {ShadingMode::Smooth, render::FaceShading::Lit},
+        {ShadingMode::Lambert, render::FaceShading::Lit},
+        {ShadingMode::BlinnPhong, render::FaceShading::BlinnPhong},
+        {ShadingMode::CookTorrance, render::FaceShading::CookTorrance},
+        {ShadingMode::Unlit, render::FaceShading::Unlit},
+    };
+    for (const auto& [mode, shading] : shadings) {
+        MeshPropertiesUpdate update;
+        update.shading = mode;
+        EXPECT_EQ(styleWith(update).shading, shading) << int(mode);
+    }
+    // An open surface has no back to draw first: slot order, unless asked otherwise.
+    MeshPropertiesUpdate byDefault;
+    byDefault.transparency = TransparencyMode::Default;
+    styleWith(byDefault);
+    const std::uint32_t face[] = {0};
+    GraphDiffView diff;
+    diff.removedFaces = face;
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, diff).has_value());
+    EXPECT_EQ(styleWith({}).transparencyOrder, Order::SlotOrder);
+    MeshPropertiesUpdate backFront;
+    backFront.transparency = TransparencyMode::BackFront;
+    EXPECT_EQ(styleWith(backFront).transparencyOrder, Order::BackThenFront);
+}
+
 TEST_F(SceneSyncGlTest, DestroyAndRecreateUnderTheSameKey) {
     const render::RgbaImage empty = draw();
     addCube(_world, kCube);

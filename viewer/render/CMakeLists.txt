@@ -15,7 +15,8 @@ add_library(nb_viewer_render STATIC
   render_scene.cpp render_scene.h
   renderer.cpp renderer.h
   rgba_image.cpp rgba_image.h
-  shader_program.cpp shader_program.h)
+  shader_program.cpp shader_program.h
+  triangle_depth_order.cpp triangle_depth_order.h)
 nubuck_set_defaults(nb_viewer_render)
 target_include_directories(nb_viewer_render PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_render

@@ -1,5 +1,7 @@
 #include "render/render_mesh.h"
 
+#include "render/triangle_depth_order.h"
+
 #include <cassert>
 #include <limits>
 
@@ -30,7 +32,11 @@ void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer, GLenum format
 
 }  // namespace
 
+RenderMesh::RenderMesh() = default;
+RenderMesh::~RenderMesh() = default;
+
 void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
+    ++_geometryVersion;
     _vertexCount = count;
     _vertexAttributeCount = withAttributes ? count : 0;
     _positions.resize(std::size_t{count} * sizeof(glm::vec3));
@@ -40,6 +46,7 @@ void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
 
 void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions) {
     writeSlots(_positions, first, positions, _vertexCount);
+    ++_geometryVersion;
     for (const glm::vec3& p : positions) {
         _boundsMin = glm::min(_boundsMin, p);
         _boundsMax = glm::max(_boundsMax, p);
@@ -74,6 +81,7 @@ void RenderMesh::writeEdgeColors(std::uint32_t first, std::span<const Rgba8> col
 }
 
 void RenderMesh::resizeTriangles(std::uint32_t count) {
+    ++_geometryVersion;
     _triangleCount = count;
     _triangles.resize(std::size_t{count} * sizeof(glm::uvec3));
     _triangleColors.resize(std::size_t{count} * sizeof(Rgba8));
@@ -81,6 +89,7 @@ void RenderMesh::resizeTriangles(std::uint32_t count) {
 
 void RenderMesh::writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots) {
     writeSlots(_triangles, first, vertexSlots, _triangleCount);
+    ++_geometryVersion;
 }
 
 void RenderMesh::writeTriangleColors(std::uint32_t first, std::span<const Rgba8> colors) {
@@ -95,6 +104,9 @@ RenderMeshStats RenderMesh::stats() const {
         result.uploadedBytes += b->uploadedBytes();
         result.subDataCalls += b->subDataCalls();
     }
+    if (_depthOrder) {
+        result.gpuBytes += _depthOrder->gpuBytes();
+    }
     return result;
 }
 
@@ -108,7 +120,29 @@ std::uint64_t RenderMesh::bufferGenerations() const {
     return sum;
 }
 
+GLuint RenderMesh::sortedTriangleTexture(const glm::mat4& viewFromLocal) {
+    if (!_depthOrder) {
+        _depthOrder = std::make_unique<TriangleDepthOrder>();
+    }
+    _depthOrder->update(_positions.id(), _vertexCount, _triangles.id(), _triangleCount,
+                        _geometryVersion, viewFromLocal);
+    return _depthOrder->texture();
+}
+
+std::uint64_t RenderMesh::triangleSortCount() const {
+    return _depthOrder ? _depthOrder->sortCount() : 0;
+}
+
 std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
+    if (_depthOrder && (style.transparency <= 0.0f ||
+                        style.transparencyOrder != TransparencyOrder::SortedTriangles)) {
+        std::vector<GLuint> buffers;
+        std::vector<GLuint> textures;
+        _depthOrder->takeGlNames(buffers, textures);
+        glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
+        glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+        _depthOrder.reset();
+    }
     std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
                          &_triangles, &_triangleColors}) {
@@ -180,6 +214,10 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             vertexArrays.push_back(*name);
             *name = 0;
         }
+    }
+    if (_depthOrder) {
+        _depthOrder->takeGlNames(buffers, textures);
+        _depthOrder.reset();
     }
     for (GLuint* name :
          {&_triangleColorTexture, &_edgeColorTexture, &_triangleCornerTexture, &_positionTexture}) {

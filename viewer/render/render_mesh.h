@@ -8,10 +8,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace nb::viewer::render {
+
+class TriangleDepthOrder;
 
 /// An RGBA color, 8 bits per channel, as the GPU stores it. Alpha 0 hides the element.
 struct Rgba8 {
@@ -22,10 +25,27 @@ struct Rgba8 {
     friend bool operator==(const Rgba8&, const Rgba8&) = default;
 };
 
-/// How faces are shaded.
+/// How faces are shaded. Every model uses the flat normal of the triangle; the highlights
+/// of the specular models are evaluated per pixel, so a large face shows a spot.
 enum class FaceShading : std::uint8_t {
-    Lit,    ///< flat, three directional lights (Lambert)
-    Unlit,  ///< the face color as is
+    Lit,           ///< three directional lights (Lambert)
+    BlinnPhong,    ///< Lambert plus a Blinn-Phong highlight of each light
+    CookTorrance,  ///< Lambert plus a microfacet highlight (GGX, Smith-Schlick, Schlick)
+    Unlit,         ///< the face color as is
+};
+
+/// In which order the faces of a transparent mesh are blended.
+///
+/// Blending is exact only back to front. Transparent meshes are drawn after the opaque
+/// ones, back to front by the view depth of their box's centre (exact for meshes that do
+/// not overlap in depth); within a mesh this says how its own triangles are ordered.
+enum class TransparencyOrder : std::uint8_t {
+    SlotOrder,        ///< triangles in slot order: right only where they do not overlap
+    BackThenFront,    ///< faces turned away from the eye first, then the others (GL culling):
+                      ///< exact for a convex surface. The outside is given by `culling`;
+                      ///< without one, counter-clockwise seen from outside is assumed
+    SortedTriangles,  ///< triangles back to front by the view depth of their centroids,
+                      ///< sorted again when the view's depth axis or the geometry changes
 };
 
 /// Which faces may be skipped when the whole mesh lies beyond the near plane.
@@ -50,7 +70,9 @@ struct RenderMeshStyle {
     bool showFaces = true;
     FaceShading shading = FaceShading::Lit;
     FaceCulling culling = FaceCulling::None;
-    float transparency = 0.0f;     ///< 0 opaque … 1 invisible
+    float transparency = 0.0f;  ///< 0 opaque … 1 invisible
+    /// Used while transparency > 0; opaque meshes are drawn in any order.
+    TransparencyOrder transparencyOrder = TransparencyOrder::SlotOrder;
     float edgeWidthPx = 1.5f;      ///< edge width in pixels
     float vertexSizeScale = 1.0f;  ///< multiplies every vertex's size (pixels)
     glm::mat4 worldFromLocal{1.0f};
@@ -82,7 +104,8 @@ struct RenderMeshStats {
 /// context current.
 class RenderMesh {
 public:
-    RenderMesh() = default;
+    RenderMesh();
+    ~RenderMesh();
     RenderMesh(const RenderMesh&) = delete;
     RenderMesh& operator=(const RenderMesh&) = delete;
 
@@ -118,6 +141,9 @@ public:
     std::uint32_t edgeCount() const { return _edgeCount; }
     std::uint32_t triangleCount() const { return _triangleCount; }
 
+    /// Counts every change of positions or triangle corners (and of their counts).
+    std::uint64_t geometryVersion() const { return _geometryVersion; }
+
     RenderMeshStats stats() const;
 
     /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed;
@@ -125,6 +151,17 @@ public:
     /// three values per texel (RGB32UI / RGB32F: GL 4.0 or ARB_texture_buffer_object_rgb32),
     /// one otherwise. Expects the renderer's context to be current.
     std::uint64_t prepareGpu(bool xyzTexels = false);
+
+    /// The triangle slots back to front as seen through `viewFromLocal` (an R32UI buffer
+    /// texture, one slot per texel), sorted by the view depth of each triangle's centroid.
+    /// Sorts only when the view's depth axis or geometryVersion() changed since the last
+    /// call. While a mesh is sorted it keeps 16 bytes per triangle on the CPU (centroids and
+    /// sort keys) and 4 on the GPU; prepareGpu() frees them once the style no longer asks
+    /// for sorted triangles. Expects prepareGpu() done and the context current; binds
+    /// GL_TEXTURE_BUFFER of the active texture unit to 0.
+    GLuint sortedTriangleTexture(const glm::mat4& viewFromLocal);
+    /// How often sortedTriangleTexture() sorted since sorting began (0 while not sorted).
+    std::uint64_t triangleSortCount() const;
 
     /// Appends every GL buffer, vertex array and texture name this mesh owns to the
     /// lists, forgets them and empties the mesh. The caller deletes them with the context
@@ -166,6 +203,8 @@ private:
     GLuint _triangleCornerTexture = 0;
     GLuint _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
+    std::uint64_t _geometryVersion = 0;
+    std::unique_ptr<TriangleDepthOrder> _depthOrder;  // only while sorted triangles are drawn
     bool _xyzTexels = false;
     glm::vec3 _boundsMin{std::numeric_limits<float>::infinity()};
     glm::vec3 _boundsMax{-std::numeric_limits<float>::infinity()};

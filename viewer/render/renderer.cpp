@@ -12,14 +12,62 @@
 namespace nb::viewer::render {
 namespace {
 
+// The faces program comes in variants: a triangle's corners and a vertex's position in
+// one texel or three (xyz), triangles in slot or in sorted order, with or without a
+// per-pixel highlight. facesProgramName() picks one.
 constexpr ShaderProgramSpec kPrograms[] = {
     {"background", "background.vert", "", "background.frag"},
     {"faces", "faces.vert", "", "faces.frag"},
     {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_XYZ_TEXELS 1\n"},
+    {"faces_sorted", "faces.vert", "", "faces.frag", "#define NB_SORTED_TRIANGLES 1\n"},
+    {"faces_xyz_sorted", "faces.vert", "", "faces.frag",
+     "#define NB_XYZ_TEXELS 1\n#define NB_SORTED_TRIANGLES 1\n"},
+    {"faces_specular", "faces.vert", "", "faces.frag", "#define NB_SPECULAR 1\n"},
+    {"faces_xyz_specular", "faces.vert", "", "faces.frag",
+     "#define NB_XYZ_TEXELS 1\n#define NB_SPECULAR 1\n"},
+    {"faces_sorted_specular", "faces.vert", "", "faces.frag",
+     "#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
+    {"faces_xyz_sorted_specular", "faces.vert", "", "faces.frag",
+     "#define NB_XYZ_TEXELS 1\n#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
     {"lines", "lines.vert", "lines.geom", "lines.frag"},
     {"points", "points.vert", "points.geom", "points.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
 };
+
+// Index into Renderer::_faces and the name of its program.
+constexpr std::size_t kSortedVariant = 1;
+constexpr std::size_t kSpecularVariant = 2;
+
+std::string facesProgramName(std::size_t variant, bool xyzTexels) {
+    std::string name = xyzTexels ? "faces_xyz" : "faces";
+    if (variant & kSortedVariant) {
+        name += "_sorted";
+    }
+    if (variant & kSpecularVariant) {
+        name += "_specular";
+    }
+    return name;
+}
+
+const ShaderProgramSpec* findProgram(std::string_view name) {
+    const auto spec = std::find_if(std::begin(kPrograms), std::end(kPrograms),
+                                   [&](const ShaderProgramSpec& s) { return s.name == name; });
+    return spec == std::end(kPrograms) ? nullptr : spec;
+}
+
+int shadingUniform(FaceShading shading) {
+    switch (shading) {
+        case FaceShading::Unlit:
+            return 0;
+        case FaceShading::Lit:
+            return 1;
+        case FaceShading::BlinnPhong:
+            return 2;
+        case FaceShading::CookTorrance:
+            return 3;
+    }
+    return 1;
+}
 
 // Frames that upload more than this are followed by releaseFreedMemory(); trimming the
 // heap then costs little next to the upload.
@@ -44,11 +92,23 @@ glm::vec4 eyeInView(const FrameParams& params) {
     return orthographic ? glm::vec4(0.0f, 0.0f, 1.0f, 0.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
 }
 
-// The face side GL may skip for `mesh` this frame (see FaceCulling), or GL_NONE. Skipping is
-// only safe while every corner of the mesh's box lies beyond the near plane: then every
-// eye ray meets the surface from outside first, wherever the eye is. GL's projections map
-// local to clip space with a negative determinant; a positive one means a mirroring
-// transform, which turns the window-space winding around.
+// The GL face (GL_FRONT: counter-clockwise in the window) that shows a mesh's outside.
+// GL's projections map local to clip space with a negative determinant; a positive one
+// means a mirroring transform, which turns the window-space winding around. A mesh without
+// a known outside follows the protocol's convention: counter-clockwise seen from outside.
+GLenum outsideFace(const RenderMeshStyle& style, const glm::mat4& clipFromLocal) {
+    const bool mirrored = glm::determinant(clipFromLocal) > 0.0f;
+    const bool outsideRunsCcw = (style.culling != FaceCulling::BackOfCw) != mirrored;
+    return outsideRunsCcw ? GL_FRONT : GL_BACK;
+}
+
+GLenum otherFace(GLenum face) {
+    return face == GL_FRONT ? GL_BACK : GL_FRONT;
+}
+
+// The face side GL may skip for opaque `mesh` this frame (see FaceCulling), or GL_NONE.
+// Skipping is only safe while every corner of the mesh's box lies beyond the near plane:
+// then every eye ray meets the surface from outside first, wherever the eye is.
 GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
     const RenderMeshStyle& style = mesh.style;
     if (style.culling == FaceCulling::None || style.transparency > 0.0f) {
@@ -67,9 +127,18 @@ GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
             return GL_NONE;
         }
     }
-    const bool mirrored = glm::determinant(clipFromLocal) > 0.0f;
-    const bool outsideRunsCcw = (style.culling == FaceCulling::BackOfCcw) != mirrored;
-    return outsideRunsCcw ? GL_BACK : GL_FRONT;
+    return otherFace(outsideFace(style, clipFromLocal));
+}
+
+// View-space z of the centre of the mesh's box; more negative is farther from the eye.
+float centreDepthInView(const RenderMesh& mesh, const glm::mat4& viewFromWorld) {
+    const glm::vec3 lo = mesh.positionBoundsMin();
+    const glm::vec3 hi = mesh.positionBoundsMax();
+    if (!(lo.x <= hi.x)) {
+        return 0.0f;  // no positions: draws nothing anyway
+    }
+    const glm::vec4 centre(0.5f * (lo + hi), 1.0f);
+    return (viewFromWorld * mesh.style.worldFromLocal * centre).z;
 }
 
 // Three-component (RGB32F, RGB32UI) buffer textures: core since GL 4.0, an extension before.
@@ -99,17 +168,18 @@ std::span<const ShaderProgramSpec> Renderer::programSpecs() {
 bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     releaseGl();
     _xyzTexels = allowXyzTexels && hasRgb32TextureBuffers();
-    ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points};
-    const std::string_view names[] = {"background", _xyzTexels ? "faces_xyz" : "faces", "lines",
-                                      "points"};
-    for (std::size_t i = 0; i < 4; ++i) {
-        const auto spec =
-            std::find_if(std::begin(kPrograms), std::end(kPrograms),
-                         [&](const ShaderProgramSpec& s) { return s.name == names[i]; });
-        if (!targets[i]->build(*spec, error)) {
-            releaseGl();
-            return false;
-        }
+    auto build = [&](ShaderProgram& program, std::string_view name) {
+        const ShaderProgramSpec* spec = findProgram(name);
+        return spec != nullptr && program.build(*spec, error);
+    };
+    bool built =
+        build(_background, "background") && build(_lines, "lines") && build(_points, "points");
+    for (std::size_t variant = 0; built && variant < _faces.size(); ++variant) {
+        built = build(_faces[variant], facesProgramName(variant, _xyzTexels));
+    }
+    if (!built) {
+        releaseGl();
+        return false;
     }
     glGenVertexArrays(1, &_emptyVertexArray);
     _maxTextureBufferTexels = std::size_t(std::max(0, queryLimits().maxTextureBufferTexels));
@@ -119,7 +189,9 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
 
 void Renderer::releaseGl() {
     _background.release();
-    _faces.release();
+    for (ShaderProgram& program : _faces) {
+        program.release();
+    }
     _lines.release();
     _points.release();
     if (_emptyVertexArray != 0) {
@@ -185,36 +257,47 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    for (bool transparentPass : {false, true}) {
-        if (transparentPass) {
-            glEnable(GL_BLEND);
-            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
-                                GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
+    // Opaque meshes in id order; transparent ones afterwards, back to front by the depth of
+    // their box's centre (ties in id order), blended over what is behind them.
+    _transparentMeshes.clear();
+    scene.forEachMesh([&](RenderMeshId, RenderMesh& mesh) {
+        const RenderMeshStyle& style = mesh.style;
+        if (!style.visible || style.transparency >= 1.0f) {
+            return;
         }
-        scene.forEachMesh(
-            [&](RenderMeshId, RenderMesh& mesh) { drawMesh(mesh, params, transparentPass); });
+        if (style.transparency > 0.0f) {
+            _transparentMeshes.push_back({centreDepthInView(mesh, params.viewFromWorld), &mesh});
+            return;
+        }
+        drawMesh(mesh, params);
+    });
+    if (!_transparentMeshes.empty()) {
+        std::stable_sort(_transparentMeshes.begin(), _transparentMeshes.end(),
+                         [](const DepthSortedMesh& a, const DepthSortedMesh& b) {
+                             return a.depthInView < b.depthInView;
+                         });
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
+        for (const DepthSortedMesh& entry : _transparentMeshes) {
+            drawMesh(*entry.mesh, params);
+        }
     }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
-    for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+    for (GLenum unit : {GL_TEXTURE3, GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
         glActiveTexture(unit);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
     glUseProgram(0);
 }
 
-void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass) {
+void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     const RenderMeshStyle& style = mesh.style;
-    const bool transparent = style.transparency > 0.0f;
-    if (!style.visible || transparent != transparentPass || style.transparency >= 1.0f) {
-        return;
-    }
     const float opacity = 1.0f - style.transparency;
     const glm::mat4 viewFromLocal = params.viewFromWorld * style.worldFromLocal;
     const glm::vec2 viewport(params.viewportPx);
-    glActiveTexture(GL_TEXTURE0);
 
     // Beyond the buffer textures' reach (tens of millions of triangles on common GL
     // implementations) the faces would read garbage: they are left out instead.
@@ -223,39 +306,9 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
         3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
     if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
-        _faces.use();
-        setMatrices(_faces, viewFromLocal, params.clipFromView);
-        glUniform1i(_faces.uniform("uTriangleColors"), 0);
-        glUniform3fv(_faces.uniform("uLightDirections"), 3,
-                     glm::value_ptr(params.lighting.directionsInView[0]));
-        glUniform3fv(_faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
-        glUniform3fv(_faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
-        glUniform1f(_faces.uniform("uOpacity"), opacity);
-        glUniform4fv(_faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
-        glUniform1i(_faces.uniform("uLit"), style.shading == FaceShading::Lit ? 1 : 0);
-        glUniform4fv(_faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
-        glUniform1i(_faces.uniform("uTriangleCorners"), 1);
-        glUniform1i(_faces.uniform("uPositions"), 2);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleCornerTexture());
-        glActiveTexture(GL_TEXTURE2);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
-        glActiveTexture(GL_TEXTURE0);
-        // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
-        glBindVertexArray(_emptyVertexArray);
-        // Faces go slightly back in depth so edges drawn on them do not stitch.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);
-        const GLenum culled = culledFace(mesh, params.clipFromView * viewFromLocal);
-        if (culled != GL_NONE) {
-            glEnable(GL_CULL_FACE);
-            glCullFace(culled);
-        }
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
-        glDisable(GL_CULL_FACE);
-        glDisable(GL_POLYGON_OFFSET_FILL);
+        drawFaces(mesh, params, viewFromLocal);
     }
+    glActiveTexture(GL_TEXTURE0);
     if (style.showEdges && mesh.edgeCount() > 0) {
         _lines.use();
         setMatrices(_lines, viewFromLocal, params.clipFromView);
@@ -281,6 +334,69 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glBindVertexArray(mesh.pointVertexArray());
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
     }
+}
+
+void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
+                         const glm::mat4& viewFromLocal) {
+    const RenderMeshStyle& style = mesh.style;
+    const bool transparent = style.transparency > 0.0f;
+    const bool sorted =
+        transparent && style.transparencyOrder == TransparencyOrder::SortedTriangles;
+    const bool specular =
+        style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
+    ShaderProgram& faces =
+        _faces[(sorted ? kSortedVariant : 0) | (specular ? kSpecularVariant : 0)];
+    glActiveTexture(GL_TEXTURE3);
+    const GLuint order = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
+    faces.use();
+    setMatrices(faces, viewFromLocal, params.clipFromView);
+    glUniform1i(faces.uniform("uTriangleColors"), 0);
+    glUniform3fv(faces.uniform("uLightDirections"), 3,
+                 glm::value_ptr(params.lighting.directionsInView[0]));
+    glUniform3fv(faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
+    glUniform3fv(faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
+    glUniform1f(faces.uniform("uOpacity"), 1.0f - style.transparency);
+    glUniform4fv(faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    glUniform1i(faces.uniform("uShading"), shadingUniform(style.shading));
+    glUniform4fv(faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
+    glUniform1i(faces.uniform("uTriangleCorners"), 1);
+    glUniform1i(faces.uniform("uPositions"), 2);
+    if (sorted) {
+        glUniform1i(faces.uniform("uTriangleOrder"), 3);
+        glBindTexture(GL_TEXTURE_BUFFER, order);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleCornerTexture());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
+    // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
+    glBindVertexArray(_emptyVertexArray);
+    // Faces go slightly back in depth so edges drawn on them do not stitch.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    const auto vertices = static_cast<GLsizei>(mesh.triangleCount() * 3);
+    const glm::mat4 clipFromLocal = params.clipFromView * viewFromLocal;
+    if (transparent && style.transparencyOrder == TransparencyOrder::BackThenFront) {
+        // Two passes, the faces turned away first: over-blending then runs back to front
+        // wherever the surface is convex.
+        const GLenum outside = outsideFace(style, clipFromLocal);
+        glEnable(GL_CULL_FACE);
+        glCullFace(outside);
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+        glCullFace(otherFace(outside));
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+    } else {
+        const GLenum culled = culledFace(mesh, clipFromLocal);
+        if (culled != GL_NONE) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(culled);
+        }
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+    }
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 }  // namespace nb::viewer::render

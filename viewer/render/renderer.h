@@ -10,6 +10,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace nb::viewer::render {
 
@@ -19,7 +20,8 @@ struct Background {
     glm::vec3 top{0.93f, 0.94f, 0.96f};
 };
 
-/// Three directional lights fixed to the camera (so every view is lit alike), Lambert.
+/// Three directional lights fixed to the camera (so every view is lit alike): Lambert,
+/// plus a highlight for the specular FaceShading models.
 struct Lighting {
     std::array<glm::vec3, 3> directionsInView{glm::vec3{-0.40f, 0.60f, 0.70f},
                                               glm::vec3{0.65f, 0.15f, 0.55f},
@@ -60,8 +62,9 @@ struct GlLimits {
 /// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
 /// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
 /// faces (flat, lit, polygon-offset behind the edges), edges (screen-space quads) and
-/// vertices (discs), opaque meshes first, then transparent ones blended. GL calls go
-/// through libepoxy, which resolves them for GLX and EGL contexts alike.
+/// vertices (discs): opaque meshes first, then transparent ones blended back to front by
+/// the depth of their box's centre, each in its TransparencyOrder. GL calls go through
+/// libepoxy, which resolves them for GLX and EGL contexts alike.
 ///
 /// Not thread-safe; every call expects the same context to be current.
 class Renderer {
@@ -105,11 +108,18 @@ public:
     static GlLimits queryLimits();
 
 private:
-    void drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass);
+    struct DepthSortedMesh {
+        float depthInView;
+        RenderMesh* mesh;
+    };
+
+    void drawMesh(RenderMesh& mesh, const FrameParams& params);
+    void drawFaces(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal);
 
     bool _initialized = false;
     ShaderProgram _background;
-    ShaderProgram _faces;
+    // Indexed by variant: 1 = triangles in sorted order, 2 = with a per-pixel highlight.
+    std::array<ShaderProgram, 4> _faces;
     ShaderProgram _lines;
     ShaderProgram _points;
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
@@ -117,6 +127,7 @@ private:
     std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
     bool _xyzTexels = false;
+    std::vector<DepthSortedMesh> _transparentMeshes;  // reused from frame to frame
 };
 
 }  // namespace nb::viewer::render

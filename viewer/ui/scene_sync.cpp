@@ -63,14 +63,42 @@ render::FaceCulling cullingOf(const MeshGraph& graph) {
     }
 }
 
+render::FaceShading shadingOf(ShadingMode mode) {
+    switch (mode) {
+        case ShadingMode::Unlit:
+            return render::FaceShading::Unlit;
+        case ShadingMode::BlinnPhong:
+            return render::FaceShading::BlinnPhong;
+        case ShadingMode::CookTorrance:
+            return render::FaceShading::CookTorrance;
+        default:  // Default, Flat, Lambert; Smooth draws flat (see PROTOCOL.md)
+            return render::FaceShading::Lit;
+    }
+}
+
+// Depth peeling draws as sorted triangles (see PROTOCOL.md). Without a mode, a closed
+// surface is drawn back faces first, which is exact for the convex hulls that are the
+// common case, and anything else in slot order.
+render::TransparencyOrder transparencyOrderOf(TransparencyMode mode, render::FaceCulling culling) {
+    switch (mode) {
+        case TransparencyMode::BackFront:
+            return render::TransparencyOrder::BackThenFront;
+        case TransparencyMode::Sorted:
+        case TransparencyMode::DepthPeeling:
+            return render::TransparencyOrder::SortedTriangles;
+        default:
+            return culling == render::FaceCulling::None ? render::TransparencyOrder::SlotOrder
+                                                        : render::TransparencyOrder::BackThenFront;
+    }
+}
+
 render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     render::RenderMeshStyle style;
     style.visible = properties.visible;
     style.showVertices = properties.renderMode & kRenderVertices;
     style.showEdges = properties.renderMode & kRenderEdges;
     style.showFaces = properties.renderMode & kRenderFaces;
-    style.shading = properties.shading == ShadingMode::Unlit ? render::FaceShading::Unlit
-                                                             : render::FaceShading::Lit;
+    style.shading = shadingOf(properties.shading);
     style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
     style.edgeWidthPx = properties.defaultEdgeWidth;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
@@ -130,6 +158,8 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const MeshProperties& properties = mesh.properties();
     target.style = styleOf(properties);
     target.style.culling = cullingOf(graph);
+    target.style.transparencyOrder =
+        transparencyOrderOf(properties.transparency, target.style.culling);
 
     // New default colors or sizes change every element that has none of its own.
     const bool defaultsChanged = properties.defaultVertexColor != tracked.vertexColor ||
