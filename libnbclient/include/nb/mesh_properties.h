@@ -29,21 +29,26 @@ constexpr bool hasAny(RenderMode mode, RenderMode bits) {
     return (static_cast<std::uint32_t>(mode) & static_cast<std::uint32_t>(bits)) != 0;
 }
 
+/// How faces are lit. Every mode is flat: one normal per triangle, three lights fixed to
+/// the camera.
 enum class ShadingMode : std::uint8_t {
-    ViewerDefault,
-    Flat,
-    Smooth,
+    ViewerDefault,  ///< Lambert
+    Flat,           ///< Lambert
+    Smooth,         ///< not implemented: drawn as Flat
     Lambert,
-    BlinnPhong,
-    CookTorrance,
-    Unlit,
+    BlinnPhong,    ///< Lambert plus a Blinn-Phong highlight
+    CookTorrance,  ///< Lambert plus a microfacet (GGX) highlight
+    Unlit,         ///< the face colour as is
 };
 
+/// How the faces of a mesh with opacity < 1 are ordered for blending (opacity 1 draws
+/// opaque in every mode). Transparent meshes are drawn after the opaque ones, back to front
+/// by the centres of their bounds.
 enum class TransparencyMode : std::uint8_t {
-    Opaque,
-    BackFront,  ///< back faces first, then front faces
-    Sorted,     ///< triangles sorted by depth
-    DepthPeeling,
+    Opaque,        ///< a closed surface as BackFront, any other mesh in face order
+    BackFront,     ///< back faces first, then front faces: exact for convex surfaces
+    Sorted,        ///< triangles sorted back to front by the depth of their centroids
+    DepthPeeling,  ///< not implemented: drawn as Sorted
 };
 
 /// Properties of a mesh. Only the fields that are set change; the session remembers the
