@@ -6,6 +6,7 @@ set(NUBUCK_SHADER_FILES
   background.frag
   faces.vert
   faces.frag
+  peel_composite.frag
   lines.vert
   lines.geom
   lines.frag

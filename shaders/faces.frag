@@ -2,8 +2,16 @@
 // The face was shaded per triangle in faces.vert. With NB_SPECULAR a highlight of the
 // flat normal is added here, per pixel: Blinn-Phong (uShading 2) or Cook-Torrance with a
 // GGX distribution, Smith-Schlick shadowing and Schlick's Fresnel term (uShading 3).
+// With NB_DEPTH_PEEL it keeps only fragments in front of the opaque scene and behind the
+// layer peeled before (see depth_peel_targets.h).
 flat in vec4 vColor;
 out vec4 fragColor;
+
+#ifdef NB_DEPTH_PEEL
+uniform sampler2D uOpaqueDepth;
+uniform sampler2D uPeeledDepth;
+uniform bool uBehindPeeled;  // false for the first layer
+#endif
 
 #ifdef NB_SPECULAR
 flat in vec3 vNormal;
@@ -52,6 +60,13 @@ vec3 highlight() {
 #endif
 
 void main() {
+#ifdef NB_DEPTH_PEEL
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    if (gl_FragCoord.z >= texelFetch(uOpaqueDepth, texel, 0).r ||
+        (uBehindPeeled && gl_FragCoord.z <= texelFetch(uPeeledDepth, texel, 0).r)) {
+        discard;
+    }
+#endif
 #ifdef NB_SPECULAR
     fragColor = vec4(mix(vColor.rgb + highlight(), uTint.rgb, uTint.a), vColor.a);
 #else

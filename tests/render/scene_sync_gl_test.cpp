@@ -205,7 +205,7 @@ TEST_F(SceneSyncGlTest, TransparencyAndShadingModesChooseTheDrawing) {
         {TransparencyMode::Opaque, Order::BackThenFront},
         {TransparencyMode::BackFront, Order::BackThenFront},
         {TransparencyMode::Sorted, Order::SortedTriangles},
-        {TransparencyMode::DepthPeeling, Order::SortedTriangles},
+        {TransparencyMode::DepthPeeling, Order::DepthPeeling},
     };
     for (const auto& [mode, order] : modes) {
         MeshPropertiesUpdate update;

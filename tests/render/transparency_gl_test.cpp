@@ -74,9 +74,9 @@ protected:
         params.clipFromView = glm::perspective(glm::radians(45.0f), 1.0f, 0.1f, 20.0f);
         return params;
     }
-    RgbaImage render(const FrameParams& params) {
+    RgbaImage render(const FrameParams& params, OffscreenOptions options = {}) {
         std::string error;
-        auto image = renderImage(_renderer, _scene, params, {kSizePx, kSizePx}, {}, error);
+        auto image = renderImage(_renderer, _scene, params, {kSizePx, kSizePx}, options, error);
         EXPECT_TRUE(image.has_value()) << error;
         return image.value_or(RgbaImage{});
     }
@@ -203,6 +203,78 @@ TEST_F(TransparencyGlTest, SortedTrianglesIgnoreTheirSlotOrder) {
     render(lookingFrom(3.0f));
     EXPECT_EQ(mesh.triangleSortCount(), 0u);
     EXPECT_EQ(mesh.stats().gpuBytes, sortedBytes - triangles.size() * sizeof(std::uint32_t));
+}
+
+// Two squares that cut through each other along x = 0, tilted in x: z = slope * x, over an
+// opaque square in the plane z = 0. Red is in front for x > 0, blue for x < 0.
+void appendTilted(std::vector<glm::vec3>& positions, std::vector<glm::uvec3>& triangles,
+                  float slope, float xFrom, float xTo) {
+    const auto first = static_cast<std::uint32_t>(positions.size());
+    for (glm::vec2 corner : {glm::vec2(xFrom, -0.6f), glm::vec2(xTo, -0.6f), glm::vec2(xTo, 0.6f),
+                             glm::vec2(xFrom, 0.6f)}) {
+        positions.emplace_back(corner, slope * corner.x);
+    }
+    triangles.emplace_back(first, first + 1, first + 2);
+    triangles.emplace_back(first, first + 2, first + 3);
+}
+
+TEST_F(TransparencyGlTest, DepthPeelingIsExactWhereSortingCannotBe) {
+    auto fillOpaque = [&](RenderMesh& mesh) {
+        std::vector<glm::vec3> positions;
+        std::vector<glm::uvec3> triangles;
+        appendSquare(positions, triangles, 0.0f, 0.3f);
+        fillFacesOnly(mesh, positions, triangles, std::vector<Rgba8>(2, {40, 200, 60, 255}));
+        mesh.style.shading = FaceShading::Unlit;
+    };
+    auto fillTransparent = [&](RenderMesh& mesh, float slope, Rgba8 color, float xFrom, float xTo) {
+        std::vector<glm::vec3> positions;
+        std::vector<glm::uvec3> triangles;
+        appendTilted(positions, triangles, slope, xFrom, xTo);
+        fillFacesOnly(mesh, positions, triangles, {color, color});
+        mesh.style.shading = FaceShading::Unlit;
+        mesh.style.transparency = 1.0f - kOpacity;
+    };
+    // The reference: each square cut in two at the intersection. No half overlaps another
+    // in depth where they overlap on screen, so blending meshes back to front is exact.
+    fillOpaque(_scene.mesh({1}));
+    fillTransparent(_scene.mesh({2}), 0.5f, kRed, -0.6f, 0.0f);
+    fillTransparent(_scene.mesh({3}), 0.5f, kRed, 0.0f, 0.6f);
+    fillTransparent(_scene.mesh({4}), -0.5f, kBlue, -0.6f, 0.0f);
+    fillTransparent(_scene.mesh({5}), -0.5f, kBlue, 0.0f, 0.6f);
+    OffscreenOptions multisampled;
+    multisampled.samples = 4;
+    const RgbaImage exact = render(lookingFrom(3.0f));
+    const RgbaImage exactMultisampled = render(lookingFrom(3.0f), multisampled);
+
+    // The same squares whole, in one mesh: no order of their triangles is right everywhere.
+    _scene.clear();
+    fillOpaque(_scene.mesh({1}));
+    RenderMesh& crossing = _scene.mesh({2});
+    std::vector<glm::vec3> positions;
+    std::vector<glm::uvec3> triangles;
+    appendTilted(positions, triangles, 0.5f, -0.6f, 0.6f);
+    appendTilted(positions, triangles, -0.5f, -0.6f, 0.6f);
+    fillFacesOnly(crossing, positions, triangles, {kRed, kRed, kBlue, kBlue});
+    crossing.style.shading = FaceShading::Unlit;
+    crossing.style.transparency = 1.0f - kOpacity;
+    crossing.style.transparencyOrder = TransparencyOrder::SortedTriangles;
+    const auto sortedDiff = testing::compareImages(render(lookingFrom(3.0f)), exact, {});
+    EXPECT_GT(sortedDiff.differingFraction, 0.03) << "sorting got this right: a weak test";
+
+    crossing.style.transparencyOrder = TransparencyOrder::DepthPeeling;
+    const std::uint64_t sorts = crossing.triangleSortCount();
+    // The intersection line may round a pixel either way.
+    const testing::ImageTolerance lineTolerance{4, 0.005};
+    const RgbaImage peeledImage = render(lookingFrom(3.0f));
+    const auto peeled = testing::compareImages(peeledImage, exact, lineTolerance);
+    EXPECT_TRUE(peeled.passes(lineTolerance)) << peeled.differingPixels << " pixels differ";
+    // Into a multisampled frame the layers are single-sampled: only silhouettes differ.
+    const testing::ImageTolerance silhouettes{6, 0.06};
+    const auto peeledMs = testing::compareImages(render(lookingFrom(3.0f), multisampled),
+                                                 exactMultisampled, silhouettes);
+    EXPECT_TRUE(peeledMs.passes(silhouettes)) << peeledMs.differingPixels << " pixels differ";
+    // Peeling sorts nothing.
+    EXPECT_EQ(crossing.triangleSortCount(), sorts);
 }
 
 // One light from the right of the eye, 20 degrees off the view axis, over a square that

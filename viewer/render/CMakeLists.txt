@@ -7,6 +7,7 @@ find_package(glm REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 
 add_library(nb_viewer_render STATIC
+  depth_peel_targets.cpp depth_peel_targets.h
   egl_headless_context.cpp egl_headless_context.h
   frame_timing.cpp frame_timing.h
   gpu_buffer.cpp gpu_buffer.h

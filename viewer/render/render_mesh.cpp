@@ -134,8 +134,10 @@ std::uint64_t RenderMesh::triangleSortCount() const {
 }
 
 std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
+    // Depth peeling falls back to sorted triangles where it cannot peel (see Renderer).
     if (_depthOrder && (style.transparency <= 0.0f ||
-                        style.transparencyOrder != TransparencyOrder::SortedTriangles)) {
+                        (style.transparencyOrder != TransparencyOrder::SortedTriangles &&
+                         style.transparencyOrder != TransparencyOrder::DepthPeeling))) {
         std::vector<GLuint> buffers;
         std::vector<GLuint> textures;
         _depthOrder->takeGlNames(buffers, textures);

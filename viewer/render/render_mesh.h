@@ -46,6 +46,8 @@ enum class TransparencyOrder : std::uint8_t {
                       ///< without one, counter-clockwise seen from outside is assumed
     SortedTriangles,  ///< triangles back to front by the view depth of their centroids,
                       ///< sorted again when the view's depth axis or the geometry changes
+    DepthPeeling,     ///< exact per pixel: layers peeled front to back (up to
+                      ///< Renderer::kMaxPeelLayers), blended before other transparent meshes
 };
 
 /// Which faces may be skipped when the whole mesh lies beyond the near plane.

@@ -13,8 +13,8 @@ namespace nb::viewer::render {
 namespace {
 
 // The faces program comes in variants: a triangle's corners and a vertex's position in
-// one texel or three (xyz), triangles in slot or in sorted order, with or without a
-// per-pixel highlight. facesProgramName() picks one.
+// one texel or three (xyz), triangles in slot or in sorted order or depth-peeled, with or
+// without a per-pixel highlight. facesProgramName() picks one.
 constexpr ShaderProgramSpec kPrograms[] = {
     {"background", "background.vert", "", "background.frag"},
     {"faces", "faces.vert", "", "faces.frag"},
@@ -29,6 +29,14 @@ constexpr ShaderProgramSpec kPrograms[] = {
      "#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
     {"faces_xyz_sorted_specular", "faces.vert", "", "faces.frag",
      "#define NB_XYZ_TEXELS 1\n#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
+    {"faces_peeled", "faces.vert", "", "faces.frag", "#define NB_DEPTH_PEEL 1\n"},
+    {"faces_xyz_peeled", "faces.vert", "", "faces.frag",
+     "#define NB_XYZ_TEXELS 1\n#define NB_DEPTH_PEEL 1\n"},
+    {"faces_peeled_specular", "faces.vert", "", "faces.frag",
+     "#define NB_DEPTH_PEEL 1\n#define NB_SPECULAR 1\n"},
+    {"faces_xyz_peeled_specular", "faces.vert", "", "faces.frag",
+     "#define NB_XYZ_TEXELS 1\n#define NB_DEPTH_PEEL 1\n#define NB_SPECULAR 1\n"},
+    {"peel_composite", "background.vert", "", "peel_composite.frag"},
     {"lines", "lines.vert", "lines.geom", "lines.frag"},
     {"points", "points.vert", "points.geom", "points.frag"},
     {"bare", "bare.vert", "", "bare.frag"},
@@ -37,11 +45,15 @@ constexpr ShaderProgramSpec kPrograms[] = {
 // Index into Renderer::_faces and the name of its program.
 constexpr std::size_t kSortedVariant = 1;
 constexpr std::size_t kSpecularVariant = 2;
+constexpr std::size_t kPeeledVariant = 4;  // never with kSortedVariant
 
 std::string facesProgramName(std::size_t variant, bool xyzTexels) {
     std::string name = xyzTexels ? "faces_xyz" : "faces";
     if (variant & kSortedVariant) {
         name += "_sorted";
+    }
+    if (variant & kPeeledVariant) {
+        name += "_peeled";
     }
     if (variant & kSpecularVariant) {
         name += "_specular";
@@ -172,10 +184,12 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
         const ShaderProgramSpec* spec = findProgram(name);
         return spec != nullptr && program.build(*spec, error);
     };
-    bool built =
-        build(_background, "background") && build(_lines, "lines") && build(_points, "points");
+    bool built = build(_background, "background") && build(_lines, "lines") &&
+                 build(_points, "points") && build(_peelComposite, "peel_composite");
     for (std::size_t variant = 0; built && variant < _faces.size(); ++variant) {
-        built = build(_faces[variant], facesProgramName(variant, _xyzTexels));
+        if ((variant & kSortedVariant) == 0 || (variant & kPeeledVariant) == 0) {
+            built = build(_faces[variant], facesProgramName(variant, _xyzTexels));
+        }
     }
     if (!built) {
         releaseGl();
@@ -189,6 +203,8 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
 
 void Renderer::releaseGl() {
     _background.release();
+    _peelComposite.release();
+    _peelTargets.releaseGl();
     for (ShaderProgram& program : _faces) {
         program.release();
     }
@@ -276,6 +292,12 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
                          [](const DepthSortedMesh& a, const DepthSortedMesh& b) {
                              return a.depthInView < b.depthInView;
                          });
+        _peeledThisFrame = std::any_of(_transparentMeshes.begin(), _transparentMeshes.end(),
+                                       [](const DepthSortedMesh& entry) {
+                                           return entry.mesh->style.transparencyOrder ==
+                                                  TransparencyOrder::DepthPeeling;
+                                       }) &&
+                           peelTransparentFaces(scene, params);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
@@ -290,6 +312,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         glActiveTexture(unit);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
+    _peeledThisFrame = false;
     glUseProgram(0);
 }
 
@@ -305,7 +328,9 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     const bool facesFit =
         3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
         3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
-    if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
+    const bool peeled = _peeledThisFrame && style.transparency > 0.0f &&
+                        style.transparencyOrder == TransparencyOrder::DepthPeeling;
+    if (style.showFaces && mesh.triangleCount() > 0 && facesFit && !peeled) {
         drawFaces(mesh, params, viewFromLocal);
     }
     glActiveTexture(GL_TEXTURE0);
@@ -336,18 +361,20 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     }
 }
 
-void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
-                         const glm::mat4& viewFromLocal) {
+ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& params,
+                                         const glm::mat4& viewFromLocal, bool peeling) {
     const RenderMeshStyle& style = mesh.style;
-    const bool transparent = style.transparency > 0.0f;
-    const bool sorted =
-        transparent && style.transparencyOrder == TransparencyOrder::SortedTriangles;
+    const TransparencyOrder order =
+        style.transparency > 0.0f ? style.transparencyOrder : TransparencyOrder::SlotOrder;
+    // Depth peeling that could not peel this frame draws sorted triangles instead.
+    const bool sorted = !peeling && (order == TransparencyOrder::SortedTriangles ||
+                                     order == TransparencyOrder::DepthPeeling);
     const bool specular =
         style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
-    ShaderProgram& faces =
-        _faces[(sorted ? kSortedVariant : 0) | (specular ? kSpecularVariant : 0)];
+    ShaderProgram& faces = _faces[(sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
+                                  (specular ? kSpecularVariant : 0)];
     glActiveTexture(GL_TEXTURE3);
-    const GLuint order = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
+    const GLuint orderTexture = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
     faces.use();
     setMatrices(faces, viewFromLocal, params.clipFromView);
     glUniform1i(faces.uniform("uTriangleColors"), 0);
@@ -363,7 +390,7 @@ void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
     glUniform1i(faces.uniform("uPositions"), 2);
     if (sorted) {
         glUniform1i(faces.uniform("uTriangleOrder"), 3);
-        glBindTexture(GL_TEXTURE_BUFFER, order);
+        glBindTexture(GL_TEXTURE_BUFFER, orderTexture);
     }
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
@@ -373,12 +400,19 @@ void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
     glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
     // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
     glBindVertexArray(_emptyVertexArray);
+    return faces;
+}
+
+void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
+                         const glm::mat4& viewFromLocal) {
+    const RenderMeshStyle& style = mesh.style;
+    useFacesProgram(mesh, params, viewFromLocal, false);
     // Faces go slightly back in depth so edges drawn on them do not stitch.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
     const auto vertices = static_cast<GLsizei>(mesh.triangleCount() * 3);
     const glm::mat4 clipFromLocal = params.clipFromView * viewFromLocal;
-    if (transparent && style.transparencyOrder == TransparencyOrder::BackThenFront) {
+    if (style.transparency > 0.0f && style.transparencyOrder == TransparencyOrder::BackThenFront) {
         // Two passes, the faces turned away first: over-blending then runs back to front
         // wherever the surface is convex.
         const GLenum outside = outsideFace(style, clipFromLocal);
@@ -397,6 +431,101 @@ void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
     }
     glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+bool Renderer::peelTransparentFaces(RenderScene& scene, const FrameParams& params) {
+    GLint drawFramebuffer = 0;
+    GLint readFramebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
+    const bool ready = _peelTargets.resize(params.viewportPx);
+    if (!ready) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(readFramebuffer));
+        return false;
+    }
+    // The opaque scene's depth, once more: the frame's own may be multisampled.
+    _peelTargets.bindOpaqueDepth();
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    scene.forEachMesh([&](RenderMeshId, RenderMesh& mesh) {
+        if (mesh.style.visible && mesh.style.transparency <= 0.0f) {
+            drawMesh(mesh, params);
+        }
+    });
+    _peelTargets.bindAccumulation();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    GLuint anyDrawn = 0;
+    glGenQueries(1, &anyDrawn);
+    for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
+        // The nearest fragments behind the previous layer, in front of the opaque scene.
+        _peelTargets.bindLayer(layer);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, anyDrawn);
+        for (const DepthSortedMesh& entry : _transparentMeshes) {
+            RenderMesh& mesh = *entry.mesh;
+            if (mesh.style.transparencyOrder != TransparencyOrder::DepthPeeling ||
+                !mesh.style.showFaces || mesh.triangleCount() == 0) {
+                continue;
+            }
+            const glm::mat4 viewFromLocal = params.viewFromWorld * mesh.style.worldFromLocal;
+            ShaderProgram& faces = useFacesProgram(mesh, params, viewFromLocal, true);
+            glUniform1i(faces.uniform("uOpaqueDepth"), 4);
+            glUniform1i(faces.uniform("uPeeledDepth"), 5);
+            glUniform1i(faces.uniform("uBehindPeeled"), layer > 0 ? 1 : 0);
+            glActiveTexture(GL_TEXTURE4);
+            glBindTexture(GL_TEXTURE_2D, _peelTargets.opaqueDepthTexture());
+            glActiveTexture(GL_TEXTURE5);
+            glBindTexture(GL_TEXTURE_2D, _peelTargets.layerDepthTexture(layer + 1));
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 1.0f);
+            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint drawn = 0;
+        glGetQueryObjectuiv(anyDrawn, GL_QUERY_RESULT, &drawn);
+        if (drawn == 0) {
+            break;
+        }
+        // Under the layers before it (front to back, premultiplied).
+        _peelTargets.bindAccumulation();
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        drawFullViewport(_peelTargets.layerColorTexture(), true);
+    }
+    glDeleteQueries(1, &anyDrawn);
+
+    // The accumulated layers over the frame.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(readFramebuffer));
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    drawFullViewport(_peelTargets.accumulationTexture(), false);
+    for (GLenum unit : {GL_TEXTURE5, GL_TEXTURE4}) {
+        glActiveTexture(unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_DEPTH_TEST);
+    return true;
+}
+
+void Renderer::drawFullViewport(GLuint texture, bool premultiply) {
+    _peelComposite.use();
+    glUniform1i(_peelComposite.uniform("uLayer"), 4);
+    glUniform1i(_peelComposite.uniform("uPremultiply"), premultiply ? 1 : 0);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glBindVertexArray(_emptyVertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 }  // namespace nb::viewer::render

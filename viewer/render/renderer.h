@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/depth_peel_targets.h"
 #include "render/render_scene.h"
 #include "render/shader_program.h"
 
@@ -74,6 +75,9 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    /// Most layers depth peeling peels; it stops early when a layer is empty.
+    static constexpr int kMaxPeelLayers = 8;
+
     /// The programs the renderer builds; tests compile each of them.
     static std::span<const ShaderProgramSpec> programSpecs();
 
@@ -114,12 +118,23 @@ private:
     };
 
     void drawMesh(RenderMesh& mesh, const FrameParams& params);
+    // Binds the faces program and textures for `mesh`; the caller draws.
+    ShaderProgram& useFacesProgram(RenderMesh& mesh, const FrameParams& params,
+                                   const glm::mat4& viewFromLocal, bool peeling);
     void drawFaces(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal);
+    // Peels the faces of the depth-peeled transparent meshes and blends them over the
+    // frame; false (nothing drawn) when the peeling targets cannot be made.
+    bool peelTransparentFaces(RenderScene& scene, const FrameParams& params);
+    void drawFullViewport(GLuint texture, bool premultiply);
 
     bool _initialized = false;
     ShaderProgram _background;
-    // Indexed by variant: 1 = triangles in sorted order, 2 = with a per-pixel highlight.
-    std::array<ShaderProgram, 4> _faces;
+    // Indexed by variant: 1 = triangles in sorted order, 2 = with a per-pixel highlight,
+    // 4 = depth-peeled (never with 1).
+    std::array<ShaderProgram, 8> _faces;
+    ShaderProgram _peelComposite;
+    DepthPeelTargets _peelTargets;
+    bool _peeledThisFrame = false;
     ShaderProgram _lines;
     ShaderProgram _points;
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes

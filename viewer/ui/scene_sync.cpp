@@ -76,16 +76,16 @@ render::FaceShading shadingOf(ShadingMode mode) {
     }
 }
 
-// Depth peeling draws as sorted triangles (see PROTOCOL.md). Without a mode, a closed
-// surface is drawn back faces first, which is exact for the convex hulls that are the
-// common case, and anything else in slot order.
+// Without a mode, a closed surface is drawn back faces first, which is exact for the convex hulls
+// that are the common case, and anything else in slot order.
 render::TransparencyOrder transparencyOrderOf(TransparencyMode mode, render::FaceCulling culling) {
     switch (mode) {
         case TransparencyMode::BackFront:
             return render::TransparencyOrder::BackThenFront;
         case TransparencyMode::Sorted:
-        case TransparencyMode::DepthPeeling:
             return render::TransparencyOrder::SortedTriangles;
+        case TransparencyMode::DepthPeeling:
+            return render::TransparencyOrder::DepthPeeling;
         default:
             return culling == render::FaceCulling::None ? render::TransparencyOrder::SlotOrder
                                                         : render::TransparencyOrder::BackThenFront;

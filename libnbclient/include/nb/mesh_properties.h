@@ -48,7 +48,7 @@ enum class TransparencyMode : std::uint8_t {
     Opaque,        ///< a closed surface as BackFront, any other mesh in face order
     BackFront,     ///< back faces first, then front faces: exact for convex surfaces
     Sorted,        ///< triangles sorted back to front by the depth of their centroids
-    DepthPeeling,  ///< not implemented: drawn as Sorted
+    DepthPeeling,  ///< exact per pixel (up to 8 layers), without antialiasing
 };
 
 /// Properties of a mesh. Only the fields that are set change; the session remembers the
