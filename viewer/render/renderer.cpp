@@ -287,17 +287,19 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         }
         drawMesh(mesh, params);
     });
+    const bool anyPeeled = std::any_of(
+        _transparentMeshes.begin(), _transparentMeshes.end(), [](const DepthSortedMesh& entry) {
+            return entry.mesh->style.transparencyOrder == TransparencyOrder::DepthPeeling;
+        });
+    if (!anyPeeled) {
+        _peelTargets.releaseGl();  // a viewport's worth of textures, kept only while used
+    }
     if (!_transparentMeshes.empty()) {
         std::stable_sort(_transparentMeshes.begin(), _transparentMeshes.end(),
                          [](const DepthSortedMesh& a, const DepthSortedMesh& b) {
                              return a.depthInView < b.depthInView;
                          });
-        _peeledThisFrame = std::any_of(_transparentMeshes.begin(), _transparentMeshes.end(),
-                                       [](const DepthSortedMesh& entry) {
-                                           return entry.mesh->style.transparencyOrder ==
-                                                  TransparencyOrder::DepthPeeling;
-                                       }) &&
-                           peelTransparentFaces(scene, params);
+        _peeledThisFrame = anyPeeled && peelTransparentFaces(scene, params);
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
