@@ -4,7 +4,13 @@
 // GGX distribution, Smith-Schlick shadowing and Schlick's Fresnel term (uShading 3).
 // With NB_DEPTH_PEEL it keeps only fragments in front of the opaque scene and behind the
 // layer peeled before (see depth_peel_targets.h).
-flat in vec4 vColor;
+// With NB_SMOOTH_NORMALS colour and normal are interpolated (see faces.vert).
+#ifdef NB_SMOOTH_NORMALS
+#define NB_FACE_VARYING smooth
+#else
+#define NB_FACE_VARYING flat
+#endif
+NB_FACE_VARYING in vec4 vColor;
 out vec4 fragColor;
 
 #ifdef NB_DEPTH_PEEL
@@ -14,7 +20,7 @@ uniform bool uBehindPeeled;  // false for the first layer
 #endif
 
 #ifdef NB_SPECULAR
-flat in vec3 vNormal;
+NB_FACE_VARYING in vec3 vNormal;
 in vec3 vViewPosition;
 uniform vec4 uEyeInView;  // homogeneous; w = 0 for an orthographic projection
 uniform vec3 uLightDirections[3];

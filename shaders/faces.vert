@@ -9,6 +9,15 @@
 // With NB_SORTED_TRIANGLES the k-th triangle drawn is the one uTriangleOrder names (a
 // transparent mesh's triangles back to front). With NB_SPECULAR the fragment shader adds
 // a highlight per pixel and applies the tint, so the normal and the view position go there.
+// With NB_SMOOTH_NORMALS each corner is lit with its vertex's normal and the colour (and
+// the normal) are interpolated across the face instead of constant on it.
+#ifdef NB_SMOOTH_NORMALS
+#define NB_FACE_VARYING smooth
+uniform samplerBuffer uVertexNormals;  // x, y, z per vertex slot, like uPositions
+uniform mat3 uNormalFromLocal;         // view from local for normals (inverse transpose)
+#else
+#define NB_FACE_VARYING flat
+#endif
 uniform usamplerBuffer uTriangleCorners;  // the vertex slots of each triangle
 uniform samplerBuffer uPositions;         // x, y, z per vertex slot
 uniform samplerBuffer uTriangleColors;    // RGBA8 per triangle
@@ -24,20 +33,23 @@ uniform vec3 uAmbient;
 uniform float uOpacity;            // 1 - the mesh's transparency
 uniform vec4 uTint;                // highlight: rgb, amount (0 = none)
 uniform int uShading;              // 0 unlit (the face color as is), else Lambert (+ specular)
-flat out vec4 vColor;
+NB_FACE_VARYING out vec4 vColor;
 #ifdef NB_SPECULAR
-flat out vec3 vNormal;             // view space, turned towards the eye
+NB_FACE_VARYING out vec3 vNormal;  // view space, turned towards the eye
 out vec3 vViewPosition;
 #endif
 
-vec3 viewPosition(int slot) {
+vec3 fetchXyz(samplerBuffer values, int slot) {
 #ifdef NB_XYZ_TEXELS
-    vec3 p = texelFetch(uPositions, slot).xyz;
+    return texelFetch(values, slot).xyz;
 #else
-    vec3 p = vec3(texelFetch(uPositions, 3 * slot).r, texelFetch(uPositions, 3 * slot + 1).r,
-                  texelFetch(uPositions, 3 * slot + 2).r);
+    return vec3(texelFetch(values, 3 * slot).r, texelFetch(values, 3 * slot + 1).r,
+                texelFetch(values, 3 * slot + 2).r);
 #endif
-    return (uViewFromLocal * vec4(p, 1.0)).xyz;
+}
+
+vec3 viewPosition(int slot) {
+    return (uViewFromLocal * vec4(fetchXyz(uPositions, slot), 1.0)).xyz;
 }
 
 ivec3 cornerSlots(int triangle) {
@@ -71,9 +83,18 @@ void main() {
     vec3 color = base.rgb;
     // Turned towards the eye, so both sides of a face are lit alike.
     vec3 normal = normalize(cross(p1 - p0, p2 - p0));
-    if (dot(normal, uEyeInView.xyz - own * uEyeInView.w) < 0.0) {
+    bool turned = dot(normal, uEyeInView.xyz - own * uEyeInView.w) < 0.0;
+    if (turned) {
         normal = -normal;
     }
+#ifdef NB_SMOOTH_NORMALS
+    // Turned with its face; a vertex whose faces cancel out keeps the face's normal.
+    int ownSlot = corner == 0 ? slots.x : (corner == 1 ? slots.y : slots.z);
+    vec3 vertexNormal = uNormalFromLocal * fetchXyz(uVertexNormals, ownSlot);
+    if (dot(vertexNormal, vertexNormal) > 1e-24) {
+        normal = normalize(turned ? -vertexNormal : vertexNormal);
+    }
+#endif
     if (uShading != 0) {
         vec3 light = uAmbient;
         for (int i = 0; i < 3; ++i) {

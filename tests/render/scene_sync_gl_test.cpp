@@ -224,7 +224,9 @@ TEST_F(SceneSyncGlTest, TransparencyAndShadingModesChooseTheDrawing) {
     for (const auto& [mode, shading] : shadings) {
         MeshPropertiesUpdate update;
         update.shading = mode;
-        EXPECT_EQ(styleWith(update).shading, shading) << int(mode);
+        const render::RenderMeshStyle style = styleWith(update);
+        EXPECT_EQ(style.shading, shading) << int(mode);
+        EXPECT_EQ(style.smoothNormals, mode == ShadingMode::Smooth) << int(mode);
     }
     // An open surface has no back to draw first: slot order, unless asked otherwise.
     MeshPropertiesUpdate byDefault;

@@ -322,5 +322,38 @@ TEST_F(FaceShadingGlTest, SpecularModelsAddAHighlightToLambertOnlyWhereItIs) {
     expectNear(shadedAt(FaceShading::Unlit, highlight), rgb(grey), "unlit");
 }
 
+TEST_F(FaceShadingGlTest, SmoothNormalsBlendAcrossARidge) {
+    // A roof: two faces meeting at x = 0, each tilted 30 degrees away from the eye.
+    const float rise = std::tan(glm::radians(30.0f));
+    const std::vector<glm::vec3> positions = {{-2.0f, -2.0f, -1.0f - 2.0f * rise},
+                                              {0.0f, -2.0f, -1.0f},
+                                              {0.0f, 2.0f, -1.0f},
+                                              {-2.0f, 2.0f, -1.0f - 2.0f * rise},
+                                              {2.0f, -2.0f, -1.0f - 2.0f * rise},
+                                              {2.0f, 2.0f, -1.0f - 2.0f * rise}};
+    const std::vector<glm::uvec3> triangles = {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+    const Rgba8 grey{180, 180, 180, 255};
+    RenderMesh& mesh = _scene.mesh({1});
+    fillFacesOnly(mesh, positions, triangles, std::vector<Rgba8>(4, grey));
+    auto rowAt = [&](bool smooth, int x) {
+        mesh.style.smoothNormals = smooth;
+        return rgbAt(render(litFromTheSide()), x, kSizePx / 2).r;
+    };
+    constexpr int kLeft = kSizePx / 2 - 2;
+    constexpr int kRight = kSizePx / 2 + 1;
+    // Flat: the light from the right lights the right face more, with a step at the ridge.
+    EXPECT_GT(rowAt(false, kRight) - rowAt(false, kLeft), 20.0f);
+    EXPECT_NEAR(rowAt(false, kLeft), rowAt(false, kLeft - 20), 1.0f) << "flat is constant";
+    // Smooth: the ridge's vertices share the mean normal, so the step is gone and the
+    // colour changes across each face instead.
+    EXPECT_LT(std::abs(rowAt(true, kRight) - rowAt(true, kLeft)), 6.0f);
+    EXPECT_GT(std::abs(rowAt(true, kLeft) - rowAt(true, kLeft - 20)), 5.0f);
+    // Back to flat, the normals go.
+    const std::uint64_t smoothBytes = mesh.stats().gpuBytes;
+    mesh.style.smoothNormals = false;
+    render(litFromTheSide());
+    EXPECT_EQ(mesh.stats().gpuBytes, smoothBytes - positions.size() * sizeof(glm::vec3));
+}
+
 }  // namespace
 }  // namespace nb::viewer::render

@@ -7,6 +7,7 @@ find_package(glm REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 
 add_library(nb_viewer_render STATIC
+  buffer_texture.cpp buffer_texture.h
   depth_peel_targets.cpp depth_peel_targets.h
   egl_headless_context.cpp egl_headless_context.h
   frame_timing.cpp frame_timing.h
@@ -17,7 +18,8 @@ add_library(nb_viewer_render STATIC
   renderer.cpp renderer.h
   rgba_image.cpp rgba_image.h
   shader_program.cpp shader_program.h
-  triangle_depth_order.cpp triangle_depth_order.h)
+  triangle_depth_order.cpp triangle_depth_order.h
+  vertex_normals.cpp vertex_normals.h)
 nubuck_set_defaults(nb_viewer_render)
 target_include_directories(nb_viewer_render PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_render

@@ -71,4 +71,19 @@ private:
     std::uint64_t _subDataCalls = 0;
 };
 
+/// Reads the first `count` values of type T of the GL buffer `buffer` (0 or count 0: that
+/// many zero values). For the rare CPU work on a mesh whose data lives only on the GPU.
+/// Expects a current context; leaves GL_COPY_READ_BUFFER unbound.
+template <typename T>
+std::vector<T> readGlBuffer(GLuint buffer, std::size_t count) {
+    std::vector<T> values(count);
+    if (buffer != 0 && count > 0) {
+        glBindBuffer(GL_COPY_READ_BUFFER, buffer);
+        glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(T)),
+                           values.data());
+        glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    }
+    return values;
+}
+
 }  // namespace nb::viewer::render

@@ -1,6 +1,7 @@
 #include "render/render_mesh.h"
 
 #include "render/triangle_depth_order.h"
+#include "render/vertex_normals.h"
 
 #include <cassert>
 #include <limits>
@@ -28,6 +29,16 @@ void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer, GLenum format
     glBindTexture(GL_TEXTURE_BUFFER, texture);
     glTexBuffer(GL_TEXTURE_BUFFER, format, buffer.id());
     glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+
+// Hands the GL names of an optional per-mesh helper to the lists and drops it.
+template <typename Helper>
+void releaseHelper(std::unique_ptr<Helper>& helper, std::vector<GLuint>& buffers,
+                   std::vector<GLuint>& textures) {
+    if (helper) {
+        helper->takeGlNames(buffers, textures);
+        helper.reset();
+    }
 }
 
 }  // namespace
@@ -107,6 +118,9 @@ RenderMeshStats RenderMesh::stats() const {
     if (_depthOrder) {
         result.gpuBytes += _depthOrder->gpuBytes();
     }
+    if (_vertexNormals) {
+        result.gpuBytes += _vertexNormals->gpuBytes();
+    }
     return result;
 }
 
@@ -129,21 +143,34 @@ GLuint RenderMesh::sortedTriangleTexture(const glm::mat4& viewFromLocal) {
     return _depthOrder->texture();
 }
 
+GLuint RenderMesh::vertexNormalTexture() {
+    if (!_vertexNormals) {
+        _vertexNormals = std::make_unique<VertexNormals>();
+    }
+    return _vertexNormals->update(_positions.id(), _vertexCount, _triangles.id(), _triangleCount,
+                                  _geometryVersion, _xyzTexels);
+}
+
 std::uint64_t RenderMesh::triangleSortCount() const {
     return _depthOrder ? _depthOrder->sortCount() : 0;
 }
 
 std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
     // Depth peeling falls back to sorted triangles where it cannot peel (see Renderer).
-    if (_depthOrder && (style.transparency <= 0.0f ||
-                        (style.transparencyOrder != TransparencyOrder::SortedTriangles &&
-                         style.transparencyOrder != TransparencyOrder::DepthPeeling))) {
+    const bool sorts = style.transparency > 0.0f &&
+                       (style.transparencyOrder == TransparencyOrder::SortedTriangles ||
+                        style.transparencyOrder == TransparencyOrder::DepthPeeling);
+    if ((_depthOrder && !sorts) || (_vertexNormals && !style.smoothNormals)) {
         std::vector<GLuint> buffers;
         std::vector<GLuint> textures;
-        _depthOrder->takeGlNames(buffers, textures);
+        if (!sorts) {
+            releaseHelper(_depthOrder, buffers, textures);
+        }
+        if (!style.smoothNormals) {
+            releaseHelper(_vertexNormals, buffers, textures);
+        }
         glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
         glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
-        _depthOrder.reset();
     }
     std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
@@ -217,10 +244,8 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             *name = 0;
         }
     }
-    if (_depthOrder) {
-        _depthOrder->takeGlNames(buffers, textures);
-        _depthOrder.reset();
-    }
+    releaseHelper(_depthOrder, buffers, textures);
+    releaseHelper(_vertexNormals, buffers, textures);
     for (GLuint* name :
          {&_triangleColorTexture, &_edgeColorTexture, &_triangleCornerTexture, &_positionTexture}) {
         if (*name != 0) {

@@ -15,6 +15,7 @@
 namespace nb::viewer::render {
 
 class TriangleDepthOrder;
+class VertexNormals;
 
 /// An RGBA color, 8 bits per channel, as the GPU stores it. Alpha 0 hides the element.
 struct Rgba8 {
@@ -25,8 +26,9 @@ struct Rgba8 {
     friend bool operator==(const Rgba8&, const Rgba8&) = default;
 };
 
-/// How faces are shaded. Every model uses the flat normal of the triangle; the highlights
-/// of the specular models are evaluated per pixel, so a large face shows a spot.
+/// How faces are shaded. Every model uses the flat normal of the triangle unless the style
+/// asks for smooth normals; the highlights of the specular models are evaluated per
+/// pixel, so a large face shows a spot.
 enum class FaceShading : std::uint8_t {
     Lit,           ///< three directional lights (Lambert)
     BlinnPhong,    ///< Lambert plus a Blinn-Phong highlight of each light
@@ -71,6 +73,9 @@ struct RenderMeshStyle {
     bool showEdges = true;
     bool showFaces = true;
     FaceShading shading = FaceShading::Lit;
+    /// Lights each corner with its vertex's normal (the area-weighted mean of its
+    /// triangles' normals) and interpolates, instead of one normal per triangle.
+    bool smoothNormals = false;
     FaceCulling culling = FaceCulling::None;
     float transparency = 0.0f;  ///< 0 opaque … 1 invisible
     /// Used while transparency > 0; opaque meshes are drawn in any order.
@@ -162,6 +167,12 @@ public:
     /// for sorted triangles. Expects prepareGpu() done and the context current; binds
     /// GL_TEXTURE_BUFFER of the active texture unit to 0.
     GLuint sortedTriangleTexture(const glm::mat4& viewFromLocal);
+    /// The vertices' normals for style.smoothNormals (see VertexNormals), computed again
+    /// only when geometryVersion() changed: a buffer texture laid out like
+    /// positionTexture(). While used it costs 12 bytes per vertex on the GPU; prepareGpu()
+    /// frees it once the style no longer asks for smooth normals. Expects prepareGpu() done
+    /// and the context current; binds GL_TEXTURE_BUFFER of the active texture unit to 0.
+    GLuint vertexNormalTexture();
     /// How often sortedTriangleTexture() sorted since sorting began (0 while not sorted).
     std::uint64_t triangleSortCount() const;
 
@@ -207,6 +218,7 @@ private:
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
     std::uint64_t _geometryVersion = 0;
     std::unique_ptr<TriangleDepthOrder> _depthOrder;  // only while sorted triangles are drawn
+    std::unique_ptr<VertexNormals> _vertexNormals;    // only while smooth normals are drawn
     bool _xyzTexels = false;
     glm::vec3 _boundsMin{std::numeric_limits<float>::infinity()};
     glm::vec3 _boundsMax{-std::numeric_limits<float>::infinity()};

@@ -1,6 +1,9 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
@@ -12,59 +15,81 @@
 namespace nb::viewer::render {
 namespace {
 
-// The faces program comes in variants: a triangle's corners and a vertex's position in
-// one texel or three (xyz), triangles in slot or in sorted order or depth-peeled, with or
-// without a per-pixel highlight. facesProgramName() picks one.
-constexpr ShaderProgramSpec kPrograms[] = {
-    {"background", "background.vert", "", "background.frag"},
-    {"faces", "faces.vert", "", "faces.frag"},
-    {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_XYZ_TEXELS 1\n"},
-    {"faces_sorted", "faces.vert", "", "faces.frag", "#define NB_SORTED_TRIANGLES 1\n"},
-    {"faces_xyz_sorted", "faces.vert", "", "faces.frag",
-     "#define NB_XYZ_TEXELS 1\n#define NB_SORTED_TRIANGLES 1\n"},
-    {"faces_specular", "faces.vert", "", "faces.frag", "#define NB_SPECULAR 1\n"},
-    {"faces_xyz_specular", "faces.vert", "", "faces.frag",
-     "#define NB_XYZ_TEXELS 1\n#define NB_SPECULAR 1\n"},
-    {"faces_sorted_specular", "faces.vert", "", "faces.frag",
-     "#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
-    {"faces_xyz_sorted_specular", "faces.vert", "", "faces.frag",
-     "#define NB_XYZ_TEXELS 1\n#define NB_SORTED_TRIANGLES 1\n#define NB_SPECULAR 1\n"},
-    {"faces_peeled", "faces.vert", "", "faces.frag", "#define NB_DEPTH_PEEL 1\n"},
-    {"faces_xyz_peeled", "faces.vert", "", "faces.frag",
-     "#define NB_XYZ_TEXELS 1\n#define NB_DEPTH_PEEL 1\n"},
-    {"faces_peeled_specular", "faces.vert", "", "faces.frag",
-     "#define NB_DEPTH_PEEL 1\n#define NB_SPECULAR 1\n"},
-    {"faces_xyz_peeled_specular", "faces.vert", "", "faces.frag",
-     "#define NB_XYZ_TEXELS 1\n#define NB_DEPTH_PEEL 1\n#define NB_SPECULAR 1\n"},
-    {"peel_composite", "background.vert", "", "peel_composite.frag"},
-    {"lines", "lines.vert", "lines.geom", "lines.frag"},
-    {"points", "points.vert", "points.geom", "points.frag"},
-    {"bare", "bare.vert", "", "bare.frag"},
-};
-
-// Index into Renderer::_faces and the name of its program.
+// The faces program comes in variants, one bit each: triangles in sorted order, a
+// per-pixel highlight, depth-peeled (never with sorted), smooth normals; and, chosen once
+// per context, a triangle's corners and a vertex's position in one texel or three (xyz).
+// The bits index Renderer::_faces.
 constexpr std::size_t kSortedVariant = 1;
 constexpr std::size_t kSpecularVariant = 2;
-constexpr std::size_t kPeeledVariant = 4;  // never with kSortedVariant
+constexpr std::size_t kPeeledVariant = 4;
+constexpr std::size_t kSmoothVariant = 8;
+constexpr std::size_t kFacesVariants = 16;
+
+bool isFacesVariant(std::size_t variant) {
+    return (variant & kSortedVariant) == 0 || (variant & kPeeledVariant) == 0;
+}
 
 std::string facesProgramName(std::size_t variant, bool xyzTexels) {
     std::string name = xyzTexels ? "faces_xyz" : "faces";
-    if (variant & kSortedVariant) {
-        name += "_sorted";
-    }
-    if (variant & kPeeledVariant) {
-        name += "_peeled";
-    }
-    if (variant & kSpecularVariant) {
-        name += "_specular";
+    for (auto [bit, suffix] : {std::pair{kSortedVariant, "_sorted"},
+                               {kPeeledVariant, "_peeled"},
+                               {kSpecularVariant, "_specular"},
+                               {kSmoothVariant, "_smooth"}}) {
+        if (variant & bit) {
+            name += suffix;
+        }
     }
     return name;
 }
 
+std::string facesDefines(std::size_t variant, bool xyzTexels) {
+    std::string defines = xyzTexels ? "#define NB_XYZ_TEXELS 1\n" : "";
+    for (auto [bit, define] : {std::pair{kSortedVariant, "NB_SORTED_TRIANGLES"},
+                               {kPeeledVariant, "NB_DEPTH_PEEL"},
+                               {kSpecularVariant, "NB_SPECULAR"},
+                               {kSmoothVariant, "NB_SMOOTH_NORMALS"}}) {
+        if (variant & bit) {
+            defines += std::string("#define ") + define + " 1\n";
+        }
+    }
+    return defines;
+}
+
+// Every program the renderer may build. The specs view strings kept here.
+struct ProgramTable {
+    std::vector<ShaderProgramSpec> specs;
+    std::deque<std::string> texts;  // a deque: growing it moves no string
+};
+
+const ProgramTable& programTable() {
+    static const ProgramTable table = [] {
+        ProgramTable t;
+        auto keep = [&](std::string text) -> std::string_view {
+            return t.texts.emplace_back(std::move(text));
+        };
+        t.specs.push_back({"background", "background.vert", "", "background.frag"});
+        for (bool xyz : {false, true}) {
+            for (std::size_t variant = 0; variant < kFacesVariants; ++variant) {
+                if (isFacesVariant(variant)) {
+                    t.specs.push_back({keep(facesProgramName(variant, xyz)), "faces.vert", "",
+                                       "faces.frag", keep(facesDefines(variant, xyz))});
+                }
+            }
+        }
+        t.specs.push_back({"peel_composite", "background.vert", "", "peel_composite.frag"});
+        t.specs.push_back({"lines", "lines.vert", "lines.geom", "lines.frag"});
+        t.specs.push_back({"points", "points.vert", "points.geom", "points.frag"});
+        t.specs.push_back({"bare", "bare.vert", "", "bare.frag"});
+        return t;
+    }();
+    return table;
+}
+
 const ShaderProgramSpec* findProgram(std::string_view name) {
-    const auto spec = std::find_if(std::begin(kPrograms), std::end(kPrograms),
+    const auto& specs = programTable().specs;
+    const auto spec = std::find_if(specs.begin(), specs.end(),
                                    [&](const ShaderProgramSpec& s) { return s.name == name; });
-    return spec == std::end(kPrograms) ? nullptr : spec;
+    return spec == specs.end() ? nullptr : &*spec;
 }
 
 int shadingUniform(FaceShading shading) {
@@ -174,7 +199,7 @@ bool hasRgb32TextureBuffers() {
 }  // namespace
 
 std::span<const ShaderProgramSpec> Renderer::programSpecs() {
-    return kPrograms;
+    return programTable().specs;
 }
 
 bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
@@ -186,11 +211,9 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     };
     bool built = build(_background, "background") && build(_lines, "lines") &&
                  build(_points, "points") && build(_peelComposite, "peel_composite");
-    for (std::size_t variant = 0; built && variant < _faces.size(); ++variant) {
-        if ((variant & kSortedVariant) == 0 || (variant & kPeeledVariant) == 0) {
-            built = build(_faces[variant], facesProgramName(variant, _xyzTexels));
-        }
-    }
+    // The other variants are built when first drawn: most scenes need none of them.
+    built = built && build(_faces[0], facesProgramName(0, _xyzTexels));
+    _failedFacesVariants = 0;
     if (!built) {
         releaseGl();
         return false;
@@ -310,7 +333,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
-    for (GLenum unit : {GL_TEXTURE3, GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+    for (GLenum unit : {GL_TEXTURE6, GL_TEXTURE3, GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
         glActiveTexture(unit);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
@@ -373,10 +396,13 @@ ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& pa
                                      order == TransparencyOrder::DepthPeeling);
     const bool specular =
         style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
-    ShaderProgram& faces = _faces[(sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
-                                  (specular ? kSpecularVariant : 0)];
+    ShaderProgram& faces = facesProgram(
+        (sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
+        (specular ? kSpecularVariant : 0) | (style.smoothNormals ? kSmoothVariant : 0));
     glActiveTexture(GL_TEXTURE3);
     const GLuint orderTexture = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
+    glActiveTexture(GL_TEXTURE6);
+    const GLuint normalTexture = style.smoothNormals ? mesh.vertexNormalTexture() : 0;
     faces.use();
     setMatrices(faces, viewFromLocal, params.clipFromView);
     glUniform1i(faces.uniform("uTriangleColors"), 0);
@@ -390,8 +416,16 @@ ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& pa
     glUniform4fv(faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
     glUniform1i(faces.uniform("uTriangleCorners"), 1);
     glUniform1i(faces.uniform("uPositions"), 2);
+    if (style.smoothNormals) {
+        const glm::mat3 normalFromLocal = glm::transpose(glm::inverse(glm::mat3(viewFromLocal)));
+        glUniformMatrix3fv(faces.uniform("uNormalFromLocal"), 1, GL_FALSE,
+                           glm::value_ptr(normalFromLocal));
+        glUniform1i(faces.uniform("uVertexNormals"), 6);
+        glBindTexture(GL_TEXTURE_BUFFER, normalTexture);
+    }
     if (sorted) {
         glUniform1i(faces.uniform("uTriangleOrder"), 3);
+        glActiveTexture(GL_TEXTURE3);
         glBindTexture(GL_TEXTURE_BUFFER, orderTexture);
     }
     glActiveTexture(GL_TEXTURE0);
@@ -403,6 +437,24 @@ ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& pa
     // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
     glBindVertexArray(_emptyVertexArray);
     return faces;
+}
+
+ShaderProgram& Renderer::facesProgram(std::size_t variant) {
+    ShaderProgram& program = _faces[variant];
+    if (program.isValid() || (_failedFacesVariants & (1u << variant)) != 0) {
+        return program.isValid() ? program : _faces[0];
+    }
+    // Every variant compiles on Mesa (shader_compile_gl_test); a GL that refuses one draws
+    // those faces with the plain program rather than not at all, and says so once.
+    std::string error;
+    const ShaderProgramSpec* spec = findProgram(facesProgramName(variant, _xyzTexels));
+    if (spec == nullptr || !program.build(*spec, error)) {
+        _failedFacesVariants |= 1u << variant;
+        std::fprintf(stderr, "nubuck: faces program variant %zu failed, drawn plain: %s\n", variant,
+                     error.c_str());
+        return _faces[0];
+    }
+    return program;
 }
 
 void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,

@@ -118,6 +118,8 @@ private:
     };
 
     void drawMesh(RenderMesh& mesh, const FrameParams& params);
+    // The faces program of `variant` (see renderer.cpp), built on first use.
+    ShaderProgram& facesProgram(std::size_t variant);
     // Binds the faces program and textures for `mesh`; the caller draws.
     ShaderProgram& useFacesProgram(RenderMesh& mesh, const FrameParams& params,
                                    const glm::mat4& viewFromLocal, bool peeling);
@@ -129,9 +131,10 @@ private:
 
     bool _initialized = false;
     ShaderProgram _background;
-    // Indexed by variant: 1 = triangles in sorted order, 2 = with a per-pixel highlight,
-    // 4 = depth-peeled (never with 1).
-    std::array<ShaderProgram, 8> _faces;
+    // Indexed by variant bits: 1 = triangles in sorted order, 2 = with a per-pixel
+    // highlight, 4 = depth-peeled (never with 1), 8 = smooth normals.
+    std::array<ShaderProgram, 16> _faces;
+    std::uint32_t _failedFacesVariants = 0;  // bits of variants the GL refused
     ShaderProgram _peelComposite;
     DepthPeelTargets _peelTargets;
     bool _peeledThisFrame = false;

@@ -14,24 +14,12 @@ std::uint32_t orderedBits(float value) {
     return (bits & 0x80000000u) != 0 ? ~bits : bits | 0x80000000u;
 }
 
-template <typename T>
-std::vector<T> readBuffer(GLuint buffer, std::size_t count) {
-    std::vector<T> values(count);
-    if (buffer != 0 && count > 0) {
-        glBindBuffer(GL_COPY_READ_BUFFER, buffer);
-        glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(T)),
-                           values.data());
-        glBindBuffer(GL_COPY_READ_BUFFER, 0);
-    }
-    return values;
-}
-
 }  // namespace
 
 void TriangleDepthOrder::readCentroids(GLuint positionBuffer, std::uint32_t vertexCount,
                                        GLuint triangleBuffer, std::uint32_t triangleCount) {
-    const auto positions = readBuffer<glm::vec3>(positionBuffer, vertexCount);
-    const auto triangles = readBuffer<glm::uvec3>(triangleBuffer, triangleCount);
+    const auto positions = readGlBuffer<glm::vec3>(positionBuffer, vertexCount);
+    const auto triangles = readGlBuffer<glm::uvec3>(triangleBuffer, triangleCount);
     _centroids.resize(triangleCount);
     auto at = [&](std::uint32_t slot) {
         return slot < vertexCount ? positions[slot] : glm::vec3(0.0f);
@@ -63,33 +51,16 @@ void TriangleDepthOrder::update(GLuint positionBuffer, std::uint32_t vertexCount
         std::vector<std::uint32_t> slots(_keys.size());
         std::transform(_keys.begin(), _keys.end(), slots.begin(),
                        [](std::uint64_t key) { return static_cast<std::uint32_t>(key); });
-        _order.resize(slots.size() * sizeof(std::uint32_t));
-        _order.write(0, std::as_bytes(std::span(slots)));
-        _order.flush();
+        _order.upload(std::as_bytes(std::span(slots)));
         ++_sortCount;
-    }
-    if (_texture == 0) {
-        glGenTextures(1, &_texture);
-    }
-    if (_order.generation() != _boundGeneration) {
-        _boundGeneration = _order.generation();
-        glBindTexture(GL_TEXTURE_BUFFER, _texture);
-        glTexBuffer(GL_TEXTURE_BUFFER, GL_R32UI, _order.id());
-        glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
 }
 
 void TriangleDepthOrder::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures) {
-    if (GLuint name = _order.takeGlName(); name != 0) {
-        buffers.push_back(name);
-    }
-    if (_texture != 0) {
-        textures.push_back(_texture);
-        _texture = 0;
-    }
+    _order.takeGlNames(buffers, textures);
     _centroids = {};
     _keys = {};
-    _boundGeneration = _geometryVersion = ~std::uint64_t{0};
+    _geometryVersion = ~std::uint64_t{0};
 }
 
 }  // namespace nb::viewer::render

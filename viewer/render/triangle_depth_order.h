@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/gpu_buffer.h"
+#include "render/buffer_texture.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -32,14 +32,15 @@ public:
     /// (`triangleCount` times three uint32 vertex slots) over the positions in
     /// `positionBuffer` (`vertexCount` float xyz). Reads both back when `geometryVersion`
     /// differs from the previous call's. Expects both buffers uploaded; a slot beyond
-    /// vertexCount counts as the origin. Binds GL_TEXTURE_BUFFER of the active unit to 0.
+    /// vertexCount counts as the origin.
     void update(GLuint positionBuffer, std::uint32_t vertexCount, GLuint triangleBuffer,
                 std::uint32_t triangleCount, std::uint64_t geometryVersion,
                 const glm::mat4& viewFromLocal);
 
-    /// R32UI buffer texture: texel i is the slot of the i-th triangle to draw.
-    GLuint texture() const { return _texture; }
-    std::uint64_t gpuBytes() const { return _order.capacity(); }
+    /// R32UI buffer texture: texel i is the slot of the i-th triangle to draw. Binds
+    /// GL_TEXTURE_BUFFER of the active unit to 0.
+    GLuint texture() { return _order.texture(GL_R32UI); }
+    std::uint64_t gpuBytes() const { return _order.gpuBytes(); }
     /// How often the triangles were sorted (a frame whose view did not turn sorts nothing).
     std::uint64_t sortCount() const { return _sortCount; }
 
@@ -52,9 +53,7 @@ private:
 
     std::vector<glm::vec3> _centroids;
     std::vector<std::uint64_t> _keys;
-    GpuBuffer _order;
-    GLuint _texture = 0;
-    std::uint64_t _boundGeneration = ~std::uint64_t{0};
+    BufferTexture _order;
     std::uint64_t _geometryVersion = ~std::uint64_t{0};
     glm::vec3 _depthAxis{0.0f};
     std::uint64_t _sortCount = 0;

@@ -71,7 +71,7 @@ render::FaceShading shadingOf(ShadingMode mode) {
             return render::FaceShading::BlinnPhong;
         case ShadingMode::CookTorrance:
             return render::FaceShading::CookTorrance;
-        default:  // Default, Flat, Lambert; Smooth draws flat (see PROTOCOL.md)
+        default:  // Default, Flat, Lambert, and Smooth (Lambert with smooth normals)
             return render::FaceShading::Lit;
     }
 }
@@ -99,6 +99,7 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     style.showEdges = properties.renderMode & kRenderEdges;
     style.showFaces = properties.renderMode & kRenderFaces;
     style.shading = shadingOf(properties.shading);
+    style.smoothNormals = properties.shading == ShadingMode::Smooth;
     style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
     style.edgeWidthPx = properties.defaultEdgeWidth;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));

@@ -29,12 +29,12 @@ constexpr bool hasAny(RenderMode mode, RenderMode bits) {
     return (static_cast<std::uint32_t>(mode) & static_cast<std::uint32_t>(bits)) != 0;
 }
 
-/// How faces are lit. Every mode is flat: one normal per triangle, three lights fixed to
-/// the camera.
+/// How faces are lit by three lights fixed to the camera. Every mode but Smooth uses one
+/// normal per triangle.
 enum class ShadingMode : std::uint8_t {
     ViewerDefault,  ///< Lambert
     Flat,           ///< Lambert
-    Smooth,         ///< not implemented: drawn as Flat
+    Smooth,         ///< Lambert with per-vertex normals, interpolated
     Lambert,
     BlinnPhong,    ///< Lambert plus a Blinn-Phong highlight
     CookTorrance,  ///< Lambert plus a microfacet (GGX) highlight
