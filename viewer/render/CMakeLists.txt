@@ -7,6 +7,8 @@ find_package(glm REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 
 add_library(nb_viewer_render STATIC
+  buffer_texture.cpp buffer_texture.h
+  depth_peel_targets.cpp depth_peel_targets.h
   egl_headless_context.cpp egl_headless_context.h
   frame_timing.cpp frame_timing.h
   gpu_buffer.cpp gpu_buffer.h
@@ -15,7 +17,9 @@ add_library(nb_viewer_render STATIC
   render_scene.cpp render_scene.h
   renderer.cpp renderer.h
   rgba_image.cpp rgba_image.h
-  shader_program.cpp shader_program.h)
+  shader_program.cpp shader_program.h
+  triangle_depth_order.cpp triangle_depth_order.h
+  vertex_normals.cpp vertex_normals.h)
 nubuck_set_defaults(nb_viewer_render)
 target_include_directories(nb_viewer_render PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_render

@@ -1,5 +1,8 @@
 #include "render/render_mesh.h"
 
+#include "render/triangle_depth_order.h"
+#include "render/vertex_normals.h"
+
 #include <cassert>
 #include <limits>
 
@@ -28,9 +31,23 @@ void attachTextureBuffer(GLuint& texture, const GpuBuffer& buffer, GLenum format
     glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
+// Hands the GL names of an optional per-mesh helper to the lists and drops it.
+template <typename Helper>
+void releaseHelper(std::unique_ptr<Helper>& helper, std::vector<GLuint>& buffers,
+                   std::vector<GLuint>& textures) {
+    if (helper) {
+        helper->takeGlNames(buffers, textures);
+        helper.reset();
+    }
+}
+
 }  // namespace
 
+RenderMesh::RenderMesh() = default;
+RenderMesh::~RenderMesh() = default;
+
 void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
+    ++_geometryVersion;
     _vertexCount = count;
     _vertexAttributeCount = withAttributes ? count : 0;
     _positions.resize(std::size_t{count} * sizeof(glm::vec3));
@@ -40,6 +57,7 @@ void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
 
 void RenderMesh::writeVertexPositions(std::uint32_t first, std::span<const glm::vec3> positions) {
     writeSlots(_positions, first, positions, _vertexCount);
+    ++_geometryVersion;
     for (const glm::vec3& p : positions) {
         _boundsMin = glm::min(_boundsMin, p);
         _boundsMax = glm::max(_boundsMax, p);
@@ -74,6 +92,7 @@ void RenderMesh::writeEdgeColors(std::uint32_t first, std::span<const Rgba8> col
 }
 
 void RenderMesh::resizeTriangles(std::uint32_t count) {
+    ++_geometryVersion;
     _triangleCount = count;
     _triangles.resize(std::size_t{count} * sizeof(glm::uvec3));
     _triangleColors.resize(std::size_t{count} * sizeof(Rgba8));
@@ -81,6 +100,7 @@ void RenderMesh::resizeTriangles(std::uint32_t count) {
 
 void RenderMesh::writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots) {
     writeSlots(_triangles, first, vertexSlots, _triangleCount);
+    ++_geometryVersion;
 }
 
 void RenderMesh::writeTriangleColors(std::uint32_t first, std::span<const Rgba8> colors) {
@@ -95,6 +115,12 @@ RenderMeshStats RenderMesh::stats() const {
         result.uploadedBytes += b->uploadedBytes();
         result.subDataCalls += b->subDataCalls();
     }
+    if (_depthOrder) {
+        result.gpuBytes += _depthOrder->gpuBytes();
+    }
+    if (_vertexNormals) {
+        result.gpuBytes += _vertexNormals->gpuBytes();
+    }
     return result;
 }
 
@@ -108,7 +134,44 @@ std::uint64_t RenderMesh::bufferGenerations() const {
     return sum;
 }
 
+GLuint RenderMesh::sortedTriangleTexture(const glm::mat4& viewFromLocal) {
+    if (!_depthOrder) {
+        _depthOrder = std::make_unique<TriangleDepthOrder>();
+    }
+    _depthOrder->update(_positions.id(), _vertexCount, _triangles.id(), _triangleCount,
+                        _geometryVersion, viewFromLocal);
+    return _depthOrder->texture();
+}
+
+GLuint RenderMesh::vertexNormalTexture() {
+    if (!_vertexNormals) {
+        _vertexNormals = std::make_unique<VertexNormals>();
+    }
+    return _vertexNormals->update(_positions.id(), _vertexCount, _triangles.id(), _triangleCount,
+                                  _geometryVersion, _xyzTexels);
+}
+
+std::uint64_t RenderMesh::triangleSortCount() const {
+    return _depthOrder ? _depthOrder->sortCount() : 0;
+}
+
 std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
+    // Depth peeling falls back to sorted triangles where it cannot peel (see Renderer).
+    const bool sorts = style.transparency > 0.0f &&
+                       (style.transparencyOrder == TransparencyOrder::SortedTriangles ||
+                        style.transparencyOrder == TransparencyOrder::DepthPeeling);
+    if ((_depthOrder && !sorts) || (_vertexNormals && !style.smoothNormals)) {
+        std::vector<GLuint> buffers;
+        std::vector<GLuint> textures;
+        if (!sorts) {
+            releaseHelper(_depthOrder, buffers, textures);
+        }
+        if (!style.smoothNormals) {
+            releaseHelper(_vertexNormals, buffers, textures);
+        }
+        glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
+        glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    }
     std::uint64_t uploaded = 0;
     for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
                          &_triangles, &_triangleColors}) {
@@ -181,6 +244,8 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             *name = 0;
         }
     }
+    releaseHelper(_depthOrder, buffers, textures);
+    releaseHelper(_vertexNormals, buffers, textures);
     for (GLuint* name :
          {&_triangleColorTexture, &_edgeColorTexture, &_triangleCornerTexture, &_positionTexture}) {
         if (*name != 0) {

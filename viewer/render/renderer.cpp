@@ -1,6 +1,9 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <utility>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
@@ -12,15 +15,97 @@
 namespace nb::viewer::render {
 namespace {
 
-constexpr ShaderProgramSpec kPrograms[] = {
-    {"background", "background.vert", "", "background.frag"},
-    {"faces", "faces.vert", "", "faces.frag"},
-    {"faces_xyz", "faces.vert", "", "faces.frag", "#define NB_XYZ_TEXELS 1\n"},
-    {"lines", "lines.vert", "lines.geom", "lines.frag"},
-    {"points", "points.vert", "points.geom", "points.frag"},
-    {"labels", "labels.vert", "", "labels.frag"},
-    {"bare", "bare.vert", "", "bare.frag"},
+// The faces program comes in variants, one bit each: triangles in sorted order, a
+// per-pixel highlight, depth-peeled (never with sorted), smooth normals; and, chosen once
+// per context, a triangle's corners and a vertex's position in one texel or three (xyz).
+// The bits index Renderer::_faces.
+constexpr std::size_t kSortedVariant = 1;
+constexpr std::size_t kSpecularVariant = 2;
+constexpr std::size_t kPeeledVariant = 4;
+constexpr std::size_t kSmoothVariant = 8;
+constexpr std::size_t kFacesVariants = 16;
+
+bool isFacesVariant(std::size_t variant) {
+    return (variant & kSortedVariant) == 0 || (variant & kPeeledVariant) == 0;
+}
+
+std::string facesProgramName(std::size_t variant, bool xyzTexels) {
+    std::string name = xyzTexels ? "faces_xyz" : "faces";
+    for (auto [bit, suffix] : {std::pair{kSortedVariant, "_sorted"},
+                               {kPeeledVariant, "_peeled"},
+                               {kSpecularVariant, "_specular"},
+                               {kSmoothVariant, "_smooth"}}) {
+        if (variant & bit) {
+            name += suffix;
+        }
+    }
+    return name;
+}
+
+std::string facesDefines(std::size_t variant, bool xyzTexels) {
+    std::string defines = xyzTexels ? "#define NB_XYZ_TEXELS 1\n" : "";
+    for (auto [bit, define] : {std::pair{kSortedVariant, "NB_SORTED_TRIANGLES"},
+                               {kPeeledVariant, "NB_DEPTH_PEEL"},
+                               {kSpecularVariant, "NB_SPECULAR"},
+                               {kSmoothVariant, "NB_SMOOTH_NORMALS"}}) {
+        if (variant & bit) {
+            defines += std::string("#define ") + define + " 1\n";
+        }
+    }
+    return defines;
+}
+
+// Every program the renderer may build. The specs view strings kept here.
+struct ProgramTable {
+    std::vector<ShaderProgramSpec> specs;
+    std::deque<std::string> texts;  // a deque: growing it moves no string
 };
+
+const ProgramTable& programTable() {
+    static const ProgramTable table = [] {
+        ProgramTable t;
+        auto keep = [&](std::string text) -> std::string_view {
+            return t.texts.emplace_back(std::move(text));
+        };
+        t.specs.push_back({"background", "background.vert", "", "background.frag"});
+        for (bool xyz : {false, true}) {
+            for (std::size_t variant = 0; variant < kFacesVariants; ++variant) {
+                if (isFacesVariant(variant)) {
+                    t.specs.push_back({keep(facesProgramName(variant, xyz)), "faces.vert", "",
+                                       "faces.frag", keep(facesDefines(variant, xyz))});
+                }
+            }
+        }
+        t.specs.push_back({"peel_composite", "background.vert", "", "peel_composite.frag"});
+        t.specs.push_back({"lines", "lines.vert", "lines.geom", "lines.frag"});
+        t.specs.push_back({"points", "points.vert", "points.geom", "points.frag"});
+        t.specs.push_back({"labels", "labels.vert", "", "labels.frag"});
+        t.specs.push_back({"bare", "bare.vert", "", "bare.frag"});
+        return t;
+    }();
+    return table;
+}
+
+const ShaderProgramSpec* findProgram(std::string_view name) {
+    const auto& specs = programTable().specs;
+    const auto spec = std::find_if(specs.begin(), specs.end(),
+                                   [&](const ShaderProgramSpec& s) { return s.name == name; });
+    return spec == specs.end() ? nullptr : &*spec;
+}
+
+int shadingUniform(FaceShading shading) {
+    switch (shading) {
+        case FaceShading::Unlit:
+            return 0;
+        case FaceShading::Lit:
+            return 1;
+        case FaceShading::BlinnPhong:
+            return 2;
+        case FaceShading::CookTorrance:
+            return 3;
+    }
+    return 1;
+}
 
 // Frames that upload more than this are followed by releaseFreedMemory(); trimming the
 // heap then costs little next to the upload.
@@ -45,11 +130,23 @@ glm::vec4 eyeInView(const FrameParams& params) {
     return orthographic ? glm::vec4(0.0f, 0.0f, 1.0f, 0.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
 }
 
-// The face side GL may skip for `mesh` this frame (see FaceCulling), or GL_NONE. Skipping is
-// only safe while every corner of the mesh's box lies beyond the near plane: then every
-// eye ray meets the surface from outside first, wherever the eye is. GL's projections map
-// local to clip space with a negative determinant; a positive one means a mirroring
-// transform, which turns the window-space winding around.
+// The GL face (GL_FRONT: counter-clockwise in the window) that shows a mesh's outside.
+// GL's projections map local to clip space with a negative determinant; a positive one
+// means a mirroring transform, which turns the window-space winding around. A mesh without
+// a known outside follows the protocol's convention: counter-clockwise seen from outside.
+GLenum outsideFace(const RenderMeshStyle& style, const glm::mat4& clipFromLocal) {
+    const bool mirrored = glm::determinant(clipFromLocal) > 0.0f;
+    const bool outsideRunsCcw = (style.culling != FaceCulling::BackOfCw) != mirrored;
+    return outsideRunsCcw ? GL_FRONT : GL_BACK;
+}
+
+GLenum otherFace(GLenum face) {
+    return face == GL_FRONT ? GL_BACK : GL_FRONT;
+}
+
+// The face side GL may skip for opaque `mesh` this frame (see FaceCulling), or GL_NONE.
+// Skipping is only safe while every corner of the mesh's box lies beyond the near plane:
+// then every eye ray meets the surface from outside first, wherever the eye is.
 GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
     const RenderMeshStyle& style = mesh.style;
     if (style.culling == FaceCulling::None || style.transparency > 0.0f) {
@@ -68,9 +165,18 @@ GLenum culledFace(const RenderMesh& mesh, const glm::mat4& clipFromLocal) {
             return GL_NONE;
         }
     }
-    const bool mirrored = glm::determinant(clipFromLocal) > 0.0f;
-    const bool outsideRunsCcw = (style.culling == FaceCulling::BackOfCcw) != mirrored;
-    return outsideRunsCcw ? GL_BACK : GL_FRONT;
+    return otherFace(outsideFace(style, clipFromLocal));
+}
+
+// View-space z of the centre of the mesh's box; more negative is farther from the eye.
+float centreDepthInView(const RenderMesh& mesh, const glm::mat4& viewFromWorld) {
+    const glm::vec3 lo = mesh.positionBoundsMin();
+    const glm::vec3 hi = mesh.positionBoundsMax();
+    if (!(lo.x <= hi.x)) {
+        return 0.0f;  // no positions: draws nothing anyway
+    }
+    const glm::vec4 centre(0.5f * (lo + hi), 1.0f);
+    return (viewFromWorld * mesh.style.worldFromLocal * centre).z;
 }
 
 // Three-component (RGB32F, RGB32UI) buffer textures: core since GL 4.0, an extension before.
@@ -94,23 +200,25 @@ bool hasRgb32TextureBuffers() {
 }  // namespace
 
 std::span<const ShaderProgramSpec> Renderer::programSpecs() {
-    return kPrograms;
+    return programTable().specs;
 }
 
 bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     releaseGl();
     _xyzTexels = allowXyzTexels && hasRgb32TextureBuffers();
-    ShaderProgram* targets[] = {&_background, &_faces, &_lines, &_points, &_labels};
-    const std::string_view names[] = {"background", _xyzTexels ? "faces_xyz" : "faces", "lines",
-                                      "points", "labels"};
-    for (std::size_t i = 0; i < std::size(targets); ++i) {
-        const auto spec =
-            std::find_if(std::begin(kPrograms), std::end(kPrograms),
-                         [&](const ShaderProgramSpec& s) { return s.name == names[i]; });
-        if (!targets[i]->build(*spec, error)) {
-            releaseGl();
-            return false;
-        }
+    auto build = [&](ShaderProgram& program, std::string_view name) {
+        const ShaderProgramSpec* spec = findProgram(name);
+        return spec != nullptr && program.build(*spec, error);
+    };
+    bool built = build(_background, "background") && build(_lines, "lines") &&
+                 build(_points, "points") && build(_labels, "labels") &&
+                 build(_peelComposite, "peel_composite");
+    // The other variants are built when first drawn: most scenes need none of them.
+    built = built && build(_faces[0], facesProgramName(0, _xyzTexels));
+    _failedFacesVariants = 0;
+    if (!built) {
+        releaseGl();
+        return false;
     }
     glGenVertexArrays(1, &_emptyVertexArray);
     _maxTextureBufferTexels = std::size_t(std::max(0, queryLimits().maxTextureBufferTexels));
@@ -120,7 +228,11 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
 
 void Renderer::releaseGl() {
     _background.release();
-    _faces.release();
+    _peelComposite.release();
+    _peelTargets.releaseGl();
+    for (ShaderProgram& program : _faces) {
+        program.release();
+    }
     _lines.release();
     _points.release();
     _labels.release();
@@ -187,33 +299,60 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    for (bool transparentPass : {false, true}) {
-        if (transparentPass) {
-            glEnable(GL_BLEND);
-            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
-                                GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
+    // Opaque meshes in id order; transparent ones afterwards, back to front by the depth of
+    // their box's centre (ties in id order), blended over what is behind them.
+    _transparentMeshes.clear();
+    scene.forEachMesh([&](RenderMeshId, RenderMesh& mesh) {
+        const RenderMeshStyle& style = mesh.style;
+        if (!style.visible || style.transparency >= 1.0f) {
+            return;
         }
-        scene.forEachMesh(
-            [&](RenderMeshId, RenderMesh& mesh) { drawMesh(mesh, params, transparentPass); });
+        if (style.transparency > 0.0f) {
+            _transparentMeshes.push_back({centreDepthInView(mesh, params.viewFromWorld), &mesh});
+            return;
+        }
+        drawMesh(mesh, params);
+    });
+    const bool anyPeeled = std::any_of(
+        _transparentMeshes.begin(), _transparentMeshes.end(), [](const DepthSortedMesh& entry) {
+            return entry.mesh->style.transparencyOrder == TransparencyOrder::DepthPeeling;
+        });
+    if (!anyPeeled) {
+        _peelTargets.releaseGl();  // a viewport's worth of textures, kept only while used
+    }
+    if (!_transparentMeshes.empty()) {
+        std::stable_sort(_transparentMeshes.begin(), _transparentMeshes.end(),
+                         [](const DepthSortedMesh& a, const DepthSortedMesh& b) {
+                             return a.depthInView < b.depthInView;
+                         });
+        _peeledThisFrame = anyPeeled && peelTransparentFaces(scene, params);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);  // see-through surfaces must not hide what is behind
+        for (const DepthSortedMesh& entry : _transparentMeshes) {
+            drawMesh(*entry.mesh, params);
+        }
     }
     drawLabels(scene, params);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
-    for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
+    for (GLenum unit : {GL_TEXTURE6, GL_TEXTURE3, GL_TEXTURE2, GL_TEXTURE1, GL_TEXTURE0}) {
         glActiveTexture(unit);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
+    _peeledThisFrame = false;
     glUseProgram(0);
 }
 
-// Labels come last, blended over everything and depth-tested without writing depth (the
-// transparent pass left blending on and depth writes off).
+// Labels come last, blended over everything and depth-tested without writing depth.
 void Renderer::drawLabels(const RenderScene& scene, const FrameParams& params) {
     if (scene.labelCount() == 0) {
         return;
     }
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
     _labels.use();
     glUniformMatrix4fv(_labels.uniform("uClipFromView"), 1, GL_FALSE,
                        glm::value_ptr(params.clipFromView));
@@ -232,16 +371,11 @@ void Renderer::drawLabels(const RenderScene& scene, const FrameParams& params) {
     glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass) {
+void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     const RenderMeshStyle& style = mesh.style;
-    const bool transparent = style.transparency > 0.0f;
-    if (!style.visible || transparent != transparentPass || style.transparency >= 1.0f) {
-        return;
-    }
     const float opacity = 1.0f - style.transparency;
     const glm::mat4 viewFromLocal = params.viewFromWorld * style.worldFromLocal;
     const glm::vec2 viewport(params.viewportPx);
-    glActiveTexture(GL_TEXTURE0);
 
     // Beyond the buffer textures' reach (tens of millions of triangles on common GL
     // implementations) the faces would read garbage: they are left out instead.
@@ -249,40 +383,12 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
     const bool facesFit =
         3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
         3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
-    if (style.showFaces && mesh.triangleCount() > 0 && facesFit) {
-        _faces.use();
-        setMatrices(_faces, viewFromLocal, params.clipFromView);
-        glUniform1i(_faces.uniform("uTriangleColors"), 0);
-        glUniform3fv(_faces.uniform("uLightDirections"), 3,
-                     glm::value_ptr(params.lighting.directionsInView[0]));
-        glUniform3fv(_faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
-        glUniform3fv(_faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
-        glUniform1f(_faces.uniform("uOpacity"), opacity);
-        glUniform4fv(_faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
-        glUniform1i(_faces.uniform("uLit"), style.shading == FaceShading::Lit ? 1 : 0);
-        glUniform4fv(_faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
-        glUniform1i(_faces.uniform("uTriangleCorners"), 1);
-        glUniform1i(_faces.uniform("uPositions"), 2);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleCornerTexture());
-        glActiveTexture(GL_TEXTURE2);
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
-        glActiveTexture(GL_TEXTURE0);
-        // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
-        glBindVertexArray(_emptyVertexArray);
-        // Faces go slightly back in depth so edges drawn on them do not stitch.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);
-        const GLenum culled = culledFace(mesh, params.clipFromView * viewFromLocal);
-        if (culled != GL_NONE) {
-            glEnable(GL_CULL_FACE);
-            glCullFace(culled);
-        }
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
-        glDisable(GL_CULL_FACE);
-        glDisable(GL_POLYGON_OFFSET_FILL);
+    const bool peeled = _peeledThisFrame && style.transparency > 0.0f &&
+                        style.transparencyOrder == TransparencyOrder::DepthPeeling;
+    if (style.showFaces && mesh.triangleCount() > 0 && facesFit && !peeled) {
+        drawFaces(mesh, params, viewFromLocal);
     }
+    glActiveTexture(GL_TEXTURE0);
     if (style.showEdges && mesh.edgeCount() > 0) {
         _lines.use();
         setMatrices(_lines, viewFromLocal, params.clipFromView);
@@ -308,6 +414,202 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params, bool transp
         glBindVertexArray(mesh.pointVertexArray());
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
     }
+}
+
+ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& params,
+                                         const glm::mat4& viewFromLocal, bool peeling) {
+    const RenderMeshStyle& style = mesh.style;
+    const TransparencyOrder order =
+        style.transparency > 0.0f ? style.transparencyOrder : TransparencyOrder::SlotOrder;
+    // Depth peeling that could not peel this frame draws sorted triangles instead.
+    const bool sorted = !peeling && (order == TransparencyOrder::SortedTriangles ||
+                                     order == TransparencyOrder::DepthPeeling);
+    const bool specular =
+        style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
+    ShaderProgram& faces = facesProgram(
+        (sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
+        (specular ? kSpecularVariant : 0) | (style.smoothNormals ? kSmoothVariant : 0));
+    glActiveTexture(GL_TEXTURE3);
+    const GLuint orderTexture = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
+    glActiveTexture(GL_TEXTURE6);
+    const GLuint normalTexture = style.smoothNormals ? mesh.vertexNormalTexture() : 0;
+    faces.use();
+    setMatrices(faces, viewFromLocal, params.clipFromView);
+    glUniform1i(faces.uniform("uTriangleColors"), 0);
+    glUniform3fv(faces.uniform("uLightDirections"), 3,
+                 glm::value_ptr(params.lighting.directionsInView[0]));
+    glUniform3fv(faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
+    glUniform3fv(faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
+    glUniform1f(faces.uniform("uOpacity"), 1.0f - style.transparency);
+    glUniform4fv(faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    glUniform1i(faces.uniform("uShading"), shadingUniform(style.shading));
+    glUniform4fv(faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
+    glUniform1i(faces.uniform("uTriangleCorners"), 1);
+    glUniform1i(faces.uniform("uPositions"), 2);
+    if (style.smoothNormals) {
+        const glm::mat3 normalFromLocal = glm::transpose(glm::inverse(glm::mat3(viewFromLocal)));
+        glUniformMatrix3fv(faces.uniform("uNormalFromLocal"), 1, GL_FALSE,
+                           glm::value_ptr(normalFromLocal));
+        glUniform1i(faces.uniform("uVertexNormals"), 6);
+        glBindTexture(GL_TEXTURE_BUFFER, normalTexture);
+    }
+    if (sorted) {
+        glUniform1i(faces.uniform("uTriangleOrder"), 3);
+        glActiveTexture(GL_TEXTURE3);
+        glBindTexture(GL_TEXTURE_BUFFER, orderTexture);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleColorTexture());
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.triangleCornerTexture());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.positionTexture());
+    // No vertex attributes: vertex k is corner k % 3 of triangle k / 3 (faces.vert).
+    glBindVertexArray(_emptyVertexArray);
+    return faces;
+}
+
+ShaderProgram& Renderer::facesProgram(std::size_t variant) {
+    ShaderProgram& program = _faces[variant];
+    if (program.isValid() || (_failedFacesVariants & (1u << variant)) != 0) {
+        return program.isValid() ? program : _faces[0];
+    }
+    // Every variant compiles on Mesa (shader_compile_gl_test); a GL that refuses one draws
+    // those faces with the plain program rather than not at all, and says so once.
+    std::string error;
+    const ShaderProgramSpec* spec = findProgram(facesProgramName(variant, _xyzTexels));
+    if (spec == nullptr || !program.build(*spec, error)) {
+        _failedFacesVariants |= 1u << variant;
+        std::fprintf(stderr, "nubuck: faces program variant %zu failed, drawn plain: %s\n", variant,
+                     error.c_str());
+        return _faces[0];
+    }
+    return program;
+}
+
+void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
+                         const glm::mat4& viewFromLocal) {
+    const RenderMeshStyle& style = mesh.style;
+    useFacesProgram(mesh, params, viewFromLocal, false);
+    // Faces go slightly back in depth so edges drawn on them do not stitch.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    const auto vertices = static_cast<GLsizei>(mesh.triangleCount() * 3);
+    const glm::mat4 clipFromLocal = params.clipFromView * viewFromLocal;
+    if (style.transparency > 0.0f && style.transparencyOrder == TransparencyOrder::BackThenFront) {
+        // Two passes, the faces turned away first: over-blending then runs back to front
+        // wherever the surface is convex.
+        const GLenum outside = outsideFace(style, clipFromLocal);
+        glEnable(GL_CULL_FACE);
+        glCullFace(outside);
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+        glCullFace(otherFace(outside));
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+    } else {
+        const GLenum culled = culledFace(mesh, clipFromLocal);
+        if (culled != GL_NONE) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(culled);
+        }
+        glDrawArrays(GL_TRIANGLES, 0, vertices);
+    }
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+bool Renderer::peelTransparentFaces(RenderScene& scene, const FrameParams& params) {
+    GLint drawFramebuffer = 0;
+    GLint readFramebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
+    const bool ready = _peelTargets.resize(params.viewportPx);
+    if (!ready) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(readFramebuffer));
+        return false;
+    }
+    // The opaque scene's depth, once more: the frame's own may be multisampled.
+    _peelTargets.bindOpaqueDepth();
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    scene.forEachMesh([&](RenderMeshId, RenderMesh& mesh) {
+        if (mesh.style.visible && mesh.style.transparency <= 0.0f) {
+            drawMesh(mesh, params);
+        }
+    });
+    _peelTargets.bindAccumulation();
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    GLuint anyDrawn = 0;
+    glGenQueries(1, &anyDrawn);
+    for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
+        // The nearest fragments behind the previous layer, in front of the opaque scene.
+        _peelTargets.bindLayer(layer);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, anyDrawn);
+        for (const DepthSortedMesh& entry : _transparentMeshes) {
+            RenderMesh& mesh = *entry.mesh;
+            if (mesh.style.transparencyOrder != TransparencyOrder::DepthPeeling ||
+                !mesh.style.showFaces || mesh.triangleCount() == 0) {
+                continue;
+            }
+            const glm::mat4 viewFromLocal = params.viewFromWorld * mesh.style.worldFromLocal;
+            ShaderProgram& faces = useFacesProgram(mesh, params, viewFromLocal, true);
+            glUniform1i(faces.uniform("uOpaqueDepth"), 4);
+            glUniform1i(faces.uniform("uPeeledDepth"), 5);
+            glUniform1i(faces.uniform("uBehindPeeled"), layer > 0 ? 1 : 0);
+            glActiveTexture(GL_TEXTURE4);
+            glBindTexture(GL_TEXTURE_2D, _peelTargets.opaqueDepthTexture());
+            glActiveTexture(GL_TEXTURE5);
+            glBindTexture(GL_TEXTURE_2D, _peelTargets.layerDepthTexture(layer + 1));
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 1.0f);
+            glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangleCount() * 3));
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint drawn = 0;
+        glGetQueryObjectuiv(anyDrawn, GL_QUERY_RESULT, &drawn);
+        if (drawn == 0) {
+            break;
+        }
+        // Under the layers before it (front to back, premultiplied).
+        _peelTargets.bindAccumulation();
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+        drawFullViewport(_peelTargets.layerColorTexture(), true);
+    }
+    glDeleteQueries(1, &anyDrawn);
+
+    // The accumulated layers over the frame.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(drawFramebuffer));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(readFramebuffer));
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    drawFullViewport(_peelTargets.accumulationTexture(), false);
+    for (GLenum unit : {GL_TEXTURE5, GL_TEXTURE4}) {
+        glActiveTexture(unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_DEPTH_TEST);
+    return true;
+}
+
+void Renderer::drawFullViewport(GLuint texture, bool premultiply) {
+    _peelComposite.use();
+    glUniform1i(_peelComposite.uniform("uLayer"), 4);
+    glUniform1i(_peelComposite.uniform("uPremultiply"), premultiply ? 1 : 0);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glBindVertexArray(_emptyVertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 }  // namespace nb::viewer::render

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/depth_peel_targets.h"
 #include "render/render_scene.h"
 #include "render/shader_program.h"
 
@@ -10,6 +11,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace nb::viewer::render {
 
@@ -19,7 +21,8 @@ struct Background {
     glm::vec3 top{0.93f, 0.94f, 0.96f};
 };
 
-/// Three directional lights fixed to the camera (so every view is lit alike), Lambert.
+/// Three directional lights fixed to the camera (so every view is lit alike): Lambert,
+/// plus a highlight for the specular FaceShading models.
 struct Lighting {
     std::array<glm::vec3, 3> directionsInView{glm::vec3{-0.40f, 0.60f, 0.70f},
                                               glm::vec3{0.65f, 0.15f, 0.55f},
@@ -60,8 +63,9 @@ struct GlLimits {
 /// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
 /// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
 /// faces (flat, lit, polygon-offset behind the edges), edges (screen-space quads) and
-/// vertices (discs), opaque meshes first, then transparent ones blended, then the labels. GL calls
-/// go through libepoxy, which resolves them for GLX and EGL contexts alike.
+/// vertices (discs): opaque meshes first, then transparent ones blended back to front by
+/// the depth of their box's centre, each in its TransparencyOrder, then the labels. GL calls go
+/// through libepoxy, which resolves them for GLX and EGL contexts alike.
 ///
 /// Not thread-safe; every call expects the same context to be current.
 class Renderer {
@@ -70,6 +74,9 @@ public:
     ~Renderer() = default;  // GL objects go in releaseGl()
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
+
+    /// Most layers depth peeling peels; it stops early when a layer is empty.
+    static constexpr int kMaxPeelLayers = 8;
 
     /// The programs the renderer builds; tests compile each of them.
     static std::span<const ShaderProgramSpec> programSpecs();
@@ -105,12 +112,33 @@ public:
     static GlLimits queryLimits();
 
 private:
-    void drawMesh(RenderMesh& mesh, const FrameParams& params, bool transparentPass);
+    struct DepthSortedMesh {
+        float depthInView;
+        RenderMesh* mesh;
+    };
+
+    void drawMesh(RenderMesh& mesh, const FrameParams& params);
     void drawLabels(const RenderScene& scene, const FrameParams& params);
+    // The faces program of `variant` (see renderer.cpp), built on first use.
+    ShaderProgram& facesProgram(std::size_t variant);
+    // Binds the faces program and textures for `mesh`; the caller draws.
+    ShaderProgram& useFacesProgram(RenderMesh& mesh, const FrameParams& params,
+                                   const glm::mat4& viewFromLocal, bool peeling);
+    void drawFaces(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal);
+    // Peels the faces of the depth-peeled transparent meshes and blends them over the
+    // frame; false (nothing drawn) when the peeling targets cannot be made.
+    bool peelTransparentFaces(RenderScene& scene, const FrameParams& params);
+    void drawFullViewport(GLuint texture, bool premultiply);
 
     bool _initialized = false;
     ShaderProgram _background;
-    ShaderProgram _faces;
+    // Indexed by variant bits: 1 = triangles in sorted order, 2 = with a per-pixel
+    // highlight, 4 = depth-peeled (never with 1), 8 = smooth normals.
+    std::array<ShaderProgram, 16> _faces;
+    std::uint32_t _failedFacesVariants = 0;  // bits of variants the GL refused
+    ShaderProgram _peelComposite;
+    DepthPeelTargets _peelTargets;
+    bool _peeledThisFrame = false;
     ShaderProgram _lines;
     ShaderProgram _points;
     ShaderProgram _labels;
@@ -119,6 +147,7 @@ private:
     std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh
     bool _xyzTexels = false;
+    std::vector<DepthSortedMesh> _transparentMeshes;  // reused from frame to frame
 };
 
 }  // namespace nb::viewer::render
