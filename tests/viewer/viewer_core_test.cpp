@@ -27,6 +27,12 @@ public:
     void connectionsChanged() override { ++connectionChanges; }
     void clientSynced(SessionId session) override { synced.push_back(session); }
     void clientDisconnected(SessionId session) override { disconnected.push_back(session); }
+    bool stepCheckpointReached(const StepCheckpointInfo& checkpoint) override {
+        reachedCheckpoints.push_back(checkpoint.checkpoint);
+        return answersSteps;
+    }
+    bool answersSteps = false;  // like a window with step buttons
+    std::vector<std::uint32_t> reachedCheckpoints;
     int worldChanges = 0, operatorChanges = 0, connectionChanges = 0;
     std::vector<std::string> log;
     std::vector<OperatorKey> panels;
@@ -532,6 +538,103 @@ TEST_F(ViewerCoreTest, StepCheckpointsRunOnWithoutAnswerer) {
     ASSERT_TRUE(event);
     EXPECT_EQ(event->event().step_permission().checkpoint(), 4u);
     EXPECT_EQ(event->event().step_permission().mode(), test::pb::STEP_MODE_RUN);
+}
+
+Envelope stepCheckpoint(std::uint32_t checkpoint, const std::string& phase) {
+    Envelope step;
+    test::pb::StepCheckpoint* c = step.mutable_step_checkpoint();
+    c->set_checkpoint(checkpoint);
+    c->set_phase(phase);
+    c->set_description("checkpoint " + std::to_string(checkpoint));
+    c->set_step_index(checkpoint);
+    c->set_wait(true);
+    return step;
+}
+
+// The checkpoint and mode of the next StepPermission the peer receives.
+std::optional<std::pair<std::uint32_t, test::pb::StepMode>> permission(TestPeer& peer) {
+    const auto event = peer.receiveBody(Envelope::kEvent);
+    if (!event || !event->event().has_step_permission())
+        return std::nullopt;
+    return std::pair{event->event().step_permission().checkpoint(),
+                     event->event().step_permission().mode()};
+}
+
+TEST_F(ViewerCoreTest, StepGrantsAnswerTheCheckpointAndNextPhaseAndRunGoOn) {
+    host.answersSteps = true;
+    auto peer = connect("c", 1);
+    const SessionId session{peer->session()};
+    using Answer = std::pair<std::uint32_t, test::pb::StepMode>;
+
+    peer->send(stepCheckpoint(1, "sweep"));
+    ASSERT_TRUE(peer->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 1u);
+    EXPECT_EQ(core->pendingCheckpoints().front().phase, "sweep");
+    EXPECT_EQ(core->pendingCheckpoints().front().description, "checkpoint 1");
+    EXPECT_EQ(host.reachedCheckpoints, std::vector<std::uint32_t>{1});
+    std::string why;
+    EXPECT_FALSE(core->sendEvent(StepPermissionEvent{session, 7, StepMode::Step}, &why));
+    EXPECT_NE(why.find("does not wait"), std::string::npos) << why;
+
+    // STEP answers this checkpoint only: the next one waits again.
+    ASSERT_TRUE(core->sendEvent(StepPermissionEvent{session, 1, StepMode::Step}, &why)) << why;
+    EXPECT_EQ(permission(*peer), Answer(1, test::pb::STEP_MODE_STEP));
+    EXPECT_TRUE(core->pendingCheckpoints().empty());
+    peer->send(stepCheckpoint(2, "sweep"));
+    ASSERT_TRUE(peer->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 1u);
+
+    // NEXT_PHASE: the core steps through the rest of "sweep" and stops at "merge".
+    ASSERT_TRUE(core->sendEvent(StepPermissionEvent{session, 2, StepMode::NextPhase}, &why));
+    EXPECT_EQ(permission(*peer), Answer(2, test::pb::STEP_MODE_NEXT_PHASE));
+    for (std::uint32_t c : {3u, 4u}) {
+        peer->send(stepCheckpoint(c, "sweep"));
+        EXPECT_EQ(permission(*peer), Answer(c, test::pb::STEP_MODE_STEP));
+    }
+    peer->send(stepCheckpoint(5, "merge"));
+    ASSERT_TRUE(peer->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 1u);
+    EXPECT_EQ(core->pendingCheckpoints().front().checkpoint, 5u);
+    EXPECT_EQ(host.reachedCheckpoints, (std::vector<std::uint32_t>{1, 2, 5}));
+    peer->send(stepCheckpoint(6, "sweep"));  // replaces 5; the phase changed again
+    ASSERT_TRUE(peer->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 1u);
+    EXPECT_EQ(core->pendingCheckpoints().front().checkpoint, 6u);
+
+    // RUN: every later checkpoint of the session is answered at once, whatever its phase.
+    ASSERT_TRUE(core->sendEvent(StepPermissionEvent{session, 6, StepMode::Run}, &why));
+    EXPECT_EQ(permission(*peer), Answer(6, test::pb::STEP_MODE_RUN));
+    peer->send(stepCheckpoint(7, "merge"));
+    EXPECT_EQ(permission(*peer), Answer(7, test::pb::STEP_MODE_RUN));
+    EXPECT_TRUE(core->pendingCheckpoints().empty());
+
+    // A reconnected client is asked again.
+    auto again = connect("c", 1, true);
+    again->send(stepCheckpoint(1, "merge"));
+    ASSERT_TRUE(again->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 1u);
+    ASSERT_TRUE(core->sendEvent(
+        StepPermissionEvent{SessionId{again->session()}, 1, StepMode::Abort}, &why));
+    EXPECT_EQ(permission(*again), Answer(1, test::pb::STEP_MODE_ABORT));
+}
+
+TEST_F(ViewerCoreTest, WaitingCheckpointsAreOldestFirstAndLeaveWithTheirClient) {
+    host.answersSteps = true;
+    auto a = connect("a", 1);
+    auto b = connect("b", 2);
+    b->send(stepCheckpoint(1, "b"));
+    ASSERT_TRUE(b->sync());
+    a->send(stepCheckpoint(1, "a"));
+    ASSERT_TRUE(a->sync());
+    ASSERT_EQ(core->pendingCheckpoints().size(), 2u);
+    EXPECT_EQ(core->pendingCheckpoints()[0].session, SessionId{b->session()});
+    EXPECT_EQ(core->pendingCheckpoints()[1].session, SessionId{a->session()});
+    Envelope bye;
+    bye.mutable_goodbye();
+    b->send(bye);
+    ASSERT_TRUE(waitFor([&] { return core->pendingCheckpoints().size() == 1; }));
+    EXPECT_EQ(core->pendingCheckpoints()[0].session, SessionId{a->session()});
+    EXPECT_EQ(host.disconnected, std::vector<SessionId>{SessionId{b->session()}});
 }
 
 TEST_F(ViewerCoreTest, AnimationsBlendAndBarriersAnswer) {

@@ -4,8 +4,9 @@ find_package(cppzmq REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core Widgets)
 
 add_library(nb_viewer_app STATIC
-  animator.cpp
-  viewer_core.cpp)
+  animator.cpp animator.h
+  step_gate.cpp step_gate.h
+  viewer_core.cpp viewer_core.h viewer_host.h)
 nubuck_set_defaults(nb_viewer_app)
 target_link_libraries(nb_viewer_app PUBLIC nb_viewer_world PRIVATE nb_viewer_net cppzmq)
 

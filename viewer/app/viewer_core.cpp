@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "viewer/app/animator.h"
+#include "viewer/app/step_gate.h"
 #include "viewer/net/frame_decoder.h"
 #include "viewer/net/frame_encoder.h"
 
@@ -55,7 +56,7 @@ public:
     OperatorRegistry operators;
     PanelModel panels;
     Animator animator;
-    std::vector<StepCheckpointInfo> checkpoints;
+    StepGate steps;
     std::vector<VertexEditorSpec> editors;
     std::unordered_map<std::string, Peer> peers;
     std::map<SessionId, std::string> liveSessions;  // session -> routing id
@@ -332,8 +333,7 @@ public:
             previousActive.reset();
         panels.removeSession(session);
         std::erase_if(editors, [&](const VertexEditorSpec& e) { return e.session == session; });
-        std::erase_if(checkpoints,
-                      [&](const StepCheckpointInfo& c) { return c.session == session; });
+        steps.removeSession(session);
         animator.removeSession(session);
         peer.session = SessionId{};
         viewerLog(LogLevel::Info, "client '" + peer.name + "' disconnected (session " +
@@ -503,20 +503,26 @@ public:
 
     CommandResult onStepCheckpoint(StepCheckpointInfo checkpoint) override {
         checkpoint.session = sessionNow();
-        std::erase_if(checkpoints,
-                      [&](const StepCheckpointInfo& c) { return c.session == checkpoint.session; });
+        if (const std::optional<StepMode> answer = steps.arrive(checkpoint)) {
+            // The user granted NEXT_PHASE (same phase) or RUN to this client before.
+            sendStepPermission(*current, checkpoint, *answer);
+            return std::nullopt;
+        }
+        // Stored first, so the host sees it among the waiting checkpoints.
         const bool hostAnswers = host && host->stepCheckpointReached(checkpoint);
         if (checkpoint.wait && !hostAnswers) {
             // Nobody can press "step": let the algorithm run on.
-            send(*current, encoder.event(header(*current),
-                                         StepPermissionEvent{checkpoint.session,
-                                                             checkpoint.checkpoint, StepMode::Run},
-                                         world));
-            return std::nullopt;
+            steps.drop(checkpoint.session, checkpoint.checkpoint);
+            sendStepPermission(*current, checkpoint, StepMode::Run);
         }
-        if (checkpoint.wait)
-            checkpoints.push_back(std::move(checkpoint));
         return std::nullopt;
+    }
+
+    void sendStepPermission(Peer& peer, const StepCheckpointInfo& checkpoint, StepMode mode) {
+        send(peer,
+             encoder.event(header(peer),
+                           StepPermissionEvent{checkpoint.session, checkpoint.checkpoint, mode},
+                           world));
     }
 
     CommandResult onQuery(const net::QueryMessage& q) override {
@@ -652,7 +658,7 @@ const std::vector<AnimationSpec>& ViewerCore::animations() const {
     return _impl->animator.animations();
 }
 const std::vector<StepCheckpointInfo>& ViewerCore::pendingCheckpoints() const {
-    return _impl->checkpoints;
+    return _impl->steps.waiting();
 }
 const std::vector<VertexEditorSpec>& ViewerCore::vertexEditors() const {
     return _impl->editors;
@@ -751,9 +757,9 @@ bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
             } else if constexpr (std::is_same_v<T, AnimationsDoneEvent>) {
                 return sendTo(ev.session);
             } else if constexpr (std::is_same_v<T, StepPermissionEvent>) {
-                std::erase_if(d.checkpoints, [&](const StepCheckpointInfo& c) {
-                    return c.session == ev.session && c.checkpoint == ev.checkpoint;
-                });
+                if (!d.steps.grant(ev.session, ev.checkpoint, ev.mode))
+                    return fail("checkpoint " + std::to_string(ev.checkpoint) + " of session " +
+                                std::to_string(ev.session.value) + " does not wait");
                 return sendTo(ev.session);
             }
         },

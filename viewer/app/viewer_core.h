@@ -65,6 +65,7 @@ public:
     const OperatorRegistry& operators() const;
     const PanelModel& panels() const;
     const std::vector<AnimationSpec>& animations() const;
+    // The checkpoints clients wait at for the user, oldest first (at most one per session).
     const std::vector<StepCheckpointInfo>& pendingCheckpoints() const;
     const std::vector<VertexEditorSpec>& vertexEditors() const;
     std::vector<SessionInfo> sessions() const;
@@ -84,7 +85,11 @@ public:
     // Mouse, Key -> the active operator's session;
     // SelectionChanged -> every connected session (carries the world's selection);
     // VertexEdited -> the session whose vertex editor is enabled on that mesh;
-    // AnimationsDone, StepPermission -> the session named in the event.
+    // AnimationsDone -> the session named in the event;
+    // StepPermission -> the session named in the event; expects that its checkpoint is
+    //   among pendingCheckpoints(), drops it there, and after NEXT_PHASE or RUN the core
+    //   answers that session's later checkpoints itself (STEP while the phase stays the
+    //   same; RUN until the session ends).
     // Returns false with a reason when there is no such session or operator.
     bool sendEvent(const ViewerEvent& event, std::string* error = nullptr);
 

@@ -44,13 +44,15 @@ public:
     virtual void widgetUpdated(const WidgetUpdate& /*update*/) {}
     virtual void connectionsChanged() {}
     // A client reached a step checkpoint; with `wait` it blocks until the host sends a
-    // StepPermissionEvent. Return true when the host will answer (e.g. shows step
-    // buttons); false makes the core grant STEP_MODE_RUN at once.
+    // StepPermissionEvent, and the checkpoint is already among
+    // ViewerCore::pendingCheckpoints(). Return true when the host will answer (e.g. shows
+    // step buttons); false makes the core grant STEP_MODE_RUN at once. Not called for the
+    // checkpoints the core answers itself after NEXT_PHASE or RUN.
     virtual bool stepCheckpointReached(const StepCheckpointInfo& /*checkpoint*/) { return false; }
     virtual void vertexEditorChanged(const VertexEditorSpec& /*editor*/) {}
     // A client's SyncQuery was answered: everything it sent before is in the world.
     virtual void clientSynced(SessionId /*session*/) {}
-    // A client said Goodbye or timed out.
+    // A client said Goodbye or timed out (its waiting checkpoint is gone already).
     virtual void clientDisconnected(SessionId /*session*/) {}
 
     // Renders the world to a PNG. Synchronous.
