@@ -7,7 +7,8 @@
 #   nb_viewer_headless    the ViewerHost of `nubuck --headless` (EGL surfaceless)
 #   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
 #   nb_viewer_ui          the main window (a ViewerHost), its operator panel (sends widget
-#                         events through the core) and the core's event pump
+#                         events through the core), its step controls (answer step
+#                         checkpoints through the core) and the core's event pump
 # ViewerCore itself comes from viewer/app; the executable links it.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
@@ -47,7 +48,8 @@ target_link_libraries(nb_viewer_widgets
 add_library(nb_viewer_ui STATIC
   core_event_pump.cpp core_event_pump.h
   main_window.cpp main_window.h
-  operator_panel.cpp operator_panel.h)
+  operator_panel.cpp operator_panel.h
+  step_controls.cpp step_controls.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_ui PUBLIC nb_viewer_widgets nb_viewer_selection nb_viewer_app)

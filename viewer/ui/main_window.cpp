@@ -9,6 +9,7 @@
 #include "ui/render_view.h"
 #include "ui/screenshot_delivery.h"
 #include "ui/selection_tool.h"
+#include "ui/step_controls.h"
 
 #include "viewer/app/viewer_core.h"
 
@@ -118,6 +119,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     _operatorDock->setWidget(operatorArea);
     addDockWidget(Qt::RightDockWidgetArea, _operatorDock);
 
+    _stepControls = new StepControls(_core, this);
+    addToolBar(Qt::TopToolBarArea, _stepControls);
+
     _connections = new QLabel(this);
     _connections->setObjectName(QStringLiteral("connections"));
     statusBar()->addPermanentWidget(_connections, 1);
@@ -166,6 +170,12 @@ void MainWindow::buildMenus() {
     screenshot->setObjectName(QStringLiteral("actionScreenshot"));
     screenshot->setShortcut(QKeySequence(Qt::Key_F12));
     screenshot->setShortcutContext(Qt::ApplicationShortcut);
+    QMenu* step = menuBar()->addMenu(tr("S&tep"));
+    step->setObjectName(QStringLiteral("menuStep"));
+    step->addActions({_stepControls->stepAction(), _stepControls->nextPhaseAction(),
+                      _stepControls->runAction()});
+    step->addSeparator();
+    step->addAction(_stepControls->abortAction());
 }
 
 QMenu* MainWindow::operatorMenu(OperatorMenu menu) const {
@@ -286,6 +296,7 @@ void MainWindow::popRunningOperator() {
 }
 
 void MainWindow::connectionsChanged() {
+    _stepControls->refresh();  // client names, and sessions that timed out
     QStringList clients;
     for (const SessionInfo& session : _core.sessions()) {
         if (session.connected) {
@@ -297,6 +308,17 @@ void MainWindow::connectionsChanged() {
                               ? tr("%1 — no clients").arg(endpoint)
                               : tr("%1 — %n client(s): %2", nullptr, int(clients.size()))
                                     .arg(endpoint, clients.join(QStringLiteral(", "))));
+}
+
+bool MainWindow::stepCheckpointReached(const StepCheckpointInfo& checkpoint) {
+    if (checkpoint.wait) {
+        _stepControls->refresh();
+    }
+    return true;
+}
+
+void MainWindow::clientDisconnected(SessionId /*session*/) {
+    _stepControls->refresh();  // its checkpoint no longer waits
 }
 
 QString MainWindow::saveScreenshot() {

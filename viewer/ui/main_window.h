@@ -30,6 +30,7 @@ class Outliner;
 class RenderView;
 class OperatorInput;
 class SelectionTool;
+class StepControls;
 
 struct MainWindowOptions {
     /// Where F12 saves screenshots; empty = the current directory.
@@ -49,7 +50,8 @@ struct MainWindowOptions {
 /// when none is active, of the most recently invoked one that is still registered). An
 /// invoked algorithm blocks the other operators' menu entries until it finishes or the
 /// "Pop operator" button above its panel ends it. A View menu
-/// holds the camera actions and the screenshot (F12).
+/// holds the camera actions and the screenshot (F12). The Stepping toolbar (and the Step
+/// menu) answers the step checkpoints clients wait at (StepControls).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
 /// models there. `core` must outlive the window. The owner installs the window as the
@@ -71,6 +73,8 @@ public:
     QDockWidget* operatorDock() const { return _operatorDock; }
     /// "Pop operator" above the panel: visible while an algorithm runs; ends it.
     QPushButton* popButton() const { return _popButton; }
+    /// Step, Next Phase, Run, Abort for the oldest waiting step checkpoint.
+    StepControls* stepControls() const { return _stepControls; }
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
 
@@ -85,6 +89,8 @@ public:
     void panelChanged(OperatorKey op) override;
     void widgetUpdated(const WidgetUpdate& update) override;
     void connectionsChanged() override;
+    bool stepCheckpointReached(const StepCheckpointInfo& checkpoint) override;
+    void clientDisconnected(SessionId session) override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
     std::optional<CameraState> camera() const override;
     std::string setCamera(const CameraState& camera, bool frameScene) override;
@@ -106,6 +112,7 @@ private:
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
     QPushButton* _popButton = nullptr;  // shown while an algorithm runs
+    StepControls* _stepControls = nullptr;
     WorldPicker _picker;  // one pick per click for the selection and the operator's input
     std::unique_ptr<SelectionTool> _selection;
     std::unique_ptr<OperatorInput> _operatorInput;

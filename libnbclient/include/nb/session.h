@@ -217,7 +217,10 @@ public:
     CheckpointId checkpoint(const StepCheckpoint& checkpoint);
     /// Sends a checkpoint and blocks until the viewer permits the next step, delivering
     /// other events meanwhile. A zero timeout waits as long as the viewer is there (the
-    /// user may be thinking).
+    /// user may be thinking). Returns the user's answer: `Step`; `NextPhase`, after which
+    /// the viewer answers `Step` to the following checkpoints of the same phase; `Run`,
+    /// after which it answers `Run` to every later one; or `Abort`. A viewer without step
+    /// buttons answers `Run`.
     Result<StepMode> tryStep(const StepCheckpoint& checkpoint,
                              std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
 
