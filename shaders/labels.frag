@@ -7,7 +7,7 @@ out vec4 fragColor;
 void main() {
     float coverage = texture(uImage, vTexCoord).a * uColor.a;
     if (coverage <= 0.0) {
-        discard;  // keeps the rectangle around the glyphs out of the depth buffer
+        discard;  // nothing to blend around the glyphs
     }
     fragColor = vec4(uColor.rgb, coverage);
 }

@@ -286,6 +286,17 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(visible->isChecked(), 10000);
     }
 
+    void aClientsCameraSetBeforeTheFirstMeshStays() {
+        nb::viewer::CameraState camera;
+        camera.eye = {3.0, 4.0, 10.0};
+        camera.target = {0.5, 0.0, 0.0};
+        QVERIFY(_window->setCamera(camera, false).empty());
+        sendCube();
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        QTRY_VERIFY_WITH_TIMEOUT(view->frameCount() > 0, 10000);
+        QVERIFY(glm::length(view->camera().eye() - glm::vec3(3.0f, 4.0f, 10.0f)) < 1e-4f);
+    }
+
     void dragOrbitsAndNumpad7GivesTheTopView() {
         sendCube();
         nb::viewer::ui::RenderView* view = _window->renderView();

@@ -215,9 +215,11 @@ TEST_F(SceneSyncGlTest, TextsBecomeLabelsThatFollowTheirProperties) {
     EXPECT_EQ(label->color, glm::vec4(0.9f, 0.1f, 0.1f, 1.0f));
     EXPECT_EQ(label->image.height, kLabelPixelHeight);
     const int shortWidth = label->image.width;
-    const auto inked = std::count_if(label->image.pixels.begin() + 3, label->image.pixels.end(),
-                                     [i = 0](std::uint8_t) mutable { return ++i % 4 == 1; });
-    EXPECT_GT(inked, 0);
+    long long inked = 0;  // pixels the glyphs cover
+    for (std::size_t i = 3; i < label->image.pixels.size(); i += 4)
+        inked += label->image.pixels[i] > 0;
+    EXPECT_GT(inked, 50);
+    EXPECT_LT(inked, label->image.width * label->image.height / 2);
     const render::RgbaImage withLabel = draw();
 
     // A longer text makes a wider image; hiding or destroying the text removes the label.
@@ -240,6 +242,24 @@ TEST_F(SceneSyncGlTest, TextsBecomeLabelsThatFollowTheirProperties) {
     ASSERT_FALSE(_world.destroyEntity(EntityKey::text(key)).has_value());
     _sync.update(_world);
     EXPECT_EQ(_scene.labelCount(), 0u);
+
+    // Megabytes of text make one line no wider than the widest image, and many wide
+    // labels stop at the budget instead of taking the memory.
+    TextPropertiesUpdate huge;
+    huge.text = std::string(8u << 20, 'W') + "\nsecond line";
+    for (std::uint32_t i = 0; i < 80; ++i)
+        ASSERT_FALSE(_world.createText(TextKey{ClientInstance{42}, 100 + i}, huge).has_value());
+    _sync.update(_world);
+    EXPECT_GT(_scene.labelCount(), 0u);
+    EXPECT_LT(_scene.labelCount(), 80u);
+    std::size_t bytes = 0;
+    for (std::uint64_t id = 1; id < 200; ++id) {
+        if (const render::RenderLabel* l = _scene.findLabel({id})) {
+            EXPECT_LE(l->image.width, kLabelMaxWidth);
+            bytes += l->image.pixels.size();
+        }
+    }
+    EXPECT_LE(bytes, std::size_t(64) << 20);
 }
 
 TEST_F(SceneSyncGlTest, TransparencyAndShadingModesChooseTheDrawing) {

@@ -635,6 +635,14 @@ TEST_F(ViewerCoreTest, WaitingCheckpointsAreOldestFirstAndLeaveWithTheirClient) 
     ASSERT_TRUE(waitFor([&] { return core->pendingCheckpoints().size() == 1; }));
     EXPECT_EQ(core->pendingCheckpoints()[0].session, SessionId{a->session()});
     EXPECT_EQ(host.disconnected, std::vector<SessionId>{SessionId{b->session()}});
+
+    // A checkpoint that does not wait (the client's own wait timed out, it went on) ends
+    // the wait at the older one.
+    Envelope passing = stepCheckpoint(2, "a");
+    passing.mutable_step_checkpoint()->set_wait(false);
+    a->send(passing);
+    ASSERT_TRUE(a->sync());
+    EXPECT_TRUE(core->pendingCheckpoints().empty());
 }
 
 TEST_F(ViewerCoreTest, AnimationsBlendAndBarriersAnswer) {

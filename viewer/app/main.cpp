@@ -15,6 +15,7 @@
 #include <string>
 
 #include <fcntl.h>
+#include <sys/auxv.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -272,14 +273,15 @@ void configureMemory() {
 // added to GLIBC_TUNABLES (which the operator host it launches inherits): a 1M-vertex,
 // 2M-face graph then loaded in 3.3 s instead of 4.4 s on a VM, but the resident size
 // after the load varied more (126-164 instead of 127-140 B per triangle), so it is not
-// the default. Skipped when GLIBC_TUNABLES already names the tunable (so also after the
-// restart) and where the kernel's mode is not "madvise"; if the restart fails, the
-// viewer runs on as it is.
+// the default. The restarted viewer finds NUBUCK_HUGE_PAGES=restarted, so it never
+// restarts twice; skipped also when GLIBC_TUNABLES already names the tunable, where the
+// kernel's mode is not "madvise", and in secure execution (glibc then ignores
+// tunables). If the restart fails, the viewer runs on as it is.
 void useHugePages(char** argv) {
 #ifdef __GLIBC__
     const char* tunables = std::getenv("GLIBC_TUNABLES");
     const char* wanted = std::getenv("NUBUCK_HUGE_PAGES");
-    if (wanted == nullptr || std::strcmp(wanted, "1") != 0 ||
+    if (wanted == nullptr || std::strcmp(wanted, "1") != 0 || getauxval(AT_SECURE) != 0 ||
         (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr)) {
         return;
     }
@@ -297,7 +299,9 @@ void useHugePages(char** argv) {
         value = std::string(tunables) + ":" + value;
     }
     setenv("GLIBC_TUNABLES", value.c_str(), 1);
+    setenv("NUBUCK_HUGE_PAGES", "restarted", 1);
     ::execv("/proc/self/exe", argv);
+    setenv("NUBUCK_HUGE_PAGES", "1", 1);
     // Still here: the restart failed; go on with small pages.
 #endif
 }

@@ -5,6 +5,9 @@
 namespace nb::viewer {
 
 std::optional<StepMode> StepGate::arrive(const StepCheckpointInfo& checkpoint) {
+    // A session's newer checkpoint replaces the one it waited at (its wait timed out).
+    std::erase_if(_waiting,
+                  [&](const StepCheckpointInfo& c) { return c.session == checkpoint.session; });
     if (!checkpoint.wait) {
         return std::nullopt;
     }
@@ -17,8 +20,6 @@ std::optional<StepMode> StepGate::arrive(const StepCheckpointInfo& checkpoint) {
         }
         _granted.erase(it);  // a new phase: the user decides again
     }
-    std::erase_if(_waiting,
-                  [&](const StepCheckpointInfo& c) { return c.session == checkpoint.session; });
     _waiting.push_back(checkpoint);
     return std::nullopt;
 }

@@ -11,7 +11,8 @@ namespace nb::viewer::render {
 /// the camera (upright on the screen) and is depth-tested like the meshes, so a label
 /// behind a mesh is hidden by it. Whoever fills the scene rasterizes the text.
 struct RenderLabel {
-    /// The text's coverage in alpha (rgb is ignored), rows top to bottom.
+    /// The text's coverage in alpha (rgb is ignored), rows top to bottom. The scene drops
+    /// the pixels once they are uploaded and keeps the size.
     RgbaImage image;
     /// Where the lower-left corner of the image sits, in world space.
     glm::vec3 anchor{0.0f};

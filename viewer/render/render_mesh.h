@@ -162,7 +162,7 @@ public:
     /// The triangle slots back to front as seen through `viewFromLocal` (an R32UI buffer
     /// texture, one slot per texel), sorted by the view depth of each triangle's centroid.
     /// Sorts only when the view's depth axis or geometryVersion() changed since the last
-    /// call. While a mesh is sorted it keeps 16 bytes per triangle on the CPU (centroids and
+    /// call. While a mesh is sorted it keeps 20 bytes per triangle on the CPU (centroids and
     /// sort keys) and 4 on the GPU; prepareGpu() frees them once the style no longer asks
     /// for sorted triangles. Expects prepareGpu() done and the context current; binds
     /// GL_TEXTURE_BUFFER of the active texture unit to 0.

@@ -127,6 +127,7 @@ std::uint64_t RenderScene::prepareGpu(bool xyzTexels) {
         glBindTexture(GL_TEXTURE_2D, 0);
         entry.uploaded = true;
         uploaded += image.pixels.size();
+        entry.label.image.pixels = {};  // the texture holds them now
     }
     return uploaded;
 }

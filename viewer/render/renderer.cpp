@@ -93,6 +93,19 @@ const ShaderProgramSpec* findProgram(std::string_view name) {
     return spec == specs.end() ? nullptr : &*spec;
 }
 
+// The faces program variant for a mesh's style, peeled or not.
+std::size_t facesVariant(const RenderMeshStyle& style, bool peeling) {
+    const TransparencyOrder order =
+        style.transparency > 0.0f ? style.transparencyOrder : TransparencyOrder::SlotOrder;
+    // Depth peeling that could not peel this frame draws sorted triangles instead.
+    const bool sorted = !peeling && (order == TransparencyOrder::SortedTriangles ||
+                                     order == TransparencyOrder::DepthPeeling);
+    const bool specular =
+        style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
+    return (sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
+           (specular ? kSpecularVariant : 0) | (style.smoothNormals ? kSmoothVariant : 0);
+}
+
 int shadingUniform(FaceShading shading) {
     switch (shading) {
         case FaceShading::Unlit:
@@ -377,15 +390,9 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     const glm::mat4 viewFromLocal = params.viewFromWorld * style.worldFromLocal;
     const glm::vec2 viewport(params.viewportPx);
 
-    // Beyond the buffer textures' reach (tens of millions of triangles on common GL
-    // implementations) the faces would read garbage: they are left out instead.
-    const std::size_t valuesPerTexel = _xyzTexels ? 3 : 1;
-    const bool facesFit =
-        3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
-        3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
     const bool peeled = _peeledThisFrame && style.transparency > 0.0f &&
                         style.transparencyOrder == TransparencyOrder::DepthPeeling;
-    if (style.showFaces && mesh.triangleCount() > 0 && facesFit && !peeled) {
+    if (style.showFaces && mesh.triangleCount() > 0 && facesFit(mesh) && !peeled) {
         drawFaces(mesh, params, viewFromLocal);
     }
     glActiveTexture(GL_TEXTURE0);
@@ -419,16 +426,9 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
 ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& params,
                                          const glm::mat4& viewFromLocal, bool peeling) {
     const RenderMeshStyle& style = mesh.style;
-    const TransparencyOrder order =
-        style.transparency > 0.0f ? style.transparencyOrder : TransparencyOrder::SlotOrder;
-    // Depth peeling that could not peel this frame draws sorted triangles instead.
-    const bool sorted = !peeling && (order == TransparencyOrder::SortedTriangles ||
-                                     order == TransparencyOrder::DepthPeeling);
-    const bool specular =
-        style.shading == FaceShading::BlinnPhong || style.shading == FaceShading::CookTorrance;
-    ShaderProgram& faces = facesProgram(
-        (sorted ? kSortedVariant : 0) | (peeling ? kPeeledVariant : 0) |
-        (specular ? kSpecularVariant : 0) | (style.smoothNormals ? kSmoothVariant : 0));
+    const std::size_t variant = facesVariant(style, peeling);
+    const bool sorted = (variant & kSortedVariant) != 0;
+    ShaderProgram& faces = facesProgram(variant);
     glActiveTexture(GL_TEXTURE3);
     const GLuint orderTexture = sorted ? mesh.sortedTriangleTexture(viewFromLocal) : 0;
     glActiveTexture(GL_TEXTURE6);
@@ -517,7 +517,25 @@ void Renderer::drawFaces(RenderMesh& mesh, const FrameParams& params,
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
+// Beyond the buffer textures' reach (tens of millions of triangles on common GL
+// implementations) the faces would read garbage: they are left out instead.
+bool Renderer::facesFit(const RenderMesh& mesh) const {
+    const std::size_t valuesPerTexel = _xyzTexels ? 3 : 1;
+    return 3 * std::size_t(mesh.triangleCount()) <= valuesPerTexel * _maxTextureBufferTexels &&
+           3 * std::size_t(mesh.vertexCount()) <= valuesPerTexel * _maxTextureBufferTexels;
+}
+
 bool Renderer::peelTransparentFaces(RenderScene& scene, const FrameParams& params) {
+    // A GL that refuses a peeling variant would draw the front layer in every layer:
+    // such meshes are drawn with sorted triangles instead.
+    for (const DepthSortedMesh& entry : _transparentMeshes) {
+        const RenderMeshStyle& style = entry.mesh->style;
+        const std::size_t variant = facesVariant(style, true);
+        if (style.transparencyOrder == TransparencyOrder::DepthPeeling &&
+            &facesProgram(variant) != &_faces[variant]) {
+            return false;
+        }
+    }
     GLint drawFramebuffer = 0;
     GLint readFramebuffer = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
@@ -554,7 +572,7 @@ bool Renderer::peelTransparentFaces(RenderScene& scene, const FrameParams& param
         for (const DepthSortedMesh& entry : _transparentMeshes) {
             RenderMesh& mesh = *entry.mesh;
             if (mesh.style.transparencyOrder != TransparencyOrder::DepthPeeling ||
-                !mesh.style.showFaces || mesh.triangleCount() == 0) {
+                !mesh.style.showFaces || mesh.triangleCount() == 0 || !facesFit(mesh)) {
                 continue;
             }
             const glm::mat4 viewFromLocal = params.viewFromWorld * mesh.style.worldFromLocal;

@@ -125,6 +125,7 @@ private:
     ShaderProgram& useFacesProgram(RenderMesh& mesh, const FrameParams& params,
                                    const glm::mat4& viewFromLocal, bool peeling);
     void drawFaces(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal);
+    bool facesFit(const RenderMesh& mesh) const;
     // Peels the faces of the depth-peeled transparent meshes and blends them over the
     // frame; false (nothing drawn) when the peeling targets cannot be made.
     bool peelTransparentFaces(RenderScene& scene, const FrameParams& params);

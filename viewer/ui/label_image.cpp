@@ -16,7 +16,10 @@ std::optional<render::RgbaImage> labelImage(const std::string& text) {
     if (text.empty() || qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
         return std::nullopt;
     }
-    const QString line = QString::fromUtf8(text.data(), qsizetype(text.size()));
+    // One line, and no more than fits the widest image: a client may send megabytes.
+    const std::size_t bytes = std::min<std::size_t>(text.size(), 4 * kLabelMaxCharacters);
+    QString line = QString::fromUtf8(text.data(), qsizetype(bytes));
+    line = line.left(line.indexOf(QLatin1Char('\n'))).left(kLabelMaxCharacters);
     QFont font;
     font.setStyleHint(QFont::SansSerif);
     // The font's ascent + descent fill the image's height.
@@ -25,7 +28,9 @@ std::optional<render::RgbaImage> labelImage(const std::string& text) {
     const double scale = kLabelPixelHeight / std::max(1.0, metrics.ascent() + metrics.descent());
     font.setPixelSize(std::max(1, int(std::floor(font.pixelSize() * scale))));
     const QFontMetricsF fitted(font);
-    const int width = std::clamp(int(std::ceil(fitted.horizontalAdvance(line))) + 2, 1, 4096);
+    line = fitted.elidedText(line, Qt::ElideRight, kLabelMaxWidth - 2);
+    const int width = int(
+        std::clamp(std::ceil(fitted.horizontalAdvance(line)) + 2.0, 1.0, double(kLabelMaxWidth)));
 
     QImage image(width, kLabelPixelHeight, QImage::Format_RGBA8888);
     image.fill(Qt::transparent);

@@ -372,6 +372,9 @@ std::string MainWindow::setCamera(const CameraState& camera, bool frameScene) {
         return {};
     }
     std::string error = applyCameraState(camera, _renderView->camera());
+    if (error.empty()) {
+        _renderView->keepView();
+    }
     _renderView->update();
     return error;
 }

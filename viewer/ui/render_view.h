@@ -46,6 +46,9 @@ public:
 
     /// Frames every visible mesh.
     void frameScene();
+    /// The view was set on purpose (a client's camera): the first content no longer
+    /// frames itself.
+    void keepView() { _framedOnce = true; }
     /// Schedules a repaint after the world changed.
     void worldChanged() { update(); }
 

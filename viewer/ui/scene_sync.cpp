@@ -114,6 +114,7 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
 void SceneSync::invalidate() {
     _tracked.clear();
     _labels.clear();
+    _labelBytes = 0;
 }
 
 const render::RenderMesh* SceneSync::renderMesh(MeshKey mesh) const {
@@ -148,9 +149,14 @@ SceneSyncStats SceneSync::update(const World& world) {
 }
 
 void SceneSync::syncLabels(const World& world) {
+    auto drop = [&](TrackedLabel& tracked) {
+        _scene.destroyLabel(tracked.id);
+        _labelBytes -= tracked.imageBytes;
+        tracked.imageBytes = 0;
+    };
     for (auto it = _labels.begin(); it != _labels.end();) {
         if (world.texts().count(it->first) == 0) {
-            _scene.destroyLabel(it->second.id);
+            drop(it->second);
             it = _labels.erase(it);
         } else {
             ++it;
@@ -166,12 +172,14 @@ void SceneSync::syncLabels(const World& world) {
             continue;
         }
         tracked.revision = text->revision();
+        drop(tracked);
         const TextProperties& p = text->properties();
         auto image = p.visible && p.size > 0.0f ? labelImage(p.text) : std::nullopt;
-        if (!image) {
-            _scene.destroyLabel(tracked.id);
+        if (!image || _labelBytes + image->pixels.size() > kLabelBudgetBytes) {
             continue;
         }
+        tracked.imageBytes = image->pixels.size();
+        _labelBytes += tracked.imageBytes;
         render::RenderLabel label;
         label.image = std::move(*image);
         label.anchor = glm::vec3(p.worldPosition);

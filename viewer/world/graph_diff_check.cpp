@@ -4,6 +4,7 @@
 // from the graph plus small per-diff sets, so a diff costs time proportional to its own
 // size.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -82,8 +83,10 @@ class IdToIndex {
 public:
     explicit IdToIndex(const VertexBlockView& block) : _first(block.firstId) {
         if (!block.ids.empty()) {
+            // Sized by the vertices: a block with more ids than positions is refused later.
+            const std::size_t expected = std::min(block.ids.size(), block.count());
             std::size_t capacity = 16;
-            while (capacity < block.ids.size() * 2)
+            while (capacity < expected * 2)
                 capacity *= 2;
             _table.assign(capacity, Entry{});
             _mask = capacity - 1;

@@ -168,9 +168,10 @@ Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
 }
 
 void MeshGraph::release(Elements& e, Slot slot) {
+    // While the slot is the id (identity), the id alone takes it again: not listed free.
     if (!e.identity) {
         e.index.erase(idHash(e.ids[slot]), slot);
-        e.freeSlots.push_back(slot);  // while the slot is the id, the id alone reuses it
+        e.freeSlots.push_back(slot);
     }
     e.states[slot] = 0;
     e.labels.clear(slot);
