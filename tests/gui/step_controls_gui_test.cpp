@@ -78,11 +78,13 @@ private slots:
             QVERIFY(!action->isEnabled());
         }
         QVERIFY(_steps->statusLabel()->text().isEmpty());
+        QVERIFY(!_steps->isVisible());  // the toolbar comes with the first checkpoint
     }
 
     void stepShowsTheCheckpointAndAnswersIt() {
         _peer->send(checkpoint(11, "sweep", "edge 4-7", 3));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
+        QVERIFY(_steps->isVisible());
         for (QAction* action : actions()) {
             QVERIFY(action->isEnabled());
         }
@@ -97,6 +99,7 @@ private slots:
         }
         QCOMPARE(permission(*_peer), std::optional(Answer{11, nubuck::v1::STEP_MODE_STEP}));
         QVERIFY(_steps->statusLabel()->text().isEmpty());
+        QVERIFY(_steps->isVisible());
 
         // The key does the same, from the render view.
         _peer->send(checkpoint(12, "sweep", "edge 7-2", 4));

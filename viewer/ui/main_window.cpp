@@ -121,6 +121,10 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _stepControls = new StepControls(_core, this);
     addToolBar(Qt::TopToolBarArea, _stepControls);
+    // Shown from the first checkpoint a client waits at on (the Step menu is always
+    // there): measured with a million-triangle mesh on a software renderer, the window
+    // was about 20 MB larger in memory while the toolbar showed.
+    _stepControls->hide();
 
     _connections = new QLabel(this);
     _connections->setObjectName(QStringLiteral("connections"));

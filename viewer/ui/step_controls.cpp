@@ -49,6 +49,7 @@ void StepControls::refresh() {
         _status->clear();
         return;
     }
+    show();  // and it stays, so the buttons do not jump away between steps
     const StepCheckpointInfo& oldest = waiting.front();
     QString client = tr("session %1").arg(oldest.session.value);
     for (const SessionInfo& session : _core.sessions()) {
