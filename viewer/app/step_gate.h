@@ -20,10 +20,10 @@ namespace nb::viewer {
 
 class StepGate {
 public:
-    // A client reached `checkpoint`. Returns the gate's own answer (the checkpoint is not
-    // stored), or nullopt: a waiting checkpoint is stored (replacing the session's earlier
-    // one, which its client no longer waits at) and waits for grant(). Checkpoints that do
-    // not wait are never stored and never answered.
+    // A client reached `checkpoint`: any checkpoint ends the session's earlier wait (its
+    // client no longer waits there). Returns the gate's own answer (the checkpoint is not
+    // stored), or nullopt: a waiting checkpoint is stored and waits for grant().
+    // Checkpoints that do not wait are never stored and never answered.
     std::optional<StepMode> arrive(const StepCheckpointInfo& checkpoint);
     // The user's answer to a waiting checkpoint: drops it and remembers `mode` for the
     // session. Returns false when that checkpoint does not wait.

@@ -29,14 +29,24 @@ bool isFacesVariant(std::size_t variant) {
     return (variant & kSortedVariant) == 0 || (variant & kPeeledVariant) == 0;
 }
 
+// Per variant bit: the program name's suffix and the define the shaders see.
+struct VariantBit {
+    std::size_t bit;
+    const char* suffix;
+    const char* define;
+};
+constexpr VariantBit kVariantBits[] = {
+    {kSortedVariant, "_sorted", "NB_SORTED_TRIANGLES"},
+    {kPeeledVariant, "_peeled", "NB_DEPTH_PEEL"},
+    {kSpecularVariant, "_specular", "NB_SPECULAR"},
+    {kSmoothVariant, "_smooth", "NB_SMOOTH_NORMALS"},
+};
+
 std::string facesProgramName(std::size_t variant, bool xyzTexels) {
     std::string name = xyzTexels ? "faces_xyz" : "faces";
-    for (auto [bit, suffix] : {std::pair{kSortedVariant, "_sorted"},
-                               {kPeeledVariant, "_peeled"},
-                               {kSpecularVariant, "_specular"},
-                               {kSmoothVariant, "_smooth"}}) {
-        if (variant & bit) {
-            name += suffix;
+    for (const VariantBit& v : kVariantBits) {
+        if (variant & v.bit) {
+            name += v.suffix;
         }
     }
     return name;
@@ -44,12 +54,9 @@ std::string facesProgramName(std::size_t variant, bool xyzTexels) {
 
 std::string facesDefines(std::size_t variant, bool xyzTexels) {
     std::string defines = xyzTexels ? "#define NB_XYZ_TEXELS 1\n" : "";
-    for (auto [bit, define] : {std::pair{kSortedVariant, "NB_SORTED_TRIANGLES"},
-                               {kPeeledVariant, "NB_DEPTH_PEEL"},
-                               {kSpecularVariant, "NB_SPECULAR"},
-                               {kSmoothVariant, "NB_SMOOTH_NORMALS"}}) {
-        if (variant & bit) {
-            defines += std::string("#define ") + define + " 1\n";
+    for (const VariantBit& v : kVariantBits) {
+        if (variant & v.bit) {
+            defines += std::string("#define ") + v.define + " 1\n";
         }
     }
     return defines;

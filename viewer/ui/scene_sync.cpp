@@ -125,15 +125,14 @@ const render::RenderMesh* SceneSync::renderMesh(MeshKey mesh) const {
 SceneSyncStats SceneSync::update(const World& world) {
     SceneSyncStats stats;
     // Meshes that left the world leave the scene.
-    for (auto it = _tracked.begin(); it != _tracked.end();) {
-        if (world.mesh(it->first) == nullptr) {
-            _scene.destroyMesh(it->second.id);
-            it = _tracked.erase(it);
-            ++stats.meshesDestroyed;
-        } else {
-            ++it;
+    std::erase_if(_tracked, [&](const auto& entry) {
+        if (world.mesh(entry.first) != nullptr) {
+            return false;
         }
-    }
+        _scene.destroyMesh(entry.second.id);
+        ++stats.meshesDestroyed;
+        return true;
+    });
     for (const auto& [key, mesh] : world.meshes()) {
         auto found = _tracked.find(key);
         if (found == _tracked.end()) {
@@ -149,19 +148,17 @@ SceneSyncStats SceneSync::update(const World& world) {
 }
 
 void SceneSync::syncLabels(const World& world) {
-    auto drop = [&](TrackedLabel& tracked) {
+    auto drop = [&](const TrackedLabel& tracked) {
         _scene.destroyLabel(tracked.id);
         _labelBytes -= tracked.imageBytes;
-        tracked.imageBytes = 0;
     };
-    for (auto it = _labels.begin(); it != _labels.end();) {
-        if (world.texts().count(it->first) == 0) {
-            drop(it->second);
-            it = _labels.erase(it);
-        } else {
-            ++it;
+    std::erase_if(_labels, [&](const auto& entry) {
+        if (world.texts().count(entry.first) != 0) {
+            return false;
         }
-    }
+        drop(entry.second);
+        return true;
+    });
     for (const auto& [key, text] : world.texts()) {
         auto found = _labels.find(key);
         if (found == _labels.end()) {
@@ -173,6 +170,7 @@ void SceneSync::syncLabels(const World& world) {
         }
         tracked.revision = text->revision();
         drop(tracked);
+        tracked.imageBytes = 0;
         const TextProperties& p = text->properties();
         auto image = p.visible && p.size > 0.0f ? labelImage(p.text) : std::nullopt;
         if (!image || _labelBytes + image->pixels.size() > kLabelBudgetBytes) {

@@ -99,10 +99,12 @@ void PointGraph::assign(const PolyMesh& points) {
         place(i);
     }
     _count = count;
-    for (std::size_t i = 0; i < count && !points.vertexColors.empty(); ++i) {
-        const Color color = Color::fromRgba8(points.vertexColors[i]);
-        if (_graph.color(_ids[i]) != color) {
-            _graph.setColor(_ids[i], color);
+    if (!points.vertexColors.empty()) {
+        for (std::size_t i = 0; i < count; ++i) {
+            const Color color = Color::fromRgba8(points.vertexColors[i]);
+            if (_graph.color(_ids[i]) != color) {
+                _graph.setColor(_ids[i], color);
+            }
         }
     }
 }
