@@ -5,6 +5,7 @@
 
 #include <zmq.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -105,6 +106,19 @@ public:
                 _skipped.push_back(*envelope);
         }
         return std::nullopt;
+    }
+
+    // The oldest frame with this body: one skipped earlier (e.g. an event that came while
+    // a query waited for its reply), else the next one to arrive.
+    std::optional<pb::Envelope> nextBody(pb::Envelope::BodyCase body,
+                                         std::chrono::milliseconds timeout = 5000ms) {
+        auto it = std::find_if(_skipped.begin(), _skipped.end(),
+                               [&](const pb::Envelope& e) { return e.body_case() == body; });
+        if (it == _skipped.end())
+            return receiveBody(body, timeout);
+        pb::Envelope envelope = std::move(*it);
+        _skipped.erase(it);
+        return envelope;
     }
 
     // Handshakes; returns the Welcome (or nothing when refused / no answer).

@@ -475,10 +475,21 @@ TEST_F(ViewerCoreTest, AlgorithmBlocksOtherOperatorsUntilFinishedOrPopped) {
     ASSERT_TRUE(a->sync());
     const SessionId session{a->session()};
     const OperatorKey algorithm{session, 5}, generator{session, 6};
+    // Events arrive in order: each expected one is checked as it comes.
+    auto expectInvoked = [&](std::uint32_t op) {
+        const auto event = a->nextBody(Envelope::kEvent);
+        ASSERT_TRUE(event);
+        EXPECT_EQ(event->event().operator_invoked().op(), op) << event->DebugString();
+    };
+    auto expectFinishRequest = [&](std::uint32_t op) {
+        const auto event = a->nextBody(Envelope::kEvent);
+        ASSERT_TRUE(event);
+        EXPECT_EQ(event->event().operator_finish().op(), op) << event->DebugString();
+    };
     auto invoke = [&](OperatorKey key, std::string* why) {
         const bool sent = core->sendEvent(OperatorInvokedEvent{key}, why);
         if (sent) {
-            EXPECT_TRUE(a->receiveBody(Envelope::kEvent));
+            expectInvoked(key.op);
         }
         return sent;
     };
@@ -502,23 +513,30 @@ TEST_F(ViewerCoreTest, AlgorithmBlocksOtherOperatorsUntilFinishedOrPopped) {
     EXPECT_EQ(core->operators().active(), algorithm);
     finish(5, false);
     EXPECT_EQ(core->operators().running(), std::nullopt);
+    expectFinishRequest(6);  // the algorithm took over from the generator
     ASSERT_TRUE(invoke(generator, &why)) << why;
+    finish(6, false);  // the algorithm was no longer active: nothing more to finish
 
-    // Popped: the finish request goes out and the viewer is free at once.
+    // Popped: the finish request goes out and the viewer is free at once; the generator
+    // it had taken over from is asked to finish too.
     ASSERT_TRUE(invoke(algorithm, &why)) << why;
     ASSERT_TRUE(core->sendEvent(OperatorFinishRequestEvent{algorithm}, &why)) << why;
-    const auto request = a->receiveBody(Envelope::kEvent);
-    ASSERT_TRUE(request);
-    EXPECT_EQ(request->event().operator_finish().op(), 5u);
+    expectFinishRequest(5);
+    expectFinishRequest(6);
     EXPECT_EQ(core->operators().running(), std::nullopt);
     EXPECT_EQ(core->operators().active(), std::nullopt);
     ASSERT_TRUE(invoke(generator, &why)) << why;
 
-    // Declined: the previous operator is active again and nothing runs.
+    // Declined: the previous operator is active again, not asked to finish, and nothing
+    // runs.
     ASSERT_TRUE(invoke(algorithm, &why)) << why;
     finish(5, true);
     EXPECT_EQ(core->operators().running(), std::nullopt);
     EXPECT_EQ(core->operators().active(), generator);
+    ASSERT_TRUE(core->sendEvent(KeyEventData{KeyAction::Press, 65, "a", 0, false}, &why));
+    const auto next = a->nextBody(Envelope::kEvent);  // the key, no finish request before it
+    ASSERT_TRUE(next);
+    EXPECT_TRUE(next->event().has_key()) << next->DebugString();
 
     // A running algorithm ends with its client.
     ASSERT_TRUE(invoke(algorithm, &why)) << why;
@@ -526,6 +544,117 @@ TEST_F(ViewerCoreTest, AlgorithmBlocksOtherOperatorsUntilFinishedOrPopped) {
     bye.mutable_goodbye();
     a->send(bye);
     ASSERT_TRUE(waitFor([&] { return !core->operators().running(); }));
+}
+
+TEST_F(ViewerCoreTest, AnOperatorThatTakesOverAsksThePreviousOneToFinish) {
+    auto a = connect("first", 1);
+    auto b = connect("second", 2);
+    for (TestPeer* peer : {a.get(), b.get()}) {
+        Envelope reg;
+        reg.mutable_register_operator()->set_op(1);
+        reg.mutable_register_operator()->set_label("generator");
+        reg.mutable_register_operator()->set_menu(test::pb::MENU_SCENE);
+        reg.mutable_register_operator()->set_kind(test::pb::OPERATOR_KIND_GENERATOR);
+        peer->send(reg);
+        ASSERT_TRUE(peer->sync());
+    }
+    const OperatorKey first{SessionId{a->session()}, 1}, second{SessionId{b->session()}, 1};
+    auto answer = [&](TestPeer& peer, bool declined) {
+        Envelope done;
+        done.mutable_operator_finished()->set_op(1);
+        done.mutable_operator_finished()->set_declined(declined);
+        peer.send(done);
+        ASSERT_TRUE(peer.sync());
+    };
+    auto nextEvent = [](TestPeer& peer) {
+        const auto envelope = peer.nextBody(Envelope::kEvent);
+        return envelope ? envelope->event() : test::pb::Event{};
+    };
+    std::string why;
+    ASSERT_TRUE(core->sendEvent(OperatorInvokedEvent{first}, &why)) << why;
+    EXPECT_TRUE(nextEvent(*a).has_operator_invoked());
+    answer(*a, false);
+
+    // The second client's operator declines: the first stays active and is not asked.
+    ASSERT_TRUE(core->sendEvent(OperatorInvokedEvent{second}, &why)) << why;
+    EXPECT_TRUE(nextEvent(*b).has_operator_invoked());
+    answer(*b, true);
+    EXPECT_EQ(core->operators().active(), first);
+    ASSERT_TRUE(core->sendEvent(KeyEventData{KeyAction::Press, 65, "a", 0, false}, &why));
+    EXPECT_TRUE(nextEvent(*a).has_key());
+
+    // It accepts: the first client's operator hears that it is no longer active.
+    ASSERT_TRUE(core->sendEvent(OperatorInvokedEvent{second}, &why)) << why;
+    EXPECT_TRUE(nextEvent(*b).has_operator_invoked());
+    answer(*b, false);
+    EXPECT_EQ(core->operators().active(), second);
+    const test::pb::Event finish = nextEvent(*a);
+    ASSERT_TRUE(finish.has_operator_finish()) << finish.DebugString();
+    EXPECT_EQ(finish.operator_finish().op(), 1u);
+}
+
+TEST_F(ViewerCoreTest, ASelectionThatRemovalsDropIsSentToEveryClient) {
+    auto a = connect("owner", 1);
+    auto b = connect("watcher", 2);
+    a->send(test::createMesh(3, "dropped"));
+    a->send(test::tetrahedron(3));
+    a->send(test::createMesh(4, "kept"));
+    a->send(test::tetrahedron(4));
+    ASSERT_TRUE(a->sync());
+    const MeshKey dropped{ClientInstance{1}, 3}, kept{ClientInstance{1}, 4};
+    auto nextSelection = [](TestPeer& peer) -> std::optional<test::pb::Selection> {
+        const auto envelope = peer.nextBody(Envelope::kEvent);
+        if (!envelope || !envelope->event().has_selection_changed())
+            return std::nullopt;
+        return envelope->event().selection_changed().selection();
+    };
+    std::string why;
+    core->world().setEntitySelected(EntityKey::mesh(dropped), true);
+    ASSERT_TRUE(core->sendEvent(SelectionChangedEvent{}, &why)) << why;
+    for (TestPeer* peer : {a.get(), b.get()}) {
+        const auto selection = nextSelection(*peer);
+        ASSERT_TRUE(selection);
+        EXPECT_EQ(selection->entities_size(), 1);
+    }
+
+    // Destroying the selected mesh empties the selection, and everybody hears of it.
+    Envelope destroy;
+    destroy.mutable_destroy_entity()->mutable_entity()->set_kind(test::pb::ENTITY_KIND_MESH);
+    destroy.mutable_destroy_entity()->mutable_entity()->set_id(3);
+    a->send(destroy);
+    ASSERT_TRUE(a->sync());
+    for (TestPeer* peer : {a.get(), b.get()}) {
+        const auto selection = nextSelection(*peer);
+        ASSERT_TRUE(selection);
+        EXPECT_EQ(selection->entities_size(), 0);
+    }
+
+    // Removing a selected vertex does the same; a move of another one does not.
+    const VertexId v{2};
+    core->world().setVerticesSelected(kept, std::span(&v, 1), true);
+    ASSERT_TRUE(core->sendEvent(SelectionChangedEvent{}, &why)) << why;
+    for (TestPeer* peer : {a.get(), b.get()}) {
+        const auto selection = nextSelection(*peer);
+        ASSERT_TRUE(selection);
+        ASSERT_EQ(selection->vertices_size(), 1);
+    }
+    a->send(test::moveVertex(4, 1, 2, 2, 2));
+    Envelope remove;
+    remove.mutable_graph_diff()->set_mesh(4);
+    remove.mutable_graph_diff()->add_removed_vertices(2);
+    a->send(remove);
+    ASSERT_TRUE(a->sync());
+    for (TestPeer* peer : {a.get(), b.get()}) {
+        const auto selection = nextSelection(*peer);
+        ASSERT_TRUE(selection);
+        EXPECT_EQ(selection->vertices_size(), 0);
+    }
+    // Nothing else was sent: the next selection event is the one asked for here.
+    core->world().setEntitySelected(EntityKey::mesh(kept), true);
+    ASSERT_TRUE(core->sendEvent(SelectionChangedEvent{}, &why)) << why;
+    const auto last = nextSelection(*b);
+    ASSERT_TRUE(last);
+    EXPECT_EQ(last->entities_size(), 1);
 }
 
 TEST_F(ViewerCoreTest, StepCheckpointsRunOnWithoutAnswerer) {

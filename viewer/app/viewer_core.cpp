@@ -70,6 +70,7 @@ public:
     std::uint64_t received = 0;
     std::uint64_t rejected = 0;
     std::uint64_t notifiedRevision = 0;
+    std::uint64_t sentSelectionRevision = 0;
     std::optional<OperatorKey> previousActive;
     bool inCallback = false;
 
@@ -117,7 +118,21 @@ public:
         appendLog(level, SessionId{}, "viewer", std::move(text));
     }
 
+    // Every client hears of each selection change once, also of one the world made itself
+    // (a selected mesh destroyed, selected vertices removed, a client's entities gone).
+    void broadcastSelection() {
+        sentSelectionRevision = world.selectionRevision();
+        for (const auto& [session, routingId] : liveSessions) {
+            if (Peer* peer = peerOf(session)) {
+                send(*peer, encoder.event(header(*peer), SelectionChangedEvent{}, world));
+            }
+        }
+    }
+
     void notifyWorld() {
+        if (world.selectionRevision() != sentSelectionRevision) {
+            broadcastSelection();
+        }
         if (world.revision() != notifiedRevision) {
             notifiedRevision = world.revision();
             if (host)
@@ -434,13 +449,31 @@ public:
             if (operators.active() == key) {
                 operators.setActive(previousActive);
             }
+            previousActive.reset();
             appendLog(LogLevel::Info, sessionNow(), current->name,
                       "operator '" + operators.find(key)->label + "' declined" +
                           (m.reason.empty() ? std::string() : ": " + m.reason));
         }
+        if (!m.declined && operators.active() == key) {
+            finishPreempted(key);
+        }
         if (host)
             host->operatorsChanged();
         return std::nullopt;
+    }
+
+    // The operator that was active before `taker` was invoked is asked to finish once
+    // `taker` has accepted (a declining one leaves it active, unasked). An algorithm is
+    // not asked: it blocks every invocation while it runs, so it had already ended.
+    void finishPreempted(OperatorKey taker) {
+        const std::optional<OperatorKey> preempted = std::exchange(previousActive, std::nullopt);
+        if (!preempted || *preempted == taker)
+            return;
+        const OperatorSpec* spec = operators.find(*preempted);
+        if (!spec || spec->kind == OperatorKind::Algorithm)
+            return;
+        if (Peer* p = peerOf(preempted->session))
+            send(*p, encoder.event(header(*p), OperatorFinishRequestEvent{*preempted}, world));
     }
 
     CommandResult onDefinePanel(PanelSpec panel) override {
@@ -725,11 +758,15 @@ bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
                 // Popping does not wait for the client: the viewer is free at once.
                 if (d.operators.running() == ev.op)
                     d.operators.setRunning(std::nullopt);
-                if (d.operators.active() == ev.op)
+                const bool wasActive = d.operators.active() == ev.op;
+                if (wasActive)
                     d.operators.setActive(std::nullopt);
                 if (d.host)
                     d.host->operatorsChanged();
-                return sendTo(ev.op.session);
+                const bool sent = sendTo(ev.op.session);
+                if (wasActive)
+                    d.finishPreempted(ev.op);  // it had taken over: that one ends too
+                return sent;
             } else if constexpr (std::is_same_v<T, WidgetEventData>) {
                 if (!d.panels.find(ev.op))
                     return fail("the operator has no panel");
@@ -741,11 +778,7 @@ bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
                     return fail("no active operator receives input");
                 return sendTo(active->session);
             } else if constexpr (std::is_same_v<T, SelectionChangedEvent>) {
-                for (const auto& [session, routingId] : d.liveSessions) {
-                    if (Peer* peer = d.peerOf(session)) {
-                        d.send(*peer, d.encoder.event(d.header(*peer), event, d.world));
-                    }
-                }
+                d.broadcastSelection();
                 return true;
             } else if constexpr (std::is_same_v<T, VertexEditedEvent>) {
                 auto it =

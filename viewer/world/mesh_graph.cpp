@@ -499,6 +499,9 @@ void MeshGraph::removeVertex(Slot vertex) {
         removeEdge(_vertexFirstEdge[vertex]);
     }
     _exact.clear(vertex);
+    if (_vertices.states[vertex] & kStateSelected) {
+        --_selectedVertices;
+    }
     release(_vertices, vertex);
     mark(ChangeJournal::Target::Vertex, vertex, kChangedState);
 }
@@ -796,6 +799,9 @@ void MeshGraph::setSize(ElementKind kind, Slot slot, float size, std::uint64_t r
 void MeshGraph::setSelected(Slot vertex, bool selected, std::uint64_t revision) {
     _applyRevision = _revision = revision;
     std::uint8_t& state = _vertices.states[vertex];
+    if (bool(state & kStateSelected) != selected) {
+        _selectedVertices = selected ? _selectedVertices + 1 : _selectedVertices - 1;
+    }
     state = std::uint8_t(selected ? (state | kStateSelected) : (state & ~kStateSelected));
     mark(ChangeJournal::Target::Vertex, vertex, kChangedState);
 }

@@ -112,6 +112,8 @@ public:
     // where kStateOwnColor is set.
     std::span<const std::uint32_t> vertexColors() const { return _vertices.colors; }
     std::span<const float> vertexSizes() const { return _vertices.sizes; }
+    // Live vertices with kStateSelected (kept by setSelected, removals and clear()).
+    std::size_t selectedVertexCount() const { return _selectedVertices; }
 
     std::span<const std::uint32_t> edgeEndpoints() const { return _edgeEndpoints; }  // 2/slot
     std::span<const std::uint32_t> edgeIds() const { return _edges.ids; }
@@ -230,6 +232,7 @@ private:
     std::vector<std::uint32_t> _triangleFaces;
     std::vector<std::uint32_t> _freeTriangles;  // single dead triangles, reused by triangles
     std::size_t _liveTriangles = 0;
+    std::size_t _selectedVertices = 0;
 
     // Incidence, built on the first removal (see the class comment).
     bool _hasIncidence = false;

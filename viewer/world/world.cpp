@@ -113,6 +113,7 @@ CommandResult World::createText(TextKey key, const TextPropertiesUpdate& propert
 }
 
 CommandResult World::destroyEntity(EntityKey entity) {
+    forgetSelected(entity);
     bool erased = false;
     if (entity.kind == EntityKind::Mesh) {
         erased = _meshes.erase(MeshKey{entity.owner, entity.id}) > 0;
@@ -127,7 +128,6 @@ CommandResult World::destroyEntity(EntityKey entity) {
                             std::string(entity.kind == EntityKind::Mesh ? "mesh " : "text ") +
                                 std::to_string(entity.id) + " does not exist"};
     }
-    _selectedEntities.erase(entity);
     _structureRevision = nextRevision();
     return std::nullopt;
 }
@@ -215,7 +215,11 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     if (auto e = mesh->_graph.validate(diff, &plan)) {
         return e;
     }
+    const std::size_t selectedBefore = mesh->_graph.selectedVertexCount();
     mesh->_graph.apply(diff, nextRevision(), &plan);
+    if (mesh->_graph.selectedVertexCount() != selectedBefore) {
+        _selectionRevision = _revision;  // selected vertices were removed
+    }
     return std::nullopt;
 }
 
@@ -240,7 +244,7 @@ void World::removeClientEntities(ClientInstance client) {
     bool removed = false;
     for (auto it = _meshes.begin(); it != _meshes.end();) {
         if (it->first.owner == client) {
-            _selectedEntities.erase(EntityKey::mesh(it->first));
+            forgetSelected(EntityKey::mesh(it->first));
             it = _meshes.erase(it);
             removed = true;
         } else {
@@ -249,7 +253,7 @@ void World::removeClientEntities(ClientInstance client) {
     }
     for (auto it = _texts.begin(); it != _texts.end();) {
         if (it->first.owner == client) {
-            _selectedEntities.erase(EntityKey::text(it->first));
+            forgetSelected(EntityKey::text(it->first));
             it = _texts.erase(it);
             removed = true;
         } else {
@@ -301,12 +305,22 @@ void World::setEntitySelected(EntityKey entity, bool selected) {
     if (!exists) {
         return;
     }
-    if (selected) {
-        _selectedEntities.insert(entity);
-    } else {
-        _selectedEntities.erase(entity);
+    const bool changed =
+        selected ? _selectedEntities.insert(entity).second : _selectedEntities.erase(entity) > 0;
+    if (changed) {
+        _selectionRevision = nextRevision();
     }
-    nextRevision();
+}
+
+void World::forgetSelected(EntityKey entity) {
+    bool dropped = _selectedEntities.erase(entity) > 0;
+    if (entity.kind == EntityKind::Mesh) {
+        const Mesh* mesh = findMesh(MeshKey{entity.owner, entity.id});
+        dropped = dropped || (mesh && mesh->graph().selectedVertexCount() > 0);
+    }
+    if (dropped) {
+        _selectionRevision = nextRevision();
+    }
 }
 
 void World::setVerticesSelected(MeshKey key, std::span<const VertexId> vertices, bool selected) {
@@ -321,18 +335,20 @@ void World::setVerticesSelected(MeshKey key, std::span<const VertexId> vertices,
             mesh->_graph.setSelected(s, selected, rev);
         }
     }
+    _selectionRevision = rev;
 }
 
 void World::clearEntitySelection() {
     if (!_selectedEntities.empty()) {
         _selectedEntities.clear();
-        nextRevision();
+        _selectionRevision = nextRevision();
     }
 }
 
 void World::clearSelection() {
     _selectedEntities.clear();
     const std::uint64_t rev = nextRevision();
+    _selectionRevision = rev;
     for (auto& [key, mesh] : _meshes) {
         const auto states = mesh->_graph.vertexStates();
         for (Slot s = 0; s < states.size(); ++s) {

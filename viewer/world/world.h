@@ -128,6 +128,10 @@ public:
     std::uint64_t revision() const { return _revision; }
     // The latest revision at which entities were created or destroyed.
     std::uint64_t structureRevision() const { return _structureRevision; }
+    // The latest revision at which the selection changed: by a selection call, or because
+    // a selected entity was destroyed or a selected vertex removed (the viewer then tells
+    // the clients, who otherwise would keep a selection that no longer exists).
+    std::uint64_t selectionRevision() const { return _selectionRevision; }
 
     // The canonical 64-bit world hash of PROTOCOL.md: entities ordered by client name,
     // kind and id; properties; elements ordered by id with positions, exact text,
@@ -157,6 +161,8 @@ public:
 
 private:
     std::uint64_t nextRevision() { return ++_revision; }
+    // Drops `entity` from the selection (its selected vertices too, which leave with it).
+    void forgetSelected(EntityKey entity);
     Mesh* findMesh(MeshKey key);
 
     MeshMap _meshes;
@@ -165,6 +171,7 @@ private:
     std::set<EntityKey> _selectedEntities;
     std::uint64_t _revision = 0;
     std::uint64_t _structureRevision = 0;
+    std::uint64_t _selectionRevision = 0;
 };
 
 }  // namespace nb::viewer
