@@ -261,17 +261,31 @@ TEST_F(RendererGlTest, ClosedMeshLooksTheSameCulledAndWithOneOrThreeValuesPerTex
     EXPECT_EQ(pixelsDifferentFrom(both, render({96, 96})), 0);
 }
 
+// A red 8 x 4 label image, and where world points land in an image of a frame.
+RenderLabel redLabel() {
+    RenderLabel label;
+    label.image.width = 8;
+    label.image.height = 4;
+    label.image.pixels.assign(8 * 4 * 4, 255);
+    label.color = {1.0f, 0.0f, 0.0f, 1.0f};
+    return label;
+}
+glm::ivec2 pixelOf(const FrameParams& frame, glm::ivec2 sizePx, glm::vec3 world) {
+    const glm::vec4 clip = frame.clipFromView * frame.viewFromWorld * glm::vec4(world, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return glm::ivec2(int((ndc.x * 0.5f + 0.5f) * sizePx.x), int((0.5f - ndc.y * 0.5f) * sizePx.y));
+}
+bool isRed(const std::uint8_t* p) {
+    return p[0] > 200 && p[1] < 40 && p[2] < 40;
+}
+
 TEST_F(RendererGlTest, LabelsFaceTheCameraAndHideBehindMeshes) {
     constexpr glm::ivec2 kSize{96, 96};
     const FrameParams frame = testing::frameFor(_camera, kSize);
     const glm::mat4 worldFromView = glm::inverse(frame.viewFromWorld);
     const glm::vec3 towardsEye = glm::normalize(glm::vec3(worldFromView[3]));
-    RenderLabel label;
-    label.image.width = 8;
-    label.image.height = 4;
-    label.image.pixels.assign(8 * 4 * 4, 255);
+    RenderLabel label = redLabel();
     label.height = 0.2f;
-    label.color = {1.0f, 0.0f, 0.0f, 1.0f};
     // The label centred on `centre` (world): its anchor is its lower-left corner, and its
     // sides run along the view's axes.
     auto labelAround = [&](glm::vec3 centre) {
@@ -279,13 +293,7 @@ TEST_F(RendererGlTest, LabelsFaceTheCameraAndHideBehindMeshes) {
         label.anchor = glm::vec3(worldFromView * (inView - glm::vec4(0.2f, 0.1f, 0.0f, 0.0f)));
         return label;
     };
-    auto pixelOf = [&](glm::vec3 world) {
-        const glm::vec4 clip = frame.clipFromView * frame.viewFromWorld * glm::vec4(world, 1.0f);
-        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        return glm::ivec2(int((ndc.x * 0.5f + 0.5f) * kSize.x),
-                          int((0.5f - ndc.y * 0.5f) * kSize.y));
-    };
-    auto isRed = [](const std::uint8_t* p) { return p[0] > 200 && p[1] < 40 && p[2] < 40; };
+    auto pixelOf = [&](glm::vec3 world) { return render::pixelOf(frame, kSize, world); };
 
     const RgbaImage empty = render(kSize);
     _scene.setLabel({1}, labelAround(glm::vec3(0.0f)));
@@ -315,6 +323,72 @@ TEST_F(RendererGlTest, LabelsFaceTheCameraAndHideBehindMeshes) {
     _scene.mesh({2});
     const RgbaImage cubeOnly = render(kSize);
     EXPECT_EQ(pixelsDifferentFrom(cubeOnly, hidden), 0);
+}
+
+TEST_F(RendererGlTest, PixelSizedLabelsKeepTheirSizeAndShowOnTheirOwnSurface) {
+    constexpr glm::ivec2 kSize{128, 128};
+    const FrameParams frame = testing::frameFor(_camera, kSize);
+    const glm::mat4 worldFromView = glm::inverse(frame.viewFromWorld);
+    const glm::vec3 towardsEye = glm::normalize(glm::vec3(worldFromView[3]));
+    RenderLabel label = redLabel();
+    label.heightPx = 10.0f;  // 20 x 10 pixels, its lower-left corner on the anchor
+    auto pixelOf = [&](glm::vec3 world) { return render::pixelOf(frame, kSize, world); };
+    auto redPixels = [&](const RgbaImage& image) {
+        long long count = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                count += isRed(image.pixel(x, y));
+        return count;
+    };
+
+    // Near and far, the label covers the same 20 x 10 pixels.
+    label.anchor = towardsEye * 0.5f;
+    _scene.setLabel({1}, label);
+    const long long nearCount = redPixels(render(kSize));
+    label.anchor = -towardsEye * 1.5f;
+    _scene.setLabel({1}, label);
+    const long long farCount = redPixels(render(kSize));
+    EXPECT_NEAR(double(nearCount), 200.0, 30.0);
+    EXPECT_NEAR(double(farCount), double(nearCount), 4.0);
+
+    // On the middle of the cube's face that looks most towards the eye, the label shows
+    // over the face it lies on; behind the cube, the cube hides it.
+    testing::fillCube(_scene.mesh({2}));
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+        axis = std::abs(towardsEye[i]) > std::abs(towardsEye[axis]) ? i : axis;
+    glm::vec3 onFace(0.0f);
+    onFace[axis] = towardsEye[axis] > 0.0f ? 0.5f : -0.5f;
+    label.anchor = onFace;
+    _scene.setLabel({1}, label);
+    const RgbaImage onSurface = render(kSize);
+    const glm::ivec2 anchorPixel = pixelOf(onFace);
+    EXPECT_TRUE(isRed(onSurface.pixel(anchorPixel.x + 3, anchorPixel.y - 3)));
+    EXPECT_GT(redPixels(onSurface), 150);
+    OffscreenOptions multisampled;  // as in the window and in screenshots
+    multisampled.samples = 4;
+    EXPECT_GT(redPixels(render(kSize, multisampled)), 150);
+    label.anchor = -onFace;
+    _scene.setLabel({1}, label);
+    EXPECT_EQ(redPixels(render(kSize)), 0);
+    // On a vertex drawn as a disc (pulled in front of the faces), the label shows; on the
+    // corner farthest from the eye, hidden by the cube, it does not.
+    _scene.mesh({2}).style.showVertices = true;
+    const glm::vec3 nearest = glm::sign(towardsEye) * 0.5f;
+    label.anchor = nearest;
+    _scene.setLabel({1}, label);
+    EXPECT_GT(redPixels(render(kSize, multisampled)), 150);
+    label.anchor = -nearest;
+    _scene.setLabel({1}, label);
+    EXPECT_EQ(redPixels(render(kSize, multisampled)), 0);
+
+    // A hidden label is not drawn; shown again, it is, without a new image.
+    label.anchor = onFace;
+    _scene.setLabel({1}, label);
+    _scene.placeLabel({1}, onFace, false);
+    EXPECT_EQ(redPixels(render(kSize)), 0);
+    _scene.placeLabel({1}, onFace, true);
+    EXPECT_GT(redPixels(render(kSize)), 150);
 }
 
 TEST_F(RendererGlTest, BadImageSizesAreRefused) {

@@ -11,6 +11,8 @@
 
 #include <QGuiApplication>
 
+#include <functional>
+
 namespace nb::viewer::ui {
 namespace {
 
@@ -31,6 +33,15 @@ void addCube(World& world, MeshKey key) {
     diff.addedFaces.vertexIds = cycles;
     const CommandResult result = world.applyGraphDiff(key, diff);
     ASSERT_FALSE(result.has_value()) << result->message;
+}
+
+// The labels' fonts come from Qt, which needs a QGuiApplication (no display).
+void ensureGuiApplication() {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "nb_render_scene_sync_test";
+    static char* argv[] = {name, nullptr};
+    static QGuiApplication app(argc, argv);
 }
 
 class SceneSyncGlTest : public render::testing::GlTest {
@@ -200,12 +211,7 @@ TEST_F(SceneSyncGlTest, TextsBecomeLabelsThatFollowTheirProperties) {
     props.color = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
     ASSERT_FALSE(_world.createText(key, props).has_value());
 
-    // The labels' fonts come from Qt, which needs a QGuiApplication (no display).
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    static int argc = 1;
-    static char name[] = "nb_render_scene_sync_test";
-    static char* argv[] = {name, nullptr};
-    static QGuiApplication app(argc, argv);
+    ensureGuiApplication();
     _sync.update(_world);
     ASSERT_EQ(_scene.labelCount(), 1u);
     const render::RenderLabel* label = _scene.findLabel({1});
@@ -260,6 +266,105 @@ TEST_F(SceneSyncGlTest, TextsBecomeLabelsThatFollowTheirProperties) {
         }
     }
     EXPECT_LE(bytes, std::size_t(64) << 20);
+}
+
+TEST_F(SceneSyncGlTest, ElementLabelsSitOnTheirElementsAndFollowThem) {
+    ensureGuiApplication();
+    addCube(_world, kCube);
+    MeshPropertiesUpdate placed;
+    placed.worldPosition = glm::dvec3(1.0, 0.0, 0.0);
+    placed.worldScale = glm::dvec3(2.0);
+    ASSERT_FALSE(_world.setMeshProperties(kCube, placed).has_value());
+    auto apply = [&](const std::function<void(GraphDiffView&)>& fill) {
+        GraphDiffView diff;
+        fill(diff);
+        const CommandResult result = _world.applyGraphDiff(kCube, diff);
+        ASSERT_FALSE(result.has_value()) << result->message;
+        _sync.update(_world);
+    };
+    const std::uint32_t vertices[] = {0, 6}, edge[] = {0}, face[] = {0};
+    apply([&](GraphDiffView& d) {
+        d.labels.push_back({ElementKind::Vertex, vertices, {"v0", "v6"}});
+        d.labels.push_back({ElementKind::Edge, edge, {"e0"}});
+        d.labels.push_back({ElementKind::Face, face, {"f0"}});
+    });
+    ASSERT_EQ(_scene.labelCount(), 4u);
+    // Ids in order of kind, then element: v0, v6, e0, f0.
+    const render::RenderLabel* v0 = _scene.findLabel({1});
+    const render::RenderLabel* v6 = _scene.findLabel({2});
+    const render::RenderLabel* e0 = _scene.findLabel({3});
+    const render::RenderLabel* f0 = _scene.findLabel({4});
+    ASSERT_TRUE(v0 && v6 && e0 && f0);
+    // World positions: local * 2 + (1, 0, 0).
+    EXPECT_EQ(v0->anchor, glm::vec3(0.0f, -1.0f, -1.0f));
+    EXPECT_EQ(v6->anchor, glm::vec3(2.0f, 1.0f, 1.0f));
+    EXPECT_EQ(f0->anchor, glm::vec3(1.0f, 0.0f, -1.0f));  // centroid of the face 0, 3, 2, 1
+    const MeshGraph& graph = _world.mesh(kCube)->graph();
+    const Slot edgeSlot = graph.edgeSlot(EdgeId{0});
+    const glm::dvec3 middle = 0.5 * (graph.position(graph.edgeEndpoints()[2 * edgeSlot]) +
+                                     graph.position(graph.edgeEndpoints()[2 * edgeSlot + 1]));
+    EXPECT_EQ(e0->anchor, glm::vec3(middle * 2.0 + glm::dvec3(1.0, 0.0, 0.0)));
+    EXPECT_EQ(v0->heightPx, kElementLabelDrawnHeight);
+    EXPECT_EQ(v0->image.height, kElementLabelPixelHeight);
+    EXPECT_EQ(v0->offsetPx, ElementLabels::kVertexOffsetPx);
+    EXPECT_LT(f0->offsetPx.x, 0.0f);  // centred on the face
+    EXPECT_EQ(v0->color, ElementLabels::kColor);
+    _camera.frame(SceneSync::worldBounds(_world), 1.0f);
+    const render::RgbaImage unlabelled = [&] {
+        render::RenderScene plain;
+        SceneSync sync{plain};
+        World world;
+        addCube(world, kCube);
+        EXPECT_FALSE(world.setMeshProperties(kCube, placed).has_value());
+        sync.update(world);
+        std::string error;
+        auto image = render::renderImage(
+            _renderer, plain, render::testing::frameFor(_camera, {64, 64}), {64, 64}, {}, error);
+        plain.releaseGl();
+        return image.value_or(render::RgbaImage{});
+    }();
+    EXPECT_GT(differing(unlabelled, draw()), 10);
+
+    // A moved vertex moves its label and those of its edges and faces, images kept.
+    const std::uint32_t moved[] = {0};
+    const double to[] = {-1.5, -0.5, -0.5};
+    apply([&](GraphDiffView& d) {
+        d.movedVertices.ids = moved;
+        d.movedVertices.positions = to;
+    });
+    EXPECT_EQ(_scene.labelCount(), 4u);
+    ASSERT_NE(_scene.findLabel({1}), nullptr);
+    EXPECT_EQ(_scene.findLabel({1})->anchor, glm::vec3(-2.0f, -1.0f, -1.0f));
+    EXPECT_EQ(_scene.findLabel({4})->anchor, glm::vec3(0.5f, 0.0f, -1.0f));
+
+    // A new text replaces only its own label; "" removes one.
+    const std::uint32_t six[] = {6};
+    apply([&](GraphDiffView& d) { d.labels.push_back({ElementKind::Vertex, six, {"six"}}); });
+    EXPECT_EQ(_scene.labelCount(), 4u);
+    EXPECT_EQ(_scene.findLabel({2}), nullptr);
+    ASSERT_NE(_scene.findLabel({5}), nullptr);
+    EXPECT_NE(_scene.findLabel({1}), nullptr);
+    apply([&](GraphDiffView& d) { d.labels.push_back({ElementKind::Edge, edge, {""}}); });
+    EXPECT_EQ(_scene.labelCount(), 3u);
+
+    // Hiding the mesh hides its labels; showing it shows them again.
+    MeshPropertiesUpdate hide;
+    hide.visible = false;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, hide).has_value());
+    _sync.update(_world);
+    EXPECT_FALSE(_scene.findLabel({1})->visible);
+    hide.visible = true;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, hide).has_value());
+    _sync.update(_world);
+    EXPECT_TRUE(_scene.findLabel({1})->visible);
+
+    // Removing vertex 0 removes its label and the label of its face, which goes with it.
+    apply([&](GraphDiffView& d) { d.removedVertices = moved; });
+    EXPECT_EQ(_scene.labelCount(), 1u);
+    EXPECT_NE(_scene.findLabel({5}), nullptr);
+    ASSERT_FALSE(_world.destroyEntity(EntityKey::mesh(kCube)).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(_scene.labelCount(), 0u);
 }
 
 TEST_F(SceneSyncGlTest, TransparencyAndShadingModesChooseTheDrawing) {

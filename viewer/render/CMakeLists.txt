@@ -8,6 +8,7 @@ find_package(Qt6 REQUIRED COMPONENTS Gui)
 
 add_library(nb_viewer_render STATIC
   buffer_texture.cpp buffer_texture.h
+  depth_copy.cpp depth_copy.h
   depth_peel_targets.cpp depth_peel_targets.h
   egl_headless_context.cpp egl_headless_context.h
   frame_timing.cpp frame_timing.h

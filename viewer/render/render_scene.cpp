@@ -64,10 +64,18 @@ void RenderScene::destroyLabel(RenderLabelId id) {
     _labels.erase(found);
 }
 
+void RenderScene::placeLabel(RenderLabelId id, glm::vec3 anchor, bool visible) {
+    auto found = _labels.find(id);
+    if (found != _labels.end()) {
+        found->second.label.anchor = anchor;
+        found->second.label.visible = visible;
+    }
+}
+
 void RenderScene::forEachLabel(
     const std::function<void(const RenderLabel&, GLuint texture)>& visit) const {
     for (const auto& [id, entry] : _labels) {
-        if (entry.uploaded) {
+        if (entry.uploaded && entry.label.visible) {
             visit(entry.label, entry.texture);
         }
     }

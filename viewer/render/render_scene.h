@@ -52,8 +52,10 @@ public:
     void setLabel(RenderLabelId id, RenderLabel label);
     const RenderLabel* findLabel(RenderLabelId id) const;
     void destroyLabel(RenderLabelId id);
+    /// Moves, shows or hides label `id` without uploading its image again.
+    void placeLabel(RenderLabelId id, glm::vec3 anchor, bool visible);
     std::size_t labelCount() const { return _labels.size(); }
-    /// Visits every label with its texture (uploaded by prepareGpu), in id order.
+    /// Visits every visible label with its texture (uploaded by prepareGpu), in id order.
     void forEachLabel(const std::function<void(const RenderLabel&, GLuint texture)>& visit) const;
 
     /// Sum of every mesh's GL buffer bytes.

@@ -250,6 +250,7 @@ void Renderer::releaseGl() {
     _background.release();
     _peelComposite.release();
     _peelTargets.releaseGl();
+    _depthCopy.releaseGl();
     for (ShaderProgram& program : _faces) {
         program.release();
     }
@@ -367,28 +368,59 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
 
 // Labels come last, blended over everything and depth-tested without writing depth.
 void Renderer::drawLabels(const RenderScene& scene, const FrameParams& params) {
+    bool anyPixelSized = false;
+    scene.forEachLabel([&](const RenderLabel& label, GLuint) {
+        anyPixelSized = anyPixelSized || label.heightPx > 0.0f;
+    });
+    if (!anyPixelSized) {
+        _depthCopy.releaseGl();  // a viewport's worth of depth, kept only while used
+    }
     if (scene.labelCount() == 0) {
         return;
     }
+    // Pixel-sized labels show while their anchors do: they read the frame's depth.
+    const bool sceneDepth = anyPixelSized && _depthCopy.copy(params.viewportPx);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     _labels.use();
+    glUniform1i(_labels.uniform("uHasSceneDepth"), sceneDepth ? 1 : 0);
+    glUniform1i(_labels.uniform("uSceneDepth"), 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, sceneDepth ? _depthCopy.texture() : 0);
     glUniformMatrix4fv(_labels.uniform("uClipFromView"), 1, GL_FALSE,
                        glm::value_ptr(params.clipFromView));
     glUniform1i(_labels.uniform("uImage"), 0);
+    glUniform2f(_labels.uniform("uViewportPx"), float(params.viewportPx.x),
+                float(params.viewportPx.y));
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(_emptyVertexArray);
     scene.forEachLabel([&](const RenderLabel& label, GLuint texture) {
         const glm::vec4 anchor = params.viewFromWorld * glm::vec4(label.anchor, 1.0f);
         const float aspect = float(label.image.width) / float(label.image.height);
+        const bool pixelSized = label.heightPx > 0.0f;
+        const float heightPx = label.heightPx * params.pixelScale;
         glUniform3f(_labels.uniform("uAnchorInView"), anchor.x, anchor.y, anchor.z);
         glUniform2f(_labels.uniform("uSizeInView"), label.height * aspect, label.height);
+        glUniform1i(_labels.uniform("uPixelSized"), pixelSized ? 1 : 0);
+        if (pixelSized && sceneDepth) {
+            glDisable(GL_DEPTH_TEST);
+        } else {
+            glEnable(GL_DEPTH_TEST);
+        }
+        glUniform2f(_labels.uniform("uSizePx"), heightPx * aspect, heightPx);
+        glUniform2f(_labels.uniform("uOffsetPx"), label.offsetPx.x * params.pixelScale,
+                    label.offsetPx.y * params.pixelScale);
         glUniform4fv(_labels.uniform("uColor"), 1, glm::value_ptr(label.color));
+        glUniform3fv(_labels.uniform("uHaloColor"), 1, glm::value_ptr(label.haloColor));
         glBindTexture(GL_TEXTURE_2D, texture);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     });
     glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glEnable(GL_DEPTH_TEST);
 }
 
 void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/depth_copy.h"
 #include "render/depth_peel_targets.h"
 #include "render/render_scene.h"
 #include "render/shader_program.h"
@@ -139,6 +140,7 @@ private:
     std::uint32_t _failedFacesVariants = 0;  // bits of variants the GL refused
     ShaderProgram _peelComposite;
     DepthPeelTargets _peelTargets;
+    DepthCopy _depthCopy;  // for pixel-sized labels, kept while any is drawn
     bool _peeledThisFrame = false;
     ShaderProgram _lines;
     ShaderProgram _points;

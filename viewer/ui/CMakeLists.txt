@@ -15,6 +15,8 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 add_library(nb_viewer_scene_sync STATIC
   camera_state.cpp camera_state.h
+  element_labels.cpp element_labels.h
+  label_budget.h
   label_image.cpp label_image.h
   screenshot_delivery.cpp screenshot_delivery.h
   scene_sync.cpp scene_sync.h)

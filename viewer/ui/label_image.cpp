@@ -5,6 +5,7 @@
 #include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,8 @@
 
 namespace nb::viewer::ui {
 
-std::optional<render::RgbaImage> labelImage(const std::string& text) {
+std::optional<render::RgbaImage> labelImage(const std::string& text, int pixelHeight, bool halo) {
+    pixelHeight = std::clamp(pixelHeight, 1, kLabelPixelHeight);
     if (text.empty() || qobject_cast<QGuiApplication*>(QCoreApplication::instance()) == nullptr) {
         return std::nullopt;
     }
@@ -23,23 +25,33 @@ std::optional<render::RgbaImage> labelImage(const std::string& text) {
     QFont font;
     font.setStyleHint(QFont::SansSerif);
     // The font's ascent + descent fill the image's height.
-    font.setPixelSize(int(std::lround(kLabelPixelHeight * 0.8)));
+    font.setPixelSize(std::max(1, int(std::lround(pixelHeight * 0.8))));
     const QFontMetricsF metrics(font);
-    const double scale = kLabelPixelHeight / std::max(1.0, metrics.ascent() + metrics.descent());
+    const double scale = pixelHeight / std::max(1.0, metrics.ascent() + metrics.descent());
     font.setPixelSize(std::max(1, int(std::floor(font.pixelSize() * scale))));
     const QFontMetricsF fitted(font);
     line = fitted.elidedText(line, Qt::ElideRight, kLabelMaxWidth - 2);
-    const int width = int(
-        std::clamp(std::ceil(fitted.horizontalAdvance(line)) + 2.0, 1.0, double(kLabelMaxWidth)));
+    const double margin = halo ? 1.0 + kHaloPx : 1.0;
+    const int width = int(std::clamp(std::ceil(fitted.horizontalAdvance(line)) + 2.0 * margin, 1.0,
+                                     double(kLabelMaxWidth)));
 
-    QImage image(width, kLabelPixelHeight, QImage::Format_RGBA8888);
+    QImage image(width, pixelHeight, QImage::Format_RGBA8888);
     image.fill(Qt::transparent);
     {
         QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
         painter.setRenderHint(QPainter::TextAntialiasing);
+        const QPointF origin(margin, fitted.ascent());
+        if (halo) {
+            // Black (rgb 0) around the glyphs, under the white glyphs (rgb 1).
+            QPainterPath path;
+            path.addText(origin, font, line);
+            painter.strokePath(
+                path, QPen(Qt::black, 2.0 * kHaloPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        }
         painter.setFont(font);
         painter.setPen(Qt::white);
-        painter.drawText(QPointF(1.0, fitted.ascent()), line);
+        painter.drawText(origin, line);
     }
     render::RgbaImage out;
     out.width = image.width();

@@ -114,7 +114,8 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
 void SceneSync::invalidate() {
     _tracked.clear();
     _labels.clear();
-    _labelBytes = 0;
+    _elementLabels.invalidate();
+    _labelBudget.used = 0;
 }
 
 const render::RenderMesh* SceneSync::renderMesh(MeshKey mesh) const {
@@ -144,13 +145,15 @@ SceneSyncStats SceneSync::update(const World& world) {
             world.isSelected(EntityKey::mesh(key)) ? kSelectedMeshTint : glm::vec4(0.0f);
     }
     syncLabels(world);
+    _elementLabels.sync(world, _scene, _labelBudget,
+                        [this] { return render::RenderLabelId{_nextLabelId++}; });
     return stats;
 }
 
 void SceneSync::syncLabels(const World& world) {
     auto drop = [&](const TrackedLabel& tracked) {
         _scene.destroyLabel(tracked.id);
-        _labelBytes -= tracked.imageBytes;
+        _labelBudget.give(tracked.imageBytes);
     };
     std::erase_if(_labels, [&](const auto& entry) {
         if (world.texts().count(entry.first) != 0) {
@@ -173,11 +176,10 @@ void SceneSync::syncLabels(const World& world) {
         tracked.imageBytes = 0;
         const TextProperties& p = text->properties();
         auto image = p.visible && p.size > 0.0f ? labelImage(p.text) : std::nullopt;
-        if (!image || _labelBytes + image->pixels.size() > kLabelBudgetBytes) {
+        if (!image || !_labelBudget.take(image->pixels.size())) {
             continue;
         }
         tracked.imageBytes = image->pixels.size();
-        _labelBytes += tracked.imageBytes;
         render::RenderLabel label;
         label.image = std::move(*image);
         label.anchor = glm::vec3(p.worldPosition);

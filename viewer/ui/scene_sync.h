@@ -2,6 +2,8 @@
 
 #include "input/camera.h"
 #include "render/render_scene.h"
+#include "ui/element_labels.h"
+#include "ui/label_budget.h"
 
 #include "viewer/world/world.h"
 
@@ -78,8 +80,7 @@ private:
         std::uint64_t revision = 0;
         std::size_t imageBytes = 0;  // of the label in the scene, 0 when none
     };
-    /// Label images together stay below this (texts beyond it are not drawn): a client
-    /// could otherwise ask for a megabyte of texture per 100-byte text.
+    /// Label images together (texts and element labels) stay below this.
     static constexpr std::size_t kLabelBudgetBytes = 64u << 20;
 
     void syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats);
@@ -104,7 +105,8 @@ private:
     std::uint64_t _nextRenderId = 1;
     std::map<TextKey, TrackedLabel> _labels;
     std::uint64_t _nextLabelId = 1;
-    std::size_t _labelBytes = 0;
+    LabelBudget _labelBudget{0, kLabelBudgetBytes};
+    ElementLabels _elementLabels;
     // Scratch buffers reused between updates, so small updates allocate nothing.
     std::vector<glm::vec3> _positions;
     std::vector<render::Rgba8> _colors;

@@ -125,6 +125,10 @@ std::string_view MeshGraph::label(ElementKind kind, Slot slot) const {
     return elements(kind).labels.get(slot);
 }
 
+std::size_t MeshGraph::labelCount(ElementKind kind) const {
+    return elements(kind).labels.count();
+}
+
 Slot MeshGraph::allocate(Elements& e, std::uint32_t id) {
     if (e.identity) {
         if (e.ids.empty()) {

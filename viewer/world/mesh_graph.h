@@ -138,6 +138,8 @@ public:
     std::string_view exact(Slot vertex) const { return _exact.get(vertex); }
     bool hasExact() const { return !_exact.empty(); }
     std::string_view label(ElementKind kind, Slot slot) const;
+    // Elements of a kind that have a label.
+    std::size_t labelCount(ElementKind kind) const;
 
     // --- Surface -----------------------------------------------------------------------
 
