@@ -8,6 +8,7 @@
 #include "window_rig.h"
 
 #include "ui/core_event_pump.h"
+#include "ui/inspector.h"
 #include "ui/log_widget.h"
 #include "ui/main_window.h"
 #include "ui/operator_panel.h"
@@ -28,6 +29,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
@@ -422,6 +424,38 @@ private slots:
         QTest::keyClick(outliner, Qt::Key_Space);
         QVERIFY(outliner->isRowSelected(0) && !outliner->isRowSelected(1));
         QVERIFY(isSelected(1) && !isSelected(2));
+    }
+
+    void inspectorShowsTheSelection() {
+        sendCube(1);
+        sendCube(2, 2.0);
+        nb::viewer::ui::Outliner* outliner = _window->outliner();
+        QTRY_COMPARE_WITH_TIMEOUT(outliner->rowCount(), 2, 10000);
+        const QRect rect = outliner->visualItemRect(outliner->topLevelItem(0));
+        QTest::mouseClick(outliner->viewport(), Qt::LeftButton, {},
+                          QPoint(rect.left() + 10, rect.center().y()));
+        QVERIFY(isSelected(1));
+        // The inspector is the outliner's neighbour tab; raised, it reads the selection.
+        auto* dock = _window->findChild<QDockWidget*>(QStringLiteral("inspectorDock"));
+        QVERIFY(dock != nullptr);
+        auto* inspector = _window->findChild<QPlainTextEdit*>(QStringLiteral("inspector"));
+        QVERIFY(inspector != nullptr);
+        auto* shown = qobject_cast<nb::viewer::ui::Inspector*>(inspector);
+        QVERIFY(shown != nullptr);
+        QVERIFY(!shown->shown());
+        QVERIFY(inspector->toPlainText().isEmpty());  // not read while behind the outliner
+        dock->raise();
+        QTRY_VERIFY(shown->shown());
+        QTRY_VERIFY2(inspector->toPlainText().contains(QStringLiteral("Mesh 1 \"cube\"")),
+                     qPrintable(inspector->toPlainText()));
+        QVERIFY(inspector->toPlainText().contains(QStringLiteral("8 vertices, 12 edges, 6 faces")));
+        // A selection made anywhere shows at the next world change.
+        _core->world().setEntitySelected(nb::viewer::EntityKey::mesh(meshKey(2)), true);
+        _window->worldChanged();
+        QVERIFY(inspector->toPlainText().contains(QStringLiteral("Mesh 2 \"cube 2\"")));
+        _core->world().clearSelection();
+        _window->worldChanged();
+        QVERIFY(inspector->toPlainText().startsWith(QStringLiteral("Nothing is selected")));
     }
 
     void vertexEditorDragSendsVertexEdited() {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "diff_builder.h"
+#include "viewer/world/selection_report.h"
 #include "viewer/world/world.h"
 
 namespace nb::viewer {
@@ -201,6 +202,48 @@ TEST(WorldTest, Selection) {
     s = world.selection();
     EXPECT_TRUE(s.entities.empty());
     EXPECT_TRUE(s.vertices.empty());
+}
+
+TEST(WorldTest, SelectionReportShowsMeshesAndExactVertices) {
+    World world;
+    EXPECT_NE(selectionReport(world).find("Nothing is selected"), std::string::npos);
+    const ClientInstance client{3};
+    world.clientConnected(client, "hull demo");
+    const MeshKey key{client, 1};
+    MeshPropertiesUpdate props;
+    props.name = "Convex Hull";
+    ASSERT_FALSE(world.createMesh(key, props));
+    DiffBuilder d;
+    d.vertex(0, 1.0 / 3, 0.1, 2);
+    d.exact = {"1/3", "1/10", "2"};
+    d.vertex(1, 1, 0, 0);
+    d.exact.insert(d.exact.end(), {"1", "0", "0"});
+    d.vertex(2, 0, 1, 0);
+    d.exact.insert(d.exact.end(), {"0", "1", "0"});
+    d.face(0, {0, 1, 2});
+    d.labels.push_back({ElementKind::Vertex, {0}, {"apex"}});
+    ASSERT_FALSE(world.applyGraphDiff(key, d.view()));
+    world.setEntitySelected(EntityKey::mesh(key), true);
+    const VertexId picked[] = {{0}, {2}};
+    world.setVerticesSelected(key, picked, true);
+
+    const std::string report = selectionReport(world);
+    EXPECT_NE(report.find("Mesh 1 \"Convex Hull\" of client 'hull demo'"), std::string::npos)
+        << report;
+    EXPECT_NE(report.find("3 vertices, 3 edges, 1 faces"), std::string::npos) << report;
+    // The shortest decimals that read back as the doubles, and the exact values beside.
+    EXPECT_NE(report.find("vertex 0  (0.3333333333333333, 0.1, 2)  exact (1/3, 1/10, 2)  "
+                          "label \"apex\""),
+              std::string::npos)
+        << report;
+    EXPECT_NE(report.find("vertex 2  (0, 1, 0)  exact (0, 1, 0)"), std::string::npos) << report;
+    EXPECT_EQ(report.find("vertex 1 "), std::string::npos) << report;
+    // Long selections are cut short, and say how many were left out.
+    const std::string shortReport = selectionReport(world, 1);
+    EXPECT_EQ(shortReport.find("vertex 2 "), std::string::npos) << shortReport;
+    EXPECT_NE(shortReport.find("... and 1 more vertices"), std::string::npos) << shortReport;
+    world.clientDisconnected(client);
+    EXPECT_NE(selectionReport(world).find("(disconnected)"), std::string::npos);
 }
 
 // A grid of n x n vertices and 2 (n-1)^2 triangles, as one reset diff.

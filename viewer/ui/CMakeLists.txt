@@ -42,6 +42,7 @@ target_link_libraries(nb_viewer_selection PUBLIC nb_viewer_picking nb_viewer_app
 
 add_library(nb_viewer_widgets STATIC
   log_widget.cpp log_widget.h
+  inspector.cpp inspector.h
   outliner.cpp outliner.h
   render_view.cpp render_view.h)
 nubuck_set_defaults(nb_viewer_widgets)

@@ -2,6 +2,7 @@
 
 #include "render/rgba_image.h"
 #include "ui/camera_state.h"
+#include "ui/inspector.h"
 #include "ui/log_widget.h"
 #include "ui/operator_input.h"
 #include "ui/operator_panel.h"
@@ -45,6 +46,16 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     outlinerDock->setWidget(_outliner);
     addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
+    // The inspector shares the outliner's place, as a tab behind it.
+    _inspector = new Inspector(_core.world(), this);
+    _inspector->setObjectName(QStringLiteral("inspector"));
+    auto* inspectorDock = new QDockWidget(tr("Inspector"), this);
+    inspectorDock->setObjectName(QStringLiteral("inspectorDock"));
+    inspectorDock->setWidget(_inspector);
+    addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
+    tabifyDockWidget(outlinerDock, inspectorDock);
+    outlinerDock->raise();
+    connect(inspectorDock, &QDockWidget::visibilityChanged, _inspector, &Inspector::setShown);
 
     _selection = std::make_unique<SelectionTool>(_core, _picker);
     connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
@@ -267,6 +278,7 @@ void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
 
 void MainWindow::worldChanged() {
     _outliner->refresh(_core.world());
+    _inspector->refresh();
     _renderView->worldChanged();
 }
 

@@ -26,6 +26,7 @@ namespace nb::viewer::ui {
 
 class LogWidget;
 class OperatorPanel;
+class Inspector;
 class Outliner;
 class RenderView;
 class OperatorInput;
@@ -107,6 +108,7 @@ private:
     MainWindowOptions _options;
     RenderView* _renderView = nullptr;
     Outliner* _outliner = nullptr;
+    Inspector* _inspector = nullptr;
     LogWidget* _log = nullptr;
     QLabel* _connections = nullptr;
     OperatorPanel* _operatorPanel = nullptr;

@@ -12,6 +12,7 @@ add_library(nb_viewer_world STATIC
   mesh_graph.cpp
   operator_registry.cpp
   panel_spec.cpp
+  selection_report.cpp
   text_column.cpp
   world.cpp
   world_hash.cpp
