@@ -27,9 +27,11 @@ if(NOT TARGET nbclient)
 endif()
 add_library(nb_operator_host STATIC
   host/src/builtin_operator.cpp
+  host/src/edit_operators.cpp
   host/src/file_operators.cpp
   host/src/generator_operators.cpp
   host/src/graph_conversion.cpp
+  host/src/graph_editing.cpp
   host/src/mesh_operators.cpp
   host/src/operator_host.cpp
   host/src/operator_paths.cpp)

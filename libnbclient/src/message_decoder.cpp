@@ -1,6 +1,7 @@
 // Protocol v1 frames from the viewer -> nb types.
 #include <utility>
 
+#include "graph_access.h"
 #include "graph_encoder.h"
 #include "message_codec.h"
 #include "proto_convert.h"
@@ -230,6 +231,10 @@ Result<QueryReplyMessage> replyFrom(const pb::QueryReply& r) {
                     return protocolError("snapshot of mesh " + std::to_string(m.mesh()) + ": " +
                                          ok.error().describe());
                 }
+                // The graph is what the viewer shows, not a change to send: edited and
+                // passed to updateMesh it is compared with what was sent, so only the
+                // edit goes out (a pending reset would send it whole).
+                GraphAccess::consumeChanges(ms.graph);
                 snap.meshes.push_back(std::move(ms));
             }
             for (const auto& t : r.snapshot().texts()) {

@@ -9,7 +9,7 @@ nubuck_add_gtest(nb_ops_test LABELS operators
 if(TARGET nb_operator_host)
   find_package(cppzmq REQUIRED)
   nubuck_add_gtest(nb_operator_host_test LABELS operators
-    SOURCES operator_paths_test.cpp operator_host_test.cpp fake_viewer.cpp
+    SOURCES operator_paths_test.cpp graph_editing_test.cpp operator_host_test.cpp fake_viewer.cpp
     LIBRARIES nb_operator_host nb_proto cppzmq)
   # The lifecycle test adds its own operator through the host's operator interface.
   target_include_directories(nb_operator_host_test PRIVATE ${PROJECT_SOURCE_DIR}/operators/host/src)

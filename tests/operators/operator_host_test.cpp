@@ -75,12 +75,12 @@ protected:
         std::filesystem::remove_all(folder);
     }
 
-    // Starts the host and collects its seven registrations and panels (in whatever order
-    // the session sends them).
+    // Starts the host and collects its registrations and panels (in whatever order the
+    // session sends them).
     void startHost() {
         host = std::make_unique<HostThread>(endpoint, folder);
         int panels = 0;
-        while (ops.size() < 7 || panels < 7) {
+        while (ops.size() < kBuiltinOperatorCount || panels < int(kBuiltinOperatorCount)) {
             auto e = viewer->waitFor([](const pb::Envelope& x) {
                 return x.has_register_operator() || x.has_define_panel();
             });
@@ -145,7 +145,7 @@ protected:
 
 TEST_F(OperatorHostTest, RegistersTheBuiltInOperatorsWithMenusAndShortcuts) {
     startHost();
-    ASSERT_EQ(ops.size(), 7u);
+    ASSERT_EQ(ops.size(), std::size_t(kBuiltinOperatorCount));
     EXPECT_EQ(ops.at("Random Points").kind(), pb::OPERATOR_KIND_GENERATOR);
     EXPECT_EQ(ops.at("Random Points").menu(), pb::MENU_SCENE);
     EXPECT_EQ(ops.at("Convex Hull").shortcut(), "Ctrl+H");
@@ -373,6 +373,152 @@ TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
     EXPECT_EQ(saved.exact[0].x, "-1/3");
 }
 
+pb::Selection meshSelection(std::uint32_t mesh, std::uint64_t owner) {
+    pb::Selection s;
+    auto* e = s.add_entities();
+    e->set_kind(pb::ENTITY_KIND_MESH);
+    e->set_id(mesh);
+    s.add_owners(owner);
+    return s;
+}
+
+pb::Selection vertexSelection(std::uint32_t mesh, std::uint64_t owner,
+                              std::vector<std::uint32_t> ids) {
+    pb::Selection s;
+    auto* v = s.add_vertices();
+    v->set_mesh(mesh);
+    v->set_owner(owner);
+    for (auto id : ids) {
+        v->add_vertex_ids(id);
+    }
+    return s;
+}
+
+TEST_F(OperatorHostTest, EditingOperatorsDeclineAnEmptySelectionWithAReason) {
+    startHost();
+    for (const char* label : {"Delete", "Join", "Transform", "Merge Vertices"}) {
+        invoke(label);
+        const auto f = finished(label);
+        ASSERT_TRUE(f) << label;
+        EXPECT_TRUE(f->declined()) << label;
+        const bool named = f->reason().find("nothing is selected") != std::string::npos ||
+                           f->reason().find("select exactly two vertices") != std::string::npos;
+        EXPECT_TRUE(named) << label << ": " << f->reason();
+    }
+    EXPECT_EQ(ops.at("Delete").shortcut(), "X; Delete");
+    EXPECT_EQ(ops.at("Merge Vertices").menu(), pb::MENU_VERTEX);
+    EXPECT_EQ(ops.at("Transform").kind(), pb::OPERATOR_KIND_MESH);
+}
+
+TEST_F(OperatorHostTest, AnotherClientsMeshIsNotDeletedTransformedOrMerged) {
+    viewer->selection = [] {
+        pb::Selection s = meshSelection(5, 77);
+        *s.add_vertices() = vertexSelection(5, 77, {1, 2}).vertices(0);
+        return s;
+    };
+    viewer->snapshot = [] { return cubeSnapshot(5, 77); };
+    startHost();
+    for (const char* label : {"Delete", "Transform", "Merge Vertices"}) {
+        invoke(label);
+        const auto f = finished(label);
+        ASSERT_TRUE(f) << label;
+        EXPECT_TRUE(f->declined()) << label;
+        EXPECT_NE(f->reason().find("a client may change only the entities it created"),
+                  std::string::npos)
+            << label << ": " << f->reason();
+    }
+    for (const auto& e : viewer->received) {
+        EXPECT_FALSE(e.has_destroy_entity() || e.has_set_mesh_properties() || e.has_graph_diff());
+    }
+}
+
+TEST_F(OperatorHostTest, JoinCopiesAnotherClientsMeshExactlyIntoWorldCoordinates) {
+    viewer->selection = [] { return meshSelection(5, 77); };
+    viewer->snapshot = [] {
+        pb::Snapshot snap = cubeSnapshot(5, 77);
+        auto* p = snap.mutable_meshes(0)->mutable_properties();
+        p->mutable_world_position()->set_x(1.0);
+        p->mutable_world_scale()->set_x(1.0);
+        p->mutable_world_scale()->set_y(1.0);
+        p->mutable_world_scale()->set_z(3.0);
+        return snap;
+    };
+    startHost();
+    invoke("Join");
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    EXPECT_EQ(create->create_mesh().properties().name(), "input cube (joined)");
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    const auto& vb = graph->added_vertices();
+    ASSERT_EQ(vb.exact_size(), 9 * 3);
+    for (int i = 0; i < 8; ++i) {
+        EXPECT_TRUE(vb.exact(3 * i).value() == "4/3" || vb.exact(3 * i).value() == "2/3");
+        EXPECT_TRUE(vb.exact(3 * i + 2).value() == "1" || vb.exact(3 * i + 2).value() == "-1");
+    }
+    EXPECT_EQ(vb.exact(3 * 8).value(), "1");  // the interior point (0, 0, 0) moved to x = 1
+    const auto f = finished("Join");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined()) << f->reason();
+}
+
+TEST_F(OperatorHostTest, MergeAndDeleteChangeTheHostsOwnMesh) {
+    std::atomic<std::uint32_t> mesh{0};
+    std::atomic<bool> vertices{true};
+    pb::GraphDiff shown;
+    viewer->selection = [&] {
+        return vertices ? vertexSelection(mesh, 0, {3, 0}) : meshSelection(mesh, 0);
+    };
+    viewer->snapshot = [&] {
+        pb::Snapshot snap;
+        auto* m = snap.add_meshes();
+        m->set_mesh(mesh);
+        *m->mutable_graph() = shown;
+        return snap;
+    };
+    startHost();
+    invoke("Platonic Solid");  // the cube, 8 vertices
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    mesh = create->create_mesh().mesh();
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    shown = *graph;
+    ASSERT_TRUE(finished("Platonic Solid"));
+
+    // Vertex 0 merges into vertex 3 (the first selected): 0 goes, 3 stays where it was.
+    invoke("Merge Vertices");
+    const auto merged = finished("Merge Vertices");
+    ASSERT_TRUE(merged);
+    EXPECT_FALSE(merged->declined()) << merged->reason();
+    // The diff went out before the reply: the one after the cube's.
+    std::optional<pb::GraphDiff> diff;
+    for (const auto& e : viewer->received) {
+        if (e.has_graph_diff() && e.graph_diff().update() == shown.update() + 1) {
+            diff = e.graph_diff();
+        }
+    }
+    ASSERT_TRUE(diff);
+    EXPECT_EQ(diff->mesh(), mesh.load());
+    ASSERT_EQ(diff->removed_vertices_size(), 1);
+    EXPECT_EQ(diff->removed_vertices(0), 0u);
+    EXPECT_EQ(diff->moved_vertices().ids_size(), 0);
+    EXPECT_EQ(diff->added_vertices().positions_size(), 0);  // a diff, not the whole cube again
+    EXPECT_FALSE(diff->reset());
+
+    vertices = false;
+    invoke("Delete");
+    const auto deleted = finished("Delete");
+    ASSERT_TRUE(deleted);
+    EXPECT_FALSE(deleted->declined()) << deleted->reason();
+    bool destroyed = false;
+    for (const auto& e : viewer->received) {
+        destroyed =
+            destroyed || (e.has_destroy_entity() && e.destroy_entity().entity().id() == mesh);
+    }
+    EXPECT_TRUE(destroyed);
+}
+
 // Starts the real executable against `endpoint` with extra arguments.
 pid_t spawnHostProcess(const std::string& endpoint, const std::filesystem::path& folder,
                        std::vector<std::string> extra = {}) {
@@ -424,11 +570,11 @@ TEST_F(OperatorHostTest, TheProcessRunsAgainstAViewerAndStopsOnSigterm) {
     const pid_t pid = spawnHostProcess(endpoint, folder);
     ASSERT_GT(pid, 0);
     int registrations = 0;
-    while (registrations < 7 &&
+    while (registrations < int(kBuiltinOperatorCount) &&
            viewer->waitFor([](const pb::Envelope& e) { return e.has_register_operator(); })) {
         ++registrations;
     }
-    EXPECT_EQ(registrations, 7);
+    EXPECT_EQ(registrations, int(kBuiltinOperatorCount));
     pb::Event e;
     e.mutable_operator_invoked()->set_op(3);  // Convex Hull, nothing selected
     viewer->sendEvent(e);

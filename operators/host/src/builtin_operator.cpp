@@ -6,18 +6,25 @@
 
 namespace nb::ops {
 
+std::variant<Selection, std::string> OperatorContext::selection(
+    const std::optional<Selection>& known) {
+    if (known) {
+        return *known;
+    }
+    auto queried = _session.trySelection();
+    if (!queried) {
+        return "cannot query the selection: " + queried.error().describe();
+    }
+    return queried.value();
+}
+
 std::variant<std::vector<SelectedMesh>, std::string> OperatorContext::selectedMeshes(
     const std::set<MeshId>& exclude, const std::optional<Selection>& known) {
-    Selection selection;
-    if (known) {
-        selection = *known;
-    } else {
-        auto queried = _session.trySelection();
-        if (!queried) {
-            return "cannot query the selection: " + queried.error().describe();
-        }
-        selection = queried.value();
+    auto found = this->selection(known);
+    if (auto* reason = std::get_if<std::string>(&found)) {
+        return *reason;
     }
+    const Selection& selection = std::get<Selection>(found);
     // (owner, mesh id) -> selected vertices (empty = the whole mesh).
     std::map<std::pair<ClientInstance, std::uint32_t>, std::vector<VertexId>> wanted;
     // Owner 0 means this session; a viewer may also name this session's own instance.

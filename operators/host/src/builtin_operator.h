@@ -40,6 +40,16 @@ public:
 
     Session& session() { return _session; }
 
+    /// Whether `owner`, as a selection or snapshot names it, is this session (0 or its
+    /// own instance): the entities this client may change.
+    bool owns(ClientInstance owner) const {
+        return owner == 0 || owner == _session.clientInstance();
+    }
+
+    /// `known` (e.g. from a SelectionChanged event), or else the viewer's selection;
+    /// the reason when the query fails.
+    std::variant<Selection, std::string> selection(const std::optional<Selection>& known = {});
+
     /// The selected meshes (object mode) or the meshes with selected vertices (edit mode),
     /// with their graphs from a snapshot; `exclude` drops this host's own meshes. Uses
     /// `known` (e.g. from a SelectionChanged event) or else queries the selection.

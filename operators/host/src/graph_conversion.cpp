@@ -238,4 +238,49 @@ PointSet worldPoints(const std::vector<InputMesh>& meshes) {
     return points;
 }
 
+Graph joinedGraph(const std::vector<InputMesh>& meshes) {
+    Graph joined;
+    std::vector<VertexId> index;  // the input graph's vertex id -> the joined graph's
+    for (const InputMesh& input : meshes) {
+        const Graph& graph = *input.graph;
+        const std::vector<VertexId> vertices = graph.vertices();
+        const PointSet points = worldPoints({InputMesh{&graph, input.properties, vertices}});
+        index.assign(graph.vertexIdBound(), VertexId());
+        for (std::size_t i = 0; i < vertices.size(); ++i) {
+            const VertexId v = vertices[i];
+            const Vec3& p = points.positions[i];
+            const VertexId to = graph.hasExactPosition(v)
+                                    ? joined.addVertex(toNb(points.exact[i]))
+                                    : joined.addVertex(nb::Vec3{p.x, p.y, p.z});
+            index[v.value()] = to;
+            if (auto color = graph.color(v).has_value() ? graph.color(v)
+                                                        : input.properties.defaultVertexColor) {
+                joined.setColor(to, *color);
+            }
+        }
+        // Edges first, in the input's orientation, so that the faces find them.
+        for (EdgeId e : graph.edges()) {
+            const auto [u, v] = graph.endpoints(e);
+            const EdgeId to = joined.addEdge(index[u.value()], index[v.value()]);
+            if (auto color = graph.color(e).has_value() ? graph.color(e)
+                                                        : input.properties.defaultEdgeColor) {
+                joined.setColor(to, *color);
+            }
+        }
+        std::vector<VertexId> cycle;
+        for (FaceId f : graph.faces()) {
+            cycle.clear();
+            for (VertexId v : graph.faceVertices(f)) {
+                cycle.push_back(index[v.value()]);
+            }
+            const FaceId to = joined.addFace(cycle);
+            if (auto color = graph.color(f).has_value() ? graph.color(f)
+                                                        : input.properties.defaultFaceColor) {
+                joined.setColor(to, *color);
+            }
+        }
+    }
+    return joined;
+}
+
 }  // namespace nb::ops

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "builtin_operator.h"
+#include "edit_operators.h"
 #include "file_operators.h"
 #include "generator_operators.h"
 #include "mesh_operators.h"
@@ -49,6 +50,10 @@ void OperatorHost::addBuiltinOperators(const std::filesystem::path& meshFolder) 
     add(std::make_unique<VoronoiOperator>());
     add(std::make_unique<LoadMeshOperator>(meshFolder));
     add(std::make_unique<SaveMeshOperator>(meshFolder));
+    add(std::make_unique<DeleteOperator>());
+    add(std::make_unique<JoinOperator>());
+    add(std::make_unique<TransformOperator>());
+    add(std::make_unique<MergeVerticesOperator>());
 }
 
 OperatorId OperatorHost::add(std::unique_ptr<BuiltinOperator> op) {

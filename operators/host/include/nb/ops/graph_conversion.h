@@ -53,4 +53,11 @@ struct InputMesh {
 /// Every point has an exact value (from the graph or from its double).
 PointSet worldPoints(const std::vector<InputMesh>& meshes);
 
+/// One graph holding every vertex, edge and face of `meshes` (their `vertices` lists are
+/// ignored) in world coordinates: positions are scaled and translated by each mesh's world
+/// scale and position, exactly for vertices with exact coordinates (the others stay
+/// double-only). Elements keep their colours; elements without one get their mesh's
+/// default colour when the mesh sets one. New ids count from 0 in the order of `meshes`.
+Graph joinedGraph(const std::vector<InputMesh>& meshes);
+
 }  // namespace nb::ops

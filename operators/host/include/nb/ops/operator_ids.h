@@ -9,14 +9,21 @@
 namespace nb::ops {
 
 enum class BuiltinOperatorIndex : std::uint32_t {
-    RandomPoints = 1,   // Scene > "Random Points", Ctrl+Shift+R, generator
-    PlatonicSolid = 2,  // Scene > "Platonic Solid", Ctrl+Shift+P, generator
-    ConvexHull = 3,     // Object > "Convex Hull", Ctrl+H, mesh operator
-    Delaunay = 4,       // Object > "Delaunay Triangulation", Ctrl+D, mesh operator
-    Voronoi = 5,        // Object > "Voronoi Diagram", Ctrl+Shift+D, mesh operator
-    LoadMesh = 6,       // Scene > "Load Mesh", Ctrl+O, generator
-    SaveMesh = 7,       // Scene > "Save Mesh", Ctrl+S, mesh operator
+    RandomPoints = 1,    // Scene > "Random Points", Ctrl+Shift+R, generator
+    PlatonicSolid = 2,   // Scene > "Platonic Solid", Ctrl+Shift+P, generator
+    ConvexHull = 3,      // Object > "Convex Hull", Ctrl+H, mesh operator
+    Delaunay = 4,        // Object > "Delaunay Triangulation", Ctrl+D, mesh operator
+    Voronoi = 5,         // Object > "Voronoi Diagram", Ctrl+Shift+D, mesh operator
+    LoadMesh = 6,        // Scene > "Load Mesh", Ctrl+O, generator
+    SaveMesh = 7,        // Scene > "Save Mesh", Ctrl+S, mesh operator
+    Delete = 8,          // Object > "Delete", X (or Delete), mesh operator
+    Join = 9,            // Object > "Join", J, mesh operator
+    Transform = 10,      // Object > "Transform", T, mesh operator with a live panel
+    MergeVertices = 11,  // Vertex > "Merge Vertices", M, vertex operator
 };
+
+/// How many operators the host registers (the last BuiltinOperatorIndex).
+inline constexpr std::uint32_t kBuiltinOperatorCount = 11;
 
 namespace widgets {
 
@@ -47,6 +54,15 @@ inline constexpr std::uint32_t kLoadRescan = 2;  // button: list the folder agai
 
 // Save Mesh
 inline constexpr std::uint32_t kSaveFormat = 1;  // combo: .geom .obj .off
+
+// Transform: decimal spin boxes (world position x y z, world scale x y z) and a button
+inline constexpr std::uint32_t kTranslateX = 1;
+inline constexpr std::uint32_t kTranslateY = 2;
+inline constexpr std::uint32_t kTranslateZ = 3;
+inline constexpr std::uint32_t kScaleX = 4;
+inline constexpr std::uint32_t kScaleY = 5;
+inline constexpr std::uint32_t kScaleZ = 6;
+inline constexpr std::uint32_t kApplyTransformation = 7;  // button: bake into the positions
 
 }  // namespace widgets
 }  // namespace nb::ops
