@@ -334,5 +334,62 @@ TEST_F(SelectionToolTest, EditorVerticesAreFoundBehindOtherMeshes) {
     EXPECT_FALSE(selected(3));
 }
 
+// The next SelectionChanged event's vertices: (mesh, ids in selection order) per mesh.
+std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> selectedVertices(
+    const test::pb::Selection& selection) {
+    std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> out;
+    for (const auto& v : selection.vertices())
+        out.push_back({v.mesh(), {v.vertex_ids().begin(), v.vertex_ids().end()}});
+    return out;
+}
+
+TEST_F(SelectionToolTest, EditModeSelectsVerticesOfTheSelectedMeshesInOrder) {
+    using Vertices = std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>>;
+    auto nextVertices = [this]() -> Vertices {
+        for (;;) {
+            auto event = peer->receiveBody(Envelope::kEvent, 2000ms);
+            if (!event)
+                return {{99999, {}}};
+            if (event->event().has_selection_changed())
+                return selectedVertices(event->event().selection_changed().selection());
+        }
+    };
+    // Object mode: the click on a corner selects the mesh, no vertex.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{1});
+    EXPECT_TRUE(core->world().selection().vertices.empty());
+
+    EXPECT_FALSE(tool->setMode(SelectionTool::Mode::Edit));
+    // No vertex editor on this mesh: the vertex is selected all the same, the mesh stays.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    EXPECT_EQ(nextVertices(), (Vertices{{1, {1}}}));
+    EXPECT_TRUE(selected(1));
+    // Shift adds (0, 1, 0), listed after the first; the points mesh is not selected, so
+    // its vertices are not picked.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), true));
+    EXPECT_EQ(nextVertices(), (Vertices{{1, {1, 2}}}));
+    EXPECT_FALSE(tool->press(topView(), pixelOf(-1.0, -1.0), true));
+    // Shift again on the first removes it; the Selection query agrees with the event.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), true));
+    EXPECT_EQ(nextVertices(), (Vertices{{1, {2}}}));
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), true));
+    EXPECT_EQ(nextVertices(), (Vertices{{1, {2, 1}}}));
+    ASSERT_EQ(core->world().selection().vertices.size(), 1u);
+    EXPECT_EQ(core->world().selection().vertices[0].vertices, (std::vector<VertexId>{{2}, {1}}));
+    // Nothing under the cursor: the vertices go, the mesh stays selected.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.8, -1.8), false));
+    EXPECT_EQ(nextVertices(), Vertices{});
+    EXPECT_TRUE(selected(1));
+    // Leaving edit mode clears vertices of meshes without an editor.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), false));
+    EXPECT_EQ(nextVertices(), (Vertices{{1, {2}}}));
+    EXPECT_TRUE(tool->setMode(SelectionTool::Mode::Object));
+    EXPECT_EQ(nextVertices(), Vertices{});
+    EXPECT_TRUE(core->world().selection().vertices.empty());
+    // Back in object mode a click selects meshes again.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(-1.0, -1.0), false));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{2});
+}
+
 }  // namespace
 }  // namespace nb::viewer

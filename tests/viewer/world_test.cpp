@@ -196,7 +196,17 @@ TEST(WorldTest, Selection) {
     Selection s = world.selection();
     ASSERT_EQ(s.entities.size(), 1u);
     ASSERT_EQ(s.vertices.size(), 1u);
-    EXPECT_EQ(s.vertices[0].vertices, (std::vector<VertexId>{{1}, {3}}));
+    // In the order selected: Merge Vertices keeps the first one's position.
+    EXPECT_EQ(s.vertices[0].vertices, (std::vector<VertexId>{{3}, {1}}));
+    const VertexId more[] = {{0}, {3}};
+    world.setVerticesSelected(key, more, true);  // 3 is selected already: it keeps its place
+    EXPECT_EQ(world.selection().vertices[0].vertices, (std::vector<VertexId>{{3}, {1}, {0}}));
+    world.setVerticesSelected(key, std::span(&picked[0], 1), false);
+    world.setVerticesSelected(key, std::span(&picked[0], 1), true);  // 3 again: now last
+    EXPECT_EQ(world.selection().vertices[0].vertices, (std::vector<VertexId>{{1}, {0}, {3}}));
+    world.clearVertexSelection(key);
+    EXPECT_TRUE(world.selection().vertices.empty());
+    world.setVerticesSelected(key, picked, true);
     world.clearSelection();
     s = world.selection();
     EXPECT_TRUE(s.entities.empty());

@@ -24,6 +24,7 @@
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace nb::viewer::ui {
@@ -128,6 +129,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _connections = new QLabel(this);
     _connections->setObjectName(QStringLiteral("connections"));
+    buildModeSwitch();
     statusBar()->addPermanentWidget(_connections, 1);
 
     buildMenus();
@@ -169,6 +171,8 @@ void MainWindow::buildMenus() {
         _renderView->update();
     });
     view->addSeparator();
+    view->addAction(_editMode);
+    view->addSeparator();
     QAction* screenshot =
         view->addAction(tr("Save &Screenshot"), this, [this] { saveScreenshot(); });
     screenshot->setObjectName(QStringLiteral("actionScreenshot"));
@@ -180,6 +184,36 @@ void MainWindow::buildMenus() {
                       _stepControls->runAction()});
     step->addSeparator();
     step->addAction(_stepControls->abortAction());
+}
+
+void MainWindow::buildModeSwitch() {
+    _editMode = new QAction(tr("Edit Mode"), this);
+    _editMode->setObjectName(QStringLiteral("actionEditMode"));
+    _editMode->setCheckable(true);
+    _editMode->setToolTip(tr("Object mode / edit mode (Tab)"));
+    // Tab belongs to the render view (elsewhere it still moves the focus).
+    _editMode->setShortcut(QKeySequence(Qt::Key_Tab));
+    _editMode->setShortcutContext(Qt::WidgetShortcut);
+    _renderView->addAction(_editMode);
+    auto* button = new QToolButton(this);
+    button->setObjectName(QStringLiteral("editModeButton"));
+    button->setDefaultAction(_editMode);
+    _modeLabel = new QLabel(this);
+    _modeLabel->setObjectName(QStringLiteral("modeLabel"));
+    statusBar()->addWidget(button);
+    statusBar()->addWidget(_modeLabel);
+    auto show = [this](bool edit) {
+        _modeLabel->setText(edit ? tr("Edit mode: right click selects vertices of the selected "
+                                      "meshes, Shift adds")
+                                 : tr("Object mode: right click selects meshes, Shift adds"));
+    };
+    show(false);
+    connect(_editMode, &QAction::toggled, this, [this, show](bool edit) {
+        if (_selection->setMode(edit ? SelectionTool::Mode::Edit : SelectionTool::Mode::Object)) {
+            worldChanged();
+        }
+        show(edit);
+    });
 }
 
 QMenu* MainWindow::operatorMenu(OperatorMenu menu) const {
@@ -208,9 +242,12 @@ void MainWindow::rebuildOperatorMenus() {
         QAction* action = menu->addAction(QString::fromStdString(spec.label));
         action->setData(QVariant::fromValue(qulonglong(key.session.value) << 32 | key.op));
         if (!spec.shortcut.empty()) {
-            const QKeySequence sequence(QString::fromStdString(spec.shortcut));
-            if (!sequence.isEmpty()) {
-                action->setShortcut(sequence);
+            // "X; Delete": alternative sequences, the first shown in the menu.
+            QList<QKeySequence> sequences =
+                QKeySequence::listFromString(QString::fromStdString(spec.shortcut));
+            sequences.removeIf([](const QKeySequence& s) { return s.isEmpty(); });
+            if (!sequences.isEmpty()) {
+                action->setShortcuts(sequences);
                 action->setShortcutContext(Qt::ApplicationShortcut);
             }
         }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+class QAction;
 class QDockWidget;
 class QLabel;
 class QTimer;
@@ -75,6 +76,11 @@ public:
     QPushButton* popButton() const { return _popButton; }
     /// Step, Next Phase, Run, Abort for the oldest waiting step checkpoint.
     StepControls* stepControls() const { return _stepControls; }
+    /// Edit Mode (Tab in the render view, or the button in the status bar): checked in edit
+    /// mode, where a right click selects vertices of the selected meshes (SelectionTool).
+    QAction* editModeAction() const { return _editMode; }
+    /// The status bar's text that names the mode.
+    QLabel* modeLabel() const { return _modeLabel; }
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
 
@@ -102,6 +108,7 @@ private:
     void popRunningOperator();
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
+    void buildModeSwitch();
 
     ViewerCore& _core;
     MainWindowOptions _options;
@@ -109,6 +116,8 @@ private:
     Outliner* _outliner = nullptr;
     LogWidget* _log = nullptr;
     QLabel* _connections = nullptr;
+    QAction* _editMode = nullptr;
+    QLabel* _modeLabel = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
     QPushButton* _popButton = nullptr;  // shown while an algorithm runs

@@ -4,6 +4,8 @@
 
 #include "viewer/app/viewer_core.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <bit>
 
@@ -55,8 +57,100 @@ bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) 
             }
         }
     }
+    if (_mode == Mode::Edit) {
+        return pressInEditMode(view, cursorPx, shift);
+    }
     const auto pick = _picker.pick(world, view, cursorPx);
     return applyMeshClick(pick ? std::optional(pick->mesh) : std::nullopt, shift);
+}
+
+bool SelectionTool::pressInEditMode(const PickView& view, glm::vec2 cursorPx, bool shift) {
+    World& world = _core.world();
+    // The vertex nearest the cursor among the selected meshes' vertices near it.
+    std::optional<std::pair<MeshKey, VertexId>> hit;
+    float nearestPx = 0.0f;
+    for (const EntityKey& entity : world.selectedEntities()) {
+        const Mesh* mesh = entity.kind == EntityKind::Mesh
+                               ? world.mesh(MeshKey{entity.owner, entity.id})
+                               : nullptr;
+        if (!mesh || !mesh->properties().visible) {
+            continue;
+        }
+        const auto vertex = pickVertexOf(*mesh, view, cursorPx);
+        if (!vertex) {
+            continue;
+        }
+        const auto px = input::projectToPixel(
+            view.clipFromWorld,
+            glm::vec3(worldPositionOf(*mesh, mesh->graph().vertexSlot(*vertex))), view.viewportPx);
+        const float distancePx = px ? glm::length(glm::vec2(px->x, px->y) - cursorPx) : 0.0f;
+        if (!hit || distancePx < nearestPx) {
+            hit = {mesh->key(), *vertex};
+            nearestPx = distancePx;
+        }
+    }
+    const std::uint64_t before = world.revision();
+    if (!shift) {
+        // A plain click starts a new vertex selection, in whichever mesh it falls.
+        for (const SelectedVertices& selected : world.selection().vertices) {
+            if (!hit || selected.mesh != hit->first) {
+                world.clearVertexSelection(selected.mesh);
+            }
+        }
+    }
+    if (hit) {
+        clickVertex(hit->first, hit->second, shift);
+    }
+    if (world.revision() == before) {
+        return false;
+    }
+    selectionChanged();
+    return true;
+}
+
+void SelectionTool::clickVertex(MeshKey key, VertexId vertex, bool shift) {
+    World& world = _core.world();
+    const Mesh* mesh = world.mesh(key);
+    const Slot slot = mesh->graph().vertexSlot(vertex);
+    const bool wasSelected = mesh->graph().vertexStates()[slot] & kStateSelected;
+    if (shift) {
+        world.setVerticesSelected(key, std::span(&vertex, 1), !wasSelected);
+        return;
+    }
+    if (!wasSelected) {
+        world.clearVertexSelection(key);
+        world.setVerticesSelected(key, std::span(&vertex, 1), true);
+    }
+}
+
+bool SelectionTool::hasVertexEditor(MeshKey mesh) const {
+    const auto& editors = _core.vertexEditors();
+    return std::any_of(editors.begin(), editors.end(), [mesh](const VertexEditorSpec& editor) {
+        return editor.enabled && editor.mesh == mesh;
+    });
+}
+
+bool SelectionTool::setMode(Mode mode) {
+    if (mode == _mode) {
+        return false;
+    }
+    release();
+    _mode = mode;
+    if (mode == Mode::Edit) {
+        return false;
+    }
+    World& world = _core.world();
+    const std::uint64_t before = world.revision();
+    for (const SelectedVertices& selected : world.selection().vertices) {
+        if (!hasVertexEditor(selected.mesh)) {
+            world.clearVertexSelection(selected.mesh);
+        }
+    }
+    if (world.revision() == before) {
+        return false;
+    }
+    selectionChanged();
+    return true;
 }
 
 bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
@@ -88,21 +182,9 @@ bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKe
     World& world = _core.world();
     const Mesh* mesh = world.mesh(key);
     const Slot slot = mesh->graph().vertexSlot(vertex);
-    const bool wasSelected = mesh->graph().vertexStates()[slot] & kStateSelected;
-    if (!shift) {
-        std::vector<std::uint32_t> ids;
-        std::vector<double> positions;
-        selectedVertices(*mesh, ids, positions);
-        if (!wasSelected) {
-            std::vector<VertexId> others;
-            for (std::uint32_t id : ids) {
-                others.push_back(VertexId{id});
-            }
-            world.setVerticesSelected(key, others, false);
-        }
-        world.setVerticesSelected(key, std::span(&vertex, 1), true);
-    } else {
-        world.setVerticesSelected(key, std::span(&vertex, 1), !wasSelected);
+    clickVertex(key, vertex, shift);
+    if (_mode == Mode::Edit) {
+        selectionChanged();  // in edit mode every vertex selection is everyone's
     }
     Drag drag;
     drag.mesh = key;

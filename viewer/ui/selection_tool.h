@@ -35,9 +35,19 @@ namespace nb::viewer::ui {
 ///   G grabs the selected vertices the same way without a button held (the 2015 tool's
 ///   grab): a left click or Enter keeps them, a right click or Escape puts them back.
 ///
+/// Edit mode (Tab in the window, the 2015 tool's object/edit mode): a right click selects
+/// the vertex of a selected mesh under the cursor instead of a mesh (Shift adds or removes
+/// it; a click on no such vertex clears the vertex selection, Shift + click keeps it), for
+/// any client's mesh. Every change is sent as Event.selection_changed, whose vertices keep
+/// the order of selection. Vertices of meshes without a vertex editor are only selected,
+/// never dragged: their client owns the graph. Leaving edit mode clears the vertex
+/// selection of the meshes without an editor (an editor's selection is its own).
+///
 /// Knows no Qt: the render view and the outliner translate their events into these calls.
 class SelectionTool {
 public:
+    enum class Mode { Object, Edit };
+
     /// `picker` is shared with the other tools that look at the same clicks.
     SelectionTool(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
 
@@ -57,6 +67,11 @@ public:
     bool cancel();
     /// A click on a mesh in the outliner: selects it alone, or with Shift toggles it.
     void selectMesh(MeshKey mesh, bool shift);
+
+    /// Switches between object and edit mode (see above). Returns true when the world's
+    /// selection changed.
+    bool setMode(Mode mode);
+    Mode mode() const { return _mode; }
 
     /// Whether a vertex drag is in progress (the button is held after a vertex press).
     bool dragging() const { return _drag && _drag->moved; }
@@ -78,6 +93,11 @@ private:
     bool applyMeshClick(std::optional<MeshKey> mesh, bool shift);
     bool pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey mesh, VertexId vertex,
                      bool shift, std::uint32_t axisFlags);
+    // Edit mode: a vertex of a selected mesh under the cursor, else clears (not with Shift).
+    bool pressInEditMode(const PickView& view, glm::vec2 cursorPx, bool shift);
+    // Selects `vertex` alone in its mesh, or with Shift toggles it.
+    void clickVertex(MeshKey mesh, VertexId vertex, bool shift);
+    bool hasVertexEditor(MeshKey mesh) const;
     // Starts a drag of `drag.ids` (positions in `drag.start`) in the plane through
     // `through` (world space) under the cursor. False when the cursor's ray misses it.
     bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
@@ -88,6 +108,7 @@ private:
     ViewerCore& _core;
     WorldPicker& _picker;
     std::optional<Drag> _drag;
+    Mode _mode = Mode::Object;
 };
 
 }  // namespace nb::viewer::ui

@@ -280,14 +280,14 @@ Selection World::selection() const {
         const MeshGraph& g = mesh->graph();
         SelectedVertices selected{key, {}};
         const auto states = g.vertexStates();
-        const auto ids = g.vertexIds();
-        for (Slot s = 0; s < states.size(); ++s) {
-            if ((states[s] & (kStateAlive | kStateSelected)) == (kStateAlive | kStateSelected)) {
-                selected.vertices.push_back(VertexId{ids[s]});
+        for (VertexId v : mesh->_selectionOrder) {
+            const Slot s = g.vertexSlot(v);
+            if (s != kNoSlot &&
+                (states[s] & (kStateAlive | kStateSelected)) == (kStateAlive | kStateSelected)) {
+                selected.vertices.push_back(v);
             }
         }
         if (!selected.vertices.empty()) {
-            std::sort(selected.vertices.begin(), selected.vertices.end());
             selection.vertices.push_back(std::move(selected));
         }
     }
@@ -315,12 +315,45 @@ void World::setVerticesSelected(MeshKey key, std::span<const VertexId> vertices,
         return;
     }
     const std::uint64_t rev = nextRevision();
+    auto& order = mesh->_selectionOrder;
     for (VertexId v : vertices) {
         const Slot s = mesh->_graph.vertexSlot(v);
-        if (s != kNoSlot) {
-            mesh->_graph.setSelected(s, selected, rev);
+        if (s == kNoSlot) {
+            continue;
+        }
+        const bool was = mesh->_graph.vertexStates()[s] & kStateSelected;
+        if (selected && !was) {
+            std::erase(order, v);  // an entry left from before the vertex was removed
+            order.push_back(v);
+        } else if (!selected && was) {
+            std::erase(order, v);
+        }
+        mesh->_graph.setSelected(s, selected, rev);
+    }
+    // Vertices removed while selected leave entries behind; drop them (keeping the
+    // order) before they outnumber the mesh's vertices.
+    if (order.size() > 64 && order.size() > 2 * mesh->_graph.vertexCount()) {
+        const MeshGraph& g = mesh->_graph;
+        std::erase_if(order, [&g](VertexId v) {
+            const Slot s = g.vertexSlot(v);
+            return s == kNoSlot || !(g.vertexStates()[s] & kStateSelected);
+        });
+    }
+}
+
+void World::clearVertexSelection(MeshKey key) {
+    Mesh* mesh = findMesh(key);
+    if (!mesh) {
+        return;
+    }
+    const std::uint64_t rev = nextRevision();
+    const auto states = mesh->_graph.vertexStates();
+    for (Slot s = 0; s < states.size(); ++s) {
+        if (states[s] & kStateSelected) {
+            mesh->_graph.setSelected(s, false, rev);
         }
     }
+    mesh->_selectionOrder.clear();
 }
 
 void World::clearEntitySelection() {
@@ -340,6 +373,7 @@ void World::clearSelection() {
                 mesh->_graph.setSelected(s, false, rev);
             }
         }
+        mesh->_selectionOrder.clear();
     }
 }
 

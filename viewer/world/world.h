@@ -49,6 +49,9 @@ private:
     MeshKey _key;
     MeshProperties _properties;
     MeshGraph _graph;
+    // Selected vertex ids in the order they were selected; may hold ids that are no
+    // longer selected or alive (World::selection() checks each against the graph).
+    std::vector<VertexId> _selectionOrder;
     std::uint64_t _createdRevision = 0;
     std::uint64_t _propertiesRevision = 0;
     mutable bool _hashed = false;
@@ -76,7 +79,8 @@ struct ClientRecord {
     bool connected = false;
 };
 
-// Selected vertices of one mesh.
+// Selected vertices of one mesh, in the order the user selected them (Merge Vertices
+// keeps the first one's position).
 struct SelectedVertices {
     MeshKey mesh;
     std::vector<VertexId> vertices;
@@ -143,9 +147,12 @@ public:
     void setEntitySelected(EntityKey entity, bool selected);
     // Clears the selected entities; vertex selections stay.
     void clearEntitySelection();
-    // Expects an existing mesh; unknown vertex ids are ignored.
+    // Expects an existing mesh; unknown vertex ids are ignored. Newly selected vertices
+    // go to the end of the mesh's selection order.
     void setVerticesSelected(MeshKey mesh, std::span<const VertexId> vertices, bool selected);
     void clearSelection();
+    // Clears the selected vertices of one mesh.
+    void clearVertexSelection(MeshKey mesh);
     // Moves vertices of a mesh (vertex editor, finished animations). Validated like a diff.
     CommandResult moveVertices(MeshKey mesh, std::span<const std::uint32_t> vertexIds,
                                std::span<const double> positions);
