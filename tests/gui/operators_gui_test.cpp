@@ -3,7 +3,8 @@
 // OperatorHostProcess), driven like a user: menus, the operator panel's spin box, a right
 // click on the points. Random Points follows its count spin box without anything else
 // pressed; Convex Hull of the selected points is their closed convex hull with the bare
-// CGAL hull's vertex count; a host killed with SIGKILL comes back and its operators work.
+// CGAL hull's vertex count; a host killed with SIGKILL comes back and its operators work;
+// the editing workflow (Tab, vertex picks, M, T, J, X) turns a cube into the thesis's wedge.
 #include "window_rig.h"
 
 #include "ui/operator_panel.h"
@@ -16,6 +17,9 @@
 #include "viewer/app/viewer_core.h"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
 #include <QSpinBox>
 
 #include <glm/geometric.hpp>
@@ -47,7 +51,7 @@ private slots:
         _host = std::make_unique<nb::viewer::OperatorHostProcess>(
             *_core, _core->endpoint(), QStringLiteral(NUBUCK_OPERATORS_PROGRAM));
         _host->start();
-        QTRY_VERIFY_WITH_TIMEOUT(operatorCount() == 7, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(operatorCount() == nb::ops::kBuiltinOperatorCount, 20000);
     }
 
     void cleanup() {
@@ -162,14 +166,94 @@ private slots:
         const std::set<std::uint32_t> oldSessions = operatorSessions();
         QCOMPARE(oldSessions.size(), std::size_t(1));
         QCOMPARE(::kill(pid_t(pid), SIGKILL), 0);
-        // The viewer restarts the host; the new session registers all seven operators and
+        // The viewer restarts the host; the new session registers all its operators and
         // the dead session's operators go when it times out.
         QTRY_VERIFY_WITH_TIMEOUT(_host->starts() == 2 && _host->processId() > 0, 20000);
         QVERIFY(_host->processId() != pid);
-        QTRY_VERIFY_WITH_TIMEOUT(operatorCount() == 7 && operatorSessions() != oldSessions, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            operatorCount() == nb::ops::kBuiltinOperatorCount && operatorSessions() != oldSessions,
+            20000);
         QVERIFY(_window->logWidget() != nullptr);
         // The restarted host's operators work.
         invokeRandomPoints();
+    }
+
+    void editingMergesTransformsJoinsAndDeletes() {
+        const MeshKey cube = invokeGenerator("Platonic Solid");  // a cube of side 2
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(cube)->graph().vertexCount(), std::size_t(8),
+                                  10000);
+        selectByRightClick(cube);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        QVERIFY(_window->modeLabel()->text().startsWith("Object mode"));
+
+        // Tab: edit mode. Two vertices of one face edge, picked with right clicks.
+        _window->activateWindow();
+        view->setFocus();
+        QTRY_VERIFY_WITH_TIMEOUT(view->hasFocus(), 5000);
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(_window->editModeAction()->isChecked());
+        QVERIFY(_window->modeLabel()->text().startsWith("Edit mode"));
+        const auto [keep, remove] = pickableEdge(cube);
+        QVERIFY(keep != remove);
+        const MeshGraph& before = _core->world().mesh(cube)->graph();
+        const glm::dvec3 kept = before.position(before.vertexSlot(keep));
+        QTest::mouseClick(view, Qt::RightButton, {}, widgetPointOf(cube, keep));
+        QTest::mouseClick(view, Qt::RightButton, Qt::ShiftModifier, widgetPointOf(cube, remove));
+        const nb::viewer::Selection selection = _core->world().selection();
+        QCOMPARE(selection.vertices.size(), std::size_t(1));
+        QCOMPARE(selection.vertices[0].vertices, (std::vector<nb::viewer::VertexId>{keep, remove}));
+        QVERIFY(_core->world().isSelected(nb::viewer::EntityKey::mesh(cube)));
+
+        // M: the second merges into the first, which stays where it was.
+        QTest::keyClick(view, Qt::Key_M);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(cube)->graph().vertexCount(), std::size_t(7),
+                                  10000);
+        const MeshGraph& merged = _core->world().mesh(cube)->graph();
+        QCOMPARE(merged.vertexSlot(remove), nb::viewer::kNoSlot);
+        QCOMPARE(merged.position(merged.vertexSlot(keep)), kept);
+        QCOMPARE(merged.edgeCount(), std::size_t(11));
+        QCOMPARE(merged.faceCount(), std::size_t(6));
+
+        // Tab again: object mode, the vertex selection goes, the mesh stays selected.
+        QTest::keyClick(view, Qt::Key_Tab);
+        QVERIFY(!_window->editModeAction()->isChecked());
+        QVERIFY(_core->world().selection().vertices.empty());
+        QVERIFY(_core->world().isSelected(nb::viewer::EntityKey::mesh(cube)));
+
+        // T: the panel moves the mesh live; Apply bakes it into the vertices.
+        QTest::keyClick(view, Qt::Key_T);
+        // Once the panel shows the cube's transform, the spin boxes are the user's.
+        auto* status = panelWidget<QLabel>(nb::ops::widgets::kStatus);
+        QVERIFY(status != nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(status->text(), QStringLiteral("1 mesh"), 10000);
+        auto* x = panelWidget<QDoubleSpinBox>(nb::ops::widgets::kTranslateX);
+        QVERIFY(x != nullptr);
+        x->setValue(2.5);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(cube)->properties().worldPosition.x, 2.5,
+                                  10000);
+        auto* apply = panelWidget<QPushButton>(nb::ops::widgets::kApplyTransformation);
+        QVERIFY(apply != nullptr);
+        apply->click();
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(cube)->properties().worldPosition.x, 0.0,
+                                  10000);
+        const MeshGraph& baked = _core->world().mesh(cube)->graph();
+        QCOMPARE(baked.position(baked.vertexSlot(keep)).x, kept.x + 2.5);
+
+        // J: a new mesh with the cube's graph; X deletes the selected cube, the copy stays.
+        QTest::keyClick(view, Qt::Key_J);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000);
+        MeshKey joined{};
+        for (const auto& [key, mesh] : _core->world().meshes()) {
+            if (key != cube) {
+                joined = key;
+            }
+        }
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(joined)->graph().vertexCount(),
+                                  std::size_t(7), 10000);
+        QCOMPARE(_core->world().mesh(joined)->graph().faceCount(), std::size_t(6));
+        QTest::keyClick(view, Qt::Key_X);
+        QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(cube) == nullptr, 10000);
+        QVERIFY(_core->world().mesh(joined) != nullptr);
     }
 
 private:
@@ -205,6 +289,81 @@ private:
         };
         [&] { QTRY_VERIFY_WITH_TIMEOUT(hasPoints(), 20000); }();
         return key;
+    }
+
+    // Scene > `label`; returns its new mesh once it has vertices.
+    MeshKey invokeGenerator(const QString& label) {
+        QAction* action = nullptr;
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(
+                (action = findAction(_window->operatorMenu(OperatorMenu::Scene), label)), 10000);
+        }();
+        action->trigger();
+        MeshKey key{};
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(
+                std::any_of(_core->world().meshes().begin(), _core->world().meshes().end(),
+                            [&](const auto& entry) {
+                                key = entry.first;
+                                return entry.second->graph().vertexCount() > 0;
+                            }),
+                20000);
+        }();
+        return key;
+    }
+
+    template <typename Widget>
+    Widget* panelWidget(std::uint32_t id) {
+        const QString name = QStringLiteral("widget%1").arg(id);
+        Widget* widget = nullptr;
+        [&] {
+            QTRY_VERIFY_WITH_TIMEOUT(
+                (widget = _window->operatorPanel()->findChild<Widget*>(name)) != nullptr, 10000);
+        }();
+        return widget;
+    }
+
+    // Where a vertex of the mesh is drawn, in widget coordinates.
+    QPoint widgetPointOf(MeshKey mesh, nb::viewer::VertexId vertex) {
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        const nb::viewer::ui::PickView pick = view->pickView();
+        const MeshGraph& graph = _core->world().mesh(mesh)->graph();
+        const auto px = nb::viewer::input::projectToPixel(
+            pick.clipFromWorld, glm::vec3(graph.position(graph.vertexSlot(vertex))),
+            pick.viewportPx);
+        const qreal ratio = view->devicePixelRatioF();
+        return px ? QPoint(int(px->x / ratio), int(px->y / ratio)) : QPoint(-1, -1);
+    }
+
+    // Two vertices of one face edge whose pixels are at least 20 pixels from every other
+    // vertex's, so that each right click picks the intended one.
+    std::pair<nb::viewer::VertexId, nb::viewer::VertexId> pickableEdge(MeshKey mesh) {
+        const MeshGraph& graph = _core->world().mesh(mesh)->graph();
+        auto apart = [&](nb::viewer::VertexId v) {
+            const QPoint p = widgetPointOf(mesh, v);
+            for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+                const nb::viewer::VertexId w{graph.vertexIds()[s]};
+                if (w != v && (widgetPointOf(mesh, w) - p).manhattanLength() < 20) {
+                    return false;
+                }
+            }
+            return p.x() >= 0;
+        };
+        std::vector<nb::viewer::Slot> cycle;
+        for (nb::viewer::Slot f = 0; f < graph.faceSlotCount(); ++f) {
+            if (!(graph.faceStates()[f] & nb::viewer::kStateAlive)) {
+                continue;
+            }
+            graph.faceCycle(f, cycle);
+            for (std::size_t i = 0; i < cycle.size(); ++i) {
+                const nb::viewer::VertexId a{graph.vertexIds()[cycle[i]]};
+                const nb::viewer::VertexId b{graph.vertexIds()[cycle[(i + 1) % cycle.size()]]};
+                if (apart(a) && apart(b)) {
+                    return {a, b};
+                }
+            }
+        }
+        return {};
     }
 
     QSpinBox* countSpinBox() {
