@@ -8,11 +8,13 @@
 #include "window_rig.h"
 
 #include "ui/operator_panel.h"
+#include "ui/outliner.h"
 #include "ui/render_view.h"
 
 #include "input/picking.h"
 #include "nb/ops/operator_ids.h"
 #include "nb/ops/operator_paths.h"
+#include "nb/session.h"
 #include "viewer/app/operator_host_process.h"
 #include "viewer/app/viewer_core.h"
 
@@ -187,9 +189,7 @@ private slots:
         QVERIFY(_window->modeLabel()->text().startsWith("Object mode"));
 
         // Tab: edit mode. Two vertices of one face edge, picked with right clicks.
-        _window->activateWindow();
-        view->setFocus();
-        QTRY_VERIFY_WITH_TIMEOUT(view->hasFocus(), 5000);
+        focusRenderView();
         QTest::keyClick(view, Qt::Key_Tab);
         QVERIFY(_window->editModeAction()->isChecked());
         QVERIFY(_window->modeLabel()->text().startsWith("Edit mode"));
@@ -240,20 +240,58 @@ private slots:
         QCOMPARE(baked.position(baked.vertexSlot(keep)).x, kept.x + 2.5);
 
         // J: a new mesh with the cube's graph; X deletes the selected cube, the copy stays.
-        QTest::keyClick(view, Qt::Key_J);
-        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000);
-        MeshKey joined{};
-        for (const auto& [key, mesh] : _core->world().meshes()) {
-            if (key != cube) {
-                joined = key;
-            }
-        }
+        const MeshKey joined = joinSelected(cube);
         QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(joined)->graph().vertexCount(),
                                   std::size_t(7), 10000);
         QCOMPARE(_core->world().mesh(joined)->graph().faceCount(), std::size_t(6));
         QTest::keyClick(view, Qt::Key_X);
         QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(cube) == nullptr, 10000);
         QVERIFY(_core->world().mesh(joined) != nullptr);
+    }
+
+    void anotherClientsMeshIsKeptWithAReasonAndJoinCopiesIt() {
+        // An algorithm's mesh, a triangle, owned by its own session. The session connects
+        // in the background: the viewer answers on this thread's event loop.
+        nb::ConnectOptions options;
+        options.endpoint = _core->endpoint();
+        options.clientName = "algorithm";
+        options.waitForViewer = false;
+        std::optional<nb::Session> session(nb::Session::connect(options));
+        nb::Graph triangle;
+        const nb::VertexId a = triangle.addVertex(nb::Vec3{0, 0, 0});
+        const nb::VertexId b = triangle.addVertex(nb::Vec3{1, 0, 0});
+        const nb::VertexId c = triangle.addVertex(nb::Vec3{0, 1, 0});
+        triangle.addFace({a, b, c});
+        session->createMesh(triangle);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(1), 10000);
+        const MeshKey theirs = _core->world().meshes().begin()->first;
+        selectByRightClick(theirs);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        focusRenderView();  // shortcuts need the active window
+
+        const std::uint64_t logged = _core->log().lastSequence();
+        QTest::keyClick(view, Qt::Key_X);
+        auto declined = [&] {
+            for (auto it = _core->log().after(logged); it != _core->log().entries().end(); ++it) {
+                if (it->text.find("a client may change only the entities it created") !=
+                    std::string::npos) {
+                    return true;
+                }
+            }
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(declined(), 10000);
+        QVERIFY(_core->world().mesh(theirs) != nullptr);
+
+        // Join copies it into a mesh of the host, which Delete then may delete.
+        const MeshKey copy = joinSelected(theirs);
+        QVERIFY(copy.owner != theirs.owner);
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(copy)->graph().faceCount(), std::size_t(1),
+                                  10000);
+        emit _window->outliner()->meshClicked(copy, false);  // as a click on its name
+        QTest::keyClick(view, Qt::Key_Delete);
+        QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(copy) == nullptr, 10000);
+        QVERIFY(_core->world().mesh(theirs) != nullptr);
     }
 
 private:
@@ -321,6 +359,25 @@ private:
                 (widget = _window->operatorPanel()->findChild<Widget*>(name)) != nullptr, 10000);
         }();
         return widget;
+    }
+
+    // J with `selected` the only mesh: returns the new mesh Join made.
+    MeshKey joinSelected(MeshKey selected) {
+        QTest::keyClick(_window->renderView(), Qt::Key_J);
+        [&] { QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000); }();
+        for (const auto& [key, mesh] : _core->world().meshes()) {
+            if (key != selected) {
+                return key;
+            }
+        }
+        return selected;
+    }
+
+    // Keys go to the render view of the active window, as when the user works in it.
+    void focusRenderView() {
+        _window->activateWindow();
+        _window->renderView()->setFocus();
+        QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->hasFocus(), 5000);
     }
 
     // Where a vertex of the mesh is drawn, in widget coordinates.
