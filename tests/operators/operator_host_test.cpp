@@ -519,6 +519,66 @@ TEST_F(OperatorHostTest, MergeAndDeleteChangeTheHostsOwnMesh) {
     EXPECT_TRUE(destroyed);
 }
 
+TEST_F(OperatorHostTest, TransformMovesTheSelectedMeshLiveAndApplyBakesIt) {
+    std::atomic<std::uint32_t> mesh{0};
+    std::atomic<bool> selected{true};
+    viewer->selection = [&] { return selected ? meshSelection(mesh, 0) : pb::Selection(); };
+    startHost();
+    invoke("Platonic Solid");
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    mesh = create->create_mesh().mesh();
+    ASSERT_TRUE(finished("Platonic Solid"));
+    invoke("Transform");
+    const auto f = finished("Transform");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined()) << f->reason();
+
+    widget("Transform", widgets::kTranslateY, 1.5);
+    auto moved = viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_set_mesh_properties() &&
+               e.set_mesh_properties().properties().has_world_position();
+    });
+    ASSERT_TRUE(moved);
+    EXPECT_EQ(moved->set_mesh_properties().mesh(), mesh.load());
+    EXPECT_EQ(moved->set_mesh_properties().properties().world_position().y(), 1.5);
+    widget("Transform", widgets::kScaleZ, 0.0);  // not a scale: ignored
+    widget("Transform", widgets::kScaleZ, 2.0);
+    auto scaled = viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_set_mesh_properties() &&
+               e.set_mesh_properties().properties().has_world_scale();
+    });
+    ASSERT_TRUE(scaled);
+    EXPECT_EQ(scaled->set_mesh_properties().properties().world_scale().z(), 2.0);
+
+    pb::Event click;
+    click.mutable_widget()->set_op(op("Transform"));
+    click.mutable_widget()->set_widget(widgets::kApplyTransformation);
+    viewer->sendEvent(click);
+    auto applied =
+        viewer->waitFor([](const pb::Envelope& e) { return e.has_apply_transformation(); });
+    ASSERT_TRUE(applied);
+    EXPECT_EQ(applied->apply_transformation().mesh(), mesh.load());
+    // The panel is back at the identity.
+    EXPECT_TRUE(viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_update_widget() && e.update_widget().widget() == widgets::kScaleZ &&
+               e.update_widget().value().number() == 1.0;
+    }));
+
+    // Nothing selected any more: the spin boxes move nothing.
+    selected = false;
+    pb::Event changed;
+    changed.mutable_selection_changed();
+    viewer->sendEvent(changed);
+    EXPECT_TRUE(viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_update_widget() && e.update_widget().widget() == widgets::kStatus &&
+               e.update_widget().value().text().find("nothing is selected") != std::string::npos;
+    }));
+    widget("Transform", widgets::kTranslateX, 3.0);
+    EXPECT_FALSE(viewer->waitFor([](const pb::Envelope& e) { return e.has_set_mesh_properties(); },
+                                 std::chrono::milliseconds(1000)));
+}
+
 // Starts the real executable against `endpoint` with extra arguments.
 pid_t spawnHostProcess(const std::string& endpoint, const std::filesystem::path& folder,
                        std::vector<std::string> extra = {}) {

@@ -91,9 +91,10 @@ bool SelectionTool::pressInEditMode(const PickView& view, glm::vec2 cursorPx, bo
     }
     const std::uint64_t before = world.revision();
     if (!shift) {
-        // A plain click starts a new vertex selection, in whichever mesh it falls.
+        // A plain click starts a new vertex selection, in whichever mesh it falls (a vertex
+        // editor's selection is its client's business).
         for (const SelectedVertices& selected : world.selection().vertices) {
-            if (!hit || selected.mesh != hit->first) {
+            if ((!hit || selected.mesh != hit->first) && !hasVertexEditor(selected.mesh)) {
                 world.clearVertexSelection(selected.mesh);
             }
         }

@@ -183,9 +183,12 @@ InvokeOutcome TransformOperator::invoke(OperatorContext& context) {
 }
 
 void TransformOperator::selectionChanged(OperatorContext& context, const Selection& selection) {
-    if (retarget(context, selection).empty()) {
-        showValues(context);
+    if (std::string reason = retarget(context, selection); !reason.empty()) {
+        _targets.clear();  // the spin boxes move nothing until a mesh is selected again
+        setStatus(context, WidgetId(widgets::kStatus), reason);
+        return;
     }
+    showValues(context);
 }
 
 void TransformOperator::widgetChanged(OperatorContext& context, const WidgetEvent& event) {

@@ -38,7 +38,8 @@ private:
 /// Each spin box change sets them on every selected mesh of this host at once; "Apply
 /// transformation" bakes them into the vertex positions (ApplyTransformation) and resets
 /// the panel to the identity. The panel starts from the first mesh's transform and follows
-/// selection changes while the operator is active.
+/// selection changes while the operator is active (with no own mesh selected it moves
+/// nothing and says why in its status line).
 class TransformOperator final : public BuiltinOperator {
 public:
     OperatorSpec spec() const override;
