@@ -13,6 +13,9 @@ set(NUBUCK_SHADER_FILES
   points.vert
   points.geom
   points.frag
+  impostors.vert
+  impostors.geom
+  impostors.frag
   labels.vert
   labels.frag
   bare.vert

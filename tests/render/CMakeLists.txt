@@ -9,13 +9,17 @@ nubuck_add_gtest(nb_render_golden_test LABELS render TIMEOUT 180
 nubuck_add_gtest(nb_render_renderer_test LABELS render TIMEOUT 180
   SOURCES renderer_gl_test.cpp
   LIBRARIES nb_viewer_render nb_viewer_input)
+nubuck_add_gtest(nb_render_element_style_test LABELS render
+  SOURCES element_style_gl_test.cpp
+  LIBRARIES nb_viewer_render nb_viewer_input)
 nubuck_add_gtest(nb_render_camera_test LABELS render
   SOURCES camera_test.cpp
   LIBRARIES nb_viewer_input)
 nubuck_add_gtest(nb_render_transparency_test LABELS render
   SOURCES transparency_gl_test.cpp
   LIBRARIES nb_viewer_render nb_viewer_input)
-foreach(test_target nb_render_golden_test nb_render_renderer_test nb_render_transparency_test)
+foreach(test_target nb_render_golden_test nb_render_renderer_test nb_render_transparency_test
+    nb_render_element_style_test)
   target_compile_definitions(${test_target} PRIVATE
     "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 endforeach()

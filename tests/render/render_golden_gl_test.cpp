@@ -86,7 +86,7 @@ TEST_F(RenderGoldenGlTest, RenderModesTransformsAndTransparency) {
     RenderMesh& wire = _scene.mesh({2});
     testing::fillCube(wire);
     wire.style.showFaces = false;
-    wire.style.edgeWidthPx = 3.0f;
+    testing::setEdgeWidths(wire, 3.0f);
     wire.style.worldFromLocal =
         glm::scale(glm::translate(glm::mat4(1.0f), {1.2f, 0, 0}), glm::vec3(1.2f));
     RenderMesh& glass = _scene.mesh({3});

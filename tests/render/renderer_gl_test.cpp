@@ -97,7 +97,7 @@ TEST_F(RendererGlTest, OneVertexMoveUploadsOnlyThatVertex) {
 
 TEST_F(RendererGlTest, GpuBytesPerTriangleAreCompact) {
     // A closed triangle mesh has V = T/2 + 2 and E = 3T/2; the layout costs
-    // 20 B per vertex, 16 B per triangle and 12 B per edge: 44 B per triangle.
+    // 20 B per vertex, 16 B per triangle and 16 B per edge: 50 B per triangle.
     RenderMesh& mesh = _scene.mesh({1});
     constexpr std::uint32_t kTriangles = 20000;
     mesh.resizeVertices(kTriangles / 2 + 2);
@@ -105,8 +105,8 @@ TEST_F(RendererGlTest, GpuBytesPerTriangleAreCompact) {
     mesh.resizeEdges(kTriangles * 3 / 2);
     _scene.prepareGpu();
     const double perTriangle = double(mesh.stats().gpuBytes) / kTriangles;
-    EXPECT_LE(perTriangle, 44.1);
-    EXPECT_GE(perTriangle, 43.9);
+    EXPECT_LE(perTriangle, 50.1);
+    EXPECT_GE(perTriangle, 49.9);
 }
 
 TEST_F(RendererGlTest, GrowingKeepsEarlierData) {
@@ -124,6 +124,7 @@ TEST_F(RendererGlTest, GrowingKeepsEarlierData) {
     mesh.writeVertexColors(8, hidden);
     mesh.writeTriangles(12, std::vector<glm::uvec3>(1000, glm::uvec3(0)));
     mesh.writeEdges(12, std::vector<glm::uvec2>(1000, glm::uvec2(0)));
+    mesh.writeEdgeWidths(12, std::vector<float>(1000, 0.0f));
     mesh.writeVertexPositions(8, std::vector<glm::vec3>(1000, glm::vec3(0)));
     mesh.writeVertexSizes(8, std::vector<float>(1000, 0.0f));
     EXPECT_EQ(pixelsDifferentFrom(cube, render({64, 64})), 0);

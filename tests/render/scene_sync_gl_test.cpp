@@ -364,13 +364,69 @@ TEST_F(SceneSyncGlTest, HiddenEdgesAndVerticesLeaveTheGpu) {
     const render::RgbaImage everything = draw();
     EXPECT_EQ(mesh->edgeCount(), 12u);
     EXPECT_TRUE(mesh->hasVertexAttributes());
-    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 20u + 12u * 16u + 12u * 12u);
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 20u + 12u * 16u + 12u * 16u);
     EXPECT_GT(differing(faces, everything), 50);  // edges and vertex discs appeared
 
     ASSERT_FALSE(_world.setMeshProperties(kCube, facesOnly).has_value());
     _sync.update(_world);
     EXPECT_EQ(differing(faces, draw()), 0);
     EXPECT_EQ(mesh->stats().gpuBytes, 8u * 12u + 12u * 16u);
+}
+
+TEST_F(SceneSyncGlTest, EachEdgeHasItsOwnWidthAndOneChangeUploadsOnlyIt) {
+    MeshPropertiesUpdate wire;
+    wire.renderMode = kRenderEdges;
+    wire.defaultEdgeWidth = 1.0f;
+    addCube(_world, kCube);
+    ASSERT_FALSE(_world.setMeshProperties(kCube, wire).has_value());
+    _sync.update(_world);
+    const render::RgbaImage thin = draw();
+    const render::RenderMesh* mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+
+    const std::uint64_t before = mesh->stats().uploadedBytes;
+    const std::uint32_t edge[] = {0};
+    const float width[] = {9.0f};
+    GraphDiffView widen;
+    widen.sizes.push_back({ElementKind::Edge, std::span(edge), std::span(width)});
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, widen).has_value());
+    _sync.update(_world);
+    const render::RgbaImage wide = draw();
+    EXPECT_EQ(mesh->stats().uploadedBytes - before, sizeof(float));
+    EXPECT_GT(differing(thin, wide), 40);
+
+    // A new default width reaches every edge without its own width, and only those.
+    wire.defaultEdgeWidth = 4.0f;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, wire).has_value());
+    _sync.update(_world);
+    const render::RgbaImage thicker = draw();
+    EXPECT_GT(differing(wide, thicker), 100);
+    wire.defaultEdgeWidth = 9.0f;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, wire).has_value());
+    _sync.update(_world);
+    const render::RgbaImage allWide = draw();
+    EXPECT_GT(differing(thicker, allWide), 100);
+}
+
+TEST_F(SceneSyncGlTest, VertexSizeIsTheDiameterOfItsDisc) {
+    ASSERT_FALSE(_world.createMesh(kCube, MeshPropertiesUpdate{}).has_value());
+    const double position[] = {0.0, 0.0, 0.0};
+    const std::uint32_t vertex[] = {0};
+    const float size[] = {12.0f};
+    GraphDiffView diff;
+    diff.reset = true;
+    diff.addedVertices.positions = position;
+    diff.sizes.push_back({ElementKind::Vertex, std::span(vertex), std::span(size)});
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, diff).has_value());
+    _sync.update(_world);
+    const render::RgbaImage image = draw();
+    int row = 0;
+    for (int x = 0; x < image.width; ++x) {
+        const std::uint8_t* p = image.pixel(x, image.height / 2);
+        row += p[0] + p[1] + p[2] < 300 ? 1 : 0;
+    }
+    EXPECT_GE(row, 11);
+    EXPECT_LE(row, 13);
 }
 
 }  // namespace

@@ -13,11 +13,11 @@
 namespace nb::viewer::render::testing {
 
 /// Fills `mesh` with a polygon mesh: positions, face cycles (fan-triangulated), the
-/// edges of the cycles, one color per face and per element kind.
+/// edges of the cycles, one color per face and per element kind, one size per kind.
 inline void fillPolygonMesh(RenderMesh& mesh, const std::vector<glm::vec3>& positions,
                             const std::vector<std::vector<std::uint32_t>>& faces,
                             const std::vector<Rgba8>& faceColors, Rgba8 edgeColor,
-                            Rgba8 vertexColor, float vertexSizePx) {
+                            Rgba8 vertexColor, float vertexSizePx, float edgeWidthPx = 1.5f) {
     const auto vertexCount = static_cast<std::uint32_t>(positions.size());
     mesh.resizeVertices(vertexCount);
     mesh.writeVertexPositions(0, positions);
@@ -44,6 +44,12 @@ inline void fillPolygonMesh(RenderMesh& mesh, const std::vector<glm::vec3>& posi
     mesh.resizeEdges(static_cast<std::uint32_t>(edges.size()));
     mesh.writeEdges(0, edges);
     mesh.writeEdgeColors(0, std::vector<Rgba8>(edges.size(), edgeColor));
+    mesh.writeEdgeWidths(0, std::vector<float>(edges.size(), edgeWidthPx));
+}
+
+/// Every edge of `mesh` `widthPx` wide.
+inline void setEdgeWidths(RenderMesh& mesh, float widthPx) {
+    mesh.writeEdgeWidths(0, std::vector<float>(mesh.edgeCount(), widthPx));
 }
 
 /// A unit cube (quads, counter-clockwise from outside) with six face colors.

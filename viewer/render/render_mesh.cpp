@@ -3,6 +3,7 @@
 #include "render/triangle_depth_order.h"
 #include "render/vertex_normals.h"
 
+#include <array>
 #include <cassert>
 #include <limits>
 
@@ -44,6 +45,16 @@ void releaseHelper(std::unique_ptr<Helper>& helper, std::vector<GLuint>& buffers
 }  // namespace
 
 RenderMesh::RenderMesh() = default;
+
+std::array<GpuBuffer*, 8> RenderMesh::gpuBuffers() {
+    return {&_positions,  &_vertexColors, &_vertexSizes, &_edges,
+            &_edgeColors, &_edgeWidths,   &_triangles,   &_triangleColors};
+}
+
+std::array<const GpuBuffer*, 8> RenderMesh::gpuBuffers() const {
+    return {&_positions,  &_vertexColors, &_vertexSizes, &_edges,
+            &_edgeColors, &_edgeWidths,   &_triangles,   &_triangleColors};
+}
 RenderMesh::~RenderMesh() = default;
 
 void RenderMesh::resizeVertices(std::uint32_t count, bool withAttributes) {
@@ -81,6 +92,7 @@ void RenderMesh::resizeEdges(std::uint32_t count) {
     _edgeCount = count;
     _edges.resize(std::size_t{count} * sizeof(glm::uvec2));
     _edgeColors.resize(std::size_t{count} * sizeof(Rgba8));
+    _edgeWidths.resize(std::size_t{count} * sizeof(float));
 }
 
 void RenderMesh::writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots) {
@@ -89,6 +101,10 @@ void RenderMesh::writeEdges(std::uint32_t first, std::span<const glm::uvec2> ver
 
 void RenderMesh::writeEdgeColors(std::uint32_t first, std::span<const Rgba8> colors) {
     writeSlots(_edgeColors, first, colors, _edgeCount);
+}
+
+void RenderMesh::writeEdgeWidths(std::uint32_t first, std::span<const float> widths) {
+    writeSlots(_edgeWidths, first, widths, _edgeCount);
 }
 
 void RenderMesh::resizeTriangles(std::uint32_t count) {
@@ -109,8 +125,7 @@ void RenderMesh::writeTriangleColors(std::uint32_t first, std::span<const Rgba8>
 
 RenderMeshStats RenderMesh::stats() const {
     RenderMeshStats result;
-    for (const GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
-                               &_triangles, &_triangleColors}) {
+    for (const GpuBuffer* b : gpuBuffers()) {
         result.gpuBytes += b->capacity();
         result.uploadedBytes += b->uploadedBytes();
         result.subDataCalls += b->subDataCalls();
@@ -127,8 +142,7 @@ RenderMeshStats RenderMesh::stats() const {
 std::uint64_t RenderMesh::bufferGenerations() const {
     // Generations only grow, so their sum changes whenever any buffer was reallocated.
     std::uint64_t sum = 0;
-    for (const GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
-                               &_triangles, &_triangleColors}) {
+    for (const GpuBuffer* b : gpuBuffers()) {
         sum += b->generation();
     }
     return sum;
@@ -173,8 +187,7 @@ std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
         glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
     }
     std::uint64_t uploaded = 0;
-    for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
-                         &_triangles, &_triangleColors}) {
+    for (GpuBuffer* b : gpuBuffers()) {
         if (b->hasPendingWrites()) {
             const std::uint64_t before = b->uploadedBytes();
             b->flush();
@@ -222,6 +235,7 @@ std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     attachTextureBuffer(_triangleColorTexture, _triangleColors, GL_RGBA8);
     attachTextureBuffer(_edgeColorTexture, _edgeColors, GL_RGBA8);
+    attachTextureBuffer(_edgeWidthTexture, _edgeWidths, GL_R32F);
     // Faces read their corners and positions themselves (see faces.vert): a triangle's three
     // slots and a vertex's xyz each in one texel, or one value per texel, so the buffers
     // keep their tight layout either way.
@@ -232,8 +246,7 @@ std::uint64_t RenderMesh::prepareGpu(bool xyzTexels) {
 
 void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
                              std::vector<GLuint>& textures) {
-    for (GpuBuffer* b : {&_positions, &_vertexColors, &_vertexSizes, &_edges, &_edgeColors,
-                         &_triangles, &_triangleColors}) {
+    for (GpuBuffer* b : gpuBuffers()) {
         if (GLuint name = b->takeGlName(); name != 0) {
             buffers.push_back(name);
         }
@@ -246,8 +259,8 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
     }
     releaseHelper(_depthOrder, buffers, textures);
     releaseHelper(_vertexNormals, buffers, textures);
-    for (GLuint* name :
-         {&_triangleColorTexture, &_edgeColorTexture, &_triangleCornerTexture, &_positionTexture}) {
+    for (GLuint* name : {&_triangleColorTexture, &_edgeColorTexture, &_edgeWidthTexture,
+                         &_triangleCornerTexture, &_positionTexture}) {
         if (*name != 0) {
             textures.push_back(*name);
             *name = 0;

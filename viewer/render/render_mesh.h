@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -66,6 +67,15 @@ enum class FaceCulling : std::uint8_t {
     BackOfCw,   ///< inside out: faces run clockwise seen from outside
 };
 
+/// How vertices and edges are drawn.
+enum class ElementStyle : std::uint8_t {
+    Lines,       ///< squares and lines of one size each (RenderMeshStyle::vertexSizePx,
+                 ///< edgeWidthPx): the elements' own sizes are ignored
+    Billboards,  ///< discs and quads facing the eye, each of its own size in pixels
+    Impostors,   ///< lit, depth-correct spheres and cylinders, each of its own diameter
+                 ///< in world units
+};
+
 /// Per-mesh drawing settings; cheap to change every frame.
 struct RenderMeshStyle {
     bool visible = true;
@@ -80,8 +90,12 @@ struct RenderMeshStyle {
     float transparency = 0.0f;  ///< 0 opaque … 1 invisible
     /// Used while transparency > 0; opaque meshes are drawn in any order.
     TransparencyOrder transparencyOrder = TransparencyOrder::SlotOrder;
-    float edgeWidthPx = 1.5f;      ///< edge width in pixels
-    float vertexSizeScale = 1.0f;  ///< multiplies every vertex's size (pixels)
+    ElementStyle elements = ElementStyle::Billboards;
+    /// Draws the edges behind faces drawn before them (this mesh's and earlier meshes')
+    /// dashed, without writing depth.
+    bool hiddenLines = false;
+    float edgeWidthPx = 1.5f;   ///< every edge's width under ElementStyle::Lines (pixels)
+    float vertexSizePx = 4.0f;  ///< every vertex's size under ElementStyle::Lines (pixels)
     glm::mat4 worldFromLocal{1.0f};
     /// Highlight: every drawn color becomes mix(color, tint.rgb, tint.a); alpha 0 = none.
     glm::vec4 tint{0.0f};
@@ -101,11 +115,11 @@ struct RenderMeshStats {
 /// queued and reaches the GPU at the next frame as glBufferSubData of just the written
 /// bytes. Layout per element, compact on purpose: vertex = float position (12 B) + RGBA8
 /// color (4 B) + float size (4 B); triangle = three uint32 slots (12 B) + RGBA8 color (4 B);
-/// edge = two uint32 slots (8 B) + RGBA8 color (4 B). Faces are drawn without an index
-/// buffer or per-face vertices: the vertex shader reads its triangle's slots, positions and
-/// color through texture buffers, so vertices are never duplicated per face and the flat
-/// normal costs no memory. Triangle and edge slots must name vertex slots below
-/// vertexCount(); alpha 0 hides an element.
+/// edge = two uint32 slots (8 B) + RGBA8 color (4 B) + float width (4 B). Faces are drawn without
+/// an index buffer or per-face vertices: the vertex shader reads its triangle's slots, positions
+/// and color through texture buffers, so vertices are never duplicated per face and the flat normal
+/// costs no memory. Triangle and edge slots must name vertex slots below vertexCount(); alpha 0
+/// hides an element.
 ///
 /// Not thread-safe. GL work happens only in prepareGpu()/releaseGl() with the renderer's
 /// context current.
@@ -132,6 +146,9 @@ public:
     void resizeEdges(std::uint32_t count);
     void writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots);
     void writeEdgeColors(std::uint32_t first, std::span<const Rgba8> colors);
+    /// Each edge's own width: pixels for ElementStyle::Billboards, world units (the
+    /// cylinder's diameter) for ElementStyle::Impostors; unused by ElementStyle::Lines.
+    void writeEdgeWidths(std::uint32_t first, std::span<const float> widths);
 
     void resizeTriangles(std::uint32_t count);
     void writeTriangles(std::uint32_t first, std::span<const glm::uvec3> vertexSlots);
@@ -186,6 +203,8 @@ public:
     GLuint pointVertexArray() const { return _pointVao; }
     GLuint triangleColorTexture() const { return _triangleColorTexture; }
     GLuint edgeColorTexture() const { return _edgeColorTexture; }
+    /// The edges' widths, one R32F texel per edge.
+    GLuint edgeWidthTexture() const { return _edgeWidthTexture; }
     /// The triangles' vertex slots: texel t is triangle t's three (RGB32UI), or, without
     /// xyz texels, texel 3t + k is its corner k (R32UI); see prepareGpu().
     GLuint triangleCornerTexture() const { return _triangleCornerTexture; }
@@ -195,6 +214,8 @@ public:
 
 private:
     std::uint64_t bufferGenerations() const;
+    std::array<GpuBuffer*, 8> gpuBuffers();
+    std::array<const GpuBuffer*, 8> gpuBuffers() const;
 
     std::uint32_t _vertexCount = 0;
     std::uint32_t _vertexAttributeCount = 0;
@@ -206,6 +227,7 @@ private:
     GpuBuffer _vertexSizes;
     GpuBuffer _edges;
     GpuBuffer _edgeColors;
+    GpuBuffer _edgeWidths;
     GpuBuffer _triangles;
     GpuBuffer _triangleColors;
 
@@ -213,6 +235,7 @@ private:
     GLuint _pointVao = 0;
     GLuint _triangleColorTexture = 0;
     GLuint _edgeColorTexture = 0;
+    GLuint _edgeWidthTexture = 0;
     GLuint _triangleCornerTexture = 0;
     GLuint _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};

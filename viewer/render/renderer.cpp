@@ -86,6 +86,10 @@ const ProgramTable& programTable() {
         t.specs.push_back({"peel_composite", "background.vert", "", "peel_composite.frag"});
         t.specs.push_back({"lines", "lines.vert", "lines.geom", "lines.frag"});
         t.specs.push_back({"points", "points.vert", "points.geom", "points.frag"});
+        t.specs.push_back(
+            {"impostor_spheres", "impostors.vert", "impostors.geom", "impostors.frag"});
+        t.specs.push_back({"impostor_cylinders", "impostors.vert", "impostors.geom",
+                           "impostors.frag", "#define NB_CYLINDER 1\n"});
         t.specs.push_back({"labels", "labels.vert", "", "labels.frag"});
         t.specs.push_back({"bare", "bare.vert", "", "bare.frag"});
         return t;
@@ -134,6 +138,13 @@ constexpr std::uint64_t kLargeUploadBytes = 16u << 20;
 // Points are pulled towards the eye by this much NDC depth so a vertex disc wins against
 // the edges that end in it.
 constexpr float kPointDepthBias = 2e-4f;
+// Hidden lines are pulled towards the eye by this much, so an edge that is drawn in front
+// does not also pass the "behind" test against its own depth.
+constexpr float kHiddenLineDepthBias = 1e-4f;
+// Dashes and gaps of hidden lines, and the width of hidden lines of impostor edges (whose
+// own widths are world units), in pixels.
+constexpr float kHiddenLineDashPx = 4.0f;
+constexpr float kHiddenImpostorLineWidthPx = 1.5f;
 
 void setMatrices(ShaderProgram& program, const glm::mat4& viewFromLocal,
                  const glm::mat4& clipFromView) {
@@ -148,6 +159,18 @@ void setMatrices(ShaderProgram& program, const glm::mat4& viewFromLocal,
 glm::vec4 eyeInView(const FrameParams& params) {
     const bool orthographic = params.clipFromView[2][3] == 0.0f;
     return orthographic ? glm::vec4(0.0f, 0.0f, 1.0f, 0.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+// The uniforms every lit program shares: the lights, where the eye is, the mesh's
+// opacity and tint.
+void setLighting(ShaderProgram& program, const FrameParams& params, const RenderMeshStyle& style) {
+    glUniform3fv(program.uniform("uLightDirections"), 3,
+                 glm::value_ptr(params.lighting.directionsInView[0]));
+    glUniform3fv(program.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
+    glUniform3fv(program.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
+    glUniform4fv(program.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
+    glUniform1f(program.uniform("uOpacity"), 1.0f - style.transparency);
+    glUniform4fv(program.uniform("uTint"), 1, glm::value_ptr(style.tint));
 }
 
 // The GL face (GL_FRONT: counter-clockwise in the window) that shows a mesh's outside.
@@ -232,7 +255,9 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
     };
     bool built = build(_background, "background") && build(_lines, "lines") &&
                  build(_points, "points") && build(_labels, "labels") &&
-                 build(_peelComposite, "peel_composite");
+                 build(_peelComposite, "peel_composite") &&
+                 build(_impostorSpheres, "impostor_spheres") &&
+                 build(_impostorCylinders, "impostor_cylinders");
     // The other variants are built when first drawn: most scenes need none of them.
     built = built && build(_faces[0], facesProgramName(0, _xyzTexels));
     _failedFacesVariants = 0;
@@ -255,6 +280,8 @@ void Renderer::releaseGl() {
     }
     _lines.release();
     _points.release();
+    _impostorSpheres.release();
+    _impostorCylinders.release();
     _labels.release();
     if (_emptyVertexArray != 0) {
         glDeleteVertexArrays(1, &_emptyVertexArray);
@@ -403,28 +430,94 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
         drawFaces(mesh, params, viewFromLocal);
     }
     glActiveTexture(GL_TEXTURE0);
-    if (style.showEdges && mesh.edgeCount() > 0) {
-        _lines.use();
-        setMatrices(_lines, viewFromLocal, params.clipFromView);
-        glUniform1i(_lines.uniform("uEdgeColors"), 0);
-        glUniform2fv(_lines.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
-        glUniform1f(_lines.uniform("uWidthPx"), style.edgeWidthPx * params.pixelScale);
-        glUniform1f(_lines.uniform("uDepthBias"), 0.0f);
-        glUniform1f(_lines.uniform("uOpacity"), opacity);
-        glUniform4fv(_lines.uniform("uTint"), 1, glm::value_ptr(style.tint));
-        glBindTexture(GL_TEXTURE_BUFFER, mesh.edgeColorTexture());
+    const bool edges = style.showEdges && mesh.edgeCount() > 0;
+    if (edges && style.elements == ElementStyle::Impostors) {
+        drawImpostors(mesh, params, viewFromLocal, true);
+    } else if (edges) {
+        const float uniformWidthPx =
+            style.elements == ElementStyle::Lines ? style.edgeWidthPx : 0.0f;
+        drawEdgeLines(mesh, params, viewFromLocal, uniformWidthPx, 0.0f, 0.0f);
+    }
+    if (edges && style.hiddenLines) {
+        // Dashed where the edges are behind what is drawn so far (the thesis' stylized
+        // hidden lines): the depth test passes only behind, and depth stays as it is.
+        const float uniformWidthPx = style.elements == ElementStyle::Billboards ? 0.0f
+                                     : style.elements == ElementStyle::Lines
+                                         ? style.edgeWidthPx
+                                         : kHiddenImpostorLineWidthPx;
+        glDepthFunc(GL_GREATER);
+        glDepthMask(GL_FALSE);
+        drawEdgeLines(mesh, params, viewFromLocal, uniformWidthPx, kHiddenLineDepthBias,
+                      kHiddenLineDashPx);
+        glDepthFunc(GL_LESS);
+        glDepthMask(style.transparency > 0.0f ? GL_FALSE : GL_TRUE);
+    }
+    if (!style.showVertices || mesh.vertexCount() == 0 || !mesh.hasVertexAttributes()) {
+        return;
+    }
+    if (style.elements == ElementStyle::Impostors) {
+        drawImpostors(mesh, params, viewFromLocal, false);
+        return;
+    }
+    const bool lines = style.elements == ElementStyle::Lines;
+    _points.use();
+    setMatrices(_points, viewFromLocal, params.clipFromView);
+    glUniform2fv(_points.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
+    glUniform1f(_points.uniform("uSizeScale"), params.pixelScale);
+    glUniform1f(_points.uniform("uUniformSizePx"),
+                lines ? style.vertexSizePx * params.pixelScale : 0.0f);
+    glUniform1i(_points.uniform("uSquare"), lines ? 1 : 0);
+    glUniform1f(_points.uniform("uDepthBias"), kPointDepthBias);
+    glUniform1f(_points.uniform("uOpacity"), opacity);
+    glUniform4fv(_points.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    glBindVertexArray(mesh.pointVertexArray());
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
+}
+
+void Renderer::drawEdgeLines(RenderMesh& mesh, const FrameParams& params,
+                             const glm::mat4& viewFromLocal, float uniformWidthPx, float depthBias,
+                             float dashPx) {
+    const RenderMeshStyle& style = mesh.style;
+    const glm::vec2 viewport(params.viewportPx);
+    _lines.use();
+    setMatrices(_lines, viewFromLocal, params.clipFromView);
+    glUniform1i(_lines.uniform("uEdgeColors"), 0);
+    glUniform1i(_lines.uniform("uEdgeWidths"), 1);
+    glUniform2fv(_lines.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
+    glUniform1f(_lines.uniform("uWidthScale"), params.pixelScale);
+    glUniform1f(_lines.uniform("uUniformWidthPx"), uniformWidthPx * params.pixelScale);
+    glUniform1f(_lines.uniform("uDepthBias"), depthBias);
+    glUniform1f(_lines.uniform("uDashPx"), dashPx * params.pixelScale);
+    glUniform1f(_lines.uniform("uOpacity"), 1.0f - style.transparency);
+    glUniform4fv(_lines.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    bindEdgeTextures(mesh);
+    glBindVertexArray(mesh.edgeVertexArray());
+    glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::bindEdgeTextures(const RenderMesh& mesh) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.edgeWidthTexture());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_BUFFER, mesh.edgeColorTexture());
+}
+
+void Renderer::drawImpostors(RenderMesh& mesh, const FrameParams& params,
+                             const glm::mat4& viewFromLocal, bool cylinders) {
+    const RenderMeshStyle& style = mesh.style;
+    ShaderProgram& program = cylinders ? _impostorCylinders : _impostorSpheres;
+    program.use();
+    setMatrices(program, viewFromLocal, params.clipFromView);
+    glUniform1f(program.uniform("uSizeScale"), 1.0f);
+    setLighting(program, params, style);
+    if (cylinders) {
+        glUniform1i(program.uniform("uEdgeColors"), 0);
+        glUniform1i(program.uniform("uEdgeWidths"), 1);
+        bindEdgeTextures(mesh);
         glBindVertexArray(mesh.edgeVertexArray());
         glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT,
                        nullptr);
-    }
-    if (style.showVertices && mesh.vertexCount() > 0 && mesh.hasVertexAttributes()) {
-        _points.use();
-        setMatrices(_points, viewFromLocal, params.clipFromView);
-        glUniform2fv(_points.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
-        glUniform1f(_points.uniform("uSizeScale"), style.vertexSizeScale * params.pixelScale);
-        glUniform1f(_points.uniform("uDepthBias"), kPointDepthBias);
-        glUniform1f(_points.uniform("uOpacity"), opacity);
-        glUniform4fv(_points.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    } else {
         glBindVertexArray(mesh.pointVertexArray());
         glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertexCount()));
     }
@@ -443,14 +536,8 @@ ShaderProgram& Renderer::useFacesProgram(RenderMesh& mesh, const FrameParams& pa
     faces.use();
     setMatrices(faces, viewFromLocal, params.clipFromView);
     glUniform1i(faces.uniform("uTriangleColors"), 0);
-    glUniform3fv(faces.uniform("uLightDirections"), 3,
-                 glm::value_ptr(params.lighting.directionsInView[0]));
-    glUniform3fv(faces.uniform("uLightColors"), 3, glm::value_ptr(params.lighting.colors[0]));
-    glUniform3fv(faces.uniform("uAmbient"), 1, glm::value_ptr(params.lighting.ambient));
-    glUniform1f(faces.uniform("uOpacity"), 1.0f - style.transparency);
-    glUniform4fv(faces.uniform("uTint"), 1, glm::value_ptr(style.tint));
+    setLighting(faces, params, style);
     glUniform1i(faces.uniform("uShading"), shadingUniform(style.shading));
-    glUniform4fv(faces.uniform("uEyeInView"), 1, glm::value_ptr(eyeInView(params)));
     glUniform1i(faces.uniform("uTriangleCorners"), 1);
     glUniform1i(faces.uniform("uPositions"), 2);
     if (style.smoothNormals) {

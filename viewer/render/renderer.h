@@ -62,10 +62,11 @@ struct GlLimits {
 ///
 /// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
 /// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
-/// faces (flat, lit, polygon-offset behind the edges), edges (screen-space quads) and
-/// vertices (discs): opaque meshes first, then transparent ones blended back to front by
-/// the depth of their box's centre, each in its TransparencyOrder, then the labels. GL calls go
-/// through libepoxy, which resolves them for GLX and EGL contexts alike.
+/// faces (flat, lit, polygon-offset behind the edges), edges and vertices in the mesh's
+/// ElementStyle (screen-space quads and squares or discs, or ray-cast cylinders and
+/// spheres), and its hidden lines dashed: opaque meshes first, then transparent ones blended back
+/// to front by the depth of their box's centre, each in its TransparencyOrder, then the labels. GL
+/// calls go through libepoxy, which resolves them for GLX and EGL contexts alike.
 ///
 /// Not thread-safe; every call expects the same context to be current.
 class Renderer {
@@ -119,6 +120,15 @@ private:
 
     void drawMesh(RenderMesh& mesh, const FrameParams& params);
     void drawLabels(const RenderScene& scene, const FrameParams& params);
+    // The edges as quads: each of its own width, or every one `uniformWidthPx` wide (> 0);
+    // dashed when dashPx > 0.
+    void drawEdgeLines(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal,
+                       float uniformWidthPx, float depthBias, float dashPx);
+    // Binds the edge colors to texture unit 0 and the widths to unit 1.
+    static void bindEdgeTextures(const RenderMesh& mesh);
+    // The vertices as spheres or the edges as cylinders.
+    void drawImpostors(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal,
+                       bool cylinders);
     // The faces program of `variant` (see renderer.cpp), built on first use.
     ShaderProgram& facesProgram(std::size_t variant);
     // Binds the faces program and textures for `mesh`; the caller draws.
@@ -142,6 +152,8 @@ private:
     bool _peeledThisFrame = false;
     ShaderProgram _lines;
     ShaderProgram _points;
+    ShaderProgram _impostorSpheres;
+    ShaderProgram _impostorCylinders;
     ShaderProgram _labels;
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
     // Faces of a mesh larger than its buffer textures can address are not drawn.

@@ -104,6 +104,7 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     style.smoothNormals = properties.shading == ShadingMode::Smooth;
     style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
     style.edgeWidthPx = properties.defaultEdgeWidth;
+    style.vertexSizePx = properties.defaultVertexSize;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
     style.worldFromLocal = glm::scale(transform, glm::vec3(properties.worldScale));
     return style;
@@ -210,11 +211,13 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const bool defaultsChanged = properties.defaultVertexColor != tracked.vertexColor ||
                                  properties.defaultEdgeColor != tracked.edgeColor ||
                                  properties.defaultFaceColor != tracked.faceColor ||
-                                 properties.defaultVertexSize != tracked.vertexSize;
+                                 properties.defaultVertexSize != tracked.vertexSize ||
+                                 properties.defaultEdgeWidth != tracked.edgeWidth;
     tracked.vertexColor = properties.defaultVertexColor;
     tracked.edgeColor = properties.defaultEdgeColor;
     tracked.faceColor = properties.defaultFaceColor;
     tracked.vertexSize = properties.defaultVertexSize;
+    tracked.edgeWidth = properties.defaultEdgeWidth;
 
     const bool full = since == 0 || changes.full;
     const bool wantEdges = properties.renderMode & kRenderEdges;
@@ -254,7 +257,7 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
         }
         if (defaultsChanged) {
             if (wantEdges && !edgesFull) {
-                writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits);
+                writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits | kChangedSize);
             }
             writeTriangles(mesh, target, 0, graph.triangleCount(), kColorBits);
         }
@@ -308,15 +311,9 @@ void SceneSync::writeVerticesChunk(const Mesh& mesh, render::RenderMesh& target,
         target.writeVertexColors(begin, _colors);
     }
     if (bits & (kChangedSize | kChangedState)) {
-        // Sizes are point radii in pixels; the renderer wants diameters.
-        const float fallback = mesh.properties().defaultVertexSize;
-        const auto sizes = graph.vertexSizes();
-        _sizes.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint32_t slot = begin + std::uint32_t(i);
-            const bool own = (states[slot] & kStateOwnSize) && slot < sizes.size();
-            _sizes[i] = 2.0f * (own ? sizes[slot] : fallback);
-        }
+        // A vertex's size is the diameter of its disc or sphere, as the renderer wants.
+        resolveSizes(graph.vertexSizes(), states, begin, count,
+                     mesh.properties().defaultVertexSize);
         target.writeVertexSizes(begin, _sizes);
     }
 }
@@ -355,6 +352,21 @@ void SceneSync::writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, st
             _colors[i] = shown(elementColor(colors, states[slot], slot, fallback), states[slot]);
         }
         target.writeEdgeColors(begin, _colors);
+    }
+    if (bits & (kChangedSize | kChangedState)) {
+        resolveSizes(graph.edgeSizes(), graph.edgeStates(), begin, count,
+                     mesh.properties().defaultEdgeWidth);
+        target.writeEdgeWidths(begin, _sizes);
+    }
+}
+
+void SceneSync::resolveSizes(std::span<const float> sizes, std::span<const std::uint8_t> states,
+                             std::uint32_t begin, std::size_t count, float fallback) {
+    _sizes.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t slot = begin + std::uint32_t(i);
+        const bool own = (states[slot] & kStateOwnSize) && slot < sizes.size();
+        _sizes[i] = own ? sizes[slot] : fallback;
     }
 }
 

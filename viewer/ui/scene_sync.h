@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <vector>
 
 namespace nb::viewer::ui {
@@ -34,7 +35,7 @@ struct SceneSyncStats {
 ///
 /// Edges and vertex colors and sizes are only kept on the GPU while the mesh's render mode
 /// shows them; switching them on reads them in full. A faces-only mesh thus costs 22
-/// bytes per triangle of GPU memory (closed triangle mesh), one with everything 44.
+/// bytes per triangle of GPU memory (closed triangle mesh), one with everything 50.
 ///
 /// Not thread-safe; call from the thread that owns the world.
 class SceneSync {
@@ -68,6 +69,7 @@ private:
         glm::vec4 edgeColor{0.0f};
         glm::vec4 faceColor{0.0f};
         float vertexSize = -1.0f;
+        float edgeWidth = -1.0f;
         // Edges and vertex colors/sizes live on the GPU only while the mesh shows them.
         bool edgesSynced = false;
         bool vertexAttributesSynced = false;
@@ -98,6 +100,10 @@ private:
                         std::uint32_t end, std::uint8_t bits);
     void writeTrianglesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                              std::uint32_t end, std::uint8_t bits);
+
+    // Each element's own size, else `fallback`, for slots [begin, begin + count) into _sizes.
+    void resolveSizes(std::span<const float> sizes, std::span<const std::uint8_t> states,
+                      std::uint32_t begin, std::size_t count, float fallback);
 
     render::RenderScene& _scene;
     std::map<MeshKey, Tracked> _tracked;

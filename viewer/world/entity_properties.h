@@ -49,7 +49,7 @@ struct MeshProperties {
     glm::vec4 defaultVertexColor{0.10f, 0.10f, 0.10f, 1.0f};
     glm::vec4 defaultEdgeColor{0.20f, 0.20f, 0.25f, 1.0f};
     glm::vec4 defaultFaceColor{0.70f, 0.75f, 0.85f, 1.0f};
-    float defaultVertexSize = 4.0f;
+    float defaultVertexSize = 8.0f;  // diameter in pixels
     float defaultEdgeWidth = 1.5f;
 };
 
