@@ -63,6 +63,33 @@ ShadingMode nbShading(pb::ShadingMode m) {
     }
 }
 
+pb::ElementStyle wireElementStyle(ElementStyle s) {
+    switch (s) {
+        case ElementStyle::Lines:
+            return pb::ELEMENT_STYLE_LINES;
+        case ElementStyle::Billboards:
+            return pb::ELEMENT_STYLE_BILLBOARDS;
+        case ElementStyle::Impostors:
+            return pb::ELEMENT_STYLE_IMPOSTORS;
+        case ElementStyle::ViewerDefault:
+            break;
+    }
+    return pb::ELEMENT_STYLE_UNSPECIFIED;
+}
+
+ElementStyle nbElementStyle(pb::ElementStyle s) {
+    switch (s) {
+        case pb::ELEMENT_STYLE_LINES:
+            return ElementStyle::Lines;
+        case pb::ELEMENT_STYLE_BILLBOARDS:
+            return ElementStyle::Billboards;
+        case pb::ELEMENT_STYLE_IMPOSTORS:
+            return ElementStyle::Impostors;
+        default:
+            return ElementStyle::ViewerDefault;
+    }
+}
+
 pb::TransparencyMode wireTransparency(TransparencyMode m) {
     switch (m) {
         case TransparencyMode::Opaque:
@@ -211,6 +238,10 @@ void toProto(const MeshProperties& p, pb::MeshProperties* out) {
         out->set_default_vertex_size(*p.defaultVertexSize);
     if (p.defaultEdgeWidth)
         out->set_default_edge_width(*p.defaultEdgeWidth);
+    if (p.elementStyle)
+        out->set_element_style(wireElementStyle(*p.elementStyle));
+    if (p.hiddenLines)
+        out->set_hidden_lines(*p.hiddenLines);
 }
 
 MeshProperties fromProto(const pb::MeshProperties& p) {
@@ -241,6 +272,10 @@ MeshProperties fromProto(const pb::MeshProperties& p) {
         out.defaultVertexSize = p.default_vertex_size();
     if (p.has_default_edge_width())
         out.defaultEdgeWidth = p.default_edge_width();
+    if (p.has_element_style())
+        out.elementStyle = nbElementStyle(p.element_style());
+    if (p.has_hidden_lines())
+        out.hiddenLines = p.hidden_lines();
     return out;
 }
 

@@ -28,6 +28,8 @@ void MeshProperties::merge(const MeshProperties& o) {
     take(defaultFaceColor, o.defaultFaceColor);
     take(defaultVertexSize, o.defaultVertexSize);
     take(defaultEdgeWidth, o.defaultEdgeWidth);
+    take(elementStyle, o.elementStyle);
+    take(hiddenLines, o.hiddenLines);
 }
 
 void TextProperties::merge(const TextProperties& o) {

@@ -279,6 +279,16 @@ void Session::setTransparency(MeshId mesh, TransparencyMode mode, float opacity)
     p.opacity = opacity;
     setMeshProperties(mesh, p);
 }
+void Session::setElementStyle(MeshId mesh, ElementStyle style) {
+    MeshProperties p;
+    p.elementStyle = style;
+    setMeshProperties(mesh, p);
+}
+void Session::setHiddenLines(MeshId mesh, bool hiddenLines) {
+    MeshProperties p;
+    p.hiddenLines = hiddenLines;
+    setMeshProperties(mesh, p);
+}
 void Session::setVisible(MeshId mesh, bool visible) {
     MeshProperties p;
     p.visible = visible;

@@ -48,9 +48,29 @@ TEST(RoundTrip, MeshAndTextProperties) {
     p.worldScale = Vec3{4, 5, 6};
     p.defaultVertexColor = Color{0.25f, 0.5f, 0.75f, 1};
     p.defaultEdgeWidth = 3;
+    p.elementStyle = ElementStyle::Impostors;
+    p.hiddenLines = true;
     pb::Envelope e = parse(encodeCreateMesh(9, p));
     EXPECT_EQ(e.create_mesh().mesh(), 9u);
+    EXPECT_EQ(e.create_mesh().properties().element_style(), pb::ELEMENT_STYLE_IMPOSTORS);
+    EXPECT_TRUE(e.create_mesh().properties().hidden_lines());
     EXPECT_EQ(fromProto(e.create_mesh().properties()), p);
+    for (ElementStyle style : {ElementStyle::ViewerDefault, ElementStyle::Lines,
+                               ElementStyle::Billboards, ElementStyle::Impostors}) {
+        MeshProperties only;
+        only.elementStyle = style;
+        only.hiddenLines = false;
+        EXPECT_EQ(
+            fromProto(parse(encodeSetMeshProperties(9, only)).set_mesh_properties().properties()),
+            only);
+    }
+    // Merging keeps what the other does not set and takes what it sets.
+    MeshProperties merged = p;
+    MeshProperties lines;
+    lines.elementStyle = ElementStyle::Lines;
+    merged.merge(lines);
+    EXPECT_EQ(merged.elementStyle, ElementStyle::Lines);
+    EXPECT_EQ(merged.hiddenLines, std::optional<bool>(true));
     MeshProperties empty;
     EXPECT_EQ(
         fromProto(parse(encodeSetMeshProperties(9, empty)).set_mesh_properties().properties()),

@@ -103,6 +103,8 @@ TEST(Session, EntitiesGraphsAndLogsArrive) {
     props.name = "torus";
     MeshId mesh = session.createMesh(g, props);
     session.setRenderMode(mesh, RenderMode::Edges | RenderMode::Faces);
+    session.setElementStyle(mesh, ElementStyle::Impostors);
+    session.setHiddenLines(mesh, true);
     TextId text = session.createText({"hello", Vec3{0, 0, 1}, std::nullopt, 0.5f, true});
     session.log("50% of %s done");
     session.logf("%d%% of %s", 75, "work");
@@ -116,6 +118,8 @@ TEST(Session, EntitiesGraphsAndLogsArrive) {
     EXPECT_EQ(world->meshes.at(mesh.value()).properties.name, "torus");
     EXPECT_EQ(world->meshes.at(mesh.value()).properties.renderMode,
               RenderMode::Edges | RenderMode::Faces);
+    EXPECT_EQ(world->meshes.at(mesh.value()).properties.elementStyle, ElementStyle::Impostors);
+    EXPECT_EQ(world->meshes.at(mesh.value()).properties.hiddenLines, std::optional<bool>(true));
     EXPECT_EQ(world->texts.at(text.value()).text, "hello");
     ASSERT_EQ(s.logs.size(), 3u);
     EXPECT_EQ(s.logs[0], "50% of %s done");

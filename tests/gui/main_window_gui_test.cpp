@@ -286,6 +286,37 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(visible->isChecked(), 10000);
     }
 
+    void outlinerChoosesElementStyleAndHiddenLines() {
+        sendCube();
+        QTRY_COMPARE_WITH_TIMEOUT(_window->outliner()->rowCount(), 1, 10000);
+        QTreeWidgetItem* row = _window->outliner()->topLevelItem(0);
+        auto* elements = qobject_cast<QComboBox*>(
+            _window->outliner()->itemWidget(row, nb::viewer::ui::Outliner::ElementsColumn));
+        auto* hiddenLines = qobject_cast<QCheckBox*>(
+            _window->outliner()->itemWidget(row, nb::viewer::ui::Outliner::HiddenLinesColumn));
+        QVERIFY(elements != nullptr);
+        QVERIFY(hiddenLines != nullptr);
+        QCOMPARE(elements->currentText(), QString("Billboards"));
+        QVERIFY(!hiddenLines->isChecked());
+        const auto& mesh = *_core->world().meshes().begin()->second;
+        const int impostors = elements->findText("Impostors");
+        QVERIFY(impostors >= 0);
+        elements->setCurrentIndex(impostors);
+        emit elements->activated(impostors);
+        QCOMPARE(mesh.properties().elementStyle, nb::viewer::ElementStyle::Impostors);
+        hiddenLines->click();
+        QVERIFY(mesh.properties().hiddenLines);
+        // A client's change shows in the outliner.
+        nubuck::v1::Envelope lines;
+        lines.mutable_set_mesh_properties()->set_mesh(1);
+        lines.mutable_set_mesh_properties()->mutable_properties()->set_element_style(
+            nubuck::v1::ELEMENT_STYLE_LINES);
+        lines.mutable_set_mesh_properties()->mutable_properties()->set_hidden_lines(false);
+        _peer->send(lines);
+        QTRY_COMPARE_WITH_TIMEOUT(elements->currentText(), QString("Lines"), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(!hiddenLines->isChecked(), 10000);
+    }
+
     void aClientsCameraSetBeforeTheFirstMeshStays() {
         nb::viewer::CameraState camera;
         camera.eye = {3.0, 4.0, 10.0};

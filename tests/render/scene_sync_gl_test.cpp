@@ -408,6 +408,36 @@ TEST_F(SceneSyncGlTest, EachEdgeHasItsOwnWidthAndOneChangeUploadsOnlyIt) {
     EXPECT_GT(differing(thicker, allWide), 100);
 }
 
+TEST_F(SceneSyncGlTest, ElementStyleAndHiddenLinesChooseTheDrawing) {
+    addCube(_world, kCube);
+    _sync.update(_world);
+    const render::RenderMesh* mesh = _sync.renderMesh(kCube);
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_EQ(mesh->style.elements, render::ElementStyle::Billboards);
+    EXPECT_FALSE(mesh->style.hiddenLines);
+    const render::RgbaImage billboards = draw();
+
+    MeshPropertiesUpdate impostors;
+    impostors.elementStyle = ElementStyle::Impostors;
+    impostors.defaultVertexSize = 0.2f;  // world units now
+    impostors.defaultEdgeWidth = 0.05f;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, impostors).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(mesh->style.elements, render::ElementStyle::Impostors);
+    const render::RgbaImage spheres = draw();
+    EXPECT_GT(differing(billboards, spheres), 200);
+
+    MeshPropertiesUpdate lines;
+    lines.elementStyle = ElementStyle::Lines;
+    lines.hiddenLines = true;
+    ASSERT_FALSE(_world.setMeshProperties(kCube, lines).has_value());
+    _sync.update(_world);
+    EXPECT_EQ(mesh->style.elements, render::ElementStyle::Lines);
+    EXPECT_TRUE(mesh->style.hiddenLines);
+    EXPECT_FLOAT_EQ(mesh->style.edgeWidthPx, 0.05f);
+    EXPECT_FLOAT_EQ(mesh->style.vertexSizePx, 0.2f);
+}
+
 TEST_F(SceneSyncGlTest, VertexSizeIsTheDiameterOfItsDisc) {
     ASSERT_FALSE(_world.createMesh(kCube, MeshPropertiesUpdate{}).has_value());
     const double position[] = {0.0, 0.0, 0.0};

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "test_peer.h"
@@ -137,6 +139,37 @@ const FieldCase kFieldCases[] = {
          return e;
      },
      ErrorCode::OutOfRange, "create_mesh.properties.shading"},
+    {"element style",
+     [] {
+         Envelope e = test::createMesh(1);
+         e.mutable_create_mesh()->mutable_properties()->set_element_style(
+             test::pb::ElementStyle(4));
+         return e;
+     },
+     ErrorCode::OutOfRange, "create_mesh.properties.element_style"},
+    {"negative element style",
+     [] {
+         Envelope e = test::createMesh(1);
+         e.mutable_create_mesh()->mutable_properties()->set_element_style(
+             test::pb::ElementStyle(-1));
+         return e;
+     },
+     ErrorCode::OutOfRange, "create_mesh.properties.element_style"},
+    {"default edge width",
+     [] {
+         Envelope e = test::createMesh(1);
+         e.mutable_create_mesh()->mutable_properties()->set_default_edge_width(-2.0f);
+         return e;
+     },
+     ErrorCode::OutOfRange, "create_mesh.properties.default_edge_width"},
+    {"default vertex size",
+     [] {
+         Envelope e = test::createMesh(1);
+         e.mutable_create_mesh()->mutable_properties()->set_default_vertex_size(
+             std::numeric_limits<float>::infinity());
+         return e;
+     },
+     ErrorCode::NotFinite, "create_mesh.properties.default_vertex_size"},
 };
 
 class DecoderFieldTest : public ::testing::TestWithParam<FieldCase> {};
@@ -156,6 +189,63 @@ INSTANTIATE_TEST_SUITE_P(Cases, DecoderFieldTest, ::testing::ValuesIn(kFieldCase
                              std::replace(name.begin(), name.end(), ' ', '_');
                              return name;
                          });
+
+TEST(DecoderTest, ElementStyleAndHiddenLinesReachTheMeshOrNothingChanges) {
+    World world;
+    ASSERT_FALSE(process(world, test::createMesh(1)));
+    const Mesh* mesh = world.mesh({ClientInstance{1}, 1});
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_EQ(mesh->properties().elementStyle, ElementStyle::Default);
+    EXPECT_FALSE(mesh->properties().hiddenLines);
+
+    Envelope set;
+    set.mutable_set_mesh_properties()->set_mesh(1);
+    test::pb::MeshProperties* p = set.mutable_set_mesh_properties()->mutable_properties();
+    p->set_element_style(test::pb::ELEMENT_STYLE_IMPOSTORS);
+    p->set_hidden_lines(true);
+    ASSERT_FALSE(process(world, set));
+    EXPECT_EQ(mesh->properties().elementStyle, ElementStyle::Impostors);
+    EXPECT_TRUE(mesh->properties().hiddenLines);
+
+    // A bad style in the same message as a good flag: neither applies.
+    p->set_element_style(test::pb::ElementStyle(17));
+    p->set_hidden_lines(false);
+    const CommandResult bad = process(world, set);
+    ASSERT_TRUE(bad);
+    EXPECT_EQ(bad->code, ErrorCode::OutOfRange);
+    EXPECT_EQ(bad->field, "set_mesh_properties.properties.element_style") << bad->message;
+    EXPECT_NE(bad->message.find("17"), std::string::npos) << bad->message;
+    EXPECT_EQ(mesh->properties().elementStyle, ElementStyle::Impostors);
+    EXPECT_TRUE(mesh->properties().hiddenLines);
+}
+
+TEST(DecoderTest, BadEdgeWidthsLeaveTheGraphAsItWas) {
+    World world;
+    ASSERT_FALSE(process(world, test::createMesh(1)));
+    for (float width : {-1.0f, std::numeric_limits<float>::quiet_NaN()}) {
+        Envelope e = test::tetrahedron(1);
+        test::pb::SizeAttribute* s = e.mutable_graph_diff()->add_sizes();
+        s->set_kind(test::pb::ELEMENT_KIND_EDGE);
+        s->add_ids(0);
+        s->add_values(width);
+        const CommandResult result = process(world, e);
+        ASSERT_TRUE(result);
+        EXPECT_EQ(result->code, std::isnan(width) ? ErrorCode::NotFinite : ErrorCode::OutOfRange);
+        EXPECT_EQ(result->field, "graph_diff.sizes[0].values[0]") << result->message;
+        const Mesh* mesh = world.mesh({ClientInstance{1}, 1});
+        ASSERT_NE(mesh, nullptr);
+        EXPECT_EQ(mesh->graph().vertexCount(), 0u);
+        EXPECT_EQ(mesh->graph().edgeCount(), 0u);
+    }
+    Envelope good = test::tetrahedron(1);
+    test::pb::SizeAttribute* s = good.mutable_graph_diff()->add_sizes();
+    s->set_kind(test::pb::ELEMENT_KIND_EDGE);
+    s->add_ids(0);
+    s->add_values(6.0f);
+    ASSERT_FALSE(process(world, good));
+    const MeshGraph& graph = world.mesh({ClientInstance{1}, 1})->graph();
+    EXPECT_EQ(graph.edgeSizes()[graph.edgeSlot(EdgeId{0})], 6.0f);
+}
 
 TEST(DecoderTest, AppliesValidFrames) {
     World world;

@@ -62,6 +62,14 @@ CommandResult decodeMeshProperties(const pb::MeshProperties& p, MeshPropertiesUp
         out.defaultVertexSize = p.default_vertex_size();
     if (p.has_default_edge_width())
         out.defaultEdgeWidth = p.default_edge_width();
+    if (p.has_element_style()) {
+        if (p.element_style() < 0 || p.element_style() > pb::ELEMENT_STYLE_IMPOSTORS) {
+            return badEnum("properties.element_style", p.element_style());
+        }
+        out.elementStyle = ElementStyle(p.element_style());
+    }
+    if (p.has_hidden_lines())
+        out.hiddenLines = p.hidden_lines();
     return std::nullopt;
 }
 

@@ -44,6 +44,8 @@ void encodeMeshProperties(const MeshProperties& p, pb::MeshProperties* out) {
     setColor(out->mutable_default_face_color(), p.defaultFaceColor);
     out->set_default_vertex_size(p.defaultVertexSize);
     out->set_default_edge_width(p.defaultEdgeWidth);
+    out->set_element_style(pb::ElementStyle(int(p.elementStyle)));
+    out->set_hidden_lines(p.hiddenLines);
 }
 
 void encodeTextProperties(const TextProperties& p, pb::TextProperties* out) {

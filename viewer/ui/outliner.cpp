@@ -39,6 +39,27 @@ constexpr std::array<ShadingChoice, 2> kShadings = {{
     {"Unlit", ShadingMode::Unlit},
 }};
 
+struct ElementStyleChoice {
+    const char* label;
+    ElementStyle style;
+};
+
+// The viewer draws billboards unless told otherwise, so the default shows as them.
+constexpr std::array<ElementStyleChoice, 3> kElementStyles = {{
+    {"Billboards", ElementStyle::Default},
+    {"Lines", ElementStyle::Lines},
+    {"Impostors", ElementStyle::Impostors},
+}};
+
+int elementStyleIndex(ElementStyle style) {
+    for (std::size_t i = 0; i < kElementStyles.size(); ++i) {
+        if (kElementStyles[i].style == style) {
+            return int(i);
+        }
+    }
+    return 0;  // Billboards
+}
+
 QString meshLabel(MeshKey key, const MeshProperties& properties) {
     if (!properties.name.empty()) {
         return QString::fromStdString(properties.name);
@@ -49,12 +70,13 @@ QString meshLabel(MeshKey key, const MeshProperties& properties) {
 }  // namespace
 
 Outliner::Outliner(QWidget* parent) : QTreeWidget(parent) {
-    setColumnCount(5);
-    setHeaderLabels({tr("Name"), tr("Visible"), tr("Render"), tr("Shading"), tr("Transparency")});
+    setColumnCount(7);
+    setHeaderLabels({tr("Name"), tr("Visible"), tr("Render"), tr("Shading"), tr("Transparency"),
+                     tr("Elements"), tr("Hidden lines")});
     setRootIsDecorated(false);
     setUniformRowHeights(true);
     header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
-    for (int column = VisibleColumn; column <= TransparencyColumn; ++column) {
+    for (int column = VisibleColumn; column <= HiddenLinesColumn; ++column) {
         header()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     }
     // Rows show the world's selection; clicks only report, refresh() shows the result.
@@ -161,6 +183,27 @@ void Outliner::buildRow(int row, MeshKey key) {
         emit propertiesEdited(key, update);
     });
     setItemWidget(item, TransparencyColumn, transparency);
+
+    auto* elements = new QComboBox(this);
+    elements->setObjectName(QStringLiteral("elementStyle"));
+    for (const ElementStyleChoice& choice : kElementStyles) {
+        elements->addItem(tr(choice.label), int(choice.style));
+    }
+    connect(elements, &QComboBox::activated, this, [this, key, elements](int index) {
+        MeshPropertiesUpdate update;
+        update.elementStyle = ElementStyle(elements->itemData(index).toInt());
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, ElementsColumn, elements);
+
+    auto* hiddenLines = new QCheckBox(this);
+    hiddenLines->setObjectName(QStringLiteral("hiddenLines"));
+    connect(hiddenLines, &QCheckBox::toggled, this, [this, key](bool checked) {
+        MeshPropertiesUpdate update;
+        update.hiddenLines = checked;
+        emit propertiesEdited(key, update);
+    });
+    setItemWidget(item, HiddenLinesColumn, hiddenLines);
 }
 
 void Outliner::showProperties(int row, const MeshProperties& properties) {
@@ -191,6 +234,14 @@ void Outliner::showProperties(int row, const MeshProperties& properties) {
     if (auto* transparency = qobject_cast<QDoubleSpinBox*>(itemWidget(item, TransparencyColumn))) {
         const QSignalBlocker blocker(transparency);
         transparency->setValue(1.0 - double(properties.opacity));
+    }
+    if (auto* elements = qobject_cast<QComboBox*>(itemWidget(item, ElementsColumn))) {
+        const QSignalBlocker blocker(elements);
+        elements->setCurrentIndex(elementStyleIndex(properties.elementStyle));
+    }
+    if (auto* hiddenLines = qobject_cast<QCheckBox*>(itemWidget(item, HiddenLinesColumn))) {
+        const QSignalBlocker blocker(hiddenLines);
+        hiddenLines->setChecked(properties.hiddenLines);
     }
 }
 

@@ -10,7 +10,8 @@
 namespace nb::viewer::ui {
 
 /// The list of meshes with their display settings: name, visible, render mode (which
-/// of vertices / edges / faces are drawn), shading and transparency. Edits are reported
+/// of vertices / edges / faces are drawn), shading, transparency, how vertices and edges
+/// are drawn (element style) and whether hidden lines are drawn dashed. Edits are reported
 /// as property updates; the window applies them to the world, so the outliner itself
 /// never changes anything and always shows what the world holds. Rows of selected meshes
 /// are shown selected; a click on a row's name reports meshClicked (with Shift held:
@@ -19,7 +20,15 @@ class Outliner : public QTreeWidget {
     Q_OBJECT
 
 public:
-    enum Column { NameColumn, VisibleColumn, RenderColumn, ShadingColumn, TransparencyColumn };
+    enum Column {
+        NameColumn,
+        VisibleColumn,
+        RenderColumn,
+        ShadingColumn,
+        TransparencyColumn,
+        ElementsColumn,
+        HiddenLinesColumn,
+    };
 
     explicit Outliner(QWidget* parent = nullptr);
 

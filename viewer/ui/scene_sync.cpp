@@ -94,6 +94,17 @@ render::TransparencyOrder transparencyOrderOf(TransparencyMode mode, render::Fac
     }
 }
 
+render::ElementStyle elementStyleOf(ElementStyle style) {
+    switch (style) {
+        case ElementStyle::Lines:
+            return render::ElementStyle::Lines;
+        case ElementStyle::Impostors:
+            return render::ElementStyle::Impostors;
+        default:  // Default, Billboards
+            return render::ElementStyle::Billboards;
+    }
+}
+
 render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     render::RenderMeshStyle style;
     style.visible = properties.visible;
@@ -105,6 +116,8 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
     style.edgeWidthPx = properties.defaultEdgeWidth;
     style.vertexSizePx = properties.defaultVertexSize;
+    style.elements = elementStyleOf(properties.elementStyle);
+    style.hiddenLines = properties.hiddenLines;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
     style.worldFromLocal = glm::scale(transform, glm::vec3(properties.worldScale));
     return style;

@@ -29,6 +29,10 @@ void MeshPropertiesUpdate::applyTo(MeshProperties& p) const {
         p.defaultVertexSize = *defaultVertexSize;
     if (defaultEdgeWidth)
         p.defaultEdgeWidth = *defaultEdgeWidth;
+    if (elementStyle)
+        p.elementStyle = *elementStyle;
+    if (hiddenLines)
+        p.hiddenLines = *hiddenLines;
 }
 
 void TextPropertiesUpdate::applyTo(TextProperties& p) const {

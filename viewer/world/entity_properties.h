@@ -37,6 +37,14 @@ enum class TransparencyMode : std::uint8_t {
     DepthPeeling = 4,
 };
 
+// How vertices and edges are drawn; values as the protocol's ElementStyle.
+enum class ElementStyle : std::uint8_t {
+    Default = 0,  // billboards
+    Lines = 1,
+    Billboards = 2,
+    Impostors = 3,
+};
+
 struct MeshProperties {
     std::string name;
     std::uint32_t renderMode = kRenderAll;
@@ -51,6 +59,8 @@ struct MeshProperties {
     glm::vec4 defaultFaceColor{0.70f, 0.75f, 0.85f, 1.0f};
     float defaultVertexSize = 8.0f;  // diameter in pixels
     float defaultEdgeWidth = 1.5f;
+    ElementStyle elementStyle = ElementStyle::Default;
+    bool hiddenLines = false;
 };
 
 struct MeshPropertiesUpdate {
@@ -67,6 +77,8 @@ struct MeshPropertiesUpdate {
     std::optional<glm::vec4> defaultFaceColor;
     std::optional<float> defaultVertexSize;
     std::optional<float> defaultEdgeWidth;
+    std::optional<ElementStyle> elementStyle;
+    std::optional<bool> hiddenLines;
 
     void applyTo(MeshProperties& properties) const;
 };

@@ -97,6 +97,8 @@ std::uint64_t meshHash(const Mesh& mesh) {
     h.addVec<4>(p.defaultFaceColor);
     h.add(p.defaultVertexSize);
     h.add(p.defaultEdgeWidth);
+    h.add(std::uint64_t(p.elementStyle));
+    h.add(p.hiddenLines);
 
     const MeshGraph& g = mesh.graph();
     const auto positions = g.positions();

@@ -144,7 +144,8 @@ public:
     std::optional<Color> color(EdgeId edge) const;
     std::optional<Color> color(FaceId face) const;
 
-    /// Point size / edge width; expects finite and >= 0.
+    /// Vertex diameter / edge width, in pixels, or in world units when the mesh draws
+    /// ElementStyle::Impostors (see MeshProperties); expects finite and >= 0.
     void setSize(VertexId vertex, float size);
     void setSize(EdgeId edge, float size);
     std::optional<float> size(VertexId vertex) const;

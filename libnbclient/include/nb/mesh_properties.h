@@ -51,6 +51,17 @@ enum class TransparencyMode : std::uint8_t {
     DepthPeeling,  ///< exact per pixel (up to 8 layers), without antialiasing
 };
 
+/// How a mesh draws its vertices and edges; the sizes of vertices (diameters) and edges
+/// (widths) mean pixels or world units depending on it.
+enum class ElementStyle : std::uint8_t {
+    ViewerDefault,  ///< Billboards
+    Lines,          ///< squares and lines of the mesh's default size and width (pixels); the
+                    ///< elements' own sizes are ignored
+    Billboards,     ///< discs and quads facing the eye, each of its own size in pixels
+    Impostors,      ///< lit, depth-correct spheres and cylinders, each of its own diameter in
+                    ///< world units
+};
+
 /// Properties of a mesh. Only the fields that are set change; the session remembers the
 /// union of everything set, so a reconnect re-sends the same look.
 struct MeshProperties {
@@ -65,8 +76,11 @@ struct MeshProperties {
     std::optional<Color> defaultVertexColor;
     std::optional<Color> defaultEdgeColor;
     std::optional<Color> defaultFaceColor;
-    std::optional<float> defaultVertexSize;
-    std::optional<float> defaultEdgeWidth;
+    std::optional<float> defaultVertexSize;  ///< diameter (see ElementStyle)
+    std::optional<float> defaultEdgeWidth;   ///< see ElementStyle
+    std::optional<ElementStyle> elementStyle;
+    /// Draws the edges behind the faces dashed (the faces hide them otherwise).
+    std::optional<bool> hiddenLines;
 
     /// Sets every field that `other` sets.
     void merge(const MeshProperties& other);

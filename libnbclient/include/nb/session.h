@@ -136,6 +136,8 @@ public:
     void setRenderMode(MeshId mesh, RenderMode mode);
     void setShading(MeshId mesh, ShadingMode shading);
     void setTransparency(MeshId mesh, TransparencyMode mode, float opacity);
+    void setElementStyle(MeshId mesh, ElementStyle style);
+    void setHiddenLines(MeshId mesh, bool hiddenLines);
     void setVisible(MeshId mesh, bool visible);
     void setWorldPosition(MeshId mesh, const Vec3& position);
     void setWorldScale(MeshId mesh, const Vec3& scale);
