@@ -77,6 +77,36 @@ TEST_F(RenderGoldenGlTest, CubeTopOrthographic) {
     expectMatchesGolden(render(camera, {120, 120}), "cube_top_orthographic");
 }
 
+TEST_F(RenderGoldenGlTest, ElementStylesAndHiddenLines) {
+    // Left to right: lines (one width), billboards with wider edges where the edge number
+    // is even and dashed hidden lines, impostors (world units).
+    const float offsets[] = {-1.5f, 0.0f, 1.5f};
+    const ElementStyle styles[] = {ElementStyle::Lines, ElementStyle::Billboards,
+                                   ElementStyle::Impostors};
+    for (int i = 0; i < 3; ++i) {
+        RenderMesh& cube = _scene.mesh({std::uint64_t(i + 1)});
+        testing::fillCube(cube);
+        cube.style.elements = styles[i];
+        cube.style.worldFromLocal = glm::translate(glm::mat4(1.0f), {offsets[i], 0.0f, 0.0f});
+    }
+    RenderMesh& lines = *_scene.findMesh({1});
+    lines.style.edgeWidthPx = 2.0f;
+    lines.style.vertexSizePx = 5.0f;
+    RenderMesh& billboards = *_scene.findMesh({2});
+    std::vector<float> widths(billboards.edgeCount());
+    for (std::size_t e = 0; e < widths.size(); ++e) {
+        widths[e] = e % 2 == 0 ? 4.0f : 1.0f;
+    }
+    billboards.writeEdgeWidths(0, widths);
+    billboards.style.hiddenLines = true;
+    RenderMesh& impostors = *_scene.findMesh({3});
+    testing::setEdgeWidths(impostors, 0.08f);
+    impostors.writeVertexSizes(0, std::vector<float>(impostors.vertexCount(), 0.2f));
+    input::Camera camera;
+    camera.setLookAt({1.0f, 1.6f, 3.6f}, {0.0f, 0.0f, 0.0f}, {0, 1, 0});
+    expectMatchesGolden(render(camera, {360, 160}), "element_styles_hidden_lines");
+}
+
 TEST_F(RenderGoldenGlTest, RenderModesTransformsAndTransparency) {
     RenderMesh& faces = _scene.mesh({1});
     testing::fillCube(faces);
