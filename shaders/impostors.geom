@@ -14,7 +14,6 @@ in float vSize[];
 layout(triangle_strip, max_vertices = 24) out;
 in vec3 vViewPosition[];
 uniform mat4 uClipFromView;
-uniform float uSizeScale;  // multiplies the diameters
 flat out vec4 gColor;
 flat out vec3 gEndA;  // the sphere's centre, or the cylinder's axis from A to B
 flat out vec3 gEndB;
@@ -24,12 +23,12 @@ out vec3 gViewPosition;
 void main() {
 #ifdef NB_CYLINDER
     vec4 color = texelFetch(uEdgeColors, gl_PrimitiveIDIn);
-    float radius = 0.5 * texelFetch(uEdgeWidths, gl_PrimitiveIDIn).r * uSizeScale;
+    float radius = 0.5 * texelFetch(uEdgeWidths, gl_PrimitiveIDIn).r;
     vec3 a = vViewPosition[0];
     vec3 b = vViewPosition[1];
 #else
     vec4 color = vColor[0];
-    float radius = 0.5 * vSize[0] * uSizeScale;
+    float radius = 0.5 * vSize[0];
     vec3 a = vViewPosition[0];
     vec3 b = a;
 #endif

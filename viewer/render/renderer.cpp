@@ -508,7 +508,6 @@ void Renderer::drawImpostors(RenderMesh& mesh, const FrameParams& params,
     ShaderProgram& program = cylinders ? _impostorCylinders : _impostorSpheres;
     program.use();
     setMatrices(program, viewFromLocal, params.clipFromView);
-    glUniform1f(program.uniform("uSizeScale"), 1.0f);
     setLighting(program, params, style);
     if (cylinders) {
         glUniform1i(program.uniform("uEdgeColors"), 0);
