@@ -6,6 +6,7 @@
 layout(lines) in;
 uniform samplerBuffer uEdgeColors;
 uniform samplerBuffer uEdgeWidths;
+uniform float uUniformWidth;  // > 0: the diameter of every cylinder
 #else
 layout(points) in;
 in vec4 vColor[];
@@ -23,7 +24,8 @@ out vec3 gViewPosition;
 void main() {
 #ifdef NB_CYLINDER
     vec4 color = texelFetch(uEdgeColors, gl_PrimitiveIDIn);
-    float radius = 0.5 * texelFetch(uEdgeWidths, gl_PrimitiveIDIn).r;
+    float radius = 0.5 * (uUniformWidth > 0.0 ? uUniformWidth
+                                              : texelFetch(uEdgeWidths, gl_PrimitiveIDIn).r);
     vec3 a = vViewPosition[0];
     vec3 b = vViewPosition[1];
 #else

@@ -125,6 +125,28 @@ TEST_F(ElementStyleGlTest, OneEdgeWidthChangeUploadsOnlyThatEdge) {
               2 * pixelsNear(thin, kEdgeColor, kImagePx.y / 2, kImagePx.y));
 }
 
+TEST_F(ElementStyleGlTest, EdgesWithoutWidthsAreAsWideAsTheStyleSays) {
+    RenderMesh& mesh = twoEdges(2.0f, 8.0f);
+    const RgbaImage own = render();
+    mesh.resizeEdges(2, false);  // slots and colors stay, the widths go
+    EXPECT_FALSE(mesh.hasEdgeWidths());
+    mesh.style.edgeWidthPx = 8.0f;
+    const RgbaImage uniform = render();
+    EXPECT_EQ(mesh.stats().gpuBytes, 4u * 20u + 2u * 12u);
+    const long long upper = pixelsNear(uniform, kEdgeColor, 0, kImagePx.y / 2);
+    const long long lower = pixelsNear(uniform, kEdgeColor, kImagePx.y / 2, kImagePx.y);
+    EXPECT_NEAR(double(upper) / double(lower), 1.0, 0.1) << upper << " vs " << lower;
+    EXPECT_NEAR(double(lower), double(pixelsNear(own, kEdgeColor, kImagePx.y / 2, kImagePx.y)),
+                0.1 * double(lower));
+    // Cylinders too.
+    mesh.style.elements = ElementStyle::Impostors;
+    mesh.style.edgeWidthPx = 0.2f;
+    mesh.style.showVertices = false;
+    const RgbaImage cylinders = render();
+    EXPECT_GT(testing::compareImages(cylinders, uniform, {}).differingPixels, 100);
+    EXPECT_FALSE(isBackground(cylinders, kImagePx.x / 2, kImagePx.y / 2 - 18));  // upper edge
+}
+
 TEST_F(ElementStyleGlTest, LinesDrawEveryEdgeAndVertexAlike) {
     RenderMesh& mesh = twoEdges(2.0f, 8.0f);
     mesh.style.elements = ElementStyle::Lines;

@@ -364,7 +364,7 @@ TEST_F(SceneSyncGlTest, HiddenEdgesAndVerticesLeaveTheGpu) {
     const render::RgbaImage everything = draw();
     EXPECT_EQ(mesh->edgeCount(), 12u);
     EXPECT_TRUE(mesh->hasVertexAttributes());
-    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 20u + 12u * 16u + 12u * 16u);
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 20u + 12u * 16u + 12u * 12u);  // no own widths
     EXPECT_GT(differing(faces, everything), 50);  // edges and vertex discs appeared
 
     ASSERT_FALSE(_world.setMeshProperties(kCube, facesOnly).has_value());
@@ -383,8 +383,11 @@ TEST_F(SceneSyncGlTest, EachEdgeHasItsOwnWidthAndOneChangeUploadsOnlyIt) {
     const render::RgbaImage thin = draw();
     const render::RenderMesh* mesh = _sync.renderMesh(kCube);
     ASSERT_NE(mesh, nullptr);
+    // While every edge has the default width, the GPU keeps no widths.
+    EXPECT_FALSE(mesh->hasEdgeWidths());
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 12u + 12u * 16u + 12u * 12u);
 
-    const std::uint64_t before = mesh->stats().uploadedBytes;
+    // The first own width brings every edge's width (4 bytes each).
     const std::uint32_t edge[] = {0};
     const float width[] = {9.0f};
     GraphDiffView widen;
@@ -392,8 +395,19 @@ TEST_F(SceneSyncGlTest, EachEdgeHasItsOwnWidthAndOneChangeUploadsOnlyIt) {
     ASSERT_FALSE(_world.applyGraphDiff(kCube, widen).has_value());
     _sync.update(_world);
     const render::RgbaImage wide = draw();
-    EXPECT_EQ(mesh->stats().uploadedBytes - before, sizeof(float));
+    EXPECT_TRUE(mesh->hasEdgeWidths());
+    EXPECT_EQ(mesh->stats().gpuBytes, 8u * 12u + 12u * 16u + 12u * 16u);
     EXPECT_GT(differing(thin, wide), 40);
+
+    // Another edge's width: exactly its 4 bytes.
+    const std::uint64_t before = mesh->stats().uploadedBytes;
+    const std::uint32_t other[] = {5};
+    widen.sizes[0].ids = std::span(other);
+    ASSERT_FALSE(_world.applyGraphDiff(kCube, widen).has_value());
+    _sync.update(_world);
+    const render::RgbaImage twoWide = draw();
+    EXPECT_EQ(mesh->stats().uploadedBytes - before, sizeof(float));
+    EXPECT_GT(differing(wide, twoWide), 20);
 
     // A new default width reaches every edge without its own width, and only those.
     wire.defaultEdgeWidth = 4.0f;

@@ -88,11 +88,12 @@ void RenderMesh::writeVertexSizes(std::uint32_t first, std::span<const float> si
     writeSlots(_vertexSizes, first, sizesPx, _vertexAttributeCount);
 }
 
-void RenderMesh::resizeEdges(std::uint32_t count) {
+void RenderMesh::resizeEdges(std::uint32_t count, bool withWidths) {
     _edgeCount = count;
+    _edgeWidthCount = withWidths ? count : 0;
     _edges.resize(std::size_t{count} * sizeof(glm::uvec2));
     _edgeColors.resize(std::size_t{count} * sizeof(Rgba8));
-    _edgeWidths.resize(std::size_t{count} * sizeof(float));
+    _edgeWidths.resize(std::size_t{_edgeWidthCount} * sizeof(float));
 }
 
 void RenderMesh::writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots) {
@@ -104,7 +105,7 @@ void RenderMesh::writeEdgeColors(std::uint32_t first, std::span<const Rgba8> col
 }
 
 void RenderMesh::writeEdgeWidths(std::uint32_t first, std::span<const float> widths) {
-    writeSlots(_edgeWidths, first, widths, _edgeCount);
+    writeSlots(_edgeWidths, first, widths, _edgeWidthCount);
 }
 
 void RenderMesh::resizeTriangles(std::uint32_t count) {
@@ -266,7 +267,7 @@ void RenderMesh::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& 
             *name = 0;
         }
     }
-    _vertexCount = _vertexAttributeCount = _edgeCount = _triangleCount = 0;
+    _vertexCount = _vertexAttributeCount = _edgeCount = _edgeWidthCount = _triangleCount = 0;
     _boundGenerations = ~std::uint64_t{0};
     clearPositionBounds();
 }

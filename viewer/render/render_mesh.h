@@ -94,7 +94,9 @@ struct RenderMeshStyle {
     /// Draws the edges behind faces drawn before them (this mesh's and earlier meshes')
     /// dashed, without writing depth.
     bool hiddenLines = false;
-    float edgeWidthPx = 1.5f;   ///< every edge's width under ElementStyle::Lines (pixels)
+    /// Every edge's width under ElementStyle::Lines, and of the edges of a mesh without edge
+    /// widths (see RenderMesh::resizeEdges) in the style's unit.
+    float edgeWidthPx = 1.5f;
     float vertexSizePx = 4.0f;  ///< every vertex's size under ElementStyle::Lines (pixels)
     glm::mat4 worldFromLocal{1.0f};
     /// Highlight: every drawn color becomes mix(color, tint.rgb, tint.a); alpha 0 = none.
@@ -115,11 +117,11 @@ struct RenderMeshStats {
 /// queued and reaches the GPU at the next frame as glBufferSubData of just the written
 /// bytes. Layout per element, compact on purpose: vertex = float position (12 B) + RGBA8
 /// color (4 B) + float size (4 B); triangle = three uint32 slots (12 B) + RGBA8 color (4 B);
-/// edge = two uint32 slots (8 B) + RGBA8 color (4 B) + float width (4 B). Faces are drawn without
-/// an index buffer or per-face vertices: the vertex shader reads its triangle's slots, positions
-/// and color through texture buffers, so vertices are never duplicated per face and the flat normal
-/// costs no memory. Triangle and edge slots must name vertex slots below vertexCount(); alpha 0
-/// hides an element.
+/// edge = two uint32 slots (8 B) + RGBA8 color (4 B) + float width (4 B, optional). Faces are drawn
+/// without an index buffer or per-face vertices: the vertex shader reads its triangle's slots,
+/// positions and color through texture buffers, so vertices are never duplicated per face and the
+/// flat normal costs no memory. Triangle and edge slots must name vertex slots below vertexCount();
+/// alpha 0 hides an element.
 ///
 /// Not thread-safe. GL work happens only in prepareGpu()/releaseGl() with the renderer's
 /// context current.
@@ -143,11 +145,17 @@ public:
     void writeVertexColors(std::uint32_t first, std::span<const Rgba8> colors);
     void writeVertexSizes(std::uint32_t first, std::span<const float> sizesPx);
 
-    void resizeEdges(std::uint32_t count);
+    /// Sets the number of edge slots; slots below the old count keep their data. Without
+    /// `withWidths` the edges keep no widths (which are freed) and are drawn
+    /// style.edgeWidthPx wide: a mesh whose edges all have the default width needs none.
+    void resizeEdges(std::uint32_t count, bool withWidths = true);
+    /// Whether every edge slot has a width (see resizeEdges).
+    bool hasEdgeWidths() const { return _edgeWidthCount == _edgeCount; }
     void writeEdges(std::uint32_t first, std::span<const glm::uvec2> vertexSlots);
     void writeEdgeColors(std::uint32_t first, std::span<const Rgba8> colors);
     /// Each edge's own width: pixels for ElementStyle::Billboards, world units (the
     /// cylinder's diameter) for ElementStyle::Impostors; unused by ElementStyle::Lines.
+    /// Expects hasEdgeWidths().
     void writeEdgeWidths(std::uint32_t first, std::span<const float> widths);
 
     void resizeTriangles(std::uint32_t count);
@@ -220,6 +228,7 @@ private:
     std::uint32_t _vertexCount = 0;
     std::uint32_t _vertexAttributeCount = 0;
     std::uint32_t _edgeCount = 0;
+    std::uint32_t _edgeWidthCount = 0;
     std::uint32_t _triangleCount = 0;
 
     GpuBuffer _positions;

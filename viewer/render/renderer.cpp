@@ -431,20 +431,19 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     }
     glActiveTexture(GL_TEXTURE0);
     const bool edges = style.showEdges && mesh.edgeCount() > 0;
+    // Edges without widths of their own are all as wide as the style says.
+    const float uniformWidth =
+        style.elements == ElementStyle::Lines || !mesh.hasEdgeWidths() ? style.edgeWidthPx : 0.0f;
     if (edges && style.elements == ElementStyle::Impostors) {
-        drawImpostors(mesh, params, viewFromLocal, true);
+        drawImpostors(mesh, params, viewFromLocal, true, uniformWidth);
     } else if (edges) {
-        const float uniformWidthPx =
-            style.elements == ElementStyle::Lines ? style.edgeWidthPx : 0.0f;
-        drawEdgeLines(mesh, params, viewFromLocal, uniformWidthPx, 0.0f, 0.0f);
+        drawEdgeLines(mesh, params, viewFromLocal, uniformWidth, 0.0f, 0.0f);
     }
     if (edges && style.hiddenLines) {
         // Dashed where the edges are behind what is drawn so far (the thesis' stylized
         // hidden lines): the depth test passes only behind, and depth stays as it is.
-        const float uniformWidthPx = style.elements == ElementStyle::Billboards ? 0.0f
-                                     : style.elements == ElementStyle::Lines
-                                         ? style.edgeWidthPx
-                                         : kHiddenImpostorLineWidthPx;
+        const float uniformWidthPx =
+            style.elements == ElementStyle::Impostors ? kHiddenImpostorLineWidthPx : uniformWidth;
         glDepthFunc(GL_GREATER);
         glDepthMask(GL_FALSE);
         drawEdgeLines(mesh, params, viewFromLocal, uniformWidthPx, kHiddenLineDepthBias,
@@ -456,7 +455,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
         return;
     }
     if (style.elements == ElementStyle::Impostors) {
-        drawImpostors(mesh, params, viewFromLocal, false);
+        drawImpostors(mesh, params, viewFromLocal, false, 0.0f);
         return;
     }
     const bool lines = style.elements == ElementStyle::Lines;
@@ -503,7 +502,7 @@ void Renderer::bindEdgeTextures(const RenderMesh& mesh) {
 }
 
 void Renderer::drawImpostors(RenderMesh& mesh, const FrameParams& params,
-                             const glm::mat4& viewFromLocal, bool cylinders) {
+                             const glm::mat4& viewFromLocal, bool cylinders, float uniformWidth) {
     const RenderMeshStyle& style = mesh.style;
     ShaderProgram& program = cylinders ? _impostorCylinders : _impostorSpheres;
     program.use();
@@ -512,6 +511,7 @@ void Renderer::drawImpostors(RenderMesh& mesh, const FrameParams& params,
     if (cylinders) {
         glUniform1i(program.uniform("uEdgeColors"), 0);
         glUniform1i(program.uniform("uEdgeWidths"), 1);
+        glUniform1f(program.uniform("uUniformWidth"), uniformWidth);
         bindEdgeTextures(mesh);
         glBindVertexArray(mesh.edgeVertexArray());
         glDrawElements(GL_LINES, static_cast<GLsizei>(mesh.edgeCount() * 2), GL_UNSIGNED_INT,

@@ -126,9 +126,10 @@ private:
                        float uniformWidthPx, float depthBias, float dashPx);
     // Binds the edge colors to texture unit 0 and the widths to unit 1.
     static void bindEdgeTextures(const RenderMesh& mesh);
-    // The vertices as spheres or the edges as cylinders.
+    // The vertices as spheres or the edges as cylinders, each of its own diameter or, for
+    // cylinders, every one `uniformWidth` thick (> 0).
     void drawImpostors(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal,
-                       bool cylinders);
+                       bool cylinders, float uniformWidth);
     // The faces program of `variant` (see renderer.cpp), built on first use.
     ShaderProgram& facesProgram(std::size_t variant);
     // Binds the faces program and textures for `mesh`; the caller draws.

@@ -235,16 +235,22 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const bool full = since == 0 || changes.full;
     const bool wantEdges = properties.renderMode & kRenderEdges;
     const bool wantVertexAttributes = properties.renderMode & kRenderVertices;
-    const bool edgesFull = wantEdges && (full || !tracked.edgesSynced);
+    // Edge widths live on the GPU once an edge of the mesh has its own (the world keeps
+    // them from then on); until then the style's width is every edge's.
+    const bool wantEdgeWidths = wantEdges && !graph.edgeSizes().empty();
+    const bool edgesFull =
+        wantEdges && (full || !tracked.edgesSynced || wantEdgeWidths != tracked.edgeWidthsSynced);
     const bool vertexAttributesFull =
         wantVertexAttributes && (full || !tracked.vertexAttributesSynced);
     if (full || changes.topology || wantEdges != tracked.edgesSynced ||
+        wantEdgeWidths != tracked.edgeWidthsSynced ||
         wantVertexAttributes != tracked.vertexAttributesSynced) {
         target.resizeVertices(graph.vertexSlotCount(), wantVertexAttributes);
-        target.resizeEdges(wantEdges ? graph.edgeSlotCount() : 0);
+        target.resizeEdges(wantEdges ? graph.edgeSlotCount() : 0, wantEdgeWidths);
         target.resizeTriangles(graph.triangleCount());
     }
     tracked.edgesSynced = wantEdges;
+    tracked.edgeWidthsSynced = wantEdgeWidths;
     tracked.vertexAttributesSynced = wantVertexAttributes;
     const std::uint8_t vertexMask =
         wantVertexAttributes ? kAllBits : std::uint8_t(kChangedPosition);
@@ -366,7 +372,7 @@ void SceneSync::writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, st
         }
         target.writeEdgeColors(begin, _colors);
     }
-    if (bits & (kChangedSize | kChangedState)) {
+    if ((bits & (kChangedSize | kChangedState)) && target.hasEdgeWidths()) {
         resolveSizes(graph.edgeSizes(), graph.edgeStates(), begin, count,
                      mesh.properties().defaultEdgeWidth);
         target.writeEdgeWidths(begin, _sizes);

@@ -34,8 +34,9 @@ struct SceneSyncStats {
 /// knows both.
 ///
 /// Edges and vertex colors and sizes are only kept on the GPU while the mesh's render mode
-/// shows them; switching them on reads them in full. A faces-only mesh thus costs 22
-/// bytes per triangle of GPU memory (closed triangle mesh), one with everything 50.
+/// shows them; switching them on reads them in full. Edge widths are kept once an edge has
+/// its own. A faces-only mesh thus costs 22 bytes per triangle of GPU memory (closed
+/// triangle mesh), one with everything 44, and 50 with edge widths.
 ///
 /// Not thread-safe; call from the thread that owns the world.
 class SceneSync {
@@ -72,6 +73,7 @@ private:
         float edgeWidth = -1.0f;
         // Edges and vertex colors/sizes live on the GPU only while the mesh shows them.
         bool edgesSynced = false;
+        bool edgeWidthsSynced = false;  // once an edge has its own width
         bool vertexAttributesSynced = false;
     };
 
