@@ -440,8 +440,8 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
         drawEdgeLines(mesh, params, viewFromLocal, uniformWidth, 0.0f, 0.0f);
     }
     if (edges && style.hiddenLines) {
-        // Dashed where the edges are behind what is drawn so far (the thesis' stylized
-        // hidden lines): the depth test passes only behind, and depth stays as it is.
+        // Stylized hidden lines: dashed where the edges are behind what is drawn so far;
+        // the depth test passes only behind, and depth stays as it is.
         const float uniformWidthPx =
             style.elements == ElementStyle::Impostors ? kHiddenImpostorLineWidthPx : uniformWidth;
         glDepthFunc(GL_GREATER);
