@@ -94,6 +94,17 @@ render::TransparencyOrder transparencyOrderOf(TransparencyMode mode, render::Fac
     }
 }
 
+render::ElementStyle elementStyleOf(ElementStyle style) {
+    switch (style) {
+        case ElementStyle::Lines:
+            return render::ElementStyle::Lines;
+        case ElementStyle::Impostors:
+            return render::ElementStyle::Impostors;
+        default:  // Default, Billboards
+            return render::ElementStyle::Billboards;
+    }
+}
+
 render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     render::RenderMeshStyle style;
     style.visible = properties.visible;
@@ -104,6 +115,9 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     style.smoothNormals = properties.shading == ShadingMode::Smooth;
     style.transparency = 1.0f - std::clamp(properties.opacity, 0.0f, 1.0f);
     style.edgeWidthPx = properties.defaultEdgeWidth;
+    style.vertexSizePx = properties.defaultVertexSize;
+    style.elements = elementStyleOf(properties.elementStyle);
+    style.hiddenLines = properties.hiddenLines;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
     style.worldFromLocal = glm::scale(transform, glm::vec3(properties.worldScale));
     return style;
@@ -212,25 +226,33 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     const bool defaultsChanged = properties.defaultVertexColor != tracked.vertexColor ||
                                  properties.defaultEdgeColor != tracked.edgeColor ||
                                  properties.defaultFaceColor != tracked.faceColor ||
-                                 properties.defaultVertexSize != tracked.vertexSize;
+                                 properties.defaultVertexSize != tracked.vertexSize ||
+                                 properties.defaultEdgeWidth != tracked.edgeWidth;
     tracked.vertexColor = properties.defaultVertexColor;
     tracked.edgeColor = properties.defaultEdgeColor;
     tracked.faceColor = properties.defaultFaceColor;
     tracked.vertexSize = properties.defaultVertexSize;
+    tracked.edgeWidth = properties.defaultEdgeWidth;
 
     const bool full = since == 0 || changes.full;
     const bool wantEdges = properties.renderMode & kRenderEdges;
     const bool wantVertexAttributes = properties.renderMode & kRenderVertices;
-    const bool edgesFull = wantEdges && (full || !tracked.edgesSynced);
+    // Edge widths live on the GPU once an edge of the mesh has its own (the world keeps
+    // them from then on); until then the style's width is every edge's.
+    const bool wantEdgeWidths = wantEdges && !graph.edgeSizes().empty();
+    const bool edgesFull =
+        wantEdges && (full || !tracked.edgesSynced || wantEdgeWidths != tracked.edgeWidthsSynced);
     const bool vertexAttributesFull =
         wantVertexAttributes && (full || !tracked.vertexAttributesSynced);
     if (full || changes.topology || wantEdges != tracked.edgesSynced ||
+        wantEdgeWidths != tracked.edgeWidthsSynced ||
         wantVertexAttributes != tracked.vertexAttributesSynced) {
         target.resizeVertices(graph.vertexSlotCount(), wantVertexAttributes);
-        target.resizeEdges(wantEdges ? graph.edgeSlotCount() : 0);
+        target.resizeEdges(wantEdges ? graph.edgeSlotCount() : 0, wantEdgeWidths);
         target.resizeTriangles(graph.triangleCount());
     }
     tracked.edgesSynced = wantEdges;
+    tracked.edgeWidthsSynced = wantEdgeWidths;
     tracked.vertexAttributesSynced = wantVertexAttributes;
     const std::uint8_t vertexMask =
         wantVertexAttributes ? kAllBits : std::uint8_t(kChangedPosition);
@@ -256,7 +278,7 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
         }
         if (defaultsChanged) {
             if (wantEdges && !edgesFull) {
-                writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits);
+                writeEdges(mesh, target, 0, graph.edgeSlotCount(), kColorBits | kChangedSize);
             }
             writeTriangles(mesh, target, 0, graph.triangleCount(), kColorBits);
         }
@@ -310,15 +332,9 @@ void SceneSync::writeVerticesChunk(const Mesh& mesh, render::RenderMesh& target,
         target.writeVertexColors(begin, _colors);
     }
     if (bits & (kChangedSize | kChangedState)) {
-        // Sizes are point radii in pixels; the renderer wants diameters.
-        const float fallback = mesh.properties().defaultVertexSize;
-        const auto sizes = graph.vertexSizes();
-        _sizes.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint32_t slot = begin + std::uint32_t(i);
-            const bool own = (states[slot] & kStateOwnSize) && slot < sizes.size();
-            _sizes[i] = 2.0f * (own ? sizes[slot] : fallback);
-        }
+        // A vertex's size is the diameter of its disc or sphere, as the renderer wants.
+        resolveSizes(graph.vertexSizes(), states, begin, count,
+                     mesh.properties().defaultVertexSize);
         target.writeVertexSizes(begin, _sizes);
     }
 }
@@ -357,6 +373,21 @@ void SceneSync::writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, st
             _colors[i] = shown(elementColor(colors, states[slot], slot, fallback), states[slot]);
         }
         target.writeEdgeColors(begin, _colors);
+    }
+    if ((bits & (kChangedSize | kChangedState)) && target.hasEdgeWidths()) {
+        resolveSizes(graph.edgeSizes(), graph.edgeStates(), begin, count,
+                     mesh.properties().defaultEdgeWidth);
+        target.writeEdgeWidths(begin, _sizes);
+    }
+}
+
+void SceneSync::resolveSizes(std::span<const float> sizes, std::span<const std::uint8_t> states,
+                             std::uint32_t begin, std::size_t count, float fallback) {
+    _sizes.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t slot = begin + std::uint32_t(i);
+        const bool own = (states[slot] & kStateOwnSize) && slot < sizes.size();
+        _sizes[i] = own ? sizes[slot] : fallback;
     }
 }
 

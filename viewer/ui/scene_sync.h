@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <vector>
 
 namespace nb::viewer::ui {
@@ -35,8 +36,9 @@ struct SceneSyncStats {
 /// knows both.
 ///
 /// Edges and vertex colors and sizes are only kept on the GPU while the mesh's render mode
-/// shows them; switching them on reads them in full. A faces-only mesh thus costs 22
-/// bytes per triangle of GPU memory (closed triangle mesh), one with everything 44.
+/// shows them; switching them on reads them in full. Edge widths are kept once an edge has
+/// its own. A faces-only mesh thus costs 22 bytes per triangle of GPU memory (closed
+/// triangle mesh), one with everything 44, and 50 with edge widths.
 ///
 /// Not thread-safe; call from the thread that owns the world.
 class SceneSync {
@@ -70,8 +72,10 @@ private:
         glm::vec4 edgeColor{0.0f};
         glm::vec4 faceColor{0.0f};
         float vertexSize = -1.0f;
+        float edgeWidth = -1.0f;
         // Edges and vertex colors/sizes live on the GPU only while the mesh shows them.
         bool edgesSynced = false;
+        bool edgeWidthsSynced = false;  // once an edge has its own width
         bool vertexAttributesSynced = false;
     };
 
@@ -99,6 +103,10 @@ private:
                         std::uint32_t end, std::uint8_t bits);
     void writeTrianglesChunk(const Mesh& mesh, render::RenderMesh& target, std::uint32_t begin,
                              std::uint32_t end, std::uint8_t bits);
+
+    // Each element's own size, else `fallback`, for slots [begin, begin + count) into _sizes.
+    void resolveSizes(std::span<const float> sizes, std::span<const std::uint8_t> states,
+                      std::uint32_t begin, std::size_t count, float fallback);
 
     render::RenderScene& _scene;
     std::map<MeshKey, Tracked> _tracked;
