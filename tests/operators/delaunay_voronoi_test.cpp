@@ -108,6 +108,70 @@ INSTANTIATE_TEST_SUITE_P(BothKernels, Delaunay, ::testing::Values(Kernel::Exact,
                              return testInfo.param == Kernel::Exact ? "Epeck" : "Epick";
                          });
 
+class Delaunay3 : public ::testing::TestWithParam<Kernel> {};
+
+TEST_P(Delaunay3, RandomBallPointsHaveEmptySpheresAndFillTheHull) {
+    const auto points = pointsOf(randomPoints({PointDomain::Ball, 40, 1.0, 5}).mesh);
+    const auto dt = delaunay3(points, GetParam());
+    ASSERT_EQ(dt.dimension, 3);
+    ASSERT_GT(dt.cells.size(), 40u);
+    EXPECT_TRUE(dt.message.empty()) << dt.message;
+    mpq_class volume = 0;
+    for (const auto& cell : dt.cells) {
+        const auto a = test::exactOf(points, cell[0]), b = test::exactOf(points, cell[1]),
+                   c = test::exactOf(points, cell[2]), d = test::exactOf(points, cell[3]);
+        ASSERT_GT(test::orient(a, b, c, d), 0) << "a tetrahedron is not positively oriented";
+        volume += test::dot(test::cross(test::sub(b, a), test::sub(c, a)), test::sub(d, a));
+        // The centroid is inside the tetrahedron, so inside its sphere: no input point may
+        // have that sign (on the sphere, 0, is allowed).
+        test::Q3 centroid;
+        for (int k = 0; k < 3; ++k) {
+            centroid[k] = (a[k] + b[k] + c[k] + d[k]) / 4;
+        }
+        const int inside = test::liftedSign(a, b, c, d, centroid);
+        ASSERT_NE(inside, 0);
+        for (std::uint32_t v = 0; v < points.size(); ++v) {
+            EXPECT_NE(test::liftedSign(a, b, c, d, test::exactOf(points, v)), inside)
+                << "point " << v << " inside the sphere of a tetrahedron";
+        }
+    }
+    // The tetrahedra tile the convex hull: their volumes add up to the hull's.
+    const auto hull = convexHull(points, Kernel::Exact);
+    mpq_class hullVolume = 0;
+    const auto o = test::exactOf(hull.mesh, 0);
+    for (const auto& f : hull.mesh.faces) {
+        for (std::size_t k = 1; k + 1 < f.size(); ++k) {
+            const auto p = test::exactOf(hull.mesh, f[0]), q = test::exactOf(hull.mesh, f[k]),
+                       r = test::exactOf(hull.mesh, f[k + 1]);
+            hullVolume += test::dot(test::cross(test::sub(q, p), test::sub(r, p)), test::sub(p, o));
+        }
+    }
+    EXPECT_EQ(volume, hullVolume);
+}
+
+TEST_P(Delaunay3, DegenerateInputSaysWhatItSpans) {
+    const auto flat =
+        exactPoints({{"0", "0", "0"}, {"1", "0", "0"}, {"0", "1", "0"}, {"1", "1", "0"}});
+    const auto plane = delaunay3(flat, GetParam());
+    EXPECT_EQ(plane.dimension, 2);
+    EXPECT_TRUE(plane.cells.empty());
+    EXPECT_NE(plane.message.find("span a plane"), std::string::npos) << plane.message;
+    const auto twice = exactPoints(
+        {{"0", "0", "0"}, {"1", "0", "0"}, {"0", "1", "0"}, {"0", "0", "1"}, {"1", "0", "0"}});
+    const auto merged = delaunay3(twice, GetParam());
+    EXPECT_EQ(merged.dimension, 3);
+    EXPECT_EQ(merged.cells.size(), 1u);
+    EXPECT_NE(merged.message.find("1 equal point(s) merged"), std::string::npos) << merged.message;
+    const auto none = delaunay3({}, GetParam());
+    EXPECT_EQ(none.dimension, -1);
+    EXPECT_TRUE(none.cells.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BothKernels, Delaunay3, ::testing::Values(Kernel::Exact, Kernel::Inexact),
+                         [](const auto& testInfo) {
+                             return testInfo.param == Kernel::Exact ? "Epeck" : "Epick";
+                         });
+
 mpq_class area2(const PolyMesh& m, const std::vector<std::uint32_t>& f) {
     mpq_class a = 0;
     for (std::size_t k = 0; k < f.size(); ++k) {

@@ -55,16 +55,49 @@ inline int orient(const Q3& a, const Q3& b, const Q3& c, const Q3& d) {
     return sgn(dot(cross(sub(b, a), sub(c, a)), sub(d, a)));
 }
 
+// The determinant of three rows.
+inline mpq_class det3(const std::array<mpq_class, 3>& r0, const std::array<mpq_class, 3>& r1,
+                      const std::array<mpq_class, 3>& r2) {
+    return r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0]) +
+           r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]);
+}
+
 // > 0 when d is strictly inside the circle through counter-clockwise a, b, c (xy only).
 inline int inCircle(const Q3& a, const Q3& b, const Q3& c, const Q3& d) {
     auto row = [&](const Q3& p) {
         const mpq_class dx = p[0] - d[0], dy = p[1] - d[1];
         return std::array<mpq_class, 3>{dx, dy, dx * dx + dy * dy};
     };
-    const auto r0 = row(a), r1 = row(b), r2 = row(c);
-    const mpq_class det = r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) -
-                          r0[1] * (r1[0] * r2[2] - r1[2] * r2[0]) +
-                          r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]);
+    return sgn(det3(row(a), row(b), row(c)));
+}
+
+// The sign of the lifted determinant of e against the sphere through a, b, c, d: the
+// determinant of the rows (p - e, |p - e|^2) for p = a, b, c, d. It is 0 when e is on the
+// sphere and has opposite signs inside and outside (which sign is which depends on the
+// orientation of a, b, c, d: compare with a point known to be outside).
+inline int liftedSign(const Q3& a, const Q3& b, const Q3& c, const Q3& d, const Q3& e) {
+    std::array<std::array<mpq_class, 4>, 4> m;
+    const Q3* rows[] = {&a, &b, &c, &d};
+    for (int r = 0; r < 4; ++r) {
+        const Q3 v = sub(*rows[r], e);
+        m[r] = {v[0], v[1], v[2], dot(v, v)};
+    }
+    // Expansion along the first row: column `skip` left out of rows 1..3.
+    auto minor = [&](int skip) {
+        std::array<std::array<mpq_class, 3>, 3> n;
+        for (int r = 1; r < 4; ++r) {
+            for (int col = 0, k = 0; col < 4; ++col) {
+                if (col != skip) {
+                    n[r - 1][k++] = m[r][col];
+                }
+            }
+        }
+        return det3(n[0], n[1], n[2]);
+    };
+    mpq_class det = 0;
+    for (int col = 0; col < 4; ++col) {
+        det += (col % 2 == 0 ? 1 : -1) * m[0][col] * minor(col);
+    }
     return sgn(det);
 }
 

@@ -152,9 +152,10 @@ TEST_F(OperatorHostTest, RegistersTheBuiltInOperatorsWithMenusAndShortcuts) {
     EXPECT_EQ(ops.at("Convex Hull").menu(), pb::MENU_OBJECT);
     EXPECT_EQ(ops.at("Convex Hull").kind(), pb::OPERATOR_KIND_MESH);
     for (const char* label : {"Platonic Solid", "Delaunay Triangulation", "Voronoi Diagram",
-                              "Load Mesh", "Save Mesh"}) {
+                              "Load Mesh", "Save Mesh", "Delaunay 3D"}) {
         EXPECT_TRUE(ops.count(label)) << label;
     }
+    EXPECT_EQ(op("Delaunay 3D"), static_cast<std::uint32_t>(BuiltinOperatorIndex::Delaunay3));
     EXPECT_EQ(op("Random Points"), static_cast<std::uint32_t>(BuiltinOperatorIndex::RandomPoints));
     EXPECT_EQ(op("Save Mesh"), static_cast<std::uint32_t>(BuiltinOperatorIndex::SaveMesh));
 }
@@ -268,6 +269,15 @@ pb::Snapshot cubeSnapshot(std::uint32_t mesh, std::uint64_t owner) {
     return snap;
 }
 
+pb::Selection meshSelection(std::uint32_t mesh, std::uint64_t owner) {
+    pb::Selection s;
+    auto* e = s.add_entities();
+    e->set_kind(pb::ENTITY_KIND_MESH);
+    e->set_id(mesh);
+    s.add_owners(owner);
+    return s;
+}
+
 TEST_F(OperatorHostTest, HullOfTheSelectedMeshIsExactWithSquareFaces) {
     viewer->selection = [] {
         pb::Selection s;
@@ -315,6 +325,59 @@ TEST_F(OperatorHostTest, HullOfTheSelectedMeshIsExactWithSquareFaces) {
     const auto ack = finished("Convex Hull");
     ASSERT_TRUE(ack);
     EXPECT_FALSE(ack->declined());
+}
+
+TEST_F(OperatorHostTest, Delaunay3DExplodesTheTetrahedraLiveAndShowsThemWholeExactly) {
+    viewer->selection = [] { return meshSelection(5, 77); };
+    viewer->snapshot = [] { return cubeSnapshot(5, 77); };
+    startHost();
+    invoke("Delaunay 3D");
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    EXPECT_EQ(create->create_mesh().properties().name(), "Delaunay 3D");
+    // The cube's corners and its centre: each square splits into two triangles, each a
+    // tetrahedron with the centre; every tetrahedron has its own four corners and faces.
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    constexpr int kTets = 12;
+    ASSERT_EQ(graph->added_vertices().positions_size(), kTets * 4 * 3);
+    EXPECT_EQ(graph->added_faces().vertex_ids_size(), kTets * 4 * 3);
+    // Exploded, the corners are no longer the input's exact points.
+    EXPECT_EQ(graph->added_vertices().exact_size(), 0);
+    const std::vector<double> exploded(graph->added_vertices().positions().begin(),
+                                       graph->added_vertices().positions().end());
+    EXPECT_TRUE(viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_update_widget() && e.update_widget().widget() == widgets::kStatus &&
+               e.update_widget().value().text() == "12 tetrahedra of 9 points";
+    }));
+    const auto f = finished("Delaunay 3D");
+    ASSERT_TRUE(f);
+    EXPECT_FALSE(f->declined()) << f->reason();
+
+    // At 0 the tetrahedra sit together again, on the input's exact coordinates.
+    widget("Delaunay 3D", widgets::kExplode, 0.0);
+    graph = nextGraph();
+    ASSERT_TRUE(graph);
+    EXPECT_EQ(graph->mesh(), create->create_mesh().mesh());
+    EXPECT_EQ(graph->added_vertices().positions_size(), 0);
+    ASSERT_EQ(graph->moved_vertices().ids_size(), kTets * 4);
+    ASSERT_EQ(graph->moved_vertices().exact_size(), kTets * 4 * 3);
+    for (const auto& r : graph->moved_vertices().exact()) {
+        EXPECT_TRUE(r.value() == "1/3" || r.value() == "-1/3" || r.value() == "0") << r.value();
+    }
+    // Every corner came in from where the explosion had put it: farther from the centre.
+    const auto& whole = graph->moved_vertices().positions();
+    for (int v = 0; v < kTets * 4; ++v) {
+        double out = 0, in = 0;
+        for (int k = 0; k < 3; ++k) {
+            out += exploded[3 * v + k] * exploded[3 * v + k];
+            in += whole[3 * v + k] * whole[3 * v + k];
+        }
+        EXPECT_GT(out, in) << "corner " << v;
+    }
+    widget("Delaunay 3D", widgets::kExplode, 250.0);  // out of range: ignored
+    EXPECT_FALSE(viewer->waitFor([](const pb::Envelope& e) { return e.has_graph_diff(); },
+                                 std::chrono::milliseconds(500)));
 }
 
 TEST_F(OperatorHostTest, DeclinedInvocationKeepsThePreviousOperatorActive) {
@@ -371,15 +434,6 @@ TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
     const auto saved = readMesh(folder / "input_cube.geom");
     EXPECT_EQ(saved.vertexCount(), 9u);
     EXPECT_EQ(saved.exact[0].x, "-1/3");
-}
-
-pb::Selection meshSelection(std::uint32_t mesh, std::uint64_t owner) {
-    pb::Selection s;
-    auto* e = s.add_entities();
-    e->set_kind(pb::ENTITY_KIND_MESH);
-    e->set_id(mesh);
-    s.add_owners(owner);
-    return s;
 }
 
 pb::Selection vertexSelection(std::uint32_t mesh, std::uint64_t owner,

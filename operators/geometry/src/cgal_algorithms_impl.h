@@ -5,11 +5,13 @@
 // these are the two translation units of the geometry library that see CGAL.
 
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Projection_traits_xy_3.h>
 #include <CGAL/Projection_traits_xz_3.h>
 #include <CGAL/Projection_traits_yz_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -377,6 +379,40 @@ DelaunayWithIndex<K> triangulate(const std::vector<typename K::Point_2>& pts,
     DelaunayWithIndex<K> dt;
     dt.insert(input.begin(), input.end());
     return dt;
+}
+
+template <class K>
+TetrahedralizationResult delaunay3(const PointSet& ps) {
+    using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
+    using Tds =
+        CGAL::Triangulation_data_structure_3<Vb, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+    using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+    const auto pts = toPoints3<K>(ps);
+    std::vector<std::pair<typename K::Point_3, std::uint32_t>> input;
+    input.reserve(pts.size());
+    for (std::uint32_t i = 0; i < pts.size(); ++i) {
+        input.emplace_back(pts[i], i);
+    }
+    Delaunay dt(input.begin(), input.end());
+    TetrahedralizationResult result;
+    result.dimension = pts.empty() ? -1 : dt.dimension();
+    if (dt.number_of_vertices() < pts.size()) {
+        result.message =
+            std::to_string(pts.size() - dt.number_of_vertices()) + " equal point(s) merged";
+    }
+    if (result.dimension < 3) {
+        static const char* const spans[] = {"there are no points", "the points are one point",
+                                            "the points span a line", "the points span a plane"};
+        result.message += (result.message.empty() ? "" : "; ") +
+                          std::string(spans[result.dimension + 1]) + ": there are no tetrahedra";
+        return result;
+    }
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+        result.cells.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+                                c->vertex(3)->info()});
+    }
+    std::sort(result.cells.begin(), result.cells.end());
+    return result;
 }
 
 template <class K>

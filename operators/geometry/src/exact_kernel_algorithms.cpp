@@ -11,6 +11,9 @@ using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 HullResult convexHullExact(const PointSet& ps) {
     return cgal_impl::convexHull<Epeck>(ps);
 }
+TetrahedralizationResult delaunay3Exact(const PointSet& ps) {
+    return cgal_impl::delaunay3<Epeck>(ps);
+}
 TriangulationResult delaunay2Exact(const PointSet& ps) {
     return cgal_impl::delaunay2<Epeck>(ps);
 }

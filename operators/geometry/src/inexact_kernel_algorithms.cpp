@@ -16,6 +16,9 @@ using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 HullResult convexHullInexact(const PointSet& ps) {
     return cgal_impl::convexHull<Epick>(ps);
 }
+TetrahedralizationResult delaunay3Inexact(const PointSet& ps) {
+    return cgal_impl::delaunay3<Epick>(ps);
+}
 TriangulationResult delaunay2Inexact(const PointSet& ps) {
     return cgal_impl::delaunay2<Epick>(ps);
 }
@@ -34,6 +37,11 @@ namespace nb::ops {
 HullResult convexHull(const PointSet& points, Kernel kernel) {
     return kernel == Kernel::Exact ? detail::convexHullExact(points)
                                    : detail::convexHullInexact(points);
+}
+
+TetrahedralizationResult delaunay3(const PointSet& points, Kernel kernel) {
+    return kernel == Kernel::Exact ? detail::delaunay3Exact(points)
+                                   : detail::delaunay3Inexact(points);
 }
 
 TriangulationResult delaunay2(const PointSet& points, Kernel kernel) {

@@ -156,4 +156,56 @@ bool VoronoiOperator::applyWidget(const WidgetEvent& event) {
     return true;
 }
 
+// ---- Delaunay 3D ------------------------------------------------------------------------
+
+OperatorSpec Delaunay3Operator::spec() const {
+    return {Menu::Object,
+            "Delaunay 3D",
+            "Ctrl+Alt+D",
+            OperatorKind::Mesh,
+            "",
+            "3-D Delaunay triangulation of the selected vertices, its tetrahedra exploded apart"};
+}
+
+Panel Delaunay3Operator::panel() const {
+    Panel p;
+    p.comboBox(WidgetId(widgets::kKernel), "Kernel", kKernelItems, 0)
+        .slider(WidgetId(widgets::kExplode), "Explode", _explodePercent, 0.0, 100.0, 1.0)
+        .tooltip("How far the tetrahedra move apart (0: the triangulation whole)")
+        .label(WidgetId(widgets::kStatus), "");
+    return p;
+}
+
+OperatorOutput Delaunay3Operator::compute(const PointSet& points) const {
+    const bool same = _cells && _cellsKernel == _kernel &&
+                      _cellsInput.positions == points.positions &&
+                      _cellsInput.exact == points.exact;
+    if (!same) {
+        _cells = delaunay3(points, _kernel);
+        _cellsInput = points;
+        _cellsKernel = _kernel;
+    }
+    // At 100 % each tetrahedron moves one and a half times its centroid's distance out.
+    const PolyMesh mesh = explodedTetrahedra(points, *_cells, 1.5 * _explodePercent / 100.0);
+    OperatorOutput out{toGraph(mesh), _cells->message, {}};
+    out.summary = std::to_string(_cells->cells.size()) + " tetrahedra of " +
+                  std::to_string(points.size()) + " points";
+    return out;
+}
+
+bool Delaunay3Operator::applyWidget(const WidgetEvent& event) {
+    if (applyKernel(event, _kernel)) {
+        return true;
+    }
+    if (event.widget.value() != widgets::kExplode) {
+        return false;
+    }
+    const auto* d = std::get_if<double>(&event.value);
+    if (!d || !std::isfinite(*d) || *d < 0.0 || *d > 100.0) {
+        return false;
+    }
+    _explodePercent = *d;
+    return true;
+}
+
 }  // namespace nb::ops

@@ -82,4 +82,26 @@ private:
     double _margin = 0.25;
 };
 
+/// Object > Delaunay 3D: the 3-D Delaunay triangulation of the selected points as exploding
+/// simplices: every tetrahedron is its own coloured solid, and the Explode slider moves
+/// them apart from the centre, live, to show the inside of the triangulation. Moving the
+/// slider re-uses the triangulation; only a new input or kernel triangulates again.
+class Delaunay3Operator final : public PointsToMeshOperator {
+public:
+    Delaunay3Operator()
+        : PointsToMeshOperator("Delaunay 3D", RenderMode::Edges | RenderMode::Faces) {}
+    OperatorSpec spec() const override;
+    Panel panel() const override;
+
+private:
+    OperatorOutput compute(const PointSet& points) const override;
+    bool applyWidget(const WidgetEvent& event) override;
+
+    double _explodePercent = 30.0;
+    // The last triangulation and what it was made from (compute() is called per change).
+    mutable std::optional<TetrahedralizationResult> _cells;
+    mutable PointSet _cellsInput;
+    mutable Kernel _cellsKernel = Kernel::Exact;
+};
+
 }  // namespace nb::ops

@@ -54,6 +54,7 @@ void OperatorHost::addBuiltinOperators(const std::filesystem::path& meshFolder) 
     add(std::make_unique<JoinOperator>());
     add(std::make_unique<TransformOperator>());
     add(std::make_unique<MergeVerticesOperator>());
+    add(std::make_unique<Delaunay3Operator>());
 }
 
 OperatorId OperatorHost::add(std::unique_ptr<BuiltinOperator> op) {

@@ -2,6 +2,8 @@
 
 #include "nb/ops/graph_conversion.h"
 
+#include <cmath>
+
 namespace nb::ops {
 namespace {
 
@@ -46,6 +48,55 @@ OperatorOutput voronoiOutput(const PointSet& points, Kernel kernel, double margi
     out.summary = std::to_string(vd.mesh.faces.size()) + " cells, " +
                   std::to_string(vd.mesh.vertexCount()) + " vertices";
     return out;
+}
+
+PolyMesh explodedTetrahedra(const PointSet& points, const TetrahedralizationResult& cells,
+                            double explode) {
+    PolyMesh mesh;
+    if (cells.cells.empty()) {
+        return mesh;
+    }
+    Vec3 centre;
+    for (const Vec3& p : points.positions) {
+        centre = {centre.x + p.x, centre.y + p.y, centre.z + p.z};
+    }
+    const double n = double(points.size());
+    centre = {centre.x / n, centre.y / n, centre.z / n};
+    const bool exact = explode == 0.0 && !points.exact.empty();
+    mesh.positions.reserve(4 * cells.cells.size());
+    for (std::size_t t = 0; t < cells.cells.size(); ++t) {
+        const auto& cell = cells.cells[t];
+        Vec3 c;
+        for (std::uint32_t i : cell) {
+            const Vec3& p = points.positions[i];
+            c = {c.x + p.x / 4, c.y + p.y / 4, c.z + p.z / 4};
+        }
+        const Vec3 shift{(c.x - centre.x) * explode, (c.y - centre.y) * explode,
+                         (c.z - centre.z) * explode};
+        const std::uint32_t first = std::uint32_t(mesh.positions.size());
+        for (std::uint32_t i : cell) {
+            const Vec3& p = points.positions[i];
+            mesh.addVertex({p.x + shift.x, p.y + shift.y, p.z + shift.z},
+                           exact ? std::optional(points.exact[i]) : std::nullopt);
+        }
+        // (a, b, c, d) is positively oriented: each face turns away from the fourth vertex.
+        const std::uint32_t a = first, b = first + 1, cc = first + 2, d = first + 3;
+        for (const std::vector<std::uint32_t>& face :
+             {std::vector{a, cc, b}, std::vector{a, b, d}, std::vector{b, cc, d},
+              std::vector{a, d, cc}}) {
+            mesh.faces.push_back(face);
+        }
+        // Hues a golden angle apart, so neighbours differ.
+        const double hue = std::fmod(double(t) * 0.618033988749895, 1.0) * 6.0;
+        const double x = 1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0);
+        const double rgb[6][3] = {{1, x, 0}, {x, 1, 0}, {0, 1, x}, {0, x, 1}, {x, 0, 1}, {1, 0, x}};
+        const double* pick = rgb[int(hue) % 6];
+        auto channel = [](double v) { return Rgba(std::lround(80 + 160 * v)); };
+        const Rgba colour =
+            (channel(pick[0]) << 24) | (channel(pick[1]) << 16) | (channel(pick[2]) << 8) | 0xFFu;
+        mesh.faceColors.insert(mesh.faceColors.end(), 4, colour);
+    }
+    return mesh;
 }
 
 std::size_t bareCgalHull(const PointSet& points) {

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "nb/ops/poly_mesh.h"
 
@@ -55,6 +57,19 @@ struct VoronoiResult {
 };
 
 VoronoiResult voronoi2(const PointSet& points, Kernel kernel, double marginFraction = 0.25);
+
+// The 3-D Delaunay triangulation of the points: its finite tetrahedra, each as four input
+// indices in positive orientation (the fourth on the positive side of the first three,
+// counter-clockwise seen from outside). Equal points are merged (one of them is kept).
+// Coplanar, collinear or fewer than four distinct points have no tetrahedra: `dimension`
+// says what they span and `message` says why nothing is there.
+struct TetrahedralizationResult {
+    std::vector<std::array<std::uint32_t, 4>> cells;
+    int dimension = -1;  // of the triangulation: -1 (empty) ... 3
+    std::string message;
+};
+
+TetrahedralizationResult delaunay3(const PointSet& points, Kernel kernel);
 
 // Benchmark seams: the bare CGAL hull (CGAL::convex_hull_3 into a Surface_mesh, nothing
 // else) of the doubles, returning the number of hull vertices so the work is not elided;

@@ -4,7 +4,7 @@
 
 // The built-in operators' registration order and panel widget ids: what a test or a
 // script driving the viewer sends in WidgetEvents. The host registers the operators in
-// the order of BuiltinOperatorIndex, so a fresh host session gets operator ids 1..7 in
+// the order of BuiltinOperatorIndex, so a fresh host session gets operator ids 1..12 in
 // that order (Session numbers operators from 1); look them up by label to be safe.
 namespace nb::ops {
 
@@ -20,10 +20,11 @@ enum class BuiltinOperatorIndex : std::uint32_t {
     Join = 9,            // Object > "Join", J, mesh operator
     Transform = 10,      // Object > "Transform", T, mesh operator with a live panel
     MergeVertices = 11,  // Vertex > "Merge Vertices", M, vertex operator
+    Delaunay3 = 12,      // Object > "Delaunay 3D", Ctrl+Alt+D, mesh operator (exploding)
 };
 
 /// How many operators the host registers (the last BuiltinOperatorIndex).
-inline constexpr std::uint32_t kBuiltinOperatorCount = 11;
+inline constexpr std::uint32_t kBuiltinOperatorCount = 12;
 
 namespace widgets {
 
@@ -44,6 +45,9 @@ inline constexpr std::uint32_t kSolidScale = 2;  // decimal spin box, taken as a
 
 // Convex Hull, Delaunay Triangulation
 inline constexpr std::uint32_t kKernel = 1;  // combo: "Exact (Epeck)", "Inexact (Epick)"
+
+// Delaunay 3D (also kKernel)
+inline constexpr std::uint32_t kExplode = 2;  // slider 0..100: how far the tetrahedra move apart
 
 // Voronoi Diagram
 inline constexpr std::uint32_t kVoronoiMargin = 2;  // decimal spin box: box margin / extent

@@ -37,6 +37,12 @@ OperatorOutput platonicSolidOutput(PlatonicSolid solid, const std::string& scale
 OperatorOutput convexHullOutput(const PointSet& points, Kernel kernel);
 OperatorOutput delaunayOutput(const PointSet& points, Kernel kernel);
 OperatorOutput voronoiOutput(const PointSet& points, Kernel kernel, double marginFraction);
+/// The tetrahedra of a 3-D Delaunay triangulation of `points` as separate closed
+/// tetrahedra (four own vertices, four triangles each, one colour per tetrahedron), each
+/// moved away from the centre of the points by `explode` times its centroid's offset from
+/// it: 0 shows the triangulation whole, with the input's exact coordinates.
+PolyMesh explodedTetrahedra(const PointSet& points, const TetrahedralizationResult& cells,
+                            double explode);
 
 /// Benchmark seams. The bare CGAL hull (CGAL::convex_hull_3 of the doubles into a
 /// Surface_mesh, exact kernel) returning its vertex count ...
