@@ -39,5 +39,5 @@ else
     exit 1
   fi
   say "done: the demo's views are in $out:"
-  ls -1 "$out"/*.png >&2
+  ls -1 "$out"/*.png "$out"/*.svg >&2
 fi

@@ -257,6 +257,7 @@ Result<QueryReplyMessage> replyFrom(const pb::QueryReply& r) {
             const auto& s = r.screenshot();
             Screenshot shot{s.width(), s.height(), s.path(), {}};
             shot.png.assign(s.png().begin(), s.png().end());
+            shot.svg = s.svg();
             out.result = std::move(shot);
             break;
         }

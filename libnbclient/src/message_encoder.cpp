@@ -645,6 +645,8 @@ std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotReq
             s->set_height(screenshot.height);
             s->set_path(screenshot.path);
             s->set_return_png(screenshot.returnPng);
+            s->set_format(screenshot.format == ImageFormat::Svg ? pb::IMAGE_FORMAT_SVG
+                                                                : pb::IMAGE_FORMAT_PNG);
             break;
         }
     }

@@ -6,8 +6,8 @@
 //
 //   vdh_demo [--sites N] [--seed S] [--screenshots DIR] [--no-wait]
 //
-// With --screenshots the demo renders a few views to DIR/*.png through the viewer and
-// exits: the way to make figures on a machine without a display.
+// With --screenshots the demo renders a few views to DIR/*.png and DIR/*.svg through the
+// viewer and exits: the way to make figures on a machine without a display.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -181,15 +181,19 @@ int saveScreenshots(nb::Session& session, const std::string& dir) {
     };
     for (const View& view : views) {
         session.setCamera(view.camera);
-        const std::string path = dir + "/" + view.name + ".png";
-        nb::Result<nb::Screenshot> shot =
-            session.tryScreenshot({.width = 1600, .height = 1200, .path = path});
-        if (!shot) {
-            std::fprintf(stderr, "vdh_demo: screenshot %s failed: %s\n", path.c_str(),
-                         shot.error().message.c_str());
-            return 1;
+        // Each view as pixels and as a vector drawing for slides and papers.
+        for (nb::ImageFormat format : {nb::ImageFormat::Png, nb::ImageFormat::Svg}) {
+            const std::string path =
+                dir + "/" + view.name + (format == nb::ImageFormat::Svg ? ".svg" : ".png");
+            nb::Result<nb::Screenshot> shot = session.tryScreenshot(
+                {.width = 1600, .height = 1200, .path = path, .format = format});
+            if (!shot) {
+                std::fprintf(stderr, "vdh_demo: screenshot %s failed: %s\n", path.c_str(),
+                             shot.error().message.c_str());
+                return 1;
+            }
+            std::printf("vdh_demo: wrote %s\n", path.c_str());
         }
-        std::printf("vdh_demo: wrote %s\n", path.c_str());
     }
     return 0;
 }

@@ -152,6 +152,10 @@ TEST(RoundTrip, QueriesAndCamera) {
     EXPECT_EQ(part.owners(1), 0x77u);
     pb::Envelope shot = parse(encodeQuery(3, QueryKind::Screenshot, {640, 480, "/x.png", false}));
     EXPECT_EQ(shot.query().screenshot().width(), 640u);
+    EXPECT_EQ(shot.query().screenshot().format(), pb::IMAGE_FORMAT_PNG);
+    ScreenshotRequest svg{640, 480, "/x.svg", true, ImageFormat::Svg};
+    EXPECT_EQ(parse(encodeQuery(4, QueryKind::Screenshot, svg)).query().screenshot().format(),
+              pb::IMAGE_FORMAT_SVG);
     Camera c{{1, 2, 3}, {4, 5, 6}, {0, 1, 0}, 33, true};
     EXPECT_EQ(fromProto(parse(encodeSetCamera(c, false)).set_camera().camera()), c);
     EXPECT_TRUE(parse(encodeSetCamera(c, true)).set_camera().frame_scene());
@@ -233,6 +237,21 @@ TEST(RoundTrip, DenseVertexBlocksDecodeLikeListedIds) {
     EXPECT_EQ(badDense.error().field, badOne.error().field);
     EXPECT_EQ(badDense.error().field, "graph_diff.added_vertices.positions[6]");
     EXPECT_EQ(c.vertexCount(), 0u);
+}
+
+TEST(RoundTrip, SvgScreenshotReplyCarriesTheDocument) {
+    pb::Envelope e;
+    e.set_session(1);
+    e.set_seq(1);
+    e.mutable_query_reply()->set_query(7);
+    e.mutable_query_reply()->mutable_screenshot()->set_width(10);
+    e.mutable_query_reply()->mutable_screenshot()->set_svg("<svg/>");
+    auto decoded = decodeIncoming(e.SerializeAsString());
+    ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+    const auto& reply = std::get<QueryReplyMessage>(decoded.value());
+    const auto& shot = std::get<Screenshot>(reply.result);
+    EXPECT_EQ(shot.svg, "<svg/>");
+    EXPECT_TRUE(shot.png.empty());
 }
 
 TEST(RoundTrip, DecoderRejectsGarbage) {

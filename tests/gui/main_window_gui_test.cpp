@@ -1,7 +1,7 @@
 // The real main window with the real viewer core and a real client over ZeroMQ: menus
 // filled by operator registrations send the invoke event back; the outliner and status
-// bar follow the world; F12 and the protocol take screenshots; numpad and drags move the
-// camera; an operator's panel sends widget events and follows UpdateWidget; the right
+// bar follow the world; F12 (Shift+F12: SVG) and the protocol take screenshots; numpad and drags
+// move the camera; an operator's panel sends widget events and follows UpdateWidget; the right
 // button and the outliner select meshes (tinted in the view), and a vertex editor drag
 // sends VertexEdited to its client.
 #include "protocol_peer.h"
@@ -25,6 +25,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QImage>
 #include <QLabel>
 #include <QMenu>
@@ -366,6 +367,25 @@ private slots:
         const qreal ratio = _window->renderView()->devicePixelRatioF();
         QCOMPARE(image.width(), int(_window->renderView()->width() * ratio));
         QVERIFY(_window->logWidget()->toPlainText().contains("screenshot saved to"));
+    }
+
+    void shiftF12ExportsTheViewAsSvg() {
+        sendCube();
+        QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
+        _window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(_window));
+        QTest::keyClick(_window->renderView(), Qt::Key_F12, Qt::ShiftModifier);
+        const QStringList svgs = QDir(_dir->path()).entryList({"nubuck-*.svg"}, QDir::Files);
+        QCOMPARE(svgs.size(), 1);
+        QFile file(QDir(_dir->path()).filePath(svgs.front()));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray svg = file.readAll();
+        const qreal ratio = _window->renderView()->devicePixelRatioF();
+        const QByteArray width =
+            "width=\"" + QByteArray::number(int(_window->renderView()->width() * ratio)) + "\"";
+        QVERIFY(svg.contains(width));
+        QVERIFY(svg.contains("<polygon"));  // the cube's faces
+        QVERIFY(_window->logWidget()->toPlainText().contains("SVG export saved to"));
     }
 
     void screenshotQueryOverTheProtocol() {

@@ -29,6 +29,10 @@ nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   LIBRARIES nb_viewer_scene_sync Qt6::Gui)
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
+nubuck_add_gtest(nb_render_svg_export_test LABELS render
+  SOURCES svg_export_test.cpp
+  LIBRARIES nb_viewer_scene_sync Qt6::Gui)
+target_include_directories(nb_render_svg_export_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer")
 # The headless host behind the real core, driven by a ZeroMQ client (no display needed).
 find_package(cppzmq REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Gui)

@@ -12,6 +12,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace nb::viewer::ui {
 namespace {
@@ -112,6 +114,42 @@ TEST_F(HeadlessHostTest, ScreenshotQueryWritesAndReturnsThePng) {
     EXPECT_NE(image.pixelColor(160, 120), image.pixelColor(2, 2));
     const QImage onDisk(QString::fromStdString((_dir / "cube.png").string()));
     EXPECT_EQ(onDisk.size(), QSize(320, 240));
+}
+
+TEST_F(HeadlessHostTest, SvgScreenshotIsAVectorDrawingOfTheSameView) {
+    sendCube();
+    nubuck::v1::Query query;
+    auto* shot = query.mutable_screenshot();
+    shot->set_width(320);
+    shot->set_height(240);
+    shot->set_path((_dir / "cube.svg").string());
+    shot->set_return_png(true);
+    shot->set_format(nubuck::v1::IMAGE_FORMAT_SVG);
+    const auto reply = ask(query);
+    ASSERT_TRUE(reply.has_value());
+    ASSERT_TRUE(reply->error().empty()) << reply->error();
+    EXPECT_EQ(reply->screenshot().width(), 320u);
+    EXPECT_TRUE(reply->screenshot().png().empty());
+    const std::string& svg = reply->screenshot().svg();
+    EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"320\" height=\"240\""),
+              std::string::npos);
+    // The framed cube: its front faces are polygons, its visible edges lines.
+    EXPECT_NE(svg.find("<polygon"), std::string::npos);
+    EXPECT_NE(svg.find("<line"), std::string::npos);
+    std::ifstream file(_dir / "cube.svg");
+    const std::string onDisk((std::istreambuf_iterator<char>(file)), {});
+    EXPECT_EQ(onDisk, svg);
+
+    nubuck::v1::Envelope bad;
+    bad.mutable_query()->set_query(++_queries);
+    bad.mutable_query()->mutable_screenshot()->set_return_png(true);
+    bad.mutable_query()->mutable_screenshot()->set_format(nubuck::v1::ImageFormat(7));
+    _peer->send(bad);
+    const auto refusal =
+        _peer->waitFor([](const nubuck::v1::Envelope& e) { return e.has_error(); });
+    ASSERT_TRUE(refusal.has_value());
+    EXPECT_NE(refusal->error().message().find("image format"), std::string::npos)
+        << refusal->error().message();
 }
 
 TEST_F(HeadlessHostTest, SetCameraThenCameraQuery) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <QImage>
+#include <QPainter>
+#include <QSvgRenderer>
 
 #include <algorithm>
 #include <filesystem>
@@ -117,6 +119,20 @@ TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
             for (int x = 0; x < image.width(); x += 8)
                 colours.insert(image.pixel(x, y));
         EXPECT_GT(colours.size(), 50u) << path;
+        // The same view as a vector drawing: Qt's SVG renderer reads it and it draws as much.
+        const QString svgPath = QString::fromStdString(out + "/" + name + ".svg");
+        QSvgRenderer svg(svgPath);
+        ASSERT_TRUE(svg.isValid()) << svgPath.toStdString() << " is missing or not SVG";
+        EXPECT_EQ(svg.defaultSize(), QSize(1600, 1200));
+        QImage drawn(400, 300, QImage::Format_RGB32);
+        QPainter painter(&drawn);
+        svg.render(&painter);
+        painter.end();
+        std::set<QRgb> vectorColours;
+        for (int y = 0; y < drawn.height(); y += 2)
+            for (int x = 0; x < drawn.width(); x += 2)
+                vectorColours.insert(drawn.pixel(x, y));
+        EXPECT_GT(vectorColours.size(), 50u) << svgPath.toStdString();
     }
     const nb::Snapshot world = snapshot();
     EXPECT_EQ(meshNamed(world, "Sites").graph.vertexCount(), 30u);

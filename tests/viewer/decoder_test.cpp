@@ -74,6 +74,14 @@ const FieldCase kFieldCases[] = {
          return e;
      },
      ErrorCode::OutOfRange, "query.screenshot.path"},
+    {"screenshot format",
+     [] {
+         Envelope e;
+         e.mutable_query()->mutable_screenshot()->set_return_png(true);
+         e.mutable_query()->mutable_screenshot()->set_format(test::pb::ImageFormat(9));
+         return e;
+     },
+     ErrorCode::OutOfRange, "query.screenshot.format"},
     {"snapshot owners",
      [] {
          Envelope e;

@@ -50,7 +50,8 @@ const char* const kUsage =
     "                           ipc://<path> works too)\n"
     "  --headless               no window; run without a display\n"
     "  --screenshot <file.png>  render the world to <file.png> once a client has synced\n"
-    "                           (after its SyncQuery), then exit\n"
+    "                           (after its SyncQuery), then exit; <file.svg>: an SVG\n"
+    "                           drawing of the view, hidden lines removed\n"
     "  --size <W>x<H>           screenshot size in pixels (default 1280x960)\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --quiet                  do not echo the log to standard error\n"
@@ -177,8 +178,10 @@ public:
         _screenshotTaken = true;
         // Leave the frame handler first: the screenshot may render for a while.
         QTimer::singleShot(0, [this] {
-            ScreenshotRequest request{_options.width, _options.height, _options.screenshotPath,
-                                      false};
+            const std::string& path = _options.screenshotPath;
+            const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
+            ScreenshotRequest request{_options.width, _options.height, path, false,
+                                      svg ? ImageFormat::Svg : ImageFormat::Png};
             const ScreenshotResult result = _inner.takeScreenshot(request);
             if (!result.error.empty()) {
                 std::fprintf(stderr, "nubuck: screenshot failed: %s\n", result.error.c_str());

@@ -420,6 +420,7 @@ std::string FrameEncoder::screenshot(OutgoingHeader header, std::uint32_t query,
     s->set_height(result.height);
     s->set_path(result.path);
     s->set_png(std::string(result.png.begin(), result.png.end()));
+    s->set_svg(result.svg);
     return _impl->finish();
 }
 

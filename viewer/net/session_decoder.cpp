@@ -276,7 +276,13 @@ CommandResult decodeQuery(const pb::Envelope& env, ClientInstance sender, QueryM
                 return fail(ErrorCode::OutOfRange, "screenshot.path",
                             "neither a path nor return_png: the screenshot would go nowhere");
             }
-            out.kind = ScreenshotRequest{s.width(), s.height(), s.path(), s.return_png()};
+            if (s.format() != pb::IMAGE_FORMAT_PNG && s.format() != pb::IMAGE_FORMAT_SVG) {
+                return fail(ErrorCode::OutOfRange, "screenshot.format",
+                            "unknown image format " + std::to_string(int(s.format())));
+            }
+            out.kind = ScreenshotRequest{
+                s.width(), s.height(), s.path(), s.return_png(),
+                s.format() == pb::IMAGE_FORMAT_SVG ? ImageFormat::Svg : ImageFormat::Png};
             break;
         }
         case pb::Query::KIND_NOT_SET:

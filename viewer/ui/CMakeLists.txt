@@ -1,6 +1,6 @@
 # The viewer's hosts of the renderer, in these libraries:
 #   nb_viewer_scene_sync  world -> render scene adapter (no Qt widgets, no GL calls of its own;
-#                         Qt's painter rasterizes the text labels)
+#                         Qt's painter rasterizes the text labels), and world -> SVG export
 #   nb_viewer_picking     what is drawn under the cursor (world + picking math; no Qt, no GL)
 #   nb_viewer_selection   the selection tool (right button, outliner clicks, vertex editor
 #                         drags) and the mouse/key input forwarded to the active operator,
@@ -19,7 +19,8 @@ add_library(nb_viewer_scene_sync STATIC
   label_budget.h
   label_image.cpp label_image.h
   screenshot_delivery.cpp screenshot_delivery.h
-  scene_sync.cpp scene_sync.h)
+  scene_sync.cpp scene_sync.h
+  svg_export.cpp svg_export.h)
 nubuck_set_defaults(nb_viewer_scene_sync)
 target_include_directories(nb_viewer_scene_sync PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_scene_sync PUBLIC nb_viewer_world nb_viewer_render nb_viewer_input

@@ -53,6 +53,17 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
         result.error = "screenshot width and height must both be 0 or both positive";
         return result;
     }
+    if (request.format == ImageFormat::Svg) {
+        if (!_cameraSet) {
+            _camera.frame(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+        }
+        SvgView view;
+        view.viewFromWorld = _camera.viewFromWorld();
+        view.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
+        view.sizePx = size;
+        view.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
+        return deliverSvg(_world, view, request);
+    }
     if (!_gl->context->makeCurrent()) {
         result.error = "cannot make the headless GL context current";
         return result;

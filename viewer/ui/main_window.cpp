@@ -189,6 +189,12 @@ void MainWindow::buildMenus() {
     screenshot->setObjectName(QStringLiteral("actionScreenshot"));
     screenshot->setShortcut(QKeySequence(Qt::Key_F12));
     screenshot->setShortcutContext(Qt::ApplicationShortcut);
+    QAction* svg =
+        view->addAction(tr("Export S&VG"), this, [this] { saveScreenshot(ImageFormat::Svg); });
+    svg->setObjectName(QStringLiteral("actionExportSvg"));
+    svg->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F12));
+    svg->setShortcutContext(Qt::ApplicationShortcut);
+    svg->setToolTip(tr("Save the view as an SVG drawing, hidden lines removed"));
     QMenu* step = menuBar()->addMenu(tr("S&tep"));
     step->setObjectName(QStringLiteral("menuStep"));
     step->addActions({_stepControls->stepAction(), _stepControls->nextPhaseAction(),
@@ -374,24 +380,27 @@ void MainWindow::clientDisconnected(SessionId /*session*/) {
     _stepControls->refresh();  // its checkpoint no longer waits
 }
 
-QString MainWindow::saveScreenshot() {
+QString MainWindow::saveScreenshot(ImageFormat format) {
     const QString folder =
         _options.screenshotDir.isEmpty() ? QDir::currentPath() : _options.screenshotDir;
     const QString name =
-        QStringLiteral("nubuck-%1.png")
-            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")));
+        QStringLiteral("nubuck-%1.%2")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")),
+                 format == ImageFormat::Svg ? QStringLiteral("svg") : QStringLiteral("png"));
     ScreenshotRequest request;
+    request.format = format;
     const qreal ratio = _renderView->devicePixelRatioF();
     const int scale = std::max(1, _options.screenshotScale);
     request.width = std::uint32_t(_renderView->width() * ratio * scale);
     request.height = std::uint32_t(_renderView->height() * ratio * scale);
     request.path = QDir(folder).filePath(name).toStdString();
     const ScreenshotResult result = takeScreenshot(request);
+    const std::string what = format == ImageFormat::Svg ? "SVG export" : "screenshot";
     if (!result.error.empty()) {
-        _core.logMessage(LogLevel::Error, "screenshot failed: " + result.error);
+        _core.logMessage(LogLevel::Error, what + " failed: " + result.error);
         return {};
     }
-    _core.logMessage(LogLevel::Info, "screenshot saved to " + result.path + " (" +
+    _core.logMessage(LogLevel::Info, what + " saved to " + result.path + " (" +
                                          std::to_string(result.width) + "x" +
                                          std::to_string(result.height) + ")");
     return QString::fromStdString(result.path);
@@ -402,6 +411,11 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
     if ((request.width == 0) != (request.height == 0)) {
         result.error = "screenshot width and height must both be 0 or both positive";
         return result;
+    }
+    if (request.format == ImageFormat::Svg) {
+        const glm::ivec2 size(int(std::min<std::uint32_t>(request.width, 1u << 16)),
+                              int(std::min<std::uint32_t>(request.height, 1u << 16)));
+        return deliverSvg(_core.world(), _renderView->svgView(size), request);
     }
     std::string error;
     const auto image =

@@ -85,9 +85,10 @@ public:
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
 
-    /// Saves a screenshot of the render view (F12) into the screenshot folder, named by
-    /// the time, and logs where. Returns the path, or empty on failure (logged).
-    QString saveScreenshot();
+    /// Saves a screenshot of the render view (F12; Shift+F12 as SVG) into the screenshot
+    /// folder, named by the time, and logs where. Returns the path, or empty on failure
+    /// (logged).
+    QString saveScreenshot(ImageFormat format = ImageFormat::Png);
 
     // --- ViewerHost ------------------------------------------------------------------
     void worldChanged() override;

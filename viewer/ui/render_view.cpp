@@ -217,6 +217,18 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     return image;
 }
 
+SvgView RenderView::svgView(glm::ivec2 sizePx) const {
+    if (sizePx.x <= 0 || sizePx.y <= 0) {
+        sizePx = devicePixels();
+    }
+    SvgView view;
+    view.viewFromWorld = _camera.viewFromWorld();
+    view.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
+    view.sizePx = sizePx;
+    view.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
+    return view;
+}
+
 PickView RenderView::pickView() const {
     const glm::ivec2 size = devicePixels();
     PickView view;

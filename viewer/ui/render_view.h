@@ -3,6 +3,7 @@
 #include "input/camera.h"
 #include "input/camera_controller.h"
 #include "render/rgba_image.h"
+#include "ui/svg_export.h"
 #include "ui/world_picking.h"
 
 #include "viewer/world/viewer_event.h"
@@ -56,6 +57,9 @@ public:
     /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
     /// when the view has no GL context yet (never shown) or GL fails.
     std::optional<render::RgbaImage> renderScreenshot(glm::ivec2 sizePx, std::string& error);
+    /// The current view as an SVG export sees it, at `sizePx` (0 = the view's size), with
+    /// sizes scaled like renderScreenshot's. Needs no GL context.
+    SvgView svgView(glm::ivec2 sizePx) const;
 
     /// "renderer, version" of the GL context, empty before initialization.
     QString glDescription() const { return _glDescription; }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/rgba_image.h"
+#include "ui/svg_export.h"
 
 #include "viewer/app/viewer_host.h"
 
@@ -12,5 +13,10 @@ namespace nb::viewer::ui {
 /// window and the headless host), so they answer the protocol the same way.
 ScreenshotResult deliverScreenshot(const render::RgbaImage& image,
                                    const ScreenshotRequest& request);
+
+/// The same for an SVG export of `view` (ImageFormat::Svg): draws it, writes it to
+/// `request.path` and returns it when asked.
+ScreenshotResult deliverSvg(const World& world, const SvgView& view,
+                            const ScreenshotRequest& request);
 
 }  // namespace nb::viewer::ui

@@ -17,11 +17,14 @@ struct CameraState {
     bool orthographic = false;
 };
 
+enum class ImageFormat : std::uint8_t { Png = 0, Svg = 1 };
+
 struct ScreenshotRequest {
     std::uint32_t width = 0;  // 0 = the render view's size
     std::uint32_t height = 0;
-    std::string path;        // non-empty: write the PNG there
-    bool returnPng = false;  // the reply carries the PNG bytes
+    std::string path;        // non-empty: write the image there
+    bool returnPng = false;  // the reply carries the image (png, or svg for ImageFormat::Svg)
+    ImageFormat format = ImageFormat::Png;
 };
 
 struct ScreenshotResult {
@@ -30,6 +33,7 @@ struct ScreenshotResult {
     std::uint32_t height = 0;
     std::string path;
     std::vector<std::uint8_t> png;  // filled when requested
+    std::string svg;                // ImageFormat::Svg, filled when requested
 };
 
 }  // namespace nb::viewer

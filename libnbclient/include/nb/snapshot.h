@@ -39,12 +39,16 @@ struct WorldHash {
     std::uint32_t entityCount = 0;
 };
 
+/// Rendered pixels, or a vector drawing of the same view with hidden lines removed.
+enum class ImageFormat { Png, Svg };
+
 /// What to capture; 0 x 0 = the render view's size.
 struct ScreenshotRequest {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
-    std::string path;        ///< non-empty: the viewer writes the PNG there
-    bool returnPng = false;  ///< the reply carries the PNG bytes
+    std::string path;        ///< non-empty: the viewer writes the image there
+    bool returnPng = false;  ///< the reply carries the image (`png`, or `svg` for Svg)
+    ImageFormat format = ImageFormat::Png;
 };
 
 struct Screenshot {
@@ -52,6 +56,7 @@ struct Screenshot {
     std::uint32_t height = 0;
     std::string path;
     std::vector<std::uint8_t> png;
+    std::string svg;  ///< ImageFormat::Svg: the SVG document
 };
 
 }  // namespace nb

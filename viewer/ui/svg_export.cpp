@@ -1,0 +1,549 @@
+#include "ui/svg_export.h"
+
+#include "ui/element_labels.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace nb::viewer::ui {
+namespace {
+
+// A vertex seen by the camera: its pixel, its NDC depth (affine in screen space along any
+// projected line or plane, so it interpolates exactly), and its distance in front of the eye.
+struct ScreenPoint {
+    glm::dvec2 px{0.0};
+    double z = 0.0;
+    double depth = 0.0;
+    bool inFront = false;
+};
+
+class Projection {
+public:
+    explicit Projection(const SvgView& view)
+        : _viewFromWorld(view.viewFromWorld),
+          _clipFromView(view.clipFromView),
+          _size(view.sizePx) {}
+
+    ScreenPoint project(const glm::dvec3& world, glm::dvec3* inView = nullptr) const {
+        const glm::dvec4 v = _viewFromWorld * glm::dvec4(world, 1.0);
+        const glm::dvec4 clip = _clipFromView * v;
+        if (inView != nullptr) {
+            *inView = glm::dvec3(v);
+        }
+        ScreenPoint p;
+        p.depth = -v.z;
+        p.inFront = clip.w > 1e-12 && std::isfinite(clip.w);
+        if (!p.inFront) {
+            return p;
+        }
+        const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+        p.px = {(ndc.x + 1.0) * 0.5 * _size.x, (1.0 - ndc.y) * 0.5 * _size.y};
+        p.z = ndc.z;
+        return p;
+    }
+
+    bool orthographic() const { return _clipFromView[2][3] == 0.0; }
+    // One world unit of `up` at `world`, in pixels.
+    double pixelsPerUnit(const glm::dvec3& world) const {
+        const glm::dvec3 up = glm::transpose(glm::dmat3(_viewFromWorld)) * glm::dvec3(0, 1, 0);
+        const ScreenPoint a = project(world), b = project(world + up);
+        return a.inFront && b.inFront ? glm::length(a.px - b.px) : 0.0;
+    }
+
+private:
+    glm::dmat4 _viewFromWorld;
+    glm::dmat4 _clipFromView;
+    glm::dvec2 _size;
+};
+
+// The opaque triangles on screen, bucketed in a grid of square cells: answers whether a
+// point at a depth lies behind one of them.
+class Occluders {
+public:
+    explicit Occluders(glm::ivec2 sizePx)
+        : _cols(std::max(1, (sizePx.x + kCell - 1) / kCell)),
+          _rows(std::max(1, (sizePx.y + kCell - 1) / kCell)),
+          _cells(std::size_t(_cols) * std::size_t(_rows)) {}
+
+    void add(const ScreenPoint& a, const ScreenPoint& b, const ScreenPoint& c) {
+        const glm::dvec2 lo = glm::min(a.px, glm::min(b.px, c.px));
+        const glm::dvec2 hi = glm::max(a.px, glm::max(b.px, c.px));
+        const int x0 = std::max(0, int(std::floor(lo.x / kCell)));
+        const int y0 = std::max(0, int(std::floor(lo.y / kCell)));
+        const int x1 = std::min(_cols - 1, int(std::floor(hi.x / kCell)));
+        const int y1 = std::min(_rows - 1, int(std::floor(hi.y / kCell)));
+        if (x0 > x1 || y0 > y1) {
+            return;  // off screen
+        }
+        const auto index = std::uint32_t(_triangles.size());
+        _triangles.push_back({a, b, c});
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                _cells[std::size_t(y) * std::size_t(_cols) + std::size_t(x)].push_back(index);
+            }
+        }
+    }
+
+    bool covers(const glm::dvec2& p, double z) const {
+        const int x = int(std::floor(p.x / kCell)), y = int(std::floor(p.y / kCell));
+        if (x < 0 || y < 0 || x >= _cols || y >= _rows) {
+            return false;
+        }
+        // A point on a face is not behind it: only clearly nearer faces count.
+        const double margin = 1e-7 * (1.0 + std::fabs(z));
+        for (std::uint32_t index : _cells[std::size_t(y) * std::size_t(_cols) + std::size_t(x)]) {
+            const auto& t = _triangles[index];
+            const glm::dvec2 e1 = t[1].px - t[0].px, e2 = t[2].px - t[0].px, d = p - t[0].px;
+            const double det = e1.x * e2.y - e1.y * e2.x;
+            if (std::fabs(det) < 1e-12) {
+                continue;  // seen edge-on
+            }
+            const double u = (d.x * e2.y - d.y * e2.x) / det;
+            const double v = (e1.x * d.y - e1.y * d.x) / det;
+            if (u < 0.0 || v < 0.0 || u + v > 1.0) {
+                continue;
+            }
+            const double faceZ = t[0].z + u * (t[1].z - t[0].z) + v * (t[2].z - t[0].z);
+            if (faceZ < z - margin) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+private:
+    static constexpr int kCell = 32;
+    int _cols;
+    int _rows;
+    std::vector<std::array<ScreenPoint, 3>> _triangles;
+    std::vector<std::vector<std::uint32_t>> _cells;
+};
+
+glm::vec4 unpack(std::uint32_t packed) {
+    return glm::vec4(float(packed >> 24), float((packed >> 16) & 0xFF), float((packed >> 8) & 0xFF),
+                     float(packed & 0xFF)) /
+           255.0f;
+}
+
+glm::vec4 elementColor(std::span<const std::uint32_t> colors, std::uint8_t state, Slot slot,
+                       const glm::vec4& fallback) {
+    return (state & kStateOwnColor) && slot < colors.size() ? unpack(colors[slot]) : fallback;
+}
+
+float elementSize(std::span<const float> sizes, std::uint8_t state, Slot slot, float fallback) {
+    return (state & kStateOwnSize) && slot < sizes.size() ? sizes[slot] : fallback;
+}
+
+bool shown(std::uint8_t state) {
+    return (state & kStateAlive) && (state & kStateVisible);
+}
+
+// Appends printf-formatted text.
+template <class... Args>
+void put(std::string& out, const char* format, Args... args) {
+    char buffer[256];
+    const int n = std::snprintf(buffer, sizeof buffer, format, args...);
+    out.append(buffer, std::size_t(std::clamp(n, 0, int(sizeof buffer) - 1)));
+}
+
+std::string hex(const glm::vec3& rgb) {
+    auto c = [](float v) { return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    char buffer[8];
+    std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", c(rgb.r), c(rgb.g), c(rgb.b));
+    return buffer;
+}
+
+void putEscaped(std::string& out, std::string_view text) {
+    for (char ch : text) {
+        switch (ch) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                // Control characters are not allowed in XML 1.0; tabs and newlines are.
+                if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\t' || ch == '\n') {
+                    out += ch;
+                }
+        }
+    }
+}
+
+struct FaceItem {
+    double depth;
+    std::uint32_t first;  // into the corner pixels
+    std::uint32_t count;
+    glm::vec3 rgb;
+    float alpha;
+};
+
+struct Label {
+    glm::dvec2 px;
+    double fontPx;
+    bool centred;
+    glm::vec4 color;
+    std::string text;
+};
+
+// Flat Lambert under the camera's three lights, the normal turned to the eye, as the
+// renderer's faces.
+glm::vec3 lit(const glm::vec3& base, const std::vector<glm::dvec3>& corners, bool orthographic,
+              const render::Lighting& lighting) {
+    glm::dvec3 normal(0.0);  // Newell's normal of the polygon
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+        const glm::dvec3& a = corners[k];
+        const glm::dvec3& b = corners[(k + 1) % corners.size()];
+        normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
+                             (a.x - b.x) * (a.y + b.y));
+    }
+    const double length = glm::length(normal);
+    if (!(length > 0.0)) {
+        return base * lighting.ambient;
+    }
+    normal /= length;
+    const glm::dvec3 toEye = orthographic ? glm::dvec3(0, 0, 1) : -corners[0];
+    if (glm::dot(normal, toEye) < 0.0) {
+        normal = -normal;
+    }
+    glm::vec3 light = lighting.ambient;
+    for (int i = 0; i < 3; ++i) {
+        light += lighting.colors[i] *
+                 float(std::max(glm::dot(normal, glm::dvec3(lighting.directionsInView[i])), 0.0));
+    }
+    return base * light;
+}
+
+std::size_t shownElements(const World& world) {
+    std::size_t count = 0;
+    for (const auto& [key, mesh] : world.meshes()) {
+        const MeshProperties& p = mesh->properties();
+        const MeshGraph& g = mesh->graph();
+        if (!p.visible) {
+            continue;
+        }
+        count += (p.renderMode & kRenderFaces ? g.faceCount() : 0) +
+                 (p.renderMode & kRenderEdges ? g.edgeCount() : 0) +
+                 (p.renderMode & kRenderVertices ? g.vertexCount() : 0);
+    }
+    return count;
+}
+
+}  // namespace
+
+std::string exportSvg(const World& world, const SvgView& view, std::string& error) {
+    if (const std::size_t n = shownElements(world); n > kSvgMaxElements) {
+        error = "the view shows " + std::to_string(n) + " faces, edges and vertices; an SVG " +
+                "export takes at most " + std::to_string(kSvgMaxElements);
+        return {};
+    }
+    const Projection projection(view);
+    const bool orthographic = projection.orthographic();
+    const double scale = std::max(0.01f, view.pixelScale);
+    Occluders occluders(view.sizePx);
+    std::vector<FaceItem> faces;
+    std::vector<glm::dvec2> cornerPx;
+    std::vector<Label> labels;
+    std::vector<ScreenPoint> points;
+    std::vector<glm::dvec3> inView;
+    std::vector<Slot> cycle;
+    std::vector<glm::dvec3> corners;
+    std::string edgesOut, hiddenOut, verticesOut;
+
+    for (const auto& [key, meshPtr] : world.meshes()) {
+        const Mesh& mesh = *meshPtr;
+        const MeshProperties& p = mesh.properties();
+        const MeshGraph& g = mesh.graph();
+        if (!p.visible) {
+            continue;
+        }
+        const std::uint32_t vertexSlots = g.vertexSlotCount();
+        points.assign(vertexSlots, {});
+        inView.assign(vertexSlots, glm::dvec3(0.0));
+        const auto vertexStates = g.vertexStates();
+        for (Slot v = 0; v < vertexSlots; ++v) {
+            if (vertexStates[v] & kStateAlive) {
+                points[v] =
+                    projection.project(g.position(v) * p.worldScale + p.worldPosition, &inView[v]);
+            }
+        }
+        const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+
+        // Faces: painted back to front later; the opaque ones hide edges and vertices.
+        if (p.renderMode & kRenderFaces) {
+            const int outside =
+                g.isClosedSurface() && g.hiddenFaceCount() == 0 ? g.orientation() : 0;
+            const bool cullBack = outside != 0 && opacity >= 1.0f;
+            const auto states = g.faceStates();
+            for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+                if (!shown(states[f])) {
+                    continue;
+                }
+                g.faceCycle(f, cycle);
+                if (cycle.size() < 3 || std::any_of(cycle.begin(), cycle.end(),
+                                                    [&](Slot v) { return !points[v].inFront; })) {
+                    continue;
+                }
+                const glm::vec4 color =
+                    elementColor(g.faceColors(), states[f], f, p.defaultFaceColor);
+                const float alpha = color.a * opacity;
+                if (alpha <= 0.0f) {
+                    continue;
+                }
+                double area = 0.0;  // in pixels, y down: negative = counter-clockwise on screen
+                for (std::size_t k = 0; k < cycle.size(); ++k) {
+                    const glm::dvec2& a = points[cycle[k]].px;
+                    const glm::dvec2& b = points[cycle[(k + 1) % cycle.size()]].px;
+                    area += a.x * b.y - a.y * b.x;
+                }
+                if (cullBack && -area * outside <= 0.0) {
+                    continue;  // the back of a closed opaque surface: never seen
+                }
+                corners.clear();
+                FaceItem item{
+                    0.0, std::uint32_t(cornerPx.size()), std::uint32_t(cycle.size()), {}, alpha};
+                for (Slot v : cycle) {
+                    corners.push_back(inView[v]);
+                    cornerPx.push_back(points[v].px);
+                    item.depth += points[v].depth;
+                }
+                item.depth /= double(cycle.size());
+                const glm::vec3 base(color);
+                item.rgb = p.shading == ShadingMode::Unlit
+                               ? base
+                               : lit(base, corners, orthographic, view.lighting);
+                faces.push_back(item);
+                if (alpha >= 1.0f) {
+                    for (std::size_t k = 1; k + 1 < cycle.size(); ++k) {
+                        occluders.add(points[cycle[0]], points[cycle[k]], points[cycle[k + 1]]);
+                    }
+                }
+            }
+        }
+    }
+
+    // Every opaque face is known now: edges, vertices and labels are cut against them.
+    for (const auto& [key, meshPtr] : world.meshes()) {
+        const Mesh& mesh = *meshPtr;
+        const MeshProperties& p = mesh.properties();
+        const MeshGraph& g = mesh.graph();
+        if (!p.visible) {
+            continue;
+        }
+        const std::uint32_t vertexSlots = g.vertexSlotCount();
+        points.assign(vertexSlots, {});
+        const auto vertexStates = g.vertexStates();
+        for (Slot v = 0; v < vertexSlots; ++v) {
+            if (vertexStates[v] & kStateAlive) {
+                points[v] = projection.project(g.position(v) * p.worldScale + p.worldPosition);
+            }
+        }
+        const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+        if (p.renderMode & kRenderEdges) {
+            const auto states = g.edgeStates();
+            const auto endpoints = g.edgeEndpoints();
+            for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+                if (!shown(states[e])) {
+                    continue;
+                }
+                const ScreenPoint& a = points[endpoints[2 * std::size_t(e)]];
+                const ScreenPoint& b = points[endpoints[2 * std::size_t(e) + 1]];
+                if (!a.inFront || !b.inFront) {
+                    continue;
+                }
+                const glm::vec4 color =
+                    elementColor(g.edgeColors(), states[e], e, p.defaultEdgeColor);
+                const double width =
+                    elementSize(g.edgeSizes(), states[e], e, p.defaultEdgeWidth) * scale;
+                if (color.a * opacity <= 0.0f || width <= 0.0) {
+                    continue;
+                }
+                // Pieces of about 3 px, each drawn or hidden by whether its middle is covered;
+                // runs of equal pieces become one line.
+                const int pieces =
+                    std::clamp(int(std::ceil(glm::length(b.px - a.px) / 3.0)), 1, 512);
+                auto at = [&](double t) { return a.px + t * (b.px - a.px); };
+                int runStart = 0;
+                bool runHidden = false;
+                for (int i = 0; i <= pieces; ++i) {
+                    bool hidden = runHidden;
+                    if (i < pieces) {
+                        const double t = (i + 0.5) / pieces;
+                        hidden = occluders.covers(at(t), a.z + t * (b.z - a.z));
+                    }
+                    if (i > 0 && (i == pieces || hidden != runHidden)) {
+                        const glm::dvec2 from = at(double(runStart) / pieces);
+                        const glm::dvec2 to = at(double(i) / pieces);
+                        std::string& out = runHidden ? hiddenOut : edgesOut;
+                        if (!runHidden || p.hiddenLines) {
+                            put(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"",
+                                from.x, from.y, to.x, to.y);
+                            out += " stroke=\"" + hex(glm::vec3(color)) + "\"";
+                            put(out, " stroke-width=\"%.2f\"", runHidden ? width * 0.6 : width);
+                            if (color.a * opacity < 1.0f) {
+                                put(out, " stroke-opacity=\"%.3f\"", color.a * opacity);
+                            }
+                            out += "/>\n";
+                        }
+                        runStart = i;
+                    }
+                    runHidden = hidden;
+                }
+            }
+        }
+        if (p.renderMode & kRenderVertices) {
+            for (Slot v = 0; v < vertexSlots; ++v) {
+                const ScreenPoint& s = points[v];
+                if (!shown(vertexStates[v]) || !s.inFront || occluders.covers(s.px, s.z)) {
+                    continue;
+                }
+                const glm::vec4 color =
+                    elementColor(g.vertexColors(), vertexStates[v], v, p.defaultVertexColor);
+                const double diameter =
+                    elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize) * scale;
+                if (color.a * opacity <= 0.0f || diameter <= 0.0) {
+                    continue;
+                }
+                put(verticesOut, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", s.px.x, s.px.y,
+                    diameter / 2);
+                verticesOut += " fill=\"" + hex(glm::vec3(color)) + "\"";
+                if (color.a * opacity < 1.0f) {
+                    put(verticesOut, " fill-opacity=\"%.3f\"", color.a * opacity);
+                }
+                verticesOut += "/>\n";
+            }
+        }
+        // Element labels, at the places the renderer puts them.
+        if (p.renderMode == 0) {
+            continue;
+        }
+        const auto endpoints = g.edgeEndpoints();
+        for (ElementKind kind : {ElementKind::Vertex, ElementKind::Edge, ElementKind::Face}) {
+            if (g.labelCount(kind) == 0) {
+                continue;
+            }
+            const auto states = kind == ElementKind::Vertex ? g.vertexStates()
+                                : kind == ElementKind::Edge ? g.edgeStates()
+                                                            : g.faceStates();
+            for (Slot slot = 0; slot < states.size(); ++slot) {
+                const std::string_view text = g.label(kind, slot);
+                if (text.empty() || !shown(states[slot])) {
+                    continue;
+                }
+                glm::dvec3 local(0.0);
+                if (kind == ElementKind::Vertex) {
+                    local = g.position(slot);
+                } else if (kind == ElementKind::Edge) {
+                    local = 0.5 * (g.position(endpoints[2 * std::size_t(slot)]) +
+                                   g.position(endpoints[2 * std::size_t(slot) + 1]));
+                } else {
+                    g.faceCycle(slot, cycle);
+                    for (Slot v : cycle) {
+                        local += g.position(v);
+                    }
+                    local /= double(std::max<std::size_t>(1, cycle.size()));
+                }
+                const ScreenPoint s = projection.project(local * p.worldScale + p.worldPosition);
+                if (!s.inFront || occluders.covers(s.px, s.z)) {
+                    continue;
+                }
+                const bool vertex = kind == ElementKind::Vertex;
+                const glm::dvec2 offset = vertex ? glm::dvec2(ElementLabels::kVertexOffsetPx.x,
+                                                              -ElementLabels::kVertexOffsetPx.y) *
+                                                       scale
+                                                 : glm::dvec2(0.0);
+                labels.push_back({s.px + offset, 16.0 * scale, !vertex, ElementLabels::kColor,
+                                  std::string(text)});
+            }
+        }
+    }
+    for (const auto& [key, text] : world.texts()) {
+        const TextProperties& t = text->properties();
+        if (!t.visible || t.size <= 0.0f || t.text.empty()) {
+            continue;
+        }
+        const ScreenPoint s = projection.project(t.worldPosition);
+        const double fontPx = t.size * projection.pixelsPerUnit(t.worldPosition);
+        if (!s.inFront || fontPx < 0.5 || occluders.covers(s.px, s.z)) {
+            continue;
+        }
+        labels.push_back({s.px, fontPx, false, t.color, t.text});
+    }
+
+    std::stable_sort(faces.begin(), faces.end(),
+                     [](const FaceItem& a, const FaceItem& b) { return a.depth > b.depth; });
+
+    std::string out;
+    out.reserve(256 + faces.size() * 96 + edgesOut.size() + hiddenOut.size() + verticesOut.size());
+    const int w = view.sizePx.x, h = view.sizePx.y;
+    out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    put(out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
+        "viewBox=\"0 0 %d %d\">\n",
+        w, h, w, h);
+    out +=
+        "<title>Nubuck view</title>\n<defs><linearGradient id=\"background\" x1=\"0\" "
+        "y1=\"0\" x2=\"0\" y2=\"1\"><stop offset=\"0\" stop-color=\"" +
+        hex(view.background.top) + "\"/><stop offset=\"1\" stop-color=\"" +
+        hex(view.background.bottom) + "\"/></linearGradient></defs>\n";
+    put(out, "<rect width=\"%d\" height=\"%d\" fill=\"url(#background)\"/>\n", w, h);
+    // A thin outline in the fill's colour closes the hairline gaps renderers leave between
+    // neighbouring polygons.
+    out += "<g id=\"faces\" stroke-linejoin=\"round\">\n";
+    for (const FaceItem& face : faces) {
+        out += "<polygon points=\"";
+        for (std::uint32_t k = 0; k < face.count; ++k) {
+            const glm::dvec2& c = cornerPx[face.first + k];
+            put(out, k == 0 ? "%.2f,%.2f" : " %.2f,%.2f", c.x, c.y);
+        }
+        const std::string color = hex(face.rgb);
+        out += "\" fill=\"" + color + "\"";
+        if (face.alpha < 1.0f) {
+            put(out, " fill-opacity=\"%.3f\"", face.alpha);
+        } else {
+            out += " stroke=\"" + color + "\" stroke-width=\"0.5\"";
+        }
+        out += "/>\n";
+    }
+    out += "</g>\n";
+    if (!hiddenOut.empty()) {
+        put(out,
+            "<g id=\"hidden-lines\" stroke-linecap=\"butt\" stroke-dasharray=\"%.1f %.1f\" "
+            "opacity=\"0.55\">\n",
+            5.0 * scale, 4.0 * scale);
+        out += hiddenOut + "</g>\n";
+    }
+    out += "<g id=\"edges\" stroke-linecap=\"round\">\n" + edgesOut + "</g>\n";
+    out += "<g id=\"vertices\">\n" + verticesOut + "</g>\n";
+    put(out,
+        "<g id=\"labels\" font-family=\"DejaVu Sans, sans-serif\" stroke=\"%s\" "
+        "stroke-width=\"%.1f\" stroke-linejoin=\"round\" paint-order=\"stroke\">\n",
+        hex(ElementLabels::kHaloColor).c_str(), 3.0 * scale);
+    for (const Label& label : labels) {
+        put(out, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\"", label.px.x, label.px.y,
+            label.fontPx);
+        out += " fill=\"" + hex(glm::vec3(label.color)) + "\"";
+        if (label.centred) {
+            out += " text-anchor=\"middle\" dominant-baseline=\"central\"";
+        } else {
+            out += " dominant-baseline=\"central\"";
+        }
+        out += ">";
+        putEscaped(out, label.text);
+        out += "</text>\n";
+    }
+    out += "</g>\n</svg>\n";
+    return out;
+}
+
+}  // namespace nb::viewer::ui
