@@ -135,6 +135,44 @@ TEST(SvgExportTest, HiddenLinesAreDrawnDashedWhenTheMeshAsksForThem) {
     }
 }
 
+TEST(SvgExportTest, ImpostorSizesAreWorldUnits) {
+    World world;
+    world.clientConnected(kClient, "test");
+    addCube(world, 1, false);
+    MeshPropertiesUpdate style;
+    style.elementStyle = ElementStyle::Impostors;
+    style.defaultVertexSize = 0.2f;  // a fifth of the cube's side
+    ASSERT_FALSE(world.setMeshProperties({kClient, 1}, style));
+    std::string error;
+    const auto elements = parse(exportSvg(world, viewFrom({0.0f, 0.0f, 4.0f}), error));
+    // Seen head-on the front square is some 100 px wide: the spheres are ~20 px across.
+    double side = 0.0;
+    for (const Element& e : elements) {
+        if (e.name == QLatin1String("polygon")) {
+            double minX = 1e9, maxX = -1e9;
+            for (const QString& pair : e.attributes.at(QStringLiteral("points")).split(' ')) {
+                const double x = pair.section(',', 0, 0).toDouble();
+                minX = std::min(minX, x);
+                maxX = std::max(maxX, x);
+            }
+            side = std::max(side, maxX - minX);
+        }
+    }
+    ASSERT_GT(side, 50.0);
+    int spheres = 0;
+    for (const Element& e : elements) {
+        if (e.name == QLatin1String("circle") && e.group == QLatin1String("vertices") &&
+            e.attributes.at(QStringLiteral("fill")) == QLatin1String("url(#sphere)")) {
+            ++spheres;
+            const double diameter = 2.0 * e.attributes.at(QStringLiteral("r")).toDouble();
+            // The front corners are nearer than the face's centre, the back ones farther.
+            EXPECT_GT(diameter, 0.15 * side);
+            EXPECT_LT(diameter, 0.3 * side);
+        }
+    }
+    EXPECT_EQ(spheres, 4);  // the back corners are behind the front face
+}
+
 TEST(SvgExportTest, NearerFacesArePaintedLaterAndHideWhatIsBehindThem) {
     World world;
     world.clientConnected(kClient, "test");

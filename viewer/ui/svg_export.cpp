@@ -343,12 +343,18 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         const std::uint32_t vertexSlots = g.vertexSlotCount();
         points.assign(vertexSlots, {});
         const auto vertexStates = g.vertexStates();
+        auto worldOf = [&](Slot v) { return g.position(v) * p.worldScale + p.worldPosition; };
         for (Slot v = 0; v < vertexSlots; ++v) {
             if (vertexStates[v] & kStateAlive) {
-                points[v] = projection.project(g.position(v) * p.worldScale + p.worldPosition);
+                points[v] = projection.project(worldOf(v));
             }
         }
         const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+        // Impostor spheres and cylinders have their sizes in world units, the others in pixels.
+        const bool impostors = p.elementStyle == ElementStyle::Impostors;
+        auto pixels = [&](double size, const glm::dvec3& at) {
+            return impostors ? size * projection.pixelsPerUnit(at) : size * scale;
+        };
         if (p.renderMode & kRenderEdges) {
             const auto states = g.edgeStates();
             const auto endpoints = g.edgeEndpoints();
@@ -356,15 +362,18 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                 if (!shown(states[e])) {
                     continue;
                 }
-                const ScreenPoint& a = points[endpoints[2 * std::size_t(e)]];
-                const ScreenPoint& b = points[endpoints[2 * std::size_t(e) + 1]];
+                const Slot tail = endpoints[2 * std::size_t(e)];
+                const Slot head = endpoints[2 * std::size_t(e) + 1];
+                const ScreenPoint& a = points[tail];
+                const ScreenPoint& b = points[head];
                 if (!a.inFront || !b.inFront) {
                     continue;
                 }
                 const glm::vec4 color =
                     elementColor(g.edgeColors(), states[e], e, p.defaultEdgeColor);
                 const double width =
-                    elementSize(g.edgeSizes(), states[e], e, p.defaultEdgeWidth) * scale;
+                    pixels(elementSize(g.edgeSizes(), states[e], e, p.defaultEdgeWidth),
+                           0.5 * (worldOf(tail) + worldOf(head)));
                 if (color.a * opacity <= 0.0f || width <= 0.0) {
                     continue;
                 }
@@ -410,7 +419,8 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                 const glm::vec4 color =
                     elementColor(g.vertexColors(), vertexStates[v], v, p.defaultVertexColor);
                 const double diameter =
-                    elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize) * scale;
+                    pixels(elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize),
+                           worldOf(v));
                 if (color.a * opacity <= 0.0f || diameter <= 0.0) {
                     continue;
                 }
@@ -421,6 +431,11 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                     put(verticesOut, " fill-opacity=\"%.3f\"", color.a * opacity);
                 }
                 verticesOut += "/>\n";
+                if (impostors) {  // a highlight and a shaded rim make the disc a sphere
+                    put(verticesOut,
+                        "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"url(#sphere)\"/>\n",
+                        s.px.x, s.px.y, diameter / 2);
+                }
             }
         }
         // Element labels, at the places the renderer puts them.
@@ -495,7 +510,12 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         "<title>Nubuck view</title>\n<defs><linearGradient id=\"background\" x1=\"0\" "
         "y1=\"0\" x2=\"0\" y2=\"1\"><stop offset=\"0\" stop-color=\"" +
         hex(view.background.top) + "\"/><stop offset=\"1\" stop-color=\"" +
-        hex(view.background.bottom) + "\"/></linearGradient></defs>\n";
+        hex(view.background.bottom) +
+        "\"/></linearGradient><radialGradient id=\"sphere\" cx=\"0.5\" cy=\"0.5\" r=\"0.5\" "
+        "fx=\"0.35\" fy=\"0.3\"><stop offset=\"0\" stop-color=\"#ffffff\" "
+        "stop-opacity=\"0.55\"/><stop offset=\"0.45\" stop-color=\"#ffffff\" "
+        "stop-opacity=\"0\"/><stop offset=\"1\" stop-color=\"#000000\" "
+        "stop-opacity=\"0.35\"/></radialGradient></defs>\n";
     put(out, "<rect width=\"%d\" height=\"%d\" fill=\"url(#background)\"/>\n", w, h);
     // A thin outline in the fill's colour closes the hairline gaps renderers leave between
     // neighbouring polygons.

@@ -7,8 +7,9 @@
 // Edges and vertices are drawn after the faces, with hidden-line removal: every edge is cut
 // into short pieces, and a piece (or a vertex, or a label's anchor) behind an opaque face
 // is not drawn, so visibility does not depend on the painter's order. A mesh with hidden
-// lines gets its hidden pieces drawn dashed and lighter. Labels (text entities and element
-// labels) come last, 16 px with a light halo, only where their anchor is in view. The
+// lines gets its hidden pieces drawn dashed and lighter. Impostor vertices and edges take
+// their sizes in world units, as on screen, and the spheres get a highlight. Labels (text entities
+// and element labels) come last, 16 px with a light halo, only where their anchor is in view. The
 // selection's highlight is left out: exports show the content, not the editing state.
 //
 // No GL and no Qt: pure geometry over the world, so it works without a GPU context.
