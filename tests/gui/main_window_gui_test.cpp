@@ -7,6 +7,7 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
+#include "ui/console_widget.h"
 #include "ui/core_event_pump.h"
 #include "ui/inspector.h"
 #include "ui/log_widget.h"
@@ -28,6 +29,7 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPlainTextEdit>
@@ -38,6 +40,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
+
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -114,7 +118,8 @@ private slots:
             return e.has_event() && e.event().has_operator_invoked();
         }));
         QCOMPARE(_window->operatorDock()->windowTitle(), QString("Panel Op"));
-        QCOMPARE(panel->emptyText(), QString());
+        // The definition may still be on its way when the menu entry is there.
+        QTRY_COMPARE_WITH_TIMEOUT(panel->emptyText(), QString(), 10000);
         QTRY_VERIFY_WITH_TIMEOUT(panel->findChild<QSpinBox*>("widget2") != nullptr, 10000);
         auto* spin = panel->findChild<QSpinBox*>("widget2");
         auto* check = panel->findChild<QCheckBox*>("widget3");
@@ -386,6 +391,62 @@ private slots:
         QVERIFY(svg.contains(width));
         QVERIFY(svg.contains("<polygon"));  // the cube's faces
         QVERIFY(_window->logWidget()->toPlainText().contains("SVG export saved to"));
+    }
+
+    void consoleSetsTheLookAndTheScreenshotSize() {
+        sendCube();
+        QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
+        nb::viewer::ui::ConsoleWidget* console = _window->console();
+        QVERIFY(console != nullptr);
+        // Typed into the console's line: the background's top turns red.
+        const QImage before = freshFrame();
+        QTest::keyClicks(console->input(), "r_bgTop #ff0000");
+        QTest::keyClick(console->input(), Qt::Key_Return);
+        QVERIFY(console->transcript().contains("r_bgTop = #ff0000"));
+        const QImage red = freshFrame();
+        const QColor top = red.pixelColor(red.width() / 2, 1);
+        QVERIFY2(top.red() > 200 && top.green() < 60, qPrintable(top.name()));
+        // The bottom keeps its colour (but for the gradient's last trace of the top).
+        const QColor bottom = red.pixelColor(red.width() / 2, red.height() - 2);
+        const QColor was = before.pixelColor(before.width() / 2, before.height() - 2);
+        QVERIFY2(
+            std::abs(bottom.red() - was.red()) <= 3 && std::abs(bottom.blue() - was.blue()) <= 3,
+            qPrintable(bottom.name() + " was " + was.name()));
+        // A metallic lighting model changes how the cube's faces look.
+        console->run("r_lightingModel 2");
+        const QImage metal = freshFrame();
+        bool changed = false;
+        for (int y = 0; y < metal.height() && !changed; y += 4) {
+            for (int x = 0; x < metal.width() && !changed; x += 4) {
+                changed = metal.pixelColor(x, y) != red.pixelColor(x, y);
+            }
+        }
+        QVERIFY(changed);
+        // A bad value is refused with the range, and changes nothing.
+        console->run("r_lightingModel 5");
+        QVERIFY(console->transcript().contains("goes from 0 to 2"));
+        QCOMPARE(_window->configVariables().integer("r_lightingModel"), 2LL);
+        // Screenshots of a set size, twice that with a scale.
+        console->run("screenshot_keepAspect 0");
+        console->run("screenshot_width 320");
+        console->run("screenshot_height 200");
+        QImage shot(_window->saveScreenshot());
+        QCOMPARE(shot.size(), QSize(320, 200));
+        console->run("screenshot_keepAspect 1");
+        console->run("screenshot_scale 2");
+        const qreal ratio = _window->renderView()->devicePixelRatioF();
+        const double aspect = double(_window->renderView()->width()) * ratio /
+                              (double(_window->renderView()->height()) * ratio);
+        shot = QImage(_window->saveScreenshot());
+        QCOMPARE(shot.height(), 400);
+        QCOMPARE(shot.width(), 2 * int(std::lround(200 * aspect)));
+        // Tab completes a name; Up brings back the last command.
+        console->input()->clear();
+        QTest::keyClicks(console->input(), "r_light");
+        QTest::keyClick(console->input(), Qt::Key_Tab);
+        QCOMPARE(console->input()->text(), QStringLiteral("r_lightingModel "));
+        QTest::keyClick(console->input(), Qt::Key_Up);
+        QCOMPARE(console->input()->text(), QStringLiteral("screenshot_scale 2"));
     }
 
     void screenshotQueryOverTheProtocol() {

@@ -5,6 +5,7 @@ find_package(Qt6 REQUIRED COMPONENTS Core Widgets)
 
 add_library(nb_viewer_app STATIC
   animator.cpp animator.h
+  config_variables.cpp config_variables.h
   step_gate.cpp step_gate.h
   viewer_core.cpp viewer_core.h viewer_host.h)
 nubuck_set_defaults(nb_viewer_app)

@@ -2,6 +2,7 @@
 
 #include "render/depth_copy.h"
 #include "render/depth_peel_targets.h"
+#include "render/frame_look.h"
 #include "render/render_scene.h"
 #include "render/shader_program.h"
 
@@ -15,22 +16,6 @@
 #include <vector>
 
 namespace nb::viewer::render {
-
-/// The vertical background gradient.
-struct Background {
-    glm::vec3 bottom{0.62f, 0.66f, 0.72f};
-    glm::vec3 top{0.93f, 0.94f, 0.96f};
-};
-
-/// Three directional lights fixed to the camera (so every view is lit alike): Lambert,
-/// plus a highlight for the specular FaceShading models.
-struct Lighting {
-    std::array<glm::vec3, 3> directionsInView{glm::vec3{-0.40f, 0.60f, 0.70f},
-                                              glm::vec3{0.65f, 0.15f, 0.55f},
-                                              glm::vec3{0.05f, -0.75f, 0.35f}};
-    std::array<glm::vec3, 3> colors{glm::vec3{0.62f}, glm::vec3{0.32f}, glm::vec3{0.18f}};
-    glm::vec3 ambient{0.16f};
-};
 
 /// Everything one frame needs besides the scene.
 struct FrameParams {

@@ -9,7 +9,8 @@
 #   nb_viewer_widgets     Qt widgets that need no ViewerCore: render view, outliner, log
 #   nb_viewer_ui          the main window (a ViewerHost), its operator panel (sends widget
 #                         events through the core), its step controls (answer step
-#                         checkpoints through the core) and the core's event pump
+#                         checkpoints through the core), its console (configuration
+#                         variables) and the core's event pump
 # ViewerCore itself comes from viewer/app; the executable links it.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
@@ -53,6 +54,7 @@ target_link_libraries(nb_viewer_widgets
   PRIVATE Qt6::OpenGL)
 
 add_library(nb_viewer_ui STATIC
+  console_widget.cpp console_widget.h
   core_event_pump.cpp core_event_pump.h
   main_window.cpp main_window.h
   operator_panel.cpp operator_panel.h

@@ -1,7 +1,9 @@
 #include "ui/main_window.h"
 
+#include "render/frame_look.h"
 #include "render/rgba_image.h"
 #include "ui/camera_state.h"
+#include "ui/console_widget.h"
 #include "ui/inspector.h"
 #include "ui/log_widget.h"
 #include "ui/operator_input.h"
@@ -28,6 +30,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace nb::viewer::ui {
 
 MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* parent)
@@ -40,20 +45,24 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         _core.logMessage(LogLevel::Error, message.toStdString());
     });
 
+    // Docks named after their widget ("outliner" lives in "outlinerDock").
+    auto dock = [this](QWidget* widget, const QString& name, const QString& title,
+                       Qt::DockWidgetArea area) {
+        widget->setObjectName(name);
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name + QStringLiteral("Dock"));
+        d->setWidget(widget);
+        addDockWidget(area, d);
+        return d;
+    };
     _outliner = new Outliner(this);
-    _outliner->setObjectName(QStringLiteral("outliner"));
-    auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
-    outlinerDock->setObjectName(QStringLiteral("outlinerDock"));
-    outlinerDock->setWidget(_outliner);
-    addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
+    QDockWidget* outlinerDock =
+        dock(_outliner, QStringLiteral("outliner"), tr("Outliner"), Qt::RightDockWidgetArea);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
     // The inspector shares the outliner's place, as a tab behind it.
     _inspector = new Inspector(_core.world(), this);
-    _inspector->setObjectName(QStringLiteral("inspector"));
-    auto* inspectorDock = new QDockWidget(tr("Inspector"), this);
-    inspectorDock->setObjectName(QStringLiteral("inspectorDock"));
-    inspectorDock->setWidget(_inspector);
-    addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
+    QDockWidget* inspectorDock =
+        dock(_inspector, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
     tabifyDockWidget(outlinerDock, inspectorDock);
     outlinerDock->raise();
     connect(inspectorDock, &QDockWidget::visibilityChanged, _inspector, &Inspector::setShown);
@@ -103,11 +112,14 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     });
 
     _log = new LogWidget(this);
-    _log->setObjectName(QStringLiteral("log"));
-    auto* logDock = new QDockWidget(tr("Log"), this);
-    logDock->setObjectName(QStringLiteral("logDock"));
-    logDock->setWidget(_log);
-    addDockWidget(Qt::BottomDockWidgetArea, logDock);
+    QDockWidget* logDock = dock(_log, QStringLiteral("log"), tr("Log"), Qt::BottomDockWidgetArea);
+    // The console is a tab behind the log.
+    addConfigVariables();
+    _console = new ConsoleWidget(_variables, this);
+    QDockWidget* consoleDock =
+        dock(_console, QStringLiteral("console"), tr("Console"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(logDock, consoleDock);
+    logDock->raise();
 
     _operatorPanel = new OperatorPanel(_core, this);
     _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
@@ -380,9 +392,65 @@ void MainWindow::clientDisconnected(SessionId /*session*/) {
     _stepControls->refresh();  // its checkpoint no longer waits
 }
 
+void MainWindow::addConfigVariables() {
+    _variables.add(
+        {"r_lightingModel", ConfigType::Int, "0",
+         "how faces without a shading of their own are lit: 0 Lambert (matte), "
+         "1 Blinn-Phong (plastic), 2 Cook-Torrance (metallic)",
+         0, 2},
+        [this](const ConfigVariable&) {
+            static constexpr ShadingMode kModes[] = {ShadingMode::Lambert, ShadingMode::BlinnPhong,
+                                                     ShadingMode::CookTorrance};
+            _renderView->setDefaultShading(kModes[_variables.integer("r_lightingModel")]);
+        });
+    const render::Lighting lighting;
+    _variables.add({"r_ambient", ConfigType::Double, std::to_string(lighting.ambient.x),
+                    "ambient light, added to the three lights", 0.0, 1.0},
+                   [this](const ConfigVariable&) {
+                       render::Lighting l = _renderView->lighting();
+                       l.ambient = glm::vec3(float(_variables.number("r_ambient")));
+                       _renderView->setLighting(l);
+                   });
+    const render::Background background;
+    auto colorText = [](const glm::vec3& c) {
+        return std::to_string(c.r) + " " + std::to_string(c.g) + " " + std::to_string(c.b);
+    };
+    // Only the colour that was set changes (the other keeps its exact default).
+    auto setBackground = [this](const ConfigVariable& changed) {
+        render::Background b = _renderView->background();
+        (changed.name == "r_bgTop" ? b.top : b.bottom) = _variables.color(changed.name);
+        _renderView->setBackground(b);
+    };
+    _variables.add({"r_bgTop", ConfigType::Color, colorText(background.top),
+                    "background colour at the top of the view"},
+                   setBackground);
+    _variables.add({"r_bgBottom", ConfigType::Color, colorText(background.bottom),
+                    "background colour at the bottom of the view"},
+                   setBackground);
+    _variables.add(
+        {"cam_fovY", ConfigType::Double, std::to_string(_renderView->camera().fovYDegrees()),
+         "vertical field of view of the perspective camera, in degrees", 5.0, 150.0},
+        [this](const ConfigVariable&) {
+            _renderView->camera().setFovYDegrees(float(_variables.number("cam_fovY")));
+            _renderView->update();
+        });
+    _variables.add({"screenshot_width", ConfigType::Int, "-1",
+                    "width of F12 screenshots in pixels; 0 or less: the view's", -1, 32768});
+    _variables.add({"screenshot_height", ConfigType::Int, "-1",
+                    "height of F12 screenshots in pixels; 0 or less: the view's", -1, 32768});
+    _variables.add({"screenshot_keepAspect", ConfigType::Bool, "1",
+                    "F12 screenshots take their width from their height and the view's shape "
+                    "(screenshot_width is then ignored)"});
+    _variables.add({"screenshot_scale", ConfigType::Int,
+                    std::to_string(std::max(1, _options.screenshotScale)),
+                    "F12 screenshots are this many times the size above", 1, 16});
+    _variables.add({"screenshot_dir", ConfigType::Text, _options.screenshotDir.toStdString(),
+                    "where F12 saves screenshots (empty: the current directory)"});
+}
+
 QString MainWindow::saveScreenshot(ImageFormat format) {
-    const QString folder =
-        _options.screenshotDir.isEmpty() ? QDir::currentPath() : _options.screenshotDir;
+    const QString dir = QString::fromStdString(_variables.text("screenshot_dir"));
+    const QString folder = dir.isEmpty() ? QDir::currentPath() : dir;
     const QString name =
         QStringLiteral("nubuck-%1.%2")
             .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")),
@@ -390,9 +458,19 @@ QString MainWindow::saveScreenshot(ImageFormat format) {
     ScreenshotRequest request;
     request.format = format;
     const qreal ratio = _renderView->devicePixelRatioF();
-    const int scale = std::max(1, _options.screenshotScale);
-    request.width = std::uint32_t(_renderView->width() * ratio * scale);
-    request.height = std::uint32_t(_renderView->height() * ratio * scale);
+    const double viewWidth = std::max(1.0, _renderView->width() * ratio);
+    const double viewHeight = std::max(1.0, _renderView->height() * ratio);
+    const long long wanted = _variables.integer("screenshot_height");
+    const double height = wanted > 0 ? double(wanted) : viewHeight;
+    double width = viewWidth;
+    if (_variables.boolean("screenshot_keepAspect")) {
+        width = std::max(1.0, std::round(height * viewWidth / viewHeight));
+    } else if (_variables.integer("screenshot_width") > 0) {
+        width = double(_variables.integer("screenshot_width"));
+    }
+    const auto scale = double(_variables.integer("screenshot_scale"));
+    request.width = std::uint32_t(std::min(32768.0, width * scale));
+    request.height = std::uint32_t(std::min(32768.0, height * scale));
     request.path = QDir(folder).filePath(name).toStdString();
     const ScreenshotResult result = takeScreenshot(request);
     const std::string what = format == ImageFormat::Svg ? "SVG export" : "screenshot";

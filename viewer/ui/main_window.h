@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ui/world_picking.h"
+#include "viewer/app/config_variables.h"
 #include "viewer/app/viewer_host.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
@@ -25,6 +26,7 @@ class ViewerCore;
 
 namespace nb::viewer::ui {
 
+class ConsoleWidget;
 class LogWidget;
 class OperatorPanel;
 class Inspector;
@@ -34,6 +36,7 @@ class OperatorInput;
 class SelectionTool;
 class StepControls;
 
+/// Defaults of the console's screenshot_dir and screenshot_scale variables.
 struct MainWindowOptions {
     /// Where F12 saves screenshots; empty = the current directory.
     QString screenshotDir;
@@ -84,6 +87,11 @@ public:
     QLabel* modeLabel() const { return _modeLabel; }
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
+    /// The console (a tab beside the log) and the configuration variables it sets:
+    /// r_lightingModel, r_ambient, r_bgTop, r_bgBottom, cam_fovY, screenshot_width,
+    /// screenshot_height, screenshot_keepAspect, screenshot_scale, screenshot_dir.
+    ConsoleWidget* console() const { return _console; }
+    ConfigVariables& configVariables() { return _variables; }
 
     /// Saves a screenshot of the render view (F12; Shift+F12 as SVG) into the screenshot
     /// folder, named by the time, and logs where. Returns the path, or empty on failure
@@ -111,6 +119,7 @@ private:
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
     void buildModeSwitch();
+    void addConfigVariables();
 
     ViewerCore& _core;
     MainWindowOptions _options;
@@ -118,6 +127,8 @@ private:
     Outliner* _outliner = nullptr;
     Inspector* _inspector = nullptr;
     LogWidget* _log = nullptr;
+    ConfigVariables _variables;
+    ConsoleWidget* _console = nullptr;
     QLabel* _connections = nullptr;
     QAction* _editMode = nullptr;
     QLabel* _modeLabel = nullptr;

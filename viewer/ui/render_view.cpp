@@ -176,12 +176,15 @@ void RenderView::paintGL() {
         _framedOnce = true;  // the first content gets framed; later the user's view stays
         frameScene();
     }
+    _gl->sync.setDefaultShading(_defaultShading);
     _gl->sync.update(_world);
     const glm::ivec2 size = devicePixels();
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
     params.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
     params.viewportPx = size;
+    params.background = _background;
+    params.lighting = _lighting;
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
 }
@@ -204,10 +207,13 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
         sizePx = devicePixels();
     }
     makeCurrent();
+    _gl->sync.setDefaultShading(_defaultShading);
     _gl->sync.update(_world);
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
     params.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
+    params.background = _background;
+    params.lighting = _lighting;
     // Lines and points keep their on-screen size relative to the image height.
     params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
     render::OffscreenOptions options;
@@ -226,7 +232,24 @@ SvgView RenderView::svgView(glm::ivec2 sizePx) const {
     view.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
     view.sizePx = sizePx;
     view.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
+    view.background = _background;
+    view.lighting = _lighting;
     return view;
+}
+
+void RenderView::setBackground(const render::Background& background) {
+    _background = background;
+    update();
+}
+
+void RenderView::setLighting(const render::Lighting& lighting) {
+    _lighting = lighting;
+    update();
+}
+
+void RenderView::setDefaultShading(ShadingMode mode) {
+    _defaultShading = mode;
+    update();
 }
 
 PickView RenderView::pickView() const {

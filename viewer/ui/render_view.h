@@ -61,6 +61,14 @@ public:
     /// sizes scaled like renderScreenshot's. Needs no GL context.
     SvgView svgView(glm::ivec2 sizePx) const;
 
+    /// The background, the lights and how meshes without their own shading are lit
+    /// (the console's r_ variables); each schedules a repaint.
+    void setBackground(const render::Background& background);
+    void setLighting(const render::Lighting& lighting);
+    void setDefaultShading(ShadingMode mode);
+    const render::Background& background() const { return _background; }
+    const render::Lighting& lighting() const { return _lighting; }
+
     /// "renderer, version" of the GL context, empty before initialization.
     QString glDescription() const { return _glDescription; }
     /// Whether the renderer initialized (shaders built) on this view's context.
@@ -119,6 +127,9 @@ private:
 
     const World& _world;
     input::Camera _camera;
+    render::Background _background;
+    render::Lighting _lighting;
+    ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
     std::unique_ptr<Gl> _gl;
     QString _glDescription;

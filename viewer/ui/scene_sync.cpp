@@ -125,6 +125,10 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
 
 }  // namespace
 
+void SceneSync::setDefaultShading(ShadingMode mode) {
+    _defaultShading = shadingOf(mode);
+}
+
 void SceneSync::invalidate() {
     _tracked.clear();
     _labels.clear();
@@ -155,8 +159,11 @@ SceneSyncStats SceneSync::update(const World& world) {
             ++stats.meshesCreated;
         }
         syncMesh(*mesh, found->second, stats);
-        _scene.mesh(found->second.id).style.tint =
-            world.isSelected(EntityKey::mesh(key)) ? kSelectedMeshTint : glm::vec4(0.0f);
+        render::RenderMeshStyle& style = _scene.mesh(found->second.id).style;
+        style.tint = world.isSelected(EntityKey::mesh(key)) ? kSelectedMeshTint : glm::vec4(0.0f);
+        if (mesh->properties().shading == ShadingMode::Default) {
+            style.shading = _defaultShading;
+        }
     }
     syncLabels(world);
     _elementLabels.sync(world, _scene, _labelBudget,

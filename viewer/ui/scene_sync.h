@@ -52,6 +52,10 @@ public:
     /// scene was emptied, e.g. because the GL context went away).
     void invalidate();
 
+    /// How faces of meshes without a shading of their own (ShadingMode::Default) are lit:
+    /// as meshes of `mode` are. Takes effect with the next update.
+    void setDefaultShading(ShadingMode mode);
+
     /// The render mesh showing `mesh`, if it is synced.
     const render::RenderMesh* renderMesh(MeshKey mesh) const;
 
@@ -109,6 +113,7 @@ private:
                       std::uint32_t begin, std::size_t count, float fallback);
 
     render::RenderScene& _scene;
+    render::FaceShading _defaultShading = render::FaceShading::Lit;
     std::map<MeshKey, Tracked> _tracked;
     std::uint64_t _nextRenderId = 1;
     std::map<TextKey, TrackedLabel> _labels;
