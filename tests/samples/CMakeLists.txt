@@ -5,4 +5,4 @@ nubuck_add_gtest(samples_test
   LIBRARIES nb_test_support nbclient Qt6::Gui Qt6::Svg
   LABELS integration
   TIMEOUT 300)
-add_dependencies(samples_test nubuck hello_mesh cgal_convex_hull vdh_demo)
+add_dependencies(samples_test nubuck hello_mesh cgal_convex_hull vdh_demo delaunay3_demo)

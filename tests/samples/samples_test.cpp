@@ -103,6 +103,48 @@ TEST_F(SamplesTest, CgalConvexHullShowsInputHullAndLabelExactly) {
     EXPECT_NE(world.texts[0].properties.text.value_or("").find("convex hull"), std::string::npos);
 }
 
+TEST_F(SamplesTest, Delaunay3DemoInsertsEveryPointStepByStep) {
+    // A viewer without step buttons lets every checkpoint go on at once.
+    runSample("delaunay3_demo", {"--points", "20", "--no-wait"});
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& points = meshNamed(world, "Points");
+    EXPECT_EQ(points.graph.vertexCount(), 20u);
+    // Only the last point inserted is marked.
+    int marked = 0;
+    for (nb::VertexId v : points.graph.vertices())
+        marked += points.graph.size(v).value_or(0.0f) > 10.0f;
+    EXPECT_EQ(marked, 1);
+    // Every tetrahedron is its own closed solid: four corners, four triangles.
+    const nb::MeshSnapshot& cells = meshNamed(world, "Delaunay tetrahedra");
+    const std::size_t tetrahedra = cells.graph.faceCount() / 4;
+    ASSERT_GE(tetrahedra, 20u);
+    EXPECT_EQ(cells.graph.vertexCount(), 4 * tetrahedra);
+    EXPECT_EQ(cells.graph.faceCount(), 4 * tetrahedra);
+    // The last insertion's tetrahedra are orange, the rest are not.
+    std::size_t orange = 0;
+    for (nb::FaceId f : cells.graph.faces()) {
+        const std::optional<nb::Color> c = cells.graph.color(f);
+        ASSERT_TRUE(c.has_value());
+        orange += c->r > 0.95f && c->g > 0.5f && c->g < 0.6f && c->b < 0.15f;
+    }
+    EXPECT_GT(orange, 0u);
+    EXPECT_EQ(orange % 4, 0u);
+    EXPECT_LT(orange, cells.graph.faceCount());
+}
+
+TEST_F(SamplesTest, Delaunay3DemoRendersItsViewsHeadless) {
+    const std::string out = _dir.path() + "/shots";
+    std::filesystem::create_directories(out);
+    runSample("delaunay3_demo", {"--screenshots", out, "--points", "16"});
+    for (const char* name : {"delaunay3-overview", "delaunay3-front"}) {
+        const QImage image(QString::fromStdString(out + "/" + name + ".png"));
+        ASSERT_FALSE(image.isNull()) << name;
+        EXPECT_EQ(image.size(), QSize(1200, 900));
+        QSvgRenderer svg(QString::fromStdString(out + "/" + name + ".svg"));
+        EXPECT_TRUE(svg.isValid()) << name;
+    }
+}
+
 TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
     const std::string out = _dir.path() + "/shots";
     std::filesystem::create_directories(out);

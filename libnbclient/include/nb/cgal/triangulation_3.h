@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 
 #include "nb/cgal/exact_coordinates.h"
@@ -33,7 +34,17 @@ public:
 
     void setShrink(double shrink) { _shrink = shrink; }
 
+    /// Without colours: the mesh's default face colour.
     adapters::SyncReport update(const Triangulation& t) {
+        return update(t, [](typename Triangulation::Cell_handle) -> std::optional<Color> {
+            return std::nullopt;
+        });
+    }
+
+    /// In Cells mode, `cellColor(cell)` gives each finite cell's colour (its four faces),
+    /// or nullopt for the default: e.g. the cells an insertion made in a highlight colour.
+    template <class CellColor>
+    adapters::SyncReport update(const Triangulation& t, CellColor&& cellColor) {
         using FT = typename Triangulation::Geom_traits::FT;
         _sync.begin();
         if (_mode == Triangulation3Mode::Cells && t.dimension() == 3) {
@@ -55,8 +66,9 @@ public:
                                      _shrink == 0.0 ? position3(p)
                                                     : position3(centroid + (p - centroid) * keep));
                 }
+                const std::optional<Color> color = cellColor(c);
                 for (const auto& f : kFacets) {
-                    _sync.face({corner[f[0]], corner[f[1]], corner[f[2]]});
+                    _sync.face({corner[f[0]], corner[f[1]], corner[f[2]]}, color);
                 }
             }
             return _sync.end();
