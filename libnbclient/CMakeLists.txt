@@ -23,9 +23,11 @@ add_library(nbclient STATIC
   src/panel.cpp
   src/properties.cpp
   src/rational.cpp
+  src/recording_file.cpp
   src/session.cpp
   src/session_core.cpp
   src/session_events.cpp
+  src/session_replay.cpp
   src/session_state.cpp
   src/testing.cpp
   src/viewer_launcher.cpp)
@@ -39,6 +41,12 @@ target_include_directories(nbclient
          "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(nbclient PRIVATE nb_proto cppzmq PkgConfig::GMP Threads::Threads)
+
+# nubuck-replay: sends a recording to a viewer again (nb/recording.h).
+add_executable(nubuck-replay tools/nubuck_replay.cpp)
+nubuck_set_defaults(nubuck-replay)
+target_link_libraries(nubuck-replay PRIVATE nbclient)
+install(TARGETS nubuck-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # --- install: find_package(Nubuck) gives nubuck::client ------------------------------
 # nbclient is static, so its private dependencies become link-only entries of the

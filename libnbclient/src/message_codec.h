@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -106,5 +107,11 @@ using IncomingMessage =
 /// Decodes one frame from the viewer. Bodies the client does not expect from a viewer
 /// (e.g. a Hello) and unparsable frames are protocol errors.
 Result<IncomingMessage> decodeIncoming(std::string_view frame);
+
+/// For a recorded outgoing body (nb/recording.h): the id of the step checkpoint it is,
+/// when that checkpoint waits for the user; nullopt for anything else.
+std::optional<std::uint32_t> waitingCheckpointOf(std::string_view body);
+/// Whether a recorded body is a step checkpoint (waiting or not).
+bool isStepCheckpoint(std::string_view body);
 
 }  // namespace nb::detail

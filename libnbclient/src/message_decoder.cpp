@@ -255,9 +255,8 @@ Result<QueryReplyMessage> replyFrom(const pb::QueryReply& r) {
             break;
         case pb::QueryReply::kScreenshot: {
             const auto& s = r.screenshot();
-            Screenshot shot{s.width(), s.height(), s.path(), {}};
+            Screenshot shot{s.width(), s.height(), s.path(), {}, s.svg()};
             shot.png.assign(s.png().begin(), s.png().end());
-            shot.svg = s.svg();
             out.result = std::move(shot);
             break;
         }
@@ -313,6 +312,20 @@ Result<IncomingMessage> decodeIncoming(std::string_view frame) {
             return protocolError("the viewer sent a message a client does not expect (body " +
                                  std::to_string(static_cast<int>(e.body_case())) + ")");
     }
+}
+
+std::optional<std::uint32_t> waitingCheckpointOf(std::string_view body) {
+    pb::Envelope e;
+    if (!e.ParseFromArray(body.data(), int(body.size())) || !e.has_step_checkpoint() ||
+        !e.step_checkpoint().wait()) {
+        return std::nullopt;
+    }
+    return e.step_checkpoint().checkpoint();
+}
+
+bool isStepCheckpoint(std::string_view body) {
+    pb::Envelope e;
+    return e.ParseFromArray(body.data(), int(body.size())) && e.has_step_checkpoint();
 }
 
 }  // namespace nb::detail

@@ -2,6 +2,7 @@
 #include "session_core.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "viewer_launcher.h"
@@ -37,6 +38,18 @@ SessionCore::SessionCore(ConnectOptions options)
                     _instance,         _options.heartbeatInterval, _options.heartbeatTimeout,
                     _options.reconnect};
     _io = std::make_unique<IoThread>(_channel, _state, std::move(config));
+    std::string record = _options.recordPath;
+    if (const char* env = std::getenv("NUBUCK_RECORD"); record.empty() && env != nullptr) {
+        record = env;
+    }
+    if (!record.empty()) {
+        auto writer = RecordingWriter::create(record, _options.clientName);
+        if (writer) {
+            _recorder = std::move(writer).value();
+        } else {
+            report(writer.error());  // the session works on, unrecorded
+        }
+    }
 }
 
 SessionCore::~SessionCore() {
@@ -82,6 +95,9 @@ Result<void> SessionCore::checkSize(std::size_t bodyBytes, const char* what) con
 }
 
 void SessionCore::push(OutgoingFrame frame) {
+    if (_recorder) {
+        _recorder->write(frame.body);
+    }
     {
         std::unique_lock lock(_channel.mutex);
         // Backpressure: wait while the I/O thread is behind (it drains the queue at once

@@ -14,6 +14,7 @@
 #include "io_thread.h"
 #include "message_codec.h"
 #include "nb/session.h"
+#include "recording_file.h"
 #include "session_channel.h"
 #include "session_state.h"
 
@@ -115,6 +116,7 @@ private:
     SessionChannel _channel;
     SessionState _state;
     std::unique_ptr<IoThread> _io;
+    std::unique_ptr<RecordingWriter> _recorder;  // set when the session records
     bool _closed = false;
 
     struct HandlerEntry {

@@ -8,3 +8,10 @@ nubuck_add_gtest(nb_integration_viewer_test LABELS integration
   TIMEOUT 180)
 target_include_directories(nb_integration_viewer_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer")
 add_dependencies(nb_integration_viewer_test nubuck)
+
+# Recordings and nubuck-replay against the real viewer.
+nubuck_add_gtest(nb_integration_recording_test LABELS integration client
+  SOURCES recording_test.cpp
+  LIBRARIES nb_test_support nbclient
+  TIMEOUT 180)
+add_dependencies(nb_integration_recording_test nubuck nubuck-replay)

@@ -48,6 +48,11 @@ struct ConnectOptions {
     std::chrono::milliseconds heartbeatInterval{1000};
     std::chrono::milliseconds heartbeatTimeout{3000};
 
+    /// Non-empty: every message the session sends is also written to this file, with its
+    /// time, for `Session::tryReplay` / `nubuck-replay` (nb/recording.h). Empty: the
+    /// `NUBUCK_RECORD` environment variable, else no recording.
+    std::string recordPath;
+
     /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
     /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
     /// to stderr.

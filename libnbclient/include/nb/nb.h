@@ -17,6 +17,7 @@
 #include "nb/operator_spec.h"
 #include "nb/panel.h"
 #include "nb/rational.h"
+#include "nb/recording.h"
 #include "nb/result.h"
 #include "nb/selection.h"
 #include "nb/session.h"

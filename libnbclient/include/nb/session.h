@@ -21,6 +21,7 @@
 #include "nb/mesh_properties.h"
 #include "nb/operator_spec.h"
 #include "nb/panel.h"
+#include "nb/recording.h"
 #include "nb/result.h"
 #include "nb/selection.h"
 #include "nb/snapshot.h"
@@ -238,6 +239,14 @@ public:
     /// Returns once the viewer has applied every message sent before.
     Result<void> trySync();
     Result<Screenshot> tryScreenshot(const ScreenshotRequest& request = {});
+
+    // --- recordings (nb/recording.h) -------------------------------------------------
+    /// Sends a recording's messages to the viewer as this session's own, at the recorded
+    /// pace times `options.speed`, waiting again at the checkpoints that waited; then
+    /// syncs. Connect under `recordingClientName(path)` for the original world hash. An
+    /// unreadable or corrupt file fails before or where it breaks (what came before stays
+    /// sent).
+    Result<ReplayStats> tryReplay(const std::string& path, const ReplayOptions& options = {});
     Result<Camera> tryCamera();
     void setCamera(const Camera& camera);
     void frameScene();

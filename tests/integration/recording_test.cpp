@@ -1,0 +1,145 @@
+// Recordings end to end: a client records what it sends to a real viewer; replaying the
+// file into another real viewer (through Session::tryReplay and the nubuck-replay
+// program) builds the same world, hash for hash; bad files are refused by name.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <tuple>
+
+#include "child_process.h"
+#include "nb/nb.h"
+
+namespace nb {
+namespace {
+
+using testsupport::ChildProcess;
+using testsupport::requiredEnv;
+using testsupport::TempDir;
+using namespace std::chrono_literals;
+
+Session connectTo(const std::string& endpoint, const std::string& name,
+                  const std::string& recordPath = {}) {
+    ConnectOptions options;
+    options.endpoint = endpoint;
+    options.clientName = name;
+    options.recordPath = recordPath;
+    Result<Session> session = Session::tryConnect(options);
+    if (!session)
+        throw std::runtime_error(session.error().message);
+    return std::move(session).value();
+}
+
+// A small algorithm's run: a mesh built and changed in steps, a label, a checkpoint.
+WorldHash recordRun(const std::string& endpoint, const std::string& file) {
+    Session session = connectTo(endpoint, "recorded-algorithm", file);
+    Graph graph;
+    const VertexId a = graph.addVertex(Vec3{0, 0, 0});
+    const VertexId b = graph.addVertex(Vec3{1, 0, 0});
+    const VertexId c = graph.addVertex(Vec3{0, 1, 0});
+    const VertexId d = graph.addVertex(Vec3{0, 0, 1});
+    graph.addFace({a, c, b});
+    MeshProperties properties;
+    properties.name = "growing";
+    const MeshId mesh = session.createMesh(graph, properties);
+    EXPECT_TRUE(session.tryStep({"build", "one triangle", 1}));
+    graph.addFace({a, b, d});
+    graph.addFace({a, d, c});
+    graph.addFace({b, c, d});
+    graph.setColor(graph.faces().front(), Color{1, 0, 0, 1});
+    session.updateMesh(mesh, graph);
+    graph.setPosition(d, Vec3{0.2, 0.2, 1.5});
+    session.updateMesh(mesh, graph);
+    TextProperties label;
+    label.text = "a tetrahedron";
+    label.worldPosition = Vec3{0, 0, 2};
+    session.createText(label);
+    session.log("recorded run done");
+    EXPECT_TRUE(session.trySync());
+    Result<WorldHash> hash = session.tryWorldHash();
+    EXPECT_TRUE(hash) << hash.error().message;
+    return hash ? hash.value() : WorldHash{};
+}
+
+TEST(RecordingTest, AReplayedRecordingBuildsTheSameWorld) {
+    TempDir dir;
+    const std::string file = dir.path() + "/run.nbrec";
+    WorldHash original;
+    {
+        ChildProcess viewer = testsupport::startViewer(dir, dir.endpoint("first"));
+        original = recordRun(dir.endpoint("first"), file);
+    }
+    ASSERT_GE(original.entityCount, 2u);
+    ASSERT_EQ(recordingClientName(file).value(), "recorded-algorithm");
+
+    ChildProcess viewer = testsupport::startViewer(dir, dir.endpoint("second"));
+    Session replayer = connectTo(dir.endpoint("second"), recordingClientName(file).value());
+    // A viewer without step buttons answers the checkpoint at once.
+    ReplayOptions instant;
+    instant.speed = 0.0;
+    Result<ReplayStats> stats = replayer.tryReplay(file, instant);
+    ASSERT_TRUE(stats) << stats.error().message;
+    EXPECT_GE(stats->messages, 6u);
+    EXPECT_EQ(stats->checkpoints, 1u);
+    EXPECT_FALSE(stats->aborted);
+    Result<WorldHash> replayed = replayer.tryWorldHash();
+    ASSERT_TRUE(replayed);
+    EXPECT_EQ(replayed->hash, original.hash);
+    EXPECT_EQ(replayed->entityCount, original.entityCount);
+}
+
+TEST(RecordingTest, TheReplayProgramPlaysAtPaceAndRefusesBadFiles) {
+    TempDir dir;
+    const std::string file = dir.path() + "/run.nbrec";
+    ChildProcess viewer = testsupport::startViewer(dir, dir.endpoint());
+    {
+        // Recorded through the environment, as any client can be.
+        ::setenv("NUBUCK_RECORD", file.c_str(), 1);
+        Session session = connectTo(dir.endpoint(), "paced");
+        ::unsetenv("NUBUCK_RECORD");
+        Graph graph;
+        graph.addVertex(Vec3{0, 0, 0});
+        MeshProperties properties;
+        properties.name = "paced";
+        const MeshId mesh = session.createMesh(graph, properties);
+        std::this_thread::sleep_for(400ms);
+        graph.addVertex(Vec3{1, 0, 0});
+        session.updateMesh(mesh, graph);
+        ASSERT_TRUE(session.trySync());
+    }
+    const std::string replay = requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-replay";
+    auto run = [&](const std::vector<std::string>& args, const std::string& log) {
+        ChildProcess p(replay, args, dir.path() + "/" + log);
+        const std::optional<int> code = p.wait(60s);
+        EXPECT_TRUE(code.has_value()) << p.output();
+        return std::make_pair(code.value_or(-1), p.output());
+    };
+    const auto start = std::chrono::steady_clock::now();
+    auto [code, output] = run({file, "--viewer", dir.endpoint()}, "paced.log");
+    EXPECT_EQ(code, 0) << output;
+    // The second message came ~0.4 s after the first, and so it goes again.
+    EXPECT_GE(std::chrono::steady_clock::now() - start, 350ms);
+    EXPECT_NE(output.find("messages"), std::string::npos) << output;
+
+    const std::string garbage = dir.path() + "/garbage.nbrec";
+    std::ofstream(garbage) << "hello\n";
+    std::tie(code, output) = run({garbage, "--viewer", dir.endpoint()}, "garbage.log");
+    EXPECT_EQ(code, 1);
+    EXPECT_NE(output.find("not a Nubuck recording"), std::string::npos) << output;
+
+    // A recording cut off in its last message: the rest is sent, the break is named.
+    const std::string cut = dir.path() + "/cut.nbrec";
+    std::filesystem::copy_file(file, cut);
+    std::filesystem::resize_file(cut, std::filesystem::file_size(cut) - 3);
+    std::tie(code, output) = run({cut, "--instant", "--viewer", dir.endpoint()}, "cut.log");
+    EXPECT_EQ(code, 1);
+    EXPECT_NE(output.find("is cut off"), std::string::npos) << output;
+    std::tie(code, output) = run({"--speed", "0", file}, "speed.log");
+    EXPECT_EQ(code, 2) << output;
+}
+
+}  // namespace
+}  // namespace nb
