@@ -210,6 +210,74 @@ private slots:
         QCOMPARE(int(mode.value()), int(nb::StepMode::Step));
     }
 
+    // A recorded run waits at its checkpoint again when replayed, until Step is pressed.
+    void aReplayWaitsAtTheRecordedCheckpoint() {
+        const std::string file = _rig.dir->filePath("run.nbrec").toStdString();
+        const std::string endpoint = _rig.core->endpoint();
+        auto connect = [endpoint](const std::string& record) {
+            nb::ConnectOptions options;
+            options.endpoint = endpoint;
+            options.clientName = "recorded-stepper";
+            options.connectTimeout = std::chrono::milliseconds(30000);
+            options.recordPath = record;
+            options.errorHandler = [](const nb::Error&) {};
+            return nb::Session::tryConnect(options);
+        };
+        std::promise<std::string> recorded;
+        std::future<std::string> recording = recorded.get_future();
+        std::thread recorder([&] {
+            nb::Result<nb::Session> session = connect(file);
+            if (!session) {
+                recorded.set_value(session.error().message);
+                return;
+            }
+            nb::Graph graph;
+            graph.addVertex(nb::Vec3{0, 0, 0});
+            const nb::MeshId mesh = session.value().createMesh(graph);
+            const auto step = session.value().tryStep({"build", "first point", 1},
+                                                      std::chrono::milliseconds(30000));
+            graph.addVertex(nb::Vec3{1, 0, 0});
+            session.value().updateMesh(mesh, graph);
+            const auto synced = session.value().trySync();
+            recorded.set_value(!step ? step.error().message
+                                     : (!synced ? synced.error().message : std::string()));
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 30000);
+        _steps->stepAction()->trigger();
+        // The viewer core runs on this thread: keep it going until the recorder is done.
+        QTRY_VERIFY_WITH_TIMEOUT(
+            recording.wait_for(std::chrono::seconds(0)) == std::future_status::ready, 30000);
+        recorder.join();
+        QCOMPARE(QString::fromStdString(recording.get()), QString());
+
+        std::promise<nb::Result<nb::ReplayStats>> replayed;
+        std::future<nb::Result<nb::ReplayStats>> replay = replayed.get_future();
+        std::thread replayer([&] {
+            nb::Result<nb::Session> session = connect({});
+            if (!session) {
+                replayed.set_value(session.error());
+                return;
+            }
+            nb::ReplayOptions options;
+            options.speed = 0.0;
+            replayed.set_value(session.value().tryReplay(file, options));
+        });
+        auto ready = [&] {
+            return replay.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled() || ready(), 30000);
+        QVERIFY(_steps->statusLabel()->text().contains("first point"));
+        QTest::qWait(200);
+        QVERIFY(!ready());  // the replay waits for the user, as the recorded run did
+        _steps->stepAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(ready(), 30000);
+        replayer.join();
+        const nb::Result<nb::ReplayStats> stats = replay.get();
+        QVERIFY2(stats.ok(), stats.ok() ? "" : stats.error().message.c_str());
+        QCOMPARE(stats.value().checkpoints, std::size_t(1));
+        QVERIFY(stats.value().messages >= 3);
+    }
+
 private:
     std::vector<QAction*> actions() const {
         return {_steps->stepAction(), _steps->nextPhaseAction(), _steps->runAction(),
