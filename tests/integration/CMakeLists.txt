@@ -15,3 +15,10 @@ nubuck_add_gtest(nb_integration_recording_test LABELS integration client
   LIBRARIES nb_test_support nbclient
   TIMEOUT 180)
 add_dependencies(nb_integration_recording_test nubuck nubuck-replay)
+
+# nubuck-mirror between two real viewers (the classroom setup).
+nubuck_add_gtest(nb_integration_mirror_test LABELS integration
+  SOURCES mirror_test.cpp
+  LIBRARIES nb_test_support nbclient
+  TIMEOUT 180)
+add_dependencies(nb_integration_mirror_test nubuck nubuck-mirror)

@@ -11,27 +11,17 @@
 #include <tuple>
 
 #include "child_process.h"
+#include "client_session.h"
 #include "nb/nb.h"
 
 namespace nb {
 namespace {
 
 using testsupport::ChildProcess;
+using testsupport::connectTo;
 using testsupport::requiredEnv;
 using testsupport::TempDir;
 using namespace std::chrono_literals;
-
-Session connectTo(const std::string& endpoint, const std::string& name,
-                  const std::string& recordPath = {}) {
-    ConnectOptions options;
-    options.endpoint = endpoint;
-    options.clientName = name;
-    options.recordPath = recordPath;
-    Result<Session> session = Session::tryConnect(options);
-    if (!session)
-        throw std::runtime_error(session.error().message);
-    return std::move(session).value();
-}
 
 // A small algorithm's run: a mesh built and changed in steps, a label, a checkpoint.
 WorldHash recordRun(const std::string& endpoint, const std::string& file) {
