@@ -269,7 +269,7 @@ struct IoThread::Impl {
             if (phase == Phase::Idle && (config().reconnect || channel().connects == 0)) {
                 openSocket();
                 hello = encodeHello(config().clientName, config().instance, config().role,
-                                    channel().connects > 0);
+                                    channel().connects > 0, config().accessToken);
             }
             if (phase == Phase::Greeting && !helloSent && sendBody(hello)) {
                 helloSent = true;

@@ -21,6 +21,7 @@ struct IoConfig {
     std::chrono::milliseconds heartbeatInterval{1000};
     std::chrono::milliseconds heartbeatTimeout{3000};
     bool reconnect = true;
+    std::string accessToken;
 };
 
 /// Owns the DEALER socket (ZeroMQ sockets are never shared between threads). It

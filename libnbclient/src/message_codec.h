@@ -38,7 +38,7 @@ std::string stampFrame(std::uint32_t session, std::uint64_t seq, std::string_vie
 
 // --- client -> viewer bodies --------------------------------------------------------
 std::string encodeHello(const std::string& clientName, ClientInstance instance, ClientRole role,
-                        bool resync);
+                        bool resync, const std::string& accessToken = {});
 std::string encodeHeartbeat();
 std::string encodeGoodbye(const std::string& reason);
 std::string encodeCreateMesh(std::uint32_t mesh, const MeshProperties& properties);

@@ -336,7 +336,7 @@ std::string stampFrame(std::uint32_t session, std::uint64_t seq, std::string_vie
 }
 
 std::string encodeHello(const std::string& clientName, ClientInstance instance, ClientRole role,
-                        bool resync) {
+                        bool resync, const std::string& accessToken) {
     pb::Envelope e;
     auto* h = e.mutable_hello();
     h->set_protocol_major(kProtocolMajor);
@@ -346,6 +346,7 @@ std::string encodeHello(const std::string& clientName, ClientInstance instance, 
     h->set_role(role == ClientRole::OperatorHost ? pb::PEER_ROLE_OPERATOR_HOST
                                                  : pb::PEER_ROLE_CLIENT);
     h->set_resync(resync);
+    h->set_access_token(accessToken);
     return serialize(e);
 }
 

@@ -23,6 +23,13 @@ std::string resolveEndpoint(const ConnectOptions& options) {
     return kDefaultEndpoint;
 }
 
+std::string resolveAccessToken(const ConnectOptions& options) {
+    if (!options.accessToken.empty())
+        return options.accessToken;
+    const char* env = std::getenv("NUBUCK_TOKEN");
+    return env ? env : "";
+}
+
 namespace {
 
 bool isExecutableFile(const std::string& path) {

@@ -6,10 +6,12 @@
 //
 //   nubuck-mirror --from PRESENTER_ENDPOINT --to STUDENT_ENDPOINT [--to ...]
 //                 [--interval MS] [--no-camera] [--once]
+//                 [--from-token SECRET] [--to-token SECRET]
 //
 // --no-camera leaves the students' cameras to the students; --once mirrors one time and
-// exits (for scripts and tests). Students see the presenter's entities as the mirror's;
-// what they do in their own viewer (selecting, operators) stays there.
+// exits (for scripts and tests). Viewers started with --token want their token:
+// --from-token / --to-token, else NUBUCK_TOKEN for both. Students see the presenter's entities as
+// the mirror's; what they do in their own viewer (selecting, operators) stays there.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -31,12 +33,15 @@ struct Options {
     std::chrono::milliseconds interval{200};
     bool camera = true;
     bool once = false;
+    std::string presenterToken;
+    std::string studentToken;
 };
 
 int usage() {
     std::fprintf(stderr,
                  "usage: nubuck-mirror --from PRESENTER_ENDPOINT --to STUDENT_ENDPOINT "
-                 "[--to ...] [--interval MS] [--no-camera] [--once]\n");
+                 "[--to ...] [--interval MS] [--no-camera] [--once] [--from-token SECRET] "
+                 "[--to-token SECRET]\n");
     return 2;
 }
 
@@ -122,9 +127,11 @@ private:
     std::optional<nb::Camera> _camera;
 };
 
-nb::Result<nb::Session> connect(const std::string& endpoint, const char* role) {
+nb::Result<nb::Session> connect(const std::string& endpoint, const char* role,
+                                const std::string& token) {
     nb::ConnectOptions options;
     options.endpoint = endpoint;
+    options.accessToken = token;
     options.clientName = std::string("nubuck-mirror (") + role + ")";
     options.errorHandler = [](const nb::Error& e) {
         std::fprintf(stderr, "nubuck-mirror: %s\n", e.describe().c_str());
@@ -154,6 +161,10 @@ int main(int argc, char** argv) {
             options.camera = false;
         } else if (arg == "--once") {
             options.once = true;
+        } else if (arg == "--from-token" && hasValue) {
+            options.presenterToken = argv[++i];
+        } else if (arg == "--to-token" && hasValue) {
+            options.studentToken = argv[++i];
         } else if (arg == "--help" || arg == "-h") {
             usage();
             return 0;
@@ -164,7 +175,8 @@ int main(int argc, char** argv) {
     if (options.presenter.empty() || options.students.empty()) {
         return usage();
     }
-    nb::Result<nb::Session> presenter = connect(options.presenter, "presenter");
+    nb::Result<nb::Session> presenter =
+        connect(options.presenter, "presenter", options.presenterToken);
     if (!presenter) {
         std::fprintf(stderr, "nubuck-mirror: presenter %s: %s\n", options.presenter.c_str(),
                      presenter.error().message.c_str());
@@ -172,7 +184,7 @@ int main(int argc, char** argv) {
     }
     std::vector<Student> students;
     for (const std::string& endpoint : options.students) {
-        nb::Result<nb::Session> student = connect(endpoint, "student");
+        nb::Result<nb::Session> student = connect(endpoint, "student", options.studentToken);
         if (!student) {
             std::fprintf(stderr, "nubuck-mirror: student %s: %s\n", endpoint.c_str(),
                          student.error().message.c_str());

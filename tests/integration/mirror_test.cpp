@@ -106,6 +106,34 @@ TEST(MirrorTest, AStudentViewerFollowsThePresentersWorldAndCamera) {
     mirror.stop();
 }
 
+TEST(MirrorTest, AClassroomViewerWithATokenWelcomesOnlyClientsThatKnowIt) {
+    TempDir dir;
+    ChildProcess viewer =
+        testsupport::startViewer(dir, dir.endpoint(), true, {"--token", "s3cret"});
+    ConnectOptions options;
+    options.endpoint = dir.endpoint();
+    options.clientName = "stranger";
+    options.errorHandler = [](const Error&) {};
+    Result<Session> stranger = Session::tryConnect(options);
+    ASSERT_FALSE(stranger);
+    EXPECT_EQ(stranger.error().code, ErrorCode::Refused);
+    EXPECT_NE(stranger.error().message.find("access token"), std::string::npos)
+        << stranger.error().message;
+    options.clientName = "student";
+    options.accessToken = "s3cret";
+    Result<Session> student = Session::tryConnect(options);
+    ASSERT_TRUE(student) << student.error().message;
+    EXPECT_TRUE(student.value().trySync());
+    // The viewer hands its token to the operator host it starts.
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < deadline &&
+           viewer.output().find("client 'nubuck-operators' connected") == std::string::npos)
+        std::this_thread::sleep_for(50ms);
+    EXPECT_NE(viewer.output().find("client 'nubuck-operators' connected"), std::string::npos)
+        << viewer.output();
+    EXPECT_NE(viewer.output().find("refused client 'stranger'"), std::string::npos);
+}
+
 TEST(MirrorTest, BadArgumentsAndAMissingPresenterAreReported) {
     TempDir dir;
     const std::string program = requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-mirror";

@@ -157,11 +157,16 @@ std::string requiredEnv(const char* name) {
     return value;
 }
 
-ChildProcess startViewer(const TempDir& dir, const std::string& endpoint, bool withOperators) {
+ChildProcess startViewer(const TempDir& dir, const std::string& endpoint, bool withOperators,
+                         const std::vector<std::string>& extraArguments) {
     std::vector<std::string> args{"--headless", "--listen", endpoint};
     if (!withOperators)
         args.emplace_back("--no-operators");
-    return ChildProcess(requiredEnv("NUBUCK_VIEWER_BINARY"), args, dir.path() + "/viewer.log");
+    args.insert(args.end(), extraArguments.begin(), extraArguments.end());
+    // One log per viewer, named after the endpoint's last part ("viewer" by default).
+    const std::string name = endpoint.substr(endpoint.find_last_of('/') + 1);
+    return ChildProcess(requiredEnv("NUBUCK_VIEWER_BINARY"), args,
+                        dir.path() + "/" + (name.empty() ? "viewer" : name) + ".log");
 }
 
 }  // namespace nb::testsupport

@@ -64,8 +64,10 @@ private:
 /// throws when it is missing, so a misconfigured run fails loudly.
 std::string requiredEnv(const char* name);
 
-/// Starts the real viewer headless on `endpoint`, without the operator host unless asked.
+/// Starts the real viewer headless on `endpoint`, without the operator host unless asked,
+/// with `extraArguments` after the others (e.g. {"--token", "secret"}).
 ChildProcess startViewer(const TempDir& dir, const std::string& endpoint,
-                         bool withOperators = false);
+                         bool withOperators = false,
+                         const std::vector<std::string>& extraArguments = {});
 
 }  // namespace nb::testsupport

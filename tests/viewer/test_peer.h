@@ -123,7 +123,8 @@ public:
 
     // Handshakes; returns the Welcome (or nothing when refused / no answer).
     std::optional<pb::Welcome> hello(const std::string& name, std::uint64_t instance,
-                                     bool resync = false, std::uint32_t major = 1) {
+                                     bool resync = false, std::uint32_t major = 1,
+                                     const std::string& accessToken = {}) {
         pb::Envelope envelope;
         pb::Hello* h = envelope.mutable_hello();
         h->set_protocol_major(major);
@@ -132,6 +133,7 @@ public:
         h->set_client_instance(instance);
         h->set_role(pb::PEER_ROLE_CLIENT);
         h->set_resync(resync);
+        h->set_access_token(accessToken);
         _session = 0;
         _seq = 0;
         send(envelope);

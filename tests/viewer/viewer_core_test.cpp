@@ -112,6 +112,34 @@ TEST_F(ViewerCoreTest, OtherProtocolMajorIsRefusedAndLogged) {
     EXPECT_TRUE(logContains("refused client 'future'"));
 }
 
+TEST_F(ViewerCoreTest, AViewerWithAnAccessTokenWelcomesOnlyClientsThatSendIt) {
+    ViewerCoreOptions options;
+    options.endpoint = dir.endpoint("classroom");
+    options.accessToken = "s3cret";
+    ViewerCore classroom(options);
+    RecordingHost classroomHost;
+    classroom.setHost(&classroomHost);
+    std::string error;
+    ASSERT_TRUE(classroom.start(&error)) << error;
+    auto pump = [&classroom] { classroom.processIncoming(); };
+    TestPeer none(context, classroom.endpoint(), pump);
+    EXPECT_FALSE(none.hello("no token", 21));
+    ASSERT_TRUE(none.lastHelloReply());
+    ASSERT_EQ(none.lastHelloReply()->body_case(), Envelope::kRefused);
+    EXPECT_NE(none.lastHelloReply()->refused().reason().find("NUBUCK_TOKEN"), std::string::npos);
+    TestPeer wrong(context, classroom.endpoint(), pump);
+    EXPECT_FALSE(wrong.hello("wrong token", 22, false, 1, "s3cre"));
+    ASSERT_TRUE(wrong.lastHelloReply());
+    EXPECT_EQ(wrong.lastHelloReply()->refused().reason(), "wrong access token");
+    TestPeer right(context, classroom.endpoint(), pump);
+    EXPECT_TRUE(right.hello("right token", 23, false, 1, "s3cret"));
+    EXPECT_EQ(classroom.sessions().size(), 1u);
+    // Without a token of its own a viewer welcomes anyone, token or not.
+    TestPeer extra(context, core->endpoint(), [this] { core->processIncoming(); });
+    EXPECT_TRUE(extra.hello("any", 24, false, 1, "whatever"));
+    classroom.setHost(nullptr);
+}
+
 TEST_F(ViewerCoreTest, MessagesBeforeHelloGetNoHandshake) {
     TestPeer peer(context, core->endpoint(), [this] { core->processIncoming(); });
     auto error = peer.expectError(test::createMesh(1));

@@ -55,6 +55,8 @@ const char* const kUsage =
     "  --size <W>x<H>           screenshot size in pixels (default 1280x960)\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --quiet                  do not echo the log to standard error\n"
+    "  --token <secret>         welcome only clients that send this access token (their\n"
+    "                           NUBUCK_TOKEN); default: $NUBUCK_TOKEN, else anyone\n"
     "  --help                   show this text and exit\n"
     "  --version                show the version and exit\n"
     "\n"
@@ -71,6 +73,7 @@ struct Options {
     std::uint32_t height = 960;
     bool operators = true;
     bool quiet = false;
+    std::string token;
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -128,6 +131,11 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.operators = false;
         } else if (arg == "--quiet") {
             o.quiet = true;
+        } else if (arg == "--token") {
+            const char* v = value("--token");
+            if (!v)
+                return kExitUsage;
+            o.token = v;
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -318,6 +326,15 @@ int run(int argc, char** argv) {
     }
     ViewerCoreOptions coreOptions;
     coreOptions.endpoint = options.listen;
+    if (options.token.empty()) {
+        if (const char* env = std::getenv("NUBUCK_TOKEN"); env != nullptr) {
+            options.token = env;
+        }
+    } else {
+        // The built-in operator host (a child process) connects with the same token.
+        ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
+    }
+    coreOptions.accessToken = options.token;
     ViewerCore core(coreOptions);
 
     HostSetup setup = createHost(argc, argv, options, core);

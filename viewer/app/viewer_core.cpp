@@ -18,6 +18,20 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// Compares the whole strings whatever they hold, so the time taken does not tell how much
+// of a guessed token was right. An empty expected token accepts everyone.
+bool sameToken(const std::string& given, const std::string& expected) {
+    if (expected.empty()) {
+        return true;
+    }
+    unsigned difference = given.size() == expected.size() ? 0u : 1u;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        difference |= unsigned(static_cast<unsigned char>(expected[i]) ^
+                               static_cast<unsigned char>(i < given.size() ? given[i] : 0));
+    }
+    return difference == 0;
+}
+
 std::string describe(const CommandError& e) {
     std::string text = e.field.empty() ? std::string() : e.field + ": ";
     text += e.message;
@@ -281,6 +295,13 @@ public:
         }
         if (hello.role == net::PeerRole::StudentViewer) {
             refuse("this viewer does not serve student viewers yet");
+            return;
+        }
+        if (!sameToken(hello.accessToken, options.accessToken)) {
+            refuse(hello.accessToken.empty()
+                       ? "this viewer wants an access token (set NUBUCK_TOKEN to the one it was "
+                         "started with)"
+                       : "wrong access token");
             return;
         }
         // Another live connection of the same client process: it reconnected before its

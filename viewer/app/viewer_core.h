@@ -33,6 +33,9 @@ struct ViewerCoreOptions {
     std::chrono::milliseconds heartbeatInterval{1000};
     std::chrono::milliseconds heartbeatTimeout{3000};
     int maxQueuedFrames = 1000;
+    /// Non-empty: only clients whose Hello carries this token are welcome (the rest are
+    /// refused with the reason), e.g. a classroom viewer on a shared network.
+    std::string accessToken;
 };
 
 class ViewerCore {

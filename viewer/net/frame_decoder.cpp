@@ -292,6 +292,7 @@ HelloMessage FrameDecoder::hello() const {
     m.protocolMajor = h.protocol_major();
     m.protocolMinor = h.protocol_minor();
     m.clientName = h.client_name();
+    m.accessToken = h.access_token();
     m.instance = ClientInstance{h.client_instance()};
     switch (h.role()) {
         case pb::PEER_ROLE_OPERATOR_HOST:

@@ -27,6 +27,7 @@ struct HelloMessage {
     ClientInstance instance;
     PeerRole role = PeerRole::Client;
     bool resync = false;
+    std::string accessToken;
 };
 
 struct OperatorFinishedMessage {

@@ -53,6 +53,10 @@ struct ConnectOptions {
     /// `NUBUCK_RECORD` environment variable, else no recording.
     std::string recordPath;
 
+    /// The viewer's access token, for a viewer started with `--token` (a classroom on a
+    /// shared network). Empty: the `NUBUCK_TOKEN` environment variable, else none.
+    std::string accessToken;
+
     /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
     /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
     /// to stderr.
@@ -61,6 +65,9 @@ struct ConnectOptions {
 
 /// The endpoint `options` resolves to (explicit, `NUBUCK_VIEWER`, default).
 std::string resolveEndpoint(const ConnectOptions& options);
+
+/// The access token `options` resolves to (explicit, `NUBUCK_TOKEN`, none).
+std::string resolveAccessToken(const ConnectOptions& options);
 
 /// The viewer binary `options` resolves to (explicit, `NUBUCK_VIEWER_BINARY`, PATH),
 /// or an error naming what was tried.
