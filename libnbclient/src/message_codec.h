@@ -113,5 +113,7 @@ Result<IncomingMessage> decodeIncoming(std::string_view frame);
 std::optional<std::uint32_t> waitingCheckpointOf(std::string_view body);
 /// Whether a recorded body is a step checkpoint (waiting or not).
 bool isStepCheckpoint(std::string_view body);
+/// Whether a recorded body is a query (its answer went to the recorded session).
+bool isQuery(std::string_view body);
 
 }  // namespace nb::detail

@@ -323,6 +323,11 @@ std::optional<std::uint32_t> waitingCheckpointOf(std::string_view body) {
     return e.step_checkpoint().checkpoint();
 }
 
+bool isQuery(std::string_view body) {
+    pb::Envelope e;
+    return e.ParseFromArray(body.data(), int(body.size())) && e.has_query();
+}
+
 bool isStepCheckpoint(std::string_view body) {
     pb::Envelope e;
     return e.ParseFromArray(body.data(), int(body.size())) && e.has_step_checkpoint();

@@ -94,6 +94,12 @@ Result<std::optional<RecordedMessage>> RecordingReader::next() {
         }
         return fileError(_path, "message " + std::to_string(_index + 1) + " is cut off");
     }
+    // Times only grow, and stay far below what a clock duration can hold.
+    if (at > (std::uint64_t(1) << 53) || std::int64_t(at) < _lastAt) {
+        return fileError(_path, "message " + std::to_string(_index + 1) +
+                                    " has a time out of order (corrupt file)");
+    }
+    _lastAt = std::int64_t(at);
     std::uint32_t length = 0;
     if (!getLittle(_file, length) || length > kMaxRecordBytes) {
         return fileError(

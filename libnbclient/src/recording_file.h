@@ -51,6 +51,7 @@ private:
     std::ifstream _file;
     std::string _clientName;
     std::size_t _index = 0;
+    std::int64_t _lastAt = 0;
 };
 
 }  // namespace nb::detail

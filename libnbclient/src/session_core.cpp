@@ -41,6 +41,9 @@ SessionCore::SessionCore(ConnectOptions options)
     std::string record = _options.recordPath;
     if (const char* env = std::getenv("NUBUCK_RECORD"); record.empty() && env != nullptr) {
         record = env;
+        // The first session of the process takes the file: later sessions and the
+        // processes it starts (a spawned viewer, its operator host) must not write into it.
+        ::unsetenv("NUBUCK_RECORD");
     }
     if (!record.empty()) {
         auto writer = RecordingWriter::create(record, _options.clientName);

@@ -11,8 +11,11 @@ using detail::SessionCore;
 Result<ReplayStats> Session::tryReplay(const std::string& path, const ReplayOptions& options) {
     if (!_core || _core->closed())
         return SessionCore::closedError();
-    if (!(options.speed >= 0.0))
-        return Error{ErrorCode::InvalidArgument, "the replay speed must be 0 or more", {}, 0};
+    if (!(options.speed == 0.0 || (options.speed >= 1e-3 && options.speed <= 1e6)))
+        return Error{ErrorCode::InvalidArgument,
+                     "the replay speed must be 0 (as fast as possible) or 0.001 to 1000000",
+                     {},
+                     0};
     auto reader = detail::RecordingReader::open(path);
     if (!reader)
         return reader.error();
@@ -49,6 +52,11 @@ Result<ReplayStats> Session::tryReplay(const std::string& path, const ReplayOpti
         const std::optional<std::uint32_t> checkpoint = detail::waitingCheckpointOf(message.body);
         if (detail::isStepCheckpoint(message.body) && (!options.steps || run)) {
             continue;  // nobody is to answer it
+        }
+        // Queries asked the viewer something for the recorded run (their answers would
+        // only be mistaken for this session's own, and screenshots written again).
+        if (detail::isQuery(message.body)) {
+            continue;
         }
         ++stats.messages;
         if (!checkpoint) {

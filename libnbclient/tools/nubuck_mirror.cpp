@@ -127,11 +127,14 @@ private:
     std::optional<nb::Camera> _camera;
 };
 
+// A student viewer that is not up yet is connected in the background: the session sends
+// it everything once it answers (a late join), and again after it restarts.
 nb::Result<nb::Session> connect(const std::string& endpoint, const char* role,
-                                const std::string& token) {
+                                const std::string& token, bool waitForViewer) {
     nb::ConnectOptions options;
     options.endpoint = endpoint;
     options.accessToken = token;
+    options.waitForViewer = waitForViewer;
     options.clientName = std::string("nubuck-mirror (") + role + ")";
     options.errorHandler = [](const nb::Error& e) {
         std::fprintf(stderr, "nubuck-mirror: %s\n", e.describe().c_str());
@@ -176,7 +179,7 @@ int main(int argc, char** argv) {
         return usage();
     }
     nb::Result<nb::Session> presenter =
-        connect(options.presenter, "presenter", options.presenterToken);
+        connect(options.presenter, "presenter", options.presenterToken, true);
     if (!presenter) {
         std::fprintf(stderr, "nubuck-mirror: presenter %s: %s\n", options.presenter.c_str(),
                      presenter.error().message.c_str());
@@ -184,7 +187,8 @@ int main(int argc, char** argv) {
     }
     std::vector<Student> students;
     for (const std::string& endpoint : options.students) {
-        nb::Result<nb::Session> student = connect(endpoint, "student", options.studentToken);
+        nb::Result<nb::Session> student =
+            connect(endpoint, "student", options.studentToken, options.once);
         if (!student) {
             std::fprintf(stderr, "nubuck-mirror: student %s: %s\n", endpoint.c_str(),
                          student.error().message.c_str());
@@ -193,17 +197,31 @@ int main(int argc, char** argv) {
         students.emplace_back(std::move(student).value());
     }
     std::optional<std::uint64_t> shownHash;
+    std::string lastProblem;  // reported once until it changes
+    auto problem = [&lastProblem](const std::string& what) {
+        if (what != lastProblem) {
+            std::fprintf(stderr, "nubuck-mirror: presenter: %s\n", what.c_str());
+            lastProblem = what;
+        }
+    };
     while (true) {
         const auto started = std::chrono::steady_clock::now();
         // The hash first: a snapshot only when the world changed.
         const nb::Result<nb::WorldHash> hash = presenter.value().tryWorldHash();
-        if (hash && hash->hash != shownHash) {
+        bool mirrored = hash.ok() && hash->hash == shownHash;
+        if (!hash) {
+            problem(hash.error().message);
+        } else if (hash->hash != shownHash) {
             const nb::Result<nb::Snapshot> world = presenter.value().trySnapshot();
             if (world) {
                 for (Student& student : students) {
                     student.show(world.value());
                 }
                 shownHash = hash->hash;
+                mirrored = true;
+                lastProblem.clear();
+            } else {
+                problem(world.error().message);
             }
         }
         if (options.camera) {
@@ -221,10 +239,8 @@ int main(int argc, char** argv) {
                     return 1;
                 }
             }
-            if (!hash) {
-                std::fprintf(stderr, "nubuck-mirror: presenter: %s\n",
-                             hash.error().message.c_str());
-                return 1;
+            if (!mirrored) {
+                return 1;  // the reason is printed above
             }
             std::printf("nubuck-mirror: mirrored %s to %zu viewer(s)\n", options.presenter.c_str(),
                         students.size());

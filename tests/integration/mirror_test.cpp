@@ -61,10 +61,10 @@ TEST(MirrorTest, AStudentViewerFollowsThePresentersWorldAndCamera) {
     teacher.setCamera({{1, 2, 6}, {0, 0, 0}, {0, 1, 0}, 40.0, false});
     ASSERT_TRUE(teacher.trySync());
 
-    ChildProcess mirror(
-        requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-mirror",
-        {"--from", dir.endpoint("presenter"), "--to", dir.endpoint("student"), "--interval", "50"},
-        dir.path() + "/mirror.log");
+    ChildProcess mirror(requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-mirror",
+                        {"--from", dir.endpoint("presenter"), "--to", dir.endpoint("student"),
+                         "--to", dir.endpoint("late"), "--interval", "50"},
+                        dir.path() + "/mirror.log");
     Session student = connectTo(dir.endpoint("student"), "student");
     // Everything there before the mirror started arrives.
     ASSERT_TRUE(eventually(student, [](const Snapshot& w) {
@@ -82,6 +82,19 @@ TEST(MirrorTest, AStudentViewerFollowsThePresentersWorldAndCamera) {
     teacher.destroy(text);
     ASSERT_TRUE(teacher.trySync());
     ASSERT_TRUE(eventually(student, [](const Snapshot& w) {
+        const MeshSnapshot* m = meshNamed(w, "lecture");
+        if (m == nullptr || !w.texts.empty())
+            return false;
+        for (VertexId v : m->graph.vertices())
+            if (m->graph.position(v).y == 2.0)
+                return true;
+        return false;
+    })) << mirror.output();
+
+    // A student whose viewer comes up only now gets the world as it is.
+    ChildProcess lateViewer = testsupport::startViewer(dir, dir.endpoint("late"));
+    Session late = connectTo(dir.endpoint("late"), "late student");
+    ASSERT_TRUE(eventually(late, [](const Snapshot& w) {
         const MeshSnapshot* m = meshNamed(w, "lecture");
         if (m == nullptr || !w.texts.empty())
             return false;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -41,8 +42,13 @@ WorldHash recordRun(const std::string& endpoint, const std::string& file) {
     graph.addFace({b, c, d});
     graph.setColor(graph.faces().front(), Color{1, 0, 0, 1});
     session.updateMesh(mesh, graph);
-    graph.setPosition(d, Vec3{0.2, 0.2, 1.5});
-    session.updateMesh(mesh, graph);
+    // An early sync, then many small updates: a replay must not take the recorded sync's
+    // answer for its own and stop before the rest is in.
+    EXPECT_TRUE(session.trySync());
+    for (int k = 1; k <= 40; ++k) {
+        graph.setPosition(d, Vec3{0.2, 0.2, 1.0 + 0.0125 * k});
+        session.updateMesh(mesh, graph);
+    }
     TextProperties label;
     label.text = "a tetrahedron";
     label.worldPosition = Vec3{0, 0, 2};
@@ -89,7 +95,8 @@ TEST(RecordingTest, TheReplayProgramPlaysAtPaceAndRefusesBadFiles) {
         // Recorded through the environment, as any client can be.
         ::setenv("NUBUCK_RECORD", file.c_str(), 1);
         Session session = connectTo(dir.endpoint(), "paced");
-        ::unsetenv("NUBUCK_RECORD");
+        // The session took the file: nothing it starts (or a second session) writes there.
+        EXPECT_EQ(std::getenv("NUBUCK_RECORD"), nullptr);
         Graph graph;
         graph.addVertex(Vec3{0, 0, 0});
         MeshProperties properties;
@@ -112,7 +119,7 @@ TEST(RecordingTest, TheReplayProgramPlaysAtPaceAndRefusesBadFiles) {
     EXPECT_EQ(code, 0) << output;
     // The second message came ~0.4 s after the first, and so it goes again.
     EXPECT_GE(std::chrono::steady_clock::now() - start, 350ms);
-    EXPECT_NE(output.find("messages"), std::string::npos) << output;
+    EXPECT_NE(output.find("messages of 0.4 s"), std::string::npos) << output;
 
     const std::string garbage = dir.path() + "/garbage.nbrec";
     std::ofstream(garbage) << "hello\n";

@@ -128,11 +128,14 @@ TEST(SvgExportTest, HiddenLinesAreDrawnDashedWhenTheMeshAsksForThem) {
     const auto elements = parse(exportSvg(world, viewFrom({2.0f, 1.5f, 3.0f}), error));
     EXPECT_EQ(count(elements, "line", "edges"), 9);
     EXPECT_EQ(count(elements, "line", "hidden-lines"), 3);
+    bool dashed = false;
     for (const Element& e : elements) {
-        if (e.name == QLatin1String("g") && e.group == QLatin1String("hidden-lines")) {
-            EXPECT_TRUE(e.attributes.count(QStringLiteral("stroke-dasharray")));
+        if (e.name == QLatin1String("g") &&
+            e.attributes.at(QStringLiteral("id")) == QLatin1String("hidden-lines")) {
+            dashed = e.attributes.count(QStringLiteral("stroke-dasharray")) > 0;
         }
     }
+    EXPECT_TRUE(dashed);
 }
 
 TEST(SvgExportTest, ImpostorSizesAreWorldUnits) {
@@ -226,6 +229,30 @@ TEST(SvgExportTest, NearerFacesArePaintedLaterAndHideWhatIsBehindThem) {
     ASSERT_EQ(texts.size(), 2u);
     EXPECT_EQ(texts[0], QLatin1String("<a&b>"));
     EXPECT_EQ(texts[1], QLatin1String("title"));
+}
+
+TEST(SvgExportTest, WhatReachesBehindTheEyeIsLeftOutAndTheRestDrawn) {
+    World world;
+    world.clientConnected(kClient, "test");
+    MeshPropertiesUpdate props;
+    ASSERT_FALSE(world.createMesh({kClient, 1}, props));
+    DiffBuilder d;
+    d.vertex(0, -1, -1, 0);
+    d.vertex(1, 1, -1, 0);
+    d.vertex(2, 0, 1, 0);
+    d.vertex(3, -1, -1, 10);     // behind the eye at z = 5
+    d.vertex(4, 1, -1, 4.9999);  // just in front of the eye: projects far outside
+    d.face(0, {0, 1, 2});
+    d.face(1, {0, 1, 3});
+    d.face(2, {0, 1, 4});
+    d.firstImplicitEdgeId = 0;
+    ASSERT_FALSE(world.applyGraphDiff({kClient, 1}, d.view()));
+    std::string error;
+    const std::string svg = exportSvg(world, viewFrom({0.0f, 0.0f, 5.0f}), error);
+    ASSERT_TRUE(error.empty()) << error;
+    const auto elements = parse(svg);  // well-formed, with bounded numbers
+    EXPECT_EQ(count(elements, "polygon", "faces"), 1);
+    EXPECT_LT(svg.size(), 20000u);
 }
 
 TEST(SvgExportTest, HiddenMeshesDrawNothingAndHugeViewsAreRefused) {

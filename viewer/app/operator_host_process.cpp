@@ -31,6 +31,8 @@ void OperatorHostProcess::start() {
     _process = std::make_unique<QProcess>();
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("NUBUCK_VIEWER", QString::fromStdString(_endpoint));
+    // A recording the viewer's starter asked for is that client's, not the host's.
+    env.remove("NUBUCK_RECORD");
     _process->setProcessEnvironment(env);
     _process->setProgram(_program);
     _process->setProcessChannelMode(QProcess::ForwardedChannels);

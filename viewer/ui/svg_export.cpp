@@ -35,12 +35,17 @@ public:
         }
         ScreenPoint p;
         p.depth = -v.z;
-        p.inFront = clip.w > 1e-12 && std::isfinite(clip.w);
+        // In front of the near plane (elements reaching behind it are left out whole,
+        // not clipped).
+        p.inFront = clip.w > 1e-12 && std::isfinite(clip.w) && clip.z >= -clip.w;
         if (!p.inFront) {
             return p;
         }
         const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-        p.px = {(ndc.x + 1.0) * 0.5 * _size.x, (1.0 - ndc.y) * 0.5 * _size.y};
+        // Far outside the image nothing is drawn anyway; bounded numbers keep the text short.
+        constexpr double kFar = 1e7;
+        p.px = {std::clamp((ndc.x + 1.0) * 0.5 * _size.x, -kFar, kFar),
+                std::clamp((1.0 - ndc.y) * 0.5 * _size.y, -kFar, kFar)};
         p.z = ndc.z;
         return p;
     }
@@ -68,15 +73,20 @@ public:
           _rows(std::max(1, (sizePx.y + kCell - 1) / kCell)),
           _cells(std::size_t(_cols) * std::size_t(_rows)) {}
 
-    void add(const ScreenPoint& a, const ScreenPoint& b, const ScreenPoint& c) {
+    // False once the cells hold kMaxEntries: a view too complex to cut lines against.
+    bool add(const ScreenPoint& a, const ScreenPoint& b, const ScreenPoint& c) {
         const glm::dvec2 lo = glm::min(a.px, glm::min(b.px, c.px));
         const glm::dvec2 hi = glm::max(a.px, glm::max(b.px, c.px));
-        const int x0 = std::max(0, int(std::floor(lo.x / kCell)));
-        const int y0 = std::max(0, int(std::floor(lo.y / kCell)));
-        const int x1 = std::min(_cols - 1, int(std::floor(hi.x / kCell)));
-        const int y1 = std::min(_rows - 1, int(std::floor(hi.y / kCell)));
+        const int x0 = std::max(0, cellOf(lo.x, _cols));
+        const int y0 = std::max(0, cellOf(lo.y, _rows));
+        const int x1 = std::min(_cols - 1, cellOf(hi.x, _cols));
+        const int y1 = std::min(_rows - 1, cellOf(hi.y, _rows));
         if (x0 > x1 || y0 > y1) {
-            return;  // off screen
+            return true;  // off screen
+        }
+        _entries += std::size_t(x1 - x0 + 1) * std::size_t(y1 - y0 + 1);
+        if (_entries > kMaxEntries) {
+            return false;
         }
         const auto index = std::uint32_t(_triangles.size());
         _triangles.push_back({a, b, c});
@@ -85,10 +95,11 @@ public:
                 _cells[std::size_t(y) * std::size_t(_cols) + std::size_t(x)].push_back(index);
             }
         }
+        return true;
     }
 
     bool covers(const glm::dvec2& p, double z) const {
-        const int x = int(std::floor(p.x / kCell)), y = int(std::floor(p.y / kCell));
+        const int x = cellOf(p.x, _cols), y = cellOf(p.y, _rows);
         if (x < 0 || y < 0 || x >= _cols || y >= _rows) {
             return false;
         }
@@ -116,6 +127,15 @@ public:
 
 private:
     static constexpr int kCell = 32;
+    // 256 MB of cell entries at most.
+    static constexpr std::size_t kMaxEntries = std::size_t(64) << 20;
+
+    // The cell of a coordinate, -1 or `count` when outside (clamped before converting).
+    static int cellOf(double v, int count) {
+        return int(std::clamp(std::floor(v / kCell), -1.0, double(count)));
+    }
+
+    std::size_t _entries = 0;
     int _cols;
     int _rows;
     std::vector<std::array<ScreenPoint, 3>> _triangles;
@@ -325,7 +345,13 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                 faces.push_back(item);
                 if (alpha >= 1.0f) {
                     for (std::size_t k = 1; k + 1 < cycle.size(); ++k) {
-                        occluders.add(points[cycle[0]], points[cycle[k]], points[cycle[k + 1]]);
+                        if (!occluders.add(points[cycle[0]], points[cycle[k]],
+                                           points[cycle[k + 1]])) {
+                            error =
+                                "the view's faces cover the image too many times over to "
+                                "remove hidden lines; export a smaller image or fewer faces";
+                            return {};
+                        }
                     }
                 }
             }

@@ -50,7 +50,9 @@ struct ConnectOptions {
 
     /// Non-empty: every message the session sends is also written to this file, with its
     /// time, for `Session::tryReplay` / `nubuck-replay` (nb/recording.h). Empty: the
-    /// `NUBUCK_RECORD` environment variable, else no recording.
+    /// `NUBUCK_RECORD` environment variable, which the first session of a process takes
+    /// (and removes, so that later sessions and started processes do not record), else
+    /// no recording.
     std::string recordPath;
 
     /// The viewer's access token, for a viewer started with `--token` (a classroom on a
