@@ -81,7 +81,8 @@ TEST(MirrorTest, AStudentViewerFollowsThePresentersWorldAndCamera) {
     teacher.updateMesh(mesh, graph);
     teacher.destroy(text);
     ASSERT_TRUE(teacher.trySync());
-    ASSERT_TRUE(eventually(student, [](const Snapshot& w) {
+    // The world after the change: the vertex moved, the label gone.
+    auto changed = [](const Snapshot& w) {
         const MeshSnapshot* m = meshNamed(w, "lecture");
         if (m == nullptr || !w.texts.empty())
             return false;
@@ -89,20 +90,13 @@ TEST(MirrorTest, AStudentViewerFollowsThePresentersWorldAndCamera) {
             if (m->graph.position(v).y == 2.0)
                 return true;
         return false;
-    })) << mirror.output();
+    };
+    ASSERT_TRUE(eventually(student, changed)) << mirror.output();
 
     // A student whose viewer comes up only now gets the world as it is.
     ChildProcess lateViewer = testsupport::startViewer(dir, dir.endpoint("late"));
     Session late = connectTo(dir.endpoint("late"), "late student");
-    ASSERT_TRUE(eventually(late, [](const Snapshot& w) {
-        const MeshSnapshot* m = meshNamed(w, "lecture");
-        if (m == nullptr || !w.texts.empty())
-            return false;
-        for (VertexId v : m->graph.vertices())
-            if (m->graph.position(v).y == 2.0)
-                return true;
-        return false;
-    })) << mirror.output();
+    ASSERT_TRUE(eventually(late, changed)) << mirror.output();
 
     // The camera follows the presenter's.
     auto followed = [&student] {
