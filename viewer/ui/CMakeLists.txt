@@ -25,7 +25,7 @@ add_library(nb_viewer_scene_sync STATIC
 nubuck_set_defaults(nb_viewer_scene_sync)
 target_include_directories(nb_viewer_scene_sync PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
 target_link_libraries(nb_viewer_scene_sync PUBLIC nb_viewer_world nb_viewer_render nb_viewer_input
-  PRIVATE Qt6::Gui)
+  PRIVATE nb_viewer_picking Qt6::Gui)
 
 add_library(nb_viewer_headless STATIC headless_host.cpp headless_host.h)
 nubuck_set_defaults(nb_viewer_headless)

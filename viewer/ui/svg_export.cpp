@@ -1,6 +1,7 @@
 #include "ui/svg_export.h"
 
 #include "ui/element_labels.h"
+#include "ui/world_picking.h"
 
 #include <algorithm>
 #include <array>
@@ -274,7 +275,9 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
     std::vector<FaceItem> faces;
     std::vector<glm::dvec2> cornerPx;
     std::vector<Label> labels;
-    std::vector<ScreenPoint> points;
+    // Per visible mesh, in the world's order: its vertices seen by the camera, projected
+    // once for the faces and again used for the edges, vertices and labels.
+    std::vector<std::vector<ScreenPoint>> projected;
     std::vector<glm::dvec3> inView;
     std::vector<Slot> cycle;
     std::vector<glm::dvec3> corners;
@@ -288,13 +291,12 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
             continue;
         }
         const std::uint32_t vertexSlots = g.vertexSlotCount();
-        points.assign(vertexSlots, {});
+        std::vector<ScreenPoint>& points = projected.emplace_back(vertexSlots);
         inView.assign(vertexSlots, glm::dvec3(0.0));
         const auto vertexStates = g.vertexStates();
         for (Slot v = 0; v < vertexSlots; ++v) {
             if (vertexStates[v] & kStateAlive) {
-                points[v] =
-                    projection.project(g.position(v) * p.worldScale + p.worldPosition, &inView[v]);
+                points[v] = projection.project(worldPositionOf(mesh, v), &inView[v]);
             }
         }
         const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
@@ -359,6 +361,7 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
     }
 
     // Every opaque face is known now: edges, vertices and labels are cut against them.
+    std::size_t visibleIndex = 0;
     for (const auto& [key, meshPtr] : world.meshes()) {
         const Mesh& mesh = *meshPtr;
         const MeshProperties& p = mesh.properties();
@@ -367,14 +370,9 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
             continue;
         }
         const std::uint32_t vertexSlots = g.vertexSlotCount();
-        points.assign(vertexSlots, {});
+        const std::vector<ScreenPoint>& points = projected[visibleIndex++];
         const auto vertexStates = g.vertexStates();
-        auto worldOf = [&](Slot v) { return g.position(v) * p.worldScale + p.worldPosition; };
-        for (Slot v = 0; v < vertexSlots; ++v) {
-            if (vertexStates[v] & kStateAlive) {
-                points[v] = projection.project(worldOf(v));
-            }
-        }
+        auto worldOf = [&mesh](Slot v) { return worldPositionOf(mesh, v); };
         const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
         // Impostor spheres and cylinders have their sizes in world units, the others in pixels.
         const bool impostors = p.elementStyle == ElementStyle::Impostors;
