@@ -1,9 +1,16 @@
-# The viewer `nubuck`. Layers (see ARCHITECTURE.md): world (no Qt widgets, no GL),
-# net (decode + validate, the only place that sees protobuf), render (GL, no Qt
-# widgets), input (camera, picking), ui (Qt widgets), app (process, event loop, main).
-# Each folder builds one static library; app links them into the executable.
-foreach(layer IN ITEMS world net render input ui app)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
-    add_subdirectory(${layer})
-  endif()
+# The viewer `nubuck`: one folder, one library, one layer (see ARCHITECTURE.md). From the
+# bottom up; a folder may include only the folders its row names (checked by the test
+# viewer_layers in tests/viewer, from viewer/layers.cmake):
+#   world     the world: entities, graphs, change tracking, hash (no Qt, no GL)
+#   net       decodes and validates frames (the only protobuf user), encodes replies
+#   core      sessions, step gate, animator, configuration variables, host interface
+#   render    the OpenGL renderer (no Qt widgets, no world)
+#   input     camera and picking math
+#   scene     world -> render scene sync, labels, SVG export, screenshot delivery
+#   tools     picking, selection, edit mode, operator input
+#   headless  the host without a display (EGL surfaceless)
+#   ui        Qt widgets only: main window, outliner, panels, log, console
+#   app       the `nubuck` process and the operator host's process
+foreach(layer IN ITEMS world net core render input scene tools headless ui app)
+  add_subdirectory(${layer})
 endforeach()

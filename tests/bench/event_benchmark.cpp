@@ -12,7 +12,7 @@
 #include "nb/session.h"
 #include "raw_zmq_baseline.h"
 #include "torus_mesh.h"
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 namespace nb::bench {
 

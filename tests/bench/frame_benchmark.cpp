@@ -3,12 +3,12 @@
 #include <string>
 #include <vector>
 
-#include "input/camera.h"
-#include "render/egl_headless_context.h"
-#include "render/frame_timing.h"
-#include "render/renderer.h"
+#include "viewer/input/camera.h"
+#include "viewer/render/egl_headless_context.h"
+#include "viewer/render/frame_timing.h"
+#include "viewer/render/renderer.h"
 #include "torus_mesh.h"
-#include "ui/scene_sync.h"
+#include "viewer/scene/scene_sync.h"
 #include "viewer/world/world.h"
 
 namespace nb::bench {

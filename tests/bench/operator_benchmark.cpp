@@ -16,7 +16,7 @@
 
 #include "child_process.h"
 #include "nb/session.h"
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #ifdef NUBUCK_BENCH_OPERATORS
 #include "nb/ops/algorithms.h"

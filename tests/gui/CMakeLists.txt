@@ -15,17 +15,17 @@ endfunction()
 
 nubuck_add_gui_test(nb_gui_render_view_test
   SOURCES render_view_gui_test.cpp
-  LIBRARIES nb_viewer_widgets)
+  LIBRARIES nb_viewer_ui)
 
 find_package(cppzmq REQUIRED)
 nubuck_add_gui_test(nb_gui_main_window_test
   SOURCES main_window_gui_test.cpp protocol_peer.h window_rig.h
-  LIBRARIES nb_viewer_ui nb_viewer_app nb_proto cppzmq)
+  LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq)
 
 # Step checkpoints answered by the Stepping toolbar: raw protocol peers and a real nb::Session.
 nubuck_add_gui_test(nb_gui_step_controls_test
   SOURCES step_controls_gui_test.cpp protocol_peer.h window_rig.h
-  LIBRARIES nb_viewer_ui nb_viewer_app nb_proto cppzmq nubuck::client
+  LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq nubuck::client
   LABELS integration)
 
 # The built-in operators end to end: the main window with the real operator host process.

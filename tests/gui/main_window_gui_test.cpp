@@ -7,18 +7,18 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
-#include "ui/console_widget.h"
-#include "ui/core_event_pump.h"
-#include "ui/inspector.h"
-#include "ui/log_widget.h"
-#include "ui/main_window.h"
-#include "ui/operator_panel.h"
-#include "ui/outliner.h"
-#include "ui/render_view.h"
+#include "viewer/ui/console_widget.h"
+#include "viewer/ui/core_event_pump.h"
+#include "viewer/ui/inspector.h"
+#include "viewer/ui/log_widget.h"
+#include "viewer/ui/main_window.h"
+#include "viewer/ui/operator_panel.h"
+#include "viewer/ui/outliner.h"
+#include "viewer/ui/render_view.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QAction>
 #include <QCheckBox>

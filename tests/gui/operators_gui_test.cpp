@@ -7,16 +7,16 @@
 // the editing workflow (Tab, vertex picks, M, T, J, X) turns a cube into the thesis's wedge.
 #include "window_rig.h"
 
-#include "ui/operator_panel.h"
-#include "ui/outliner.h"
-#include "ui/render_view.h"
+#include "viewer/ui/operator_panel.h"
+#include "viewer/ui/outliner.h"
+#include "viewer/ui/render_view.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 #include "nb/ops/operator_ids.h"
 #include "nb/ops/operator_paths.h"
 #include "nb/session.h"
 #include "viewer/app/operator_host_process.h"
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

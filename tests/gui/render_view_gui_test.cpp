@@ -1,6 +1,6 @@
 // The render view inside a real window under X (Xvfb in the test run): it draws the
 // world with Qt's GL context, and mouse and numpad drive the camera.
-#include "ui/render_view.h"
+#include "viewer/ui/render_view.h"
 
 #include "viewer/world/world.h"
 

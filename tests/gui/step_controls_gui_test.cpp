@@ -4,11 +4,11 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
-#include "ui/main_window.h"
-#include "ui/render_view.h"
-#include "ui/step_controls.h"
+#include "viewer/ui/main_window.h"
+#include "viewer/ui/render_view.h"
+#include "viewer/ui/step_controls.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include "nb/nb.h"
 

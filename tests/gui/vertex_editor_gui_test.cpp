@@ -4,9 +4,9 @@
 // sample's Delaunay triangulation follows: the client got the events and sent its diffs.
 #include "window_rig.h"
 
-#include "ui/render_view.h"
+#include "viewer/ui/render_view.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
 #include <QProcess>
 

@@ -4,10 +4,10 @@
 // the core pumped by the Qt event loop. Also finds menu actions by their text and lists a
 // mesh's live vertex positions.
 
-#include "ui/core_event_pump.h"
-#include "ui/main_window.h"
+#include "viewer/ui/core_event_pump.h"
+#include "viewer/ui/main_window.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QAction>
 #include <QMenu>

@@ -26,17 +26,17 @@ endforeach()
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   SOURCES scene_sync_gl_test.cpp
-  LIBRARIES nb_viewer_scene_sync Qt6::Gui)
+  LIBRARIES nb_viewer_scene Qt6::Gui)
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 nubuck_add_gtest(nb_render_svg_export_test LABELS render
   SOURCES svg_export_test.cpp
-  LIBRARIES nb_viewer_scene_sync Qt6::Gui)
+  LIBRARIES nb_viewer_scene Qt6::Gui)
 target_include_directories(nb_render_svg_export_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer")
 # The headless host behind the real core, driven by a ZeroMQ client (no display needed).
 find_package(cppzmq REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Gui)
 nubuck_add_gtest(nb_render_headless_host_test LABELS render
   SOURCES headless_host_test.cpp
-  LIBRARIES nb_viewer_headless nb_viewer_app nb_proto cppzmq Qt6::Gui)
+  LIBRARIES nb_viewer_headless nb_viewer_core nb_proto cppzmq Qt6::Gui)
 target_include_directories(nb_render_headless_host_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/gui")

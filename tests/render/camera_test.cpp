@@ -1,7 +1,7 @@
 // Camera, controller and picking math: pure, no GL.
-#include "input/camera.h"
-#include "input/camera_controller.h"
-#include "input/picking.h"
+#include "viewer/input/camera.h"
+#include "viewer/input/camera_controller.h"
+#include "viewer/input/picking.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

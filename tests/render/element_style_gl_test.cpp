@@ -2,7 +2,7 @@
 // billboards, lit depth-correct impostors) and dashed hidden lines.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "render/offscreen_renderer.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
 
 namespace nb::viewer::render {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/egl_headless_context.h"
+#include "viewer/render/egl_headless_context.h"
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // for screenshots and sets the camera over ZeroMQ.
 #include "protocol_peer.h"
 
-#include "ui/headless_host.h"
+#include "viewer/headless/headless_host.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QImage>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/rgba_image.h"
+#include "viewer/render/rgba_image.h"
 
 #include <cstdlib>
 #include <filesystem>

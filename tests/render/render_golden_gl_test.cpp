@@ -3,7 +3,7 @@
 // tests/render/accept_goldens.sh.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "render/offscreen_renderer.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
 
 #include <filesystem>

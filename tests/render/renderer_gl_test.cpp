@@ -2,8 +2,8 @@
 // hidden elements, destruction, errors.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "render/frame_timing.h"
-#include "render/offscreen_renderer.h"
+#include "viewer/render/frame_timing.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -2,10 +2,10 @@
 // changed bytes, hiding, destruction and re-creation.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "render/offscreen_renderer.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
-#include "ui/label_image.h"
-#include "ui/scene_sync.h"
+#include "viewer/scene/label_image.h"
+#include "viewer/scene/scene_sync.h"
 
 #include "viewer/world/world.h"
 

@@ -1,8 +1,8 @@
 // Compiles and links every shader program of the renderer on a real GL 3.3 core
 // context, and checks that no shader file is embedded without being used.
 #include "gl_test_context.h"
-#include "render/renderer.h"
-#include "render/shader_program.h"
+#include "viewer/render/renderer.h"
+#include "viewer/render/shader_program.h"
 
 #include <embedded_shaders.h>
 

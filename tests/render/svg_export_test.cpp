@@ -1,9 +1,9 @@
 // The SVG export over a real world: what is drawn, in which order, what hidden-line
 // removal leaves out, and that the document is well-formed XML. No GL.
-#include "ui/svg_export.h"
+#include "viewer/scene/svg_export.h"
 
 #include "diff_builder.h"
-#include "input/camera.h"
+#include "viewer/input/camera.h"
 
 #include <QString>
 #include <QXmlStreamReader>

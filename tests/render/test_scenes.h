@@ -1,9 +1,9 @@
 #pragma once
 
-#include "input/camera.h"
-#include "render/render_mesh.h"
-#include "render/render_scene.h"
-#include "render/renderer.h"
+#include "viewer/input/camera.h"
+#include "viewer/render/render_mesh.h"
+#include "viewer/render/render_scene.h"
+#include "viewer/render/renderer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

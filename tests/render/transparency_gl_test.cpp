@@ -3,7 +3,7 @@
 // is computed by hand from the blending and lighting equations.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "render/offscreen_renderer.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -10,10 +10,17 @@ target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_
 
 nubuck_add_gtest(nb_viewer_core_test LABELS viewer
   SOURCES config_variables_test.cpp decoder_test.cpp viewer_core_test.cpp
-  LIBRARIES nb_viewer_app nb_viewer_net nb_proto cppzmq)
+  LIBRARIES nb_viewer_core nb_viewer_net nb_proto cppzmq)
 target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 nubuck_add_gtest(nb_viewer_selection_test LABELS viewer
   SOURCES selection_tool_test.cpp
-  LIBRARIES nb_viewer_selection nb_proto cppzmq)
+  LIBRARIES nb_viewer_tools nb_proto cppzmq)
 target_include_directories(nb_viewer_selection_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Folders are layers: a file includes only the folders viewer/layers.cmake allows its own.
+add_test(NAME viewer_layers
+         COMMAND ${CMAKE_COMMAND} -DVIEWER_DIR=${PROJECT_SOURCE_DIR}/viewer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layers_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(viewer_layers PROPERTIES LABELS viewer)

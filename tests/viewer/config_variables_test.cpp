@@ -1,6 +1,6 @@
 // Configuration variables and the console's commands: types, ranges, canonical values,
 // listeners told only of real changes, completion.
-#include "viewer/app/config_variables.h"
+#include "viewer/core/config_variables.h"
 
 #include <gtest/gtest.h>
 

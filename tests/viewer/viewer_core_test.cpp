@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "test_peer.h"
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 namespace nb::viewer {
 namespace {

@@ -22,8 +22,8 @@
 #include <unistd.h>
 
 #include "viewer/app/operator_host_process.h"
-#include "viewer/app/viewer_core.h"
-#include "viewer/ui/headless_host.h"
+#include "viewer/core/viewer_core.h"
+#include "viewer/headless/headless_host.h"
 #include "viewer/ui/main_window.h"
 
 #ifndef NUBUCK_VERSION

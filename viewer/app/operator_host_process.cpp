@@ -1,6 +1,6 @@
 #include "viewer/app/operator_host_process.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>

@@ -7,5 +7,5 @@ add_library(nb_viewer_input STATIC
   camera_controller.cpp camera_controller.h
   picking.cpp picking.h)
 nubuck_set_defaults(nb_viewer_input)
-target_include_directories(nb_viewer_input PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
+target_include_directories(nb_viewer_input PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(nb_viewer_input PUBLIC glm::glm)

@@ -1,4 +1,4 @@
-#include "input/camera.h"
+#include "viewer/input/camera.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,4 +1,4 @@
-#include "input/camera_controller.h"
+#include "viewer/input/camera_controller.h"
 
 #include <algorithm>
 #include <cmath>

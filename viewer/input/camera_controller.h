@@ -1,6 +1,6 @@
 #pragma once
 
-#include "input/camera.h"
+#include "viewer/input/camera.h"
 
 #include <glm/vec2.hpp>
 

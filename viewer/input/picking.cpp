@@ -1,4 +1,4 @@
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>

@@ -23,7 +23,7 @@ add_library(nb_viewer_render STATIC
   triangle_depth_order.cpp triangle_depth_order.h
   vertex_normals.cpp vertex_normals.h)
 nubuck_set_defaults(nb_viewer_render)
-target_include_directories(nb_viewer_render PUBLIC "${PROJECT_SOURCE_DIR}/viewer")
+target_include_directories(nb_viewer_render PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(nb_viewer_render
   PUBLIC PkgConfig::EPOXY glm::glm
   PRIVATE nb_shaders Qt6::Gui)

@@ -1,4 +1,4 @@
-#include "render/buffer_texture.h"
+#include "viewer/render/buffer_texture.h"
 
 namespace nb::viewer::render {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/gpu_buffer.h"
+#include "viewer/render/gpu_buffer.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "render/depth_copy.h"
+#include "viewer/render/depth_copy.h"
 
 namespace nb::viewer::render {
 

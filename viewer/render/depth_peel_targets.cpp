@@ -1,4 +1,4 @@
-#include "render/depth_peel_targets.h"
+#include "viewer/render/depth_peel_targets.h"
 
 #include <initializer_list>
 

@@ -1,4 +1,4 @@
-#include "render/egl_headless_context.h"
+#include "viewer/render/egl_headless_context.h"
 
 #include <epoxy/egl.h>
 

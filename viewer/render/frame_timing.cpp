@@ -1,4 +1,4 @@
-#include "render/frame_timing.h"
+#include "viewer/render/frame_timing.h"
 
 #include <glm/gtc/type_ptr.hpp>
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "render/offscreen_renderer.h"
-#include "render/renderer.h"
+#include "viewer/render/offscreen_renderer.h"
+#include "viewer/render/renderer.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>

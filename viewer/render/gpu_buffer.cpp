@@ -1,4 +1,4 @@
-#include "render/gpu_buffer.h"
+#include "viewer/render/gpu_buffer.h"
 
 #include <algorithm>
 #include <cassert>

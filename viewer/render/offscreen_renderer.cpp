@@ -1,4 +1,4 @@
-#include "render/offscreen_renderer.h"
+#include "viewer/render/offscreen_renderer.h"
 
 #include <algorithm>
 #include <cstring>

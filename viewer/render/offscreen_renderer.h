@@ -1,7 +1,7 @@
 #pragma once
 
-#include "render/renderer.h"
-#include "render/rgba_image.h"
+#include "viewer/render/renderer.h"
+#include "viewer/render/rgba_image.h"
 
 #include <optional>
 #include <string>

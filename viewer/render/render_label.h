@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/rgba_image.h"
+#include "viewer/render/rgba_image.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

@@ -1,7 +1,7 @@
-#include "render/render_mesh.h"
+#include "viewer/render/render_mesh.h"
 
-#include "render/triangle_depth_order.h"
-#include "render/vertex_normals.h"
+#include "viewer/render/triangle_depth_order.h"
+#include "viewer/render/vertex_normals.h"
 
 #include <array>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "render/render_scene.h"
+#include "viewer/render/render_scene.h"
 
 namespace nb::viewer::render {
 

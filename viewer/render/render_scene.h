@@ -1,7 +1,7 @@
 #pragma once
 
-#include "render/render_label.h"
-#include "render/render_mesh.h"
+#include "viewer/render/render_label.h"
+#include "viewer/render/render_mesh.h"
 
 #include <cstdint>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "render/renderer.h"
+#include "viewer/render/renderer.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "render/depth_copy.h"
-#include "render/depth_peel_targets.h"
-#include "render/frame_look.h"
-#include "render/render_scene.h"
-#include "render/shader_program.h"
+#include "viewer/render/depth_copy.h"
+#include "viewer/render/depth_peel_targets.h"
+#include "viewer/render/frame_look.h"
+#include "viewer/render/render_scene.h"
+#include "viewer/render/shader_program.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>

@@ -1,4 +1,4 @@
-#include "render/rgba_image.h"
+#include "viewer/render/rgba_image.h"
 
 #include <QBuffer>
 #include <QImage>

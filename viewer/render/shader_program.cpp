@@ -1,4 +1,4 @@
-#include "render/shader_program.h"
+#include "viewer/render/shader_program.h"
 
 #include <embedded_shaders.h>
 

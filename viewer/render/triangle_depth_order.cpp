@@ -1,4 +1,4 @@
-#include "render/triangle_depth_order.h"
+#include "viewer/render/triangle_depth_order.h"
 
 #include <algorithm>
 #include <bit>

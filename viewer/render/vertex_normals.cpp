@@ -1,4 +1,4 @@
-#include "render/vertex_normals.h"
+#include "viewer/render/vertex_normals.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "render/buffer_texture.h"
+#include "viewer/render/buffer_texture.h"
 
 #include <cstdint>
 #include <vector>

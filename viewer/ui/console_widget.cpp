@@ -1,6 +1,6 @@
-#include "ui/console_widget.h"
+#include "viewer/ui/console_widget.h"
 
-#include "viewer/app/config_variables.h"
+#include "viewer/core/config_variables.h"
 
 #include <QFontDatabase>
 #include <QKeyEvent>

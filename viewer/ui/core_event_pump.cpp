@@ -1,6 +1,6 @@
-#include "ui/core_event_pump.h"
+#include "viewer/ui/core_event_pump.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QSocketNotifier>
 #include <QTimer>

@@ -1,4 +1,4 @@
-#include "ui/inspector.h"
+#include "viewer/ui/inspector.h"
 
 #include <QFontDatabase>
 

@@ -1,4 +1,4 @@
-#include "ui/log_widget.h"
+#include "viewer/ui/log_widget.h"
 
 #include <QDateTime>
 #include <QFontDatabase>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "ui/world_picking.h"
-#include "viewer/app/config_variables.h"
-#include "viewer/app/viewer_host.h"
+#include "viewer/tools/world_picking.h"
+#include "viewer/core/config_variables.h"
+#include "viewer/core/viewer_host.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
 

@@ -1,6 +1,6 @@
-#include "ui/operator_panel.h"
+#include "viewer/ui/operator_panel.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -1,4 +1,4 @@
-#include "ui/outliner.h"
+#include "viewer/ui/outliner.h"
 
 #include <QCheckBox>
 #include <QComboBox>

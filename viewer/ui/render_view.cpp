@@ -1,10 +1,10 @@
 // The renderer's headers bring libepoxy's GL declarations; they must come before any Qt
 // OpenGL header, which then finds GL already declared.
-#include "render/offscreen_renderer.h"
-#include "render/renderer.h"
-#include "ui/scene_sync.h"
+#include "viewer/render/offscreen_renderer.h"
+#include "viewer/render/renderer.h"
+#include "viewer/scene/scene_sync.h"
 
-#include "ui/render_view.h"
+#include "viewer/ui/render_view.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

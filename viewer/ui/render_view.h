@@ -1,10 +1,10 @@
 #pragma once
 
-#include "input/camera.h"
-#include "input/camera_controller.h"
-#include "render/rgba_image.h"
-#include "ui/svg_export.h"
-#include "ui/world_picking.h"
+#include "viewer/input/camera.h"
+#include "viewer/input/camera_controller.h"
+#include "viewer/render/rgba_image.h"
+#include "viewer/scene/svg_export.h"
+#include "viewer/tools/world_picking.h"
 
 #include "viewer/world/viewer_event.h"
 

@@ -1,6 +1,6 @@
-#include "ui/step_controls.h"
+#include "viewer/ui/step_controls.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <QAction>
 #include <QKeySequence>

@@ -16,6 +16,7 @@ add_library(nb_viewer_world STATIC
   text_column.cpp
   world.cpp
   world_hash.cpp
+  world_position.cpp
   world_types.cpp)
 nubuck_set_defaults(nb_viewer_world)
 target_include_directories(nb_viewer_world PUBLIC "${PROJECT_SOURCE_DIR}")

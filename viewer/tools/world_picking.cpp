@@ -1,19 +1,10 @@
-#include "ui/world_picking.h"
+#include "viewer/tools/world_picking.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
 #include <glm/geometric.hpp>
 
 namespace nb::viewer::ui {
-
-glm::dvec3 worldPointOf(const Mesh& mesh, const glm::dvec3& meshPoint) {
-    const MeshProperties& properties = mesh.properties();
-    return meshPoint * properties.worldScale + properties.worldPosition;
-}
-
-glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex) {
-    return worldPointOf(mesh, mesh.graph().position(vertex));
-}
 
 namespace {
 

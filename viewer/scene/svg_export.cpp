@@ -1,7 +1,7 @@
-#include "ui/svg_export.h"
+#include "viewer/scene/svg_export.h"
 
-#include "ui/element_labels.h"
-#include "ui/world_picking.h"
+#include "viewer/scene/element_labels.h"
+#include "viewer/world/world_position.h"
 
 #include <algorithm>
 #include <array>

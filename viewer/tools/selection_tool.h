@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ui/world_picking.h"
+#include "viewer/tools/world_picking.h"
 
 #include "viewer/world/viewer_event.h"
 #include "viewer/world/world.h"

@@ -1,4 +1,4 @@
-#include "viewer/app/animator.h"
+#include "viewer/core/animator.h"
 
 #include <algorithm>
 #include <cmath>

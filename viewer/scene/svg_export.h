@@ -20,7 +20,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
-#include "render/frame_look.h"
+#include "viewer/render/frame_look.h"
 #include "viewer/world/world.h"
 
 namespace nb::viewer::ui {

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "input/camera.h"
-#include "render/render_scene.h"
-#include "ui/element_labels.h"
-#include "ui/label_budget.h"
+#include "viewer/input/camera.h"
+#include "viewer/render/render_scene.h"
+#include "viewer/scene/element_labels.h"
+#include "viewer/scene/label_budget.h"
 
 #include "viewer/world/world.h"
 

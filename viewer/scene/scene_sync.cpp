@@ -1,6 +1,6 @@
-#include "ui/scene_sync.h"
+#include "viewer/scene/scene_sync.h"
 
-#include "ui/label_image.h"
+#include "viewer/scene/label_image.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "render/render_scene.h"
-#include "ui/label_budget.h"
+#include "viewer/render/render_scene.h"
+#include "viewer/scene/label_budget.h"
 #include "viewer/world/world.h"
 
 namespace nb::viewer::ui {

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "render/rgba_image.h"
-#include "ui/svg_export.h"
+#include "viewer/render/rgba_image.h"
+#include "viewer/scene/svg_export.h"
 
-#include "viewer/app/viewer_host.h"
+#include "viewer/core/viewer_host.h"
 
 namespace nb::viewer::ui {
 

@@ -1,8 +1,8 @@
-#include "ui/selection_tool.h"
+#include "viewer/tools/selection_tool.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <glm/geometric.hpp>
 

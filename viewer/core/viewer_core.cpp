@@ -1,4 +1,4 @@
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 #include <zmq.hpp>
 
@@ -7,8 +7,8 @@
 #include <optional>
 #include <unordered_map>
 
-#include "viewer/app/animator.h"
-#include "viewer/app/step_gate.h"
+#include "viewer/core/animator.h"
+#include "viewer/core/step_gate.h"
 #include "viewer/net/frame_decoder.h"
 #include "viewer/net/frame_encoder.h"
 

@@ -1,4 +1,4 @@
-#include "ui/label_image.h"
+#include "viewer/scene/label_image.h"
 
 #include <QFont>
 #include <QFontMetricsF>

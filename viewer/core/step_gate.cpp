@@ -1,4 +1,4 @@
-#include "viewer/app/step_gate.h"
+#include "viewer/core/step_gate.h"
 
 #include <algorithm>
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "viewer/app/viewer_host.h"
+#include "viewer/core/viewer_host.h"
 #include "viewer/world/animation_spec.h"
 #include "viewer/world/log_model.h"
 #include "viewer/world/operator_registry.h"

@@ -1,11 +1,11 @@
-#include "ui/headless_host.h"
+#include "viewer/headless/headless_host.h"
 
-#include "render/egl_headless_context.h"
-#include "render/offscreen_renderer.h"
-#include "render/renderer.h"
-#include "ui/camera_state.h"
-#include "ui/scene_sync.h"
-#include "ui/screenshot_delivery.h"
+#include "viewer/render/egl_headless_context.h"
+#include "viewer/render/offscreen_renderer.h"
+#include "viewer/render/renderer.h"
+#include "viewer/scene/camera_state.h"
+#include "viewer/scene/scene_sync.h"
+#include "viewer/scene/screenshot_delivery.h"
 
 #include "viewer/world/world.h"
 

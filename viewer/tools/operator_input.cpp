@@ -1,8 +1,8 @@
-#include "ui/operator_input.h"
+#include "viewer/tools/operator_input.h"
 
-#include "input/picking.h"
+#include "viewer/input/picking.h"
 
-#include "viewer/app/viewer_core.h"
+#include "viewer/core/viewer_core.h"
 
 namespace nb::viewer::ui {
 

@@ -1,9 +1,9 @@
-#include "ui/element_labels.h"
+#include "viewer/scene/element_labels.h"
 
 #include <algorithm>
 #include <array>
 
-#include "ui/label_image.h"
+#include "viewer/scene/label_image.h"
 
 namespace nb::viewer::ui {
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "input/camera.h"
+#include "viewer/input/camera.h"
 
-#include "viewer/app/viewer_host.h"
+#include "viewer/core/viewer_host.h"
 
 #include <string>
 

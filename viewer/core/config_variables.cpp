@@ -1,4 +1,4 @@
-#include "viewer/app/config_variables.h"
+#include "viewer/core/config_variables.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "ui/screenshot_delivery.h"
+#include "viewer/scene/screenshot_delivery.h"
 
 #include <cerrno>
 #include <cstring>

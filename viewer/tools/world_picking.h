@@ -1,6 +1,7 @@
 #pragma once
 
 #include "viewer/world/world.h"
+#include "viewer/world/world_position.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -60,11 +61,5 @@ private:
 /// eye among equally near ones), whatever is drawn in front of it.
 std::optional<VertexId> pickVertexOf(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx,
                                      float radiusPx = 8.0f);
-
-/// A point in mesh coordinates in world space: the mesh's scale and offset applied.
-glm::dvec3 worldPointOf(const Mesh& mesh, const glm::dvec3& meshPoint);
-
-/// The world-space position of a vertex slot.
-glm::dvec3 worldPositionOf(const Mesh& mesh, Slot vertex);
 
 }  // namespace nb::viewer::ui

@@ -1,4 +1,4 @@
-#include "ui/camera_state.h"
+#include "viewer/scene/camera_state.h"
 
 #include <glm/geometric.hpp>
 
