@@ -10,7 +10,8 @@ set(NUBUCK_PROTO_FILES
   nubuck/v1/animation.proto
   nubuck/v1/query.proto
   nubuck/v1/event.proto
-  nubuck/v1/envelope.proto)
+  nubuck/v1/envelope.proto
+  nubuck/v1/lecture.proto)
 
 add_library(nb_proto STATIC ${NUBUCK_PROTO_FILES})
 add_library(nubuck::proto ALIAS nb_proto)

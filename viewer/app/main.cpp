@@ -13,6 +13,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/auxv.h>
@@ -22,6 +23,7 @@
 #include <unistd.h>
 
 #include "viewer/app/operator_host_process.h"
+#include "viewer/core/lecture_keys.h"
 #include "viewer/core/viewer_core.h"
 #include "viewer/headless/headless_host.h"
 #include "viewer/ui/main_window.h"
@@ -57,6 +59,20 @@ const char* const kUsage =
     "  --quiet                  do not echo the log to standard error\n"
     "  --token <secret>         welcome only clients that send this access token (their\n"
     "                           NUBUCK_TOKEN); default: $NUBUCK_TOKEN, else anyone\n"
+    "\n"
+    "Lectures (a presenter's world shown live on students' viewers, CURVE-encrypted):\n"
+    "  --lecture <tcp://HOST:PORT>  publish this viewer's world, camera and pointer as a\n"
+    "                           lecture on PORT (snapshots on PORT + 1); the log shows the\n"
+    "                           line students join with\n"
+    "  --lecture-key <file>     the presenter's key pair (default: a fresh one per run)\n"
+    "  --allow <file>           student public keys allowed to join, one per line; re-read\n"
+    "                           when it changes\n"
+    "  --no-secret              only students in --allow may join (no shared lecture secret)\n"
+    "  --join <address>         show a lecture: tcp://HOST:PORT?key=<presenter key>\n"
+    "                           [&secret=<lecture secret>], as the presenter's log prints it\n"
+    "  --key <file>             this student's key pair (for a presenter's --allow list)\n"
+    "  --gen-key <file>         write a new key pair to <file>, print its public key, exit\n"
+    "\n"
     "  --help                   show this text and exit\n"
     "  --version                show the version and exit\n"
     "\n"
@@ -74,6 +90,12 @@ struct Options {
     bool operators = true;
     bool quiet = false;
     std::string token;
+    std::string lecture;
+    std::string lectureKey;
+    std::string allow;
+    bool noSecret = false;
+    std::string join;
+    std::string studentKey;
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -136,6 +158,29 @@ int parseArguments(int argc, char** argv, Options& o) {
             if (!v)
                 return kExitUsage;
             o.token = v;
+        } else if (arg == "--lecture" || arg == "--lecture-key" || arg == "--allow" ||
+                   arg == "--join" || arg == "--key" || arg == "--gen-key") {
+            const char* v = value(arg.c_str());
+            if (!v)
+                return kExitUsage;
+            if (arg == "--gen-key") {
+                std::string error;
+                const CurveKeyPair keys = generateCurveKeyPair();
+                if (!writeKeyFile(v, keys, &error)) {
+                    std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+                    return kExitFailure;
+                }
+                std::printf("%s\n", keys.publicKey.c_str());
+                return kExitOk;
+            }
+            std::string& target = arg == "--lecture"       ? o.lecture
+                                  : arg == "--lecture-key" ? o.lectureKey
+                                  : arg == "--allow"       ? o.allow
+                                  : arg == "--join"        ? o.join
+                                                           : o.studentKey;
+            target = v;
+        } else if (arg == "--no-secret") {
+            o.noSecret = true;
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -317,6 +362,59 @@ void useHugePages(char** argv) {
 #endif
 }
 
+// --lecture / --join into the core's options; false (with a message) on bad keys.
+bool configureLecture(Options& options, ViewerCoreOptions& core) {
+    std::string error;
+    if (!options.lecture.empty() && !options.join.empty()) {
+        std::fprintf(stderr, "nubuck: --lecture and --join exclude each other\n");
+        return false;
+    }
+    if (!options.lecture.empty()) {
+        LectureOptions lecture;
+        lecture.endpoint = options.lecture;
+        lecture.allowlistPath = options.allow;
+        lecture.useSecret = !options.noSecret;
+        if (options.noSecret && options.allow.empty()) {
+            std::fprintf(stderr, "nubuck: --no-secret needs --allow <file> of student keys\n");
+            return false;
+        }
+        if (!options.lectureKey.empty()) {
+            auto keys = readKeyFile(options.lectureKey, &error);
+            if (!keys) {
+                std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+                return false;
+            }
+            lecture.keys = *keys;
+        }
+        core.lecture = lecture;
+    }
+    if (!options.join.empty()) {
+        JoinOptions join;
+        auto address = parseJoinAddress(options.join, &error);
+        if (!address) {
+            std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+            return false;
+        }
+        if (address->serverKey.empty()) {
+            std::fprintf(stderr,
+                         "nubuck: the lecture address needs the presenter's key (?key=...)\n");
+            return false;
+        }
+        join.address = *address;
+        if (!options.studentKey.empty()) {
+            auto keys = readKeyFile(options.studentKey, &error);
+            if (!keys) {
+                std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+                return false;
+            }
+            join.keys = *keys;
+        }
+        core.join = join;
+        options.operators = false;  // a student's world is the presenter's: nothing to operate
+    }
+    return true;
+}
+
 int run(int argc, char** argv) {
     useHugePages(argv);
     configureMemory();
@@ -335,6 +433,9 @@ int run(int argc, char** argv) {
         ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
     }
     coreOptions.accessToken = options.token;
+    if (!configureLecture(options, coreOptions)) {
+        return kExitUsage;
+    }
     ViewerCore core(coreOptions);
 
     HostSetup setup = createHost(argc, argv, options, core);
@@ -388,6 +489,13 @@ int run(int argc, char** argv) {
         pace();
     });
     tickTimer.start(50);
+    std::vector<std::unique_ptr<QSocketNotifier>> lectureNotifiers;
+    for (int fd : core.lecturePollFds()) {
+        auto notifier = std::make_unique<QSocketNotifier>(fd, QSocketNotifier::Read);
+        QObject::connect(notifier.get(), &QSocketNotifier::activated,
+                         [&core] { core.processIncoming(); });
+        lectureNotifiers.push_back(std::move(notifier));
+    }
 
     OperatorHostProcess operatorHost(core, core.endpoint());
     if (options.operators) {
@@ -398,6 +506,7 @@ int run(int argc, char** argv) {
     operatorHost.stop();
     tickTimer.stop();
     socketNotifier.setEnabled(false);
+    lectureNotifiers.clear();
     core.setHost(nullptr);
     core.stop();
     return code;

@@ -5,6 +5,10 @@ find_package(cppzmq REQUIRED)
 add_library(nb_viewer_core STATIC
   animator.cpp animator.h
   config_variables.cpp config_variables.h
+  lecture_guard.cpp lecture_guard.h
+  lecture_keys.cpp lecture_keys.h
+  lecture_publisher.cpp lecture_publisher.h
+  lecture_student.cpp lecture_student.h
   step_gate.cpp step_gate.h
   viewer_core.cpp viewer_core.h viewer_host.h)
 nubuck_set_defaults(nb_viewer_core)

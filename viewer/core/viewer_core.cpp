@@ -57,6 +57,30 @@ struct Peer {
     bool closing = false;  // said Goodbye; removed after the current frame
 };
 
+// The world commands of a student viewer's clients: refused, the lecture's copy is the
+// presenter's alone.
+class ReadOnlyWorld final : public WorldCommands {
+public:
+    CommandResult createMesh(MeshKey, const MeshPropertiesUpdate&) override { return refuse(); }
+    CommandResult createText(TextKey, const TextPropertiesUpdate&) override { return refuse(); }
+    CommandResult destroyEntity(EntityKey) override { return refuse(); }
+    CommandResult setMeshProperties(MeshKey, const MeshPropertiesUpdate&) override {
+        return refuse();
+    }
+    CommandResult setTextProperties(TextKey, const TextPropertiesUpdate&) override {
+        return refuse();
+    }
+    CommandResult applyTransformation(MeshKey) override { return refuse(); }
+    CommandResult applyGraphDiff(MeshKey, const GraphDiffView&) override { return refuse(); }
+
+private:
+    static CommandResult refuse() {
+        return CommandError{ErrorCode::NotAllowed, "",
+                            "this viewer shows a lecture: its world is a read-only copy of the "
+                            "presenter's"};
+    }
+};
+
 class ViewerCore::Impl final : public net::SessionMessages {
 public:
     explicit Impl(ViewerCoreOptions o) : options(std::move(o)) {}
@@ -87,6 +111,32 @@ public:
     std::uint64_t sentSelectionRevision = 0;
     std::optional<OperatorKey> previousActive;
     bool inCallback = false;
+    std::unique_ptr<LecturePublisher> publisher;
+    std::unique_ptr<LectureStudent> student;
+    bool followPresenter = true;
+    ReadOnlyWorld readOnly;
+
+    // Lecture traffic after the clients' frames: a presenter's changes go out at once, a
+    // student's updates come in; both log what their guards and checks had to say.
+    void serveLecture() {
+        if (publisher) {
+            publisher->processIncoming();
+            publisher->flush(Clock::now());
+            for (std::string& line : publisher->takeLog())
+                viewerLog(LogLevel::Warning, std::move(line));
+        }
+        if (student) {
+            student->processIncoming(Clock::now());
+            followCamera();
+            for (std::string& line : student->takeLog())
+                viewerLog(LogLevel::Info, std::move(line));
+        }
+    }
+
+    void followCamera() {
+        if (auto camera = student->takeCamera(); camera && followPresenter && host)
+            host->setCamera(*camera, false);
+    }
 
     // --- Sending -------------------------------------------------------------------------
 
@@ -259,7 +309,9 @@ public:
         current = &peer;
         CommandResult result;
         try {
-            result = decoder.dispatch(peer.instance, world, *this);
+            // A student's world is the presenter's copy: its clients may only look.
+            result = decoder.dispatch(
+                peer.instance, student ? static_cast<WorldCommands&>(readOnly) : world, *this);
         } catch (const std::exception& e) {
             // Allocation failure on a huge (but in-limit) message, or a bug: never crash.
             result =
@@ -405,6 +457,15 @@ public:
             ++it;
         }
         sendDueHeartbeats();
+        if (publisher && host) {
+            if (auto camera = host->camera())
+                publisher->setCamera(*camera);
+        }
+        if (student) {
+            student->tick(now);
+            followCamera();
+        }
+        serveLecture();
         for (const AnimationBarrier& b : animator.advance(world, now)) {
             if (Peer* p = peerOf(b.session)) {
                 send(*p,
@@ -660,11 +721,39 @@ bool ViewerCore::start(std::string* error) {
         return false;
     }
     d.viewerLog(LogLevel::Info, "listening on " + d.endpoint);
+    std::string why;
+    if (d.options.lecture) {
+        d.options.lecture->presenterName = d.options.viewerName;
+        d.publisher = std::make_unique<LecturePublisher>(d.world, *d.options.lecture);
+        if (!d.publisher->start(&why)) {
+            d.publisher.reset();
+            stop();
+            if (error)
+                *error = why;
+            return false;
+        }
+        d.viewerLog(LogLevel::Info, "lecture on " + d.options.lecture->endpoint +
+                                        "; students join with: nubuck --join \"" +
+                                        d.publisher->joinLine() + "\"");
+    }
+    if (d.options.join) {
+        d.student = std::make_unique<LectureStudent>(d.world, *d.options.join);
+        if (!d.student->start(&why)) {
+            d.student.reset();
+            stop();
+            if (error)
+                *error = why;
+            return false;
+        }
+        d.viewerLog(LogLevel::Info, "joining the lecture at " + d.options.join->address.endpoint);
+    }
     return true;
 }
 
 void ViewerCore::stop() {
     Impl& d = *_impl;
+    d.publisher.reset();
+    d.student.reset();
     if (!d.socket)
         return;
     d.socket->close();
@@ -686,7 +775,39 @@ int ViewerCore::pollFd() const {
 
 void ViewerCore::processIncoming() {
     _impl->drain();
+    _impl->serveLecture();
     _impl->notifyWorld();
+}
+
+std::vector<int> ViewerCore::lecturePollFds() const {
+    std::vector<int> fds;
+    if (_impl->publisher)
+        fds.push_back(_impl->publisher->pollFd());
+    if (_impl->student)
+        fds = _impl->student->pollFds();
+    return fds;
+}
+
+std::string ViewerCore::lectureJoinLine() const {
+    return _impl->publisher ? _impl->publisher->joinLine() : std::string();
+}
+
+std::optional<LectureStatus> ViewerCore::joinedLecture() const {
+    if (!_impl->student)
+        return std::nullopt;
+    return _impl->student->status();
+}
+
+void ViewerCore::setFollowPresenter(bool follow) {
+    _impl->followPresenter = follow;
+    if (follow && _impl->student && _impl->host) {
+        if (auto camera = _impl->student->camera())
+            _impl->host->setCamera(*camera, false);
+    }
+}
+
+bool ViewerCore::followPresenter() const {
+    return _impl->followPresenter;
 }
 
 void ViewerCore::tick(std::chrono::steady_clock::time_point now) {

@@ -13,9 +13,12 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "viewer/core/lecture_publisher.h"
+#include "viewer/core/lecture_student.h"
 #include "viewer/core/viewer_host.h"
 #include "viewer/world/animation_spec.h"
 #include "viewer/world/log_model.h"
@@ -36,6 +39,10 @@ struct ViewerCoreOptions {
     /// Non-empty: only clients whose Hello carries this token are welcome (the rest are
     /// refused with the reason), e.g. a classroom viewer on a shared network.
     std::string accessToken;
+    /// Set: publish this viewer's world, camera and pointer as a lecture.
+    std::optional<LectureOptions> lecture;
+    /// Set: show a presenter's lecture (a read-only copy: clients may query, not change).
+    std::optional<JoinOptions> join;
 };
 
 class ViewerCore {
@@ -95,6 +102,18 @@ public:
     //   same; RUN until the session ends).
     // Returns false with a reason when there is no such session or operator.
     bool sendEvent(const ViewerEvent& event, std::string* error = nullptr);
+
+    // --- Lectures (lecture_publisher.h, lecture_student.h) ---
+    // The fds of the lecture's sockets to watch besides pollFd(); processIncoming() reads them.
+    std::vector<int> lecturePollFds() const;
+    // The line students join with; empty unless this viewer presents a lecture.
+    std::string lectureJoinLine() const;
+    // Set while this viewer shows a presenter's lecture.
+    std::optional<LectureStatus> joinedLecture() const;
+    // Whether the camera follows the presenter's (default true); the host's camera is
+    // set to the presenter's at once when turned on.
+    void setFollowPresenter(bool follow);
+    bool followPresenter() const;
 
     // Frames handled and rejected since start (for tests and the status bar).
     std::uint64_t framesReceived() const;

@@ -4,6 +4,8 @@ add_library(nb_viewer_net STATIC
   frame_decoder.cpp
   frame_encoder.cpp
   fuzz_entry.cpp
+  lecture_codec.cpp lecture_codec.h
+  wire_world.h
   session_decoder.cpp)
 nubuck_set_defaults(nb_viewer_net)
 target_link_libraries(nb_viewer_net PUBLIC nb_viewer_world PRIVATE nb_proto)

@@ -9,6 +9,7 @@
 #include "nubuck/v1/envelope.pb.h"
 #include "viewer/net/decode_support.h"
 #include "viewer/net/session_decoder.h"
+#include "viewer/net/wire_world.h"
 
 namespace nb::viewer::net {
 
@@ -17,7 +18,7 @@ using detail::at;
 using detail::badEnum;
 using detail::fail;
 
-namespace {
+namespace wire_in {
 
 glm::dvec3 vec3(const pb::Vec3& v) {
     return {v.x(), v.y(), v.z()};
@@ -209,7 +210,80 @@ CommandResult prefixed(CommandResult result, const char* body) {
     return result;
 }
 
-}  // namespace
+CommandResult dispatchWorldBody(const pb::Envelope& env, ClientInstance sender,
+                                WorldCommands& world, GraphDiffView& diff) {
+    using detail::resolveOwner;
+    switch (env.body_case()) {
+        case pb::Envelope::kCreateMesh: {
+            MeshPropertiesUpdate props;
+            if (auto e = decodeMeshProperties(env.create_mesh().properties(), props)) {
+                return prefixed(e, "create_mesh");
+            }
+            return prefixed(world.createMesh(MeshKey{sender, env.create_mesh().mesh()}, props),
+                            "create_mesh");
+        }
+        case pb::Envelope::kCreateText: {
+            TextPropertiesUpdate props;
+            decodeTextProperties(env.create_text().properties(), props);
+            return prefixed(world.createText(TextKey{sender, env.create_text().text()}, props),
+                            "create_text");
+        }
+        case pb::Envelope::kDestroyEntity: {
+            const pb::EntityRef& ref = env.destroy_entity().entity();
+            EntityKind kind;
+            switch (ref.kind()) {
+                case pb::ENTITY_KIND_MESH:
+                    kind = EntityKind::Mesh;
+                    break;
+                case pb::ENTITY_KIND_TEXT:
+                    kind = EntityKind::Text;
+                    break;
+                case pb::ENTITY_KIND_TRANSFORM_GIZMO:
+                    kind = EntityKind::TransformGizmo;
+                    break;
+                default:
+                    return prefixed(badEnum("entity.kind", ref.kind()), "destroy_entity");
+            }
+            return prefixed(world.destroyEntity(EntityKey{kind, sender, ref.id()}),
+                            "destroy_entity");
+        }
+        case pb::Envelope::kSetMeshProperties: {
+            MeshPropertiesUpdate props;
+            if (auto e = decodeMeshProperties(env.set_mesh_properties().properties(), props)) {
+                return prefixed(e, "set_mesh_properties");
+            }
+            return prefixed(
+                world.setMeshProperties(MeshKey{sender, env.set_mesh_properties().mesh()}, props),
+                "set_mesh_properties");
+        }
+        case pb::Envelope::kSetTextProperties: {
+            TextPropertiesUpdate props;
+            decodeTextProperties(env.set_text_properties().properties(), props);
+            return prefixed(
+                world.setTextProperties(TextKey{sender, env.set_text_properties().text()}, props),
+                "set_text_properties");
+        }
+        case pb::Envelope::kApplyTransformation:
+            return prefixed(
+                world.applyTransformation(MeshKey{sender, env.apply_transformation().mesh()}),
+                "apply_transformation");
+        case pb::Envelope::kGraphDiff: {
+            const pb::GraphDiff& d = env.graph_diff();
+            if (auto e = decodeGraphDiff(d, diff)) {
+                return prefixed(e, "graph_diff");
+            }
+            return prefixed(
+                world.applyGraphDiff(MeshKey{resolveOwner(d.owner(), sender), d.mesh()}, diff),
+                "graph_diff");
+        }
+        default:
+            return fail(ErrorCode::NotAllowed, "body", "not a world message");
+    }
+}
+
+}  // namespace wire_in
+
+using namespace wire_in;
 
 class FrameDecoder::Impl {
 public:
@@ -312,74 +386,19 @@ HelloMessage FrameDecoder::hello() const {
 CommandResult FrameDecoder::dispatch(ClientInstance sender, WorldCommands& world,
                                      SessionMessages& session) {
     const pb::Envelope& env = _impl->envelope;
-    using detail::resolveOwner;
     switch (env.body_case()) {
         case pb::Envelope::kHeartbeat:
             return session.onHeartbeat();
         case pb::Envelope::kGoodbye:
             return session.onGoodbye(env.goodbye().reason());
-        case pb::Envelope::kCreateMesh: {
-            MeshPropertiesUpdate props;
-            if (auto e = decodeMeshProperties(env.create_mesh().properties(), props)) {
-                return prefixed(e, "create_mesh");
-            }
-            return prefixed(world.createMesh(MeshKey{sender, env.create_mesh().mesh()}, props),
-                            "create_mesh");
-        }
-        case pb::Envelope::kCreateText: {
-            TextPropertiesUpdate props;
-            decodeTextProperties(env.create_text().properties(), props);
-            return prefixed(world.createText(TextKey{sender, env.create_text().text()}, props),
-                            "create_text");
-        }
-        case pb::Envelope::kDestroyEntity: {
-            const pb::EntityRef& ref = env.destroy_entity().entity();
-            EntityKind kind;
-            switch (ref.kind()) {
-                case pb::ENTITY_KIND_MESH:
-                    kind = EntityKind::Mesh;
-                    break;
-                case pb::ENTITY_KIND_TEXT:
-                    kind = EntityKind::Text;
-                    break;
-                case pb::ENTITY_KIND_TRANSFORM_GIZMO:
-                    kind = EntityKind::TransformGizmo;
-                    break;
-                default:
-                    return prefixed(badEnum("entity.kind", ref.kind()), "destroy_entity");
-            }
-            return prefixed(world.destroyEntity(EntityKey{kind, sender, ref.id()}),
-                            "destroy_entity");
-        }
-        case pb::Envelope::kSetMeshProperties: {
-            MeshPropertiesUpdate props;
-            if (auto e = decodeMeshProperties(env.set_mesh_properties().properties(), props)) {
-                return prefixed(e, "set_mesh_properties");
-            }
-            return prefixed(
-                world.setMeshProperties(MeshKey{sender, env.set_mesh_properties().mesh()}, props),
-                "set_mesh_properties");
-        }
-        case pb::Envelope::kSetTextProperties: {
-            TextPropertiesUpdate props;
-            decodeTextProperties(env.set_text_properties().properties(), props);
-            return prefixed(
-                world.setTextProperties(TextKey{sender, env.set_text_properties().text()}, props),
-                "set_text_properties");
-        }
+        case pb::Envelope::kCreateMesh:
+        case pb::Envelope::kCreateText:
+        case pb::Envelope::kDestroyEntity:
+        case pb::Envelope::kSetMeshProperties:
+        case pb::Envelope::kSetTextProperties:
         case pb::Envelope::kApplyTransformation:
-            return prefixed(
-                world.applyTransformation(MeshKey{sender, env.apply_transformation().mesh()}),
-                "apply_transformation");
-        case pb::Envelope::kGraphDiff: {
-            const pb::GraphDiff& d = env.graph_diff();
-            if (auto e = decodeGraphDiff(d, _impl->diff)) {
-                return prefixed(e, "graph_diff");
-            }
-            return prefixed(world.applyGraphDiff(MeshKey{resolveOwner(d.owner(), sender), d.mesh()},
-                                                 _impl->diff),
-                            "graph_diff");
-        }
+        case pb::Envelope::kGraphDiff:
+            return dispatchWorldBody(env, sender, world, _impl->diff);
         case pb::Envelope::BODY_NOT_SET:
             if (!env.GetReflection()->GetUnknownFields(env).empty()) {
                 // A body this viewer's schema does not know: a newer protocol minor.

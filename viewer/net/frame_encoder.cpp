@@ -6,12 +6,13 @@
 #include <google/protobuf/arena.h>
 
 #include "nubuck/v1/envelope.pb.h"
+#include "viewer/net/wire_world.h"
 
 namespace nb::viewer::net {
 
 namespace pb = nubuck::v1;
 
-namespace {
+namespace wire_out {
 
 void setVec3(pb::Vec3* out, const glm::dvec3& v) {
     out->set_x(v.x);
@@ -271,7 +272,9 @@ pb::QueryReply* startReply(pb::Envelope& envelope, OutgoingHeader header, std::u
     return r;
 }
 
-}  // namespace
+}  // namespace wire_out
+
+using namespace wire_out;
 
 class FrameEncoder::Impl {
 public:

@@ -92,6 +92,9 @@ CommandResult World::createMesh(MeshKey key, const MeshPropertiesUpdate& propert
     mesh->_graph.clear(rev);
     _meshes.emplace(key, std::move(mesh));
     _structureRevision = rev;
+    if (_journal) {
+        _journal->createMesh(key, properties);
+    }
     return std::nullopt;
 }
 
@@ -109,6 +112,9 @@ CommandResult World::createText(TextKey key, const TextPropertiesUpdate& propert
     text->_revision = nextRevision();
     _structureRevision = text->_revision;
     _texts.emplace(key, std::move(text));
+    if (_journal) {
+        _journal->createText(key, properties);
+    }
     return std::nullopt;
 }
 
@@ -129,6 +135,9 @@ CommandResult World::destroyEntity(EntityKey entity) {
                                 std::to_string(entity.id) + " does not exist"};
     }
     _structureRevision = nextRevision();
+    if (_journal) {
+        _journal->destroyEntity(entity);
+    }
     return std::nullopt;
 }
 
@@ -143,6 +152,9 @@ CommandResult World::setMeshProperties(MeshKey key, const MeshPropertiesUpdate& 
     }
     properties.applyTo(mesh->_properties);
     mesh->_propertiesRevision = nextRevision();
+    if (_journal) {
+        _journal->setMeshProperties(key, properties);
+    }
     return std::nullopt;
 }
 
@@ -158,6 +170,9 @@ CommandResult World::setTextProperties(TextKey key, const TextPropertiesUpdate& 
     }
     properties.applyTo(it->second->_properties);
     it->second->_revision = nextRevision();
+    if (_journal) {
+        _journal->setTextProperties(key, properties);
+    }
     return std::nullopt;
 }
 
@@ -195,6 +210,9 @@ CommandResult World::applyTransformation(MeshKey key) {
             exact.emplace_back(s, joined);
         }
     }
+    if (_journal) {
+        _journal->beforeGraphChange();
+    }
     const std::uint64_t rev = nextRevision();
     graph.transformPositions(scale, offset, rev);
     for (const auto& [slot, text] : exact) {
@@ -203,6 +221,9 @@ CommandResult World::applyTransformation(MeshKey key) {
     props.worldPosition = glm::dvec3(0.0);
     props.worldScale = glm::dvec3(1.0);
     mesh->_propertiesRevision = rev;
+    if (_journal) {
+        _journal->applyTransformation(key);
+    }
     return std::nullopt;
 }
 
@@ -215,10 +236,16 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     if (auto e = mesh->_graph.validate(diff, &plan)) {
         return e;
     }
+    if (_journal) {
+        _journal->beforeGraphChange();
+    }
     const std::size_t selectedBefore = mesh->_graph.selectedVertexCount();
     mesh->_graph.apply(diff, nextRevision(), &plan);
     if (mesh->_graph.selectedVertexCount() != selectedBefore) {
         _selectionRevision = _revision;  // selected vertices were removed
+    }
+    if (_journal) {
+        _journal->applyGraphDiff(key, diff);
     }
     return std::nullopt;
 }
@@ -230,6 +257,9 @@ void World::clientConnected(ClientInstance client, const std::string& name) {
     record.name = name;
     record.connected = true;
     nextRevision();
+    if (_journal) {
+        _journal->clientChanged(client, name, true);
+    }
 }
 
 void World::clientDisconnected(ClientInstance client) {
@@ -237,6 +267,9 @@ void World::clientDisconnected(ClientInstance client) {
     if (it != _clients.end() && it->second.connected) {
         it->second.connected = false;
         nextRevision();
+        if (_journal) {
+            _journal->clientChanged(client, it->second.name, false);
+        }
     }
 }
 
@@ -262,6 +295,21 @@ void World::removeClientEntities(ClientInstance client) {
     }
     if (removed) {
         _structureRevision = nextRevision();
+        if (_journal) {
+            _journal->clientEntitiesRemoved(client);
+        }
+    }
+}
+
+void World::clear() {
+    _meshes.clear();
+    _texts.clear();
+    _clients.clear();
+    _selectedEntities.clear();
+    _structureRevision = nextRevision();
+    _selectionRevision = _structureRevision;
+    if (_journal) {
+        _journal->worldCleared();
     }
 }
 
@@ -408,6 +456,9 @@ MeshGraph* World::editableGraph(MeshKey key, std::uint64_t* revision) {
         return nullptr;
     }
     *revision = nextRevision();
+    if (_journal) {
+        _journal->graphEdited(key, *revision);
+    }
     return &mesh->_graph;
 }
 

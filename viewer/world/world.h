@@ -20,6 +20,7 @@
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/mesh_graph.h"
 #include "viewer/world/world_commands.h"
+#include "viewer/world/world_journal.h"
 #include "viewer/world/world_types.h"
 
 namespace nb::viewer {
@@ -163,6 +164,14 @@ public:
     // Direct access for animations; expects valid slots. Bumps the mesh's revision.
     MeshGraph* editableGraph(MeshKey mesh, std::uint64_t* revision);
 
+    // Removes every entity, client and selection (a student viewer before a snapshot).
+    void clear();
+
+    // The journal hears of every applied change (see world_journal.h); nullptr = none.
+    // Not owned; must outlive the world or be reset first.
+    void setJournal(WorldJournal* journal) { _journal = journal; }
+    WorldJournal* journal() const { return _journal; }
+
     // Bytes allocated by the world (all meshes, texts, indices).
     std::size_t memoryBytes() const;
 
@@ -174,6 +183,7 @@ private:
 
     MeshMap _meshes;
     TextMap _texts;
+    WorldJournal* _journal = nullptr;
     std::map<ClientInstance, ClientRecord> _clients;
     std::set<EntityKey> _selectedEntities;
     std::uint64_t _revision = 0;

@@ -1,0 +1,250 @@
+// Lectures between real viewers: a presenter publishes (`--lecture`), students join
+// (`--join`) over CURVE and hold exact copies (the same world hash), late joiners and
+// frozen students catch up, and strangers are refused with the reason in the log.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+
+#include <zmq.hpp>
+
+#include "child_process.h"
+#include "client_session.h"
+#include "nb/nb.h"
+
+namespace nb {
+namespace {
+
+using testsupport::ChildProcess;
+using testsupport::connectTo;
+using testsupport::requiredEnv;
+using testsupport::TempDir;
+using namespace std::chrono_literals;
+
+bool eventually(const std::function<bool()>& done, std::chrono::seconds limit = 20s) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (done())
+            return true;
+        std::this_thread::sleep_for(50ms);
+    }
+    return done();
+}
+
+// A TCP port p with p and p + 1 free on loopback (a lecture uses both).
+int freePortPair() {
+    std::mt19937 random(std::random_device{}());
+    zmq::context_t context;
+    for (int attempt = 0; attempt < 200; ++attempt) {
+        const int port = 20000 + int(random() % 40000);
+        try {
+            zmq::socket_t a(context, zmq::socket_type::pair), b(context, zmq::socket_type::pair);
+            a.set(zmq::sockopt::linger, 0);
+            b.set(zmq::sockopt::linger, 0);
+            a.bind("tcp://127.0.0.1:" + std::to_string(port));
+            b.bind("tcp://127.0.0.1:" + std::to_string(port + 1));
+            return port;
+        } catch (const zmq::error_t&) {
+        }
+    }
+    throw std::runtime_error("no free port pair");
+}
+
+std::string nubuck() {
+    return requiredEnv("NUBUCK_VIEWER_BINARY");
+}
+
+// `nubuck --gen-key file`: the public key it prints.
+std::string generateKey(const TempDir& dir, const std::string& name) {
+    const std::string path = dir.path() + "/" + name + ".key";
+    ChildProcess gen(nubuck(), {"--gen-key", path}, dir.path() + "/" + name + ".out");
+    EXPECT_EQ(gen.wait(10s), 0);
+    std::string key = gen.output();
+    while (!key.empty() && (key.back() == '\n' || key.back() == '\r'))
+        key.pop_back();
+    EXPECT_EQ(key.size(), 40u) << key;
+    return key;
+}
+
+std::string hexOf(const std::string& z85) {
+    std::uint8_t bytes[32];
+    if (z85.size() != 40 || zmq_z85_decode(bytes, z85.c_str()) == nullptr)
+        return "not-a-key";
+    std::string hex;
+    for (std::uint8_t b : bytes) {
+        hex += "0123456789abcdef"[b >> 4];
+        hex += "0123456789abcdef"[b & 15];
+    }
+    return hex;
+}
+
+std::uint64_t hashOf(Session& session) {
+    Result<WorldHash> hash = session.tryWorldHash();
+    return hash ? hash->hash : 0;
+}
+
+struct Classroom {
+    TempDir dir;
+    int port = freePortPair();
+    std::string presenterKey = generateKey(dir, "presenter");
+    std::string studentKey = generateKey(dir, "student");
+    std::string allow = dir.path() + "/allow.txt";
+    ChildProcess presenter;
+
+    Classroom() {
+        std::ofstream(allow) << "# students\n" << studentKey << "\n";
+        presenter = testsupport::startViewer(
+            dir, dir.endpoint("presenter"), false,
+            {"--lecture", lecture(), "--lecture-key", dir.path() + "/presenter.key", "--allow",
+             allow, "--no-secret"});
+    }
+    std::string lecture() const { return "tcp://127.0.0.1:" + std::to_string(port); }
+    // The join line with `key` (Z85) as the presenter's key, in hex as the line has it.
+    std::string joinLine(const std::string& key) const { return lecture() + "?key=" + hexOf(key); }
+    ChildProcess student(const std::string& name, const std::string& serverKey,
+                         const std::string& keyName = "student") {
+        return testsupport::startViewer(
+            dir, dir.endpoint(name), false,
+            {"--join", joinLine(serverKey), "--key", dir.path() + "/" + keyName + ".key"});
+    }
+};
+
+Graph triangleFan(int n) {
+    Graph g;
+    const VertexId centre = g.addVertex(Vec3{0, 0, 0});
+    VertexId first{}, previous{};
+    for (int i = 0; i < n; ++i) {
+        const double a = 6.283185307179586 * i / n;
+        const VertexId v = g.addVertex(Vec3{std::cos(a), std::sin(a), 0});
+        if (i == 0)
+            first = v;
+        else
+            g.addFace({centre, previous, v});
+        previous = v;
+    }
+    g.addFace({centre, previous, first});
+    return g;
+}
+
+TEST(LectureTest, LateJoinerHoldsThePresentersWorldAndFollowsMovesAndTheCamera) {
+    Classroom room;
+    Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
+    Graph graph = triangleFan(64);
+    MeshProperties properties;
+    properties.name = "fan";
+    const MeshId mesh = teacher.createMesh(graph, properties);
+    TextProperties label;
+    label.text = "step 1";
+    teacher.createText(label);
+    ASSERT_TRUE(teacher.trySync());
+    const std::uint64_t presented = hashOf(teacher);
+    ASSERT_NE(presented, 0u);
+
+    // Joins after the world was built: the snapshot, then the updates after it.
+    ChildProcess student = room.student("student", room.presenterKey);
+    Session watcher = connectTo(room.dir.endpoint("student"), "watcher");
+    ASSERT_TRUE(eventually([&] { return hashOf(watcher) == presented; }))
+        << student.output() << room.presenter.output();
+
+    // One moved vertex follows, and the hashes agree again.
+    graph.setPosition(VertexId{3}, Vec3{0.5, 2.0, 0.25});
+    teacher.updateMesh(mesh, graph);
+    ASSERT_TRUE(teacher.trySync());
+    const std::uint64_t moved = hashOf(teacher);
+    ASSERT_NE(moved, presented);
+    ASSERT_TRUE(eventually([&] { return hashOf(watcher) == moved; })) << student.output();
+
+    // The student's world is read-only for its own clients.
+    (void)watcher.tryCreateMesh(properties);
+    (void)watcher.trySync();
+    EXPECT_EQ(hashOf(watcher), moved);
+    EXPECT_NE(student.output().find("read-only copy"), std::string::npos) << student.output();
+}
+
+TEST(LectureTest, AFrozenStudentCatchesUpAndThePresenterIsUnaffected) {
+    Classroom room;
+    Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
+    Graph graph = triangleFan(32);
+    const MeshId mesh = teacher.createMesh(graph, {});
+    ASSERT_TRUE(teacher.trySync());
+    ChildProcess student = room.student("student", room.presenterKey);
+    Session watcher = connectTo(room.dir.endpoint("student"), "watcher");
+    ASSERT_TRUE(eventually([&] { return hashOf(watcher) == hashOf(teacher); })) << student.output();
+
+    ASSERT_EQ(::kill(student.pid(), SIGSTOP), 0);
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 1000; ++i) {
+        graph.setPosition(VertexId{std::uint32_t(1 + i % 32)}, Vec3{1.0 + i * 1e-3, 0, 0});
+        teacher.updateMesh(mesh, graph);
+    }
+    ASSERT_TRUE(teacher.trySync());
+    // A thousand changes with a frozen student go at the presenter's own pace.
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 10s);
+    std::this_thread::sleep_for(10s);
+    ASSERT_EQ(::kill(student.pid(), SIGCONT), 0);
+    const std::uint64_t now = hashOf(teacher);
+    ASSERT_TRUE(eventually([&] { return hashOf(watcher) == now; }, 30s)) << student.output();
+}
+
+TEST(LectureTest, StrangersAreRefusedWithTheReasonInTheLog) {
+    Classroom room;
+    Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
+    teacher.createMesh(triangleFan(8), {});
+    ASSERT_TRUE(teacher.trySync());
+
+    // A student key that is not in the allowlist.
+    generateKey(room.dir, "stranger");
+    ChildProcess stranger = room.student("stranger", room.presenterKey, "stranger");
+    EXPECT_TRUE(eventually([&] {
+        return room.presenter.output().find("not in the allowlist") != std::string::npos;
+    })) << room.presenter.output();
+
+    // A student who has the wrong presenter key.
+    const std::string wrongKey = generateKey(room.dir, "wrong");
+    ChildProcess misled = room.student("misled", wrongKey);
+    EXPECT_TRUE(eventually([&] {
+        return room.presenter.output().find("does not decrypt") != std::string::npos;
+    })) << room.presenter.output();
+
+    // A plaintext peer on the update socket.
+    zmq::context_t context;
+    zmq::socket_t plain(context, zmq::socket_type::sub);
+    plain.set(zmq::sockopt::linger, 0);
+    plain.set(zmq::sockopt::subscribe, "");
+    plain.connect(room.lecture());
+    EXPECT_TRUE(eventually([&] {
+        return room.presenter.output().find("plaintext") != std::string::npos;
+    })) << room.presenter.output();
+    zmq::message_t nothing;
+    plain.set(zmq::sockopt::rcvtimeo, 300);
+    EXPECT_FALSE(plain.recv(nothing));
+
+    // None of them got the world.
+    Session strangerWatcher = connectTo(room.dir.endpoint("stranger"), "watcher");
+    EXPECT_NE(hashOf(strangerWatcher), hashOf(teacher));
+}
+
+TEST(LectureTest, TheAllowlistIsReadAgainWhileTheLectureRuns) {
+    Classroom room;
+    Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
+    teacher.createMesh(triangleFan(8), {});
+    ASSERT_TRUE(teacher.trySync());
+    const std::string newcomerKey = generateKey(room.dir, "newcomer");
+    ChildProcess newcomer = room.student("newcomer", room.presenterKey, "newcomer");
+    Session watcher = connectTo(room.dir.endpoint("newcomer"), "watcher");
+    ASSERT_TRUE(eventually(
+        [&] { return room.presenter.output().find("not in the allowlist") != std::string::npos; }));
+    std::this_thread::sleep_for(1100ms);  // a new modification time
+    std::ofstream(room.allow, std::ios::app) << newcomerKey << "\n";
+    ASSERT_TRUE(eventually([&] { return hashOf(watcher) == hashOf(teacher); }, 30s))
+        << newcomer.output() << room.presenter.output();
+}
+
+}  // namespace
+}  // namespace nb

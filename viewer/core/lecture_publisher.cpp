@@ -1,0 +1,193 @@
+#include "viewer/core/lecture_publisher.h"
+
+#include <random>
+
+#include <zmq.hpp>
+
+#include "viewer/core/lecture_guard.h"
+#include "viewer/net/lecture_codec.h"
+
+namespace nb::viewer {
+
+namespace {
+
+std::uint64_t randomLecture() {
+    std::random_device device;
+    std::uint64_t value = 0;
+    while (value == 0)
+        value = (std::uint64_t(device()) << 32) ^ device();
+    return value;
+}
+
+}  // namespace
+
+class LecturePublisher::Impl {
+public:
+    Impl(World& w, LectureOptions o)
+        : world(w), options(std::move(o)), encoder(randomLecture(), w) {}
+
+    World& world;
+    LectureOptions options;
+    net::LectureEncoder encoder;
+    zmq::context_t context{1};
+    std::unique_ptr<LectureGuard> guard;
+    std::optional<zmq::socket_t> updates;
+    std::optional<zmq::socket_t> snapshots;
+    std::optional<CameraState> camera;
+    std::chrono::steady_clock::time_point lastSent{};
+    std::uint64_t served = 0;
+    bool started = false;
+
+    void send(std::chrono::steady_clock::time_point now) {
+        std::vector<std::string> frames = encoder.takeUpdates();
+        for (const std::string& f : frames) {
+            // A PUB never blocks: a student whose queue is full loses this one and resyncs.
+            updates->send(zmq::buffer(f), zmq::send_flags::dontwait);
+        }
+        if (!frames.empty())
+            lastSent = now;
+    }
+};
+
+LecturePublisher::LecturePublisher(World& world, LectureOptions options)
+    : _impl(std::make_unique<Impl>(world, std::move(options))) {}
+
+LecturePublisher::~LecturePublisher() {
+    if (_impl->started && _impl->world.journal() == &_impl->encoder)
+        _impl->world.setJournal(nullptr);
+    _impl->updates.reset();
+    _impl->snapshots.reset();
+    _impl->guard.reset();
+}
+
+bool LecturePublisher::start(std::string* error) {
+    Impl& p = *_impl;
+    const auto snapshotEndpoint = snapshotEndpointOf(p.options.endpoint);
+    if (!snapshotEndpoint) {
+        *error =
+            "a lecture endpoint is tcp://HOST:PORT with a numeric port (snapshots use "
+            "PORT + 1), not '" +
+            p.options.endpoint + "'";
+        return false;
+    }
+    if (p.options.keys.secretKey.empty())
+        p.options.keys = generateCurveKeyPair();
+    LectureGuardOptions guard;
+    guard.allowlistPath = p.options.allowlistPath;
+    guard.who = "lecture";
+    if (p.options.useSecret) {
+        if (p.options.secret.empty())
+            p.options.secret = generateCurveKeyPair().secretKey;
+        guard.allowedKey = curvePublicKeyOf(p.options.secret).value_or("");
+    }
+    try {
+        p.guard = std::make_unique<LectureGuard>(p.context, guard);  // before any bind
+        auto curveServer = [&](zmq::socket_t& s) {
+            s.set(zmq::sockopt::linger, 0);
+            s.set(zmq::sockopt::curve_server, true);
+            s.set(zmq::sockopt::curve_secretkey, p.options.keys.secretKey);
+            s.set(zmq::sockopt::zap_domain, "nubuck-lecture");
+        };
+        p.updates.emplace(p.context, zmq::socket_type::pub);
+        curveServer(*p.updates);
+        p.updates->set(zmq::sockopt::sndhwm, p.options.highWaterMark);
+        p.guard->watch(*p.updates, "update");
+        p.updates->bind(p.options.endpoint);
+        p.snapshots.emplace(p.context, zmq::socket_type::router);
+        curveServer(*p.snapshots);
+        p.snapshots->set(zmq::sockopt::router_mandatory, false);
+        p.snapshots->set(zmq::sockopt::sndhwm, 16);
+        p.guard->watch(*p.snapshots, "snapshot");
+        p.snapshots->bind(*snapshotEndpoint);
+    } catch (const zmq::error_t& e) {
+        *error = "cannot publish the lecture on " + p.options.endpoint + ": " + e.what();
+        p.updates.reset();
+        p.snapshots.reset();
+        return false;
+    }
+    p.world.setJournal(&p.encoder);
+    p.started = true;
+    return true;
+}
+
+std::string LecturePublisher::joinLine() const {
+    JoinAddress a;
+    a.endpoint = _impl->options.endpoint;
+    a.serverKey = _impl->options.keys.publicKey;
+    if (_impl->options.useSecret)
+        a.secret = _impl->options.secret;
+    return formatJoinAddress(a);
+}
+
+int LecturePublisher::pollFd() const {
+    return _impl->snapshots ? int(_impl->snapshots->get(zmq::sockopt::fd)) : -1;
+}
+
+void LecturePublisher::processIncoming() {
+    Impl& p = *_impl;
+    if (!p.snapshots)
+        return;
+    while (true) {
+        zmq::message_t identity, request;
+        if (!p.snapshots->recv(identity, zmq::recv_flags::dontwait))
+            break;
+        std::vector<zmq::message_t> rest;
+        while (p.snapshots->get(zmq::sockopt::rcvmore)) {
+            zmq::message_t part;
+            (void)p.snapshots->recv(part, zmq::recv_flags::dontwait);
+            rest.push_back(std::move(part));
+        }
+        if (rest.size() != 1)
+            continue;  // not a request: dropped
+        const auto* bytes = static_cast<const std::uint8_t*>(rest[0].data());
+        const auto number = net::LectureDecoder::parseSnapshotRequest({bytes, rest[0].size()});
+        if (!number)
+            continue;
+        // Everything applied so far goes out first, so the snapshot's number is current.
+        p.send(std::chrono::steady_clock::now());
+        std::string reply =
+            net::encodeLectureSnapshot(p.world, p.encoder.lecture(), p.encoder.sequence(), *number,
+                                       p.camera, p.options.presenterName);
+        p.snapshots->send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+        p.snapshots->send(zmq::buffer(reply), zmq::send_flags::dontwait);
+        ++p.served;
+    }
+}
+
+void LecturePublisher::flush(std::chrono::steady_clock::time_point now) {
+    Impl& p = *_impl;
+    if (!p.updates)
+        return;
+    p.send(now);
+    if (now - p.lastSent >= std::chrono::seconds(1)) {
+        const std::string beat = p.encoder.heartbeat();
+        p.updates->send(zmq::buffer(beat), zmq::send_flags::dontwait);
+        p.lastSent = now;
+    }
+}
+
+void LecturePublisher::setCamera(const CameraState& camera) {
+    Impl& p = *_impl;
+    const bool same = p.camera && p.camera->eye == camera.eye &&
+                      p.camera->target == camera.target && p.camera->up == camera.up &&
+                      p.camera->fovYDegrees == camera.fovYDegrees &&
+                      p.camera->orthographic == camera.orthographic;
+    if (same || !p.started)
+        return;
+    p.camera = camera;
+    p.encoder.camera(camera);
+}
+
+std::vector<std::string> LecturePublisher::takeLog() {
+    return _impl->guard ? _impl->guard->takeLog() : std::vector<std::string>{};
+}
+
+std::uint64_t LecturePublisher::sequence() const {
+    return _impl->encoder.sequence();
+}
+
+std::uint64_t LecturePublisher::snapshotsServed() const {
+    return _impl->served;
+}
+
+}  // namespace nb::viewer
