@@ -7,4 +7,4 @@ nubuck_add_gtest(nb_classroom_lecture_test LABELS classroom
   LIBRARIES nb_test_support nbclient cppzmq
   TIMEOUT 240)
 target_include_directories(nb_classroom_lecture_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/integration")
-add_dependencies(nb_classroom_lecture_test nubuck)
+add_dependencies(nb_classroom_lecture_test nubuck nubuck-relay)

@@ -246,5 +246,61 @@ TEST(LectureTest, TheAllowlistIsReadAgainWhileTheLectureRuns) {
         << newcomer.output() << room.presenter.output();
 }
 
+TEST(LectureTest, RelaysChainIntoATreeAndTheirStudentsReconnectAfterARelayDies) {
+    Classroom room;
+    Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
+    Graph graph = triangleFan(16);
+    const MeshId mesh = teacher.createMesh(graph, {});
+    ASSERT_TRUE(teacher.trySync());
+    const std::string relayKey = generateKey(room.dir, "relay");
+    const int relayPort = freePortPair();
+    const std::string relayEndpoint = "tcp://127.0.0.1:" + std::to_string(relayPort);
+    auto startRelay = [&](const std::string& log) {
+        return ChildProcess(requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-relay",
+                            {"--from", room.joinLine(room.presenterKey), "--key",
+                             room.dir.path() + "/student.key", "--listen", relayEndpoint,
+                             "--relay-key", room.dir.path() + "/relay.key", "--allow", room.allow,
+                             "--no-secret"},
+                            room.dir.path() + "/" + log);
+    };
+    ChildProcess relay = startRelay("relay.log");
+    const std::string viaRelay = relayEndpoint + "?key=" + hexOf(relayKey);
+    auto studentOfRelay = [&](const std::string& name) {
+        return testsupport::startViewer(room.dir, room.dir.endpoint(name), false,
+                                        {"--join", viaRelay, "--key",
+                                         room.dir.path() + "/student.key"});
+    };
+    ChildProcess first = studentOfRelay("first");
+    ChildProcess second = studentOfRelay("second");
+    Session a = connectTo(room.dir.endpoint("first"), "a");
+    Session b = connectTo(room.dir.endpoint("second"), "b");
+    std::uint64_t want = hashOf(teacher);
+    ASSERT_TRUE(eventually([&] { return hashOf(a) == want && hashOf(b) == want; }))
+        << relay.output() << first.output();
+
+    // A move reaches the relay's students with the presenter's numbers.
+    graph.setPosition(VertexId{5}, Vec3{3, 3, 3});
+    teacher.updateMesh(mesh, graph);
+    ASSERT_TRUE(teacher.trySync());
+    want = hashOf(teacher);
+    ASSERT_TRUE(eventually([&] { return hashOf(a) == want && hashOf(b) == want; }))
+        << relay.output();
+
+    // The relay dies: its students say they are reconnecting, then catch up once it is back.
+    relay.kill9();
+    ASSERT_TRUE(eventually([&] {
+        return first.output().find("reconnecting") != std::string::npos &&
+               second.output().find("reconnecting") != std::string::npos;
+    })) << first.output();
+    graph.setPosition(VertexId{6}, Vec3{-3, 3, 3});
+    teacher.updateMesh(mesh, graph);
+    ASSERT_TRUE(teacher.trySync());
+    want = hashOf(teacher);
+    ChildProcess again = startRelay("relay-again.log");
+    ASSERT_TRUE(eventually([&] { return hashOf(a) == want && hashOf(b) == want; }, 30s))
+        << again.output() << first.output();
+    EXPECT_EQ(again.stop(), 0) << again.output();
+}
+
 }  // namespace
 }  // namespace nb

@@ -27,11 +27,14 @@ class LectureStudent::Impl {
 public:
     using Clock = std::chrono::steady_clock;
 
-    Impl(World& w, JoinOptions o) : world(w), options(std::move(o)) {}
+    Impl(World& w, JoinOptions o)
+        : world(w), options(std::move(o)),
+          context(options.context ? *options.context : ownContext) {}
 
     World& world;
     JoinOptions options;
-    zmq::context_t context{1};
+    zmq::context_t ownContext{1};
+    zmq::context_t& context;
     std::optional<zmq::socket_t> updates;
     std::optional<zmq::socket_t> snapshots;
     std::string snapshotEndpoint;

@@ -21,6 +21,10 @@
 #include "viewer/world/host_requests.h"
 #include "viewer/world/world.h"
 
+namespace zmq {
+class context_t;
+}  // namespace zmq
+
 namespace nb::viewer {
 
 enum class LectureState : std::uint8_t { Connecting, Syncing, Live, Reconnecting };
@@ -43,6 +47,8 @@ struct JoinOptions {
     // Where update frames are read from instead of address.endpoint (a relay's capture
     // of its proxy); empty = connect to the endpoint.
     std::string updatesFrom;
+    // The ZeroMQ context to use (where `updatesFrom` is an inproc endpoint); nullptr = its own.
+    zmq::context_t* context = nullptr;
     std::chrono::milliseconds silenceTimeout{3000};
     std::size_t maxBufferedUpdates = 200000;  // while a snapshot is on its way
 };

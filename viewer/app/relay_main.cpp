@@ -1,0 +1,292 @@
+// nubuck-relay: re-publishes a lecture to another room or network. Upstream it is a
+// student (CURVE client of the presenter or of another relay); downstream it is a
+// presenter of the same stream: ZeroMQ's own proxy forwards every update frame untouched
+// from an XSUB to an XPUB (same numbers, so relays chain into a tree), and a capture of
+// the proxy keeps the relay's copy of the world, from which its late joiners get their
+// snapshots. A slow student only fills its own bounded queue on the XPUB.
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include <zmq.hpp>
+
+#include "viewer/core/lecture_guard.h"
+#include "viewer/core/lecture_keys.h"
+#include "viewer/core/lecture_student.h"
+#include "viewer/net/lecture_codec.h"
+#include "viewer/world/world.h"
+
+namespace nb::viewer {
+namespace {
+
+const char* const kUsage =
+    "Usage: nubuck-relay --from <address> --listen <tcp://HOST:PORT> [options]\n"
+    "\n"
+    "Re-publishes a Nubuck lecture: students (and further relays) join the relay as they\n"
+    "would join the presenter. The relay uses PORT for updates and PORT + 1 for snapshots.\n"
+    "\n"
+    "Options:\n"
+    "  --from <address>      the presenter's (or a relay's) join line:\n"
+    "                        tcp://HOST:PORT?key=<hex>[&secret=<hex>]\n"
+    "  --key <file>          the relay's own student key pair upstream (when the presenter\n"
+    "                        allows keys by list; default: the secret in --from)\n"
+    "  --listen <endpoint>   where this relay's students connect\n"
+    "  --relay-key <file>    the relay's key pair downstream (default: a fresh one)\n"
+    "  --allow <file>        student public keys allowed to join the relay\n"
+    "  --no-secret           only students in --allow may join\n"
+    "  --hwm <n>             updates queued per student before it falls behind (10000)\n"
+    "  --help                show this text and exit\n"
+    "\n"
+    "The log (standard error) prints the line the relay's students join with.\n";
+
+volatile std::sig_atomic_t gStop = 0;
+void onSignal(int) {
+    gStop = 1;
+}
+
+void say(const std::string& line) {
+    std::fprintf(stderr, "nubuck-relay: %s\n", line.c_str());
+}
+
+struct RelayOptions {
+    std::string from;
+    std::string key;
+    std::string listen;
+    std::string relayKey;
+    std::string allow;
+    bool noSecret = false;
+    int hwm = 10000;
+};
+
+int parse(int argc, char** argv, RelayOptions& o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+        if (arg == "--help") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (arg == "--no-secret") {
+            o.noSecret = true;
+            continue;
+        }
+        const char* v = nullptr;
+        if (arg == "--from" || arg == "--key" || arg == "--listen" || arg == "--relay-key" ||
+            arg == "--allow" || arg == "--hwm") {
+            v = value();
+            if (!v) {
+                std::fprintf(stderr, "nubuck-relay: %s needs a value\n", arg.c_str());
+                return 2;
+            }
+        } else {
+            std::fprintf(stderr, "nubuck-relay: unknown option '%s'\n%s", arg.c_str(), kUsage);
+            return 2;
+        }
+        if (arg == "--from")
+            o.from = v;
+        else if (arg == "--key")
+            o.key = v;
+        else if (arg == "--listen")
+            o.listen = v;
+        else if (arg == "--relay-key")
+            o.relayKey = v;
+        else if (arg == "--allow")
+            o.allow = v;
+        else
+            o.hwm = std::atoi(v);
+    }
+    if (o.from.empty() || o.listen.empty()) {
+        std::fprintf(stderr, "nubuck-relay: --from and --listen are needed\n%s", kUsage);
+        return 2;
+    }
+    if (o.noSecret && o.allow.empty()) {
+        std::fprintf(stderr, "nubuck-relay: --no-secret needs --allow <file>\n");
+        return 2;
+    }
+    return -1;
+}
+
+int run(int argc, char** argv) {
+    RelayOptions o;
+    if (const int code = parse(argc, argv, o); code >= 0)
+        return code;
+    std::string error;
+    const auto upstream = parseJoinAddress(o.from, &error);
+    if (!upstream || upstream->serverKey.empty()) {
+        say(upstream ? "--from needs the presenter's key (?key=...)" : error);
+        return 2;
+    }
+    const auto downstreamSnapshots = snapshotEndpointOf(o.listen);
+    if (!downstreamSnapshots) {
+        say("--listen wants tcp://HOST:PORT with a numeric port");
+        return 2;
+    }
+    CurveKeyPair studentKeys;  // upstream
+    if (!o.key.empty()) {
+        auto keys = readKeyFile(o.key, &error);
+        if (!keys) {
+            say(error);
+            return 2;
+        }
+        studentKeys = *keys;
+    } else if (!upstream->secret.empty()) {
+        studentKeys = {curvePublicKeyOf(upstream->secret).value_or(""), upstream->secret};
+    } else {
+        studentKeys = generateCurveKeyPair();
+    }
+    CurveKeyPair relayKeys = generateCurveKeyPair();  // downstream
+    if (!o.relayKey.empty()) {
+        auto keys = readKeyFile(o.relayKey, &error);
+        if (!keys) {
+            say(error);
+            return 2;
+        }
+        relayKeys = *keys;
+    }
+    std::string secret;
+    if (!o.noSecret)
+        secret = generateCurveKeyPair().secretKey;
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    zmq::context_t context(1);
+    LectureGuardOptions guardOptions;
+    guardOptions.allowlistPath = o.allow;
+    guardOptions.allowedKey = secret.empty() ? "" : curvePublicKeyOf(secret).value_or("");
+    guardOptions.who = "relay";
+    LectureGuard guard(context, guardOptions);  // before any CURVE server binds
+
+    auto curveServer = [&](zmq::socket_t& s) {
+        s.set(zmq::sockopt::linger, 0);
+        s.set(zmq::sockopt::curve_server, true);
+        s.set(zmq::sockopt::curve_secretkey, relayKeys.secretKey);
+        s.set(zmq::sockopt::zap_domain, "nubuck-lecture");
+    };
+    zmq::socket_t xsub(context, zmq::socket_type::xsub);
+    zmq::socket_t xpub(context, zmq::socket_type::xpub);
+    zmq::socket_t capture(context, zmq::socket_type::pub);
+    zmq::socket_t snapshots(context, zmq::socket_type::router);
+    try {
+        xsub.set(zmq::sockopt::linger, 0);
+        xsub.set(zmq::sockopt::rcvhwm, 100000);
+        xsub.set(zmq::sockopt::curve_serverkey, upstream->serverKey);
+        xsub.set(zmq::sockopt::curve_publickey, studentKeys.publicKey);
+        xsub.set(zmq::sockopt::curve_secretkey, studentKeys.secretKey);
+        xsub.connect(upstream->endpoint);
+        // The relay's own copy needs every update, whether or not a student subscribed.
+        const char subscribeAll = 1;
+        xsub.send(zmq::buffer(&subscribeAll, 1));
+        curveServer(xpub);
+        xpub.set(zmq::sockopt::sndhwm, o.hwm);
+        guard.watch(xpub, "update");
+        xpub.bind(o.listen);
+        capture.set(zmq::sockopt::linger, 0);
+        capture.set(zmq::sockopt::sndhwm, 100000);  // the relay's copy falls behind: it resyncs
+        capture.bind("inproc://relay-capture");
+        curveServer(snapshots);
+        snapshots.set(zmq::sockopt::sndhwm, 16);
+        guard.watch(snapshots, "snapshot");
+        snapshots.bind(*downstreamSnapshots);
+    } catch (const zmq::error_t& e) {
+        say("cannot relay on " + o.listen + ": " + e.what());
+        return 1;
+    }
+
+    World world;
+    JoinOptions join;
+    join.address = *upstream;
+    join.keys = studentKeys;
+    join.updatesFrom = "inproc://relay-capture";
+    join.context = &context;
+    LectureStudent student(world, join);
+    if (!student.start(&error)) {
+        say(error);
+        return 1;
+    }
+    // The proxy thread stops on "TERMINATE" sent to its control socket.
+    zmq::socket_t control(context, zmq::socket_type::pair);
+    control.bind("inproc://relay-control");
+    std::thread proxy([&] {
+        zmq::socket_t steer(context, zmq::socket_type::pair);
+        steer.connect("inproc://relay-control");
+        try {
+            zmq::proxy_steerable(zmq::socket_ref(xsub), zmq::socket_ref(xpub),
+                                 zmq::socket_ref(capture), zmq::socket_ref(steer));
+        } catch (const zmq::error_t& e) {
+            say(std::string("the relay's proxy stopped: ") + e.what());
+        }
+    });
+
+    JoinAddress downstream;
+    downstream.endpoint = o.listen;
+    downstream.serverKey = relayKeys.publicKey;
+    downstream.secret = secret;
+    say("relaying " + upstream->endpoint + " on " + o.listen +
+        "; students join with: nubuck --join \"" + formatJoinAddress(downstream) + "\"");
+
+    auto lastTick = std::chrono::steady_clock::now();
+    LectureState lastState = LectureState::Connecting;
+    while (!gStop) {
+        zmq::pollitem_t items[] = {{snapshots.handle(), 0, ZMQ_POLLIN, 0}};
+        try {
+            zmq::poll(items, 1, std::chrono::milliseconds(5));
+        } catch (const zmq::error_t&) {
+            break;  // interrupted by a signal
+        }
+        const auto now = std::chrono::steady_clock::now();
+        student.processIncoming(now);
+        if (now - lastTick > std::chrono::milliseconds(100)) {
+            student.tick(now);
+            lastTick = now;
+        }
+        for (const std::string& line : student.takeLog())
+            say(line);
+        for (const std::string& line : guard.takeLog())
+            say(line);
+        const LectureStatus status = student.status();
+        if (status.state != lastState) {
+            say(std::string("upstream: ") + lectureStateName(status.state));
+            lastState = status.state;
+        }
+        while (true) {
+            zmq::message_t identity, request;
+            if (!snapshots.recv(identity, zmq::recv_flags::dontwait))
+                break;
+            if (!identity.more() || !snapshots.recv(request, zmq::recv_flags::dontwait))
+                continue;
+            if (request.more()) {  // not a request: drain its parts, answer nothing
+                zmq::message_t part;
+                while (snapshots.recv(part, zmq::recv_flags::dontwait) && part.more()) {
+                }
+                continue;
+            }
+            const auto* bytes = static_cast<const std::uint8_t*>(request.data());
+            const auto number = net::LectureDecoder::parseSnapshotRequest({bytes, request.size()});
+            if (!number)
+                continue;
+            const std::string reply =
+                status.state == LectureState::Live
+                    ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, *number,
+                                                 student.camera(), status.presenter)
+                    : net::LectureDecoder::refusedSnapshot(
+                          *number, "the relay is catching up with its presenter");
+            snapshots.send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+            snapshots.send(zmq::buffer(reply), zmq::send_flags::dontwait);
+        }
+    }
+    say("stopping");
+    control.send(zmq::str_buffer("TERMINATE"));
+    proxy.join();
+    return 0;
+}
+
+}  // namespace
+}  // namespace nb::viewer
+
+int main(int argc, char** argv) {
+    return nb::viewer::run(argc, argv);
+}
