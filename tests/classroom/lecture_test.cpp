@@ -256,19 +256,19 @@ TEST(LectureTest, RelaysChainIntoATreeAndTheirStudentsReconnectAfterARelayDies) 
     const int relayPort = freePortPair();
     const std::string relayEndpoint = "tcp://127.0.0.1:" + std::to_string(relayPort);
     auto startRelay = [&](const std::string& log) {
-        return ChildProcess(requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-relay",
-                            {"--from", room.joinLine(room.presenterKey), "--key",
-                             room.dir.path() + "/student.key", "--listen", relayEndpoint,
-                             "--relay-key", room.dir.path() + "/relay.key", "--allow", room.allow,
-                             "--no-secret"},
-                            room.dir.path() + "/" + log);
+        return ChildProcess(
+            requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-relay",
+            {"--from", room.joinLine(room.presenterKey), "--key", room.dir.path() + "/student.key",
+             "--listen", relayEndpoint, "--relay-key", room.dir.path() + "/relay.key", "--allow",
+             room.allow, "--no-secret"},
+            room.dir.path() + "/" + log);
     };
     ChildProcess relay = startRelay("relay.log");
     const std::string viaRelay = relayEndpoint + "?key=" + hexOf(relayKey);
     auto studentOfRelay = [&](const std::string& name) {
-        return testsupport::startViewer(room.dir, room.dir.endpoint(name), false,
-                                        {"--join", viaRelay, "--key",
-                                         room.dir.path() + "/student.key"});
+        return testsupport::startViewer(
+            room.dir, room.dir.endpoint(name), false,
+            {"--join", viaRelay, "--key", room.dir.path() + "/student.key"});
     };
     ChildProcess first = studentOfRelay("first");
     ChildProcess second = studentOfRelay("second");

@@ -48,3 +48,10 @@ if(TARGET vdh_demo)
     VDH_DEMO_PROGRAM="$<TARGET_FILE:vdh_demo>")
   add_dependencies(nb_gui_vertex_editor_test vdh_demo)
 endif()
+
+# A student's window at a real lecture (presenter and student cores in this process).
+find_package(Qt6 REQUIRED COMPONENTS Network)
+nubuck_add_gui_test(nb_gui_lecture_test
+  SOURCES lecture_gui_test.cpp
+  LIBRARIES nb_viewer_ui nb_viewer_core Qt6::Network
+  LABELS classroom)

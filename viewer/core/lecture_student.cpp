@@ -28,7 +28,8 @@ public:
     using Clock = std::chrono::steady_clock;
 
     Impl(World& w, JoinOptions o)
-        : world(w), options(std::move(o)),
+        : world(w),
+          options(std::move(o)),
           context(options.context ? *options.context : ownContext) {}
 
     World& world;

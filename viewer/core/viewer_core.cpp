@@ -722,19 +722,11 @@ bool ViewerCore::start(std::string* error) {
     }
     d.viewerLog(LogLevel::Info, "listening on " + d.endpoint);
     std::string why;
-    if (d.options.lecture) {
-        d.options.lecture->presenterName = d.options.viewerName;
-        d.publisher = std::make_unique<LecturePublisher>(d.world, *d.options.lecture);
-        if (!d.publisher->start(&why)) {
-            d.publisher.reset();
-            stop();
-            if (error)
-                *error = why;
-            return false;
-        }
-        d.viewerLog(LogLevel::Info, "lecture on " + d.options.lecture->endpoint +
-                                        "; students join with: nubuck --join \"" +
-                                        d.publisher->joinLine() + "\"");
+    if (d.options.lecture && !startLecture(*d.options.lecture, &why)) {
+        stop();
+        if (error)
+            *error = why;
+        return false;
     }
     if (d.options.join) {
         d.student = std::make_unique<LectureStudent>(d.world, *d.options.join);
@@ -777,6 +769,29 @@ void ViewerCore::processIncoming() {
     _impl->drain();
     _impl->serveLecture();
     _impl->notifyWorld();
+}
+
+bool ViewerCore::startLecture(LectureOptions options, std::string* error) {
+    Impl& d = *_impl;
+    if (d.student) {
+        *error = "this viewer shows a lecture; it cannot present one as well";
+        return false;
+    }
+    if (d.publisher) {
+        *error = "this viewer presents a lecture already (students join with: " +
+                 d.publisher->joinLine() + ")";
+        return false;
+    }
+    options.presenterName = d.options.viewerName;
+    const std::string endpoint = options.endpoint;
+    auto publisher = std::make_unique<LecturePublisher>(d.world, std::move(options));
+    if (!publisher->start(error))
+        return false;
+    d.publisher = std::move(publisher);
+    d.viewerLog(LogLevel::Info, "lecture on " + endpoint +
+                                    "; students join with: nubuck --join \"" +
+                                    d.publisher->joinLine() + "\"");
+    return true;
 }
 
 std::vector<int> ViewerCore::lecturePollFds() const {

@@ -106,6 +106,9 @@ public:
     // --- Lectures (lecture_publisher.h, lecture_student.h) ---
     // The fds of the lecture's sockets to watch besides pollFd(); processIncoming() reads them.
     std::vector<int> lecturePollFds() const;
+    // Starts presenting a lecture (also after start(), from the menu or the console).
+    // False with a reason when the sockets cannot bind or this viewer is a student.
+    bool startLecture(LectureOptions options, std::string* error);
     // The line students join with; empty unless this viewer presents a lecture.
     std::string lectureJoinLine() const;
     // Set while this viewer shows a presenter's lecture.

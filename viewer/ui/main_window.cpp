@@ -3,25 +3,29 @@
 #include "viewer/render/frame_look.h"
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/camera_state.h"
+#include "viewer/scene/screenshot_delivery.h"
+#include "viewer/tools/operator_input.h"
+#include "viewer/tools/selection_tool.h"
 #include "viewer/ui/console_widget.h"
 #include "viewer/ui/inspector.h"
 #include "viewer/ui/log_widget.h"
-#include "viewer/tools/operator_input.h"
 #include "viewer/ui/operator_panel.h"
 #include "viewer/ui/outliner.h"
 #include "viewer/ui/render_view.h"
-#include "viewer/scene/screenshot_delivery.h"
-#include "viewer/tools/selection_tool.h"
 #include "viewer/ui/step_controls.h"
 
 #include "viewer/core/viewer_core.h"
 
 #include <QAction>
+#include <QClipboard>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QGuiApplication>
+#include <QInputDialog>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -69,6 +73,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _selection = std::make_unique<SelectionTool>(_core, _picker);
     connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
+        if (refuseEditWhileJoined()) {
+            return;
+        }
         if (_selection->press(_renderView->pickView(), {float(at.x()), float(at.y())}, shift)) {
             worldChanged();
         }
@@ -82,6 +89,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     connect(_renderView, &RenderView::rightDragged, this, dragTo);
     connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
     connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
+        if (refuseEditWhileJoined()) {
+            return;
+        }
         _renderView->setGrabbing(
             _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
     });
@@ -156,11 +166,13 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     statusBar()->addPermanentWidget(_connections, 1);
 
     buildMenus();
+    buildLectureControls();
     resize(1100, 760);
     // The endpoint is known only once the core is started, which may be after the window
     // exists; sessions also time out without an event to the host. Refresh the status.
     auto* statusTimer = new QTimer(this);
     connect(statusTimer, &QTimer::timeout, this, &MainWindow::connectionsChanged);
+    connect(statusTimer, &QTimer::timeout, this, &MainWindow::refreshLecture);
     statusTimer->start(1000);
     // Whatever happened before the window existed.
     _log->appendNew(_core.log());
@@ -325,6 +337,10 @@ void MainWindow::widgetUpdated(const WidgetUpdate& update) {
 }
 
 void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
+    if (refuseEditWhileJoined()) {
+        worldChanged();  // the outliner shows the presenter's values again
+        return;
+    }
     if (const CommandResult error = _core.world().setMeshProperties(mesh, update)) {
         _core.logMessage(LogLevel::Error, "cannot change mesh: " + error->message);
     }
@@ -392,6 +408,99 @@ void MainWindow::clientDisconnected(SessionId /*session*/) {
     _stepControls->refresh();  // its checkpoint no longer waits
 }
 
+void MainWindow::buildLectureControls() {
+    QMenu* lecture = menuBar()->addMenu(tr("&Lecture"));
+    lecture->setObjectName(QStringLiteral("menuLecture"));
+    QAction* start = lecture->addAction(tr("&Start Lecture..."), this, [this] {
+        bool ok = false;
+        const QString endpoint = QInputDialog::getText(
+            this, tr("Start Lecture"),
+            tr("Publish this viewer's world to students on (tcp://HOST:PORT; PORT + 1 serves "
+               "snapshots):"),
+            QLineEdit::Normal, QStringLiteral("tcp://0.0.0.0:47900"), &ok);
+        if (ok && !endpoint.isEmpty()) {
+            startLecture(endpoint);
+        }
+    });
+    start->setObjectName(QStringLiteral("actionStartLecture"));
+    QAction* copy = lecture->addAction(tr("&Copy Join Line"), this, [this] {
+        QGuiApplication::clipboard()->setText(QString::fromStdString(_core.lectureJoinLine()));
+    });
+    copy->setObjectName(QStringLiteral("actionCopyJoinLine"));
+
+    _lectureLabel = new QLabel(this);
+    _lectureLabel->setObjectName(QStringLiteral("lectureStatus"));
+    statusBar()->addPermanentWidget(_lectureLabel);
+    _followPresenter = new QAction(tr("Follow presenter"), this);
+    _followPresenter->setObjectName(QStringLiteral("actionFollowPresenter"));
+    _followPresenter->setCheckable(true);
+    _followPresenter->setChecked(_core.followPresenter());
+    _followPresenter->setToolTip(
+        tr("Checked: the camera follows the presenter's. Unchecked: orbit freely; checking "
+           "it again snaps back to the presenter's view"));
+    connect(_followPresenter, &QAction::toggled, this,
+            [this](bool follow) { _core.setFollowPresenter(follow); });
+    auto* followButton = new QToolButton(this);
+    followButton->setObjectName(QStringLiteral("followPresenterButton"));
+    followButton->setDefaultAction(_followPresenter);
+    statusBar()->addPermanentWidget(followButton);
+    lecture->addAction(_followPresenter);
+    const bool joined = _core.joinedLecture().has_value();
+    followButton->setVisible(joined);
+    _followPresenter->setEnabled(joined);
+    start->setEnabled(!joined);
+    if (joined) {
+        _editMode->setEnabled(false);
+        _editMode->setToolTip(tr("Editing is off: this viewer shows a lecture"));
+    }
+    refreshLecture();
+}
+
+void MainWindow::refreshLecture() {
+    if (const auto status = _core.joinedLecture()) {
+        QString text =
+            tr("Lecture '%1': %2")
+                .arg(QString::fromStdString(status->presenter.empty() ? std::string("presenter")
+                                                                      : status->presenter),
+                     QString::fromLatin1(lectureStateName(status->state)));
+        if (status->state == LectureState::Live) {
+            text += tr(" · update %1 · %2 behind").arg(status->sequence).arg(status->behind);
+        } else {
+            text += tr(" · silent %1 s").arg(status->silentSecs, 0, 'f', 1);
+        }
+        _lectureLabel->setText(text);
+        _lectureLabel->setVisible(true);
+        return;
+    }
+    const std::string line = _core.lectureJoinLine();
+    _lectureLabel->setVisible(!line.empty());
+    _lectureLabel->setText(
+        tr("Presenting: nubuck --join \"%1\"").arg(QString::fromStdString(line)));
+}
+
+bool MainWindow::refuseEditWhileJoined() {
+    if (!_core.joinedLecture()) {
+        return false;
+    }
+    const QString why =
+        tr("This viewer shows a lecture: its world is the presenter's, so editing is off");
+    statusBar()->showMessage(why, 4000);
+    _core.logMessage(LogLevel::Info, why.toStdString());
+    return true;
+}
+
+bool MainWindow::startLecture(const QString& endpoint) {
+    LectureOptions options;
+    options.endpoint = endpoint.toStdString();
+    std::string error;
+    if (!_core.startLecture(options, &error)) {
+        _core.logMessage(LogLevel::Error, "cannot start the lecture: " + error);
+        return false;
+    }
+    refreshLecture();
+    return true;
+}
+
 void MainWindow::addConfigVariables() {
     _variables.add(
         {"r_lightingModel", ConfigType::Int, "0",
@@ -446,6 +555,14 @@ void MainWindow::addConfigVariables() {
                     "F12 screenshots are this many times the size above", 1, 16});
     _variables.add({"screenshot_dir", ConfigType::Text, _options.screenshotDir.toStdString(),
                     "where F12 saves screenshots (empty: the current directory)"});
+    _variables.add({"lecture", ConfigType::Text, "",
+                    "set to tcp://HOST:PORT to present this viewer's world as a lecture (the "
+                    "log shows the line students join with)"},
+                   [this](const ConfigVariable& v) {
+                       if (!v.value.empty() && _core.lectureJoinLine().empty()) {
+                           startLecture(QString::fromStdString(v.value));
+                       }
+                   });
 }
 
 QString MainWindow::saveScreenshot(ImageFormat format) {

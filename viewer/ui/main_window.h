@@ -1,8 +1,8 @@
 #pragma once
 
-#include "viewer/tools/world_picking.h"
 #include "viewer/core/config_variables.h"
 #include "viewer/core/viewer_host.h"
+#include "viewer/tools/world_picking.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
 
@@ -92,6 +92,14 @@ public:
     /// screenshot_height, screenshot_keepAspect, screenshot_scale, screenshot_dir.
     ConsoleWidget* console() const { return _console; }
     ConfigVariables& configVariables() { return _variables; }
+    /// Lectures: the status bar's lecture state (a student's presenter, state, position,
+    /// how far behind; a presenter's join line), and the student's "Follow presenter"
+    /// toggle (checked: the camera follows the presenter's; unchecked: free to orbit).
+    QLabel* lectureLabel() const { return _lectureLabel; }
+    QAction* followPresenterAction() const { return _followPresenter; }
+    /// Starts presenting a lecture on `endpoint` (the Lecture menu, the console's
+    /// `lecture` variable); logs the join line, or the reason it failed.
+    bool startLecture(const QString& endpoint);
 
     /// Saves a screenshot of the render view (F12; Shift+F12 as SVG) into the screenshot
     /// folder, named by the time, and logs where. Returns the path, or empty on failure
@@ -120,6 +128,10 @@ private:
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
     void buildModeSwitch();
     void addConfigVariables();
+    void buildLectureControls();
+    void refreshLecture();
+    // True (and says why) when this viewer shows a lecture, whose world is read-only.
+    bool refuseEditWhileJoined();
 
     ViewerCore& _core;
     MainWindowOptions _options;
@@ -142,6 +154,8 @@ private:
     QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move
     std::optional<OperatorKey> _lastInvoked;
     std::map<OperatorMenu, QMenu*> _menus;
+    QLabel* _lectureLabel = nullptr;
+    QAction* _followPresenter = nullptr;
 };
 
 }  // namespace nb::viewer::ui
