@@ -189,6 +189,7 @@ int run(int argc, char** argv) {
         capture.bind("inproc://relay-capture");
         curveServer(snapshots);
         snapshots.set(zmq::sockopt::sndhwm, 16);
+        snapshots.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));  // requests are tiny
         guard.watch(snapshots, "snapshot");
         snapshots.bind(*downstreamSnapshots);
     } catch (const zmq::error_t& e) {

@@ -96,6 +96,7 @@ bool LecturePublisher::start(std::string* error) {
         p.snapshots.emplace(p.context, zmq::socket_type::router);
         curveServer(*p.snapshots);
         p.snapshots->set(zmq::sockopt::router_mandatory, false);
+        p.snapshots->set(zmq::sockopt::maxmsgsize, std::int64_t(4096));  // requests are tiny
         p.snapshots->set(zmq::sockopt::sndhwm, 16);
         p.guard->watch(*p.snapshots, "snapshot");
         p.snapshots->bind(*snapshotEndpoint);
@@ -127,27 +128,33 @@ void LecturePublisher::processIncoming() {
     Impl& p = *_impl;
     if (!p.snapshots)
         return;
-    while (true) {
+    // Every request waiting now gets the same snapshot, encoded once: a class joining at
+    // the same moment costs one encoding, and a flood of requests no more than that.
+    std::vector<zmq::message_t> requesters;
+    while (requesters.size() < 256) {
         zmq::message_t identity, request;
         if (!p.snapshots->recv(identity, zmq::recv_flags::dontwait))
             break;
-        std::vector<zmq::message_t> rest;
-        while (p.snapshots->get(zmq::sockopt::rcvmore)) {
+        bool wellFormed = identity.more() && p.snapshots->recv(request, zmq::recv_flags::dontwait);
+        while (wellFormed && request.more()) {  // more parts than a request has: drained
+            wellFormed = false;
             zmq::message_t part;
-            (void)p.snapshots->recv(part, zmq::recv_flags::dontwait);
-            rest.push_back(std::move(part));
+            while (p.snapshots->recv(part, zmq::recv_flags::dontwait) && part.more()) {
+            }
         }
-        if (rest.size() != 1)
-            continue;  // not a request: dropped
-        const auto* bytes = static_cast<const std::uint8_t*>(rest[0].data());
-        const auto number = net::LectureDecoder::parseSnapshotRequest({bytes, rest[0].size()});
-        if (!number)
+        if (!wellFormed)
             continue;
-        // Everything applied so far goes out first, so the snapshot's number is current.
-        p.send(std::chrono::steady_clock::now());
-        std::string reply =
-            net::encodeLectureSnapshot(p.world, p.encoder.lecture(), p.encoder.sequence(), *number,
-                                       p.camera, p.options.presenterName);
+        const auto* bytes = static_cast<const std::uint8_t*>(request.data());
+        if (net::LectureDecoder::parseSnapshotRequest({bytes, request.size()}))
+            requesters.push_back(std::move(identity));
+    }
+    if (requesters.empty())
+        return;
+    // Everything applied so far goes out first, so the snapshot's number is current.
+    p.send(std::chrono::steady_clock::now());
+    const std::string reply = net::encodeLectureSnapshot(
+        p.world, p.encoder.lecture(), p.encoder.sequence(), 0, p.camera, p.options.presenterName);
+    for (zmq::message_t& identity : requesters) {
         p.snapshots->send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
         p.snapshots->send(zmq::buffer(reply), zmq::send_flags::dontwait);
         ++p.served;

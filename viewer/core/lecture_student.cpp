@@ -146,9 +146,6 @@ public:
             const std::uint64_t before = world.revision();
             auto e = decoder.applySnapshot({bytes, reply.size()}, world, &info);
             changed = changed || world.revision() != before;
-            if (info.request != request && !e) {
-                continue;  // cannot happen with one DEALER per request; harmless
-            }
             if (e) {
                 say("no snapshot: " + e->message);
                 waitingSnapshot = false;
