@@ -48,11 +48,6 @@ nubuck_set_defaults(nubuck-replay)
 target_link_libraries(nubuck-replay PRIVATE nbclient)
 install(TARGETS nubuck-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# nubuck-mirror: a presenter's viewer shown live on students' viewers (classroom).
-add_executable(nubuck-mirror tools/nubuck_mirror.cpp)
-nubuck_set_defaults(nubuck-mirror)
-target_link_libraries(nubuck-mirror PRIVATE nbclient)
-install(TARGETS nubuck-mirror RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # --- install: find_package(Nubuck) gives nubuck::client ------------------------------
 # nbclient is static, so its private dependencies become link-only entries of the

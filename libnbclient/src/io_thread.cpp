@@ -61,6 +61,14 @@ struct IoThread::Impl {
         dealer->set(zmq::sockopt::rcvhwm, 1000);
         dealer->set(zmq::sockopt::reconnect_ivl, 100);
         dealer->set(zmq::sockopt::reconnect_ivl_max, 1000);
+        if (!config().viewerKey.empty()) {
+            // A viewer beyond loopback: encrypted, with a key pair of this session's own.
+            char publicKey[41] = {}, secretKey[41] = {};
+            zmq_curve_keypair(publicKey, secretKey);
+            dealer->set(zmq::sockopt::curve_serverkey, config().viewerKey);
+            dealer->set(zmq::sockopt::curve_publickey, std::string(publicKey));
+            dealer->set(zmq::sockopt::curve_secretkey, std::string(secretKey));
+        }
         std::string endpoint = monitorEndpoint();
         zmq_socket_monitor(dealer->handle(), endpoint.c_str(), ZMQ_EVENT_DISCONNECTED);
         monitor = std::make_unique<zmq::socket_t>(context, zmq::socket_type::pair);

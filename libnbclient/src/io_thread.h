@@ -22,6 +22,7 @@ struct IoConfig {
     std::chrono::milliseconds heartbeatTimeout{3000};
     bool reconnect = true;
     std::string accessToken;
+    std::string viewerKey;  // Z85; non-empty: CURVE to the viewer
 };
 
 /// Owns the DEALER socket (ZeroMQ sockets are never shared between threads). It

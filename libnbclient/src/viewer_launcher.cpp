@@ -11,6 +11,8 @@
 #include <cstring>
 #include <sstream>
 
+#include <zmq.h>
+
 #include "nb/connect_options.h"
 
 namespace nb {
@@ -28,6 +30,25 @@ std::string resolveAccessToken(const ConnectOptions& options) {
         return options.accessToken;
     const char* env = std::getenv("NUBUCK_TOKEN");
     return env ? env : "";
+}
+
+std::string resolveViewerKey(const ConnectOptions& options) {
+    std::string key = options.viewerKey;
+    if (key.empty()) {
+        const char* env = std::getenv("NUBUCK_VIEWER_KEY");
+        key = env ? env : "";
+    }
+    unsigned char bytes[32];
+    if (key.size() == 64 && key.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos) {
+        for (int i = 0; i < 32; ++i)
+            bytes[i] = static_cast<unsigned char>(std::stoi(key.substr(2 * i, 2), nullptr, 16));
+        char z85[41] = {};
+        zmq_z85_encode(z85, bytes, 32);
+        return z85;
+    }
+    if (key.size() == 40 && zmq_z85_decode(bytes, key.c_str()) != nullptr)
+        return key;
+    return "";
 }
 
 namespace {

@@ -16,9 +16,10 @@ nubuck_add_gtest(nb_integration_recording_test LABELS integration client
   TIMEOUT 180)
 add_dependencies(nb_integration_recording_test nubuck nubuck-replay)
 
-# nubuck-mirror between two real viewers (the classroom setup).
-nubuck_add_gtest(nb_integration_mirror_test LABELS integration
-  SOURCES mirror_test.cpp
-  LIBRARIES nb_test_support nbclient
+# Access tokens and the encrypted client endpoint of a viewer beyond loopback.
+find_package(cppzmq REQUIRED)
+nubuck_add_gtest(nb_integration_access_test LABELS integration classroom
+  SOURCES access_test.cpp
+  LIBRARIES nb_test_support nbclient cppzmq
   TIMEOUT 180)
-add_dependencies(nb_integration_mirror_test nubuck nubuck-mirror)
+add_dependencies(nb_integration_access_test nubuck nubuck-operators)

@@ -49,7 +49,10 @@ const char* const kUsage =
     "\n"
     "Options:\n"
     "  --listen <endpoint>      endpoint clients connect to (default tcp://127.0.0.1:47800;\n"
-    "                           ipc://<path> works too)\n"
+    "                           ipc://<path> works too). Beyond loopback it is encrypted\n"
+    "                           (CURVE): clients need NUBUCK_VIEWER_KEY, which the log shows\n"
+    "  --listen-key <file>      the key pair of an encrypted client endpoint (default: a\n"
+    "                           fresh one per run; make one with --gen-key)\n"
     "  --headless               no window; run without a display\n"
     "  --screenshot <file.png>  render the world to <file.png> once a client has synced\n"
     "                           (after its SyncQuery), then exit; <file.svg>: an SVG\n"
@@ -96,6 +99,7 @@ struct Options {
     bool noSecret = false;
     std::string join;
     std::string studentKey;
+    std::string listenKey;
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -159,7 +163,8 @@ int parseArguments(int argc, char** argv, Options& o) {
                 return kExitUsage;
             o.token = v;
         } else if (arg == "--lecture" || arg == "--lecture-key" || arg == "--allow" ||
-                   arg == "--join" || arg == "--key" || arg == "--gen-key") {
+                   arg == "--join" || arg == "--key" || arg == "--gen-key" ||
+                   arg == "--listen-key") {
             const char* v = value(arg.c_str());
             if (!v)
                 return kExitUsage;
@@ -177,6 +182,7 @@ int parseArguments(int argc, char** argv, Options& o) {
                                   : arg == "--lecture-key" ? o.lectureKey
                                   : arg == "--allow"       ? o.allow
                                   : arg == "--join"        ? o.join
+                                  : arg == "--listen-key"  ? o.listenKey
                                                            : o.studentKey;
             target = v;
         } else if (arg == "--no-secret") {
@@ -362,6 +368,41 @@ void useHugePages(char** argv) {
 #endif
 }
 
+// Whether clients reach `endpoint` only from this machine (ipc, inproc, tcp on loopback).
+bool isLoopback(const std::string& endpoint) {
+    if (endpoint.rfind("tcp://", 0) != 0) {
+        return endpoint.rfind("ipc://", 0) == 0 || endpoint.rfind("inproc://", 0) == 0;
+    }
+    const std::string host = endpoint.substr(6, endpoint.rfind(':') - 6);
+    return host.rfind("127.", 0) == 0 || host == "localhost" || host == "[::1]" || host == "lo";
+}
+
+// A client endpoint beyond loopback is encrypted: access tokens and geometry never cross
+// a network in plain text. False (with a message) on a bad key file.
+bool configureClientEncryption(const Options& options, ViewerCoreOptions& core) {
+    if (isLoopback(options.listen)) {
+        return true;
+    }
+    CurveKeyPair keys = generateCurveKeyPair();
+    if (!options.listenKey.empty()) {
+        std::string error;
+        auto read = readKeyFile(options.listenKey, &error);
+        if (!read) {
+            std::fprintf(stderr, "nubuck: %s\n", error.c_str());
+            return false;
+        }
+        keys = *read;
+    }
+    core.curveSecretKey = keys.secretKey;
+    // The built-in operator host (a child process) connects with the key too.
+    ::setenv("NUBUCK_VIEWER_KEY", hexOfCurveKey(keys.publicKey).c_str(), 1);
+    std::fprintf(stderr,
+                 "nubuck: %s is beyond loopback, so it is encrypted: clients connect with "
+                 "NUBUCK_VIEWER_KEY=%s\n",
+                 options.listen.c_str(), hexOfCurveKey(keys.publicKey).c_str());
+    return true;
+}
+
 // --lecture / --join into the core's options; false (with a message) on bad keys.
 bool configureLecture(Options& options, ViewerCoreOptions& core) {
     std::string error;
@@ -433,7 +474,8 @@ int run(int argc, char** argv) {
         ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
     }
     coreOptions.accessToken = options.token;
-    if (!configureLecture(options, coreOptions)) {
+    if (!configureLecture(options, coreOptions) ||
+        !configureClientEncryption(options, coreOptions)) {
         return kExitUsage;
     }
     ViewerCore core(coreOptions);

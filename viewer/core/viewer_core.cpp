@@ -346,7 +346,7 @@ public:
             return;
         }
         if (hello.role == net::PeerRole::StudentViewer) {
-            refuse("this viewer does not serve student viewers yet");
+            refuse("student viewers join a lecture (nubuck --join), not the client endpoint");
             return;
         }
         if (!sameToken(hello.accessToken, options.accessToken)) {
@@ -712,6 +712,10 @@ bool ViewerCore::start(std::string* error) {
         socket.set(zmq::sockopt::rcvhwm, d.options.maxQueuedFrames);
         // The hard cap: a peer sending more than twice the frame limit is cut off.
         socket.set(zmq::sockopt::maxmsgsize, std::int64_t(d.options.maxFrameBytes) * 2);
+        if (!d.options.curveSecretKey.empty()) {
+            socket.set(zmq::sockopt::curve_server, true);
+            socket.set(zmq::sockopt::curve_secretkey, d.options.curveSecretKey);
+        }
         socket.bind(d.options.endpoint);
         d.endpoint = socket.get(zmq::sockopt::last_endpoint);
         d.socket.emplace(std::move(socket));

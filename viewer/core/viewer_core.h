@@ -39,6 +39,9 @@ struct ViewerCoreOptions {
     /// Non-empty: only clients whose Hello carries this token are welcome (the rest are
     /// refused with the reason), e.g. a classroom viewer on a shared network.
     std::string accessToken;
+    /// Non-empty (a Z85 CURVE secret key): the client endpoint is encrypted, and clients
+    /// need the matching public key (a viewer listening beyond loopback).
+    std::string curveSecretKey;
     /// Set: publish this viewer's world, camera and pointer as a lecture.
     std::optional<LectureOptions> lecture;
     /// Set: show a presenter's lecture (a read-only copy: clients may query, not change).

@@ -59,6 +59,12 @@ struct ConnectOptions {
     /// shared network). Empty: the `NUBUCK_TOKEN` environment variable, else none.
     std::string accessToken;
 
+    /// The viewer's public key, for a viewer listening beyond loopback (which encrypts its
+    /// client endpoint with CURVE and logs the key at start): 64 hex digits or 40 Z85
+    /// characters. Empty: the `NUBUCK_VIEWER_KEY` environment variable, else none
+    /// (plaintext, as loopback viewers expect).
+    std::string viewerKey;
+
     /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
     /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
     /// to stderr.
@@ -70,6 +76,10 @@ std::string resolveEndpoint(const ConnectOptions& options);
 
 /// The access token `options` resolves to (explicit, `NUBUCK_TOKEN`, none).
 std::string resolveAccessToken(const ConnectOptions& options);
+
+/// The viewer key `options` resolves to (explicit, `NUBUCK_VIEWER_KEY`, none) as 40 Z85
+/// characters; empty when none is given or it is neither 64 hex digits nor Z85.
+std::string resolveViewerKey(const ConnectOptions& options);
 
 /// The viewer binary `options` resolves to (explicit, `NUBUCK_VIEWER_BINARY`, PATH),
 /// or an error naming what was tried.
