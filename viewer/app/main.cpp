@@ -54,6 +54,8 @@ const char* const kUsage =
     "  --listen-key <file>      the key pair of an encrypted client endpoint (default: a\n"
     "                           fresh one per run; make one with --gen-key)\n"
     "  --headless               no window; run without a display\n"
+    "  --no-render              with --headless: no renderer either (the world, queries and\n"
+    "                           lectures only; screenshots answer with an error)\n"
     "  --screenshot <file.png>  render the world to <file.png> once a client has synced\n"
     "                           (after its SyncQuery), then exit; <file.svg>: an SVG\n"
     "                           drawing of the view, hidden lines removed\n"
@@ -87,6 +89,7 @@ const char* const kUsage =
 struct Options {
     std::string listen = "tcp://127.0.0.1:47800";
     bool headless = false;
+    bool noRender = false;
     std::string screenshotPath;
     std::uint32_t width = 1280;
     std::uint32_t height = 960;
@@ -140,6 +143,8 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.listen = v;
         } else if (arg == "--headless") {
             o.headless = true;
+        } else if (arg == "--no-render") {
+            o.noRender = true;
         } else if (arg == "--screenshot") {
             const char* v = value("--screenshot");
             if (!v)
@@ -273,6 +278,11 @@ struct HostSetup {
 // screenshot queries answer with an error naming the reason.
 HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore& core) {
     HostSetup setup;
+    if (options.headless && options.noRender) {
+        setup.app = std::make_unique<QCoreApplication>(argc, argv);
+        setup.host = std::make_unique<CoreOnlyHost>();
+        return setup;
+    }
     if (options.headless) {
         // Qt's offscreen platform needs no display and gives the fonts of the text
         // labels; the GL context comes from EGL (see HeadlessHost).

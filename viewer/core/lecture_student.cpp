@@ -92,7 +92,7 @@ public:
             say("dropped a bad update: " + e->message);
             return false;
         }
-        if (h.lecture != status.lecture) {
+        if (h.lecture != 0 && h.lecture != status.lecture) {
             say("a new lecture started");
             return false;
         }
@@ -171,8 +171,8 @@ public:
             for (const std::string& f : later) {
                 net::LectureUpdateHeader h;
                 const auto* b = reinterpret_cast<const std::uint8_t*>(f.data());
-                if (decoder.parseUpdate({b, f.size()}, &h) || h.lecture != status.lecture ||
-                    h.sequence <= status.sequence) {
+                if (decoder.parseUpdate({b, f.size()}, &h) ||
+                    (h.lecture != 0 && h.lecture != status.lecture) || h.sequence <= status.sequence) {
                     continue;  // in the snapshot already, or of an older lecture
                 }
                 if (!applyFrame(f, &changed)) {

@@ -200,7 +200,7 @@ namespace {
 pb::LectureUpdate& start(pb::LectureUpdate& u, std::uint64_t lecture, std::uint64_t sequence,
                          ClientInstance owner) {
     u.Clear();
-    u.set_lecture(lecture);
+    (void)lecture;  // in heartbeats and snapshots only: a one-vertex move stays small
     u.set_sequence(sequence);
     u.set_owner(owner.value);
     return u;
@@ -268,9 +268,9 @@ CommandResult LectureEncoder::applyTransformation(MeshKey mesh) {
 }
 
 CommandResult LectureEncoder::applyGraphDiff(MeshKey mesh, const GraphDiffView& diff) {
+    // The owner travels once, in the update (graph_diff.owner 0 = the update's owner).
     pb::GraphDiff* d = NB_LECTURE_UPDATE(mesh.owner).mutable_world()->mutable_graph_diff();
     d->set_mesh(mesh.id);
-    d->set_owner(mesh.owner.value);
     encodeDiff(diff, d);
     _updates.push_back(_impl->update.SerializeAsString());
     return std::nullopt;
@@ -465,11 +465,10 @@ CommandResult LectureDecoder::parseUpdate(std::span<const std::uint8_t> frame,
         !u.ParseFromArray(frame.data(), int(frame.size()))) {
         return fail(ErrorCode::Malformed, "", "not a lecture update");
     }
-    if (u.lecture() == 0 || u.sequence() == 0 && !u.has_heartbeat()) {
+    if (u.has_heartbeat() ? u.lecture() == 0 : u.sequence() == 0) {
         return fail(ErrorCode::Malformed, "sequence",
-                    "a lecture update needs a lecture and a number");
-    }
-    if (u.change_case() == pb::LectureUpdate::CHANGE_NOT_SET) {
+                    "a heartbeat needs its lecture, an update its number");
+    }    if (u.change_case() == pb::LectureUpdate::CHANGE_NOT_SET) {
         return fail(ErrorCode::Malformed, "change", "the update carries no change");
     }
     header->lecture = u.lecture();
