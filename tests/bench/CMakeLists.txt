@@ -9,6 +9,7 @@ find_package(cppzmq REQUIRED)
 add_executable(nubuck-bench
   bench_main.cpp
   bench_report.cpp bench_report.h
+  classroom_benchmark.cpp classroom_benchmark.h
   event_benchmark.cpp event_benchmark.h
   frame_benchmark.cpp frame_benchmark.h
   operator_benchmark.cpp operator_benchmark.h
@@ -17,9 +18,9 @@ add_executable(nubuck-bench
   bench_config.h child_process.h torus_mesh.h)
 nubuck_set_defaults(nubuck-bench)
 target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_scene cppzmq)
+target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene cppzmq)
 # The benchmark needs the viewer it measures.
-add_dependencies(nubuck-bench nubuck)
+add_dependencies(nubuck-bench nubuck nubuck-relay)
 # The operator figures: the operator host process and its bare CGAL baselines.
 if(TARGET nb_operator_host)
   target_link_libraries(nubuck-bench PRIVATE nb_operator_host)

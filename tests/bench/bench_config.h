@@ -22,7 +22,12 @@ struct BenchConfig {
     int frames = 10;
     // Repeats of the full-graph transfer (the median is reported).
     int graphRepeats = 3;
+    // The classroom figures: a presenter's world of this many points, these students.
+    std::size_t classroomVertices = 1000000;
+    std::size_t classroomStudents = 100;
+    int classroomMoves = 20;
     std::string viewerBinary;     // the real `nubuck`
+    std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)
     std::string selfBinary;       // this program, for the helper processes
     bool verbose = false;

@@ -12,6 +12,7 @@
 #include "bench_config.h"
 #include "bench_report.h"
 #include "child_process.h"
+#include "classroom_benchmark.h"
 #include "event_benchmark.h"
 #include "frame_benchmark.h"
 #include "operator_benchmark.h"
@@ -31,7 +32,8 @@ const char* const kUsage =
     "                     1,000,000-triangle mesh); small: about 10,000 vertices, for a\n"
     "                     quick check (under a minute)\n"
     "  --json <file>      also write every figure (name, value, unit, baseline, goal) as JSON\n"
-    "  --only <list>      comma-separated subset of: graph, events, memory, frame, operators\n"
+    "  --only <list>      comma-separated subset of: graph, events, memory, frame, operators,\n"
+    "                     classroom\n"
     "  --viewer <path>    the viewer binary (default: $NUBUCK_VIEWER_BINARY, else nubuck\n"
     "                     next to this program)\n"
     "  --verbose          say what is being measured on standard error\n"
@@ -50,7 +52,8 @@ int run(int argc, char** argv) {
     std::string helperMode;
     std::string helperEndpoint;
     std::set<std::string> only;
-    const std::set<std::string> known = {"graph", "events", "memory", "frame", "operators"};
+    const std::set<std::string> known = {"graph", "events",    "memory",
+                                         "frame", "operators", "classroom"};
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* {
@@ -135,6 +138,7 @@ int run(int argc, char** argv) {
     }
     const char* ops = std::getenv("NUBUCK_OPERATORS_BINARY");
     config.operatorsBinary = ops && *ops ? ops : besideSelf(config.selfBinary, "nubuck-operators");
+    config.relayBinary = besideSelf(config.selfBinary, "nubuck-relay");
     if (config.sizeName == "small") {
         config.graphVertices = 10000;
         config.moveSmallVertices = 1000;
@@ -144,6 +148,9 @@ int run(int argc, char** argv) {
         config.meshTriangles = 20000;
         config.frames = 3;
         config.graphRepeats = 2;
+        config.classroomVertices = 10000;
+        config.classroomStudents = 4;
+        config.classroomMoves = 5;
     }
     auto selected = [&](const char* part) { return only.empty() || only.count(part) > 0; };
     auto say = [&](const char* what) {
@@ -170,6 +177,10 @@ int run(int argc, char** argv) {
     if (selected("frame")) {
         say("faces-only frame time");
         runFrameBenchmark(config, report);
+    }
+    if (selected("classroom")) {
+        say("classroom: a presenter, students and relays");
+        runClassroomBenchmarks(config, report);
     }
     if (selected("operators")) {
         say("operator host: spin box and Convex Hull to the world");
