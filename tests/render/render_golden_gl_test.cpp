@@ -3,8 +3,8 @@
 // tests/render/accept_goldens.sh.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
+#include "viewer/render/offscreen_renderer.h"
 
 #include <filesystem>
 
@@ -13,6 +13,14 @@ namespace {
 
 using testing::compareImages;
 using testing::ImageTolerance;
+
+// Edges that move by a pixel may change up to 0.5 % of the pixels, and thin features are
+// smaller than that: the dashed hidden lines of element_styles_hidden_lines are 181 pixels
+// (0.31 %), one vertex disc of cube_perspective about 60. Lost, each leaves that many
+// pixels with no pixel of their colour nearby (measured: 203 and 160 for the hidden lines
+// and the square vertices of element_styles_hidden_lines). A one-pixel move of the whole
+// view leaves 0 to 4 such pixels, a sub-pixel move up to 77 while over 1.4 % differ.
+constexpr ImageTolerance kGoldenTolerance{10, 0.005, 24};
 
 class RenderGoldenGlTest : public testing::GlTest {
 protected:
@@ -46,12 +54,13 @@ protected:
             << " and accept it with tests/render/accept_goldens.sh";
         const auto golden = readPng(goldenPath.string(), error);
         ASSERT_TRUE(golden.has_value()) << error;
-        const ImageTolerance tolerance;
-        const auto comparison = compareImages(image, *golden, tolerance);
-        EXPECT_TRUE(comparison.passes(tolerance))
+        const auto comparison = compareImages(image, *golden, kGoldenTolerance);
+        EXPECT_TRUE(comparison.passes(kGoldenTolerance))
             << name << ": " << comparison.differingPixels << " pixels ("
-            << comparison.differingFraction * 100.0 << " %) differ, max channel difference "
-            << comparison.maxChannelDifference << "; actual image in " << written;
+            << comparison.differingFraction * 100.0 << " %) differ, " << comparison.unmatchedPixels
+            << " of them not within a pixel of their colour, "
+            << "max channel difference " << comparison.maxChannelDifference << "; actual image in "
+            << written;
     }
 
     Renderer _renderer;
