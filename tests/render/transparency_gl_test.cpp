@@ -1,11 +1,12 @@
 // Transparent meshes blend back to front whatever the scene's or the triangles' order, and
-// the specular shading models add a highlight to Lambert: checked at pixels whose colour
-// is computed by hand from the blending and lighting equations.
+// the specular shading models add a highlight to Lambert, each its own: checked at pixels
+// whose colour is computed by hand from the blending and lighting equations.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
+#include "viewer/render/offscreen_renderer.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -297,14 +298,18 @@ protected:
         return rgbAt(render(litFromTheSide()), x, kSizePx / 2);
     }
     static int columnOfNdc(float ndcX) { return static_cast<int>((ndcX + 1.0f) * 0.5f * kSizePx); }
+    // A flat square of one colour at z = -1, facing the eye, wider than the view.
+    void fillWall(Rgba8 color) {
+        std::vector<glm::vec3> positions;
+        std::vector<glm::uvec3> triangles;
+        appendSquare(positions, triangles, -1.0f, 2.0f);
+        fillFacesOnly(_scene.mesh({1}), positions, triangles, {color, color});
+    }
 };
 
 TEST_F(FaceShadingGlTest, SpecularModelsAddAHighlightToLambertOnlyWhereItIs) {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::uvec3> triangles;
-    appendSquare(positions, triangles, -1.0f, 2.0f);
     const Rgba8 grey{180, 180, 180, 255};
-    fillFacesOnly(_scene.mesh({1}), positions, triangles, {grey, grey});
+    fillWall(grey);
     const int highlight = columnOfNdc(std::tan(glm::radians(20.0f)));
     const int away = columnOfNdc(-0.8f);
     const glm::vec3 lambertAtHighlight = shadedAt(FaceShading::Lit, highlight);
@@ -320,6 +325,73 @@ TEST_F(FaceShadingGlTest, SpecularModelsAddAHighlightToLambertOnlyWhereItIs) {
     }
     // Unlit ignores the lights.
     expectNear(shadedAt(FaceShading::Unlit, highlight), rgb(grey), "unlit");
+}
+
+// The highlight each model should add at a pixel of the centre row, from its equations
+// (the constants of faces.frag): the flat square of litFromTheSide() at z = -1, seen from
+// the origin, normal +z, the one light of colour 0.8. In 8-bit units of the red channel.
+float expectedHighlight(FaceShading model, int x, int y) {
+    const glm::vec3 pixelInView((x + 0.5f) / (kSizePx / 2) - 1.0f,
+                                (kSizePx - y - 0.5f) / (kSizePx / 2) - 1.0f, -1.0f);
+    const glm::vec3 v = glm::normalize(-pixelInView);
+    const float angle = glm::radians(20.0f);
+    const glm::vec3 l(std::sin(angle), 0.0f, std::cos(angle));
+    const glm::vec3 h = glm::normalize(l + v);
+    const float nh = std::max(h.z, 0.0f);
+    const float nv = std::max(v.z, 1e-4f);
+    const float nl = l.z;
+    float amount = 0.0f;
+    if (model == FaceShading::BlinnPhong) {
+        amount = 0.6f * std::pow(nh, 64.0f);
+    } else {
+        // GGX distribution, Smith-Schlick shadowing, Schlick's Fresnel (F0 = 0.04).
+        const float roughness = 0.3f;
+        const float alpha2 = std::pow(roughness, 4.0f);
+        const float d = nh * nh * (alpha2 - 1.0f) + 1.0f;
+        const float distribution = alpha2 / (glm::pi<float>() * d * d);
+        const float k = (roughness + 1.0f) * (roughness + 1.0f) / 8.0f;
+        const float shadowing = nl / (nl * (1.0f - k) + k) * nv / (nv * (1.0f - k) + k);
+        const float fresnel = 0.04f + 0.96f * std::pow(1.0f - std::max(glm::dot(h, v), 0.0f), 5.0f);
+        amount = distribution * shadowing * fresnel / (4.0f * nv);
+    }
+    return 255.0f * 0.8f * amount;
+}
+
+// Each model draws its own highlight: Blinn-Phong's is broad and high, Cook-Torrance's
+// GGX lobe narrow with long tails. The whole row, less Lambert, follows the model's own
+// equation, so one model drawn in place of the other (or a changed constant) fails.
+TEST_F(FaceShadingGlTest, EachSpecularModelDrawsItsOwnHighlightProfile) {
+    fillWall({60, 60, 60, 255});  // dark enough that no highlight saturates a channel
+    constexpr int kRow = kSizePx / 2;
+    _scene.mesh({1}).style.shading = FaceShading::Lit;
+    const RgbaImage lambert = render(litFromTheSide());
+    float largestGap = 0.0f;
+    for (int x = 0; x < kSizePx; ++x) {
+        largestGap =
+            std::max(largestGap, std::abs(expectedHighlight(FaceShading::BlinnPhong, x, kRow) -
+                                          expectedHighlight(FaceShading::CookTorrance, x, kRow)));
+    }
+    ASSERT_GT(largestGap, 30.0f) << "the two profiles must be told apart";
+    for (FaceShading model : {FaceShading::BlinnPhong, FaceShading::CookTorrance}) {
+        _scene.mesh({1}).style.shading = model;
+        const RgbaImage shaded = render(litFromTheSide());
+        float worst = 0.0f, worstAdded = 0.0f;
+        int worstColumn = 0;
+        for (int x = 0; x < kSizePx; ++x) {
+            const float added = rgbAt(shaded, x, kRow).r - rgbAt(lambert, x, kRow).r;
+            const float off = std::abs(added - expectedHighlight(model, x, kRow));
+            if (off > worst) {
+                worst = off;
+                worstAdded = added;
+                worstColumn = x;
+            }
+        }
+        // Two roundings to 8 bits, and the GPU's own float arithmetic.
+        EXPECT_LE(worst, 2.5f) << (model == FaceShading::BlinnPhong ? "Blinn-Phong"
+                                                                    : "Cook-Torrance")
+                               << " added " << worstAdded << " at column " << worstColumn
+                               << ", its equation " << expectedHighlight(model, worstColumn, kRow);
+    }
 }
 
 TEST_F(FaceShadingGlTest, SmoothNormalsBlendAcrossARidge) {
