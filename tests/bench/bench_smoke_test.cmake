@@ -1,6 +1,8 @@
 # The benchmark's smoke test: runs `nubuck-bench --size small --json <file>`, which must
 # finish within 60 s, and checks that the file is valid JSON with every figure named, with
-# a unit, and either measured (a number) or explained (a note saying why not).
+# a unit, and either measured (a number) or explained (a note saying why not). Times, and
+# ratios, are measured only when positive: a zero is a frame that was never drawn or a
+# clock that never ran, not a result.
 # Usage: cmake -DBENCH=<nubuck-bench> -DWORK_DIR=<dir> -P bench_smoke_test.cmake
 cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -30,10 +32,11 @@ endif()
 set(required full_graph.throughput_ratio full_graph.wire_ratio vertex_move.latency_ratio
   vertex_move.wire_bytes event_round_trip.ratio viewer_memory.bytes_per_triangle
   frame_time.faces_only_ratio operators.convex_hull_overhead)
+set(time_units s ms us ns)
 math(EXPR last "${count} - 1")
 set(names "")
 foreach(i RANGE ${last})
-  foreach(key name unit measured note goal baseline_name)
+  foreach(key name unit measured note goal baseline_name baseline_unit)
     string(JSON ${key} ERROR_VARIABLE err GET "${text}" figures ${i} ${key})
     if(err)
       message(FATAL_ERROR "figure ${i} has no '${key}': ${err}")
@@ -47,6 +50,18 @@ foreach(i RANGE ${last})
     string(JSON value GET "${text}" figures ${i} value)
     if(value LESS 0)
       message(FATAL_ERROR "figure ${name} is negative: ${value}")
+    endif()
+    if(unit IN_LIST time_units OR unit STREQUAL "x")
+      if(NOT value GREATER 0)
+        message(FATAL_ERROR "figure ${name} is measured as ${value} ${unit}: not positive")
+      endif()
+    endif()
+    string(JSON type TYPE "${text}" figures ${i} baseline)
+    if(baseline_unit IN_LIST time_units AND type STREQUAL "NUMBER")
+      string(JSON baseline GET "${text}" figures ${i} baseline)
+      if(NOT baseline GREATER 0)
+        message(FATAL_ERROR "figure ${name}'s baseline is ${baseline} ${baseline_unit}: not positive")
+      endif()
     endif()
   else()
     if(NOT type STREQUAL "NULL" OR NOT note MATCHES "^not measured: .+")

@@ -1,13 +1,14 @@
 #include "frame_benchmark.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "torus_mesh.h"
 #include "viewer/input/camera.h"
 #include "viewer/render/egl_headless_context.h"
 #include "viewer/render/frame_timing.h"
 #include "viewer/render/renderer.h"
-#include "torus_mesh.h"
 #include "viewer/scene/scene_sync.h"
 #include "viewer/world/world.h"
 
@@ -83,29 +84,50 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
             [&](v::render::RenderMeshId, v::render::RenderMesh& m) { m.style.culling = c; });
     };
     std::vector<double> rendererFrames, bareFrames, unculledFrames;
+    std::string notMeasured;  // why a frame could not be timed
     for (int r = 0; r < rounds; ++r) {
         setCulling(culling);
-        const v::render::FrameTiming t =
-            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames);
-        const v::render::FrameTiming b = bare.measureFrameTimeSecs(
-            params.clipFromView * params.viewFromWorld, viewport, config.frames);
+        const std::optional<v::render::FrameTiming> t =
+            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames, error);
+        if (!t) {
+            notMeasured = "renderer frame: " + error;
+            break;
+        }
+        const std::optional<v::render::FrameTiming> b = bare.measureFrameTimeSecs(
+            params.clipFromView * params.viewFromWorld, viewport, config.frames, error);
+        if (!b) {
+            notMeasured = "bare baseline frame: " + error;
+            break;
+        }
         setCulling(v::render::FaceCulling::None);
-        const v::render::FrameTiming u =
-            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames);
-        rendererFrames.push_back(t.minSecs);
-        bareFrames.push_back(b.minSecs);
-        unculledFrames.push_back(u.minSecs);
-        rendererSecs += t.meanSecs;
-        bareSecs += b.meanSecs;
+        const std::optional<v::render::FrameTiming> u =
+            v::render::measureFrameTimeSecs(renderer, scene, params, config.frames, error);
+        if (!u) {
+            notMeasured = "unculled renderer frame: " + error;
+            break;
+        }
+        rendererFrames.push_back(t->minSecs);
+        bareFrames.push_back(b->minSecs);
+        unculledFrames.push_back(u->minSecs);
+        rendererSecs += t->meanSecs;
+        bareSecs += b->meanSecs;
     }
     const v::render::GlLimits limits = v::render::Renderer::queryLimits();
     bare.releaseGl();
     scene.releaseGl();
     renderer.releaseGl();
+    if (!notMeasured.empty())
+        return fail(notMeasured);
 
     const double rendererBest = *std::min_element(rendererFrames.begin(), rendererFrames.end());
     const double bareBest = *std::min_element(bareFrames.begin(), bareFrames.end());
     const double unculledBest = *std::min_element(unculledFrames.begin(), unculledFrames.end());
+    // A frame drawn and finished takes time; zero would be a clock or driver fault, and a
+    // ratio of it meaningless.
+    if (rendererBest <= 0.0 || bareBest <= 0.0 || unculledBest <= 0.0)
+        return fail("a frame time was not positive (renderer " + std::to_string(rendererBest) +
+                    " s, bare " + std::to_string(bareBest) + " s, unculled " +
+                    std::to_string(unculledBest) + " s)");
     const std::string shape = std::to_string(grid.triangleCount()) + " triangles, " +
                               std::to_string(viewport.x) + "x" + std::to_string(viewport.y);
     Figure t;

@@ -2,9 +2,9 @@
 // hidden elements, destruction, errors.
 #include "gl_test_context.h"
 #include "image_compare.h"
+#include "test_scenes.h"
 #include "viewer/render/frame_timing.h"
 #include "viewer/render/offscreen_renderer.h"
-#include "test_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -404,19 +404,44 @@ TEST_F(RendererGlTest, BadImageSizesAreRefused) {
 TEST_F(RendererGlTest, FrameTimingOfRendererAndBaseline) {
     testing::fillCube(_scene.mesh({1}));
     FrameParams params = testing::frameFor(_camera, {64, 64});
-    const FrameTiming timing = measureFrameTimeSecs(_renderer, _scene, params, 3);
-    EXPECT_EQ(timing.frames, 3);
-    EXPECT_GT(timing.meanSecs, 0.0);
-    EXPECT_LE(timing.minSecs, timing.meanSecs);
+    std::string error;
+    const std::optional<FrameTiming> timing =
+        measureFrameTimeSecs(_renderer, _scene, params, 3, error);
+    ASSERT_TRUE(timing.has_value()) << error;
+    EXPECT_EQ(timing->frames, 3);
+    EXPECT_GT(timing->minSecs, 0.0);
+    EXPECT_LE(timing->minSecs, timing->meanSecs);
 
     const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     const std::vector<glm::uvec3> triangles = {{0, 1, 2}};
     BareTriangleBaseline baseline;
-    std::string error;
+    EXPECT_FALSE(baseline.measureFrameTimeSecs(glm::mat4(1.0f), {64, 64}, 3, error).has_value());
     ASSERT_TRUE(baseline.initialize(positions, triangles, error)) << error;
-    const FrameTiming bare = baseline.measureFrameTimeSecs(glm::mat4(1.0f), {64, 64}, 3);
-    EXPECT_EQ(bare.frames, 3);
-    EXPECT_GT(bare.meanSecs, 0.0);
+    const std::optional<FrameTiming> bare =
+        baseline.measureFrameTimeSecs(glm::mat4(1.0f), {64, 64}, 3, error);
+    ASSERT_TRUE(bare.has_value()) << error;
+    EXPECT_EQ(bare->frames, 3);
+    EXPECT_GT(bare->minSecs, 0.0);
+    baseline.releaseGl();
+}
+
+// A frame that cannot be drawn is no measurement: no timing (never a time of zero), and
+// the reason, which the benchmark reports as "not measured: <reason>".
+TEST_F(RendererGlTest, FrameTimingWithoutAFramebufferMeasuresNothing) {
+    testing::fillCube(_scene.mesh({1}));
+    FrameParams params = testing::frameFor(_camera, {64, 64});
+    params.viewportPx = {0, 0};
+    std::string error;
+    EXPECT_FALSE(measureFrameTimeSecs(_renderer, _scene, params, 3, error).has_value());
+    EXPECT_NE(error.find("framebuffer"), std::string::npos) << error;
+
+    BareTriangleBaseline baseline;
+    ASSERT_TRUE(baseline.initialize(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+                                    std::vector<glm::uvec3>{{0, 1, 2}}, error))
+        << error;
+    error.clear();
+    EXPECT_FALSE(baseline.measureFrameTimeSecs(glm::mat4(1.0f), {0, 0}, 3, error).has_value());
+    EXPECT_NE(error.find("framebuffer"), std::string::npos) << error;
     baseline.releaseGl();
 }
 

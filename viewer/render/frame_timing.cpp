@@ -31,12 +31,12 @@ FrameTiming timeFrames(int frames, const std::function<void()>& drawFrame) {
 
 }  // namespace
 
-FrameTiming measureFrameTimeSecs(Renderer& renderer, RenderScene& scene, const FrameParams& params,
-                                 int frames) {
+std::optional<FrameTiming> measureFrameTimeSecs(Renderer& renderer, RenderScene& scene,
+                                                const FrameParams& params, int frames,
+                                                std::string& error) {
     OffscreenFramebuffer framebuffer;
-    std::string error;
     if (!framebuffer.create(params.viewportPx, 0, error)) {
-        return {};
+        return std::nullopt;
     }
     framebuffer.bind();
     FrameTiming timing = timeFrames(frames, [&] { renderer.render(scene, params); });
@@ -71,12 +71,15 @@ bool BareTriangleBaseline::initialize(std::span<const glm::vec3> positions,
     return true;
 }
 
-FrameTiming BareTriangleBaseline::measureFrameTimeSecs(const glm::mat4& clipFromLocal,
-                                                       glm::ivec2 viewportPx, int frames) {
+std::optional<FrameTiming> BareTriangleBaseline::measureFrameTimeSecs(
+    const glm::mat4& clipFromLocal, glm::ivec2 viewportPx, int frames, std::string& error) {
+    if (!_program.isValid()) {
+        error = "the baseline is not initialized";
+        return std::nullopt;
+    }
     OffscreenFramebuffer framebuffer;
-    std::string error;
-    if (!_program.isValid() || !framebuffer.create(viewportPx, 0, error)) {
-        return {};
+    if (!framebuffer.create(viewportPx, 0, error)) {
+        return std::nullopt;
     }
     framebuffer.bind();
     FrameTiming timing = timeFrames(frames, [&] {

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -24,8 +25,11 @@ struct FrameTiming {
 /// params.viewportPx (after one untimed warm-up frame that uploads pending data) and
 /// reports the time per frame. For a faces-only measurement, the caller sets each mesh's
 /// style to faces only. Expects the renderer's context to be current and frames >= 1.
-FrameTiming measureFrameTimeSecs(Renderer& renderer, RenderScene& scene, const FrameParams& params,
-                                 int frames);
+/// Returns nothing, with the reason in `error`, when no frame could be drawn (the
+/// framebuffer could not be created): a time of zero would read as a measurement.
+std::optional<FrameTiming> measureFrameTimeSecs(Renderer& renderer, RenderScene& scene,
+                                                const FrameParams& params, int frames,
+                                                std::string& error);
 
 /// The baseline for measureFrameTimeSecs: the same triangles drawn by the smallest GL
 /// program that can draw them (position-only vertex shader, constant color, one
@@ -44,9 +48,11 @@ public:
                     std::string& error);
 
     /// Draws `frames` frames into an offscreen framebuffer of viewportPx with
-    /// clipFromLocal (after one warm-up frame).
-    FrameTiming measureFrameTimeSecs(const glm::mat4& clipFromLocal, glm::ivec2 viewportPx,
-                                     int frames);
+    /// clipFromLocal (after one warm-up frame). Returns nothing, with the reason in
+    /// `error`, before initialize() succeeded or when the framebuffer cannot be created.
+    std::optional<FrameTiming> measureFrameTimeSecs(const glm::mat4& clipFromLocal,
+                                                    glm::ivec2 viewportPx, int frames,
+                                                    std::string& error);
 
     void releaseGl();
 
