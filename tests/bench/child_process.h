@@ -204,6 +204,16 @@ inline bool exitedCleanly(int status) {
     return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+// A wait status in words: "exited with status 1", "killed by signal 6 (Aborted)".
+inline std::string describeWaitStatus(int status) {
+    if (WIFEXITED(status))
+        return "exited with status " + std::to_string(WEXITSTATUS(status));
+    if (WIFSIGNALED(status))
+        return "killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+               ::strsignal(WTERMSIG(status)) + ")";
+    return "wait status " + std::to_string(status);
+}
+
 // VmRSS of `pid` in bytes (from /proc/<pid>/status), or nothing when it cannot be read.
 inline std::optional<std::uint64_t> residentBytes(pid_t pid) {
     std::ifstream in("/proc/" + std::to_string(pid) + "/status");

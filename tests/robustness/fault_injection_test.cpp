@@ -87,7 +87,7 @@ TEST(FaultInjectionTest, KilledClientLeavesItsWorldAndOthersCanConnect) {
     nb::Result<nb::Snapshot> s = watch.trySnapshot();
     ASSERT_TRUE(s.ok());
     EXPECT_EQ(s.value().meshes.size(), 2u);
-    EXPECT_TRUE(viewer.stop());
+    EXPECT_TRUE(viewer.stop()) << "the viewer " << viewer.ended();
 }
 
 // The client's whole run, in steps; the same steps give the same world.
@@ -123,7 +123,7 @@ std::uint64_t referenceHash(const std::string& endpoint) {
     const nb::Result<nb::WorldHash> h = c.value().tryWorldHash();
     EXPECT_TRUE(h.ok());
     c.value().close();
-    viewer.stop();
+    EXPECT_TRUE(viewer.stop()) << "the reference viewer " << viewer.ended();
     return h.ok() ? h.value().hash : 0;
 }
 
@@ -160,7 +160,7 @@ TEST(FaultInjectionTest, KilledViewerRestartedAtTheSameEndpointGetsTheSameWorld)
     EXPECT_EQ(h.value().hash, expected) << "the restarted viewer's world differs";
     EXPECT_EQ(h.value().entityCount, 1u);
     session.close();
-    EXPECT_TRUE(second.stop());
+    EXPECT_TRUE(second.stop()) << "the restarted viewer " << second.ended();
 }
 
 TEST(FaultInjectionTest, ClientOfADeadViewerExitsWithinTwoSeconds) {
@@ -223,7 +223,7 @@ TEST(FaultInjectionTest, RejectedQueryFailsPromptly) {
     if (!shot.ok()) {
         EXPECT_EQ(shot.error().code, nb::ErrorCode::ViewerError) << shot.error().describe();
     }
-    EXPECT_TRUE(viewer.stop());
+    EXPECT_TRUE(viewer.stop()) << "the viewer " << viewer.ended();
 }
 
 }  // namespace

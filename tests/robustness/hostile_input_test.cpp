@@ -155,7 +155,7 @@ protected:
         _attacker.reset();
         _good.close();
         if (_viewer) {
-            EXPECT_TRUE(_viewer->stop()) << "the viewer did not exit on SIGTERM";
+            EXPECT_TRUE(_viewer->stop()) << "on SIGTERM the viewer " << _viewer->ended();
         }
     }
 

@@ -40,21 +40,30 @@ public:
         if (_process)
             _process->killAndWait();
     }
-    // SIGTERM, then SIGKILL if it does not end in 5 s. Returns whether it ended by itself.
+    // SIGTERM, then SIGKILL if it does not end in 5 s. True only when it ended by itself
+    // with exit status 0, as the viewer promises for SIGTERM: a crash, an abort (a
+    // sanitizer's report) or a non-zero exit on the way out fails the test that stops it.
+    // How it ended is in ended() either way.
     bool stop() {
         if (!_process)
             return true;
         _process->signal(SIGTERM);
-        if (_process->waitFor(std::chrono::milliseconds(5000)))
-            return true;
+        if (const std::optional<int> status = _process->waitFor(std::chrono::milliseconds(5000))) {
+            _ended = describeWaitStatus(*status);
+            return exitedCleanly(*status);
+        }
         _process->killAndWait();
+        _ended = "still running 5 s after SIGTERM (killed)";
         return false;
     }
+    // How the viewer ended in stop(), for failure messages ("exited with status 0", ...).
+    const std::string& ended() const { return _ended; }
     const std::string& endpoint() const { return _endpoint; }
 
 private:
     std::string _endpoint;
     std::optional<ChildProcess> _process;
+    std::string _ended = "not stopped";
 };
 
 // Connects a session; generous timeouts for a loaded two-core machine.
