@@ -4,9 +4,12 @@ find_package(cppzmq REQUIRED)
 
 nubuck_add_gtest(nb_integration_viewer_test LABELS integration
   SOURCES viewer_process_test.cpp
-  LIBRARIES nb_viewer_net nb_viewer_world nb_proto cppzmq
+  LIBRARIES nb_viewer_net nb_viewer_world nb_viewer_render nb_proto cppzmq
   TIMEOUT 180)
-target_include_directories(nb_integration_viewer_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer")
+# nb_viewer_render: the screenshot test reads the PNG and asks EGL itself whether this
+# machine can render headless.
+target_include_directories(nb_integration_viewer_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer"
+  "${PROJECT_SOURCE_DIR}/tests/support")
 add_dependencies(nb_integration_viewer_test nubuck)
 
 # Recordings and nubuck-replay against the real viewer.

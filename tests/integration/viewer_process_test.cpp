@@ -5,12 +5,17 @@
 #include <fcntl.h>
 
 #include <gtest/gtest.h>
+#include <array>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 
+#include "scene_pixels.h"
 #include "test_peer.h"
 #include "viewer/net/fuzz_entry.h"
+#include "viewer/render/egl_headless_context.h"
+#include "viewer/render/rgba_image.h"
 #include "viewer_process.h"
 
 namespace nb::test {
@@ -211,6 +216,13 @@ TEST_F(ViewerProcessTest, SigtermAndSigintEndCleanly) {
     }
 }
 
+// Whether this machine renders headless as the viewer does (EGL surfaceless): decided here,
+// not by the viewer under test, so a viewer that loses its renderer cannot pass as one
+// that never had it.
+bool headlessRenderingWorks(std::string& why) {
+    return viewer::render::EglHeadlessContext::create(why) != nullptr;
+}
+
 TEST_F(ViewerProcessTest, ScreenshotOptionAfterSync) {
     const auto png = dir.path() / "shot.png";
     auto viewer = startViewer({"--headless", "--screenshot", png.string(), "--size", "64x48"});
@@ -221,14 +233,29 @@ TEST_F(ViewerProcessTest, ScreenshotOptionAfterSync) {
     ASSERT_TRUE(peer.sync());
     const auto code = viewer->waitExit(60s);
     ASSERT_TRUE(code) << viewer->log();
-    if (*code == 0) {
-        EXPECT_TRUE(std::filesystem::exists(png)) << viewer->log();
-    } else {
-        // A viewer built without a renderer says so and fails.
-        EXPECT_EQ(*code, 1);
+    std::string why;
+    if (!headlessRenderingWorks(why)) {
+        // Without a renderer the viewer says so and fails.
+        EXPECT_EQ(*code, 1) << why;
         EXPECT_NE(viewer->log().find("screenshot failed"), std::string::npos) << viewer->log();
         EXPECT_NE(viewer->log().find("renderer"), std::string::npos) << viewer->log();
+        return;
     }
+    ASSERT_EQ(*code, 0) << viewer->log();
+    std::string error;
+    const std::optional<viewer::render::RgbaImage> image =
+        viewer::render::readPng(png.string(), error);
+    ASSERT_TRUE(image.has_value()) << error << "\n" << viewer->log();
+    EXPECT_EQ(image->width, 64);
+    EXPECT_EQ(image->height, 48);
+    // The camera frames the tetrahedron: seen from the default direction it covers about
+    // 0.3 of the middle of the picture and none of the corners.
+    const double scene = testsupport::sceneFraction(image->width, image->height,
+                                                    {0.3f, 0.3f, 0.7f, 0.7f}, [&](int x, int y) {
+                                                        const std::uint8_t* p = image->pixel(x, y);
+                                                        return std::array<int, 3>{p[0], p[1], p[2]};
+                                                    });
+    EXPECT_GT(scene, 0.15) << "the screenshot shows little but the background";
 }
 
 }  // namespace
