@@ -7,12 +7,14 @@
 #include <QSvgRenderer>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <set>
 #include <string>
 
 #include "child_process.h"
 #include "nb/nb.h"
+#include "scene_pixels.h"
 
 namespace {
 
@@ -57,6 +59,37 @@ protected:
             if (mesh.properties.name == name)
                 return mesh;
         throw std::runtime_error("no mesh named " + name);
+    }
+
+    // A view of a sample frames its scene: much of the middle of the picture shows it, and
+    // its top left corner shows only the background. (Counting colours cannot tell: the
+    // background gradient alone has over a hundred.)
+    static void expectShowsAFramedScene(const QImage& image, const std::string& what) {
+        auto fractionIn = [&](nb::testsupport::ViewRegion region) {
+            return nb::testsupport::sceneFraction(
+                image.width(), image.height(), region, [&](int x, int y) {
+                    const QRgb p = image.pixel(x, y);
+                    return std::array<int, 3>{qRed(p), qGreen(p), qBlue(p)};
+                });
+        };
+        EXPECT_GT(fractionIn({0.3f, 0.3f, 0.7f, 0.7f}), 0.25)
+            << what << " shows little but the background where the scene must be";
+        EXPECT_LT(fractionIn({0.0f, 0.0f, 0.2f, 0.2f}), 0.02)
+            << what << " does not show the background in its top left corner";
+    }
+
+    // The SVG drawing at `path` rasterized by Qt's SVG renderer; a null image when it does
+    // not read as SVG of that size.
+    static QImage drawSvg(const std::string& path, QSize size) {
+        QSvgRenderer svg(QString::fromStdString(path));
+        EXPECT_TRUE(svg.isValid()) << path << " is missing or not SVG";
+        EXPECT_EQ(svg.defaultSize(), size) << path;
+        QImage drawn(size / 4, QImage::Format_RGB32);
+        drawn.fill(Qt::black);
+        QPainter painter(&drawn);
+        svg.render(&painter);
+        painter.end();
+        return drawn;
     }
 
     TempDir _dir;
@@ -137,11 +170,13 @@ TEST_F(SamplesTest, Delaunay3DemoRendersItsViewsHeadless) {
     std::filesystem::create_directories(out);
     runSample("delaunay3_demo", {"--screenshots", out, "--points", "16"});
     for (const char* name : {"delaunay3-overview", "delaunay3-front"}) {
-        const QImage image(QString::fromStdString(out + "/" + name + ".png"));
-        ASSERT_FALSE(image.isNull()) << name;
+        const std::string path = out + "/" + name + ".png";
+        const QImage image(QString::fromStdString(path));
+        ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
         EXPECT_EQ(image.size(), QSize(1200, 900));
-        QSvgRenderer svg(QString::fromStdString(out + "/" + name + ".svg"));
-        EXPECT_TRUE(svg.isValid()) << name;
+        expectShowsAFramedScene(image, path);
+        const std::string svgPath = out + "/" + name + ".svg";
+        expectShowsAFramedScene(drawSvg(svgPath, QSize(1200, 900)), svgPath);
     }
 }
 
@@ -155,26 +190,10 @@ TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
         ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
         EXPECT_EQ(image.width(), 1600);
         EXPECT_EQ(image.height(), 1200);
-        // Something was drawn: the picture has many colours, not just a background.
-        std::set<QRgb> colours;
-        for (int y = 0; y < image.height(); y += 8)
-            for (int x = 0; x < image.width(); x += 8)
-                colours.insert(image.pixel(x, y));
-        EXPECT_GT(colours.size(), 50u) << path;
-        // The same view as a vector drawing: Qt's SVG renderer reads it and it draws as much.
-        const QString svgPath = QString::fromStdString(out + "/" + name + ".svg");
-        QSvgRenderer svg(svgPath);
-        ASSERT_TRUE(svg.isValid()) << svgPath.toStdString() << " is missing or not SVG";
-        EXPECT_EQ(svg.defaultSize(), QSize(1600, 1200));
-        QImage drawn(400, 300, QImage::Format_RGB32);
-        QPainter painter(&drawn);
-        svg.render(&painter);
-        painter.end();
-        std::set<QRgb> vectorColours;
-        for (int y = 0; y < drawn.height(); y += 2)
-            for (int x = 0; x < drawn.width(); x += 2)
-                vectorColours.insert(drawn.pixel(x, y));
-        EXPECT_GT(vectorColours.size(), 50u) << svgPath.toStdString();
+        expectShowsAFramedScene(image, path);
+        // The same view as a vector drawing, which Qt's SVG renderer reads and draws alike.
+        const std::string svgPath = out + "/" + name + ".svg";
+        expectShowsAFramedScene(drawSvg(svgPath, QSize(1600, 1200)), svgPath);
     }
     const nb::Snapshot world = snapshot();
     EXPECT_EQ(meshNamed(world, "Sites").graph.vertexCount(), 30u);
