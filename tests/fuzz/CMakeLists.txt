@@ -2,7 +2,8 @@
 # corpus and regression inputs (see tests/robustness/README.md).
 #   nubuck-fuzz-frame        clang only (preset `fuzz`): -fsanitize=fuzzer,address,undefined
 #   nubuck-fuzz-seeds        writes the seed corpus (corpus/ was produced by it)
-#   nb_fuzz_regression_test  replays corpus/ and regressions/ in the normal build
+#   nb_fuzz_regression_test  replays corpus/ and every file under regressions/ (where every
+#                            crash input the fuzzer finds is kept) in the normal build
 #   fuzz_frame_bounded       runs the fuzzer for 60 s (skipped when it is not built)
 if(NOT NUBUCK_BUILD_VIEWER)
   return()

@@ -4,7 +4,8 @@
 //   (x-*) are rejected and leave the world's hash unchanged, handshakes (h-*) change nothing;
 // - every prefix of every seed (truncated frames) is handled without crashing, and a
 //   rejected prefix changes nothing;
-// - every file under regressions/ goes through the fuzzer's own entry point.
+// - every file under regressions/ (crash inputs the fuzzer found, kept there for good, see
+//   its README) goes through the fuzzer's own entry point.
 
 #include <gtest/gtest.h>
 
@@ -28,15 +29,16 @@ struct Input {
     std::vector<std::uint8_t> bytes;
 };
 
+// Every file under `dir`, subfolders included, but the README.
 std::vector<Input> readDir(const fs::path& dir) {
     std::vector<Input> inputs;
     if (!fs::exists(dir))
         return inputs;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
         if (!e.is_regular_file() || e.path().filename() == "README.md")
             continue;
         std::ifstream in(e.path(), std::ios::binary);
-        Input input{e.path().filename().string(),
+        Input input{fs::relative(e.path(), dir).string(),
                     std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {})};
         inputs.push_back(std::move(input));
     }
@@ -97,7 +99,12 @@ TEST(FuzzCorpusTest, TruncatedSeedsAreHandledAndChangeNothingWhenRejected) {
 }
 
 TEST(FuzzRegressionTest, EveryRegressionInputPassesTheFuzzEntry) {
+    // The folder is committed with its README even while it holds no input, so a wrong
+    // path fails here instead of replaying nothing.
+    ASSERT_TRUE(fs::exists(kFuzzDir / "regressions" / "README.md")) << kFuzzDir / "regressions"
+                                                                    << " is missing";
     const std::vector<Input> inputs = readDir(kFuzzDir / "regressions");
+    RecordProperty("regression_inputs", static_cast<int>(inputs.size()));
     for (const Input& input : inputs) {
         SCOPED_TRACE(input.name);
         // Aborts (and fails the test) on a broken invariant, as under the fuzzer.
