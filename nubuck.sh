@@ -51,7 +51,8 @@ build() {
 }
 
 # with_display <cmd...>: runs the command with one private Xvfb for the whole run, so
-# GUI tests share a display instead of racing for one (see ENVIRONMENT.md).
+# GUI tests share a display instead of racing for one (see ARCHITECTURE.md, "Tests
+# without a display").
 with_display() {
   local fifo dir xvfb_pid display status=0
   dir=$(mktemp -d)

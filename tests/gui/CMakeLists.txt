@@ -9,7 +9,8 @@ function(nubuck_add_gui_test name)
   nubuck_set_defaults(${name})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} Qt6::Test Qt6::Widgets)
-  # xcb (not offscreen: that platform has no GL, see ENVIRONMENT.md).
+  # xcb under the run's Xvfb, not offscreen: that platform has no GL (see ARCHITECTURE.md,
+  # "Tests without a display").
   nubuck_add_test(${name} COMMAND ${name} -platform xcb LABELS gui ${ARG_LABELS} TIMEOUT 120)
 endfunction()
 
