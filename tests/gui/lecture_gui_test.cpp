@@ -32,7 +32,9 @@ public:
         _camera = camera;
         return {};
     }
+    std::optional<PointerState> pointer() const override { return _pointer; }
     CameraState _camera;
+    PointerState _pointer;
 };
 
 int freePort() {
@@ -129,6 +131,19 @@ private slots:
         // Checked again: it snaps back to the presenter's view.
         follow->setChecked(true);
         QTRY_VERIFY_WITH_TIMEOUT(std::abs(eyeZ() - 9.0) < 1e-6, 5000);
+    }
+
+    void thePresentersPointerShowsOverTheStudentsView() {
+        QLabel* marker = _window->presenterPointerMarker();
+        QVERIFY(marker != nullptr);
+        QVERIFY(!marker->isVisible());
+        _presenterHost._pointer = PointerState{true, 0.25, 0.75};
+        ui::RenderView* view = _window->renderView();
+        const QPoint want(int(0.25 * view->width()), int(0.75 * view->height()));
+        QTRY_VERIFY_WITH_TIMEOUT(marker->isVisible(), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT((marker->geometry().center() - want).manhattanLength() <= 2, 5000);
+        _presenterHost._pointer = PointerState{};
+        QTRY_VERIFY_WITH_TIMEOUT(!marker->isVisible(), 5000);
     }
 
     void editingIsRefusedWithAMessageWhileJoined() {

@@ -34,6 +34,7 @@ public:
     std::optional<zmq::socket_t> updates;
     std::optional<zmq::socket_t> snapshots;
     std::optional<CameraState> camera;
+    PointerState pointer;
     std::chrono::steady_clock::time_point lastSent{};
     std::uint64_t served = 0;
     bool started = false;
@@ -183,6 +184,14 @@ void LecturePublisher::setCamera(const CameraState& camera) {
         return;
     p.camera = camera;
     p.encoder.camera(camera);
+}
+
+void LecturePublisher::setPointer(const PointerState& pointer) {
+    Impl& p = *_impl;
+    if (!p.started || p.pointer == pointer)
+        return;
+    p.pointer = pointer;
+    p.encoder.pointer(pointer);
 }
 
 std::vector<std::string> LecturePublisher::takeLog() {

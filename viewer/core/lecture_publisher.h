@@ -52,6 +52,7 @@ public:
     void flush(std::chrono::steady_clock::time_point now);
     // Publishes the camera (and pointer) when they differ from the last ones.
     void setCamera(const CameraState& camera);
+    void setPointer(const PointerState& pointer);
     // Log lines since the last call (refused students, allowlist reloads).
     std::vector<std::string> takeLog();
     std::uint64_t sequence() const;

@@ -43,6 +43,7 @@ public:
     LectureStatus status;
     std::optional<CameraState> camera;
     bool cameraChanged = false;
+    PointerState pointer;
     std::deque<std::string> buffered;  // updates that came while the snapshot is on its way
     std::uint64_t request = 0;
     bool waitingSnapshot = false;
@@ -129,6 +130,8 @@ public:
         if (effects.camera) {
             camera = effects.camera;
             cameraChanged = true;
+        } else if (effects.pointer) {
+            pointer = *effects.pointer;
         } else {
             *changed = true;
         }
@@ -172,7 +175,8 @@ public:
                 net::LectureUpdateHeader h;
                 const auto* b = reinterpret_cast<const std::uint8_t*>(f.data());
                 if (decoder.parseUpdate({b, f.size()}, &h) ||
-                    (h.lecture != 0 && h.lecture != status.lecture) || h.sequence <= status.sequence) {
+                    (h.lecture != 0 && h.lecture != status.lecture) ||
+                    h.sequence <= status.sequence) {
                     continue;  // in the snapshot already, or of an older lecture
                 }
                 if (!applyFrame(f, &changed)) {
@@ -302,6 +306,10 @@ std::optional<CameraState> LectureStudent::takeCamera() {
 
 std::optional<CameraState> LectureStudent::camera() const {
     return _impl->camera;
+}
+
+PointerState LectureStudent::pointer() const {
+    return _impl->pointer;
 }
 
 std::vector<std::string> LectureStudent::takeLog() {

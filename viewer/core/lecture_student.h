@@ -72,6 +72,8 @@ public:
     // The presenter's camera, when it changed since the last call.
     std::optional<CameraState> takeCamera();
     std::optional<CameraState> camera() const;
+    // The presenter's cursor, as last published.
+    PointerState pointer() const;
     std::vector<std::string> takeLog();
     // Every update frame taken in while live (for a relay); called before it is applied.
     void setForward(std::function<void(const std::string&)> forward);

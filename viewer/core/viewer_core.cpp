@@ -460,6 +460,8 @@ public:
         if (publisher && host) {
             if (auto camera = host->camera())
                 publisher->setCamera(*camera);
+            if (auto pointer = host->pointer())
+                publisher->setPointer(*pointer);
         }
         if (student) {
             student->tick(now);
@@ -823,6 +825,12 @@ void ViewerCore::setFollowPresenter(bool follow) {
         if (auto camera = _impl->student->camera())
             _impl->host->setCamera(*camera, false);
     }
+}
+
+std::optional<PointerState> ViewerCore::presenterPointer() const {
+    if (!_impl->student)
+        return std::nullopt;
+    return _impl->student->pointer();
 }
 
 bool ViewerCore::followPresenter() const {

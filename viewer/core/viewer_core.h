@@ -119,6 +119,8 @@ public:
     // Whether the camera follows the presenter's (default true); the host's camera is
     // set to the presenter's at once when turned on.
     void setFollowPresenter(bool follow);
+    // The presenter's cursor over its view while this viewer shows a lecture.
+    std::optional<PointerState> presenterPointer() const;
     bool followPresenter() const;
 
     // Frames handled and rejected since start (for tests and the status bar).

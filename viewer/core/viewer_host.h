@@ -63,6 +63,8 @@ public:
         return result;
     }
     virtual std::optional<CameraState> camera() const { return std::nullopt; }
+    // The cursor over the render view (published to a lecture's students).
+    virtual std::optional<PointerState> pointer() const { return std::nullopt; }
     // Sets the camera, or frames the whole scene when `frameScene`. Returns an error
     // message, or empty on success.
     virtual std::string setCamera(const CameraState& /*camera*/, bool /*frameScene*/) {

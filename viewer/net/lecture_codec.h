@@ -18,13 +18,7 @@
 
 namespace nb::viewer::net {
 
-// Where the presenter's cursor is over its render view ([0, 1] from the top left).
-struct LecturePointer {
-    bool inside = false;
-    double x = 0.0;
-    double y = 0.0;
-    bool operator==(const LecturePointer&) const = default;
-};
+using LecturePointer = PointerState;
 
 class LectureEncoder final : public WorldJournal {
 public:

@@ -18,6 +18,7 @@
 
 #include <QAction>
 #include <QClipboard>
+#include <QCursor>
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
@@ -446,6 +447,29 @@ void MainWindow::buildLectureControls() {
     statusBar()->addPermanentWidget(followButton);
     lecture->addAction(_followPresenter);
     const bool joined = _core.joinedLecture().has_value();
+    if (joined) {
+        // The presenter's cursor: a red dot over the view, where the presenter points.
+        _pointerMarker = new QLabel(_renderView);
+        _pointerMarker->setObjectName(QStringLiteral("presenterPointer"));
+        _pointerMarker->setFixedSize(14, 14);
+        _pointerMarker->setStyleSheet(QStringLiteral(
+            "background: rgba(220, 30, 30, 200); border: 2px solid white; border-radius: 7px;"));
+        _pointerMarker->setAttribute(Qt::WA_TransparentForMouseEvents);
+        _pointerMarker->hide();
+        auto* pointerTimer = new QTimer(this);
+        connect(pointerTimer, &QTimer::timeout, this, [this] {
+            const auto p = _core.presenterPointer();
+            if (!p || !p->inside) {
+                _pointerMarker->hide();
+                return;
+            }
+            _pointerMarker->move(int(p->x * _renderView->width()) - 7,
+                                 int(p->y * _renderView->height()) - 7);
+            _pointerMarker->show();
+            _pointerMarker->raise();
+        });
+        pointerTimer->start(33);
+    }
     followButton->setVisible(joined);
     _followPresenter->setEnabled(joined);
     start->setEnabled(!joined);
@@ -476,6 +500,18 @@ void MainWindow::refreshLecture() {
     _lectureLabel->setVisible(!line.empty());
     _lectureLabel->setText(
         tr("Presenting: nubuck --join \"%1\"").arg(QString::fromStdString(line)));
+}
+
+std::optional<PointerState> MainWindow::pointer() const {
+    const QPoint at = _renderView->mapFromGlobal(QCursor::pos());
+    PointerState p;
+    p.inside = _renderView->rect().contains(at) && isActiveWindow();
+    p.x = double(at.x()) / std::max(1, _renderView->width());
+    p.y = double(at.y()) / std::max(1, _renderView->height());
+    if (!p.inside) {
+        p.x = p.y = 0.0;  // one "outside" however the cursor wanders there
+    }
+    return p;
 }
 
 bool MainWindow::refuseEditWhileJoined() {

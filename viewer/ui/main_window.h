@@ -97,6 +97,8 @@ public:
     /// toggle (checked: the camera follows the presenter's; unchecked: free to orbit).
     QLabel* lectureLabel() const { return _lectureLabel; }
     QAction* followPresenterAction() const { return _followPresenter; }
+    /// A student's marker of the presenter's cursor, over the render view.
+    QLabel* presenterPointerMarker() const { return _pointerMarker; }
     /// Starts presenting a lecture on `endpoint` (the Lecture menu, the console's
     /// `lecture` variable); logs the join line, or the reason it failed.
     bool startLecture(const QString& endpoint);
@@ -117,6 +119,7 @@ public:
     void clientDisconnected(SessionId session) override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
     std::optional<CameraState> camera() const override;
+    std::optional<PointerState> pointer() const override;
     std::string setCamera(const CameraState& camera, bool frameScene) override;
 
 private:
@@ -156,6 +159,7 @@ private:
     std::map<OperatorMenu, QMenu*> _menus;
     QLabel* _lectureLabel = nullptr;
     QAction* _followPresenter = nullptr;
+    QLabel* _pointerMarker = nullptr;
 };
 
 }  // namespace nb::viewer::ui

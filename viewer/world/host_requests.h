@@ -17,6 +17,14 @@ struct CameraState {
     bool orthographic = false;
 };
 
+// Where the presenter's cursor is over its render view, in [0, 1] from the top left.
+struct PointerState {
+    bool inside = false;
+    double x = 0.0;
+    double y = 0.0;
+    bool operator==(const PointerState&) const = default;
+};
+
 enum class ImageFormat : std::uint8_t { Png = 0, Svg = 1 };
 
 struct ScreenshotRequest {
