@@ -148,7 +148,6 @@ private:
         client(askUp);
         askUp.connect(up + std::to_string(presenterPort + 1));
         _ready = true;
-        std::deque<std::string> recent;
         std::string held;
         std::mt19937 random(7);
         std::string lastAsker;
@@ -171,7 +170,8 @@ private:
             if (!(items[0].revents & ZMQ_POLLIN) || !in.recv(m))
                 continue;
             std::string frame = m.to_string();
-            const Mode mode = _mode.exchange(Mode::Forward);
+            // Heartbeats (13 bytes) pass untouched: the attack waits for the next change.
+            const Mode mode = frame.size() > 24 ? _mode.exchange(Mode::Forward) : Mode::Forward;
             switch (mode) {
                 case Mode::Forward:
                     break;
@@ -188,10 +188,10 @@ private:
                     ++_tampered;
                     break;
                 case Mode::Replay:
-                    if (!recent.empty()) {
-                        out.send(zmq::buffer(recent.front()));
-                        ++_tampered;
-                    }
+                    // Sent twice: the copy after it is a replay of an applied update (a
+                    // replay of one older than the student's snapshot is dropped silently).
+                    out.send(zmq::buffer(frame));
+                    ++_tampered;
                     break;
                 case Mode::Swap:
                     held = frame;  // sent after the next one
@@ -205,9 +205,6 @@ private:
                 out.send(zmq::buffer(held));
                 held.clear();
             }
-            recent.push_back(frame);
-            if (recent.size() > 8)
-                recent.pop_front();
         }
     }
 

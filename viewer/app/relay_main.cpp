@@ -1,9 +1,10 @@
 // nubuck-relay: re-publishes a lecture to another room or network. Upstream it is a
 // student (CURVE client of the presenter or of another relay); downstream it is a
 // presenter of the same stream: ZeroMQ's own proxy forwards every update frame untouched
-// from an XSUB to an XPUB (same numbers, so relays chain into a tree), and a capture of
-// the proxy keeps the relay's copy of the world, from which its late joiners get their
-// snapshots. A slow student only fills its own bounded queue on the XPUB.
+// from an XSUB to an XPUB (same numbers, so relays chain into a tree), and a subscription
+// of its own upstream keeps the relay's copy of the world, from which its late joiners get
+// their snapshots (what students send up never reaches that copy). A slow student only
+// fills its own bounded queue on the XPUB.
 
 #include <csignal>
 #include <cstdio>
@@ -168,7 +169,6 @@ int run(int argc, char** argv) {
     };
     zmq::socket_t xsub(context, zmq::socket_type::xsub);
     zmq::socket_t xpub(context, zmq::socket_type::xpub);
-    zmq::socket_t capture(context, zmq::socket_type::pub);
     zmq::socket_t snapshots(context, zmq::socket_type::router);
     try {
         xsub.set(zmq::sockopt::linger, 0);
@@ -177,16 +177,12 @@ int run(int argc, char** argv) {
         xsub.set(zmq::sockopt::curve_publickey, studentKeys.publicKey);
         xsub.set(zmq::sockopt::curve_secretkey, studentKeys.secretKey);
         xsub.connect(upstream->endpoint);
-        // The relay's own copy needs every update, whether or not a student subscribed.
-        const char subscribeAll = 1;
-        xsub.send(zmq::buffer(&subscribeAll, 1));
         curveServer(xpub);
         xpub.set(zmq::sockopt::sndhwm, o.hwm);
+        // Students only subscribe (and handshake): nothing they send is large.
+        xpub.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));
         guard.watch(xpub, "update");
         xpub.bind(o.listen);
-        capture.set(zmq::sockopt::linger, 0);
-        capture.set(zmq::sockopt::sndhwm, 100000);  // the relay's copy falls behind: it resyncs
-        capture.bind("inproc://relay-capture");
         curveServer(snapshots);
         snapshots.set(zmq::sockopt::sndhwm, 16);
         snapshots.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));  // requests are tiny
@@ -201,7 +197,7 @@ int run(int argc, char** argv) {
     JoinOptions join;
     join.address = *upstream;
     join.keys = studentKeys;
-    join.updatesFrom = "inproc://relay-capture";
+    // The copy has its own subscription upstream: what students send up never reaches it.
     join.context = &context;
     LectureStudent student(world, join);
     if (!student.start(&error)) {
@@ -212,11 +208,15 @@ int run(int argc, char** argv) {
     zmq::socket_t control(context, zmq::socket_type::pair);
     control.bind("inproc://relay-control");
     std::thread proxy([&] {
+        // Signals are the main thread's: an EINTR here would end the proxy early.
+        sigset_t all;
+        sigfillset(&all);
+        pthread_sigmask(SIG_BLOCK, &all, nullptr);
         zmq::socket_t steer(context, zmq::socket_type::pair);
         steer.connect("inproc://relay-control");
         try {
-            zmq::proxy_steerable(zmq::socket_ref(xsub), zmq::socket_ref(xpub),
-                                 zmq::socket_ref(capture), zmq::socket_ref(steer));
+            zmq::proxy_steerable(zmq::socket_ref(xsub), zmq::socket_ref(xpub), zmq::socket_ref(),
+                                 zmq::socket_ref(steer));
         } catch (const zmq::error_t& e) {
             say(std::string("the relay's proxy stopped: ") + e.what());
         }
@@ -253,7 +253,9 @@ int run(int argc, char** argv) {
             say(std::string("upstream: ") + lectureStateName(status.state));
             lastState = status.state;
         }
-        while (true) {
+        // Requests waiting together share one snapshot of the relay's copy.
+        std::vector<zmq::message_t> requesters;
+        while (requesters.size() < 256) {
             zmq::message_t identity, request;
             if (!snapshots.recv(identity, zmq::recv_flags::dontwait))
                 break;
@@ -266,21 +268,27 @@ int run(int argc, char** argv) {
                 continue;
             }
             const auto* bytes = static_cast<const std::uint8_t*>(request.data());
-            const auto number = net::LectureDecoder::parseSnapshotRequest({bytes, request.size()});
-            if (!number)
-                continue;
-            const std::string reply =
+            if (net::LectureDecoder::parseSnapshotRequest({bytes, request.size()}))
+                requesters.push_back(std::move(identity));
+        }
+        if (!requesters.empty()) {
+            const std::string bytes =
                 status.state == LectureState::Live
-                    ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, *number,
+                    ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, 0,
                                                  student.camera(), status.presenter)
                     : net::LectureDecoder::refusedSnapshot(
-                          *number, "the relay is catching up with its presenter");
-            snapshots.send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
-            snapshots.send(zmq::buffer(reply), zmq::send_flags::dontwait);
+                          0, "the relay is catching up with its presenter");
+            zmq::message_t reply(bytes.data(), bytes.size());
+            for (zmq::message_t& identity : requesters) {
+                zmq::message_t shared;
+                shared.copy(reply);
+                snapshots.send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+                snapshots.send(shared, zmq::send_flags::dontwait);
+            }
         }
     }
     say("stopping");
-    control.send(zmq::str_buffer("TERMINATE"));
+    control.send(zmq::str_buffer("TERMINATE"), zmq::send_flags::dontwait);
     proxy.join();
     return 0;
 }

@@ -126,6 +126,8 @@ public:
                     text = "unknown student key";
                     // A refused peer retries every second: say it once a minute.
                     const auto now = std::chrono::steady_clock::now();
+                    if (lastRefusal.size() > 1024)
+                        lastRefusal.clear();  // random keys must not grow it without bound
                     auto [it, fresh] = lastRefusal.try_emplace(key, now);
                     if (fresh || now - it->second > std::chrono::minutes(1)) {
                         it->second = now;

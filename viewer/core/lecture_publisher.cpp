@@ -92,6 +92,8 @@ bool LecturePublisher::start(std::string* error) {
         p.updates.emplace(p.context, zmq::socket_type::pub);
         curveServer(*p.updates);
         p.updates->set(zmq::sockopt::sndhwm, p.options.highWaterMark);
+        // Students only subscribe (and handshake): nothing they send is large.
+        p.updates->set(zmq::sockopt::maxmsgsize, std::int64_t(4096));
         p.guard->watch(*p.updates, "update");
         p.updates->bind(p.options.endpoint);
         p.snapshots.emplace(p.context, zmq::socket_type::router);
@@ -153,11 +155,14 @@ void LecturePublisher::processIncoming() {
         return;
     // Everything applied so far goes out first, so the snapshot's number is current.
     p.send(std::chrono::steady_clock::now());
-    const std::string reply = net::encodeLectureSnapshot(
+    const std::string bytes = net::encodeLectureSnapshot(
         p.world, p.encoder.lecture(), p.encoder.sequence(), 0, p.camera, p.options.presenterName);
+    zmq::message_t reply(bytes.data(), bytes.size());
     for (zmq::message_t& identity : requesters) {
+        zmq::message_t shared;
+        shared.copy(reply);  // reference-counted: one copy of the snapshot for the class
         p.snapshots->send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
-        p.snapshots->send(zmq::buffer(reply), zmq::send_flags::dontwait);
+        p.snapshots->send(shared, zmq::send_flags::dontwait);
         ++p.served;
     }
 }

@@ -46,6 +46,7 @@ public:
     PointerState pointer;
     std::deque<std::string> buffered;  // updates that came while the snapshot is on its way
     std::uint64_t request = 0;
+    std::uint64_t snapshotSequence = 0;  // of the snapshot applied last
     bool waitingSnapshot = false;
     bool firstSnapshot = true;
     Clock::time_point requestedAt{};
@@ -107,6 +108,9 @@ public:
             status.behind = 0;
             return true;
         }
+        if (h.sequence <= snapshotSequence) {
+            return true;  // late, and in the snapshot already (the Clone pattern drops it)
+        }
         if (h.sequence <= status.sequence) {
             say("update " + std::to_string(h.sequence) + " came again or out of order (at " +
                 std::to_string(status.sequence) + ")");
@@ -158,6 +162,7 @@ public:
             waitingSnapshot = false;
             status.lecture = info.lecture;
             status.sequence = info.sequence;
+            snapshotSequence = info.sequence;
             status.presenter = info.presenter;
             status.behind = 0;
             if (!firstSnapshot)
@@ -253,6 +258,7 @@ bool LectureStudent::processIncoming(std::chrono::steady_clock::time_point now) 
         if (s.status.state == LectureState::Reconnecting) {
             s.say("the presenter is back");
             s.resync(now, "after a silence");
+            s.status.state = LectureState::Syncing;  // once: the frames after it wait for it
         }
         std::string bytes(static_cast<const char*>(frame.data()), frame.size());
         if (s.waitingSnapshot || s.status.state != LectureState::Live) {
@@ -287,8 +293,7 @@ bool LectureStudent::tick(std::chrono::steady_clock::time_point now) {
     }
     if (s.status.state == LectureState::Reconnecting &&
         now - s.requestedAt > std::chrono::seconds(3)) {
-        s.requestSnapshot(now);
-        s.status.state = LectureState::Reconnecting;
+        s.requestSnapshot(now);  // stays "reconnecting" until the presenter answers
     }
     return changed;
 }

@@ -61,7 +61,8 @@ public:
     LectureStudent& operator=(const LectureStudent&) = delete;
 
     bool start(std::string* error);
-    // The fds to watch (ZMQ_FD, edge-triggered): updates and snapshots.
+    // The fd to watch (ZMQ_FD of the update socket, edge-triggered); snapshot replies are
+    // read by processIncoming() and tick() as well.
     std::vector<int> pollFds() const;
     // Takes in what arrived. Returns true when the world changed.
     bool processIncoming(std::chrono::steady_clock::time_point now);

@@ -73,12 +73,14 @@ public:
     CommandResult applyTransformation(MeshKey) override { return refuse(); }
     CommandResult applyGraphDiff(MeshKey, const GraphDiffView&) override { return refuse(); }
 
-private:
-    static CommandResult refuse() {
+    static CommandError refusal() {
         return CommandError{ErrorCode::NotAllowed, "",
                             "this viewer shows a lecture: its world is a read-only copy of the "
                             "presenter's"};
     }
+
+private:
+    static CommandResult refuse() { return refusal(); }
 };
 
 class ViewerCore::Impl final : public net::SessionMessages {
@@ -368,7 +370,9 @@ public:
         std::erase_if(peers, [&](const auto& entry) {
             return entry.second.closing && &entry.second != &peer;
         });
-        if (hello.resync) {
+        // A student's world and its client records are the presenter's: its own clients
+        // (which only query) leave both alone.
+        if (hello.resync && !student) {
             world.removeClientEntities(hello.instance);
         }
         peer.session = SessionId{nextSession++};
@@ -376,7 +380,8 @@ public:
         peer.name = hello.clientName.empty() ? "client" : hello.clientName;
         peer.lastSeq = h.seq;
         peer.sendSeq = 0;
-        world.clientConnected(peer.instance, peer.name);
+        if (!student)
+            world.clientConnected(peer.instance, peer.name);
         liveSessions[peer.session] = peer.routingId;
         sessionInfo[peer.session] = SessionInfo{peer.session, peer.instance, peer.name, true};
         while (sessionInfo.size() > 256) {
@@ -410,7 +415,7 @@ public:
         const bool otherLive = std::any_of(peers.begin(), peers.end(), [&](const auto& e) {
             return &e.second != &peer && e.second.session && e.second.instance == peer.instance;
         });
-        if (!otherLive) {
+        if (!otherLive && !student) {
             world.clientDisconnected(peer.instance);
         }
         const bool hadOperators =
@@ -583,6 +588,8 @@ public:
     }
 
     CommandResult onEnableVertexEditor(VertexEditorSpec editor) override {
+        if (student)
+            return ReadOnlyWorld::refusal();
         editor.session = sessionNow();
         if (!world.mesh(editor.mesh)) {
             return CommandError{ErrorCode::UnknownId, "mesh",
@@ -597,6 +604,8 @@ public:
     }
 
     CommandResult onAnimation(AnimationSpec animation) override {
+        if (student)
+            return ReadOnlyWorld::refusal();
         animation.session = sessionNow();
         return animator.start(std::move(animation), world, now);
     }

@@ -1,5 +1,6 @@
 #include "viewer/net/lecture_codec.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "nubuck/v1/lecture.pb.h"
@@ -366,15 +367,42 @@ void LectureEncoder::flushEdits() {
                 }
             }
         };
-        scan(0, changes.vertices, changes.vertexBits, g.vertexIds(), g.vertexStates(),
+        // A journal that overflowed says "everything": every live slot is read then.
+        auto all = [](std::uint32_t count) { return std::vector<SlotRange>{{0, count}}; };
+        const std::uint8_t allBits = kChangedPosition | kChangedColor | kChangedSize;
+        scan(0, changes.full ? all(g.vertexSlotCount()) : changes.vertices,
+             changes.full ? allBits : changes.vertexBits, g.vertexIds(), g.vertexStates(),
              g.vertexColors(), g.vertexSizes());
-        scan(1, changes.edges, changes.edgeBits, g.edgeIds(), g.edgeStates(), g.edgeColors(),
+        scan(1, changes.full ? all(g.edgeSlotCount()) : changes.edges,
+             changes.full ? allBits : changes.edgeBits, g.edgeIds(), g.edgeStates(), g.edgeColors(),
              g.edgeSizes());
+        // Face colours are journaled by their triangles: each names its face slot.
+        std::vector<SlotRange> faceSlots;
+        if (changes.full) {
+            faceSlots = all(g.faceSlotCount());
+        } else if (changes.triangleBits & kChangedColor) {
+            const auto triangleFaces = g.triangleFaces();
+            std::vector<Slot> faces;
+            for (const SlotRange& r : changes.triangles) {
+                for (std::uint32_t t = r.begin; t < r.end && t < triangleFaces.size(); ++t) {
+                    if (triangleFaces[t] != kNoSlot)
+                        faces.push_back(triangleFaces[t]);
+                }
+            }
+            std::sort(faces.begin(), faces.end());
+            faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+            for (Slot f : faces)
+                faceSlots.push_back({f, f + 1});
+        }
+        scan(2, faceSlots, changes.full ? allBits : std::uint8_t(kChangedColor), g.faceIds(),
+             g.faceStates(), g.faceColors(), {});
         GraphDiffView diff;
         diff.movedVertices.ids = moveIds;
         diff.movedVertices.positions = positions;
-        for (int k = 0; k < 2; ++k) {
-            const ElementKind kind = k == 0 ? ElementKind::Vertex : ElementKind::Edge;
+        for (int k = 0; k < 3; ++k) {
+            const ElementKind kind = k == 0   ? ElementKind::Vertex
+                                     : k == 1 ? ElementKind::Edge
+                                              : ElementKind::Face;
             if (!colorIds[k].empty())
                 diff.colors.push_back({kind, colorIds[k], colors[k]});
             if (!sizeIds[k].empty())
@@ -468,7 +496,8 @@ CommandResult LectureDecoder::parseUpdate(std::span<const std::uint8_t> frame,
     if (u.has_heartbeat() ? u.lecture() == 0 : u.sequence() == 0) {
         return fail(ErrorCode::Malformed, "sequence",
                     "a heartbeat needs its lecture, an update its number");
-    }    if (u.change_case() == pb::LectureUpdate::CHANGE_NOT_SET) {
+    }
+    if (u.change_case() == pb::LectureUpdate::CHANGE_NOT_SET) {
         return fail(ErrorCode::Malformed, "change", "the update carries no change");
     }
     header->lecture = u.lecture();
@@ -506,8 +535,8 @@ CommandResult LectureDecoder::applyUpdate(World& world, LectureSideEffects* effe
         }
         case pb::LectureUpdate::kPointer: {
             const pb::LecturePointer& p = u.pointer();
-            if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-                return fail(ErrorCode::NotFinite, "pointer", "not a finite position");
+            if (!(p.x() >= 0.0 && p.x() <= 1.0 && p.y() >= 0.0 && p.y() <= 1.0))
+                return fail(ErrorCode::OutOfRange, "pointer", "not a position in [0, 1]");
             effects->pointer = LecturePointer{p.inside(), p.x(), p.y()};
             return std::nullopt;
         }

@@ -110,9 +110,9 @@ public:
     // (the student then resyncs).
     CommandResult applyUpdate(World& world, LectureSideEffects* effects);
 
-    // Replaces everything in `world` by the snapshot, all or nothing: a snapshot that is
-    // malformed, refused or whose content does not give its world hash is an error and
-    // leaves `world` as it was.
+    // Replaces everything in `world` by the snapshot. A snapshot that does not parse or is
+    // refused is an error and leaves `world` as it was; one whose content does not apply or
+    // does not give its world hash is an error and leaves `world` empty (never half of it).
     CommandResult applySnapshot(std::span<const std::uint8_t> frame, World& world,
                                 LectureSnapshotInfo* info);
 
