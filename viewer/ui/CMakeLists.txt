@@ -19,3 +19,17 @@ set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_ui
   PUBLIC nb_viewer_scene nb_viewer_tools nb_viewer_core Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE Qt6::OpenGL)
+
+# Sanitizer builds: the programs that draw through GLX (everything that links this
+# library) keep Mesa's DRI driver loaded until the leak check; see
+# cmake/keep_mesa_driver_loaded.cpp and tests/lsan.supp.
+if(NUBUCK_SANITIZE MATCHES "address")
+  find_file(NUBUCK_MESA_DRI_DRIVER swrast_dri.so
+    PATHS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri" /usr/lib/dri NO_DEFAULT_PATH)
+  if(NUBUCK_MESA_DRI_DRIVER)
+    target_sources(nb_viewer_ui INTERFACE "${PROJECT_SOURCE_DIR}/cmake/keep_mesa_driver_loaded.cpp")
+    target_compile_definitions(nb_viewer_ui INTERFACE
+      "NB_MESA_DRI_DRIVER=\"${NUBUCK_MESA_DRI_DRIVER}\"")
+    target_link_libraries(nb_viewer_ui INTERFACE ${CMAKE_DL_LIBS})
+  endif()
+endif()
