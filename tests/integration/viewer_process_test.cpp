@@ -57,7 +57,7 @@ TEST_F(ViewerProcessTest, EndpointInUseExitsWithFailure) {
     holder.bind("tcp://127.0.0.1:*");
     const std::string endpoint = holder.get(zmq::sockopt::last_endpoint);
     ViewerProcess viewer({"--listen", endpoint, "--no-operators"}, dir.path() / "busy.log");
-    EXPECT_EQ(viewer.waitExit(15s), 1);
+    EXPECT_EQ(viewer.waitExit(15s), 1) << viewer.log();
     EXPECT_NE(viewer.log().find("cannot listen"), std::string::npos) << viewer.log();
 }
 
