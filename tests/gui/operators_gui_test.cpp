@@ -11,12 +11,12 @@
 #include "viewer/ui/outliner.h"
 #include "viewer/ui/render_view.h"
 
-#include "viewer/input/picking.h"
 #include "nb/ops/operator_ids.h"
 #include "nb/ops/operator_paths.h"
 #include "nb/session.h"
 #include "viewer/app/operator_host_process.h"
 #include "viewer/core/viewer_core.h"
+#include "viewer/input/picking.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -214,7 +214,10 @@ private slots:
         QCOMPARE(merged.edgeCount(), std::size_t(11));
         QCOMPARE(merged.faceCount(), std::size_t(6));
 
-        // Tab again: object mode, the vertex selection goes, the mesh stays selected.
+        // Tab again: object mode, the vertex selection goes, the mesh stays selected. (The
+        // view's Tab is a widget shortcut: the merge's panel may have taken the focus.)
+        view->setFocus();
+        QTRY_VERIFY(view->hasFocus());
         QTest::keyClick(view, Qt::Key_Tab);
         QVERIFY(!_window->editModeAction()->isChecked());
         QVERIFY(_core->world().selection().vertices.empty());

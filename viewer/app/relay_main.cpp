@@ -110,6 +110,64 @@ int parse(int argc, char** argv, RelayOptions& o) {
     return -1;
 }
 
+// One turn of the relay's loop: upstream updates into the copy, snapshot requests.
+void serveOnce(zmq::socket_t& snapshots, LectureStudent& student, LectureGuard& guard,
+               const World& world, std::chrono::steady_clock::time_point& lastTick,
+               LectureState& lastState) {
+    {
+        zmq::pollitem_t items[] = {{snapshots.handle(), 0, ZMQ_POLLIN, 0}};
+        zmq::poll(items, 1, std::chrono::milliseconds(5));
+        const auto now = std::chrono::steady_clock::now();
+        student.processIncoming(now);
+        if (now - lastTick > std::chrono::milliseconds(100)) {
+            student.tick(now);
+            lastTick = now;
+        }
+        for (const std::string& line : student.takeLog())
+            say(line);
+        for (const std::string& line : guard.takeLog())
+            say(line);
+        const LectureStatus status = student.status();
+        if (status.state != lastState) {
+            say(std::string("upstream: ") + lectureStateName(status.state));
+            lastState = status.state;
+        }
+        // Requests waiting together share one snapshot of the relay's copy.
+        std::vector<zmq::message_t> requesters;
+        while (requesters.size() < 256) {
+            zmq::message_t identity, request;
+            if (!snapshots.recv(identity, zmq::recv_flags::dontwait))
+                break;
+            if (!identity.more() || !snapshots.recv(request, zmq::recv_flags::dontwait))
+                continue;
+            if (request.more()) {  // not a request: drain its parts, answer nothing
+                zmq::message_t part;
+                while (snapshots.recv(part, zmq::recv_flags::dontwait) && part.more()) {
+                }
+                continue;
+            }
+            const auto* bytes = static_cast<const std::uint8_t*>(request.data());
+            if (net::LectureDecoder::parseSnapshotRequest({bytes, request.size()}))
+                requesters.push_back(std::move(identity));
+        }
+        if (!requesters.empty()) {
+            const std::string bytes =
+                status.state == LectureState::Live
+                    ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, 0,
+                                                 student.camera(), status.presenter)
+                    : net::LectureDecoder::refusedSnapshot(
+                          0, "the relay is catching up with its presenter");
+            zmq::message_t reply(bytes.data(), bytes.size());
+            for (zmq::message_t& identity : requesters) {
+                zmq::message_t shared;
+                shared.copy(reply);
+                snapshots.send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
+                snapshots.send(shared, zmq::send_flags::dontwait);
+            }
+        }
+    }
+}
+
 int run(int argc, char** argv) {
     RelayOptions o;
     if (const int code = parse(argc, argv, o); code >= 0)
@@ -232,58 +290,12 @@ int run(int argc, char** argv) {
     auto lastTick = std::chrono::steady_clock::now();
     LectureState lastState = LectureState::Connecting;
     while (!gStop) {
-        zmq::pollitem_t items[] = {{snapshots.handle(), 0, ZMQ_POLLIN, 0}};
         try {
-            zmq::poll(items, 1, std::chrono::milliseconds(5));
-        } catch (const zmq::error_t&) {
-            break;  // interrupted by a signal
-        }
-        const auto now = std::chrono::steady_clock::now();
-        student.processIncoming(now);
-        if (now - lastTick > std::chrono::milliseconds(100)) {
-            student.tick(now);
-            lastTick = now;
-        }
-        for (const std::string& line : student.takeLog())
-            say(line);
-        for (const std::string& line : guard.takeLog())
-            say(line);
-        const LectureStatus status = student.status();
-        if (status.state != lastState) {
-            say(std::string("upstream: ") + lectureStateName(status.state));
-            lastState = status.state;
-        }
-        // Requests waiting together share one snapshot of the relay's copy.
-        std::vector<zmq::message_t> requesters;
-        while (requesters.size() < 256) {
-            zmq::message_t identity, request;
-            if (!snapshots.recv(identity, zmq::recv_flags::dontwait))
+            serveOnce(snapshots, student, guard, world, lastTick, lastState);
+        } catch (const zmq::error_t& e) {
+            if (e.num() != EINTR) {  // a signal: the loop sees gStop
+                say(std::string("stopping on a socket error: ") + e.what());
                 break;
-            if (!identity.more() || !snapshots.recv(request, zmq::recv_flags::dontwait))
-                continue;
-            if (request.more()) {  // not a request: drain its parts, answer nothing
-                zmq::message_t part;
-                while (snapshots.recv(part, zmq::recv_flags::dontwait) && part.more()) {
-                }
-                continue;
-            }
-            const auto* bytes = static_cast<const std::uint8_t*>(request.data());
-            if (net::LectureDecoder::parseSnapshotRequest({bytes, request.size()}))
-                requesters.push_back(std::move(identity));
-        }
-        if (!requesters.empty()) {
-            const std::string bytes =
-                status.state == LectureState::Live
-                    ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, 0,
-                                                 student.camera(), status.presenter)
-                    : net::LectureDecoder::refusedSnapshot(
-                          0, "the relay is catching up with its presenter");
-            zmq::message_t reply(bytes.data(), bytes.size());
-            for (zmq::message_t& identity : requesters) {
-                zmq::message_t shared;
-                shared.copy(reply);
-                snapshots.send(identity, zmq::send_flags::sndmore | zmq::send_flags::dontwait);
-                snapshots.send(shared, zmq::send_flags::dontwait);
             }
         }
     }

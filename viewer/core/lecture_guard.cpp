@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -182,6 +183,10 @@ public:
     }
 
     void run() {
+        // Signals belong to the owner's thread: here an EINTR would end the ZAP handler.
+        sigset_t all;
+        sigfillset(&all);
+        pthread_sigmask(SIG_BLOCK, &all, nullptr);
         zmq::socket_t wake(context, zmq::socket_type::pair);
         wake.connect("inproc://nubuck-guard-" +
                      std::to_string(reinterpret_cast<std::uintptr_t>(this)));

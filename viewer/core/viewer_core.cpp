@@ -121,6 +121,15 @@ public:
     // Lecture traffic after the clients' frames: a presenter's changes go out at once, a
     // student's updates come in; both log what their guards and checks had to say.
     void serveLecture() {
+        try {
+            serveLectureSockets();
+        } catch (const zmq::error_t& e) {
+            // EINTR from a signal, or a socket error: the next call tries again.
+            viewerLog(LogLevel::Warning, std::string("lecture: ") + e.what());
+        }
+    }
+
+    void serveLectureSockets() {
         if (publisher) {
             publisher->processIncoming();
             publisher->flush(Clock::now());
@@ -469,7 +478,11 @@ public:
                 publisher->setPointer(*pointer);
         }
         if (student) {
-            student->tick(now);
+            try {
+                student->tick(now);
+            } catch (const zmq::error_t& e) {
+                viewerLog(LogLevel::Warning, std::string("lecture: ") + e.what());
+            }
             followCamera();
         }
         serveLecture();
