@@ -14,6 +14,7 @@
 
 #include "child_process.h"
 #include "nb/session.h"
+#include "tests/support/lecture_ports.h"
 #include "viewer/core/lecture_keys.h"
 #include "viewer/net/lecture_codec.h"
 
@@ -23,6 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+using testsupport::freePortPair;
 using viewer::CurveKeyPair;
 using viewer::formatJoinAddress;
 using viewer::generateCurveKeyPair;
@@ -43,24 +45,6 @@ double percentile99(std::vector<double> v) {
     if (v.empty())
         return 0.0;
     return v[std::min(v.size() - 1, std::size_t(std::ceil(0.99 * double(v.size())) - 1))];
-}
-
-int freePortPair() {
-    std::mt19937 random(std::random_device{}());
-    zmq::context_t context;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-        const int port = 20000 + int(random() % 40000);
-        try {
-            zmq::socket_t a(context, zmq::socket_type::pair), b(context, zmq::socket_type::pair);
-            a.set(zmq::sockopt::linger, 0);
-            b.set(zmq::sockopt::linger, 0);
-            a.bind("tcp://127.0.0.1:" + std::to_string(port));
-            b.bind("tcp://127.0.0.1:" + std::to_string(port + 1));
-            return port;
-        } catch (const zmq::error_t&) {
-        }
-    }
-    return 0;
 }
 
 std::optional<nb::Session> connect(const std::string& endpoint, const std::string& name,

@@ -20,6 +20,7 @@
 
 #include "child_process.h"
 #include "client_session.h"
+#include "lecture_ports.h"
 #include "nb/nb.h"
 
 namespace nb {
@@ -27,49 +28,12 @@ namespace {
 
 using testsupport::ChildProcess;
 using testsupport::connectTo;
+using testsupport::eventually;
+using testsupport::freePortPair;
+using testsupport::hexOfKey;
 using testsupport::requiredEnv;
 using testsupport::TempDir;
 using namespace std::chrono_literals;
-
-bool eventually(const std::function<bool()>& done, std::chrono::seconds limit = 20s) {
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < deadline) {
-        if (done())
-            return true;
-        std::this_thread::sleep_for(50ms);
-    }
-    return done();
-}
-
-int freePortPair() {
-    std::mt19937 random(std::random_device{}());
-    zmq::context_t context;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-        const int port = 20000 + int(random() % 40000);
-        try {
-            zmq::socket_t a(context, zmq::socket_type::pair), b(context, zmq::socket_type::pair);
-            a.set(zmq::sockopt::linger, 0);
-            b.set(zmq::sockopt::linger, 0);
-            a.bind("tcp://127.0.0.1:" + std::to_string(port));
-            b.bind("tcp://127.0.0.1:" + std::to_string(port + 1));
-            return port;
-        } catch (const zmq::error_t&) {
-        }
-    }
-    throw std::runtime_error("no free port pair");
-}
-
-std::string hexOf(const std::string& z85) {
-    std::uint8_t bytes[32];
-    if (z85.size() != 40 || zmq_z85_decode(bytes, z85.c_str()) == nullptr)
-        return "not-a-key";
-    std::string hex;
-    for (std::uint8_t b : bytes) {
-        hex += "0123456789abcdef"[b >> 4];
-        hex += "0123456789abcdef"[b & 15];
-    }
-    return hex;
-}
 
 std::string generateKey(const TempDir& dir, const std::string& name, std::string* secret) {
     const std::string path = dir.path() + "/" + name + ".key";
@@ -224,6 +188,7 @@ TEST(LectureHostileTest, TamperedUpdatesLeaveTheStudentEqualToThePresenterAfterA
     const std::string studentKey = generateKey(dir, "student", &studentSecret);
     std::ofstream(dir.path() + "/allow.txt") << studentKey << "\n";
     const int port = freePortPair();
+    ASSERT_NE(port, 0);
     ChildProcess presenter = testsupport::startViewer(
         dir, dir.endpoint("presenter"), false,
         {"--lecture", "tcp://127.0.0.1:" + std::to_string(port), "--lecture-key",
@@ -236,13 +201,14 @@ TEST(LectureHostileTest, TamperedUpdatesLeaveTheStudentEqualToThePresenterAfterA
     ASSERT_TRUE(teacher.trySync());
 
     const int linkPort = freePortPair();
+    ASSERT_NE(linkPort, 0);
     TamperingLink link(presenterKey, port, studentKey, studentSecret, linkPort);
     ASSERT_TRUE(eventually([&] { return link.ready(); }));
     ChildProcess student = testsupport::startViewer(
         dir, dir.endpoint("student"), false,
         {"--join",
-         "tcp://127.0.0.1:" + std::to_string(linkPort) + "?key=" + hexOf(link.publicKey()), "--key",
-         dir.path() + "/student.key"});
+         "tcp://127.0.0.1:" + std::to_string(linkPort) + "?key=" + hexOfKey(link.publicKey()),
+         "--key", dir.path() + "/student.key"});
     Session watcher = connectTo(dir.endpoint("student"), "watcher");
     ASSERT_TRUE(eventually([&] { return hashOf(watcher) == hashOf(teacher); })) << student.output();
 
@@ -281,13 +247,15 @@ TEST(LectureHostileTest, GarbageAtTheLecturePortsLeavesPresenterAndRelayServing)
     std::ofstream(dir.path() + "/allow.txt") << studentKey << "\n";
     const int port = freePortPair();
     const int relayPort = freePortPair();
+    ASSERT_NE(port, 0);
+    ASSERT_NE(relayPort, 0);
     ChildProcess presenter = testsupport::startViewer(
         dir, dir.endpoint("presenter"), false,
         {"--lecture", "tcp://127.0.0.1:" + std::to_string(port), "--lecture-key",
          dir.path() + "/presenter.key", "--allow", dir.path() + "/allow.txt", "--no-secret"});
     ChildProcess relay(
         requiredEnv("NUBUCK_BIN_DIR") + "/nubuck-relay",
-        {"--from", "tcp://127.0.0.1:" + std::to_string(port) + "?key=" + hexOf(presenterKey),
+        {"--from", "tcp://127.0.0.1:" + std::to_string(port) + "?key=" + hexOfKey(presenterKey),
          "--key", dir.path() + "/student.key", "--listen",
          "tcp://127.0.0.1:" + std::to_string(relayPort), "--relay-key", dir.path() + "/relay.key",
          "--allow", dir.path() + "/allow.txt", "--no-secret"},
@@ -331,7 +299,7 @@ TEST(LectureHostileTest, GarbageAtTheLecturePortsLeavesPresenterAndRelayServing)
     auto join = [&](const std::string& name, const std::string& key, int p) {
         return testsupport::startViewer(
             dir, dir.endpoint(name), false,
-            {"--join", "tcp://127.0.0.1:" + std::to_string(p) + "?key=" + hexOf(key), "--key",
+            {"--join", "tcp://127.0.0.1:" + std::to_string(p) + "?key=" + hexOfKey(key), "--key",
              dir.path() + "/student.key"});
     };
     ChildProcess direct = join("direct", presenterKey, port);

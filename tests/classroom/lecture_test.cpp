@@ -16,6 +16,7 @@
 
 #include "child_process.h"
 #include "client_session.h"
+#include "lecture_ports.h"
 #include "nb/nb.h"
 
 namespace nb {
@@ -23,38 +24,12 @@ namespace {
 
 using testsupport::ChildProcess;
 using testsupport::connectTo;
+using testsupport::eventually;
+using testsupport::freePortPair;
+using testsupport::hexOfKey;
 using testsupport::requiredEnv;
 using testsupport::TempDir;
 using namespace std::chrono_literals;
-
-bool eventually(const std::function<bool()>& done, std::chrono::seconds limit = 20s) {
-    const auto deadline = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < deadline) {
-        if (done())
-            return true;
-        std::this_thread::sleep_for(50ms);
-    }
-    return done();
-}
-
-// A TCP port p with p and p + 1 free on loopback (a lecture uses both).
-int freePortPair() {
-    std::mt19937 random(std::random_device{}());
-    zmq::context_t context;
-    for (int attempt = 0; attempt < 200; ++attempt) {
-        const int port = 20000 + int(random() % 40000);
-        try {
-            zmq::socket_t a(context, zmq::socket_type::pair), b(context, zmq::socket_type::pair);
-            a.set(zmq::sockopt::linger, 0);
-            b.set(zmq::sockopt::linger, 0);
-            a.bind("tcp://127.0.0.1:" + std::to_string(port));
-            b.bind("tcp://127.0.0.1:" + std::to_string(port + 1));
-            return port;
-        } catch (const zmq::error_t&) {
-        }
-    }
-    throw std::runtime_error("no free port pair");
-}
 
 std::string nubuck() {
     return requiredEnv("NUBUCK_VIEWER_BINARY");
@@ -72,18 +47,6 @@ std::string generateKey(const TempDir& dir, const std::string& name) {
     return key;
 }
 
-std::string hexOf(const std::string& z85) {
-    std::uint8_t bytes[32];
-    if (z85.size() != 40 || zmq_z85_decode(bytes, z85.c_str()) == nullptr)
-        return "not-a-key";
-    std::string hex;
-    for (std::uint8_t b : bytes) {
-        hex += "0123456789abcdef"[b >> 4];
-        hex += "0123456789abcdef"[b & 15];
-    }
-    return hex;
-}
-
 std::uint64_t hashOf(Session& session) {
     Result<WorldHash> hash = session.tryWorldHash();
     return hash ? hash->hash : 0;
@@ -98,6 +61,8 @@ struct Classroom {
     ChildProcess presenter;
 
     Classroom() {
+        if (port == 0)
+            throw std::runtime_error("no free pair of loopback ports");
         std::ofstream(allow) << "# students\n" << studentKey << "\n";
         presenter = testsupport::startViewer(
             dir, dir.endpoint("presenter"), false,
@@ -106,7 +71,9 @@ struct Classroom {
     }
     std::string lecture() const { return "tcp://127.0.0.1:" + std::to_string(port); }
     // The join line with `key` (Z85) as the presenter's key, in hex as the line has it.
-    std::string joinLine(const std::string& key) const { return lecture() + "?key=" + hexOf(key); }
+    std::string joinLine(const std::string& key) const {
+        return lecture() + "?key=" + hexOfKey(key);
+    }
     ChildProcess student(const std::string& name, const std::string& serverKey,
                          const std::string& keyName = "student") {
         return testsupport::startViewer(
@@ -254,6 +221,7 @@ TEST(LectureTest, RelaysChainIntoATreeAndTheirStudentsReconnectAfterARelayDies) 
     ASSERT_TRUE(teacher.trySync());
     const std::string relayKey = generateKey(room.dir, "relay");
     const int relayPort = freePortPair();
+    ASSERT_NE(relayPort, 0);
     const std::string relayEndpoint = "tcp://127.0.0.1:" + std::to_string(relayPort);
     auto startRelay = [&](const std::string& log) {
         return ChildProcess(
@@ -264,7 +232,7 @@ TEST(LectureTest, RelaysChainIntoATreeAndTheirStudentsReconnectAfterARelayDies) 
             room.dir.path() + "/" + log);
     };
     ChildProcess relay = startRelay("relay.log");
-    const std::string viaRelay = relayEndpoint + "?key=" + hexOf(relayKey);
+    const std::string viaRelay = relayEndpoint + "?key=" + hexOfKey(relayKey);
     auto studentOfRelay = [&](const std::string& name) {
         return testsupport::startViewer(
             room.dir, room.dir.endpoint(name), false,
