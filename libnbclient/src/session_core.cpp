@@ -34,10 +34,9 @@ SessionCore::SessionCore(ConnectOptions options)
       _endpoint(resolveEndpoint(_options)),
       _instance(randomInstance()),
       _errorHandler(_options.errorHandler) {
-    IoConfig config{_endpoint,          _options.clientName,         _options.role,
-                    _instance,          _options.heartbeatInterval,  _options.heartbeatTimeout,
-                    _options.reconnect, resolveAccessToken(_options),
-                    resolveViewerKey(_options)};
+    IoConfig config{_endpoint,          _options.clientName,          _options.role,
+                    _instance,          _options.heartbeatInterval,   _options.heartbeatTimeout,
+                    _options.reconnect, resolveAccessToken(_options), resolveViewerKey(_options)};
     _io = std::make_unique<IoThread>(_channel, _state, std::move(config));
     std::string record = _options.recordPath;
     if (const char* env = std::getenv("NUBUCK_RECORD"); record.empty() && env != nullptr) {

@@ -2,8 +2,8 @@
 // billboards, lit depth-correct impostors) and dashed hidden lines.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
+#include "viewer/render/offscreen_renderer.h"
 
 namespace nb::viewer::render {
 namespace {

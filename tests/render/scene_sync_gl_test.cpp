@@ -2,8 +2,8 @@
 // changed bytes, hiding, destruction and re-creation.
 #include "gl_test_context.h"
 #include "image_compare.h"
-#include "viewer/render/offscreen_renderer.h"
 #include "test_scenes.h"
+#include "viewer/render/offscreen_renderer.h"
 #include "viewer/scene/label_image.h"
 #include "viewer/scene/scene_sync.h"
 

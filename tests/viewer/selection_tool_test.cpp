@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "test_peer.h"
+#include "viewer/core/viewer_core.h"
 #include "viewer/tools/selection_tool.h"
 #include "viewer/tools/world_picking.h"
-#include "viewer/core/viewer_core.h"
 
 namespace nb::viewer {
 namespace {
