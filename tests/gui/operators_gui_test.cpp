@@ -216,8 +216,7 @@ private slots:
 
         // Tab again: object mode, the vertex selection goes, the mesh stays selected. (The
         // view's Tab is a widget shortcut: the merge's panel may have taken the focus.)
-        view->setFocus();
-        QTRY_VERIFY(view->hasFocus());
+        focusView();
         QTest::keyClick(view, Qt::Key_Tab);
         QVERIFY(!_window->editModeAction()->isChecked());
         QVERIFY(_core->world().selection().vertices.empty());
@@ -247,6 +246,7 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(_core->world().mesh(joined)->graph().vertexCount(),
                                   std::size_t(7), 10000);
         QCOMPARE(_core->world().mesh(joined)->graph().faceCount(), std::size_t(6));
+        focusView();
         QTest::keyClick(view, Qt::Key_X);
         QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(cube) == nullptr, 10000);
         QVERIFY(_core->world().mesh(joined) != nullptr);
@@ -364,8 +364,15 @@ private:
         return widget;
     }
 
+    // The view's keys are widget shortcuts: a panel that took the focus would swallow them.
+    void focusView() {
+        _window->renderView()->setFocus();
+        QTRY_VERIFY(_window->renderView()->hasFocus());
+    }
+
     // J with `selected` the only mesh: returns the new mesh Join made.
     MeshKey joinSelected(MeshKey selected) {
+        focusView();
         QTest::keyClick(_window->renderView(), Qt::Key_J);
         [&] { QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000); }();
         for (const auto& [key, mesh] : _core->world().meshes()) {
