@@ -22,6 +22,7 @@ packages=(
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libglm-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0 libegl1 libgles2 mesa-utils libegl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev clang-14 libfuzzer-14-dev
+  qt6-websockets-dev qt6-httpserver-dev libjs-three chromium
 )
 
 say() { printf '\033[1mnubuck:\033[0m %s\n' "$*" >&2; }

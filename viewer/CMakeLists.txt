@@ -4,6 +4,7 @@
 #   world     the world: entities, graphs, change tracking, hash (no Qt, no GL)
 #   net       decodes and validates frames (the only protobuf user), encodes replies
 #   core      sessions, step gate, animator, configuration variables, host interface
+#   web       browsers as lecture students: HTTP + WebSocket server and the page (Qt Network)
 #   render    the OpenGL renderer (no Qt widgets, no world)
 #   input     camera and picking math
 #   scene     world -> render scene sync, labels, SVG export, screenshot delivery
@@ -11,6 +12,6 @@
 #   headless  the host without a display (EGL surfaceless)
 #   ui        Qt widgets only: main window, outliner, panels, log, console
 #   app       the `nubuck` process and the operator host's process
-foreach(layer IN ITEMS world net core render input scene tools headless ui app)
+foreach(layer IN ITEMS world net core web render input scene tools headless ui app)
   add_subdirectory(${layer})
 endforeach()

@@ -22,13 +22,24 @@ struct ViewRegion {
     float bottom = 1.0f;
 };
 
-/// The share of the pixels in `region` whose colour is off the viewer's default
-/// background (render::Background: a vertical gradient, top colour at the top row) at
-/// their row by more than `tolerance` in some channel. `rgbAt(x, y)` returns the pixel
-/// as three 0-255 values, rows counted from the top. Expects width, height > 0.
+/// Whether `pixel` (three 0-255 values) at row `y` of an image `height` rows high is off
+/// the viewer's default background (render::Background: a vertical gradient, top colour at
+/// the top row) by more than `tolerance` in some channel.
+inline bool offBackground(const std::array<int, 3>& pixel, int y, int height, int tolerance = 12) {
+    const viewer::render::Background background;
+    const float towardsTop = 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
+    const glm::vec3 expected = 255.0f * glm::mix(background.bottom, background.top, towardsTop);
+    for (int c = 0; c < 3; ++c) {
+        if (std::abs(pixel[c] - static_cast<int>(expected[c] + 0.5f)) > tolerance)
+            return true;
+    }
+    return false;
+}
+
+/// The share of the pixels in `region` that are offBackground(). `rgbAt(x, y)` returns the
+/// pixel as three 0-255 values, rows counted from the top. Expects width, height > 0.
 template <class RgbAt>
 double sceneFraction(int width, int height, ViewRegion region, RgbAt rgbAt, int tolerance = 12) {
-    const viewer::render::Background background;
     const int x0 = static_cast<int>(region.left * width);
     const int x1 = static_cast<int>(region.right * width);
     const int y0 = static_cast<int>(region.top * height);
@@ -36,15 +47,8 @@ double sceneFraction(int width, int height, ViewRegion region, RgbAt rgbAt, int 
     long long scene = 0;
     long long all = 0;
     for (int y = y0; y < y1; ++y) {
-        const float towardsTop = 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
-        const glm::vec3 expected = 255.0f * glm::mix(background.bottom, background.top, towardsTop);
         for (int x = x0; x < x1; ++x) {
-            const std::array<int, 3> pixel = rgbAt(x, y);
-            bool off = false;
-            for (int c = 0; c < 3; ++c) {
-                off = off || std::abs(pixel[c] - static_cast<int>(expected[c] + 0.5f)) > tolerance;
-            }
-            scene += off;
+            scene += offBackground(rgbAt(x, y), y, height, tolerance);
             ++all;
         }
     }

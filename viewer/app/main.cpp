@@ -27,6 +27,7 @@
 #include "viewer/core/viewer_core.h"
 #include "viewer/headless/headless_host.h"
 #include "viewer/ui/main_window.h"
+#include "viewer/web/lecture_web_server.h"
 
 #ifndef NUBUCK_VERSION
 #define NUBUCK_VERSION "0.0.0"
@@ -77,6 +78,11 @@ const char* const kUsage =
     "                           [&secret=<lecture secret>], as the presenter's log prints it\n"
     "  --key <file>             this student's key pair (for a presenter's --allow list)\n"
     "  --gen-key <file>         write a new key pair to <file>, print its public key, exit\n"
+    "  --web <[HOST:]PORT>      also serve the lecture to browsers: a page and a WebSocket\n"
+    "                           on PORT (HOST default 0.0.0.0); the log shows the link\n"
+    "  --web-cert <file>        with --web-key: HTTPS (PEM certificate and private key);\n"
+    "  --web-key <file>         needed to serve browsers beyond this machine, unless\n"
+    "  --web-insecure           plain HTTP is allowed explicitly (the lecture unencrypted)\n"
     "\n"
     "  --help                   show this text and exit\n"
     "  --version                show the version and exit\n"
@@ -103,6 +109,10 @@ struct Options {
     std::string join;
     std::string studentKey;
     std::string listenKey;
+    std::string web;
+    std::string webCert;
+    std::string webKey;
+    bool webInsecure = false;
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -169,7 +179,8 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.token = v;
         } else if (arg == "--lecture" || arg == "--lecture-key" || arg == "--allow" ||
                    arg == "--join" || arg == "--key" || arg == "--gen-key" ||
-                   arg == "--listen-key") {
+                   arg == "--listen-key" || arg == "--web" || arg == "--web-cert" ||
+                   arg == "--web-key") {
             const char* v = value(arg.c_str());
             if (!v)
                 return kExitUsage;
@@ -188,10 +199,15 @@ int parseArguments(int argc, char** argv, Options& o) {
                                   : arg == "--allow"       ? o.allow
                                   : arg == "--join"        ? o.join
                                   : arg == "--listen-key"  ? o.listenKey
+                                  : arg == "--web"         ? o.web
+                                  : arg == "--web-cert"    ? o.webCert
+                                  : arg == "--web-key"     ? o.webKey
                                                            : o.studentKey;
             target = v;
         } else if (arg == "--no-secret") {
             o.noSecret = true;
+        } else if (arg == "--web-insecure") {
+            o.webInsecure = true;
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -413,6 +429,34 @@ bool configureClientEncryption(const Options& options, ViewerCoreOptions& core) 
     return true;
 }
 
+// --web: browsers watch the lecture this viewer presents. False (with a message) when the
+// server cannot start.
+bool startWeb(const Options& options, ViewerCore& core, std::unique_ptr<LectureWebServer>& web) {
+    std::string error;
+    const auto lecture = parseJoinAddress(core.lectureJoinLine(), &error);
+    LectureGuard* guard = core.lectureGuard();
+    if (!lecture || !guard) {
+        std::fprintf(stderr, "nubuck: --web: the lecture did not start\n");
+        return false;
+    }
+    LectureWebOptions webOptions = lectureWebOptions(*lecture, *guard);
+    webOptions.listen = options.web;
+    webOptions.certificatePath = options.webCert;
+    webOptions.privateKeyPath = options.webKey;
+    webOptions.insecure = options.webInsecure;
+    web = std::make_unique<LectureWebServer>(webOptions);
+    if (!web->start(&error)) {
+        std::fprintf(stderr, "nubuck: --web: %s\n", error.c_str());
+        web.reset();
+        return false;
+    }
+    for (std::string& line : web->takeLog())
+        core.logMessage(LogLevel::Warning, std::move(line));
+    core.logMessage(LogLevel::Info,
+                    "browsers watch the lecture at " + web->studentLink(lecture->secret));
+    return true;
+}
+
 // --lecture / --join into the core's options; false (with a message) on bad keys.
 bool configureLecture(Options& options, ViewerCoreOptions& core) {
     std::string error;
@@ -488,6 +532,10 @@ int run(int argc, char** argv) {
         !configureClientEncryption(options, coreOptions)) {
         return kExitUsage;
     }
+    if (!options.web.empty() && options.lecture.empty()) {
+        std::fprintf(stderr, "nubuck: --web serves a lecture: it needs --lecture\n");
+        return kExitUsage;
+    }
     ViewerCore core(coreOptions);
 
     HostSetup setup = createHost(argc, argv, options, core);
@@ -549,12 +597,28 @@ int run(int argc, char** argv) {
         lectureNotifiers.push_back(std::move(notifier));
     }
 
+    std::unique_ptr<LectureWebServer> web;
+    if (!options.web.empty() && !startWeb(options, core, web)) {
+        core.setHost(nullptr);
+        core.stop();
+        return kExitFailure;
+    }
+    QTimer webLog;
+    if (web) {
+        QObject::connect(&webLog, &QTimer::timeout, [&core, &web] {
+            for (std::string& line : web->takeLog())
+                core.logMessage(LogLevel::Info, std::move(line));
+        });
+        webLog.start(250);
+    }
+
     OperatorHostProcess operatorHost(core, core.endpoint());
     if (options.operators) {
         QTimer::singleShot(0, [&operatorHost] { operatorHost.start(); });
     }
 
     const int code = setup.app->exec();
+    web.reset();
     operatorHost.stop();
     tickTimer.stop();
     socketNotifier.setEnabled(false);

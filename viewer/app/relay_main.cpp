@@ -4,7 +4,8 @@
 // from an XSUB to an XPUB (same numbers, so relays chain into a tree), and a subscription
 // of its own upstream keeps the relay's copy of the world, from which its late joiners get
 // their snapshots (what students send up never reaches that copy). A slow student only
-// fills its own bounded queue on the XPUB.
+// fills its own bounded queue on the XPUB. With --web it serves browsers as well
+// (web/lecture_web_server.h), as one more student of its own downstream side.
 
 #include <csignal>
 #include <cstdio>
@@ -12,12 +13,14 @@
 #include <string>
 #include <thread>
 
+#include <QtCore/QCoreApplication>
 #include <zmq.hpp>
 
 #include "viewer/core/lecture_guard.h"
 #include "viewer/core/lecture_keys.h"
 #include "viewer/core/lecture_student.h"
 #include "viewer/net/lecture_codec.h"
+#include "viewer/web/lecture_web_server.h"
 #include "viewer/world/world.h"
 
 namespace nb::viewer {
@@ -39,6 +42,11 @@ const char* const kUsage =
     "  --allow <file>        student public keys allowed to join the relay\n"
     "  --no-secret           only students in --allow may join\n"
     "  --hwm <n>             updates queued per student before it falls behind (10000)\n"
+    "  --web <[HOST:]PORT>   also serve the lecture to browsers (a page and a WebSocket on\n"
+    "                        PORT, HOST default 0.0.0.0); the log shows the link\n"
+    "  --web-cert <file>     with --web-key: HTTPS (PEM certificate and private key); needed\n"
+    "  --web-key <file>      beyond this machine unless --web-insecure allows plain HTTP\n"
+    "  --web-insecure        serve browsers over plain HTTP beyond loopback (unencrypted)\n"
     "  --help                show this text and exit\n"
     "\n"
     "The log (standard error) prints the line the relay's students join with.\n";
@@ -60,6 +68,10 @@ struct RelayOptions {
     std::string allow;
     bool noSecret = false;
     int hwm = 10000;
+    std::string web;
+    std::string webCert;
+    std::string webKey;
+    bool webInsecure = false;
 };
 
 int parse(int argc, char** argv, RelayOptions& o) {
@@ -74,9 +86,14 @@ int parse(int argc, char** argv, RelayOptions& o) {
             o.noSecret = true;
             continue;
         }
+        if (arg == "--web-insecure") {
+            o.webInsecure = true;
+            continue;
+        }
         const char* v = nullptr;
         if (arg == "--from" || arg == "--key" || arg == "--listen" || arg == "--relay-key" ||
-            arg == "--allow" || arg == "--hwm") {
+            arg == "--allow" || arg == "--hwm" || arg == "--web" || arg == "--web-cert" ||
+            arg == "--web-key") {
             v = value();
             if (!v) {
                 std::fprintf(stderr, "nubuck-relay: %s needs a value\n", arg.c_str());
@@ -96,6 +113,12 @@ int parse(int argc, char** argv, RelayOptions& o) {
             o.relayKey = v;
         else if (arg == "--allow")
             o.allow = v;
+        else if (arg == "--web")
+            o.web = v;
+        else if (arg == "--web-cert")
+            o.webCert = v;
+        else if (arg == "--web-key")
+            o.webKey = v;
         else
             o.hwm = std::atoi(v);
     }
@@ -286,12 +309,32 @@ int run(int argc, char** argv) {
     downstream.secret = secret;
     say("relaying " + upstream->endpoint + " on " + o.listen +
         "; students join with: nubuck --join \"" + formatJoinAddress(downstream) + "\"");
+    std::unique_ptr<LectureWebServer> web;
+    if (!o.web.empty()) {
+        LectureWebOptions webOptions = lectureWebOptions(downstream, guard);
+        webOptions.listen = o.web;
+        webOptions.certificatePath = o.webCert;
+        webOptions.privateKeyPath = o.webKey;
+        webOptions.insecure = o.webInsecure;
+        web = std::make_unique<LectureWebServer>(webOptions);
+        if (!web->start(&error)) {
+            say("--web: " + error);
+            control.send(zmq::str_buffer("TERMINATE"), zmq::send_flags::dontwait);
+            proxy.join();
+            return 1;
+        }
+        say("browsers watch the lecture at " + web->studentLink(secret));
+    }
 
     auto lastTick = std::chrono::steady_clock::now();
     LectureState lastState = LectureState::Connecting;
     while (!gStop) {
         try {
             serveOnce(snapshots, student, guard, world, lastTick, lastState);
+            if (web) {
+                for (const std::string& line : web->takeLog())
+                    say(line);
+            }
         } catch (const zmq::error_t& e) {
             if (e.num() != EINTR) {  // a signal: the loop sees gStop
                 say(std::string("stopping on a socket error: ") + e.what());
@@ -300,6 +343,7 @@ int run(int argc, char** argv) {
         }
     }
     say("stopping");
+    web.reset();
     control.send(zmq::str_buffer("TERMINATE"), zmq::send_flags::dontwait);
     proxy.join();
     return 0;
@@ -309,5 +353,8 @@ int run(int argc, char** argv) {
 }  // namespace nb::viewer
 
 int main(int argc, char** argv) {
+    // Browsers (--web) are served by Qt's HTTP server on a thread of its own; the relay's
+    // own loop is not Qt's, but Qt's networking wants its application object.
+    QCoreApplication app(argc, argv);
     return nb::viewer::run(argc, argv);
 }

@@ -64,7 +64,14 @@ public:
     // With `mutex` held.
     void logLocked(std::string line) { lines.push_back(options.who + ": " + std::move(line)); }
 
-    // Re-reads the allowlist when its modification time changed.
+    bool admits(const std::string& key) {
+        std::lock_guard lock(allowMutex);
+        refreshAllowlist();
+        return (!options.allowedKey.empty() && key == options.allowedKey) ||
+               allowlist.count(key) > 0 || alsoAllowed.count(key) > 0;
+    }
+
+    // Re-reads the allowlist when its modification time changed. With `allowMutex` held.
     void refreshAllowlist() {
         if (options.allowlistPath.empty())
             return;
@@ -117,9 +124,7 @@ public:
                 log("refused a peer at " + address + ": " + text);
             } else {
                 const std::string key = z85Of(frames[6]);
-                refreshAllowlist();
-                if ((!options.allowedKey.empty() && key == options.allowedKey) ||
-                    allowlist.count(key) > 0) {
+                if (admits(key)) {
                     status = "200";
                     text = "OK";
                     ++allowedCount;
@@ -190,7 +195,10 @@ public:
         zmq::socket_t wake(context, zmq::socket_type::pair);
         wake.connect("inproc://nubuck-guard-" +
                      std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-        refreshAllowlist();
+        {
+            std::lock_guard lock(allowMutex);
+            refreshAllowlist();
+        }
         while (!stopping) {
             std::vector<zmq::pollitem_t> items;
             items.push_back({zap.handle(), 0, ZMQ_POLLIN, 0});
@@ -235,7 +243,9 @@ public:
     std::mutex mutex;  // guards lines and monitors
     std::vector<std::string> lines;
     std::vector<Monitor> monitors;
+    std::mutex allowMutex;  // guards the allowlist (the ZAP thread and admits() read it)
     std::set<std::string> allowlist;
+    std::set<std::string> alsoAllowed;
     std::pair<long, long> allowlistStamp{-1, -1};
     long allowlistSize = -1;
     bool missingLogged = false;
@@ -267,6 +277,15 @@ std::vector<std::string> LectureGuard::takeLog() {
     std::vector<std::string> out;
     out.swap(_impl->lines);
     return out;
+}
+
+bool LectureGuard::admits(const std::string& publicKey) {
+    return _impl->admits(publicKey);
+}
+
+void LectureGuard::allowKey(const std::string& publicKey) {
+    std::lock_guard lock(_impl->allowMutex);
+    _impl->alsoAllowed.insert(publicKey);
 }
 
 std::size_t LectureGuard::allowed() const {

@@ -36,6 +36,12 @@ public:
 
     // Logs handshake failures of `socket` (call before it binds or connects).
     void watch(zmq::socket_t& socket, const std::string& name);
+    // Whether a student with this Z85 public key may join (the allowlist re-read when it
+    // changed, or the lecture secret's key): the rule of the CURVE handshakes, for joins
+    // that do not use ZeroMQ (browsers). Any thread.
+    bool admits(const std::string& publicKey);
+    // Admits `publicKey` too from now on (the process's own web gateway). Any thread.
+    void allowKey(const std::string& publicKey);
     // Log lines since the last call (refusals, allowlist reloads), oldest first.
     std::vector<std::string> takeLog();
     // Handshakes allowed and refused so far.

@@ -114,6 +114,10 @@ std::string hexOfCurveKey(const std::string& z85) {
     return hexOfZ85(z85);
 }
 
+std::string curveKeyOfHex(const std::string& hex) {
+    return z85OfHex(hex);
+}
+
 std::optional<JoinAddress> parseJoinAddress(const std::string& text, std::string* error) {
     JoinAddress address;
     const std::size_t q = text.find('?');

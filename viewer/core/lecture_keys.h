@@ -21,6 +21,8 @@ bool isCurveKey(const std::string& z85);
 
 // Key files: "public <key>\nsecret <key>\n" (Z85), written with mode 0600.
 std::string hexOfCurveKey(const std::string& z85);
+// 64 hex digits -> Z85; "" when `hex` is not a key's 64 hex digits.
+std::string curveKeyOfHex(const std::string& hex);
 bool writeKeyFile(const std::string& path, const CurveKeyPair& keys, std::string* error);
 std::optional<CurveKeyPair> readKeyFile(const std::string& path, std::string* error);
 

@@ -211,4 +211,8 @@ std::uint64_t LecturePublisher::snapshotsServed() const {
     return _impl->served;
 }
 
+LectureGuard* LecturePublisher::guard() {
+    return _impl->guard.get();
+}
+
 }  // namespace nb::viewer

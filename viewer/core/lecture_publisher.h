@@ -23,6 +23,8 @@
 
 namespace nb::viewer {
 
+class LectureGuard;
+
 struct LectureOptions {
     std::string endpoint;       // tcp://HOST:PORT; snapshots on PORT + 1
     CurveKeyPair keys;          // the presenter's; empty = a fresh pair for this run
@@ -57,6 +59,8 @@ public:
     std::vector<std::string> takeLog();
     std::uint64_t sequence() const;
     std::uint64_t snapshotsServed() const;
+    // Who may join (for joins that do not use ZeroMQ: browsers); null before start().
+    LectureGuard* guard();
 
 private:
     class Impl;

@@ -835,6 +835,10 @@ std::string ViewerCore::lectureJoinLine() const {
     return _impl->publisher ? _impl->publisher->joinLine() : std::string();
 }
 
+LectureGuard* ViewerCore::lectureGuard() {
+    return _impl->publisher ? _impl->publisher->guard() : nullptr;
+}
+
 std::optional<LectureStatus> ViewerCore::joinedLecture() const {
     if (!_impl->student)
         return std::nullopt;

@@ -114,6 +114,8 @@ public:
     bool startLecture(LectureOptions options, std::string* error);
     // The line students join with; empty unless this viewer presents a lecture.
     std::string lectureJoinLine() const;
+    // Who may join this viewer's lecture (for browsers); null unless it presents one.
+    LectureGuard* lectureGuard();
     // Set while this viewer shows a presenter's lecture.
     std::optional<LectureStatus> joinedLecture() const;
     // Whether the camera follows the presenter's (default true); the host's camera is
