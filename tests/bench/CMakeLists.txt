@@ -18,7 +18,7 @@ add_executable(nubuck-bench
   bench_config.h child_process.h torus_mesh.h)
 nubuck_set_defaults(nubuck-bench)
 target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene cppzmq)
+target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene nb_test_browser cppzmq)
 # The benchmark needs the viewer it measures.
 add_dependencies(nubuck-bench nubuck nubuck-relay)
 # The operator figures: the operator host process and its bare CGAL baselines.

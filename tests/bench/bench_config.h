@@ -26,6 +26,9 @@ struct BenchConfig {
     std::size_t classroomVertices = 1000000;
     std::size_t classroomStudents = 100;
     int classroomMoves = 20;
+    // Browser students (classroom.web_move_latency_p99): pages, and the world's points.
+    std::size_t classroomBrowsers = 20;
+    std::size_t classroomWebVertices = 100000;
     std::string viewerBinary;     // the real `nubuck`
     std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)

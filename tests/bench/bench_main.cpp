@@ -151,6 +151,8 @@ int run(int argc, char** argv) {
         config.classroomVertices = 10000;
         config.classroomStudents = 4;
         config.classroomMoves = 5;
+        config.classroomBrowsers = 2;
+        config.classroomWebVertices = 10000;
     }
     auto selected = [&](const char* part) { return only.empty() || only.count(part) > 0; };
     auto say = [&](const char* what) {

@@ -14,6 +14,7 @@
 
 #include "child_process.h"
 #include "nb/session.h"
+#include "tests/support/headless_browser.h"
 #include "tests/support/lecture_ports.h"
 #include "viewer/core/lecture_keys.h"
 #include "viewer/net/lecture_codec.h"
@@ -85,12 +86,15 @@ struct Classroom {
     std::vector<harness::ChildProcess> students;
     std::vector<nb::Session> watchers;
 
+    std::vector<std::string> presenterArguments;  // besides the lecture's
+    CurveKeyPair studentKeys;
+
     explicit Classroom(const BenchConfig& c) : config(c) {}
 
     bool start(std::size_t vertices) {
         port = freePortPair();
         CurveKeyPair presenterKeys = generateCurveKeyPair();
-        CurveKeyPair studentKeys = generateCurveKeyPair();
+        studentKeys = generateCurveKeyPair();
         if (port == 0 || !writeKeyFile(dir.path() + "/p.key", presenterKeys, &error) ||
             !writeKeyFile(dir.path() + "/s.key", studentKeys, &error)) {
             error = error.empty() ? "no free port pair" : error;
@@ -98,10 +102,22 @@ struct Classroom {
         }
         std::ofstream(dir.path() + "/allow") << studentKeys.publicKey << "\n";
         const std::string lecture = "tcp://127.0.0.1:" + std::to_string(port);
-        presenter = harness::ChildProcess::spawn(
-            {config.viewerBinary, "--headless", "--no-render", "--no-operators", "--quiet",
-             "--listen", dir.ipc("p"), "--lecture", lecture, "--lecture-key", dir.path() + "/p.key",
-             "--allow", dir.path() + "/allow", "--no-secret"});
+        std::vector<std::string> argv{config.viewerBinary,
+                                      "--headless",
+                                      "--no-render",
+                                      "--no-operators",
+                                      "--quiet",
+                                      "--listen",
+                                      dir.ipc("p"),
+                                      "--lecture",
+                                      lecture,
+                                      "--lecture-key",
+                                      dir.path() + "/p.key",
+                                      "--allow",
+                                      dir.path() + "/allow",
+                                      "--no-secret"};
+        argv.insert(argv.end(), presenterArguments.begin(), presenterArguments.end());
+        presenter = harness::ChildProcess::spawn(argv);
         if (!presenter) {
             error = "cannot start the presenter " + config.viewerBinary;
             return false;
@@ -290,9 +306,100 @@ double lectureBytesPerMove() {
     return frames.size() == 1 ? double(frames[0].size() + 35) : 0.0;
 }
 
+// Milliseconds since the epoch, the clock of the pages' `performance.timeOrigin + now()`.
+double epochMilliseconds() {
+    return std::chrono::duration<double, std::milli>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+// classroom.web_move_latency_p99: browser pages (one headless Chromium, a window each) on
+// the presenter's --web, each with the whole world; a one-vertex move, timed from the
+// client's send until the first frame of each page that shows it (the page's own clock).
+void runWebLatency(const BenchConfig& config, Report& report) {
+    const char* name = "classroom.web_move_latency_p99";
+    const std::string size = std::to_string(config.classroomWebVertices) + " vertices, " +
+                             std::to_string(config.classroomBrowsers) + " browser pages";
+    Classroom room(config);
+    const int web = freePortPair();
+    room.presenterArguments = {"--web", "127.0.0.1:" + std::to_string(web)};
+    if (web == 0 || !room.start(config.classroomWebVertices))
+        return report.notMeasured(name, size, "x", GoalKind::AtMost, 5, room.error);
+    const std::vector<double> alone = ownMoves(room, config.classroomMoves);
+    testsupport::HeadlessBrowser browser(room.dir.path());
+    if (!browser.ok())
+        return report.notMeasured(name, size, "x", GoalKind::AtMost, 5, browser.error());
+    // A student's own key (the presenter's allowlist has it) in the page's link.
+    const std::string link = "http://127.0.0.1:" + std::to_string(web) +
+                             "/#secret=" + viewer::hexOfCurveKey(room.studentKeys.secretKey);
+    std::vector<int> pages;
+    for (std::size_t i = 0; i < config.classroomBrowsers; ++i) {
+        const auto page = browser.open(link, 640, 480);
+        if (!page)
+            return report.notMeasured(name, size, "x", GoalKind::AtMost, 5, browser.error());
+        pages.push_back(*page);
+    }
+    const std::string loaded =
+        "window.nubuck && window.nubuck.state === 'live' && "
+        "window.nubuck.counts().vertices === " +
+        std::to_string(config.classroomWebVertices);
+    for (int page : pages) {
+        if (!browser.waitFor(page, loaded, 300s))
+            return report.notMeasured(name, size, "x", GoalKind::AtMost, 5,
+                                      "a page did not show the world within 300 s");
+    }
+    std::vector<double> latencies, arrivals;
+    for (int m = 0; m < config.classroomMoves; ++m) {
+        std::vector<long> before;
+        for (int page : pages)
+            before.push_back(
+                std::stol(browser.evaluate(page, "window.nubuck.sequence").value_or("0")));
+        const double sent = epochMilliseconds();
+        room.move();
+        const int id = room.moves % 97;
+        const std::string x = std::to_string(2.0 + room.moves * 1e-3);
+        for (std::size_t i = 0; i < pages.size(); ++i) {
+            const std::string shown =
+                "(function(){ const p = window.nubuck.vertexOf('points', " + std::to_string(id) +
+                "); if (!p || Math.abs(p[0] - " + x +
+                ") > 1e-6) return false; const t = "
+                "Object.keys(window.nubuck.shownAt).map(Number).filter(s => s > " +
+                std::to_string(before[i]) + "); return t.length > 0; })()";
+            if (!browser.waitFor(pages[i], shown, 60s))
+                return report.notMeasured(name, size, "x", GoalKind::AtMost, 5,
+                                          "a page did not show a move within 60 s");
+            const auto first = browser.evaluate(
+                pages[i],
+                "Math.min(...Object.keys(window.nubuck.shownAt).map(Number).filter(s => s > " +
+                    std::to_string(before[i]) + ").map(s => window.nubuck.shownAt[s]))");
+            const auto applied = browser.evaluate(
+                pages[i],
+                "Math.min(...Object.keys(window.nubuck.appliedAt).map(Number).filter(s => s > " +
+                    std::to_string(before[i]) + ").map(s => window.nubuck.appliedAt[s]))");
+            if (first)
+                latencies.push_back((std::stod(*first) - sent) / 1e3);
+            if (applied)
+                arrivals.push_back((std::stod(*applied) - sent) / 1e3);
+        }
+    }
+    const double direct = median(alone);
+    const double p99 = percentile99(latencies);
+    report.add(figure(name, "one-vertex move until every browser page shows it, p99 (" + size + ")",
+                      p99 / direct, "x", "the presenter's own move (client to world), median",
+                      direct, GoalKind::AtMost, 5,
+                      "p99 over " + std::to_string(latencies.size()) +
+                          " page frames: " + std::to_string(p99 * 1e3) +
+                          " ms, from the client's send to the page's first frame showing it "
+                          "(the page's clock; applied to its world after " +
+                          std::to_string(percentile99(arrivals) * 1e3) +
+                          " ms, p99); the pages share one headless Chromium "
+                          "(software WebGL) on this machine's cores"));
+}
+
 }  // namespace
 
 void runClassroomBenchmarks(const BenchConfig& config, Report& report) {
+    runWebLatency(config, report);
     const std::size_t students = config.classroomStudents;
     const std::string size = std::to_string(config.classroomVertices) + " vertices, " +
                              std::to_string(students) + " students";
