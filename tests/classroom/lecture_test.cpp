@@ -18,6 +18,7 @@
 #include "client_session.h"
 #include "lecture_ports.h"
 #include "nb/nb.h"
+#include "triangle_fan.h"
 
 namespace nb {
 namespace {
@@ -29,6 +30,7 @@ using testsupport::freePortPair;
 using testsupport::hexOfKey;
 using testsupport::requiredEnv;
 using testsupport::TempDir;
+using testsupport::triangleFan;
 using namespace std::chrono_literals;
 
 std::string nubuck() {
@@ -81,23 +83,6 @@ struct Classroom {
             {"--join", joinLine(serverKey), "--key", dir.path() + "/" + keyName + ".key"});
     }
 };
-
-Graph triangleFan(int n) {
-    Graph g;
-    const VertexId centre = g.addVertex(Vec3{0, 0, 0});
-    VertexId first{}, previous{};
-    for (int i = 0; i < n; ++i) {
-        const double a = 6.283185307179586 * i / n;
-        const VertexId v = g.addVertex(Vec3{std::cos(a), std::sin(a), 0});
-        if (i == 0)
-            first = v;
-        else
-            g.addFace({centre, previous, v});
-        previous = v;
-    }
-    g.addFace({centre, previous, first});
-    return g;
-}
 
 TEST(LectureTest, LateJoinerHoldsThePresentersWorldAndFollowsMovesAndTheCamera) {
     Classroom room;

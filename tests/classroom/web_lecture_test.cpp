@@ -23,6 +23,7 @@
 #include "lecture_ports.h"
 #include "nb/nb.h"
 #include "scene_pixels.h"
+#include "triangle_fan.h"
 
 namespace nb {
 namespace {
@@ -34,6 +35,7 @@ using testsupport::freePortPair;
 using testsupport::HeadlessBrowser;
 using testsupport::requiredEnv;
 using testsupport::TempDir;
+using testsupport::triangleFan;
 using namespace std::chrono_literals;
 
 constexpr int kWidth = 480;
@@ -57,23 +59,6 @@ std::string browserLink(ChildProcess& process) {
 long countOf(HeadlessBrowser& browser, int page, const std::string& name) {
     const auto v = browser.evaluate(page, "window.nubuck.counts()." + name);
     return v ? std::stol(*v) : -1;
-}
-
-Graph triangleFan(int n) {
-    Graph g;
-    const VertexId centre = g.addVertex(Vec3{0, 0, 0});
-    VertexId first{}, previous{};
-    for (int i = 0; i < n; ++i) {
-        const double a = 6.283185307179586 * i / n;
-        const VertexId v = g.addVertex(Vec3{std::cos(a), std::sin(a), 0.3 * std::sin(3 * a)});
-        if (i == 0)
-            first = v;
-        else
-            g.addFace({centre, previous, v});
-        previous = v;
-    }
-    g.addFace({centre, previous, first});
-    return g;
 }
 
 // Pixels of the view that are not background, as a mask (the status bar's rows left out).
@@ -118,7 +103,7 @@ TEST(WebLectureTest, PageHoldsThePresentersWorldLooksLikeItAndFollowsAMove) {
     Presenter room;
     ASSERT_FALSE(room.link.empty()) << room.viewer.output();
     Session teacher = connectTo(room.dir.endpoint("presenter"), "teacher");
-    Graph fan = triangleFan(48);
+    Graph fan = triangleFan(48, 0.3);
     MeshProperties properties;
     properties.name = "fan";
     const MeshId mesh = teacher.createMesh(fan, properties);
