@@ -124,6 +124,16 @@ TEST(WebLectureTest, PageHoldsThePresentersWorldLooksLikeItAndFollowsAMove) {
     teacher.setCamera(camera);
     ASSERT_TRUE(teacher.trySync());
 
+    // The presenter's own screenshot of its camera, at the page's size (taken before the
+    // browser starts: rendering it must not compete with the browser for the CPU).
+    ScreenshotRequest request;
+    request.width = kWidth;
+    request.height = kHeight;
+    request.returnPng = true;
+    Result<Screenshot> shot = teacher.tryScreenshot(request);
+    ASSERT_TRUE(shot) << shot.error().message;
+    const QImage presented = QImage::fromData(shot->png.data(), int(shot->png.size()));
+
     HeadlessBrowser browser(room.dir.path());
     ASSERT_TRUE(browser.ok()) << browser.error();
     const auto page = browser.open(room.link, kWidth, kHeight);
@@ -153,14 +163,7 @@ TEST(WebLectureTest, PageHoldsThePresentersWorldLooksLikeItAndFollowsAMove) {
     EXPECT_GT(position, 0);
     EXPECT_EQ(browser.evaluate(*page, "window.nubuck.following").value_or(""), "true");
 
-    // Its picture against the presenter's own screenshot of the same camera and size.
-    ScreenshotRequest request;
-    request.width = kWidth;
-    request.height = kHeight;
-    request.returnPng = true;
-    Result<Screenshot> shot = teacher.tryScreenshot(request);
-    ASSERT_TRUE(shot) << shot.error().message;
-    const QImage presented = QImage::fromData(shot->png.data(), int(shot->png.size()));
+    // Its picture against the presenter's.
     std::this_thread::sleep_for(300ms);  // a frame after the last update
     const auto png = browser.screenshot(*page);
     ASSERT_TRUE(png) << browser.error();
