@@ -213,6 +213,11 @@ std::size_t SessionCore::processEvents(std::chrono::milliseconds timeout) {
 Result<Notice> SessionCore::request(std::string body, const Matcher& match,
                                     std::optional<std::chrono::milliseconds> timeout,
                                     const char* what) {
+    if (_connectFailure && _channel.state != ConnectionState::Connected) {
+        Error e = *_connectFailure;
+        e.message = std::string("no ") + what + ": not connected (" + e.message + ")";
+        return e;
+    }
     auto deadline = timeout ? Clock::now() + *timeout : Clock::time_point::max();
     std::uint32_t tag = nextRequest++;
     // The connection the request goes out on; 0 while none is up (the I/O thread keeps
@@ -328,37 +333,47 @@ Result<void> SessionCore::waitForConnection(std::chrono::milliseconds timeout) {
 std::pair<std::unique_ptr<SessionCore>, std::optional<Error>> SessionCore::connect(
     ConnectOptions options) {
     auto core = std::make_unique<SessionCore>(std::move(options));
-    const ConnectOptions& o = core->options();
+    std::optional<Error> error = core->connectOnce();
+    if (error && error->code != ErrorCode::Refused)
+        core->_connectFailure = error;
+    return {std::move(core), error};
+}
+
+std::optional<Error> SessionCore::connectOnce() {
+    const ConnectOptions& o = _options;
+    // A malformed key would only show as a viewer that never answers.
+    if (auto problem = viewerKeyProblem(o))
+        return problem;
     if (!o.waitForViewer)
-        return {std::move(core), std::nullopt};
+        return std::nullopt;
     auto probe = o.spawnViewer ? std::min(o.connectTimeout, std::chrono::milliseconds(1000))
                                : o.connectTimeout;
-    auto ok = core->waitForConnection(probe);
+    auto ok = waitForConnection(probe);
     if (ok || ok.error().code == ErrorCode::Refused) {
-        return {std::move(core), ok ? std::nullopt : std::optional<Error>(ok.error())};
+        return ok ? std::nullopt : std::optional<Error>(ok.error());
     }
     if (!o.spawnViewer) {
         Error e = ok.error();
         e.message +=
             " (start `nubuck`, point NUBUCK_VIEWER at a running viewer, or set "
             "ConnectOptions::spawnViewer)";
-        return {std::move(core), e};
+        return e;
     }
     auto binary = resolveViewerBinary(o);
     if (!binary)
-        return {std::move(core), binary.error()};
-    if (auto spawned = spawnViewer(binary.value(), core->endpoint(), o.viewerArguments); !spawned) {
-        return {std::move(core), spawned.error()};
+        return binary.error();
+    if (auto spawned = spawnViewer(binary.value(), _endpoint, o.viewerArguments); !spawned) {
+        return spawned.error();
     }
-    ok = core->waitForConnection(o.spawnTimeout);
+    ok = waitForConnection(o.spawnTimeout);
     if (ok)
-        return {std::move(core), std::nullopt};
+        return std::nullopt;
     Error e = ok.error();
     if (e.code == ErrorCode::Timeout) {
-        e.message = "started " + binary.value() + " --listen " + core->endpoint() +
+        e.message = "started " + binary.value() + " --listen " + _endpoint +
                     " but it did not answer within " + millis(o.spawnTimeout);
     }
-    return {std::move(core), e};
+    return e;
 }
 
 }  // namespace nb::detail

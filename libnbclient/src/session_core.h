@@ -106,6 +106,8 @@ public:
 
 private:
     Result<void> waitForConnection(std::chrono::milliseconds timeout);
+    // connect()'s work: waits for (or starts) the viewer; the reason when it gave up.
+    std::optional<Error> connectOnce();
     void push(OutgoingFrame frame);
     std::size_t dispatch(Notice& notice);
 
@@ -118,6 +120,9 @@ private:
     std::unique_ptr<IoThread> _io;
     std::unique_ptr<RecordingWriter> _recorder;  // set when the session records
     bool _closed = false;
+    // Why connect() gave up: requests fail with it at once while no viewer is connected
+    // (instead of waiting out their own timeout).
+    std::optional<Error> _connectFailure;
 
     struct HandlerEntry {
         HandlerId id;

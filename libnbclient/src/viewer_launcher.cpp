@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include <zmq.h>
 
@@ -32,12 +34,31 @@ std::string resolveAccessToken(const ConnectOptions& options) {
     return env ? env : "";
 }
 
+namespace {
+
+// The key given (the option, else NUBUCK_VIEWER_KEY) and where it came from.
+std::pair<std::string, const char*> givenViewerKey(const ConnectOptions& options) {
+    if (!options.viewerKey.empty())
+        return {options.viewerKey, "ConnectOptions::viewerKey"};
+    const char* env = std::getenv("NUBUCK_VIEWER_KEY");
+    return {env ? env : "", "NUBUCK_VIEWER_KEY"};
+}
+
+}  // namespace
+
+std::optional<Error> detail::viewerKeyProblem(const ConnectOptions& options) {
+    const auto [key, from] = givenViewerKey(options);
+    if (key.empty() || !resolveViewerKey(options).empty())
+        return std::nullopt;
+    return Error{ErrorCode::InvalidArgument,
+                 std::string(from) + " is not a viewer key: it wants the 64 hex digits (or 40 " +
+                     "Z85 characters) the viewer logs as NUBUCK_VIEWER_KEY=..., got " +
+                     std::to_string(key.size()) + " characters",
+                 "viewerKey", 0};
+}
+
 std::string resolveViewerKey(const ConnectOptions& options) {
-    std::string key = options.viewerKey;
-    if (key.empty()) {
-        const char* env = std::getenv("NUBUCK_VIEWER_KEY");
-        key = env ? env : "";
-    }
+    const std::string key = givenViewerKey(options).first;
     unsigned char bytes[32];
     if (key.size() == 64 && key.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos) {
         for (int i = 0; i < 32; ++i)

@@ -81,6 +81,54 @@ TEST(Session, ConnectTimeoutWithoutViewer) {
     EXPECT_LT(Clock::now() - start, 3s);
 }
 
+TEST(Session, CallsAfterAFailedConnectFailAtOnceWithItsError) {
+    test::TempDir dir;
+    ConnectOptions o = optionsFor(dir.endpoint());
+    o.connectTimeout = 300ms;  // the requests' own timeout stays 10 s
+    std::optional<Error> reported;
+    o.errorHandler = [&](const Error& e) { reported = e; };
+    Session session = Session::connect(o);
+    ASSERT_TRUE(reported);
+    EXPECT_EQ(reported->code, ErrorCode::Timeout);
+    const auto start = Clock::now();
+    Result<void> synced = session.trySync();
+    ASSERT_FALSE(synced.ok());
+    EXPECT_LT(Clock::now() - start, 1s) << "waited out the request timeout";
+    EXPECT_EQ(synced.error().code, ErrorCode::Timeout);
+    EXPECT_NE(synced.error().message.find("not connected"), std::string::npos);
+    EXPECT_NE(synced.error().message.find(dir.endpoint()), std::string::npos)
+        << synced.error().message;
+    EXPECT_FALSE(session.tryWorldHash().ok());
+    EXPECT_LT(Clock::now() - start, 1s);
+
+    // A viewer that comes up later is used: the calls wait for replies again.
+    TestPeer peer(TestPeer::Options{dir.endpoint()});
+    const auto deadline = Clock::now() + 10s;
+    while (!session.isConnected() && Clock::now() < deadline)
+        std::this_thread::sleep_for(20ms);
+    ASSERT_TRUE(session.isConnected());
+    EXPECT_TRUE(session.trySync().ok());
+}
+
+TEST(Session, AMalformedViewerKeyIsAClearErrorNotASilentHang) {
+    test::TempDir dir;
+    ConnectOptions o = optionsFor(dir.endpoint());
+    ::setenv("NUBUCK_VIEWER_KEY", "not-a-key", 1);
+    const auto start = Clock::now();
+    auto session = Session::tryConnect(o);
+    ::unsetenv("NUBUCK_VIEWER_KEY");
+    ASSERT_FALSE(session.ok());
+    EXPECT_EQ(session.error().code, ErrorCode::InvalidArgument);
+    EXPECT_NE(session.error().message.find("NUBUCK_VIEWER_KEY is not a viewer key"),
+              std::string::npos)
+        << session.error().message;
+    EXPECT_LT(Clock::now() - start, 2s);
+    o.viewerKey = std::string(64, 'g');
+    auto explicitKey = Session::tryConnect(o);
+    ASSERT_FALSE(explicitKey.ok());
+    EXPECT_NE(explicitKey.error().message.find("ConnectOptions::viewerKey"), std::string::npos);
+}
+
 TEST(Session, EndpointFromEnvironmentAndDefault) {
     ConnectOptions o;
     ::unsetenv("NUBUCK_VIEWER");

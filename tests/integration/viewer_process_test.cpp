@@ -258,5 +258,24 @@ TEST_F(ViewerProcessTest, ScreenshotOptionAfterSync) {
     EXPECT_GT(scene, 0.15) << "the screenshot shows little but the background";
 }
 
+TEST_F(ViewerProcessTest, ScreenshotOptionGivesUpAfterItsTimeoutWhenNoClientComes) {
+    const auto png = dir.path() / "never.png";
+    const auto start = std::chrono::steady_clock::now();
+    auto viewer = startViewer({"--headless", "--screenshot", png.string(), "--timeout", "1.5"});
+    const auto code = viewer->waitExit(30s);
+    ASSERT_TRUE(code) << "still waiting for a client: " << viewer->log();
+    EXPECT_EQ(*code, 1) << viewer->log();
+    EXPECT_GE(std::chrono::steady_clock::now() - start, 1500ms);
+    EXPECT_NE(viewer->log().find("no client synced within --timeout 1.5 s"), std::string::npos)
+        << viewer->log();
+    EXPECT_FALSE(std::filesystem::exists(png));
+
+    auto bad = startViewer({"--headless", "--timeout", "soon"});
+    const auto badCode = bad->waitExit(30s);
+    ASSERT_TRUE(badCode);
+    EXPECT_EQ(*badCode, 2) << bad->log();
+    EXPECT_NE(bad->log().find("--timeout wants a number of seconds"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace nb::test

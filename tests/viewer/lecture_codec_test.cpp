@@ -130,6 +130,24 @@ TEST(LectureCodecTest, ASnapshotRebuildsTheStudentAndABadOneLeavesNothingHalfDon
     EXPECT_TRUE(l.decoder.parseUpdate(junk, &h));
 }
 
+TEST(LectureCodecTest, ASnapshotCarriesThePresentersPointer) {
+    Lecture l;
+    l.square();
+    const std::string without =
+        encodeLectureSnapshot(l.presenter, 99, l.encoder.sequence(), 0, std::nullopt, "teacher");
+    const std::string with =
+        encodeLectureSnapshot(l.presenter, 99, l.encoder.sequence(), 0, std::nullopt, "teacher",
+                              PointerState{true, 0.125, 0.5});
+    LectureSnapshotInfo info;
+    ASSERT_FALSE(l.decoder.applySnapshot(
+        {reinterpret_cast<const std::uint8_t*>(without.data()), without.size()}, l.student, &info));
+    EXPECT_FALSE(info.pointer.has_value());
+    ASSERT_FALSE(l.decoder.applySnapshot(
+        {reinterpret_cast<const std::uint8_t*>(with.data()), with.size()}, l.student, &info));
+    ASSERT_TRUE(info.pointer.has_value());
+    EXPECT_EQ(*info.pointer, (PointerState{true, 0.125, 0.5}));
+}
+
 TEST(LectureCodecTest, CameraAndPointerAreNumberedUpdatesLikeTheRest) {
     Lecture l;
     l.square();

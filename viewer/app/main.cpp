@@ -61,6 +61,8 @@ const char* const kUsage =
     "                           (after its SyncQuery), then exit; <file.svg>: an SVG\n"
     "                           drawing of the view, hidden lines removed\n"
     "  --size <W>x<H>           screenshot size in pixels (default 1280x960)\n"
+    "  --timeout <seconds>      stop after this long; with --screenshot, fail (exit 1)\n"
+    "                           when no client has synced by then\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --quiet                  do not echo the log to standard error\n"
     "  --token <secret>         welcome only clients that send this access token (their\n"
@@ -89,7 +91,8 @@ const char* const kUsage =
     "\n"
     "Exit status:\n"
     "  0  normal end (SIGINT/SIGTERM, or the screenshot was written)\n"
-    "  1  failure (cannot listen on the endpoint, the screenshot failed)\n"
+    "  1  failure (cannot listen on the endpoint, the screenshot failed or --timeout\n"
+    "     passed before a client synced)\n"
     "  2  invalid command line\n";
 
 struct Options {
@@ -97,6 +100,7 @@ struct Options {
     bool headless = false;
     bool noRender = false;
     std::string screenshotPath;
+    double timeoutSeconds = 0;  // 0: none
     std::uint32_t width = 1280;
     std::uint32_t height = 960;
     bool operators = true;
@@ -160,6 +164,17 @@ int parseArguments(int argc, char** argv, Options& o) {
             if (!v)
                 return kExitUsage;
             o.screenshotPath = v;
+        } else if (arg == "--timeout") {
+            const char* v = value("--timeout");
+            if (!v)
+                return kExitUsage;
+            char* end = nullptr;
+            o.timeoutSeconds = std::strtod(v, &end);
+            if (end == v || *end != '\0' || !(o.timeoutSeconds > 0) || o.timeoutSeconds > 1e6) {
+                std::fprintf(stderr, "nubuck: --timeout wants a number of seconds > 0, not '%s'\n",
+                             v);
+                return kExitUsage;
+            }
         } else if (arg == "--size") {
             const char* v = value("--size");
             if (!v)
@@ -275,6 +290,9 @@ public:
             QCoreApplication::exit(kExitOk);
         });
     }
+
+    // Set once a client synced and --screenshot's image is being (or was) taken.
+    bool screenshotStarted() const { return _screenshotTaken; }
 
 private:
     ViewerHost& _inner;
@@ -615,6 +633,22 @@ int run(int argc, char** argv) {
     OperatorHostProcess operatorHost(core, core.endpoint());
     if (options.operators) {
         QTimer::singleShot(0, [&operatorHost] { operatorHost.start(); });
+    }
+
+    if (options.timeoutSeconds > 0) {
+        QTimer::singleShot(int(options.timeoutSeconds * 1000), [&options, &host] {
+            if (host.screenshotStarted())
+                return;  // it ends the run itself
+            if (options.screenshotPath.empty()) {
+                QCoreApplication::exit(kExitOk);
+                return;
+            }
+            std::fprintf(stderr,
+                         "nubuck: no client synced within --timeout %g s: no screenshot written to "
+                         "%s\n",
+                         options.timeoutSeconds, options.screenshotPath.c_str());
+            QCoreApplication::exit(kExitFailure);
+        });
     }
 
     const int code = setup.app->exec();

@@ -177,7 +177,8 @@ void serveOnce(zmq::socket_t& snapshots, LectureStudent& student, LectureGuard& 
             const std::string bytes =
                 status.state == LectureState::Live
                     ? net::encodeLectureSnapshot(world, status.lecture, status.sequence, 0,
-                                                 student.camera(), status.presenter)
+                                                 student.camera(), status.presenter,
+                                                 student.pointer())
                     : net::LectureDecoder::refusedSnapshot(
                           0, "the relay is catching up with its presenter");
             zmq::message_t reply(bytes.data(), bytes.size());

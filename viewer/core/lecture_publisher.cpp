@@ -155,8 +155,9 @@ void LecturePublisher::processIncoming() {
         return;
     // Everything applied so far goes out first, so the snapshot's number is current.
     p.send(std::chrono::steady_clock::now());
-    const std::string bytes = net::encodeLectureSnapshot(
-        p.world, p.encoder.lecture(), p.encoder.sequence(), 0, p.camera, p.options.presenterName);
+    const std::string bytes =
+        net::encodeLectureSnapshot(p.world, p.encoder.lecture(), p.encoder.sequence(), 0, p.camera,
+                                   p.options.presenterName, p.pointer);
     zmq::message_t reply(bytes.data(), bytes.size());
     for (zmq::message_t& identity : requesters) {
         zmq::message_t shared;

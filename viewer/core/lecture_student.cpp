@@ -172,6 +172,8 @@ public:
                 camera = info.camera;
                 cameraChanged = true;
             }
+            if (info.pointer)
+                pointer = *info.pointer;
             status.state = LectureState::Live;
             say("in step with '" + info.presenter + "' at update " + std::to_string(info.sequence));
             std::deque<std::string> later;

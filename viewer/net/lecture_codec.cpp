@@ -435,7 +435,8 @@ std::string LectureEncoder::snapshot(const std::optional<CameraState>& camera,
 
 std::string encodeLectureSnapshot(const World& world, std::uint64_t lecture, std::uint64_t sequence,
                                   std::uint64_t request, const std::optional<CameraState>& camera,
-                                  const std::string& presenter) {
+                                  const std::string& presenter,
+                                  const std::optional<LecturePointer>& pointer) {
     pb::LectureSnapshot s;
     s.set_lecture(lecture);
     s.set_sequence(sequence);
@@ -446,6 +447,11 @@ std::string encodeLectureSnapshot(const World& world, std::uint64_t lecture, std
     wire_out::encodeSnapshot(world, {}, s.mutable_world());
     if (camera)
         encodeCamera(*camera, s.mutable_camera());
+    if (pointer) {
+        s.mutable_pointer()->set_inside(pointer->inside);
+        s.mutable_pointer()->set_x(pointer->x);
+        s.mutable_pointer()->set_y(pointer->y);
+    }
     return s.SerializeAsString();
 }
 
@@ -614,6 +620,9 @@ CommandResult LectureDecoder::applySnapshot(std::span<const std::uint8_t> frame,
     info->sequence = s.sequence();
     info->presenter = s.presenter();
     info->camera = s.has_camera() ? decodeCamera(s.camera()) : std::nullopt;
+    info->pointer = s.has_pointer() ? std::optional<LecturePointer>(LecturePointer{
+                                          s.pointer().inside(), s.pointer().x(), s.pointer().y()})
+                                    : std::nullopt;
     return std::nullopt;
 }
 

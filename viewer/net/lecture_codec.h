@@ -76,6 +76,7 @@ struct LectureSnapshotInfo {
     std::uint64_t request = 0;
     std::optional<CameraState> camera;
     std::string presenter;
+    std::optional<LecturePointer> pointer;  // the presenter's cursor, when the snapshot has it
 };
 
 struct LectureUpdateHeader {
@@ -124,6 +125,7 @@ private:
 // The snapshot of `world` after update `sequence` of `lecture` (a relay's copy).
 std::string encodeLectureSnapshot(const World& world, std::uint64_t lecture, std::uint64_t sequence,
                                   std::uint64_t request, const std::optional<CameraState>& camera,
-                                  const std::string& presenter);
+                                  const std::string& presenter,
+                                  const std::optional<LecturePointer>& pointer = std::nullopt);
 
 }  // namespace nb::viewer::net

@@ -761,6 +761,7 @@
     waiting = false;
     setState('live', 'live');
     if (s.camera) presenterCameraChanged(s.camera);
+    pointer = s.pointer || null;
     const pending = buffered;
     buffered = [];
     for (const u of pending) { if (waiting) break; applyUpdate(u); }
