@@ -263,7 +263,7 @@
   const container = document.getElementById('view');
   const overlay = document.getElementById('overlay');
   const ink = overlay.getContext('2d');
-  const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: true, alpha: true });
   renderer.setClearColor(0x000000, 0);
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   container.appendChild(renderer.domElement);
