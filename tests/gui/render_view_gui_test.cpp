@@ -72,6 +72,33 @@ private slots:
         QVERIFY2(center != corner, qPrintable(center.name() + " vs " + corner.name()));
     }
 
+    void flatFirstContentIsFramedAlongItsNormal() {
+        // A second view whose first content is a mesh without vertices, then a 2-D result
+        // in the z = 0 plane: the empty mesh frames nothing, the flat one is seen from +Z.
+        World flat;
+        const MeshKey key{ClientInstance{8}, 1};
+        QVERIFY(!flat.createMesh(key, MeshPropertiesUpdate{}).has_value());
+        RenderView view(flat);
+        view.resize(320, 240);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QTRY_VERIFY_WITH_TIMEOUT(view.frameCount() > 0, 10000);
+        const glm::vec3 defaultForward = view.camera().forward();
+        static const double positions[] = {0, 0, 0, 4, 0, 0, 4, 3, 0, 0, 3, 0};
+        static const std::uint32_t square[] = {0, 1, 2, 3};
+        GraphDiffView diff;
+        diff.addedVertices.positions = positions;
+        diff.addedFaces.uniformSize = 4;
+        diff.addedFaces.vertexIds = square;
+        QVERIFY(!flat.applyGraphDiff(key, diff).has_value());
+        const int frames = view.frameCount();
+        view.update();
+        QTRY_VERIFY_WITH_TIMEOUT(view.frameCount() > frames, 10000);
+        QVERIFY(glm::length(view.camera().forward() - glm::vec3(0, 0, -1)) < 1e-4f);
+        QVERIFY(glm::length(defaultForward - glm::vec3(0, 0, -1)) > 0.1f);
+        QVERIFY(glm::length(view.camera().target() - glm::vec3(2, 1.5, 0)) < 1e-4f);
+    }
+
     void leftDragOrbits() {
         const glm::vec3 eyeBefore = _view->camera().eye();
         const glm::vec3 target = _view->camera().target();

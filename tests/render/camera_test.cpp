@@ -49,6 +49,43 @@ TEST(CameraTest, NumpadViewsFollowBlender) {
     }
 }
 
+TEST(CameraTest, FlatFirstContentIsSeenAlongItsNormal) {
+    struct FlatCase {
+        UpAxis up;
+        Bounds bounds;
+        glm::vec3 forward;
+        glm::vec3 screenUp;
+    };
+    const FlatCase cases[] = {
+        {UpAxis::Z, {{-1, -2, 0}, {3, 1, 0}}, {0, 0, -1}, {0, 1, 0}},   // z = 0, seen from +Z
+        {UpAxis::Z, {{-1, 5, -1}, {1, 5, 2}}, {0, -1, 0}, {0, 0, 1}},   // y = 5
+        {UpAxis::Z, {{2, -1, -1}, {2, 1, 1}}, {-1, 0, 0}, {0, 0, 1}},   // x = 2
+        {UpAxis::Y, {{-1, 0, -1}, {1, 0, 1}}, {0, -1, 0}, {0, 0, -1}},  // y = 0 standing on Y
+        {UpAxis::Y, {{-1, -1, 0}, {1, 1, 0}}, {0, 0, -1}, {0, 1, 0}},   // z = 0 standing on Y
+    };
+    for (const FlatCase& c : cases) {
+        Camera camera;
+        camera.setUpAxis(c.up);
+        camera.frameContent(c.bounds, 4.0f / 3.0f);
+        expectNear(camera.forward(), c.forward);
+        expectNear(camera.up(), c.screenUp);
+        expectNear(camera.target(), (c.bounds.min + c.bounds.max) * 0.5f);
+    }
+    // Solid content keeps the default direction, which stands on the up axis.
+    Camera solid;
+    const glm::vec3 before = solid.forward();
+    solid.frameContent({{-1, -1, -1}, {1, 1, 1}}, 1.0f);
+    expectNear(solid.forward(), before);
+    EXPECT_GT(solid.up().z, 0.5f);
+    Camera yUp;
+    yUp.setUpAxis(UpAxis::Y);
+    EXPECT_GT(yUp.up().y, 0.5f);
+    // The turntable turns about the up axis: the eye's height above the target stays.
+    const float height = glm::dot(yUp.eye() - yUp.target(), glm::vec3(0, 1, 0));
+    yUp.orbit(0.7f, 0.0f);
+    EXPECT_NEAR(glm::dot(yUp.eye() - yUp.target(), glm::vec3(0, 1, 0)), height, 1e-4f);
+}
+
 TEST(CameraTest, Numpad5TogglesProjectionKeepingScaleAtTarget) {
     Camera camera;
     CameraController controller(camera);

@@ -55,7 +55,7 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
     }
     if (request.format == ImageFormat::Svg) {
         if (!_cameraSet) {
-            _camera.frame(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+            _camera.frameContent(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
         }
         SvgView view;
         view.viewFromWorld = _camera.viewFromWorld();
@@ -70,7 +70,7 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
     }
     _gl->sync.update(_world);
     if (!_cameraSet) {
-        _camera.frame(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+        _camera.frameContent(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
     }
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();

@@ -24,6 +24,10 @@ glm::quat orientationLookingAlong(glm::vec3 forward, glm::vec3 up) {
     return glm::normalize(glm::quat_cast(worldFromCamera));
 }
 
+glm::vec3 upVector(UpAxis axis) {
+    return axis == UpAxis::Z ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+}
+
 }  // namespace
 
 void Bounds::add(const glm::vec3& point) {
@@ -45,8 +49,15 @@ void Camera::reset() {
     _fovYDegrees = 40.0f;
     _orthographic = false;
     _sceneRadius = 1.0f;
-    _orientation = orientationLookingAlong(glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0, 0, 1));
+    // From the front: along +Y standing on Z, along -Z standing on Y.
+    const glm::vec3 front = _upAxis == UpAxis::Z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, -1);
+    _orientation = orientationLookingAlong(front, upVector(_upAxis));
     orbit(glm::radians(30.0f), glm::radians(-25.0f));
+}
+
+void Camera::setUpAxis(UpAxis axis) {
+    _upAxis = axis;
+    reset();
 }
 
 glm::vec3 Camera::forward() const {
@@ -84,7 +95,7 @@ glm::mat4 Camera::clipFromView(float aspect) const {
 }
 
 void Camera::orbit(float yawRad, float pitchRad) {
-    const glm::quat yaw = glm::angleAxis(yawRad, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::quat yaw = glm::angleAxis(yawRad, upVector(_upAxis));
     const glm::quat pitch = glm::angleAxis(pitchRad, right());
     _orientation = glm::normalize(yaw * pitch * _orientation);
 }
@@ -113,6 +124,30 @@ void Camera::frame(const Bounds& bounds, float aspect) {
     const float halfFov = std::min(halfFovX, halfFovY);
     // 10 % margin around the bounding sphere.
     _distance = _sceneRadius * 1.1f / std::sin(halfFov);
+}
+
+void Camera::frameContent(const Bounds& bounds, float aspect) {
+    if (!bounds.isEmpty()) {
+        const glm::vec3 extent = bounds.max - bounds.min;
+        const float largest = std::max({extent.x, extent.y, extent.z});
+        int flat = -1;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (largest > 0.0f && extent[axis] <= largest * 1e-4f)
+                flat = flat < 0 ? axis : 3;  // flat in two axes: a line, seen as it is
+        }
+        if (flat >= 0 && flat < 3) {
+            glm::vec3 normal(0.0f);
+            normal[flat] = 1.0f;
+            const glm::vec3 up = upVector(_upAxis);
+            // Seen from above (the normal is the up axis), north is up on screen: +Y when
+            // standing on Z, -Z when standing on Y.
+            const glm::vec3 north = _upAxis == UpAxis::Z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, -1);
+            const glm::vec3 screenUp = std::abs(glm::dot(normal, up)) > 0.5f ? north : up;
+            // Looking against the normal: a z = 0 plane is seen from +Z, as drawn on paper.
+            _orientation = orientationLookingAlong(-normal, screenUp);
+        }
+    }
+    frame(bounds, aspect);
 }
 
 void Camera::setStandardView(StandardView view) {

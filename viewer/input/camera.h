@@ -17,6 +17,10 @@ enum class StandardView {
     Bottom,  ///< Shift + numpad 7
 };
 
+/// Which world axis is up: the turntable orbits about it, the default view stands on it.
+/// Z (the default) is Blender's and CGAL's habit; Y is OpenGL's and most mesh files'.
+enum class UpAxis { Z, Y };
+
 /// An axis-aligned box in world space; empty when min > max.
 struct Bounds {
     glm::vec3 min{1.0f};
@@ -37,8 +41,11 @@ public:
     Camera();
 
     /// The default view: looking at the origin from the front, a little from the right
-    /// and above.
+    /// and above (standing on the up axis).
     void reset();
+    /// Sets the world's up axis and resets the view to the default one for it.
+    void setUpAxis(UpAxis axis);
+    UpAxis upAxis() const { return _upAxis; }
 
     glm::vec3 target() const { return _target; }
     float distance() const { return _distance; }
@@ -56,8 +63,8 @@ public:
     /// the scene radius given to frame() around the target.
     glm::mat4 clipFromView(float aspect) const;
 
-    /// Turntable orbit: `yawRad` about world Z through the target, then `pitchRad` about
-    /// the camera's right axis.
+    /// Turntable orbit: `yawRad` about the world's up axis through the target, then
+    /// `pitchRad` about the camera's right axis.
     void orbit(float yawRad, float pitchRad);
     /// Moves target and eye along the view plane by `deltaInView` (world units).
     void pan(const glm::vec2& deltaInView);
@@ -66,6 +73,10 @@ public:
     /// Looks at the center of `bounds` from the current direction, so that the bounding
     /// sphere fits the view of `aspect`. An empty box frames the unit cube.
     void frame(const Bounds& bounds, float aspect);
+    /// Frames the first content of a view: like frame(), but flat content (one extent of
+    /// `bounds` under 1e-4 of the largest, e.g. a 2-D result in the z = 0 plane) is seen
+    /// along its normal, the up axis up on screen (or +Y when the normal is the up axis).
+    void frameContent(const Bounds& bounds, float aspect);
     void setStandardView(StandardView view);
     void setOrthographic(bool orthographic) { _orthographic = orthographic; }
     void toggleProjection() { _orthographic = !_orthographic; }
@@ -84,6 +95,7 @@ private:
     float _fovYDegrees = 40.0f;
     bool _orthographic = false;
     float _sceneRadius = 1.0f;
+    UpAxis _upAxis = UpAxis::Z;
 };
 
 }  // namespace nb::viewer::input

@@ -579,6 +579,15 @@ void MainWindow::addConfigVariables() {
             _renderView->camera().setFovYDegrees(float(_variables.number("cam_fovY")));
             _renderView->update();
         });
+    _variables.add({"cam_up", ConfigType::Int, "0",
+                    "the world's up axis, which the camera orbits about: 0 Z (Blender, CGAL), "
+                    "1 Y (OpenGL, most mesh files); changing it resets the view",
+                    0, 1},
+                   [this](const ConfigVariable&) {
+                       _renderView->camera().setUpAxis(
+                           _variables.integer("cam_up") == 1 ? input::UpAxis::Y : input::UpAxis::Z);
+                       _renderView->frameScene();
+                   });
     _variables.add({"screenshot_width", ConfigType::Int, "-1",
                     "width of F12 screenshots in pixels; 0 or less: the view's", -1, 32768});
     _variables.add({"screenshot_height", ConfigType::Int, "-1",

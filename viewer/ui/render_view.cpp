@@ -173,8 +173,15 @@ void RenderView::paintGL() {
         return;
     }
     if (!_framedOnce && !_world.meshes().empty()) {
-        _framedOnce = true;  // the first content gets framed; later the user's view stays
-        frameScene();
+        // The first content (not an empty mesh) gets framed, flat content seen along its
+        // normal; later the user's view stays.
+        const input::Bounds bounds = SceneSync::worldBounds(_world);
+        if (!bounds.isEmpty()) {
+            _framedOnce = true;
+            const glm::ivec2 px = devicePixels();
+            _camera.frameContent(bounds, float(px.x) / float(std::max(px.y, 1)));
+            emit cameraChanged();
+        }
     }
     _gl->sync.setDefaultShading(_defaultShading);
     _gl->sync.update(_world);
