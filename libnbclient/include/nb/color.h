@@ -1,14 +1,24 @@
-// nb::Color: an RGBA colour with components in [0, 1].
+/// \file
+/// nb::Color: an RGBA colour with components in [0, 1].
+/// \ingroup graph
 #pragma once
 
 #include <cstdint>
 
 namespace nb {
 
+/// \addtogroup graph
+/// @{
+
+/// An RGBA colour with components in [0, 1] (alpha 1 is opaque). A plain value.
 struct Color {
+    /// Red.
     float r = 1.0f;
+    /// Green.
     float g = 1.0f;
+    /// Blue.
     float b = 1.0f;
+    /// Alpha (opacity).
     float a = 1.0f;
 
     /// From 0xRRGGBBAA.
@@ -19,5 +29,7 @@ struct Color {
 
     friend bool operator==(const Color&, const Color&) = default;
 };
+
+/// @}
 
 }  // namespace nb

@@ -1,4 +1,6 @@
-// nb::ConnectOptions: where and how a session reaches a viewer.
+/// \file
+/// nb::ConnectOptions: where and how a session reaches a viewer.
+/// \ingroup session
 #pragma once
 
 #include <chrono>
@@ -12,17 +14,25 @@
 
 namespace nb {
 
+/// \addtogroup session
+/// @{
+
 /// The endpoint a viewer listens on by default (loopback only).
 inline constexpr const char* kDefaultEndpoint = "tcp://127.0.0.1:47800";
 
+/// Client: an ordinary algorithm. OperatorHost: the viewer's built-in operator host
+/// (its entities are not marked as a disconnected client's when it exits).
 enum class ClientRole : std::uint8_t { Client, OperatorHost };
 
+/// Where and how a session reaches a viewer; every field has a default that suits a local
+/// viewer. A plain value passed to Session::connect / Session::tryConnect.
 struct ConnectOptions {
     /// ZeroMQ endpoint ("tcp://host:port", "ipc:///path"). Empty: the `NUBUCK_VIEWER`
     /// environment variable, else `kDefaultEndpoint`.
     std::string endpoint;
     /// Shown by the viewer; also orders entities in the world hash.
     std::string clientName = "nubuck-client";
+    /// Client for algorithms; OperatorHost only for the viewer's own operator host.
     ClientRole role = ClientRole::Client;
 
     /// How long `connect` waits for the viewer's Welcome.
@@ -39,13 +49,17 @@ struct ConnectOptions {
     /// `viewerBinary`, else `NUBUCK_VIEWER_BINARY`, else `nubuck` on PATH, run as
     /// `<binary> --listen <endpoint> <viewerArguments...>`; then wait `spawnTimeout`.
     bool spawnViewer = false;
+    /// The viewer binary to start; empty: `NUBUCK_VIEWER_BINARY`, else `nubuck` on PATH.
     std::string viewerBinary;
+    /// Extra arguments for a started viewer (e.g. "--headless").
     std::vector<std::string> viewerArguments;
+    /// How long a started viewer may take to answer.
     std::chrono::milliseconds spawnTimeout{20000};
 
     /// Liveness (PROTOCOL.md): a heartbeat after this long without sending, and the
     /// viewer counts as gone after `heartbeatTimeout` of silence.
     std::chrono::milliseconds heartbeatInterval{1000};
+    /// Silence after which the viewer counts as gone.
     std::chrono::milliseconds heartbeatTimeout{3000};
 
     /// Non-empty: every message the session sends is also written to this file, with its
@@ -84,5 +98,7 @@ std::string resolveViewerKey(const ConnectOptions& options);
 /// The viewer binary `options` resolves to (explicit, `NUBUCK_VIEWER_BINARY`, PATH),
 /// or an error naming what was tried.
 Result<std::string> resolveViewerBinary(const ConnectOptions& options);
+
+/// @}
 
 }  // namespace nb

@@ -1,4 +1,6 @@
-// The error value of every `try...` call and of the error handler.
+/// \file
+/// The error value of every `try...` call and of the error handler.
+/// \ingroup session
 #pragma once
 
 #include <cstdint>
@@ -7,6 +9,10 @@
 
 namespace nb {
 
+/// \addtogroup session
+/// @{
+
+/// What kind of failure an nb::Error reports.
 enum class ErrorCode {
     InvalidArgument,  ///< a bad argument (e.g. NaN position, empty face)
     UnknownId,        ///< an id that does not exist (mesh, vertex, operator, ...)
@@ -30,9 +36,13 @@ const char* toString(ErrorCode code);
 /// known (e.g. "graph_diff.added_faces.vertex_ids[7]"); `offendingSeq` is set for errors
 /// the viewer reports about one of this session's frames.
 struct Error {
+    /// The kind of failure.
     ErrorCode code = ErrorCode::Internal;
+    /// What went wrong, in words a user can act on.
     std::string message;
+    /// The offending field, when known; may be empty.
     std::string field;
+    /// The sequence number of this session's frame the viewer rejected; 0 otherwise.
     std::uint64_t offendingSeq = 0;
 
     /// "unknown id: vertex 12 does not exist" style text.
@@ -44,11 +54,15 @@ struct Error {
 /// they report to the session's error handler instead.
 class Exception : public std::runtime_error {
 public:
+    /// Carries `error`; what() is its describe() text.
     explicit Exception(Error error);
+    /// The error thrown.
     const Error& error() const { return _error; }
 
 private:
     Error _error;
 };
+
+/// @}
 
 }  // namespace nb

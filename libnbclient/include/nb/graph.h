@@ -1,4 +1,6 @@
-// nb::Graph: the vertices, edges and faces of one mesh, with change tracking.
+/// \file
+/// nb::Graph: the vertices, edges and faces of one mesh, with change tracking.
+/// \ingroup graph
 #pragma once
 
 #include <array>
@@ -18,6 +20,9 @@
 #include "nb/vec3.h"
 
 namespace nb {
+
+/// \addtogroup graph
+/// @{
 
 namespace detail {
 class GraphAccess;
@@ -52,59 +57,84 @@ class GraphAccess;
 /// time (a session reads it only during the `updateMesh` call).
 class Graph {
 public:
+    /// An empty graph.
     Graph();
+    /// A copy of `other`'s elements with its own change tracking (a session compares it with what
+    /// it sent).
     Graph(const Graph& other);
+    /// Copies `other`'s elements; change tracking starts anew.
     Graph& operator=(const Graph& other);
+    /// Takes over `other`'s elements and change tracking.
     Graph(Graph&& other) noexcept;
+    /// Takes over `other`'s elements and change tracking.
     Graph& operator=(Graph&& other) noexcept;
+    /// Destroys the graph (the viewer keeps what was sent).
     ~Graph();
 
     /// Removes every element; ids start again at 0. The next update resets the mesh.
     void clear();
 
     // --- vertices -------------------------------------------------------------------
+    /// Adds a vertex at a double position; throws nb::Exception when it is not finite.
     VertexId addVertex(const Vec3& position);
+    /// Adds a vertex at an exact position (its drawing position is derived from it).
     VertexId addVertex(const ExactPoint3& position);
+    /// Like addVertex, returning the error instead of throwing.
     Result<VertexId> tryAddVertex(const Vec3& position);
+    /// Like addVertex, returning the error instead of throwing.
     Result<VertexId> tryAddVertex(const ExactPoint3& position);
     /// Adds a vertex at a chosen id. Expects the id unused; storage grows to the largest id.
     void insertVertex(VertexId id, const Vec3& position);
+    /// Adds a vertex with an exact position at a chosen id; expects the id unused.
     void insertVertex(VertexId id, const ExactPoint3& position);
     /// Removes the vertex and its incident edges and faces.
     void removeVertex(VertexId vertex);
 
+    /// True when the vertex exists.
     bool contains(VertexId vertex) const;
+    /// The number of live vertices.
     std::size_t vertexCount() const { return _vertexCount; }
     /// All live vertex ids, ascending.
     std::vector<VertexId> vertices() const;
     /// One past the largest vertex id ever used (ids below may be unused).
     std::uint32_t vertexIdBound() const { return static_cast<std::uint32_t>(_vPos.size()); }
 
+    /// The drawing position; expects the vertex to exist.
     Vec3 position(VertexId vertex) const;
     /// The exact position, or nothing if the vertex has only a double position.
     std::optional<ExactPoint3> exactPosition(VertexId vertex) const;
+    /// True when the vertex has an exact position.
     bool hasExactPosition(VertexId vertex) const;
     /// Sets a double position; the vertex no longer has an exact one.
     void setPosition(VertexId vertex, const Vec3& position);
     /// Sets an exact position; the drawing position is derived from it.
     void setPosition(VertexId vertex, const ExactPoint3& position);
+    /// Like setPosition, returning the error instead of throwing.
     Result<void> trySetPosition(VertexId vertex, const Vec3& position);
+    /// Like setPosition, returning the error instead of throwing.
     Result<void> trySetPosition(VertexId vertex, const ExactPoint3& position);
 
     // --- edges ----------------------------------------------------------------------
     /// Adds the edge {u, v}. Expects both vertices to exist, u != v and no edge {u, v}.
     EdgeId addEdge(VertexId u, VertexId v);
+    /// Like addEdge, returning the error instead of throwing.
     Result<EdgeId> tryAddEdge(VertexId u, VertexId v);
+    /// Adds the edge {u, v} at a chosen id; expects the id unused (as addEdge otherwise).
     void insertEdge(EdgeId id, VertexId u, VertexId v);
     /// Removes the edge and the faces using it.
     void removeEdge(EdgeId edge);
 
+    /// True when the edge exists.
     bool contains(EdgeId edge) const;
+    /// The number of live edges.
     std::size_t edgeCount() const { return _edgeCount; }
+    /// All live edge ids, ascending.
     std::vector<EdgeId> edges() const;
+    /// One past the largest edge id ever used.
     std::uint32_t edgeIdBound() const { return static_cast<std::uint32_t>(_eEnds.size()); }
     /// The endpoints in the order the edge was created.
     std::array<VertexId, 2> endpoints(EdgeId edge) const;
+    /// The edge {u, v} (either direction), if it exists.
     std::optional<EdgeId> findEdge(VertexId u, VertexId v) const;
     /// The vertex's edges in rotation order.
     std::span<const EdgeId> incidentEdges(VertexId vertex) const;
@@ -122,56 +152,90 @@ public:
     /// the missing edges in cycle order. Expects >= 3 existing vertices, no vertex twice,
     /// and no directed edge of the cycle already used by another face.
     FaceId addFace(std::span<const VertexId> cycle);
+    /// addFace for a cycle written in place: `graph.addFace({a, b, c})`.
     FaceId addFace(std::initializer_list<VertexId> cycle);
+    /// Like addFace, returning the error instead of throwing.
     Result<FaceId> tryAddFace(std::span<const VertexId> cycle);
+    /// Adds a face at a chosen id; expects the id unused (as addFace otherwise).
     void insertFace(FaceId id, std::span<const VertexId> cycle);
+    /// Removes the face; its edges stay.
     void removeFace(FaceId face);
 
+    /// True when the face exists.
     bool contains(FaceId face) const;
+    /// The number of live faces.
     std::size_t faceCount() const { return _faceCount; }
+    /// All live face ids, ascending.
     std::vector<FaceId> faces() const;
+    /// One past the largest face id ever used.
     std::uint32_t faceIdBound() const { return static_cast<std::uint32_t>(_fStart.size()); }
+    /// The face's vertex cycle; valid until the graph changes.
     std::span<const VertexId> faceVertices(FaceId face) const;
     /// The face whose cycle contains the directed edge from -> to (the face on its left).
     std::optional<FaceId> leftFace(VertexId from, VertexId to) const;
 
     // --- attributes -----------------------------------------------------------------
+    /// Gives the vertex a colour of its own.
     void setColor(VertexId vertex, const Color& color);
+    /// Gives the edge a colour of its own.
     void setColor(EdgeId edge, const Color& color);
+    /// Gives the face a colour of its own.
     void setColor(FaceId face, const Color& color);
-    /// Unset (nothing) means the mesh's default colour.
+    /// The vertex's own colour; unset means the mesh's default.
     std::optional<Color> color(VertexId vertex) const;
+    /// The edge's own colour; unset means the mesh's default.
     std::optional<Color> color(EdgeId edge) const;
+    /// The face's own colour; unset means the mesh's default.
     std::optional<Color> color(FaceId face) const;
 
     /// Vertex diameter / edge width, in pixels, or in world units when the mesh draws
     /// ElementStyle::Impostors (see MeshProperties); expects finite and >= 0.
     void setSize(VertexId vertex, float size);
+    /// Sets the edge's own width (see the vertex overload for units).
     void setSize(EdgeId edge, float size);
+    /// The vertex's own diameter; unset means the mesh's default.
     std::optional<float> size(VertexId vertex) const;
+    /// The edge's own width; unset means the mesh's default.
     std::optional<float> size(EdgeId edge) const;
 
+    /// Shows or hides the vertex (visible by default).
     void setVisible(VertexId vertex, bool visible);
+    /// Shows or hides the edge (visible by default).
     void setVisible(EdgeId edge, bool visible);
+    /// Shows or hides the face (visible by default).
     void setVisible(FaceId face, bool visible);
+    /// True unless hidden with setVisible.
     bool isVisible(VertexId vertex) const;
+    /// True unless hidden with setVisible.
     bool isVisible(EdgeId edge) const;
+    /// True unless hidden with setVisible.
     bool isVisible(FaceId face) const;
 
-    /// A masked edge is skipped when face cycles are walked.
+    /// Masks or unmasks the vertex (a flag kept and sent with the graph, for the algorithm's own
+    /// use).
     void setMasked(VertexId vertex, bool masked);
+    /// Masks or unmasks the edge; a masked edge is skipped when face cycles are walked.
     void setMasked(EdgeId edge, bool masked);
+    /// Masks or unmasks the face.
     void setMasked(FaceId face, bool masked);
+    /// True when masked.
     bool isMasked(VertexId vertex) const;
+    /// True when masked.
     bool isMasked(EdgeId edge) const;
+    /// True when masked.
     bool isMasked(FaceId face) const;
 
-    /// "" removes the label.
+    /// Sets the vertex's label, drawn beside it in the view.
     void setLabel(VertexId vertex, std::string label);
+    /// Sets the edge's label; "" removes it.
     void setLabel(EdgeId edge, std::string label);
+    /// Sets the face's label; "" removes it.
     void setLabel(FaceId face, std::string label);
+    /// The vertex's label; "" when it has none.
     std::string label(VertexId vertex) const;
+    /// The edge's label; "" when it has none.
     std::string label(EdgeId edge) const;
+    /// The face's label; "" when it has none.
     std::string label(FaceId face) const;
 
     // --- change tracking ------------------------------------------------------------
@@ -246,5 +310,7 @@ private:
     mutable std::vector<std::uint8_t> _vDirty, _eDirty, _fDirty;
     mutable std::vector<std::uint32_t> _vDirtyList, _eDirtyList, _fDirtyList;
 };
+
+/// @}
 
 }  // namespace nb

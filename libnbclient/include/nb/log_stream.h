@@ -1,4 +1,6 @@
-// nb::LogStream: stream-style logging, sent as one message when the stream ends.
+/// \file
+/// nb::LogStream: stream-style logging, sent as one message when the stream ends.
+/// \ingroup session
 #pragma once
 
 #include <sstream>
@@ -7,6 +9,9 @@
 #include "nb/log_level.h"
 
 namespace nb {
+
+/// \addtogroup session
+/// @{
 
 class Session;
 
@@ -18,13 +23,17 @@ class Session;
 /// outlive the stream; use it on the session's thread.
 class LogStream {
 public:
+    /// A stream that logs to `session` at `level`; Session::logStream makes one.
     LogStream(Session& session, LogLevel level);
+    /// Takes over `other`'s text; `other` then sends nothing.
     LogStream(LogStream&& other) noexcept;
     LogStream(const LogStream&) = delete;
     LogStream& operator=(const LogStream&) = delete;
     LogStream& operator=(LogStream&&) = delete;
+    /// Sends the collected text as one log message.
     ~LogStream();
 
+    /// Appends `value` as `std::ostream` prints it.
     template <class T>
     LogStream& operator<<(const T& value) {
         _stream << value;
@@ -36,5 +45,7 @@ private:
     LogLevel _level;
     std::ostringstream _stream;
 };
+
+/// @}
 
 }  // namespace nb

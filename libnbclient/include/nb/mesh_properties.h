@@ -1,4 +1,6 @@
-// Per-mesh display properties.
+/// \file
+/// Per-mesh display properties.
+/// \ingroup entities
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,9 @@
 
 namespace nb {
 
+/// \addtogroup entities
+/// @{
+
 /// Which elements a mesh draws; combine with `|`. `RenderMode::None` draws nothing but
 /// keeps the mesh selectable.
 enum class RenderMode : std::uint32_t {
@@ -19,12 +24,15 @@ enum class RenderMode : std::uint32_t {
     Faces = 4,
     All = 7,
 };
+/// The union of two render modes.
 constexpr RenderMode operator|(RenderMode a, RenderMode b) {
     return static_cast<RenderMode>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
 }
+/// The elements two render modes have in common.
 constexpr RenderMode operator&(RenderMode a, RenderMode b) {
     return static_cast<RenderMode>(static_cast<std::uint32_t>(a) & static_cast<std::uint32_t>(b));
 }
+/// True when `mode` draws any of the elements in `bits`.
 constexpr bool hasAny(RenderMode mode, RenderMode bits) {
     return (static_cast<std::uint32_t>(mode) & static_cast<std::uint32_t>(bits)) != 0;
 }
@@ -65,19 +73,29 @@ enum class ElementStyle : std::uint8_t {
 /// Properties of a mesh. Only the fields that are set change; the session remembers the
 /// union of everything set, so a reconnect re-sends the same look.
 struct MeshProperties {
+    /// The name shown in the outliner.
     std::optional<std::string> name;
+    /// Which elements are drawn.
     std::optional<RenderMode> renderMode;
+    /// How faces are lit.
     std::optional<ShadingMode> shading;
+    /// How transparent faces are ordered.
     std::optional<TransparencyMode> transparencyMode;
     std::optional<float> opacity;  ///< in [0, 1]
+    /// Hidden meshes are neither drawn nor picked.
     std::optional<bool> visible;
+    /// Translation from the graph's local positions to the world.
     std::optional<Vec3> worldPosition;
     std::optional<Vec3> worldScale;  ///< every component > 0
+    /// Colour of vertices without a colour of their own.
     std::optional<Color> defaultVertexColor;
+    /// Colour of edges without a colour of their own.
     std::optional<Color> defaultEdgeColor;
+    /// Colour of faces without a colour of their own.
     std::optional<Color> defaultFaceColor;
     std::optional<float> defaultVertexSize;  ///< diameter (see ElementStyle)
     std::optional<float> defaultEdgeWidth;   ///< see ElementStyle
+    /// How vertices and edges are drawn.
     std::optional<ElementStyle> elementStyle;
     /// Draws the edges behind the faces dashed (the faces hide them otherwise).
     std::optional<bool> hiddenLines;
@@ -86,5 +104,7 @@ struct MeshProperties {
     void merge(const MeshProperties& other);
     friend bool operator==(const MeshProperties&, const MeshProperties&) = default;
 };
+
+/// @}
 
 }  // namespace nb

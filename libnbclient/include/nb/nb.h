@@ -1,4 +1,6 @@
-// Everything of libnbclient's public API (without the CGAL/LEDA adapters).
+/// \file
+/// Everything of libnbclient's public API (without the CGAL/LEDA adapters).
+/// \ingroup session
 #pragma once
 
 #include "nb/animation.h"

@@ -1,8 +1,10 @@
-// Recordings: every message a session sends, with its time, in a file that
-// `Session::tryReplay` (or the `nubuck-replay` program) sends to a viewer again later —
-// a run of an algorithm shown in class without the algorithm, or a bug report that shows
-// exactly what a client did. Set ConnectOptions::recordPath, or NUBUCK_RECORD=<file> in
-// the environment of any client, to record.
+/// \file
+/// Recordings: every message a session sends, with its time, in a file that
+/// `Session::tryReplay` (or the `nubuck-replay` program) sends to a viewer again later —
+/// a run of an algorithm shown in class without the algorithm, or a bug report that shows
+/// exactly what a client did. Set ConnectOptions::recordPath, or `NUBUCK_RECORD=<file>` in
+/// the environment of any client, to record.
+/// \ingroup recordings
 #pragma once
 
 #include <cstddef>
@@ -12,6 +14,10 @@
 
 namespace nb {
 
+/// \addtogroup recordings
+/// @{
+
+/// How Session::tryReplay sends a recording.
 struct ReplayOptions {
     /// 1: the recorded timing; 2: twice as fast; 0: as fast as the viewer takes it.
     double speed = 1.0;
@@ -20,6 +26,7 @@ struct ReplayOptions {
     bool steps = true;
 };
 
+/// What a replay did.
 struct ReplayStats {
     std::size_t messages = 0;      ///< sent to the viewer
     std::size_t checkpoints = 0;   ///< waited at
@@ -30,5 +37,7 @@ struct ReplayStats {
 /// The client name a recording was made under (replays connect under it, so the world
 /// hash of the replayed world is the original's).
 Result<std::string> recordingClientName(const std::string& path);
+
+/// @}
 
 }  // namespace nb

@@ -1,4 +1,6 @@
-// nb::Session: one client's connection to a Nubuck viewer.
+/// \file
+/// nb::Session: one client's connection to a Nubuck viewer.
+/// \ingroup session
 #pragma once
 
 #include <chrono>
@@ -28,17 +30,23 @@
 #include "nb/text_properties.h"
 
 #if defined(__GNUC__)
+/// Lets the compiler check printf-style format strings (Session::logf).
 #define NB_PRINTF_FORMAT(fmt, args) __attribute__((format(printf, fmt, args)))
 #else
+/// Lets the compiler check printf-style format strings (Session::logf).
 #define NB_PRINTF_FORMAT(fmt, args)
 #endif
 
 namespace nb {
 
+/// \addtogroup session
+/// @{
+
 namespace detail {
 class SessionCore;
 }
 
+/// Where a session's connection stands (Session::state).
 enum class ConnectionState : std::uint8_t {
     Connecting,  ///< no viewer yet (or lost it); state is kept and sent on connect
     Connected,   ///< handshake done
@@ -48,14 +56,18 @@ enum class ConnectionState : std::uint8_t {
 
 /// Counters of what the session put on the wire (for tests and benchmarks).
 struct SessionStats {
+    /// Frames put on the wire.
     std::uint64_t framesSent = 0;
+    /// Bytes of those frames.
     std::uint64_t bytesSent = 0;
+    /// Frames received from the viewer.
     std::uint64_t framesReceived = 0;
     std::uint64_t connects = 0;  ///< completed handshakes, including reconnects
 };
 
 /// What one `updateMesh` put on the wire.
 struct UpdateStats {
+    /// Frames sent for the update (0 when nothing changed).
     std::size_t frames = 0;
     std::size_t bytes = 0;  ///< frame bodies, without the session/seq header
 };
@@ -70,7 +82,7 @@ struct UpdateStats {
 /// arguments are caught before anything is sent: the `try...` calls return the error,
 /// the others pass it to the error handler (`ConnectOptions::errorHandler`). Messages
 /// keep their order. Viewer events are queued and delivered to your handlers only inside
-/// `processEvents` (and the waiting calls: `step`, `waitForAnimations`, queries), on the
+/// `processEvents` (and the waiting calls: `tryStep`, `tryWaitForAnimations`, queries), on the
 /// calling thread, so handlers need no locking.
 ///
 /// The waiting calls never outlive the viewer: they fail with `ErrorCode::ViewerError`
@@ -92,7 +104,9 @@ public:
     /// A closed session; assign a connected one to use it.
     Session();
     ~Session();
+    /// Takes over `other`'s connection; `other` is then closed.
     Session(Session&& other) noexcept;
+    /// Closes this session, then takes over `other`'s connection.
     Session& operator=(Session&& other) noexcept;
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
@@ -105,7 +119,9 @@ public:
     /// session that keeps trying in the background (unless refused).
     static Session connect(ConnectOptions options = {});
 
+    /// Where the connection stands now.
     ConnectionState state() const;
+    /// True while a viewer is connected (handshake done).
     bool isConnected() const { return state() == ConnectionState::Connected; }
     /// The endpoint this session connects to.
     const std::string& endpoint() const;
@@ -113,41 +129,66 @@ public:
     ClientInstance clientInstance() const;
     /// The viewer's session number (0 until connected).
     std::uint32_t sessionNumber() const;
+    /// What the session has put on the wire so far.
     SessionStats stats() const;
     /// Replaces the error handler (see `ConnectOptions::errorHandler`).
     void setErrorHandler(std::function<void(const Error&)> handler);
     /// Sends Goodbye and stops; later calls fail with `ErrorCode::Closed`.
     void close();
 
-    // --- entities -------------------------------------------------------------------
+    /// \name Entities
+    /// @{
+
+    /// Creates an empty mesh with these properties; send its graph with updateMesh.
     MeshId createMesh(const MeshProperties& properties = {});
+    /// Like createMesh, returning the error.
     Result<MeshId> tryCreateMesh(const MeshProperties& properties = {});
     /// Creates a mesh and sends its graph.
     MeshId createMesh(const Graph& graph, const MeshProperties& properties = {});
+    /// Creates a text label; expects `properties.text` set.
     TextId createText(const TextProperties& properties);
+    /// Like createText, returning the error.
     Result<TextId> tryCreateText(const TextProperties& properties);
+    /// Removes the mesh from the viewer's world.
     void destroy(MeshId mesh);
+    /// Removes the text label from the viewer's world.
     void destroy(TextId text);
+    /// Like destroy, returning the error (e.g. an unknown id).
     Result<void> tryDestroy(MeshId mesh);
+    /// Like destroy, returning the error (e.g. an unknown id).
     Result<void> tryDestroy(TextId text);
 
+    /// Changes the properties that `properties` sets (see MeshProperties).
     void setMeshProperties(MeshId mesh, const MeshProperties& properties);
+    /// Like setMeshProperties, returning the error.
     Result<void> trySetMeshProperties(MeshId mesh, const MeshProperties& properties);
+    /// Renames the mesh (outliner, snapshots).
     void setName(MeshId mesh, std::string name);
+    /// Chooses which elements the mesh draws.
     void setRenderMode(MeshId mesh, RenderMode mode);
+    /// Chooses how the mesh's faces are lit.
     void setShading(MeshId mesh, ShadingMode shading);
+    /// Sets how transparent faces are ordered and their opacity in [0, 1].
     void setTransparency(MeshId mesh, TransparencyMode mode, float opacity);
+    /// Chooses how the mesh draws vertices and edges.
     void setElementStyle(MeshId mesh, ElementStyle style);
+    /// Draws the edges behind the faces dashed, or not.
     void setHiddenLines(MeshId mesh, bool hiddenLines);
+    /// Shows or hides the mesh.
     void setVisible(MeshId mesh, bool visible);
+    /// Places the mesh: world position = local position * scale + `position`.
     void setWorldPosition(MeshId mesh, const Vec3& position);
+    /// Scales the mesh; every component > 0.
     void setWorldScale(MeshId mesh, const Vec3& scale);
+    /// Changes the properties that `properties` sets.
     void setTextProperties(TextId text, const TextProperties& properties);
+    /// Like setTextProperties, returning the error.
     Result<void> trySetTextProperties(TextId text, const TextProperties& properties);
     /// Bakes world position and scale into the vertex positions (in the viewer and in
     /// what this session re-sends); your `Graph` keeps its local positions, so apply
     /// the same transformation there before the next `updateMesh`.
     void applyTransformation(MeshId mesh);
+    /// Like applyTransformation, returning the error.
     Result<void> tryApplyTransformation(MeshId mesh);
 
     /// Sends what changed in `graph` since this mesh last got an update: nothing if
@@ -156,21 +197,35 @@ public:
     /// adapter result) is compared with what was sent, element by element, and still
     /// sends only the differences. Marks `graph`'s changes as sent.
     void updateMesh(MeshId mesh, const Graph& graph);
+    /// Like updateMesh, returning the error or what went on the wire.
     Result<UpdateStats> tryUpdateMesh(MeshId mesh, const Graph& graph);
 
-    // --- log ------------------------------------------------------------------------
+    /// @}
+
+    /// \name Log
+    /// @{
+
     /// Shows `text` verbatim in the viewer's log.
     void log(std::string_view text, LogLevel level = LogLevel::Info);
+    /// Like log, returning the error.
     Result<void> tryLog(std::string_view text, LogLevel level = LogLevel::Info);
     /// printf-style; the formatted text is sent verbatim (so "%" in arguments is safe).
     void logf(const char* format, ...) NB_PRINTF_FORMAT(2, 3);
+    /// printf-style, at `level`.
     void logf(LogLevel level, const char* format, ...) NB_PRINTF_FORMAT(3, 4);
     /// Stream-style: `session.logStream() << "n = " << n;` sends when the statement ends.
     LogStream logStream(LogLevel level = LogLevel::Info);
 
-    // --- operators and panels -------------------------------------------------------
+    /// @}
+
+    /// \name Operators and panels
+    /// @{
+
+    /// Adds a menu entry (OperatorSpec); its invocations arrive as OperatorInvokedEvent.
     OperatorId registerOperator(const OperatorSpec& spec);
+    /// Like registerOperator, returning the error.
     Result<OperatorId> tryRegisterOperator(const OperatorSpec& spec);
+    /// Removes the operator's menu entry and panel.
     void unregisterOperator(OperatorId op);
     /// Tells the viewer the operator is done (reply to an invoke or a finish request).
     void finishOperator(OperatorId op);
@@ -178,37 +233,62 @@ public:
     void declineOperator(OperatorId op, std::string reason);
     /// Defines (or replaces) the panel shown while `op` is active.
     void definePanel(OperatorId op, const Panel& panel);
+    /// Like definePanel, returning the error (e.g. Panel::validate's).
     Result<void> tryDefinePanel(OperatorId op, const Panel& panel);
+    /// Changes a widget of the operator's panel: its value, enabled state, range or items.
     void updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update);
+    /// Like updateWidget, returning the error.
     Result<void> tryUpdateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update);
     /// Lets the user select and drag the mesh's vertices; `axisFlags` bit 0 x, 1 y, 2 z
     /// (0 = all axes). Edits arrive as `VertexEditedEvent`s.
     void enableVertexEditor(MeshId mesh, bool enabled = true, std::uint32_t axisFlags = 0);
 
-    // --- events ---------------------------------------------------------------------
-    /// Handlers run inside `processEvents` (and the waiting calls), in registration order.
+    /// @}
+
+    /// \name Events
+    /// Handlers run inside `processEvents` (and the waiting calls), in registration order,
+    /// on the thread that calls them; each `on...` call returns an id for removeHandler.
+    /// @{
+
+    /// The user invoked one of this session's operators.
     HandlerId onOperatorInvoked(std::function<void(const OperatorInvokedEvent&)> handler);
+    /// The user popped the operator or invoked another: finish with finishOperator.
     HandlerId onOperatorFinishRequest(
         std::function<void(const OperatorFinishRequestEvent&)> handler);
+    /// Every widget event of this session's panels.
     HandlerId onWidget(std::function<void(const WidgetEvent&)> handler);
     /// Only events of this widget of this operator.
     HandlerId onWidget(OperatorId op, WidgetId widget,
                        std::function<void(const WidgetEvent&)> handler);
+    /// Mouse events over the render view while this client's operator is active.
     HandlerId onMouse(std::function<void(const MouseEvent&)> handler);
+    /// Key events over the render view while this client's operator is active.
     HandlerId onKey(std::function<void(const KeyEvent&)> handler);
+    /// Every change of the viewer's selection.
     HandlerId onSelectionChanged(std::function<void(const SelectionChangedEvent&)> handler);
+    /// Selections and drags of vertices in meshes with a vertex editor.
     HandlerId onVertexEdited(std::function<void(const VertexEditedEvent&)> handler);
+    /// Animation barriers reached.
     HandlerId onAnimationsDone(std::function<void(const AnimationsDoneEvent&)> handler);
+    /// The viewer's answers to checkpoints sent with checkpoint().
     HandlerId onStepPermission(std::function<void(const StepPermissionEvent&)> handler);
+    /// Removes a handler; it is not called again.
     void removeHandler(HandlerId handler);
 
     /// Delivers queued events (and viewer errors) to handlers; waits up to `timeout` for
     /// the first one. Returns the number delivered.
     std::size_t processEvents(std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
 
-    // --- animations and stepping ----------------------------------------------------
+    /// @}
+
+    /// \name Animations and stepping
+    /// @{
+
+    /// Starts the animation in the viewer; returns at once.
     AnimationId animate(const Animation& animation);
+    /// Like animate, returning the error (e.g. unknown elements, mismatched targets).
     Result<AnimationId> tryAnimate(const Animation& animation);
+    /// Stops the animation where it is.
     void stopAnimation(AnimationId animation);
     /// Blocks until the named animations (all of this session's when empty) have ended,
     /// delivering other events meanwhile. Times out after `timeout` (default: the
@@ -227,34 +307,53 @@ public:
     Result<StepMode> tryStep(const StepCheckpoint& checkpoint,
                              std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
 
-    // --- queries and camera ---------------------------------------------------------
-    /// Each waits up to the request timeout, delivering events meanwhile.
+    /// @}
+
+    /// \name Queries and camera
+    /// @{
+
+    /// The user's selection. Like every query, it waits up to the request timeout
+    /// (ConnectOptions::requestTimeout), delivering events meanwhile.
     Result<Selection> trySelection();
+    /// The whole world: every client's meshes and texts with their graphs and properties.
     Result<Snapshot> trySnapshot();
     /// Only the named entities (e.g. a selection's), each with its owner (0: this
     /// session); entities that do not exist are left out, an empty list gives an empty
     /// snapshot.
     Result<Snapshot> trySnapshot(std::span<const EntityRef> entities);
+    /// The canonical world hash (equal worlds have equal hashes, whichever client made them).
     Result<WorldHash> tryWorldHash();
     /// Returns once the viewer has applied every message sent before.
     Result<void> trySync();
+    /// Renders the view to PNG or SVG (see ScreenshotRequest); headless viewers render too.
     Result<Screenshot> tryScreenshot(const ScreenshotRequest& request = {});
+    /// The viewer's camera.
+    Result<Camera> tryCamera();
+    /// Moves the viewer's camera.
+    void setCamera(const Camera& camera);
+    /// Moves the camera so the whole scene is in view (as Home does).
+    void frameScene();
 
-    // --- recordings (nb/recording.h) -------------------------------------------------
+    /// @}
+
+    /// \name Recordings (see nb/recording.h)
+    /// @{
+
     /// Sends a recording's messages to the viewer as this session's own, at the recorded
     /// pace times `options.speed`, waiting again at the checkpoints that waited; then
     /// syncs. Connect under `recordingClientName(path)` for the original world hash. An
     /// unreadable or corrupt file fails before or where it breaks (what came before stays
     /// sent).
     Result<ReplayStats> tryReplay(const std::string& path, const ReplayOptions& options = {});
-    Result<Camera> tryCamera();
-    void setCamera(const Camera& camera);
-    void frameScene();
+
+    /// @}
 
 private:
     friend class LogStream;
     explicit Session(std::unique_ptr<detail::SessionCore> core);
     std::unique_ptr<detail::SessionCore> _core;
 };
+
+/// @}
 
 }  // namespace nb

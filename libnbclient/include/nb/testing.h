@@ -1,5 +1,7 @@
-// Hooks for tests and benchmarks: encode exactly what a session would send, without a
-// socket. Not part of the stable API.
+/// \file
+/// Hooks for tests and benchmarks: encode exactly what a session would send, without a
+/// socket. Not part of the stable API.
+/// \ingroup session
 #pragma once
 
 #include <cstddef>
@@ -14,11 +16,15 @@
 
 namespace nb::testing {
 
+/// \addtogroup session
+/// @{
+
 /// The wire frames (each a serialized envelope with session number and seq) that
 /// `Session::updateMesh` would send for one mesh, using the same change tracking,
 /// encoder and mirror as a session. One encoder per mesh.
 class MeshUpdateEncoder {
 public:
+    /// An encoder for the mesh `mesh` of a session with this session number.
     explicit MeshUpdateEncoder(MeshId mesh = MeshId{1}, std::uint32_t sessionNumber = 1);
     ~MeshUpdateEncoder();
     MeshUpdateEncoder(const MeshUpdateEncoder&) = delete;
@@ -37,5 +43,7 @@ private:
 /// The raw payload of a graph: three doubles per vertex and one 32-bit index per face
 /// corner (three per triangle).
 std::size_t rawPayloadBytes(const Graph& graph);
+
+/// @}
 
 }  // namespace nb::testing

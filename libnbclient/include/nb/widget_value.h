@@ -1,4 +1,6 @@
-// The value a panel widget holds or reports.
+/// \file
+/// The value a panel widget holds or reports.
+/// \ingroup panels
 #pragma once
 
 #include <cstdint>
@@ -7,8 +9,13 @@
 
 namespace nb {
 
+/// \addtogroup panels
+/// @{
+
 /// Empty (a button click), a checkbox state, a spin box / slider number, a combo box
 /// index or a label text.
 using WidgetValue = std::variant<std::monostate, bool, double, std::uint32_t, std::string>;
+
+/// @}
 
 }  // namespace nb

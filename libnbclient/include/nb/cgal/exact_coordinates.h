@@ -1,5 +1,7 @@
-// Conversion of CGAL coordinates to Nubuck positions, exact where the kernel is exact.
-// Opt-in: includes CGAL.
+/// \file
+/// Conversion of CGAL coordinates to Nubuck positions, exact where the kernel is exact.
+/// Opt-in: includes CGAL.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <CGAL/Algebraic_structure_traits.h>
@@ -14,6 +16,9 @@
 #include "nb/rational.h"
 
 namespace nb::cgal {
+
+/// \addtogroup cgal_adapters
+/// @{
 
 /// True for number types whose values are exact (Epeck's lazy rationals, Gmpq, ...):
 /// their coordinates travel as exact rational text.
@@ -73,5 +78,7 @@ adapters::VertexPosition position2(const Point2& p) {
     }
     return out;
 }
+
+/// @}
 
 }  // namespace nb::cgal

@@ -1,7 +1,9 @@
-// nb::adapters::GraphSync: mirrors an evolving foreign structure into an nb::Graph.
-//
-// Part of the opt-in adapter layer (nb/cgal/, nb/leda/). This header itself includes no
-// third-party header: the CGAL and the LEDA adapters are thin layers over it.
+/// \file
+/// nb::adapters::GraphSync: mirrors an evolving foreign structure into an nb::Graph.
+///
+/// Part of the opt-in adapter layer (nb/cgal/, nb/leda/). This header itself includes no
+/// third-party header: the CGAL and the LEDA adapters are thin layers over it.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <algorithm>
@@ -21,20 +23,29 @@
 
 namespace nb::adapters {
 
+/// \addtogroup cgal_adapters
+/// @{
+
 /// A vertex position as an adapter reads it: the drawing double and, when the source
 /// structure is exact, the exact rational point (which then defines the drawing value).
 struct VertexPosition {
+    /// The position drawn (derived from `exact` when that is set).
     Vec3 drawn;
+    /// The exact position, for exact sources.
     std::optional<ExactPoint3> exact;
 };
 
 /// What one synchronization pass could not mirror (elements the graph rejected).
 struct SyncReport {
+    /// Vertices the graph rejected (e.g. NaN positions).
     std::size_t skippedVertices = 0;
+    /// Edges the graph rejected.
     std::size_t skippedEdges = 0;
+    /// Faces the graph rejected (e.g. non-manifold input).
     std::size_t skippedFaces = 0;
     std::string firstProblem;  ///< the graph's message for the first skipped element
 
+    /// True when nothing was skipped.
     bool complete() const { return skippedVertices + skippedEdges + skippedFaces == 0; }
 };
 
@@ -53,11 +64,13 @@ struct SyncReport {
 /// counted in the SyncReport instead of throwing. Not synchronized; a value type.
 class GraphSync {
 public:
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _graph; }
     /// The mirrored graph; attribute changes made here (labels, sizes) are kept across
     /// passes for elements that survive.
     Graph& graph() { return _graph; }
 
+    /// Starts a pass.
     void begin() {
         ++_pass;
         _faces.clear();
@@ -217,5 +230,7 @@ private:
     std::vector<std::pair<VertexId, VertexId>> _edges;
     SyncReport _report;
 };
+
+/// @}
 
 }  // namespace nb::adapters

@@ -1,7 +1,9 @@
-// nb::adapters::HalfEdgeAdapter: any half-edge (dart) structure into an nb::Graph.
-//
-// CGAL-free generic layer of the opt-in adapters: the CGAL Surface_mesh and Polyhedron_3
-// adapters and the LEDA GRAPH adapter are traits for it.
+/// \file
+/// nb::adapters::HalfEdgeAdapter: any half-edge (dart) structure into an nb::Graph.
+///
+/// CGAL-free generic layer of the opt-in adapters: the CGAL Surface_mesh and Polyhedron_3
+/// adapters and the LEDA GRAPH adapter are traits for it.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,9 @@
 #include "nb/cgal/graph_sync.h"
 
 namespace nb::adapters {
+
+/// \addtogroup cgal_adapters
+/// @{
 
 /// Mirrors a half-edge structure described by `Traits` into an nb::Graph, keeping ids
 /// stable across `update` calls (see GraphSync). Faces are the dart cycles that
@@ -62,7 +67,10 @@ public:
         return _sync.end();
     }
 
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _sync.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _sync.graph(); }
 
 private:
@@ -76,6 +84,7 @@ private:
 class PointRangeAdapter {
 public:
     template <class Range, class PositionOf>
+    /// Mirrors the current state; returns what could not be mirrored.
     SyncReport update(const Range& points, PositionOf positionOf) {
         _sync.begin();
         std::uint64_t index = 0;
@@ -85,11 +94,16 @@ public:
         return _sync.end();
     }
 
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _sync.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _sync.graph(); }
 
 private:
     GraphSync _sync;
 };
+
+/// @}
 
 }  // namespace nb::adapters

@@ -1,4 +1,6 @@
-// Ranges of CGAL points -> nb::Graph vertices. Opt-in: includes CGAL.
+/// \file
+/// Ranges of CGAL points -> nb::Graph vertices. Opt-in: includes CGAL.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <iterator>
@@ -8,6 +10,9 @@
 #include "nb/cgal/half_edge_adapter.h"
 
 namespace nb::cgal {
+
+/// \addtogroup cgal_adapters
+/// @{
 
 /// The position of a CGAL point of either dimension (2-D points lie in the plane z = 0).
 template <class Point>
@@ -24,11 +29,15 @@ adapters::VertexPosition position(const Point& p) {
 class PointRangeAdapter {
 public:
     template <class Range>
+    /// Mirrors the current state; returns what could not be mirrored.
     adapters::SyncReport update(const Range& points) {
         using Point = std::remove_cvref_t<decltype(*std::begin(points))>;
         return _adapter.update(points, [](const Point& p) { return position(p); });
     }
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _adapter.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _adapter.graph(); }
 
 private:
@@ -36,10 +45,13 @@ private:
 };
 
 template <class Range>
+/// The graph of `points` at once (a PointRangeAdapter used once).
 Graph pointsToGraph(const Range& points) {
     PointRangeAdapter adapter;
     adapter.update(points);
     return std::move(adapter.graph());
 }
+
+/// @}
 
 }  // namespace nb::cgal

@@ -1,4 +1,6 @@
-// CGAL 2-D triangulations (Delaunay, constrained, ...) -> plane nb::Graph. Opt-in.
+/// \file
+/// CGAL 2-D triangulations (Delaunay, constrained, ...) -> plane nb::Graph. Opt-in.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <cstdint>
@@ -9,6 +11,9 @@
 
 namespace nb::cgal {
 
+/// \addtogroup cgal_adapters
+/// @{
+
 /// Mirrors a CGAL 2-D triangulation as a plane graph in z = 0: its finite vertices, its
 /// finite triangles (counter-clockwise seen from +z) and, for a 1-dimensional
 /// triangulation (collinear points), its edges. Vertices are keyed by handle address, so
@@ -17,6 +22,7 @@ namespace nb::cgal {
 template <class Triangulation>
 class Triangulation2Adapter {
 public:
+    /// Mirrors the current state; returns what could not be mirrored.
     adapters::SyncReport update(const Triangulation& t) {
         _sync.begin();
         std::unordered_map<std::uintptr_t, VertexId> ids;
@@ -37,7 +43,10 @@ public:
         }
         return _sync.end();
     }
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _sync.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _sync.graph(); }
 
 private:
@@ -45,10 +54,13 @@ private:
 };
 
 template <class Triangulation>
+/// The graph of `t` at once (a Triangulation2Adapter used once).
 Graph triangulation2ToGraph(const Triangulation& t) {
     Triangulation2Adapter<Triangulation> adapter;
     adapter.update(t);
     return std::move(adapter.graph());
 }
+
+/// @}
 
 }  // namespace nb::cgal

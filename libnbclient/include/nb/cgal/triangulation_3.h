@@ -1,4 +1,6 @@
-// CGAL 3-D triangulations -> nb::Graph (cells as tetrahedra). Opt-in: includes CGAL.
+/// \file
+/// CGAL 3-D triangulations -> nb::Graph (cells as tetrahedra). Opt-in: includes CGAL.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <array>
@@ -11,6 +13,10 @@
 
 namespace nb::cgal {
 
+/// \addtogroup cgal_adapters
+/// @{
+
+/// What a Triangulation3Adapter draws of a 3-D triangulation.
 enum class Triangulation3Mode : std::uint8_t {
     /// Every finite cell is its own closed tetrahedron with its own four vertices (the
     /// faces of neighbouring cells would otherwise share directed edges), optionally
@@ -28,10 +34,12 @@ enum class Triangulation3Mode : std::uint8_t {
 template <class Triangulation>
 class Triangulation3Adapter {
 public:
+    /// An adapter drawing `mode`, cells shrunk by `shrink` in [0, 1).
     explicit Triangulation3Adapter(Triangulation3Mode mode = Triangulation3Mode::Cells,
                                    double shrink = 0.0)
         : _mode(mode), _shrink(shrink) {}
 
+    /// Sets the shrink fraction in [0, 1) for later updates.
     void setShrink(double shrink) { _shrink = shrink; }
 
     /// Without colours: the mesh's default face colour.
@@ -86,7 +94,10 @@ public:
         return _sync.end();
     }
 
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _sync.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _sync.graph(); }
 
 private:
@@ -94,5 +105,7 @@ private:
     Triangulation3Mode _mode;
     double _shrink;
 };
+
+/// @}
 
 }  // namespace nb::cgal

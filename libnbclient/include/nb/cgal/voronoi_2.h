@@ -1,4 +1,6 @@
-// Bounded 2-D Voronoi diagrams (from a CGAL Delaunay triangulation) -> nb::Graph. Opt-in.
+/// \file
+/// Bounded 2-D Voronoi diagrams (from a CGAL Delaunay triangulation) -> nb::Graph. Opt-in.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <cmath>
@@ -11,6 +13,9 @@
 
 namespace nb::cgal {
 
+/// \addtogroup cgal_adapters
+/// @{
+
 /// Mirrors the Voronoi diagram of a Delaunay triangulation, clipped to a box, in z = 0:
 /// one face per site, coloured per cell (the colour follows the site across updates).
 /// With Epeck every Voronoi vertex is exact. Vertices are keyed by their coordinates, so
@@ -19,6 +24,7 @@ namespace nb::cgal {
 template <class Delaunay>
 class Voronoi2Adapter {
 public:
+    /// The clipping rectangle.
     using Box = CGAL::Iso_rectangle_2<typename Delaunay::Geom_traits>;
 
     /// Clips to the sites' bounding box enlarged by `marginFraction` of its larger side.
@@ -26,6 +32,7 @@ public:
     /// Clips to a fixed box (keeps the outer vertices still while sites move).
     void setBox(const Box& box) { _box = box; }
 
+    /// Mirrors the current state; returns what could not be mirrored.
     adapters::SyncReport update(const Delaunay& dt) {
         _sync.begin();
         if (dt.number_of_vertices() == 0) {
@@ -58,7 +65,10 @@ public:
         return _sync.end();
     }
 
+    /// The mirrored graph, to send with Session::createMesh or Session::updateMesh.
     const Graph& graph() const { return _sync.graph(); }
+    /// The mirrored graph, for attribute changes of your own (kept for elements that survive, see
+    /// GraphSync::graph).
     Graph& graph() { return _sync.graph(); }
 
 private:
@@ -77,5 +87,7 @@ private:
     std::map<std::uintptr_t, std::uint32_t> _colorOfSite;
     std::uint32_t _nextColor = 0;
 };
+
+/// @}
 
 }  // namespace nb::cgal

@@ -1,6 +1,8 @@
-// Bounded 2-D Voronoi cells from a CGAL Delaunay triangulation. Opt-in: includes CGAL.
-// Pure geometry (no Nubuck types): shared by the Voronoi adapter and the built-in
-// Voronoi operator.
+/// \file
+/// Bounded 2-D Voronoi cells from a CGAL Delaunay triangulation. Opt-in: includes CGAL.
+/// Pure geometry (no Nubuck types): shared by the Voronoi adapter and the built-in
+/// Voronoi operator.
+/// \ingroup cgal_adapters
 #pragma once
 
 #include <CGAL/Iso_rectangle_2.h>
@@ -14,15 +16,22 @@
 
 namespace nb::cgal {
 
+/// \addtogroup cgal_adapters
+/// @{
+
 /// The Voronoi diagram of a Delaunay triangulation's vertices, clipped to a rectangle.
 /// `vertices` are shared between cells; `cells[k]` is the counter-clockwise cycle of
 /// vertex indices of the cell of site `sites[k]` (one cell per finite vertex, in the
 /// triangulation's vertex order).
 template <class Delaunay>
 struct VoronoiCells {
+    /// The kernel's 2-D point.
     using Point = typename Delaunay::Geom_traits::Point_2;
+    /// The Voronoi vertices, shared between cells.
     std::vector<Point> vertices;
+    /// Per site, the counter-clockwise cycle of indices into `vertices`.
     std::vector<std::vector<std::uint32_t>> cells;
+    /// The sites, in the triangulation's vertex order.
     std::vector<typename Delaunay::Vertex_handle> sites;
 };
 
@@ -181,5 +190,7 @@ VoronoiCells<Delaunay> voronoiCells(
     }
     return out;
 }
+
+/// @}
 
 }  // namespace nb::cgal

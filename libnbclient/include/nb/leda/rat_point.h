@@ -1,5 +1,7 @@
-// LEDA rational points -> Nubuck positions. Opt-in: includes LEDA (commercial; built
-// only when LEDA is found, see libnbclient/include/nb/leda/README.md).
+/// \file
+/// LEDA rational points -> Nubuck positions. Opt-in: includes LEDA (commercial; built
+/// only when LEDA is found, see libnbclient/include/nb/leda/README.md).
+/// \ingroup leda_adapters
 #pragma once
 
 #include <LEDA/geo/d3_rat_point.h>
@@ -10,6 +12,9 @@
 #include "nb/rational.h"
 
 namespace nb::leda {
+
+/// \addtogroup leda_adapters
+/// @{
 
 /// The exact rational of a LEDA integer quotient (homogeneous coordinate / W).
 inline Rational ratioOf(const ::leda::integer& numerator, const ::leda::integer& denominator) {
@@ -25,5 +30,7 @@ inline adapters::VertexPosition position(const ::leda::d3_rat_point& p) {
     ExactPoint3 exact{ratioOf(p.X(), p.W()), ratioOf(p.Y(), p.W()), ratioOf(p.Z(), p.W())};
     return {exact.toVec3(), exact};
 }
+
+/// @}
 
 }  // namespace nb::leda
