@@ -29,17 +29,17 @@ enum class PlayMode : std::uint8_t { UntilDone, For, UntilEvent };
 /// position, 4 per colour, 1 per size).
 struct AnimationTrack {
     /// The mesh whose elements move.
-    MeshId mesh;
+    MeshId mesh{};
     /// The mesh's owner; 0 means this session.
     ClientInstance owner = 0;
     /// Vertices, edges or faces.
     ElementKind kind = ElementKind::Vertex;
     /// The elements' ids (VertexId / EdgeId / FaceId values).
-    std::vector<std::uint32_t> ids;
+    std::vector<std::uint32_t> ids{};
     /// The attribute blended.
     AnimatedProperty property = AnimatedProperty::Position;
     /// The targets, element after element.
-    std::vector<double> targets;
+    std::vector<double> targets{};
 };
 
 /// An animation: tracks plus timing. When it ends, the targets become the graph's values
@@ -112,9 +112,9 @@ private:
 /// \ingroup stepping
 struct StepCheckpoint {
     /// The phase the algorithm is in (e.g. "sweep"); Next Phase runs to the next other one.
-    std::string phase;
+    std::string phase{};
     /// What the next step does, shown in the Stepping toolbar.
-    std::string description;
+    std::string description{};
     /// The step's number within its phase, shown in the Stepping toolbar.
     std::uint32_t stepIndex = 0;
 };

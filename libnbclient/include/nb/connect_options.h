@@ -29,7 +29,7 @@ enum class ClientRole : std::uint8_t { Client, OperatorHost };
 struct ConnectOptions {
     /// ZeroMQ endpoint ("tcp://host:port", "ipc:///path"). Empty: the `NUBUCK_VIEWER`
     /// environment variable, else `kDefaultEndpoint`.
-    std::string endpoint;
+    std::string endpoint{};
     /// Shown by the viewer; also orders entities in the world hash.
     std::string clientName = "nubuck-client";
     /// Client for algorithms; OperatorHost only for the viewer's own operator host.
@@ -50,9 +50,9 @@ struct ConnectOptions {
     /// `<binary> --listen <endpoint> <viewerArguments...>`; then wait `spawnTimeout`.
     bool spawnViewer = false;
     /// The viewer binary to start; empty: `NUBUCK_VIEWER_BINARY`, else `nubuck` on PATH.
-    std::string viewerBinary;
+    std::string viewerBinary{};
     /// Extra arguments for a started viewer (e.g. "--headless").
-    std::vector<std::string> viewerArguments;
+    std::vector<std::string> viewerArguments{};
     /// How long a started viewer may take to answer.
     std::chrono::milliseconds spawnTimeout{20000};
 
@@ -67,22 +67,22 @@ struct ConnectOptions {
     /// `NUBUCK_RECORD` environment variable, which the first session of a process takes
     /// (and removes, so that later sessions and started processes do not record), else
     /// no recording.
-    std::string recordPath;
+    std::string recordPath{};
 
     /// The viewer's access token, for a viewer started with `--token` (a classroom on a
     /// shared network). Empty: the `NUBUCK_TOKEN` environment variable, else none.
-    std::string accessToken;
+    std::string accessToken{};
 
     /// The viewer's public key, for a viewer listening beyond loopback (which encrypts its
     /// client endpoint with CURVE and logs the key at start): 64 hex digits or 40 Z85
     /// characters. Empty: the `NUBUCK_VIEWER_KEY` environment variable, else none
     /// (plaintext, as loopback viewers expect).
-    std::string viewerKey;
+    std::string viewerKey{};
 
     /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
     /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
     /// to stderr.
-    std::function<void(const Error&)> errorHandler;
+    std::function<void(const Error&)> errorHandler{};
 };
 
 /// The endpoint `options` resolves to (explicit, `NUBUCK_VIEWER`, default).

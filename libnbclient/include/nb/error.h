@@ -39,9 +39,9 @@ struct Error {
     /// The kind of failure.
     ErrorCode code = ErrorCode::Internal;
     /// What went wrong, in words a user can act on.
-    std::string message;
+    std::string message{};
     /// The offending field, when known; may be empty.
-    std::string field;
+    std::string field{};
     /// The sequence number of this session's frame the viewer rejected; 0 otherwise.
     std::uint64_t offendingSeq = 0;
 

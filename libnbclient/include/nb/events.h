@@ -22,23 +22,23 @@ namespace nb {
 /// The user chose the operator; it is now the active operator.
 struct OperatorInvokedEvent {
     /// The operator the user chose.
-    OperatorId op;
+    OperatorId op{};
 };
 
 /// The user popped the operator, or another one became active.
 struct OperatorFinishRequestEvent {
     /// The operator asked to finish.
-    OperatorId op;
+    OperatorId op{};
 };
 
 /// A panel widget changed (value) or was clicked (monostate value).
 struct WidgetEvent {
     /// The operator whose panel holds the widget.
-    OperatorId op;
+    OperatorId op{};
     /// The widget, as given in the Panel.
-    WidgetId widget;
+    WidgetId widget{};
     /// The widget's new value; empty (monostate) for a button click.
-    WidgetValue value;
+    WidgetValue value{};
 };
 
 /// What the mouse did.
@@ -62,13 +62,13 @@ struct MouseEvent {
     double y = 0.0;  ///< pixels from its top edge
     /// Wheel steps (positive away from the user), for Wheel actions.
     double wheelDelta = 0.0;
-    Vec3 rayOrigin;  ///< world-space pick ray
+    Vec3 rayOrigin{};  ///< world-space pick ray
     /// Direction of the world-space pick ray (unit length).
-    Vec3 rayDirection;
+    Vec3 rayDirection{};
     /// The entity under the cursor, if any.
-    std::optional<EntityRef> picked;
+    std::optional<EntityRef> picked{};
     /// The vertex of `picked` under the cursor, if any.
-    std::optional<VertexId> pickedVertex;
+    std::optional<VertexId> pickedVertex{};
 };
 
 /// Whether a key went down or up.
@@ -80,7 +80,7 @@ struct KeyEvent {
     KeyAction action = KeyAction::Press;
     std::uint32_t key = 0;  ///< Qt::Key numbering
     /// The text the key produces (UTF-8), empty for keys without text.
-    std::string text;
+    std::string text{};
     /// Modifier bits (kShift, kCtrl, kAlt) held at the time.
     std::uint32_t modifiers = 0;
     /// True for the repeats of a held key.
@@ -90,7 +90,7 @@ struct KeyEvent {
 /// The user's selection changed (any client's entities).
 struct SelectionChangedEvent {
     /// The whole new selection.
-    Selection selection;
+    Selection selection{};
 };
 
 /// Which part of an edit a VertexEditedEvent reports.
@@ -99,20 +99,20 @@ enum class EditReason : std::uint8_t { Select, BeginDrag, Drag, EndDrag };
 /// The user edited vertices of a mesh through a vertex editor.
 struct VertexEditedEvent {
     /// The edited mesh.
-    MeshId mesh;
+    MeshId mesh{};
     /// The mesh's owner; 0 means this session.
     ClientInstance owner = 0;
     /// Selection, or the start, a step or the end of a drag.
     EditReason reason = EditReason::Select;
     /// The selected or moved vertices.
-    std::vector<VertexId> vertices;
-    std::vector<Vec3> positions;  ///< new positions, one per vertex
+    std::vector<VertexId> vertices{};
+    std::vector<Vec3> positions{};  ///< new positions, one per vertex
 };
 
 /// The animations before an animation barrier have all ended.
 struct AnimationsDoneEvent {
     /// The barrier that was reached.
-    BarrierId barrier;
+    BarrierId barrier{};
 };
 
 /// The user's answer at a step checkpoint: go on one step, go on until the next phase,
@@ -124,7 +124,7 @@ enum class StepMode : std::uint8_t { Step, NextPhase, Run, Abort };
 /// \ingroup stepping
 struct StepPermissionEvent {
     /// The checkpoint answered.
-    CheckpointId checkpoint;
+    CheckpointId checkpoint{};
     /// The user's answer.
     StepMode mode = StepMode::Step;
 };

@@ -74,31 +74,31 @@ enum class ElementStyle : std::uint8_t {
 /// union of everything set, so a reconnect re-sends the same look.
 struct MeshProperties {
     /// The name shown in the outliner.
-    std::optional<std::string> name;
+    std::optional<std::string> name{};
     /// Which elements are drawn.
-    std::optional<RenderMode> renderMode;
+    std::optional<RenderMode> renderMode{};
     /// How faces are lit.
-    std::optional<ShadingMode> shading;
+    std::optional<ShadingMode> shading{};
     /// How transparent faces are ordered.
-    std::optional<TransparencyMode> transparencyMode;
-    std::optional<float> opacity;  ///< in [0, 1]
+    std::optional<TransparencyMode> transparencyMode{};
+    std::optional<float> opacity{};  ///< in [0, 1]
     /// Hidden meshes are neither drawn nor picked.
-    std::optional<bool> visible;
+    std::optional<bool> visible{};
     /// Translation from the graph's local positions to the world.
-    std::optional<Vec3> worldPosition;
-    std::optional<Vec3> worldScale;  ///< every component > 0
+    std::optional<Vec3> worldPosition{};
+    std::optional<Vec3> worldScale{};  ///< every component > 0
     /// Colour of vertices without a colour of their own.
-    std::optional<Color> defaultVertexColor;
+    std::optional<Color> defaultVertexColor{};
     /// Colour of edges without a colour of their own.
-    std::optional<Color> defaultEdgeColor;
+    std::optional<Color> defaultEdgeColor{};
     /// Colour of faces without a colour of their own.
-    std::optional<Color> defaultFaceColor;
-    std::optional<float> defaultVertexSize;  ///< diameter (see ElementStyle)
-    std::optional<float> defaultEdgeWidth;   ///< see ElementStyle
+    std::optional<Color> defaultFaceColor{};
+    std::optional<float> defaultVertexSize{};  ///< diameter (see ElementStyle)
+    std::optional<float> defaultEdgeWidth{};   ///< see ElementStyle
     /// How vertices and edges are drawn.
-    std::optional<ElementStyle> elementStyle;
+    std::optional<ElementStyle> elementStyle{};
     /// Draws the edges behind the faces dashed (the faces hide them otherwise).
-    std::optional<bool> hiddenLines;
+    std::optional<bool> hiddenLines{};
 
     /// Sets every field that `other` sets.
     void merge(const MeshProperties& other);

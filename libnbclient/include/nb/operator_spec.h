@@ -25,13 +25,13 @@ struct OperatorSpec {
     /// The menu.
     Menu menu = Menu::Algorithm;
     /// The menu entry's text; not empty.
-    std::string label;
-    std::string shortcut;  ///< e.g. "Ctrl+H"; may be empty
+    std::string label{};
+    std::string shortcut{};  ///< e.g. "Ctrl+H"; may be empty
     /// How the operator behaves once invoked.
     OperatorKind kind = OperatorKind::Algorithm;
-    std::string submenu;  ///< "/"-separated path; may be empty
+    std::string submenu{};  ///< "/"-separated path; may be empty
     /// A sentence shown as the menu entry's tooltip.
-    std::string description;
+    std::string description{};
 
     friend bool operator==(const OperatorSpec&, const OperatorSpec&) = default;
 };

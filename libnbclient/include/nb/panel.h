@@ -64,7 +64,7 @@ struct SliderSpec {
 /// A drop-down list; changes arrive as the chosen index (`std::uint32_t`).
 struct ComboBoxSpec {
     /// The entries.
-    std::vector<std::string> items;
+    std::vector<std::string> items{};
     /// The index of the initially chosen entry.
     std::uint32_t current = 0;
     friend bool operator==(const ComboBoxSpec&, const ComboBoxSpec&) = default;
@@ -72,7 +72,7 @@ struct ComboBoxSpec {
 /// A line of text (updated with a `std::string` WidgetUpdate value).
 struct LabelSpec {
     /// The text.
-    std::string text;
+    std::string text{};
     friend bool operator==(const LabelSpec&, const LabelSpec&) = default;
 };
 struct WidgetSpec;
@@ -81,7 +81,7 @@ struct BoxSpec {
     /// Row or column.
     Orientation orientation = Orientation::Vertical;
     /// The widgets in it, in order.
-    std::vector<WidgetSpec> children;
+    std::vector<WidgetSpec> children{};
     /// Boxes are equal when their orientation and children are.
     friend bool operator==(const BoxSpec&, const BoxSpec&);
 };
@@ -89,16 +89,16 @@ struct BoxSpec {
 /// One widget of a panel. `id` is what events name; boxes get ids from the builder.
 struct WidgetSpec {
     /// The id its events carry; unique within the panel.
-    WidgetId id;
-    std::string text;  ///< caption: button text, checkbox text, field label
+    WidgetId id{};
+    std::string text{};  ///< caption: button text, checkbox text, field label
     /// Shown when the pointer rests on it; may be empty.
-    std::string tooltip;
+    std::string tooltip{};
     /// Shown greyed out and not editable.
     bool disabled = false;
     /// What kind of widget it is, with its kind's settings.
     std::variant<ButtonSpec, CheckboxSpec, SpinBoxSpec, SliderSpec, ComboBoxSpec, LabelSpec,
                  BoxSpec>
-        kind;
+        kind{};
     friend bool operator==(const WidgetSpec&, const WidgetSpec&) = default;
 };
 /// Boxes are equal when their orientation and children are.
@@ -169,14 +169,14 @@ private:
 
 /// A change to one widget: value, enabled state, range, combo items.
 struct WidgetUpdate {
-    WidgetValue value;  ///< monostate: keep the value
+    WidgetValue value{};  ///< monostate: keep the value
     /// Set: enables or disables the widget.
-    std::optional<bool> disabled;
+    std::optional<bool> disabled{};
     /// Set: the new minimum of a spin box or slider.
-    std::optional<double> minimum;
+    std::optional<double> minimum{};
     /// Set: the new maximum of a spin box or slider.
-    std::optional<double> maximum;
-    std::vector<std::string> items;  ///< non-empty: replaces a combo box's items
+    std::optional<double> maximum{};
+    std::vector<std::string> items{};  ///< non-empty: replaces a combo box's items
 };
 
 /// @}

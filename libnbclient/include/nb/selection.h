@@ -16,20 +16,20 @@ namespace nb {
 /// Selected vertices of one mesh (of any client; `owner` 0 = this session).
 struct SelectedVertices {
     /// The mesh.
-    MeshId mesh;
+    MeshId mesh{};
     /// The mesh's owner; 0 means this session.
     ClientInstance owner = 0;
     /// The selected vertices, in the order the user selected them.
-    std::vector<VertexId> vertices;
+    std::vector<VertexId> vertices{};
     friend bool operator==(const SelectedVertices&, const SelectedVertices&) = default;
 };
 
 /// The viewer's selection: whole entities (object mode) and vertices (edit mode).
 struct Selection {
     /// Selected entities, in selection order.
-    std::vector<EntityRef> entities;
+    std::vector<EntityRef> entities{};
     /// Selected vertices, per mesh.
-    std::vector<SelectedVertices> vertices;
+    std::vector<SelectedVertices> vertices{};
     friend bool operator==(const Selection&, const Selection&) = default;
 };
 

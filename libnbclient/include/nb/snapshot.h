@@ -20,13 +20,13 @@ namespace nb {
 /// One mesh of the viewer's world, as the viewer holds it.
 struct MeshSnapshot {
     /// The mesh's id within its owner.
-    MeshId mesh;
+    MeshId mesh{};
     /// Its owner; 0 means this session.
     ClientInstance owner = 0;
     /// Every property the viewer holds for it.
-    MeshProperties properties;
+    MeshProperties properties{};
     /// Its vertices, edges and faces with their ids and attributes.
-    Graph graph;
+    Graph graph{};
     /// False once the owner has disconnected (the mesh stays).
     bool ownerConnected = true;
 };
@@ -34,11 +34,11 @@ struct MeshSnapshot {
 /// One text label of the viewer's world.
 struct TextSnapshot {
     /// The text's id within its owner.
-    TextId text;
+    TextId text{};
     /// Its owner; 0 means this session.
     ClientInstance owner = 0;
     /// Every property the viewer holds for it.
-    TextProperties properties;
+    TextProperties properties{};
     /// False once the owner has disconnected.
     bool ownerConnected = true;
 };
@@ -46,9 +46,9 @@ struct TextSnapshot {
 /// The viewer's world (or the asked-for part of it), as Session::trySnapshot returns it.
 struct Snapshot {
     /// The meshes.
-    std::vector<MeshSnapshot> meshes;
+    std::vector<MeshSnapshot> meshes{};
     /// The text labels.
-    std::vector<TextSnapshot> texts;
+    std::vector<TextSnapshot> texts{};
     /// The world hash of the whole world at the time of the snapshot.
     std::uint64_t worldHash = 0;
 };
@@ -70,7 +70,7 @@ struct ScreenshotRequest {
     std::uint32_t width = 0;
     /// Height in pixels (0: the render view's).
     std::uint32_t height = 0;
-    std::string path;        ///< non-empty: the viewer writes the image there
+    std::string path{};      ///< non-empty: the viewer writes the image there
     bool returnPng = false;  ///< the reply carries the image (`png`, or `svg` for Svg)
     /// PNG pixels or an SVG drawing.
     ImageFormat format = ImageFormat::Png;
@@ -83,10 +83,10 @@ struct Screenshot {
     /// Height of the image in pixels.
     std::uint32_t height = 0;
     /// Where the viewer wrote it (empty when not asked to).
-    std::string path;
+    std::string path{};
     /// The PNG file's bytes, when `returnPng` was set for a Png request.
-    std::vector<std::uint8_t> png;
-    std::string svg;  ///< ImageFormat::Svg: the SVG document
+    std::vector<std::uint8_t> png{};
+    std::string svg{};  ///< ImageFormat::Svg: the SVG document
 };
 
 /// @}

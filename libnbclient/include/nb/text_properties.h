@@ -17,14 +17,14 @@ namespace nb {
 /// Properties of a text label. Only the fields that are set change.
 struct TextProperties {
     /// The text shown (UTF-8).
-    std::optional<std::string> text;
+    std::optional<std::string> text{};
     /// Where its anchor is, in world space.
-    std::optional<Vec3> worldPosition;
+    std::optional<Vec3> worldPosition{};
     /// Its colour.
-    std::optional<Color> color;
-    std::optional<float> size;  ///< height in world units, > 0
+    std::optional<Color> color{};
+    std::optional<float> size{};  ///< height in world units, > 0
     /// Hidden texts are not drawn.
-    std::optional<bool> visible;
+    std::optional<bool> visible{};
 
     /// Sets every field that `other` sets.
     void merge(const TextProperties& other);
