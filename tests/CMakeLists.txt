@@ -1,5 +1,5 @@
 # The test suite. Each folder holds one component's tests and labels them with its name
-# (client, viewer, render, gui, operators, integration, robustness, package, bench), so
+# (client, viewer, render, gui, operators, integration, robustness, package, docs, bench), so
 # `ctest -L <label>` runs one part on its own. Folders whose component is not built
 # (NUBUCK_BUILD_VIEWER / NUBUCK_BUILD_OPERATORS off) are left out.
 set(NUBUCK_TEST_DIRS support client)
@@ -14,6 +14,9 @@ if(NUBUCK_BUILD_VIEWER)
   if(NUBUCK_BUILD_BENCH)
     list(APPEND NUBUCK_TEST_DIRS bench)
   endif()
+endif()
+if(NUBUCK_BUILD_DOCS AND NUBUCK_BUILD_VIEWER)
+  list(APPEND NUBUCK_TEST_DIRS docs)
 endif()
 foreach(dir IN LISTS NUBUCK_TEST_DIRS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
