@@ -53,13 +53,15 @@ install(TARGETS nubuck-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # nbclient is static, so its private dependencies become link-only entries of the
 # exported target: nb_proto is exported with it, the rest are found again by the config.
 include(CMakePackageConfigHelpers)
+# Everything a client's build needs is the component `dev` (the package nubuck-dev).
 install(TARGETS nbclient nb_proto EXPORT NubuckTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/nb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/nb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
+  PATTERN "README.md" EXCLUDE)
 install(EXPORT NubuckTargets NAMESPACE nubuck::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Nubuck)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Nubuck COMPONENT dev)
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/NubuckConfig.cmake.in"
   "${CMAKE_CURRENT_BINARY_DIR}/NubuckConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Nubuck)
@@ -67,9 +69,9 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/NubuckConfigVersio
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/NubuckConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/NubuckConfigVersion.cmake"
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Nubuck)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Nubuck COMPONENT dev)
 
 # pkg-config: static linking needs the private libraries too.
 configure_file(nubuck-client.pc.in "${CMAKE_CURRENT_BINARY_DIR}/nubuck-client.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/nubuck-client.pc"
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
