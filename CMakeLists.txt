@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(Nubuck VERSION 0.1.0 DESCRIPTION "Visualization and animation of geometric algorithms" LANGUAGES C CXX)
+project(Nubuck VERSION 0.2.0 DESCRIPTION "Visualization and animation of geometric algorithms" LANGUAGES C CXX)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -9,10 +9,13 @@ option(NUBUCK_BUILD_TESTS "Build the test suite" ON)
 option(NUBUCK_BUILD_SAMPLES "Build the samples" ON)
 option(NUBUCK_BUILD_BENCH "Build the benchmark program" ON)
 option(NUBUCK_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(NUBUCK_BUILD_DOCS "Build the API reference and the guide (target docs; needs doxygen)" ON)
 option(NUBUCK_WERROR "Treat warnings as errors" OFF)
 
 include(GNUInstallDirs)
 include(NubuckTargets)
+# install() without a component installs into the viewer's package (cmake/NubuckPackaging.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 
 if(NUBUCK_BUILD_TESTS)
   enable_testing()
@@ -30,6 +33,11 @@ endif()
 if(NUBUCK_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
+if(NUBUCK_BUILD_DOCS)
+  add_subdirectory(docs)
+endif()
 if(NUBUCK_BUILD_TESTS OR NUBUCK_BUILD_BENCH OR NUBUCK_BUILD_FUZZ)
   add_subdirectory(tests)
 endif()
+
+include(NubuckPackaging)

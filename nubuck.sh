@@ -8,6 +8,10 @@
 #                       NUBUCK_TEST_SANITIZERS=0 skips the sanitizer pass
 #   ./nubuck.sh asan    only the sanitizer pass (preset asan)
 #   ./nubuck.sh bench   build, run the benchmark program and print its table
+#   ./nubuck.sh docs    render the API reference and the guide into build/docs/html
+#                       (any Doxygen warning, e.g. an undocumented function, fails it)
+#   ./nubuck.sh package build the Debian packages nubuck and nubuck-dev into
+#                       build/ci/package/ (then lintian on them, where installed)
 #   ./nubuck.sh deps    only install the Debian packages
 #
 # Every step is incremental: packages already installed are not reinstalled, and the
@@ -22,6 +26,7 @@ packages=(
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libglm-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0 libegl1 libgles2 mesa-utils libegl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev clang-14 libfuzzer-14-dev
+  doxygen graphviz dpkg-dev
 )
 
 say() { printf '\033[1mnubuck:\033[0m %s\n' "$*" >&2; }
@@ -105,13 +110,29 @@ case "$cmd" in
     ensure_packages
     build ci
     with_display "build/ci/bin/nubuck-bench" "$@" ;;
+  docs)
+    ensure_packages
+    [ -f build/ci/build.ninja ] || { say "configuring (ci)"; cmake --preset ci >/dev/null; }
+    cmake --build build/ci --target docs
+    say "API reference and guide: $top/build/docs/html/index.html" ;;
+  package)
+    ensure_packages
+    build ci
+    rm -rf build/ci/package
+    (cd build/ci && cpack -G DEB -B "$top/build/ci/package" >/dev/null)
+    rm -rf build/ci/package/_CPack_Packages
+    for deb in build/ci/package/*.deb; do say "wrote $deb"; done
+    if command -v lintian >/dev/null; then
+      say "lintian:"
+      lintian --no-tag-display-limit build/ci/package/*.deb || true
+    fi ;;
   run)
     ensure_packages
     build ci
     exec "$top/samples/run_demo.sh" "$top/build/ci/bin" "$@" ;;
   help|-h|--help)
-    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' ;;
+    sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' ;;
   *)
-    say "unknown command '$cmd' (try: run, test, asan, bench, deps)"
+    say "unknown command '$cmd' (try: run, test, asan, bench, docs, package, deps)"
     exit 2 ;;
 esac

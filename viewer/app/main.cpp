@@ -28,8 +28,9 @@
 #include "viewer/headless/headless_host.h"
 #include "viewer/ui/main_window.h"
 
+// The project version (CMakeLists.txt), the one the packages and the docs show.
 #ifndef NUBUCK_VERSION
-#define NUBUCK_VERSION "0.0.0"
+#error "NUBUCK_VERSION must be defined by the build (viewer/app/CMakeLists.txt)"
 #endif
 
 namespace nb::viewer {
