@@ -14,6 +14,9 @@ nubuck_add_test(docs_reference_rejects_undocumented COMMAND ${undocumented_comma
 
 # Every page of the guide, including pages added later (hence the glob).
 file(GLOB guide_pages CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
+# An edited page is extracted again (at the next build, or in the listing's own test).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${guide_pages}
+  "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_listings.md")
 set(listing_dir "${CMAKE_CURRENT_BINARY_DIR}/listings")
 file(MAKE_DIRECTORY "${listing_dir}")
 nubuck_add_test(docs_guide_listings_marked
