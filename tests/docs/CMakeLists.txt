@@ -80,4 +80,4 @@ nubuck_guide_listings("${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_listings.md"
   "${listing_dir}" names flags problems)
 nubuck_add_listing(docs_fixture_broken "" "${listing_dir}/docs_fixture_broken.cpp")
 set_tests_properties(docs_fixture_broken PROPERTIES
-  PASS_REGULAR_EXPRESSION "has no member named .vertexCoutn.")
+  PASS_REGULAR_EXPRESSION "has no member named[^\n]*vertexCoutn")
