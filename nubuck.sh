@@ -124,7 +124,7 @@ case "$cmd" in
     for deb in build/ci/package/*.deb; do say "wrote $deb"; done
     if command -v lintian >/dev/null; then
       say "lintian:"
-      lintian --no-tag-display-limit build/ci/package/*.deb || true
+      lintian --tag-display-limit 0 build/ci/package/*.deb || true
     fi ;;
   run)
     ensure_packages
