@@ -19,8 +19,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${guide_pages}
   "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_listings.md")
 set(listing_dir "${CMAKE_CURRENT_BINARY_DIR}/listings")
 file(MAKE_DIRECTORY "${listing_dir}")
+# A list argument would be split into several; the script splits at "|".
+list(JOIN guide_pages "|" guide_page_arg)
 nubuck_add_test(docs_guide_listings_marked
-  COMMAND "${CMAKE_COMMAND}" "-DPAGES=${guide_pages}" "-DWORK_DIR=${listing_dir}/check"
+  COMMAND "${CMAKE_COMMAND}" "-DPAGES=${guide_page_arg}" "-DWORK_DIR=${listing_dir}/check"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_listings.cmake"
   LABELS docs)
 nubuck_add_test(docs_guide_listings_rejects_unmarked

@@ -1,9 +1,14 @@
 # Checks that every ```cpp block of the guide pages is a marked listing (see
 # guide_listings.cmake), so none escapes the compile tests.
-#   cmake -DPAGES=<page.md;...> -DWORK_DIR=<dir> [-DEXPECT_PROBLEM=ON] -P check_listings.cmake
+#   cmake -DPAGES=<page.md|...> -DWORK_DIR=<dir> [-DEXPECT_PROBLEM=ON] -P check_listings.cmake
 cmake_minimum_required(VERSION 3.25)
 include("${CMAKE_CURRENT_LIST_DIR}/guide_listings.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+string(REPLACE "|" ";" PAGES "${PAGES}")
+list(LENGTH PAGES page_count)
+if(page_count EQUAL 0)
+  message(FATAL_ERROR "no guide pages given")
+endif()
 set(all_problems)
 set(count 0)
 foreach(page IN LISTS PAGES)
@@ -23,4 +28,4 @@ endif()
 if(all_problems)
   message(FATAL_ERROR "${report}")
 endif()
-message(STATUS "${count} listings, each marked")
+message(STATUS "${count} listings on ${page_count} pages, each marked")
