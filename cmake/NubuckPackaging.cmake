@@ -25,8 +25,9 @@ set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME nubuck)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
-# libepoxy opens the GL and EGL loaders at run time, so dpkg-shlibdeps cannot see them.
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libegl1, libgl1")
+# What dpkg-shlibdeps cannot see: libepoxy opens the GL and EGL loaders at run time, and
+# the browsers' page (--web) is served with Debian's three.js (viewer/web).
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libegl1, libgl1, libjs-three")
 # Mesa renders where there is no GPU (and headless through EGL); the labels need a font.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "libgl1-mesa-dri, libegl-mesa0, fonts-dejavu-core")
 string(CONCAT CPACK_COMPONENT_RUNTIME_DESCRIPTION
