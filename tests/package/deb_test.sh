@@ -33,7 +33,7 @@ done
 echo "== what the packages declare"
 depends=$(dpkg-deb -f "$runtime" Depends)
 echo "nubuck Depends: $depends"
-for lib in libqt6core6 libzmq5 libc6; do
+for lib in libqt6core6 libzmq5 libc6 libegl1 libjs-three; do
   [[ "$depends" == *"$lib"* ]] || fail "nubuck does not depend on $lib"
 done
 dev_depends=$(dpkg-deb -f "$dev" Depends)
