@@ -29,8 +29,9 @@
 #include "viewer/ui/main_window.h"
 #include "viewer/web/lecture_web_server.h"
 
+// The project version (CMakeLists.txt), the one the packages and the docs show.
 #ifndef NUBUCK_VERSION
-#define NUBUCK_VERSION "0.0.0"
+#error "NUBUCK_VERSION must be defined by the build (viewer/app/CMakeLists.txt)"
 #endif
 
 namespace nb::viewer {
