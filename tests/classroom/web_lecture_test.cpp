@@ -164,7 +164,8 @@ TEST(WebLectureTest, PageHoldsThePresentersWorldLooksLikeItAndFollowsAMove) {
     EXPECT_EQ(browser.evaluate(*page, "window.nubuck.following").value_or(""), "true");
 
     // Its picture against the presenter's.
-    std::this_thread::sleep_for(300ms);  // a frame after the last update
+    // Once a frame has shown the last update the page applied.
+    ASSERT_TRUE(browser.waitFor(*page, "window.nubuck.shownAt[window.nubuck.sequence] !== undefined"));
     const auto png = browser.screenshot(*page);
     ASSERT_TRUE(png) << browser.error();
     const QImage shown = QImage::fromData(png->data(), int(png->size()));
