@@ -50,10 +50,10 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
     if (!renderer.initialize(error))
         return fail("renderer: " + error);
     v::render::RenderScene scene;
-    v::ui::SceneSync sync(scene);
+    v::scene::SceneSync sync(scene);
     sync.update(world);
     v::input::Camera camera;
-    camera.frame(v::ui::SceneSync::worldBounds(world), float(viewport.x) / float(viewport.y));
+    camera.frame(v::scene::SceneSync::worldBounds(world), float(viewport.x) / float(viewport.y));
     v::render::FrameParams params;
     params.viewFromWorld = camera.viewFromWorld();
     params.clipFromView = camera.clipFromView(float(viewport.x) / float(viewport.y));

@@ -857,7 +857,7 @@ private:
     // Where a world point appears in the render view, in widget coordinates.
     QPoint widgetPointOf(const glm::vec3& world) const {
         nb::viewer::ui::RenderView* view = _window->renderView();
-        const nb::viewer::ui::PickView pick = view->pickView();
+        const nb::viewer::tools::PickView pick = view->pickView();
         const auto px =
             nb::viewer::input::projectToPixel(pick.clipFromWorld, world, pick.viewportPx);
         const qreal ratio = view->devicePixelRatioF();

@@ -393,7 +393,7 @@ private:
     // Where a vertex of the mesh is drawn, in widget coordinates.
     QPoint widgetPointOf(MeshKey mesh, nb::viewer::VertexId vertex) {
         nb::viewer::ui::RenderView* view = _window->renderView();
-        const nb::viewer::ui::PickView pick = view->pickView();
+        const nb::viewer::tools::PickView pick = view->pickView();
         const MeshGraph& graph = _core->world().mesh(mesh)->graph();
         const auto px = nb::viewer::input::projectToPixel(
             pick.clipFromWorld, glm::vec3(graph.position(graph.vertexSlot(vertex))),
@@ -447,7 +447,7 @@ private:
     void selectByRightClick(MeshKey mesh) {
         nb::viewer::ui::RenderView* view = _window->renderView();
         view->frameScene();
-        const nb::viewer::ui::PickView pick = view->pickView();
+        const nb::viewer::tools::PickView pick = view->pickView();
         const MeshGraph& graph = _core->world().mesh(mesh)->graph();
         const glm::vec3 first(graph.position(0));
         const auto px =

@@ -81,7 +81,7 @@ private slots:
         const MeshGraph& sitesGraph = world.mesh(sites)->graph();
         const Slot slot = sitesGraph.vertexSlot({0});
         const glm::dvec3 start = sitesGraph.position(slot);
-        const nb::viewer::ui::PickView pick = view->pickView();
+        const nb::viewer::tools::PickView pick = view->pickView();
         const auto px = nb::viewer::input::projectToPixel(pick.clipFromWorld, glm::vec3(start),
                                                           pick.viewportPx);
         QVERIFY(px.has_value());

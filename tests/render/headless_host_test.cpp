@@ -15,7 +15,7 @@
 #include <fstream>
 #include <iterator>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::headless {
 namespace {
 
 class HeadlessHostTest : public ::testing::Test {
@@ -198,4 +198,4 @@ TEST_F(HeadlessHostTest, BadScreenshotRequestsGetAnError) {
 }
 
 }  // namespace
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::headless

@@ -13,7 +13,7 @@
 
 #include <functional>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 namespace {
 
 const MeshKey kCube{ClientInstance{42}, 1};
@@ -579,4 +579,4 @@ TEST_F(SceneSyncGlTest, VertexSizeIsTheDiameterOfItsDisc) {
 }
 
 }  // namespace
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -13,7 +13,7 @@
 #include <map>
 #include <vector>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 namespace {
 
 using test::DiffBuilder;
@@ -281,4 +281,4 @@ TEST(SvgExportTest, HiddenMeshesDrawNothingAndHugeViewsAreRefused) {
 }
 
 }  // namespace
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -21,8 +21,8 @@ namespace {
 using namespace std::chrono_literals;
 using test::TestPeer;
 using test::pb::Envelope;
-using ui::PickView;
-using ui::SelectionTool;
+using tools::PickView;
+using tools::SelectionTool;
 
 // Looking down -z at the xy-plane, orthographic, 4 x 4 world units on 400 x 400 pixels:
 // the world point (x, y) is drawn at pixel ((x + 2) * 100, (2 - y) * 100).
@@ -116,32 +116,32 @@ protected:
     zmq::context_t context;
     std::unique_ptr<ViewerCore> core;
     std::unique_ptr<TestPeer> peer;
-    ui::WorldPicker picker;
+    tools::WorldPicker picker;
     std::unique_ptr<SelectionTool> tool;
 };
 
 TEST_F(SelectionToolTest, PickFindsFacesPointsAndNothing) {
     const World& world = core->world();
-    const auto face = ui::pickWorld(world, topView(), pixelOf(0.3, 0.3));
+    const auto face = tools::pickWorld(world, topView(), pixelOf(0.3, 0.3));
     ASSERT_TRUE(face);
     EXPECT_EQ(face->mesh, mesh(1));
     EXPECT_FALSE(face->vertex);
     // A corner of the tetrahedron is a drawn vertex: the vertex wins against its faces.
-    const auto corner = ui::pickWorld(world, topView(), pixelOf(1.0, 0.0) + glm::vec2(3, -2));
+    const auto corner = tools::pickWorld(world, topView(), pixelOf(1.0, 0.0) + glm::vec2(3, -2));
     ASSERT_TRUE(corner);
     EXPECT_EQ(corner->mesh, mesh(1));
     ASSERT_TRUE(corner->vertex);
     EXPECT_EQ(corner->vertex->value, 1u);
     // (0,0,0) and (0,0,1) fall on the same pixel: the one nearer the eye.
-    const auto stacked = ui::pickWorld(world, topView(), pixelOf(0.0, 0.0));
+    const auto stacked = tools::pickWorld(world, topView(), pixelOf(0.0, 0.0));
     ASSERT_TRUE(stacked && stacked->vertex);
     EXPECT_EQ(stacked->vertex->value, 3u);
-    const auto point = ui::pickWorld(world, topView(), pixelOf(-1.5, -1.0));
+    const auto point = tools::pickWorld(world, topView(), pixelOf(-1.5, -1.0));
     ASSERT_TRUE(point && point->vertex);
     EXPECT_EQ(point->mesh, mesh(2));
     EXPECT_EQ(point->vertex->value, 1u);
-    EXPECT_FALSE(ui::pickWorld(world, topView(), pixelOf(-1.5, 1.5)));
-    EXPECT_FALSE(ui::pickWorld(world, topView(), pixelOf(-1.25, -1.0)));  // 25 px off both
+    EXPECT_FALSE(tools::pickWorld(world, topView(), pixelOf(-1.5, 1.5)));
+    EXPECT_FALSE(tools::pickWorld(world, topView(), pixelOf(-1.25, -1.0)));  // 25 px off both
 }
 
 TEST_F(SelectionToolTest, HiddenMeshesAreNotPicked) {
@@ -150,12 +150,12 @@ TEST_F(SelectionToolTest, HiddenMeshesAreNotPicked) {
     hide.mutable_set_mesh_properties()->mutable_properties()->set_visible(false);
     peer->send(hide);
     ASSERT_TRUE(peer->sync());
-    EXPECT_FALSE(ui::pickWorld(core->world(), topView(), pixelOf(0.3, 0.3)));
+    EXPECT_FALSE(tools::pickWorld(core->world(), topView(), pixelOf(0.3, 0.3)));
 }
 
 TEST_F(SelectionToolTest, PickerAnswersTheSameQuestionFromMemory) {
     const World& world = core->world();
-    ui::WorldPicker shared;
+    tools::WorldPicker shared;
     const auto first = shared.pick(world, topView(), pixelOf(0.3, 0.3));
     ASSERT_TRUE(first);
     EXPECT_EQ(first->mesh, mesh(1));
@@ -320,7 +320,7 @@ TEST_F(SelectionToolTest, EditorVerticesAreFoundBehindOtherMeshes) {
     peer->send(test::createMesh(3, "cover"));
     peer->send(cover);
     ASSERT_TRUE(peer->sync());
-    const auto front = ui::pickWorld(core->world(), topView(), pixelOf(-1.0, -1.0));
+    const auto front = tools::pickWorld(core->world(), topView(), pixelOf(-1.0, -1.0));
     ASSERT_TRUE(front);
     EXPECT_EQ(front->mesh, mesh(3));
 

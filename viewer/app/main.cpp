@@ -324,7 +324,7 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
         qputenv("QT_QPA_PLATFORM", "offscreen");
         setup.app = std::make_unique<QGuiApplication>(argc, argv);
         std::string error;
-        setup.host = ui::HeadlessHost::create(core.world(), {}, error);
+        setup.host = headless::HeadlessHost::create(core.world(), {}, error);
         if (!setup.host) {
             std::fprintf(
                 stderr, "nubuck: headless rendering unavailable (%s); serving clients without it\n",

@@ -9,13 +9,13 @@
 
 #include "viewer/world/world.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::headless {
 
 struct HeadlessHost::Gl {
     std::unique_ptr<render::EglHeadlessContext> context;
     render::Renderer renderer;
     render::RenderScene scene;
-    SceneSync sync{scene};
+    scene::SceneSync sync{scene};
 };
 
 HeadlessHost::HeadlessHost(const World& world, HeadlessHostOptions options)
@@ -55,14 +55,15 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
     }
     if (request.format == ImageFormat::Svg) {
         if (!_cameraSet) {
-            _camera.frameContent(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+            _camera.frameContent(scene::SceneSync::worldBounds(_world),
+                                 float(size.x) / float(size.y));
         }
-        SvgView view;
+        scene::SvgView view;
         view.viewFromWorld = _camera.viewFromWorld();
         view.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
         view.sizePx = size;
         view.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
-        return deliverSvg(_world, view, request);
+        return scene::deliverSvg(_world, view, request);
     }
     if (!_gl->context->makeCurrent()) {
         result.error = "cannot make the headless GL context current";
@@ -70,7 +71,7 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
     }
     _gl->sync.update(_world);
     if (!_cameraSet) {
-        _camera.frameContent(SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+        _camera.frameContent(scene::SceneSync::worldBounds(_world), float(size.x) / float(size.y));
     }
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
@@ -86,25 +87,25 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
         result.error = error;
         return result;
     }
-    return deliverScreenshot(*image, request);
+    return scene::deliverScreenshot(*image, request);
 }
 
 std::optional<CameraState> HeadlessHost::camera() const {
-    return cameraStateOf(_camera);
+    return scene::cameraStateOf(_camera);
 }
 
 std::string HeadlessHost::setCamera(const CameraState& camera, bool frameScene) {
     if (frameScene) {
-        _camera.frame(SceneSync::worldBounds(_world),
+        _camera.frame(scene::SceneSync::worldBounds(_world),
                       float(_options.defaultSizePx.x) / float(_options.defaultSizePx.y));
         _cameraSet = true;
         return {};
     }
-    std::string error = applyCameraState(camera, _camera);
+    std::string error = scene::applyCameraState(camera, _camera);
     if (error.empty()) {
         _cameraSet = true;
     }
     return error;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::headless

@@ -13,7 +13,7 @@ namespace nb::viewer {
 class World;
 }
 
-namespace nb::viewer::ui {
+namespace nb::viewer::headless {
 
 struct HeadlessHostOptions {
     /// Size of screenshots that ask for 0 x 0 (there is no window to take it from).
@@ -54,4 +54,4 @@ private:
     std::unique_ptr<Gl> _gl;
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::headless

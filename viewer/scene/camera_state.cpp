@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 namespace {
 
 bool finite(const glm::dvec3& v) {
@@ -43,4 +43,4 @@ std::string applyCameraState(const CameraState& state, input::Camera& camera) {
     return {};
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// The protocol's view of a camera (eye, target, up, field of view, projection).
 CameraState cameraStateOf(const input::Camera& camera);
@@ -15,4 +15,4 @@ CameraState cameraStateOf(const input::Camera& camera);
 /// value is not finite, the field of view is outside (0, 180) degrees or eye == target.
 std::string applyCameraState(const CameraState& state, input::Camera& camera);
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

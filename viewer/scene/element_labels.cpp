@@ -5,7 +5,7 @@
 
 #include "viewer/scene/label_image.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 namespace {
 
@@ -184,4 +184,4 @@ void ElementLabels::place(const Mesh& mesh, MeshLabels& labels, render::RenderSc
     }
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -10,7 +10,7 @@
 #include "viewer/scene/label_budget.h"
 #include "viewer/world/world.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// Draws the labels clients give to vertices, edges and faces (GraphDiff.labels) as
 /// pixel-sized render labels: beside each vertex, on the midpoint of each edge and on the
@@ -60,4 +60,4 @@ private:
     std::vector<Slot> _cycle;
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

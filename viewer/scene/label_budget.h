@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// The bytes of label images a render scene may hold, shared by the text entities and
 /// the labels of vertices, edges and faces: a client could otherwise ask for a megabyte
@@ -21,4 +21,4 @@ struct LabelBudget {
     void give(std::size_t bytes) { used -= bytes; }
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

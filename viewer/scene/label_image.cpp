@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 std::optional<render::RgbaImage> labelImage(const std::string& text, int pixelHeight, bool halo) {
     pixelHeight = std::clamp(pixelHeight, 1, kLabelPixelHeight);
@@ -64,4 +64,4 @@ std::optional<render::RgbaImage> labelImage(const std::string& text, int pixelHe
     return out;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// Pixel height at which labels are rasterized: the renderer scales the image to the
 /// label's world height (with mipmaps for small labels), so this bounds the sharpness of
@@ -35,4 +35,4 @@ inline constexpr double kHaloPx = 2.5;
 std::optional<render::RgbaImage> labelImage(const std::string& text,
                                             int pixelHeight = kLabelPixelHeight, bool halo = false);
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 namespace {
 
 std::uint8_t channel(float value) {
@@ -463,4 +463,4 @@ input::Bounds SceneSync::worldBounds(const World& world) {
     return bounds;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

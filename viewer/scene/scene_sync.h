@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// What one SceneSync::update() did, for tests and statistics.
 struct SceneSyncStats {
@@ -128,4 +128,4 @@ private:
     std::vector<glm::uvec3> _triangles;
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <fstream>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 ScreenshotResult deliverScreenshot(const render::RgbaImage& image,
                                    const ScreenshotRequest& request) {
@@ -44,4 +44,4 @@ ScreenshotResult deliverSvg(const World& world, const SvgView& view,
     return result;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

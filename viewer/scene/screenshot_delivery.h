@@ -5,7 +5,7 @@
 
 #include "viewer/core/viewer_host.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// Turns a rendered screenshot into the reply a ScreenshotRequest asks for: writes the
 /// PNG to `request.path` when one is given and encodes it into the result when
@@ -19,4 +19,4 @@ ScreenshotResult deliverScreenshot(const render::RgbaImage& image,
 ScreenshotResult deliverSvg(const World& world, const SvgView& view,
                             const ScreenshotRequest& request);
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 namespace {
 
 // A vertex seen by the camera: its pixel, its NDC depth (affine in screen space along any
@@ -590,4 +590,4 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
     return out;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

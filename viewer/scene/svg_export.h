@@ -23,7 +23,7 @@
 #include "viewer/render/frame_look.h"
 #include "viewer/world/world.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::scene {
 
 /// The camera and the look of an export.
 struct SvgView {
@@ -44,4 +44,4 @@ inline constexpr std::size_t kSvgMaxElements = 400'000;
 /// shows more than kSvgMaxElements elements.
 std::string exportSvg(const World& world, const SvgView& view, std::string& error);
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::scene

@@ -4,7 +4,7 @@
 
 #include "viewer/core/viewer_core.h"
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 
 bool OperatorInput::operatorActive() const {
     return _core.operators().active().has_value();
@@ -62,4 +62,4 @@ void OperatorInput::key(KeyEventData event) {
     send(event);
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

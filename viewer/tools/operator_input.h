@@ -10,7 +10,7 @@ namespace nb::viewer {
 class ViewerCore;
 }
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 
 /// Mouse and keys of the render view, forwarded to the active operator's client as
 /// Event.mouse and Event.key (nothing is sent while no operator is active).
@@ -47,4 +47,4 @@ private:
     std::optional<MouseEventData> _pendingMove;
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <bit>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 namespace {
 
 // The selected vertices of a mesh, by slot order, with their positions (mesh coordinates).
@@ -331,4 +331,4 @@ void SelectionTool::sendVertexEdit(MeshKey mesh, EditReason reason,
     }
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

@@ -16,7 +16,7 @@ namespace nb::viewer {
 class ViewerCore;
 }
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 
 /// The right mouse button in the render view, and clicks in the outliner: selection and
 /// the vertex editor.
@@ -111,4 +111,4 @@ private:
     Mode _mode = Mode::Object;
 };
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

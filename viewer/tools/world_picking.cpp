@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 
 namespace {
 
@@ -118,4 +118,4 @@ std::optional<WorldPick> WorldPicker::pick(const World& world, const PickView& v
     return _answer;
 }
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <optional>
 
-namespace nb::viewer::ui {
+namespace nb::viewer::tools {
 
 /// What a click hit: a mesh, and the vertex under the cursor when one is drawn there.
 struct WorldPick {
@@ -62,4 +62,4 @@ private:
 std::optional<VertexId> pickVertexOf(const Mesh& mesh, const PickView& view, glm::vec2 cursorPx,
                                      float radiusPx = 8.0f);
 
-}  // namespace nb::viewer::ui
+}  // namespace nb::viewer::tools

@@ -72,7 +72,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     outlinerDock->raise();
     connect(inspectorDock, &QDockWidget::visibilityChanged, _inspector, &Inspector::setShown);
 
-    _selection = std::make_unique<SelectionTool>(_core, _picker);
+    _selection = std::make_unique<tools::SelectionTool>(_core, _picker);
     connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
         if (refuseEditWhileJoined()) {
             return;
@@ -105,7 +105,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             worldChanged();
         }
     });
-    _operatorInput = std::make_unique<OperatorInput>(_core, _picker);
+    _operatorInput = std::make_unique<tools::OperatorInput>(_core, _picker);
     _moveFlush = new QTimer(this);
     _moveFlush->setSingleShot(true);
     _moveFlush->setInterval(16);
@@ -251,7 +251,8 @@ void MainWindow::buildModeSwitch() {
     };
     show(false);
     connect(_editMode, &QAction::toggled, this, [this, show](bool edit) {
-        if (_selection->setMode(edit ? SelectionTool::Mode::Edit : SelectionTool::Mode::Object)) {
+        if (_selection->setMode(edit ? tools::SelectionTool::Mode::Edit
+                                     : tools::SelectionTool::Mode::Object)) {
             worldChanged();
         }
         show(edit);
@@ -655,7 +656,7 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
     if (request.format == ImageFormat::Svg) {
         const glm::ivec2 size(int(std::min<std::uint32_t>(request.width, 1u << 16)),
                               int(std::min<std::uint32_t>(request.height, 1u << 16)));
-        return deliverSvg(_core.world(), _renderView->svgView(size), request);
+        return scene::deliverSvg(_core.world(), _renderView->svgView(size), request);
     }
     std::string error;
     const auto image =
@@ -666,11 +667,11 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
         result.error = error;
         return result;
     }
-    return deliverScreenshot(*image, request);
+    return scene::deliverScreenshot(*image, request);
 }
 
 std::optional<CameraState> MainWindow::camera() const {
-    return cameraStateOf(_renderView->camera());
+    return scene::cameraStateOf(_renderView->camera());
 }
 
 std::string MainWindow::setCamera(const CameraState& camera, bool frameScene) {
@@ -678,7 +679,7 @@ std::string MainWindow::setCamera(const CameraState& camera, bool frameScene) {
         _renderView->frameScene();
         return {};
     }
-    std::string error = applyCameraState(camera, _renderView->camera());
+    std::string error = scene::applyCameraState(camera, _renderView->camera());
     if (error.empty()) {
         _renderView->keepView();
     }

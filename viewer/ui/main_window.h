@@ -24,6 +24,11 @@ namespace nb::viewer {
 class ViewerCore;
 }
 
+namespace nb::viewer::tools {
+class OperatorInput;
+class SelectionTool;
+}  // namespace nb::viewer::tools
+
 namespace nb::viewer::ui {
 
 class ConsoleWidget;
@@ -32,8 +37,6 @@ class OperatorPanel;
 class Inspector;
 class Outliner;
 class RenderView;
-class OperatorInput;
-class SelectionTool;
 class StepControls;
 
 /// Defaults of the console's screenshot_dir and screenshot_scale variables.
@@ -151,9 +154,9 @@ private:
     QDockWidget* _operatorDock = nullptr;
     QPushButton* _popButton = nullptr;  // shown while an algorithm runs
     StepControls* _stepControls = nullptr;
-    WorldPicker _picker;  // one pick per click for the selection and the operator's input
-    std::unique_ptr<SelectionTool> _selection;
-    std::unique_ptr<OperatorInput> _operatorInput;
+    tools::WorldPicker _picker;  // one pick per click for the selection and the operator's input
+    std::unique_ptr<tools::SelectionTool> _selection;
+    std::unique_ptr<tools::OperatorInput> _operatorInput;
     QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move
     std::optional<OperatorKey> _lastInvoked;
     std::map<OperatorMenu, QMenu*> _menus;

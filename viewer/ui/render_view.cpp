@@ -19,7 +19,7 @@ namespace nb::viewer::ui {
 struct RenderView::Gl {
     render::Renderer renderer;
     render::RenderScene scene;
-    SceneSync sync{scene};
+    scene::SceneSync sync{scene};
 };
 
 namespace {
@@ -175,7 +175,7 @@ void RenderView::paintGL() {
     if (!_framedOnce && !_world.meshes().empty()) {
         // The first content (not an empty mesh) gets framed, flat content seen along its
         // normal; later the user's view stays.
-        const input::Bounds bounds = SceneSync::worldBounds(_world);
+        const input::Bounds bounds = scene::SceneSync::worldBounds(_world);
         if (!bounds.isEmpty()) {
             _framedOnce = true;
             const glm::ivec2 px = devicePixels();
@@ -197,7 +197,7 @@ void RenderView::paintGL() {
 }
 
 void RenderView::frameScene() {
-    _controller.setSceneBounds(SceneSync::worldBounds(_world));
+    _controller.setSceneBounds(scene::SceneSync::worldBounds(_world));
     _controller.setViewportSize(devicePixels());
     _controller.key(input::CameraKey::Frame, {});
     emit cameraChanged();
@@ -230,11 +230,11 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     return image;
 }
 
-SvgView RenderView::svgView(glm::ivec2 sizePx) const {
+scene::SvgView RenderView::svgView(glm::ivec2 sizePx) const {
     if (sizePx.x <= 0 || sizePx.y <= 0) {
         sizePx = devicePixels();
     }
-    SvgView view;
+    scene::SvgView view;
     view.viewFromWorld = _camera.viewFromWorld();
     view.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
     view.sizePx = sizePx;
@@ -259,9 +259,9 @@ void RenderView::setDefaultShading(ShadingMode mode) {
     update();
 }
 
-PickView RenderView::pickView() const {
+tools::PickView RenderView::pickView() const {
     const glm::ivec2 size = devicePixels();
-    PickView view;
+    tools::PickView view;
     view.clipFromWorld =
         _camera.clipFromView(float(size.x) / float(size.y)) * _camera.viewFromWorld();
     view.viewportPx = size;

@@ -59,7 +59,7 @@ public:
     std::optional<render::RgbaImage> renderScreenshot(glm::ivec2 sizePx, std::string& error);
     /// The current view as an SVG export sees it, at `sizePx` (0 = the view's size), with
     /// sizes scaled like renderScreenshot's. Needs no GL context.
-    SvgView svgView(glm::ivec2 sizePx) const;
+    scene::SvgView svgView(glm::ivec2 sizePx) const;
 
     /// The background, the lights and how meshes without their own shading are lit
     /// (the console's r_ variables); each schedules a repaint.
@@ -74,7 +74,7 @@ public:
     /// Whether the renderer initialized (shaders built) on this view's context.
     bool isRendererReady() const;
     /// The projection on screen and the viewport in device pixels, for picking.
-    PickView pickView() const;
+    tools::PickView pickView() const;
 
     /// While on, the cursor moves what G grabbed: moves report grabMoved, a left click or
     /// Enter grabEnded(true), a right click or Escape grabEnded(false).
