@@ -1,7 +1,9 @@
 # Checks that every file of the viewer includes only its own folder and the folders its
 # layer may use (viewer/layers.cmake), through the one include root "viewer/<folder>/...".
-# A quoted include with any other root ("render/x.h", "ui/x.h") fails as well. A scratch
-# tree with one bad include must fail the same check, so the check itself is tested.
+# A quoted include with any other root ("render/x.h", "ui/x.h") fails as well, and so does
+# a file that opens another layer's namespace (a folder's code lives in nb::viewer or in
+# nb::viewer::<folder>). A scratch tree with bad files must fail the same check, so the
+# check itself is tested.
 #   cmake -DVIEWER_DIR=<viewer> -DWORK_DIR=<dir> -P this
 cmake_minimum_required(VERSION 3.25)
 include("${VIEWER_DIR}/layers.cmake")
@@ -28,6 +30,14 @@ function(check_tree dir out)
         else()
           file(RELATIVE_PATH rel "${dir}" "${file}")
           list(APPEND violations "${rel} includes \"${path}\", not through the root \"viewer/...\"")
+        endif()
+      endforeach()
+      file(STRINGS "${file}" namespaces REGEX "^[ \t]*namespace[ \t]+nb::viewer::")
+      foreach(line IN LISTS namespaces)
+        string(REGEX REPLACE "^[ \t]*namespace[ \t]+nb::viewer::([a-z_]+).*$" "\\1" name "${line}")
+        if(NOT name STREQUAL layer)
+          file(RELATIVE_PATH rel "${dir}" "${file}")
+          list(APPEND violations "${rel} (layer ${layer}) opens namespace nb::viewer::${name}")
         endif()
       endforeach()
       file(STRINGS "${file}" protos REGEX "#[ \t]*include[ \t]*\"nubuck/v1/")
@@ -64,9 +74,11 @@ file(REMOVE_RECURSE "${WORK_DIR}/bad_viewer")
 file(MAKE_DIRECTORY "${WORK_DIR}/bad_viewer/world" "${WORK_DIR}/bad_viewer/scene")
 file(WRITE "${WORK_DIR}/bad_viewer/world/leaky.h" "#pragma once\n#include \"viewer/render/renderer.h\"\n")
 file(WRITE "${WORK_DIR}/bad_viewer/scene/rooted.cpp" "#include \"render/renderer.h\"\n")
+file(WRITE "${WORK_DIR}/bad_viewer/scene/stranger.h" "#pragma once\nnamespace nb::viewer::ui {\n}\n")
+file(WRITE "${WORK_DIR}/bad_viewer/scene/own.h" "#pragma once\nnamespace nb::viewer::scene {\n}\n")
 check_tree("${WORK_DIR}/bad_viewer" bad)
 list(LENGTH bad badCount)
-if(NOT badCount EQUAL 2)
-  message(FATAL_ERROR "the layer check found ${badCount} of the 2 bad includes in a scratch tree: ${bad}")
+if(NOT badCount EQUAL 3)
+  message(FATAL_ERROR "the layer check found ${badCount} of the 3 bad files in a scratch tree: ${bad}")
 endif()
 message(STATUS "viewer layers checked: every include stays in its layer's allow-list")

@@ -2,6 +2,8 @@
 
 #include "viewer/core/config_variables.h"
 #include "viewer/core/viewer_host.h"
+#include "viewer/tools/operator_input.h"
+#include "viewer/tools/selection_tool.h"
 #include "viewer/tools/world_picking.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
@@ -23,11 +25,6 @@ class QPushButton;
 namespace nb::viewer {
 class ViewerCore;
 }
-
-namespace nb::viewer::tools {
-class OperatorInput;
-class SelectionTool;
-}  // namespace nb::viewer::tools
 
 namespace nb::viewer::ui {
 
