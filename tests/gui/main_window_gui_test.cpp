@@ -7,6 +7,7 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
+#include <QSettings>
 #include "viewer/ui/console_widget.h"
 #include "viewer/ui/core_event_pump.h"
 #include "viewer/ui/inspector.h"
@@ -391,6 +392,55 @@ private slots:
         QVERIFY(svg.contains(width));
         QVERIFY(svg.contains("<polygon"));  // the cube's faces
         QVERIFY(_window->logWidget()->toPlainText().contains("SVG export saved to"));
+    }
+
+    // What the window's console answers to `line`.
+    static QString answer(nb::viewer::ui::MainWindow& window, const QString& line) {
+        const qsizetype before = window.console()->transcript().size();
+        window.console()->run(line);
+        return window.console()->transcript().mid(before);
+    }
+
+    void settingsKeepTheWindowTheDocksAndTheConsoleBetweenRuns() {
+        const QString path = _dir->filePath("settings.ini");
+        nb::viewer::ui::MainWindowOptions options;
+        options.settingsPath = path;
+        {
+            nb::viewer::ui::MainWindow first(*_core, options);
+            QVERIFY(!first.restoredGeometry());  // nothing saved yet
+            first.resize(700, 520);
+            first.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&first));
+            first.findChild<QDockWidget*>(QStringLiteral("logDock"))->hide();
+            QVERIFY(answer(first, "r_ambient 0.5").contains("0.5"));
+            QVERIFY(answer(first, "cam_fovY 60").contains("60"));
+        }  // written when the window goes
+        QVERIFY(QFile::exists(path));
+        {
+            nb::viewer::ui::MainWindow second(*_core, options);
+            QVERIFY(second.restoredGeometry());
+            second.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&second));
+            QCOMPARE(second.size(), QSize(700, 520));
+            QVERIFY(!second.findChild<QDockWidget*>(QStringLiteral("logDock"))->isVisible());
+            QVERIFY(answer(second, "r_ambient").contains("0.5"));
+            QVERIFY(answer(second, "cam_fovY").contains("60"));
+            QVERIFY(!answer(second, "reset r_ambient").isEmpty());
+        }
+        {
+            // Back at its default, r_ambient is no longer kept; a removed file (what
+            // --reset-settings does) starts from the defaults.
+            QSettings kept(path, QSettings::IniFormat);
+            QVERIFY(!kept.contains("console/r_ambient"));
+            QVERIFY(kept.contains("console/cam_fovY"));
+        }
+        QVERIFY(QFile::remove(path));
+        {
+            nb::viewer::ui::MainWindow fresh(*_core, options);
+            QVERIFY(!fresh.restoredGeometry());
+            QVERIFY(!answer(fresh, "cam_fovY").contains("60"));
+        }
+        _core->setHost(_window);
     }
 
     void consoleSetsTheLookAndTheScreenshotSize() {

@@ -277,5 +277,25 @@ TEST_F(ViewerProcessTest, ScreenshotOptionGivesUpAfterItsTimeoutWhenNoClientCome
     EXPECT_NE(bad->log().find("--timeout wants a number of seconds"), std::string::npos);
 }
 
+TEST_F(ViewerProcessTest, ResetSettingsForgetsTheSavedWindow) {
+    const auto config = dir.path() / "config";
+    std::filesystem::create_directories(config / "nubuck");
+    const auto settings = config / "nubuck" / "nubuck.ini";
+    std::ofstream(settings) << "[console]\ncam_fovY=60\n";
+    const char* old = std::getenv("XDG_CONFIG_HOME");
+    const std::string saved = old ? old : "";
+    ::setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+    auto viewer = startViewer({"--headless", "--reset-settings", "--timeout", "0.5"});
+    if (old)
+        ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+    else
+        ::unsetenv("XDG_CONFIG_HOME");
+    const auto code = viewer->waitExit(30s);
+    ASSERT_TRUE(code) << viewer->log();
+    EXPECT_EQ(*code, 0) << viewer->log();
+    EXPECT_FALSE(std::filesystem::exists(settings)) << viewer->log();
+    EXPECT_NE(viewer->log().find("settings reset"), std::string::npos) << viewer->log();
+}
+
 }  // namespace
 }  // namespace nb::test

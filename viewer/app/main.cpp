@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QFile>
 #include <QGuiApplication>
 #include <QSocketNotifier>
 #include <QTimer>
@@ -66,6 +67,8 @@ const char* const kUsage =
     "                           when no client has synced by then\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --quiet                  do not echo the log to standard error\n"
+    "  --reset-settings         forget the window's saved size, docks and console variables\n"
+    "                           (kept in ~/.config/nubuck/nubuck.ini) and start from the defaults\n"
     "  --token <secret>         welcome only clients that send this access token (their\n"
     "                           NUBUCK_TOKEN); default: $NUBUCK_TOKEN, else anyone\n"
     "\n"
@@ -118,6 +121,7 @@ struct Options {
     std::string webCert;
     std::string webKey;
     bool webInsecure = false;
+    bool resetSettings = false;
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -224,6 +228,8 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.noSecret = true;
         } else if (arg == "--web-insecure") {
             o.webInsecure = true;
+        } else if (arg == "--reset-settings") {
+            o.resetSettings = true;
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -339,8 +345,11 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
         return setup;
     }
     setup.app = std::make_unique<QApplication>(argc, argv);
-    auto window = std::make_unique<ui::MainWindow>(core);
-    window->resize(1280, 860);
+    ui::MainWindowOptions windowOptions;
+    windowOptions.settingsPath = ui::defaultSettingsPath();
+    auto window = std::make_unique<ui::MainWindow>(core, windowOptions);
+    if (!window->restoredGeometry())
+        window->resize(1280, 860);
     window->show();
     setup.host = std::move(window);
     return setup;
@@ -535,6 +544,15 @@ int run(int argc, char** argv) {
     Options options;
     if (const int code = parseArguments(argc, argv, options); code >= 0) {
         return code;
+    }
+    if (options.resetSettings) {
+        const QString settings = ui::defaultSettingsPath();
+        if (QFile::exists(settings) && !QFile::remove(settings)) {
+            std::fprintf(stderr, "nubuck: cannot remove the settings %s\n",
+                         settings.toLocal8Bit().constData());
+            return kExitFailure;
+        }
+        std::fprintf(stderr, "nubuck: settings reset (%s)\n", settings.toLocal8Bit().constData());
     }
     ViewerCoreOptions coreOptions;
     coreOptions.endpoint = options.listen;

@@ -30,6 +30,7 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
@@ -180,10 +181,65 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     operatorsChanged();
     connectionsChanged();
     worldChanged();
+    restoreSettings();
 }
 
 MainWindow::~MainWindow() {
+    saveSettings();
     _core.setHost(nullptr);
+}
+
+QString defaultSettingsPath() {
+    return QSettings(QSettings::IniFormat, QSettings::UserScope, QStringLiteral("nubuck"),
+                     QStringLiteral("nubuck"))
+        .fileName();
+}
+
+void MainWindow::restoreSettings() {
+    if (_options.settingsPath.isEmpty())
+        return;
+    QSettings settings(_options.settingsPath, QSettings::IniFormat);
+    if (settings.status() != QSettings::NoError) {
+        _core.logMessage(LogLevel::Warning, "cannot read the settings " +
+                                                _options.settingsPath.toStdString() +
+                                                "; starting from the defaults");
+        return;
+    }
+    if (const QByteArray geometry = settings.value("window/geometry").toByteArray();
+        !geometry.isEmpty())
+        _restoredGeometry = restoreGeometry(geometry);
+    if (const QByteArray state = settings.value("window/state").toByteArray(); !state.isEmpty())
+        restoreState(state);
+    settings.beginGroup("console");
+    for (const QString& name : settings.childKeys()) {
+        const std::string error =
+            _variables.set(name.toStdString(), settings.value(name).toString().toStdString());
+        if (!error.empty()) {
+            _core.logMessage(LogLevel::Warning,
+                             "settings: " + name.toStdString() + " not restored: " + error);
+        }
+    }
+    settings.endGroup();
+}
+
+void MainWindow::saveSettings() {
+    if (_options.settingsPath.isEmpty())
+        return;
+    QSettings settings(_options.settingsPath, QSettings::IniFormat);
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    settings.remove("console");
+    settings.beginGroup("console");
+    for (const ConfigVariable* v : _variables.matching("")) {
+        if (v->value != v->defaultValue)
+            settings.setValue(QString::fromStdString(v->name), QString::fromStdString(v->value));
+    }
+    settings.endGroup();
+    settings.sync();
+    if (settings.status() != QSettings::NoError) {
+        _core.logMessage(LogLevel::Warning,
+                         "cannot write the settings " + _options.settingsPath.toStdString());
+    }
 }
 
 void MainWindow::buildMenus() {

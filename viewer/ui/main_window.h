@@ -42,7 +42,14 @@ struct MainWindowOptions {
     QString screenshotDir;
     /// F12 screenshots are this many times the render view's size.
     int screenshotScale = 1;
+    /// Where the window keeps its settings between runs (an INI file: window geometry,
+    /// dock layout, console variables that differ from their defaults); empty = none are
+    /// read or written. `nubuck` passes defaultSettingsPath().
+    QString settingsPath;
 };
+
+/// The settings file of `nubuck` ($XDG_CONFIG_HOME/nubuck/nubuck.ini, as QSettings puts it).
+QString defaultSettingsPath();
 
 /// The viewer's main window and its ViewerHost: the render view in the middle, the
 /// outliner and the log docked beside it, the connections in the status bar, and the
@@ -68,7 +75,11 @@ class MainWindow : public QMainWindow, public ViewerHost {
 public:
     explicit MainWindow(ViewerCore& core, MainWindowOptions options = {},
                         QWidget* parent = nullptr);
+    /// Writes the settings (see MainWindowOptions::settingsPath).
     ~MainWindow() override;
+    void saveSettings();
+    /// Whether the settings gave the window its size and place.
+    bool restoredGeometry() const { return _restoredGeometry; }
 
     RenderView* renderView() const { return _renderView; }
     Outliner* outliner() const { return _outliner; }
@@ -131,6 +142,7 @@ private:
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
     void buildModeSwitch();
     void addConfigVariables();
+    void restoreSettings();
     void buildLectureControls();
     void refreshLecture();
     // True (and says why) when this viewer shows a lecture, whose world is read-only.
@@ -138,6 +150,7 @@ private:
 
     ViewerCore& _core;
     MainWindowOptions _options;
+    bool _restoredGeometry = false;
     RenderView* _renderView = nullptr;
     Outliner* _outliner = nullptr;
     Inspector* _inspector = nullptr;
