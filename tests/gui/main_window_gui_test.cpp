@@ -401,6 +401,26 @@ private slots:
         return window.console()->transcript().mid(before);
     }
 
+    void rStatsShowsFrameTimeTrianglesAndUploads() {
+        // A cube: 12 triangles, 12 edges, 8 points, uploaded on its first frame.
+        sendCube(1);
+        auto* view = _window->findChild<nb::viewer::ui::RenderView*>(QStringLiteral("renderView"));
+        QVERIFY(view != nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(view->lastFrame().triangles == 12, 10000);
+        const QString text = answer(*_window, "r_stats");
+        QVERIFY2(text.contains("12 triangles") && text.contains("12 edges") &&
+                     text.contains("8 points") && text.contains("ms"),
+                 qPrintable(text));
+        QVERIFY(view->lastFrame().gpuBytes > 0);
+        auto* label = _window->findChild<QLabel*>(QStringLiteral("frameStats"));
+        QVERIFY(label != nullptr && !label->isVisible());
+        answer(*_window, "r_stats 1");
+        QVERIFY(label->isVisible());
+        QVERIFY2(label->text().contains("12 triangles"), qPrintable(label->text()));
+        answer(*_window, "r_stats 0");
+        QVERIFY(!label->isVisible());
+    }
+
     void settingsKeepTheWindowTheDocksAndTheConsoleBetweenRuns() {
         const QString path = _dir->filePath("settings.ini");
         nb::viewer::ui::MainWindowOptions options;

@@ -12,6 +12,7 @@ add_library(nb_viewer_render STATIC
   depth_peel_targets.cpp depth_peel_targets.h
   egl_headless_context.cpp egl_headless_context.h
   frame_look.h
+  frame_stats.h
   frame_timing.cpp frame_timing.h
   gpu_buffer.cpp gpu_buffer.h
   offscreen_renderer.cpp offscreen_renderer.h

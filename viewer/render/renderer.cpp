@@ -331,7 +331,9 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         return;
     }
     releaseFreedMemory();  // of the previous frame, which is finished by now
-    _freedMemoryPending = scene.prepareGpu(_xyzTexels) >= kLargeUploadBytes;
+    _lastFrame = {};
+    _lastFrame.uploadedBytes = scene.prepareGpu(_xyzTexels);
+    _freedMemoryPending = _lastFrame.uploadedBytes >= kLargeUploadBytes;
 
     const glm::vec2 imageSize =
         params.imageSizePx.x > 0 ? glm::vec2(params.imageSizePx) : glm::vec2(params.viewportPx);
@@ -352,9 +354,13 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     _transparentMeshes.clear();
     scene.forEachMesh([&](RenderMeshId, RenderMesh& mesh) {
         const RenderMeshStyle& style = mesh.style;
+        _lastFrame.gpuBytes += mesh.stats().gpuBytes;
         if (!style.visible || style.transparency >= 1.0f) {
             return;
         }
+        _lastFrame.triangles += style.showFaces ? mesh.triangleCount() : 0;
+        _lastFrame.edges += style.showEdges ? mesh.edgeCount() : 0;
+        _lastFrame.points += style.showVertices ? mesh.vertexCount() : 0;
         if (style.transparency > 0.0f) {
             _transparentMeshes.push_back({centreDepthInView(mesh, params.viewFromWorld), &mesh});
             return;

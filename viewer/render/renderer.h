@@ -3,6 +3,7 @@
 #include "viewer/render/depth_copy.h"
 #include "viewer/render/depth_peel_targets.h"
 #include "viewer/render/frame_look.h"
+#include "viewer/render/frame_stats.h"
 #include "viewer/render/render_scene.h"
 #include "viewer/render/shader_program.h"
 
@@ -82,6 +83,8 @@ public:
     /// Draws the scene into the currently bound draw framebuffer, viewport (0, 0,
     /// params.viewportPx), clearing it first. Uploads the scene's pending writes.
     void render(RenderScene& scene, const FrameParams& params);
+    /// What the last render() drew and uploaded.
+    const FrameStats& lastFrame() const { return _lastFrame; }
 
     /// Deletes the renderer's GL objects (not the scene's). Context must be current.
     void releaseGl();
@@ -129,6 +132,7 @@ private:
     void drawFullViewport(GLuint texture, bool premultiply);
 
     bool _initialized = false;
+    FrameStats _lastFrame;
     ShaderProgram _background;
     // Indexed by variant bits: 1 = triangles in sorted order, 2 = with a per-pixel
     // highlight, 4 = depth-peeled (never with 1), 8 = smooth normals.

@@ -41,10 +41,23 @@ void ConsoleWidget::run(const QString& line) {
     }
     _historyAt = int(_history.size());
     _output->appendPlainText(QStringLiteral("> ") + line);
-    const std::string answer = runConsoleCommand(_variables, line.toStdString());
+    const std::string text = line.trimmed().toStdString();
+    const std::string word = text.substr(0, text.find(' '));
+    std::string answer;
+    if (auto command = _commands.find(word); command != _commands.end()) {
+        const std::size_t rest = text.find_first_not_of(' ', word.size());
+        answer = command->second(rest == std::string::npos ? std::string_view{}
+                                                           : std::string_view(text).substr(rest));
+    } else {
+        answer = runConsoleCommand(_variables, text);
+    }
     if (!answer.empty()) {
         _output->appendPlainText(QString::fromStdString(answer));
     }
+}
+
+void ConsoleWidget::addCommand(const std::string& name, Command handler) {
+    _commands[name] = std::move(handler);
 }
 
 QString ConsoleWidget::transcript() const {

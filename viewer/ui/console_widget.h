@@ -3,6 +3,11 @@
 #include <QStringList>
 #include <QWidget>
 
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+
 class QLineEdit;
 class QPlainTextEdit;
 
@@ -22,6 +27,10 @@ public:
 
     /// Runs a command as if typed, echoing it and its answer.
     void run(const QString& line);
+    /// A command of the window's own besides the variables' language: `handler` gets the
+    /// rest of the line (trimmed) and returns the answer.
+    using Command = std::function<std::string(std::string_view arguments)>;
+    void addCommand(const std::string& name, Command handler);
     QLineEdit* input() const { return _input; }
     QString transcript() const;
 
@@ -33,6 +42,7 @@ private:
     QPlainTextEdit* _output = nullptr;
     QLineEdit* _input = nullptr;
     QStringList _history;
+    std::map<std::string, Command, std::less<>> _commands;
     int _historyAt = 0;  // == _history.size(): the line being typed
 };
 

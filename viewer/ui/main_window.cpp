@@ -35,6 +35,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
@@ -164,6 +165,21 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _connections = new QLabel(this);
     _connections->setObjectName(QStringLiteral("connections"));
+    _frameStats = new QLabel(this);
+    _frameStats->setObjectName(QStringLiteral("frameStats"));
+    _frameStats->hide();
+    statusBar()->addPermanentWidget(_frameStats);
+    _console->addCommand("r_stats", [this](std::string_view arguments) -> std::string {
+        if (arguments == "1" || arguments == "0") {
+            _frameStats->setVisible(arguments == "1");
+            refreshFrameStats();
+            return arguments == "1" ? "r_stats shown in the status bar" : "r_stats hidden";
+        }
+        if (!arguments.empty())
+            return "r_stats: frame time, triangles and uploads; r_stats 1 shows them in the "
+                   "status bar, r_stats 0 hides them";
+        return frameStatsText();
+    });
     buildModeSwitch();
     statusBar()->addPermanentWidget(_connections, 1);
 
@@ -175,6 +191,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     auto* statusTimer = new QTimer(this);
     connect(statusTimer, &QTimer::timeout, this, &MainWindow::connectionsChanged);
     connect(statusTimer, &QTimer::timeout, this, &MainWindow::refreshLecture);
+    connect(statusTimer, &QTimer::timeout, this, &MainWindow::refreshFrameStats);
     statusTimer->start(1000);
     // Whatever happened before the window existed.
     _log->appendNew(_core.log());
@@ -187,6 +204,46 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 MainWindow::~MainWindow() {
     saveSettings();
     _core.setHost(nullptr);
+}
+
+namespace {
+
+std::string countText(std::uint64_t n) {
+    char text[32];
+    if (n >= 1000000)
+        std::snprintf(text, sizeof text, "%.1f M", double(n) / 1e6);
+    else if (n >= 10000)
+        std::snprintf(text, sizeof text, "%.0f k", double(n) / 1e3);
+    else
+        std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
+    return text;
+}
+
+std::string bytesText(std::uint64_t n) {
+    char text[32];
+    if (n >= (1u << 20))
+        std::snprintf(text, sizeof text, "%.1f MiB", double(n) / double(1u << 20));
+    else if (n >= 1024)
+        std::snprintf(text, sizeof text, "%.0f KiB", double(n) / 1024.0);
+    else
+        std::snprintf(text, sizeof text, "%llu B", static_cast<unsigned long long>(n));
+    return text;
+}
+
+}  // namespace
+
+std::string MainWindow::frameStatsText() const {
+    const render::FrameStats& f = _renderView->lastFrame();
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "%.1f ms", _renderView->frameMilliseconds());
+    return std::string("frame ") + ms + ", " + countText(f.triangles) + " triangles, " +
+           countText(f.edges) + " edges, " + countText(f.points) + " points, " +
+           bytesText(f.uploadedBytes) + " uploaded, " + bytesText(f.gpuBytes) + " on the GPU";
+}
+
+void MainWindow::refreshFrameStats() {
+    if (_frameStats->isVisible())
+        _frameStats->setText(QString::fromStdString(frameStatsText()));
 }
 
 QString defaultSettingsPath() {

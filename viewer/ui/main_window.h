@@ -143,6 +143,9 @@ private:
     void buildModeSwitch();
     void addConfigVariables();
     void restoreSettings();
+    // The r_stats readout: "frame 4.2 ms, 1.2 M triangles, 30 k edges, 0 B uploaded, ..."
+    std::string frameStatsText() const;
+    void refreshFrameStats();
     void buildLectureControls();
     void refreshLecture();
     // True (and says why) when this viewer shows a lecture, whose world is read-only.
@@ -158,6 +161,7 @@ private:
     ConfigVariables _variables;
     ConsoleWidget* _console = nullptr;
     QLabel* _connections = nullptr;
+    QLabel* _frameStats = nullptr;  // r_stats 1: frame time, triangles, uploads
     QAction* _editMode = nullptr;
     QLabel* _modeLabel = nullptr;
     OperatorPanel* _operatorPanel = nullptr;

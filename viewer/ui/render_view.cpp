@@ -6,6 +6,8 @@
 
 #include "viewer/ui/render_view.h"
 
+#include <QElapsedTimer>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -172,6 +174,8 @@ void RenderView::paintGL() {
     if (!_gl) {
         return;
     }
+    QElapsedTimer clock;
+    clock.start();
     if (!_framedOnce && !_world.meshes().empty()) {
         // The first content (not an empty mesh) gets framed, flat content seen along its
         // normal; later the user's view stays.
@@ -194,6 +198,13 @@ void RenderView::paintGL() {
     params.lighting = _lighting;
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
+    const double ms = double(clock.nsecsElapsed()) / 1e6;
+    _frameMs = _frameCount == 1 ? ms : 0.8 * _frameMs + 0.2 * ms;
+}
+
+const render::FrameStats& RenderView::lastFrame() const {
+    static const render::FrameStats none;
+    return _gl ? _gl->renderer.lastFrame() : none;
 }
 
 void RenderView::frameScene() {

@@ -2,6 +2,7 @@
 
 #include "viewer/input/camera.h"
 #include "viewer/input/camera_controller.h"
+#include "viewer/render/frame_stats.h"
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/svg_export.h"
 #include "viewer/tools/world_picking.h"
@@ -83,6 +84,10 @@ public:
 
     /// Frames painted so far.
     std::uint64_t frameCount() const { return _frameCount; }
+    /// What the last frame drew and uploaded, and how long frames take (milliseconds of
+    /// paintGL, smoothed over the last frames; 0 before the first).
+    const render::FrameStats& lastFrame() const;
+    double frameMilliseconds() const { return _frameMs; }
 
 signals:
     void cameraChanged();
@@ -134,6 +139,7 @@ private:
     std::unique_ptr<Gl> _gl;
     QString _glDescription;
     std::uint64_t _frameCount = 0;
+    double _frameMs = 0.0;
     bool _framedOnce = false;
     bool _rightHeld = false;
     bool _grabbing = false;
