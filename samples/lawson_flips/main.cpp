@@ -1,0 +1,410 @@
+// lawson_flips: the 2-D Delaunay triangulation by Lawson's edge flips, watched over the
+// lifting map (the bruteforce Delaunay plugin of the 2015 tool). It starts from an
+// arbitrary triangulation of the points (CGAL's plain Triangulation_2, points inserted
+// by increasing x: a fan of slivers), shows the points lifted onto the paraboloid
+// z = x^2 + y^2 beside it, and flips one illegal edge per step: first the illegal edge
+// is red and the tetrahedron of its four lifted points is shown with the edge on top,
+// then the flipped edge is green, on the bottom of the tetrahedron. Phases: initial
+// triangulation, flips, done; the result is checked against CGAL's
+// Delaunay_triangulation_2 (status 3 when they differ).
+//
+//   lawson_flips [--points N] [--seed S | --selection] [--screenshots DIR] [--no-wait]
+//
+// --selection triangulates the vertices of the mesh selected in the viewer (their x and
+// y in world coordinates) instead of N random points.
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Random.h>
+#include <CGAL/Triangulation_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lawson_flips.h"
+#include "nb/cgal/exact_coordinates.h"
+#include "nb/nb.h"
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Point = Kernel::Point_2;
+using Point3 = Kernel::Point_3;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
+using Triangulation = CGAL::Triangulation_2<Kernel, Tds>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using Flipper = lawson_flips::LawsonFlips<Triangulation>;
+using EdgeSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+struct Options {
+    int points = 30;
+    unsigned seed = 11;
+    bool selection = false;
+    std::string screenshotDir;
+    bool wait = true;
+};
+
+Options parseOptions(int argc, char** argv) {
+    Options options;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const bool hasValue = i + 1 < argc;
+        if (arg == "--points" && hasValue) {
+            options.points = std::atoi(argv[++i]);
+        } else if (arg == "--seed" && hasValue) {
+            options.seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
+        } else if (arg == "--selection") {
+            options.selection = true;
+        } else if (arg == "--screenshots" && hasValue) {
+            options.screenshotDir = argv[++i];
+            options.wait = false;
+        } else if (arg == "--no-wait") {
+            options.wait = false;
+        } else {
+            std::fprintf(stderr,
+                         "usage: lawson_flips [--points N] [--seed S | --selection] "
+                         "[--screenshots DIR] [--no-wait]\n");
+            std::exit(2);
+        }
+    }
+    if (options.points < 3 || options.points > 2000) {
+        std::fprintf(stderr, "lawson_flips: --points must be between 3 and 2000\n");
+        std::exit(2);
+    }
+    return options;
+}
+
+// Where the lifted copy is drawn: beside the plane triangulation, along +x.
+const nb::Vec3 kLiftedOffset{2.6, 0.0, 0.0};
+const nb::Color kIllegalColor{0.9f, 0.1f, 0.1f, 1.0f};
+const nb::Color kFlippedColor{0.1f, 0.7f, 0.25f, 1.0f};
+const nb::Color kEdgeColor{0.2f, 0.25f, 0.4f, 1.0f};
+const nb::Color kTetrahedronEdgeColor{0.3f, 0.3f, 0.3f, 1.0f};
+
+Point3 lift(const Point& p) {
+    return {p.x(), p.y(), p.x() * p.x() + p.y() * p.y()};
+}
+
+std::pair<std::uint32_t, std::uint32_t> edgeKey(std::uint32_t u, std::uint32_t v) {
+    return {std::min(u, v), std::max(u, v)};
+}
+
+template <class T>
+EdgeSet finiteEdges(const T& triangulation) {
+    EdgeSet edges;
+    for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+        edges.insert(edgeKey(e->first->vertex(T::ccw(e->second))->info(),
+                             e->first->vertex(T::cw(e->second))->info()));
+    }
+    return edges;
+}
+
+template <class PointT>
+nb::VertexId addPoint(nb::Graph& graph, const PointT& p) {
+    nb::adapters::VertexPosition position;
+    if constexpr (requires { p.z(); }) {
+        position = nb::cgal::position3(p);
+    } else {
+        position = nb::cgal::position2(p);
+    }
+    return position.exact ? graph.addVertex(*position.exact) : graph.addVertex(position.drawn);
+}
+
+// The triangulation, its lifted copy and the tetrahedron of the flip in the viewer.
+class FlipView {
+public:
+    FlipView(nb::Session& session, const std::vector<Point>& points, bool pauses)
+        : _session(session), _points(points), _pauses(pauses) {
+        _planeMesh = session.createMesh({.name = "Triangulation",
+                                         .renderMode = nb::RenderMode::All,
+                                         .defaultVertexColor = nb::Color{0.1f, 0.1f, 0.1f, 1.0f},
+                                         .defaultEdgeColor = kEdgeColor,
+                                         .defaultFaceColor = nb::Color{0.92f, 0.93f, 0.97f, 1.0f},
+                                         .defaultVertexSize = 6.0f});
+        _liftedMesh = session.createMesh({.name = "Lifted triangulation",
+                                          .renderMode = nb::RenderMode::All,
+                                          .transparencyMode = nb::TransparencyMode::Sorted,
+                                          .opacity = 0.6f,
+                                          .worldPosition = kLiftedOffset,
+                                          .defaultEdgeColor = kEdgeColor,
+                                          .defaultFaceColor = nb::Color{0.7f, 0.8f, 0.95f, 1.0f},
+                                          .defaultVertexSize = 5.0f});
+        _tetrahedronMesh =
+            session.createMesh({.name = "Lifted tetrahedron",
+                                .renderMode = nb::RenderMode::Faces | nb::RenderMode::Edges,
+                                .transparencyMode = nb::TransparencyMode::BackFront,
+                                .opacity = 0.5f,
+                                .worldPosition = kLiftedOffset,
+                                .defaultEdgeColor = kTetrahedronEdgeColor,
+                                .defaultFaceColor = nb::Color{1.0f, 0.75f, 0.3f, 1.0f}});
+    }
+
+    // Draws the triangulation; `marked` (if any) in `markColor`, with the tetrahedron of
+    // the lifted `quad`.
+    void show(const Triangulation& t, std::optional<std::pair<std::uint32_t, std::uint32_t>> marked,
+              const nb::Color& markColor, std::optional<std::array<std::uint32_t, 4>> quad) {
+        nb::Graph plane, lifted, tetrahedron;
+        for (const Point& p : _points) {
+            addPoint(plane, p);
+            addPoint(lifted, lift(p));
+        }
+        for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
+            const std::initializer_list<nb::VertexId> cycle{nb::VertexId{f->vertex(0)->info()},
+                                                            nb::VertexId{f->vertex(1)->info()},
+                                                            nb::VertexId{f->vertex(2)->info()}};
+            plane.addFace(cycle);
+            lifted.addFace(cycle);
+        }
+        // Every edge gets its look anew: a fresh graph's unset colour would keep the
+        // colour the viewer holds for an edge of the same id.
+        for (nb::Graph* g : {&plane, &lifted}) {
+            for (nb::EdgeId e : g->edges()) {
+                g->setColor(e, kEdgeColor);
+                g->setSize(e, 1.5f);
+            }
+        }
+        if (marked) {
+            for (nb::Graph* g : {&plane, &lifted}) {
+                if (auto e =
+                        g->findEdge(nb::VertexId{marked->first}, nb::VertexId{marked->second})) {
+                    g->setColor(*e, markColor);
+                    g->setSize(*e, 4.0f);
+                }
+            }
+        }
+        if (quad) {
+            std::array<Point3, 4> corner;
+            std::array<nb::VertexId, 4> id;
+            for (int k = 0; k < 4; ++k) {
+                corner[k] = lift(_points[(*quad)[k]]);
+                id[k] = addPoint(tetrahedron, corner[k]);
+            }
+            // Faces counter-clockwise seen from outside, whatever the corners' order.
+            const bool positive =
+                CGAL::orientation(corner[0], corner[1], corner[2], corner[3]) == CGAL::POSITIVE;
+            const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+            for (const auto& f : faces) {
+                if (positive) {
+                    tetrahedron.addFace({id[f[0]], id[f[1]], id[f[2]]});
+                } else {
+                    tetrahedron.addFace({id[f[0]], id[f[2]], id[f[1]]});
+                }
+            }
+            for (nb::EdgeId e : tetrahedron.edges()) {
+                tetrahedron.setColor(e, kTetrahedronEdgeColor);
+                tetrahedron.setSize(e, 1.5f);
+            }
+            const int a = marked && edgeKey((*quad)[2], (*quad)[3]) == *marked ? 2 : 0;
+            if (auto e = tetrahedron.findEdge(id[a], id[a + 1])) {
+                tetrahedron.setColor(*e, markColor);
+                tetrahedron.setSize(*e, 4.0f);
+            }
+        }
+        _session.updateMesh(_planeMesh, plane);
+        _session.updateMesh(_liftedMesh, lifted);
+        _session.updateMesh(_tetrahedronMesh, tetrahedron);
+        _session.setVisible(_tetrahedronMesh, quad.has_value());
+    }
+
+    // A log line and a step checkpoint; false once the user aborted.
+    bool step(const std::string& phase, const std::string& what) {
+        const std::string line = "lawson_flips " + phase + ": " + what;
+        _session.log(line);
+        ++_steps;
+        if (!_pauses) {
+            return true;
+        }
+        nb::Result<nb::StepMode> answer = _session.tryStep({phase, line, std::uint32_t(_steps)});
+        if (!answer) {
+            std::fprintf(stderr, "lawson_flips: %s\n", answer.error().message.c_str());
+            return false;
+        }
+        return *answer != nb::StepMode::Abort;
+    }
+
+private:
+    nb::Session& _session;
+    const std::vector<Point>& _points;
+    bool _pauses;
+    std::size_t _steps = 0;
+    nb::MeshId _planeMesh, _liftedMesh, _tetrahedronMesh;
+};
+
+std::vector<Point> randomPoints(int count, unsigned seed) {
+    CGAL::Random random(seed);
+    std::vector<Point> points;
+    const Kernel::FT scale = 1000000;
+    for (int i = 0; i < count; ++i) {
+        const Kernel::FT x = Kernel::FT(random.get_int(-1000000, 1000001)) / scale;
+        const Kernel::FT y = Kernel::FT(random.get_int(-1000000, 1000001)) / scale;
+        points.emplace_back(x, y);
+    }
+    return points;
+}
+
+// The vertices of the one selected mesh, in world x and y.
+nb::Result<std::vector<Point>> selectedPoints(nb::Session& session) {
+    nb::Result<nb::Selection> selection = session.trySelection();
+    if (!selection) {
+        return selection.error();
+    }
+    if (selection->entities.size() != 1) {
+        return nb::Error{nb::ErrorCode::InvalidArgument, "select one mesh", {}, 0};
+    }
+    nb::Result<nb::Snapshot> shot = session.trySnapshot(selection->entities);
+    if (!shot || shot->meshes.size() != 1) {
+        return nb::Error{nb::ErrorCode::InvalidArgument, "the selection is not a mesh", {}, 0};
+    }
+    const nb::MeshSnapshot& mesh = shot->meshes[0];
+    const nb::Vec3 offset = mesh.properties.worldPosition.value_or(nb::Vec3{0, 0, 0});
+    std::vector<Point> points;
+    for (nb::VertexId v : mesh.graph.vertices()) {
+        const nb::Vec3 p = mesh.graph.position(v);
+        points.emplace_back(Kernel::FT(p.x) + offset.x, Kernel::FT(p.y) + offset.y);
+    }
+    return points;
+}
+
+int saveScreenshot(nb::Session& session, const std::string& dir, const std::string& name) {
+    session.setCamera({.eye = {1.3, -4.2, 3.6}, .target = {1.3, 0, 0.5}, .up = {0, 0, 1}});
+    for (nb::ImageFormat format : {nb::ImageFormat::Png, nb::ImageFormat::Svg}) {
+        const std::string path =
+            dir + "/" + name + (format == nb::ImageFormat::Svg ? ".svg" : ".png");
+        nb::Result<nb::Screenshot> shot =
+            session.tryScreenshot({.width = 1200, .height = 900, .path = path, .format = format});
+        if (!shot) {
+            std::fprintf(stderr, "lawson_flips: screenshot %s failed: %s\n", path.c_str(),
+                         shot.error().message.c_str());
+            return 1;
+        }
+        std::printf("lawson_flips: wrote %s\n", path.c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Options options = parseOptions(argc, argv);
+    nb::Result<nb::Session> connected = nb::Session::tryConnect({.clientName = "lawson_flips"});
+    if (!connected) {
+        std::fprintf(stderr, "lawson_flips: %s\n", connected.error().message.c_str());
+        return 1;
+    }
+    nb::Session session = std::move(connected).value();
+    const nb::OperatorId op = session.registerOperator(
+        {.menu = nb::Menu::Algorithm,
+         .label = "Lawson Flips",
+         .kind = nb::OperatorKind::Algorithm,
+         .description = "2-D Delaunay triangulation by edge flips, over the lifting map"});
+    session.onOperatorFinishRequest([&](const nb::OperatorFinishRequestEvent& event) {
+        if (event.op == op) {
+            session.finishOperator(op);
+        }
+    });
+
+    std::vector<Point> points;
+    if (options.selection) {
+        nb::Result<std::vector<Point>> selected = selectedPoints(session);
+        if (!selected || selected->size() < 3) {
+            const std::string reason = selected ? "fewer than 3 points" : selected.error().message;
+            session.declineOperator(op, reason);
+            (void)session.trySync();
+            std::fprintf(stderr, "lawson_flips: declined: %s\n", reason.c_str());
+            return 4;
+        }
+        points = std::move(selected).value();
+    } else {
+        points = randomPoints(options.points, options.seed);
+    }
+
+    // Any triangulation will do; inserted by increasing x, each point sees the hull and
+    // fans out to it, which leaves many illegal edges.
+    std::vector<std::uint32_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return points[a] < points[b]; });
+    Triangulation triangulation;
+    for (std::uint32_t i : order) {
+        const auto v = triangulation.insert(points[i]);
+        v->info() = i;
+    }
+    const bool pauses = options.screenshotDir.empty();
+    FlipView view(session, points, pauses);
+    view.show(triangulation, std::nullopt, kIllegalColor, std::nullopt);
+    bool going =
+        view.step("initial triangulation", std::to_string(points.size()) + " points, " +
+                                               std::to_string(triangulation.number_of_faces()) +
+                                               " triangles, inserted by increasing x");
+
+    Flipper flipper(triangulation);
+    while (going) {
+        const std::optional<Flipper::IllegalEdge> edge = flipper.nextIllegalEdge();
+        if (!edge) {
+            break;
+        }
+        const std::string n = std::to_string(flipper.flips() + 1);
+        const std::array<std::uint32_t, 4> quad{edge->a, edge->b, edge->c, edge->d};
+        view.show(triangulation, edgeKey(edge->a, edge->b), kIllegalColor, quad);
+        going = view.step(
+            "flips", "flip " + n + ": edge " + std::to_string(edge->a) + "-" +
+                         std::to_string(edge->b) + " is illegal: point " + std::to_string(edge->d) +
+                         " lies inside the circumcircle of triangle " + std::to_string(edge->a) +
+                         "-" + std::to_string(edge->b) + "-" + std::to_string(edge->c) +
+                         " (side_of_oriented_circle = +1); lifted, it lies below "
+                         "that triangle's plane");
+        if (!going) {
+            break;
+        }
+        if (!pauses && flipper.flips() == 2 &&
+            saveScreenshot(session, options.screenshotDir, "lawson-flips-flip") != 0) {
+            return 1;
+        }
+        flipper.flip(*edge);
+        const std::array<std::uint32_t, 4> flipped{edge->a, edge->b, edge->c, edge->d};
+        view.show(triangulation, edgeKey(edge->c, edge->d), kFlippedColor, flipped);
+        going = view.step("flips", "flip " + n + ": " + std::to_string(edge->a) + "-" +
+                                       std::to_string(edge->b) + " replaced by " +
+                                       std::to_string(edge->c) + "-" + std::to_string(edge->d) +
+                                       ", the lower two faces of the lifted tetrahedron");
+    }
+    if (!going) {
+        std::printf("lawson_flips: aborted\n");
+        return 0;
+    }
+    view.show(triangulation, std::nullopt, kIllegalColor, std::nullopt);
+
+    Delaunay delaunay;
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+        delaunay.insert(points[i])->info() = i;
+    }
+    const bool same = finiteEdges(delaunay) == finiteEdges(triangulation);
+    view.step("done", std::to_string(flipper.flips()) + " flips; the triangulation " +
+                          (same ? "equals" : "DIFFERS FROM") + " CGAL's Delaunay_triangulation_2");
+    if (nb::Result<void> synced = session.trySync(); !synced) {
+        std::fprintf(stderr, "lawson_flips: %s\n", synced.error().message.c_str());
+        return 1;
+    }
+    if (!same) {
+        std::fprintf(stderr,
+                     "lawson_flips: the result differs from CGAL's Delaunay_triangulation_2\n");
+        return 3;
+    }
+    std::printf("lawson_flips: %zu flips; %zu triangles equal CGAL's Delaunay_triangulation_2\n",
+                flipper.flips(), triangulation.number_of_faces());
+    if (!options.screenshotDir.empty()) {
+        return saveScreenshot(session, options.screenshotDir, "lawson-flips-done");
+    }
+    while (options.wait && session.isConnected()) {
+        session.processEvents(std::chrono::milliseconds{200});
+    }
+    return 0;
+}
