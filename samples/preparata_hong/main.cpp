@@ -39,8 +39,8 @@ using Polyhedron = preparata_hong::ConvexPolyhedron<Kernel>;
 using namespace preparata_hong;
 
 struct Options {
-    std::string leftPath = PREPARATA_HONG_DATA_DIR "/wedge.geom";
-    std::string rightPath = PREPARATA_HONG_DATA_DIR "/box.geom";
+    std::vector<std::string> files{PREPARATA_HONG_DATA_DIR "/wedge.geom",
+                                   PREPARATA_HONG_DATA_DIR "/box.geom"};
     bool selection = false;
     int fullPoints = 0;
     unsigned seed = 5;
@@ -82,11 +82,8 @@ Options parseOptions(int argc, char** argv) {
             usage();
         }
     }
-    if (files.size() == 2) {
-        options.leftPath = files[0];
-        options.rightPath = files[1];
-    } else if (!files.empty()) {
-        usage();
+    if (!files.empty()) {
+        options.files = files;
     }
     return options;
 }
@@ -159,7 +156,11 @@ nb::Result<std::vector<Polyhedron>> inputPair(nb::Session& session, const Option
         }
         pair = std::move(selected).value();
     } else {
-        for (const std::string& path : {options.leftPath, options.rightPath}) {
+        if (options.files.size() != 2) {
+            return declined("the merge needs two polyhedra, " +
+                            std::to_string(options.files.size()) + " given");
+        }
+        for (const std::string& path : options.files) {
             nb::Result<Polyhedron> read = readGeomFile<Kernel>(path);
             if (!read) {
                 return read.error();

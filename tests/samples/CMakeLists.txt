@@ -8,4 +8,7 @@ nubuck_add_gtest(samples_test
   TIMEOUT 300)
 # scene_pixels.h reads the viewer's background colours (viewer/render/frame_look.h).
 target_include_directories(samples_test PRIVATE "${PROJECT_SOURCE_DIR}")
-add_dependencies(samples_test nubuck hello_mesh cgal_convex_hull vdh_demo delaunay3_demo)
+add_dependencies(samples_test nubuck hello_mesh cgal_convex_hull vdh_demo delaunay3_demo
+  preparata_hong lawson_flips)
+# The inputs shipped with the samples (the wedge-and-box pair).
+target_compile_definitions(samples_test PRIVATE NUBUCK_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

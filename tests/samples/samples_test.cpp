@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -30,15 +31,29 @@ protected:
         _viewer = nb::testsupport::startViewer(_dir, _endpoint);
     }
 
-    // Runs a sample to completion and expects exit code 0.
-    void runSample(const std::string& name, const std::vector<std::string>& args = {}) {
+    struct SampleRun {
+        std::optional<int> code;  // nothing: it did not finish in time
+        std::string output;
+    };
+
+    // Runs a sample to completion and returns its exit code and output.
+    SampleRun launchSample(const std::string& name, const std::vector<std::string>& args) {
         ChildProcess sample(requiredEnv("NUBUCK_BIN_DIR") + "/" + name, args,
                             _dir.path() + "/" + name + ".log", {"NUBUCK_VIEWER=" + _endpoint});
         const std::optional<int> code = sample.wait(120s);
-        ASSERT_TRUE(code.has_value()) << name << " did not finish:\n" << sample.output();
-        ASSERT_EQ(*code, 0) << name << " failed:\n"
-                            << sample.output() << "\nviewer:\n"
-                            << _viewer.output();
+        return {code, sample.output()};
+    }
+
+    // Runs a sample to completion and expects exit code 0; `output` receives its output.
+    void runSample(const std::string& name, const std::vector<std::string>& args = {},
+                   std::string* output = nullptr) {
+        const SampleRun run = launchSample(name, args);
+        if (output)
+            *output = run.output;
+        ASSERT_TRUE(run.code.has_value()) << name << " did not finish:\n" << run.output;
+        ASSERT_EQ(*run.code, 0) << name << " failed:\n"
+                                << run.output << "\nviewer:\n"
+                                << _viewer.output();
     }
 
     nb::Snapshot snapshot() {
@@ -90,6 +105,20 @@ protected:
         svg.render(&painter);
         painter.end();
         return drawn;
+    }
+
+    // Each named view in `dir` is a PNG and an SVG of 1200 x 900 framing the scene.
+    static void expectFramedViews(const std::string& dir,
+                                  std::initializer_list<const char*> names) {
+        for (const char* name : names) {
+            const std::string path = dir + "/" + name + ".png";
+            const QImage image(QString::fromStdString(path));
+            ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
+            EXPECT_EQ(image.size(), QSize(1200, 900));
+            expectShowsAFramedScene(image, path);
+            const std::string svgPath = dir + "/" + name + ".svg";
+            expectShowsAFramedScene(drawSvg(svgPath, QSize(1200, 900)), svgPath);
+        }
     }
 
     TempDir _dir;
@@ -169,15 +198,7 @@ TEST_F(SamplesTest, Delaunay3DemoRendersItsViewsHeadless) {
     const std::string out = _dir.path() + "/shots";
     std::filesystem::create_directories(out);
     runSample("delaunay3_demo", {"--screenshots", out, "--points", "16"});
-    for (const char* name : {"delaunay3-overview", "delaunay3-front"}) {
-        const std::string path = out + "/" + name + ".png";
-        const QImage image(QString::fromStdString(path));
-        ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
-        EXPECT_EQ(image.size(), QSize(1200, 900));
-        expectShowsAFramedScene(image, path);
-        const std::string svgPath = out + "/" + name + ".svg";
-        expectShowsAFramedScene(drawSvg(svgPath, QSize(1200, 900)), svgPath);
-    }
+    expectFramedViews(out, {"delaunay3-overview", "delaunay3-front"});
 }
 
 TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
@@ -201,6 +222,178 @@ TEST_F(SamplesTest, VdhDemoRendersItsViewsHeadless) {
     EXPECT_EQ(delaunay.graph.vertexCount(), 30u);
     EXPECT_GT(meshNamed(world, "Voronoi diagram").graph.faceCount(), 0u);
     EXPECT_GT(meshNamed(world, "Lifted convex hull").graph.faceCount(), 0u);
+}
+
+// ---- the Preparata-Hong merge and the Lawson flips -----------------------------------
+
+const std::string kPreparataHongDir = NUBUCK_SAMPLES_DIR "/preparata_hong";
+
+// The faces of a mesh all support its vertices: no vertex lies in front of a face's
+// plane (doubles, with a tolerance far below the inputs' spacing).
+void expectConvex(const nb::Graph& graph, const std::string& what) {
+    const std::vector<nb::VertexId> vertices = graph.vertices();
+    for (nb::FaceId f : graph.faces()) {
+        const auto cycle = graph.faceVertices(f);
+        ASSERT_GE(cycle.size(), 3u);
+        const nb::Vec3 a = graph.position(cycle[0]), b = graph.position(cycle[1]),
+                       c = graph.position(cycle[2]);
+        const nb::Vec3 u{b.x - a.x, b.y - a.y, b.z - a.z}, v{c.x - a.x, c.y - a.y, c.z - a.z};
+        const nb::Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+        for (nb::VertexId w : vertices) {
+            const nb::Vec3 p = graph.position(w);
+            const double height = n.x * (p.x - a.x) + n.y * (p.y - a.y) + n.z * (p.z - a.z);
+            EXPECT_LT(height, 1e-9)
+                << what << ": vertex " << w.value() << " lies in front of face " << f.value();
+        }
+    }
+}
+
+long eulerCharacteristic(const nb::Graph& graph) {
+    return static_cast<long>(graph.vertexCount()) - static_cast<long>(graph.edgeCount()) +
+           static_cast<long>(graph.faceCount());
+}
+
+TEST_F(SamplesTest, PreparataHongMergesWedgeAndBoxThroughATwiceVisitedShadowEdge) {
+    std::string output;
+    runSample("preparata_hong", {"--no-wait"}, &output);
+    // The sample compares its hull with CGAL's convex_hull_3 itself (exit status 3 if
+    // they differ); the ridge of the wedge is a shadow edge on both of its sides.
+    EXPECT_NE(output.find("equals CGAL's convex_hull_3"), std::string::npos) << output;
+    EXPECT_NE(output.find("most visited shadow edges: left 2, right 1"), std::string::npos)
+        << output;
+
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& hull = meshNamed(world, "Merged hull");
+    // All 6 + 8 corners but the two wedge corners behind the box.
+    EXPECT_EQ(hull.graph.vertexCount(), 12u);
+    EXPECT_EQ(eulerCharacteristic(hull.graph), 2);
+    expectConvex(hull.graph, "the merged hull");
+    std::set<std::string> exact;
+    for (nb::VertexId v : hull.graph.vertices()) {
+        const std::optional<nb::ExactPoint3> p = hull.graph.exactPosition(v);
+        ASSERT_TRUE(p.has_value()) << "the exact kernel's coordinates reach the viewer";
+        exact.insert(p->x.text() + " " + p->y.text() + " " + p->z.text());
+    }
+    EXPECT_TRUE(exact.count("0 0 3")) << "the ridge's back end is on the hull";
+    EXPECT_TRUE(exact.count("1 1/10 22/7")) << "the ridge's front end is on the hull";
+
+    // The shadow edges are purple: the ridge and the rest of the circuit on each side.
+    for (const char* name : {"Left polyhedron", "Right polyhedron"}) {
+        const nb::MeshSnapshot& side = meshNamed(world, name);
+        int purple = 0;
+        for (nb::EdgeId e : side.graph.edges()) {
+            const std::optional<nb::Color> c = side.graph.color(e);
+            purple += c && c->r > 0.5f && c->r < 0.7f && c->g < 0.3f && c->b > 0.8f;
+        }
+        EXPECT_GE(purple, 3) << name;
+    }
+    EXPECT_GT(meshNamed(world, "Wrapping faces").graph.faceCount(), 0u);
+}
+
+TEST_F(SamplesTest, PreparataHongRunsTheWholeDivideAndConquer) {
+    std::string output;
+    runSample("preparata_hong", {"--full", "40", "--no-wait"}, &output);
+    // 40 points: leaves of 5 points, 7 merges, each checked against convex_hull_3.
+    EXPECT_NE(output.find("7 merge(s)"), std::string::npos) << output;
+    EXPECT_NE(output.find("equals CGAL's convex_hull_3"), std::string::npos) << output;
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& hull = meshNamed(world, "Merged hull");
+    EXPECT_EQ(eulerCharacteristic(hull.graph), 2);
+    expectConvex(hull.graph, "the hull of 40 points");
+}
+
+// Input the merge cannot use is declined with a reason (exit status 4).
+TEST_F(SamplesTest, PreparataHongDeclinesUnusableInput) {
+    const std::string wedge = kPreparataHongDir + "/wedge.geom";
+    const std::string box = kPreparataHongDir + "/box.geom";
+    // The wedge with its ridge's front end pushed into the solid: not convex.
+    const std::string dented = _dir.path() + "/dented.geom";
+    {
+        std::ifstream in(wedge);
+        std::ofstream out(dented);
+        for (std::string line; std::getline(in, line);)
+            out << (line.rfind("1.0 0.1 3.14", 0) == 0 ? "0.5 0 0.5 1/2 0 1/2" : line) << "\n";
+    }
+    struct Case {
+        const char* what;
+        std::vector<std::string> args;
+        const char* reason;
+    };
+    const Case cases[] = {
+        {"one mesh only", {wedge}, "the merge needs two polyhedra, 1 given"},
+        {"nothing selected", {"--selection"}, "select exactly two meshes"},
+        {"non-convex", {dented, box}, "is not strictly convex"},
+        {"overlapping in x", {wedge, wedge}, "not separated along x"},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::string> args = c.args;
+        args.push_back("--no-wait");
+        const SampleRun run = launchSample("preparata_hong", args);
+        ASSERT_TRUE(run.code.has_value()) << c.what;
+        EXPECT_EQ(*run.code, 4) << c.what << ":\n" << run.output;
+        EXPECT_NE(run.output.find(c.reason), std::string::npos) << c.what << ":\n" << run.output;
+    }
+}
+
+TEST_F(SamplesTest, PreparataHongRendersTheMergeHeadless) {
+    const std::string out = _dir.path() + "/shots";
+    std::filesystem::create_directories(out);
+    runSample("preparata_hong", {"--screenshots", out});
+    expectFramedViews(out, {"preparata-hong-wrap", "preparata-hong-hull"});
+}
+
+TEST_F(SamplesTest, LawsonFlipsReachTheDelaunayTriangulation) {
+    std::string output;
+    runSample("lawson_flips", {"--points", "30", "--no-wait"}, &output);
+    EXPECT_NE(output.find("equal CGAL's Delaunay_triangulation_2"), std::string::npos) << output;
+    EXPECT_EQ(output.find(" 0 flips"), std::string::npos) << "the start was already Delaunay";
+
+    const nb::Snapshot world = snapshot();
+    const nb::MeshSnapshot& plane = meshNamed(world, "Triangulation");
+    ASSERT_EQ(plane.graph.vertexCount(), 30u);
+    // Empty circles, checked here in doubles: no vertex lies inside a triangle's
+    // circumcircle.
+    for (nb::FaceId f : plane.graph.faces()) {
+        const auto t = plane.graph.faceVertices(f);
+        ASSERT_EQ(t.size(), 3u);
+        const nb::Vec3 a = plane.graph.position(t[0]), b = plane.graph.position(t[1]),
+                       c = plane.graph.position(t[2]);
+        for (nb::VertexId v : plane.graph.vertices()) {
+            const nb::Vec3 d = plane.graph.position(v);
+            const double m[3][3] = {
+                {a.x - d.x, a.y - d.y, (a.x - d.x) * (a.x - d.x) + (a.y - d.y) * (a.y - d.y)},
+                {b.x - d.x, b.y - d.y, (b.x - d.x) * (b.x - d.x) + (b.y - d.y) * (b.y - d.y)},
+                {c.x - d.x, c.y - d.y, (c.x - d.x) * (c.x - d.x) + (c.y - d.y) * (c.y - d.y)}};
+            const double inCircle = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                                    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                                    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            EXPECT_LT(inCircle, 1e-12)
+                << "vertex " << v.value() << " inside triangle " << f.value();
+        }
+    }
+    // The lifted copy sits on the paraboloid and is convex from below.
+    const nb::MeshSnapshot& lifted = meshNamed(world, "Lifted triangulation");
+    EXPECT_EQ(lifted.graph.faceCount(), plane.graph.faceCount());
+    for (nb::VertexId v : lifted.graph.vertices()) {
+        const nb::Vec3 p = lifted.graph.position(v);
+        EXPECT_NEAR(p.z, p.x * p.x + p.y * p.y, 1e-12);
+    }
+    EXPECT_FALSE(meshNamed(world, "Lifted tetrahedron").properties.visible.value_or(true))
+        << "the tetrahedron of the last flip is put away when done";
+}
+
+TEST_F(SamplesTest, LawsonFlipsRenderAFlipHeadless) {
+    const std::string out = _dir.path() + "/shots";
+    std::filesystem::create_directories(out);
+    runSample("lawson_flips", {"--screenshots", out});
+    for (const char* name : {"lawson-flips-flip", "lawson-flips-done"}) {
+        const std::string path = out + "/" + name + ".png";
+        const QImage image(QString::fromStdString(path));
+        ASSERT_FALSE(image.isNull()) << path << " is missing or not a PNG";
+        EXPECT_EQ(image.size(), QSize(1200, 900));
+        const std::string svgPath = out + "/" + name + ".svg";
+        EXPECT_FALSE(drawSvg(svgPath, QSize(1200, 900)).isNull()) << svgPath;
+    }
 }
 
 }  // namespace
