@@ -1,10 +1,10 @@
-# The samples run against a real viewer (label `integration`).
+# The samples run against a real viewer (labels `integration` and `samples`).
 find_package(Qt6 REQUIRED COMPONENTS Gui Svg)
 find_package(glm REQUIRED)
 nubuck_add_gtest(samples_test
   SOURCES samples_test.cpp
   LIBRARIES nb_test_support nbclient Qt6::Gui Qt6::Svg glm::glm
-  LABELS integration
+  LABELS integration samples
   TIMEOUT 300)
 # scene_pixels.h reads the viewer's background colours (viewer/render/frame_look.h).
 target_include_directories(samples_test PRIVATE "${PROJECT_SOURCE_DIR}")
