@@ -21,6 +21,7 @@ inline const nb::Color kPivotColor{0.9f, 0.1f, 0.1f, 1.0f};
 inline const nb::Color kBestCursorColor{0.9f, 0.1f, 0.1f, 1.0f};
 inline const nb::Color kExaminedCursorColor{1.0f, 0.85f, 0.1f, 1.0f};
 inline const nb::Color kShadowColor{0.6f, 0.2f, 0.85f, 1.0f};
+inline const nb::Color kEdgeColor{0.2f, 0.2f, 0.25f, 1.0f};
 
 inline const char* phaseName(MergePhase phase) {
     switch (phase) {
@@ -52,13 +53,13 @@ public:
         _leftMesh = session.createMesh({.name = "Left polyhedron",
                                         .renderMode = nb::RenderMode::All,
                                         .defaultVertexColor = nb::Color{0.15f, 0.15f, 0.2f, 1.0f},
-                                        .defaultEdgeColor = nb::Color{0.2f, 0.2f, 0.25f, 1.0f},
+                                        .defaultEdgeColor = kEdgeColor,
                                         .defaultFaceColor = nb::Color{0.55f, 0.7f, 0.9f, 1.0f},
                                         .defaultVertexSize = 6.0f});
         _rightMesh = session.createMesh({.name = "Right polyhedron",
                                          .renderMode = nb::RenderMode::All,
                                          .defaultVertexColor = nb::Color{0.15f, 0.15f, 0.2f, 1.0f},
-                                         .defaultEdgeColor = nb::Color{0.2f, 0.2f, 0.25f, 1.0f},
+                                         .defaultEdgeColor = kEdgeColor,
                                          .defaultFaceColor = nb::Color{0.6f, 0.85f, 0.6f, 1.0f},
                                          .defaultVertexSize = 6.0f});
         _bandMesh = session.createMesh({.name = "Wrapping faces",
@@ -108,6 +109,12 @@ public:
                     cycle.push_back(nb::VertexId{v});
                 }
                 graph->addFace(cycle);
+            }
+            // Every edge gets its look anew: a fresh graph's unset colour would keep the
+            // shadow colour the viewer holds for an edge of the same id from a past merge.
+            for (nb::EdgeId e : graph->edges()) {
+                graph->setColor(e, kEdgeColor);
+                graph->setSize(e, 1.5f);
             }
         }
         send();
