@@ -1,7 +1,8 @@
 // divideAndConquerHull: the whole algorithm of Preparata and Hong: sort the points by x,
 // split them into halves, build the hull of each half recursively and merge the two
 // with HullMerge. Sets of at most 7 points (the leaves) get their hull by testing every
-// triangle. Expects at least 4 points in general position with distinct x.
+// triangle; each leaf and each merge is handed to the caller to show. Expects at least 4 points in
+// general position with distinct x.
 #pragma once
 
 #include <CGAL/enum.h>
@@ -72,9 +73,14 @@ template <class Kernel>
 using MergeRunner = std::function<nb::Result<ConvexPolyhedron<Kernel>>(
     const ConvexPolyhedron<Kernel>& left, const ConvexPolyhedron<Kernel>& right)>;
 
+// Shows the hull of a leaf; an error stops the recursion.
+template <class Kernel>
+using LeafRunner = std::function<nb::Result<void>(const ConvexPolyhedron<Kernel>& hull)>;
+
 template <class Kernel>
 nb::Result<ConvexPolyhedron<Kernel>> divideAndConquerHull(
-    std::vector<typename Kernel::Point_3> points, const MergeRunner<Kernel>& merge) {
+    std::vector<typename Kernel::Point_3> points, const MergeRunner<Kernel>& merge,
+    const LeafRunner<Kernel>& leaf) {
     std::sort(points.begin(), points.end(),
               [](const auto& a, const auto& b) { return a.x() < b.x(); });
     for (std::size_t k = 1; k < points.size(); ++k) {
@@ -86,16 +92,22 @@ nb::Result<ConvexPolyhedron<Kernel>> divideAndConquerHull(
         return declined("fewer than 4 points have no solid hull");
     }
     if (points.size() <= 7) {
-        return bruteForceHull<Kernel>(std::move(points));
+        nb::Result<ConvexPolyhedron<Kernel>> hull = bruteForceHull<Kernel>(std::move(points));
+        if (hull) {
+            if (nb::Result<void> shown = leaf(*hull); !shown) {
+                return shown.error();
+            }
+        }
+        return hull;
     }
     const auto middle = points.begin() + static_cast<std::ptrdiff_t>(points.size() / 2);
     nb::Result<ConvexPolyhedron<Kernel>> left =
-        divideAndConquerHull<Kernel>({points.begin(), middle}, merge);
+        divideAndConquerHull<Kernel>({points.begin(), middle}, merge, leaf);
     if (!left) {
         return left;
     }
     nb::Result<ConvexPolyhedron<Kernel>> right =
-        divideAndConquerHull<Kernel>({middle, points.end()}, merge);
+        divideAndConquerHull<Kernel>({middle, points.end()}, merge, leaf);
     if (!right) {
         return right;
     }

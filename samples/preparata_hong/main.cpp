@@ -11,7 +11,7 @@
 // Without input it merges O'Rourke's wedge and box (wedge.geom, box.geom beside this
 // file), whose shadow edges do not form a simple circuit. --selection merges the two
 // meshes selected in the viewer, in world coordinates. --full N runs the whole
-// divide-and-conquer algorithm on N random points, stepping through every merge. The
+// divide-and-conquer algorithm on N random points, stepping through every leaf and merge. The
 // result is checked against CGAL's convex_hull_3; a mismatch exits with status 3, input
 // the merge cannot use with status 4 (and the reason).
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -215,6 +215,21 @@ void screenshot(nb::Session& session, const std::string& dir, const std::string&
     }
 }
 
+nb::Graph toGraph(const Polyhedron& poly) {
+    nb::Graph graph;
+    for (const Point& p : poly.points) {
+        addPoint(graph, p);
+    }
+    for (const auto& face : poly.faces) {
+        std::vector<nb::VertexId> cycle;
+        for (std::uint32_t v : face) {
+            cycle.push_back(nb::VertexId{v});
+        }
+        graph.addFace(cycle);
+    }
+    return graph;
+}
+
 std::vector<Point> randomPoints(int count, unsigned seed) {
     CGAL::Random random(seed);
     const Kernel::FT scale = 1000000;
@@ -262,10 +277,16 @@ int main(int argc, char** argv) {
             }
         });
     }
+    int leafCount = 0;
+    bool leafAborted = false;
+    nb::MeshId leafMesh;
     const MergeRunner<Kernel> runMerge = [&](const Polyhedron& left,
                                              const Polyhedron& right) -> nb::Result<Polyhedron> {
         HullMerge<Kernel> merge(left, right);
         ++mergeCount;
+        if (leafCount > 0) {
+            session.setVisible(leafMesh, false);  // the merge shows its inputs itself
+        }
         view.begin(merge, options.fullPoints
                               ? "merge " + std::to_string(mergeCount) + " (" +
                                     std::to_string(merge.points().size()) + " points)"
@@ -286,10 +307,38 @@ int main(int argc, char** argv) {
         return hull;
     };
 
+    // A leaf of the recursion: its hull, found by testing every triangle, is one step.
+    const LeafRunner<Kernel> showLeaf = [&](const Polyhedron& leaf) -> nb::Result<void> {
+        if (leafCount++ == 0) {
+            leafMesh = session.createMesh({.name = "Leaf hull",
+                                           .renderMode = nb::RenderMode::All,
+                                           .defaultFaceColor = nb::Color{0.9f, 0.9f, 0.6f, 1.0f}});
+        }
+        session.updateMesh(leafMesh, toGraph(leaf));
+        session.setVisible(leafMesh, true);
+        const std::string line =
+            "preparata_hong recurse: leaf " + std::to_string(leafCount) + ", the hull of " +
+            std::to_string(leaf.points.size()) +
+            " points by testing every triangle: " + std::to_string(leaf.faces.size()) + " faces";
+        session.log(line);
+        if (!screenshots) {
+            nb::Result<nb::StepMode> answer =
+                session.tryStep({"recurse", line, std::uint32_t(leafCount)});
+            if (!answer || *answer == nb::StepMode::Abort) {
+                leafAborted = true;
+                return declined("the recursion was stopped");
+            }
+        }
+        return {};
+    };
+
     nb::Result<Polyhedron> hull = declined("no input");
     if (options.fullPoints) {
         allPoints = randomPoints(options.fullPoints, options.seed);
-        hull = divideAndConquerHull<Kernel>(allPoints, runMerge);
+        hull = divideAndConquerHull<Kernel>(allPoints, runMerge, showLeaf);
+        if (leafCount > 0) {
+            session.setVisible(leafMesh, false);
+        }
     } else {
         nb::Result<std::vector<Polyhedron>> pair = inputPair(session, options);
         if (!pair) {
@@ -303,7 +352,7 @@ int main(int argc, char** argv) {
         allPoints.insert(allPoints.end(), (*pair)[1].points.begin(), (*pair)[1].points.end());
         hull = runMerge((*pair)[0], (*pair)[1]);
     }
-    if (!view.going()) {
+    if (!view.going() || leafAborted) {
         std::printf("preparata_hong: aborted\n");
         return 0;
     }
@@ -315,17 +364,7 @@ int main(int argc, char** argv) {
         return mismatch ? 3 : 4;
     }
     // The result, as one mesh in place of the pieces.
-    nb::Graph result;
-    for (const Point& p : hull->points) {
-        addPoint(result, p);
-    }
-    for (const auto& face : hull->faces) {
-        std::vector<nb::VertexId> cycle;
-        for (std::uint32_t v : face) {
-            cycle.push_back(nb::VertexId{v});
-        }
-        result.addFace(cycle);
-    }
+    const nb::Graph result = toGraph(*hull);
     const nb::MeshId resultMesh =
         session.createMesh({.name = "Merged hull",
                             .renderMode = nb::RenderMode::Edges | nb::RenderMode::Vertices,
@@ -339,9 +378,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::printf(
-        "preparata_hong: %d merge(s); hull of %zu vertices, %zu faces equals CGAL's "
-        "convex_hull_3; most visited shadow edges: left %d, right %d\n",
-        mergeCount, hull->points.size(), hull->faces.size(), mostLeftVisits, mostRightVisits);
+        "preparata_hong: %d leaves, %d merge(s); hull of %zu vertices, %zu faces equals "
+        "CGAL's convex_hull_3; most visited shadow edges: left %d, right %d\n",
+        leafCount, mergeCount, hull->points.size(), hull->faces.size(), mostLeftVisits,
+        mostRightVisits);
     if (screenshots) {
         screenshot(session, options.screenshotDir, "preparata-hong-hull", allPoints);
         return 0;

@@ -293,13 +293,15 @@ TEST_F(SamplesTest, PreparataHongMergesWedgeAndBoxThroughATwiceVisitedShadowEdge
 TEST_F(SamplesTest, PreparataHongRunsTheWholeDivideAndConquer) {
     std::string output;
     runSample("preparata_hong", {"--full", "40", "--no-wait"}, &output);
-    // 40 points: leaves of 5 points, 7 merges, each checked against convex_hull_3.
-    EXPECT_NE(output.find("7 merge(s)"), std::string::npos) << output;
+    // 40 points: 8 leaves of 5 points, 7 merges, each checked against convex_hull_3.
+    EXPECT_NE(output.find("8 leaves, 7 merge(s)"), std::string::npos) << output;
     EXPECT_NE(output.find("equals CGAL's convex_hull_3"), std::string::npos) << output;
     const nb::Snapshot world = snapshot();
     const nb::MeshSnapshot& hull = meshNamed(world, "Merged hull");
     EXPECT_EQ(eulerCharacteristic(hull.graph), 2);
     expectConvex(hull.graph, "the hull of 40 points");
+    EXPECT_FALSE(meshNamed(world, "Leaf hull").properties.visible.value_or(true))
+        << "the last leaf is put away once merged";
 }
 
 // Input the merge cannot use is declined with a reason (exit status 4).
