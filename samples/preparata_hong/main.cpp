@@ -11,9 +11,9 @@
 // Without input it merges O'Rourke's wedge and box (wedge.geom, box.geom beside this
 // file), whose shadow edges do not form a simple circuit. --selection merges the two
 // meshes selected in the viewer, in world coordinates. --full N runs the whole
-// divide-and-conquer algorithm on N random points, stepping through every leaf and merge. The
-// result is checked against CGAL's convex_hull_3; a mismatch exits with status 3, input
-// the merge cannot use with status 4 (and the reason).
+// divide-and-conquer algorithm on N random points, stepping through every leaf and
+// merge. The result is checked against CGAL's convex_hull_3; a mismatch exits with
+// status 3, input the merge cannot use with status 4 (and the reason).
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Random.h>
 
