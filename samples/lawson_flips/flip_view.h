@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "nb/cgal/exact_coordinates.h"
+#include "nb/cgal/point_range.h"
 #include "nb/nb.h"
 
 namespace lawson_flips {
@@ -38,13 +38,8 @@ inline std::pair<std::uint32_t, std::uint32_t> edgeKey(std::uint32_t u, std::uin
 
 template <class PointT>
 nb::VertexId addPoint(nb::Graph& graph, const PointT& p) {
-    nb::adapters::VertexPosition position;
-    if constexpr (requires { p.z(); }) {
-        position = nb::cgal::position3(p);
-    } else {
-        position = nb::cgal::position2(p);
-    }
-    return position.exact ? graph.addVertex(*position.exact) : graph.addVertex(position.drawn);
+    const nb::adapters::VertexPosition at = nb::cgal::position(p);
+    return at.exact ? graph.addVertex(*at.exact) : graph.addVertex(at.drawn);
 }
 
 // The triangulation, its lifted copy and the tetrahedron of the flip in the viewer, and

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hull_merge.h"
-#include "nb/cgal/exact_coordinates.h"
+#include "nb/cgal/point_range.h"
 #include "nb/nb.h"
 
 namespace preparata_hong {
@@ -39,8 +39,8 @@ inline const char* phaseName(MergePhase phase) {
 
 template <class Point>
 nb::VertexId addPoint(nb::Graph& graph, const Point& p) {
-    const nb::adapters::VertexPosition position = nb::cgal::position3(p);
-    return position.exact ? graph.addVertex(*position.exact) : graph.addVertex(position.drawn);
+    const nb::adapters::VertexPosition at = nb::cgal::position(p);
+    return at.exact ? graph.addVertex(*at.exact) : graph.addVertex(at.drawn);
 }
 
 template <class Kernel>
