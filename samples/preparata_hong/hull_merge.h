@@ -121,6 +121,11 @@ public:
     const std::vector<Point>& points() const { return _points; }
     const std::vector<std::array<PointId, 3>>& band() const { return _band; }
     bool isLeft(PointId p) const { return index(p) < _leftCount; }
+    // "L3" for point 3 of the left polyhedron, "R0" for point 0 of the right one.
+    std::string name(PointId p) const {
+        return isLeft(p) ? "L" + std::to_string(index(p))
+                         : "R" + std::to_string(index(p) - _leftCount);
+    }
     // The edges of one polyhedron that the band's faces share, in wrapping order; an
     // edge may appear twice (the circuit need not be simple).
     const std::vector<std::pair<PointId, PointId>>& shadowEdges(Side side) const {
@@ -188,11 +193,10 @@ private:
                     CGAL::orientation(_points[index(pivot.left)], _points[index(pivot.right)],
                                       _points[index(best)], _points[index(candidate)]);
                 if (sign == CGAL::COPLANAR) {
-                    return declined("points " + std::to_string(index(pivot.left)) + ", " +
-                                    std::to_string(index(pivot.right)) + ", " +
-                                    std::to_string(index(best)) + " and " +
-                                    std::to_string(index(candidate)) +
-                                    " are coplanar: the input is not in general position");
+                    return declined("points " + name(pivot.left) + ", " + name(pivot.right) + ", " +
+                                    name(best) + " and " + name(candidate) +
+                                    " are coplanar: the input is not in general position "
+                                    "(coplanar faces across the two are not handled)");
                 }
                 const bool wins = sign == CGAL::POSITIVE;
                 if (!observer.candidateExamined({pivot, best, candidate, sign, false, wins})) {

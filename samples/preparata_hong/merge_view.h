@@ -184,9 +184,7 @@ private:
     nb::VertexId local(PointId p) const {
         return nb::VertexId{_merge->isLeft(p) ? index(p) : index(p) - _leftCount};
     }
-    std::string name(PointId p) const {
-        return (_merge->isLeft(p) ? "L" : "R") + std::to_string(local(p).value());
-    }
+    std::string name(PointId p) const { return _merge->name(p); }
     std::string pivotName(PivotEdge pivot) const {
         return name(pivot.left) + "-" + name(pivot.right);
     }

@@ -316,6 +316,17 @@ TEST_F(SamplesTest, PreparataHongDeclinesUnusableInput) {
         for (std::string line; std::getline(in, line);)
             out << (line.rfind("1.0 0.1 3.14", 0) == 0 ? "0.5 0 0.5 1/2 0 1/2" : line) << "\n";
     }
+    // The pair as the thesis builds it, axis-aligned: a cube whose face x = 1 is merged
+    // into an edge moved along +y, and a box; their bottoms and tops are coplanar.
+    const std::string cubeWedge = _dir.path() + "/cube_wedge.geom";
+    const std::string cubeBox = _dir.path() + "/cube_box.geom";
+    std::ofstream(cubeWedge) << "nubuck-geom 1\nvertices 6\n-1 -1 -1\n-1 1 -1\n-1 -1 1\n"
+                                "-1 1 1\n1 2 -1\n1 2 1\nedges 0\nfaces 5\n4 0 2 3 1\n"
+                                "3 0 1 4\n3 2 5 3\n4 0 4 5 2\n4 1 3 5 4\nend\n";
+    std::ofstream(cubeBox) << "nubuck-geom 1\nvertices 8\n2 -1 -1\n4 -1 -1\n2 1 -1\n"
+                              "4 1 -1\n2 -1 1\n4 -1 1\n2 1 1\n4 1 1\nedges 0\nfaces 6\n"
+                              "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n"
+                              "4 1 3 7 5\nend\n";
     struct Case {
         const char* what;
         std::vector<std::string> args;
@@ -326,6 +337,7 @@ TEST_F(SamplesTest, PreparataHongDeclinesUnusableInput) {
         {"nothing selected", {"--selection"}, "select exactly two meshes"},
         {"non-convex", {dented, box}, "is not strictly convex"},
         {"overlapping in x", {wedge, wedge}, "not separated along x"},
+        {"coplanar across the two", {cubeWedge, cubeBox}, "not in general position"},
     };
     for (const Case& c : cases) {
         std::vector<std::string> args = c.args;
