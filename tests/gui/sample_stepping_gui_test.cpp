@@ -1,0 +1,75 @@
+// A sample under the Stepping toolbar, driven as a user drives it: the real main window
+// and viewer core, the preparata_hong sample as a child process. Step shows each step of
+// the merge in the toolbar, Next Phase lets the rest of the wrap go by and stops at the
+// next phase, Run finishes; the sample then exits 0, its hull checked against CGAL.
+#include "child_process.h"
+#include "window_rig.h"
+
+#include "viewer/ui/main_window.h"
+#include "viewer/ui/step_controls.h"
+
+#include "viewer/core/viewer_core.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QTest>
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+using nb::testsupport::ChildProcess;
+using nb::testsupport::TempDir;
+using nb::viewer::ui::StepControls;
+
+class SampleSteppingGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        const std::string error = _rig.start();
+        QVERIFY2(error.empty(), error.c_str());
+        _steps = _rig.window->stepControls();
+    }
+
+    void cleanup() { _rig.stop(); }
+
+    void theMergeStepsNextPhasesAndRuns() {
+        TempDir dir;
+        ChildProcess sample(PREPARATA_HONG_PROGRAM, {"--no-wait"}, dir.path() + "/sample.log",
+                            {"NUBUCK_VIEWER=" + _rig.core->endpoint()});
+        auto waitingAt = [&](const char* text) {
+            return _steps->stepAction()->isEnabled() &&
+                   _steps->statusLabel()->text().contains(QString::fromUtf8(text));
+        };
+        // Step by step through the first phase and into the wrap.
+        const char* steps[] = {"supporting line begins", "supporting line L0-R0", "wrap begins",
+                               "first candidate", "orientation("};
+        for (const char* step : steps) {
+            QTRY_VERIFY2_WITH_TIMEOUT(waitingAt(step),
+                                      qPrintable(QStringLiteral("not waiting at '%1' but at '%2'")
+                                                     .arg(step, _steps->statusLabel()->text())),
+                                      30000);
+            _steps->stepAction()->trigger();
+        }
+        // Next Phase: the remaining candidates and faces of the wrap go by.
+        QTRY_VERIFY_WITH_TIMEOUT(waitingAt("orientation("), 10000);
+        _steps->nextPhaseAction()->trigger();
+        QTRY_VERIFY2_WITH_TIMEOUT(waitingAt("remove hidden faces begins"),
+                                  qPrintable(_steps->statusLabel()->text()), 30000);
+        _steps->runAction()->trigger();
+        std::optional<int> code;
+        QTRY_VERIFY_WITH_TIMEOUT((code = sample.wait(std::chrono::milliseconds(0))).has_value(),
+                                 30000);
+        QCOMPARE(*code, 0);
+        QVERIFY2(sample.output().find("equals CGAL's convex_hull_3") != std::string::npos,
+                 sample.output().c_str());
+    }
+
+private:
+    nb::viewer::testing::WindowRig _rig;
+    StepControls* _steps = nullptr;
+};
+
+QTEST_MAIN(SampleSteppingGuiTest)
+#include "sample_stepping_gui_test.moc"
