@@ -291,7 +291,10 @@ struct IoThread::Impl {
             }
             pumpQueue();
             if (phase == Phase::Connected) {
-                if (now - lastReceived > config().heartbeatTimeout) {
+                const auto patience =
+                    std::max(config().heartbeatTimeout,
+                             std::chrono::milliseconds(channel().patienceMs.load()));
+                if (now - lastReceived > patience) {
                     lose("heartbeat timeout: the viewer stopped answering");
                     continue;
                 }

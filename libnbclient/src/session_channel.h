@@ -63,6 +63,10 @@ struct SessionChannel {
     std::atomic<std::uint64_t> bytesSent{0};
     std::atomic<std::uint64_t> framesReceived{0};
     std::atomic<std::uint64_t> connects{0};
+    // While the user waits for a screenshot, the viewer may render for longer than the
+    // heartbeat timeout without a word: the I/O thread then waits up to this long (ms) for
+    // it instead; 0 = the heartbeat timeout.
+    std::atomic<std::int64_t> patienceMs{0};
 
     void notify(Notice notice) {
         {

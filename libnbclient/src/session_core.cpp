@@ -283,6 +283,18 @@ Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotReq
     std::string body = encodeQuery(id, kind, screenshot, entities);
     if (auto ok = checkSize(body.size(), "the query"); !ok)
         return ok.error();
+    // A screenshot may keep the viewer busy past the heartbeat timeout (a software
+    // renderer, a large view): wait for it as long as for the reply itself.
+    struct Patience {
+        SessionChannel& channel;
+        bool on;
+        ~Patience() {
+            if (on)
+                channel.patienceMs = 0;
+        }
+    } patience{_channel, kind == QueryKind::Screenshot};
+    if (patience.on)
+        _channel.patienceMs = _options.requestTimeout.count();
     auto notice = request(
         std::move(body),
         [&](Notice& n) {

@@ -418,6 +418,27 @@ TEST(Session, HeartbeatTimeoutDetectsSilentViewer) {
     EXPECT_GE(peer.state().heartbeats, 1u);
 }
 
+TEST(Session, AScreenshotMayKeepTheViewerSilentLongerThanTheHeartbeatTimeout) {
+    test::TempDir dir;
+    // Silent and never answering: like a viewer rendering a large screenshot in software.
+    TestPeer peer({dir.endpoint(), 1, /*sendHeartbeats=*/false, 1, /*answerQueries=*/false});
+    ConnectOptions o = optionsFor(dir.endpoint());
+    o.heartbeatInterval = 100ms;
+    o.heartbeatTimeout = 500ms;
+    o.requestTimeout = 1500ms;
+    auto session = Session::tryConnect(o).value();
+    const auto start = Clock::now();
+    auto shot = session.tryScreenshot({});
+    ASSERT_FALSE(shot.ok());
+    // The wait ran out as a request, not as a lost viewer after 500 ms of silence.
+    EXPECT_EQ(shot.error().code, ErrorCode::Timeout) << shot.error().describe();
+    EXPECT_EQ(shot.error().message.find("heartbeat"), std::string::npos) << shot.error().describe();
+    EXPECT_GE(Clock::now() - start, 1400ms);
+    EXPECT_EQ(peer.state().hellos.size(), 1u);
+    // Afterwards the heartbeat timeout holds again: the silent peer is given up on.
+    ASSERT_TRUE(peer.waitUntil([](const TestPeer::State& s) { return s.hellos.size() >= 2; }, 10s));
+}
+
 TEST(Session, StartsViewerWhenNoneAnswers) {
     test::TempDir dir;
     ConnectOptions o = optionsFor(dir.endpoint());
