@@ -12,6 +12,9 @@ function(nubuck_add_gui_test name)
   # xcb under the run's Xvfb, not offscreen: that platform has no GL (see ARCHITECTURE.md,
   # "Tests without a display").
   nubuck_add_test(${name} COMMAND ${name} -platform xcb LABELS gui ${ARG_LABELS} TIMEOUT 120)
+  # The suite's one display has one keyboard focus: two GUI tests activating their windows
+  # at once would take it from each other (shortcuts only reach the active window).
+  set_tests_properties(${name} PROPERTIES RESOURCE_LOCK nubuck_display_focus)
 endfunction()
 
 nubuck_add_gui_test(nb_gui_render_view_test

@@ -363,10 +363,13 @@ private slots:
     void f12WritesAPngAndLogsIt() {
         sendCube();
         QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
-        _window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(_window));
-        QTest::keyClick(_window->renderView(), Qt::Key_F12);
-        const QStringList pngs = QDir(_dir->path()).entryList({"nubuck-*.png"}, QDir::Files);
+        const auto files = [&](const char* pattern) {
+            return QDir(_dir->path()).entryList({pattern}, QDir::Files);
+        };
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            _window, _window->renderView(), Qt::Key_F12, Qt::NoModifier,
+            [&] { return !files("nubuck-*.png").isEmpty(); }));
+        const QStringList pngs = files("nubuck-*.png");
         QCOMPARE(pngs.size(), 1);
         const QImage image(QDir(_dir->path()).filePath(pngs.front()));
         QVERIFY(!image.isNull());
@@ -378,10 +381,13 @@ private slots:
     void shiftF12ExportsTheViewAsSvg() {
         sendCube();
         QTRY_VERIFY_WITH_TIMEOUT(_window->renderView()->frameCount() > 0, 10000);
-        _window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(_window));
-        QTest::keyClick(_window->renderView(), Qt::Key_F12, Qt::ShiftModifier);
-        const QStringList svgs = QDir(_dir->path()).entryList({"nubuck-*.svg"}, QDir::Files);
+        const auto files = [&](const char* pattern) {
+            return QDir(_dir->path()).entryList({pattern}, QDir::Files);
+        };
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            _window, _window->renderView(), Qt::Key_F12, Qt::ShiftModifier,
+            [&] { return !files("nubuck-*.svg").isEmpty(); }));
+        const QStringList svgs = files("nubuck-*.svg");
         QCOMPARE(svgs.size(), 1);
         QFile file(QDir(_dir->path()).filePath(svgs.front()));
         QVERIFY(file.open(QIODevice::ReadOnly));

@@ -104,9 +104,9 @@ private slots:
         // The key does the same, from the render view.
         _peer->send(checkpoint(12, "sweep", "edge 7-2", 4));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
-        _rig.window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(_rig.window.get()));
-        QTest::keyClick(_rig.window->renderView(), Qt::Key_F10);
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            _rig.window.get(), _rig.window->renderView(), Qt::Key_F10, Qt::NoModifier,
+            [&] { return !_steps->stepAction()->isEnabled(); }));
         QCOMPARE(permission(*_peer), std::optional(Answer{12, nubuck::v1::STEP_MODE_STEP}));
         QVERIFY(!_steps->stepAction()->isEnabled());
     }

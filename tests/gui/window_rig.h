@@ -45,6 +45,25 @@ inline std::vector<glm::dvec3> livePositions(const MeshGraph& graph) {
     return out;
 }
 
+/// Presses `key` on `target` while `window` is the active window (window shortcuts only
+/// reach the active window) until `happened()` holds. Another program on the display may
+/// take the focus between activation and key press, so it activates and presses again, up
+/// to `attempts` times; true once `happened()` held.
+template <class Happened>
+bool pressInActiveWindow(QWidget* window, QWidget* target, Qt::Key key,
+                         Qt::KeyboardModifiers modifiers, Happened happened, int attempts = 10) {
+    for (int i = 0; i < attempts; ++i) {
+        window->activateWindow();
+        if (QTest::qWaitForWindowActive(window, 2000)) {
+            QTest::keyClick(target, key, modifiers);
+            if (happened()) {
+                return true;
+            }
+        }
+    }
+    return happened();
+}
+
 struct WindowRig {
     std::unique_ptr<QTemporaryDir> dir;
     std::unique_ptr<ViewerCore> core;
