@@ -289,7 +289,7 @@ Figure figure(std::string name, std::string description, std::optional<double> v
 double lectureBytesPerMove() {
     viewer::World world;
     viewer::net::LectureEncoder encoder(1234567, world);
-    world.setJournal(&encoder);
+    world.addJournal(&encoder);
     world.clientConnected(viewer::ClientInstance{0x1234567812345678ull}, "teacher");
     const viewer::MeshKey key{viewer::ClientInstance{0x1234567812345678ull}, 1};
     (void)world.createMesh(key, {});
@@ -302,7 +302,7 @@ double lectureBytesPerMove() {
     (void)encoder.takeUpdates();
     (void)world.moveVertices(key, std::vector<std::uint32_t>{0}, std::vector<double>{2, 0.5, 0.25});
     const std::vector<std::string> frames = encoder.takeUpdates();
-    world.setJournal(nullptr);
+    world.removeJournal(&encoder);
     return frames.size() == 1 ? double(frames[0].size() + 35) : 0.0;
 }
 

@@ -23,8 +23,8 @@ struct Lecture {
     World student;
     LectureDecoder decoder;
 
-    Lecture() { presenter.setJournal(&encoder); }
-    ~Lecture() { presenter.setJournal(nullptr); }
+    Lecture() { presenter.addJournal(&encoder); }
+    ~Lecture() { presenter.removeJournal(&encoder); }
 
     // Delivers every update made so far; false when one does not apply.
     bool deliver() {

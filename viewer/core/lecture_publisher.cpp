@@ -54,8 +54,8 @@ LecturePublisher::LecturePublisher(World& world, LectureOptions options)
     : _impl(std::make_unique<Impl>(world, std::move(options))) {}
 
 LecturePublisher::~LecturePublisher() {
-    if (_impl->started && _impl->world.journal() == &_impl->encoder)
-        _impl->world.setJournal(nullptr);
+    if (_impl->started)
+        _impl->world.removeJournal(&_impl->encoder);
     _impl->updates.reset();
     _impl->snapshots.reset();
     _impl->guard.reset();
@@ -109,7 +109,7 @@ bool LecturePublisher::start(std::string* error) {
         p.snapshots.reset();
         return false;
     }
-    p.world.setJournal(&p.encoder);
+    p.world.addJournal(&p.encoder);
     p.started = true;
     return true;
 }

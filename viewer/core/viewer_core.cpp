@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "viewer/core/animator.h"
+#include "viewer/core/history.h"
 #include "viewer/core/step_gate.h"
 #include "viewer/net/frame_decoder.h"
 #include "viewer/net/frame_encoder.h"
@@ -42,6 +43,11 @@ std::string describe(const CommandError& e) {
 }
 
 }  // namespace
+
+std::string pastRefusal(std::size_t position) {
+    return "the view shows step " + std::to_string(position) +
+           " of the history, which is read-only: go back to live first";
+}
 
 // One connection, known by its ROUTER routing id.
 struct Peer {
@@ -85,13 +91,16 @@ private:
 
 class ViewerCore::Impl final : public net::SessionMessages {
 public:
-    explicit Impl(ViewerCoreOptions o) : options(std::move(o)) {}
+    explicit Impl(ViewerCoreOptions o) : options(std::move(o)) {
+        history.setLog([this](const std::string& line) { viewerLog(LogLevel::Info, line); });
+    }
 
     ViewerCoreOptions options;
     zmq::context_t context{1};
     std::optional<zmq::socket_t> socket;
     std::string endpoint;
     World world;
+    History history{world};
     LogModel log;
     OperatorRegistry operators;
     PanelModel panels;
@@ -418,6 +427,7 @@ public:
         if (!session)
             return;
         liveSessions.erase(session);
+        history.sessionEnded(session);
         if (auto it = sessionInfo.find(session); it != sessionInfo.end()) {
             it->second.connected = false;
         }
@@ -471,6 +481,7 @@ public:
             ++it;
         }
         sendDueHeartbeats();
+        history.tick(now);
         if (publisher && host) {
             if (auto camera = host->camera())
                 publisher->setCamera(*camera);
@@ -642,6 +653,7 @@ public:
 
     CommandResult onStepCheckpoint(StepCheckpointInfo checkpoint) override {
         checkpoint.session = sessionNow();
+        history.checkpoint(checkpoint, current->name);
         if (const std::optional<StepMode> answer = steps.arrive(checkpoint)) {
             // The user granted NEXT_PHASE (same phase) or RUN to this client before.
             sendStepPermission(*current, checkpoint, *answer);
@@ -870,6 +882,15 @@ void ViewerCore::tick(std::chrono::steady_clock::time_point now) {
 World& ViewerCore::world() {
     return _impl->world;
 }
+const World& ViewerCore::shownWorld() const {
+    return _impl->history.shownWorld();
+}
+History& ViewerCore::history() {
+    return _impl->history;
+}
+const History& ViewerCore::history() const {
+    return _impl->history;
+}
 const World& ViewerCore::world() const {
     return _impl->world;
 }
@@ -929,6 +950,14 @@ bool ViewerCore::sendEvent(const ViewerEvent& event, std::string* error) {
         return true;
     };
     auto needOperator = [&](OperatorKey op) { return d.operators.find(op) != nullptr; };
+    // The past is shown read-only: what would change the world waits for "Back to live".
+    const bool changesWorld = std::holds_alternative<OperatorInvokedEvent>(event) ||
+                              std::holds_alternative<VertexEditedEvent>(event) ||
+                              std::holds_alternative<MouseEventData>(event) ||
+                              std::holds_alternative<KeyEventData>(event) ||
+                              std::holds_alternative<WidgetEventData>(event);
+    if (changesWorld && d.history.shownPosition())
+        return fail(pastRefusal(*d.history.shownPosition()));
     return std::visit(
         [&](const auto& ev) -> bool {
             using T = std::decay_t<decltype(ev)>;

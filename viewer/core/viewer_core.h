@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "viewer/core/history.h"
 #include "viewer/core/lecture_publisher.h"
 #include "viewer/core/lecture_student.h"
 #include "viewer/core/viewer_host.h"
@@ -48,6 +49,9 @@ struct ViewerCoreOptions {
     std::optional<JoinOptions> join;
 };
 
+// Why an edit is refused while `position` of the history is shown.
+std::string pastRefusal(std::size_t position);
+
 class ViewerCore {
 public:
     explicit ViewerCore(ViewerCoreOptions options = {});
@@ -72,8 +76,15 @@ public:
     // as a safety net for the edge-triggered pollFd()).
     void tick(std::chrono::steady_clock::time_point now);
 
+    // The live world: what clients change.
     World& world();
     const World& world() const;
+    // What the view shows: a step of the history while one is shown (read-only), else the
+    // live world.
+    const World& shownWorld() const;
+    // Every applied change, in steps (history.h).
+    History& history();
+    const History& history() const;
     const LogModel& log() const;
     const OperatorRegistry& operators() const;
     const PanelModel& panels() const;

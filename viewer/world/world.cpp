@@ -92,8 +92,8 @@ CommandResult World::createMesh(MeshKey key, const MeshPropertiesUpdate& propert
     mesh->_graph.clear(rev);
     _meshes.emplace(key, std::move(mesh));
     _structureRevision = rev;
-    if (_journal) {
-        _journal->createMesh(key, properties);
+    for (WorldJournal* journal : _journals) {
+        journal->createMesh(key, properties);
     }
     return std::nullopt;
 }
@@ -112,8 +112,8 @@ CommandResult World::createText(TextKey key, const TextPropertiesUpdate& propert
     text->_revision = nextRevision();
     _structureRevision = text->_revision;
     _texts.emplace(key, std::move(text));
-    if (_journal) {
-        _journal->createText(key, properties);
+    for (WorldJournal* journal : _journals) {
+        journal->createText(key, properties);
     }
     return std::nullopt;
 }
@@ -135,8 +135,8 @@ CommandResult World::destroyEntity(EntityKey entity) {
                                 std::to_string(entity.id) + " does not exist"};
     }
     _structureRevision = nextRevision();
-    if (_journal) {
-        _journal->destroyEntity(entity);
+    for (WorldJournal* journal : _journals) {
+        journal->destroyEntity(entity);
     }
     return std::nullopt;
 }
@@ -152,8 +152,8 @@ CommandResult World::setMeshProperties(MeshKey key, const MeshPropertiesUpdate& 
     }
     properties.applyTo(mesh->_properties);
     mesh->_propertiesRevision = nextRevision();
-    if (_journal) {
-        _journal->setMeshProperties(key, properties);
+    for (WorldJournal* journal : _journals) {
+        journal->setMeshProperties(key, properties);
     }
     return std::nullopt;
 }
@@ -170,8 +170,8 @@ CommandResult World::setTextProperties(TextKey key, const TextPropertiesUpdate& 
     }
     properties.applyTo(it->second->_properties);
     it->second->_revision = nextRevision();
-    if (_journal) {
-        _journal->setTextProperties(key, properties);
+    for (WorldJournal* journal : _journals) {
+        journal->setTextProperties(key, properties);
     }
     return std::nullopt;
 }
@@ -210,8 +210,8 @@ CommandResult World::applyTransformation(MeshKey key) {
             exact.emplace_back(s, joined);
         }
     }
-    if (_journal) {
-        _journal->beforeGraphChange();
+    for (WorldJournal* journal : _journals) {
+        journal->beforeGraphChange();
     }
     const std::uint64_t rev = nextRevision();
     graph.transformPositions(scale, offset, rev);
@@ -221,8 +221,8 @@ CommandResult World::applyTransformation(MeshKey key) {
     props.worldPosition = glm::dvec3(0.0);
     props.worldScale = glm::dvec3(1.0);
     mesh->_propertiesRevision = rev;
-    if (_journal) {
-        _journal->applyTransformation(key);
+    for (WorldJournal* journal : _journals) {
+        journal->applyTransformation(key);
     }
     return std::nullopt;
 }
@@ -236,16 +236,16 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     if (auto e = mesh->_graph.validate(diff, &plan)) {
         return e;
     }
-    if (_journal) {
-        _journal->beforeGraphChange();
+    for (WorldJournal* journal : _journals) {
+        journal->beforeGraphChange();
     }
     const std::size_t selectedBefore = mesh->_graph.selectedVertexCount();
     mesh->_graph.apply(diff, nextRevision(), &plan);
     if (mesh->_graph.selectedVertexCount() != selectedBefore) {
         _selectionRevision = _revision;  // selected vertices were removed
     }
-    if (_journal) {
-        _journal->applyGraphDiff(key, diff);
+    for (WorldJournal* journal : _journals) {
+        journal->applyGraphDiff(key, diff);
     }
     return std::nullopt;
 }
@@ -257,8 +257,8 @@ void World::clientConnected(ClientInstance client, const std::string& name) {
     record.name = name;
     record.connected = true;
     nextRevision();
-    if (_journal) {
-        _journal->clientChanged(client, name, true);
+    for (WorldJournal* journal : _journals) {
+        journal->clientChanged(client, name, true);
     }
 }
 
@@ -267,8 +267,8 @@ void World::clientDisconnected(ClientInstance client) {
     if (it != _clients.end() && it->second.connected) {
         it->second.connected = false;
         nextRevision();
-        if (_journal) {
-            _journal->clientChanged(client, it->second.name, false);
+        for (WorldJournal* journal : _journals) {
+            journal->clientChanged(client, it->second.name, false);
         }
     }
 }
@@ -295,8 +295,8 @@ void World::removeClientEntities(ClientInstance client) {
     }
     if (removed) {
         _structureRevision = nextRevision();
-        if (_journal) {
-            _journal->clientEntitiesRemoved(client);
+        for (WorldJournal* journal : _journals) {
+            journal->clientEntitiesRemoved(client);
         }
     }
 }
@@ -308,8 +308,8 @@ void World::clear() {
     _selectedEntities.clear();
     _structureRevision = nextRevision();
     _selectionRevision = _structureRevision;
-    if (_journal) {
-        _journal->worldCleared();
+    for (WorldJournal* journal : _journals) {
+        journal->worldCleared();
     }
 }
 
@@ -456,8 +456,8 @@ MeshGraph* World::editableGraph(MeshKey key, std::uint64_t* revision) {
         return nullptr;
     }
     *revision = nextRevision();
-    if (_journal) {
-        _journal->graphEdited(key, *revision);
+    for (WorldJournal* journal : _journals) {
+        journal->graphEdited(key, *revision);
     }
     return &mesh->_graph;
 }
@@ -472,6 +472,20 @@ std::size_t World::memoryBytes() const {
         bytes += sizeof(TextEntity) + text->_properties.text.capacity() + 64;
     }
     return bytes;
+}
+
+void World::addJournal(WorldJournal* journal) {
+    if (journal != nullptr && !hasJournal(journal)) {
+        _journals.push_back(journal);
+    }
+}
+
+void World::removeJournal(WorldJournal* journal) {
+    std::erase(_journals, journal);
+}
+
+bool World::hasJournal(const WorldJournal* journal) const {
+    return std::find(_journals.begin(), _journals.end(), journal) != _journals.end();
 }
 
 }  // namespace nb::viewer

@@ -167,10 +167,12 @@ public:
     // Removes every entity, client and selection (a student viewer before a snapshot).
     void clear();
 
-    // The journal hears of every applied change (see world_journal.h); nullptr = none.
-    // Not owned; must outlive the world or be reset first.
-    void setJournal(WorldJournal* journal) { _journal = journal; }
-    WorldJournal* journal() const { return _journal; }
+    // Journals hear of every applied change (see world_journal.h), in the order they were
+    // added: the lecture's encoder, the history, tests. Not owned; each must outlive the
+    // world or be removed first. Adding one twice has no effect.
+    void addJournal(WorldJournal* journal);
+    void removeJournal(WorldJournal* journal);
+    bool hasJournal(const WorldJournal* journal) const;
 
     // Bytes allocated by the world (all meshes, texts, indices).
     std::size_t memoryBytes() const;
@@ -183,7 +185,7 @@ private:
 
     MeshMap _meshes;
     TextMap _texts;
-    WorldJournal* _journal = nullptr;
+    std::vector<WorldJournal*> _journals;
     std::map<ClientInstance, ClientRecord> _clients;
     std::set<EntityKey> _selectedEntities;
     std::uint64_t _revision = 0;

@@ -1,0 +1,274 @@
+// The history (viewer/core/history.h): every step of a live world can be shown again,
+// exactly. A world driven directly (commands, moves, removals, a memory cap), and the
+// real delaunay3_demo stepped by a real viewer core: the world hash at every checkpoint,
+// shown again backwards and forwards, equals the live one at that checkpoint.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child_process.h"
+#include "viewer/core/history.h"
+#include "viewer/core/viewer_core.h"
+
+namespace nb::viewer {
+namespace {
+
+using namespace std::chrono_literals;
+using nb::testsupport::ChildProcess;
+using nb::testsupport::requiredEnv;
+using nb::testsupport::TempDir;
+
+constexpr ClientInstance kClient{0x5151};
+const MeshKey kMesh{kClient, 1};
+
+// A fan of `n` triangles around vertex 0 (vertices 0..n+1, faces 0..n-1).
+void addFan(World& world, MeshKey mesh, std::uint32_t n) {
+    std::vector<double> xyz{0, 0, 0};
+    std::vector<std::uint32_t> cycles;
+    for (std::uint32_t i = 0; i <= n; ++i) {
+        xyz.insert(xyz.end(), {std::cos(i * 0.01), std::sin(i * 0.01), 0.0});
+        if (i < n)
+            cycles.insert(cycles.end(), {0, i + 1, i + 2});
+    }
+    GraphDiffView diff;
+    diff.addedVertices.positions = xyz;
+    diff.addedFaces.uniformSize = 3;
+    diff.addedFaces.vertexIds = cycles;
+    diff.addedFaces.firstImplicitEdgeId = 100000;
+    ASSERT_FALSE(world.applyGraphDiff(mesh, diff));
+}
+
+void move(World& world, std::uint32_t vertex, double x) {
+    const double to[] = {x, x * 0.5, 1.0};
+    ASSERT_FALSE(world.moveVertices(kMesh, std::span(&vertex, 1), to));
+}
+
+StepCheckpointInfo checkpoint(std::uint32_t id, std::string phase = "move") {
+    StepCheckpointInfo c;
+    c.session = SessionId{1};
+    c.checkpoint = id;
+    c.phase = std::move(phase);
+    c.description = "step " + std::to_string(id);
+    c.stepIndex = id;
+    return c;
+}
+
+TEST(HistoryTest, EveryStepShowsTheWorldItHadAndTheLiveWorldGoesOn) {
+    World world;
+    History history(world);
+    std::map<std::size_t, std::uint64_t> hashes{{0, world.hash()}};
+    world.clientConnected(kClient, "mover");
+    ASSERT_FALSE(world.createMesh(kMesh, {}));
+    addFan(world, kMesh, 50);
+    history.checkpoint(checkpoint(1, "build"), "mover");
+    hashes[1] = world.hash();
+    for (std::uint32_t s = 2; s <= 40; ++s) {
+        move(world, s % 50, s * 0.1);
+        if (s % 10 == 0) {
+            MeshPropertiesUpdate props;
+            props.name = "fan " + std::to_string(s);
+            ASSERT_FALSE(world.setMeshProperties(kMesh, props));
+        }
+        history.checkpoint(checkpoint(s), "mover");
+        hashes[s] = world.hash();
+    }
+    ASSERT_EQ(history.lastPosition(), 40u);
+    EXPECT_EQ(history.step(1).phase, "build");
+    EXPECT_EQ(history.step(7).description, "step 7");
+
+    // Backwards one step at a time, then jumps, then forwards.
+    for (std::size_t p = 40; p-- > 0;) {
+        ASSERT_TRUE(history.show(p));
+        ASSERT_EQ(history.shownWorld().hash(), hashes[p]) << "position " << p;
+    }
+    for (std::size_t p : {33u, 2u, 40u, 0u, 17u, 18u, 39u}) {
+        ASSERT_TRUE(history.show(p));
+        ASSERT_EQ(history.shownWorld().hash(), hashes[p]) << "position " << p;
+    }
+    ASSERT_EQ(history.shownPosition(), std::optional<std::size_t>(39));
+    EXPECT_NE(&history.shownWorld(), &world);
+
+    // The clients go on while the past is shown; their changes are appended.
+    move(world, 3, 9.0);
+    EXPECT_TRUE(history.hasOpenChanges());
+    history.checkpoint(checkpoint(41), "mover");
+    hashes[41] = world.hash();
+    EXPECT_EQ(history.shownWorld().hash(), hashes[39]);
+    ASSERT_TRUE(history.show(41));
+    EXPECT_EQ(history.shownWorld().hash(), hashes[41]);
+    history.showLive();
+    EXPECT_EQ(&history.shownWorld(), &world);
+    EXPECT_FALSE(history.shownPosition());
+}
+
+TEST(HistoryTest, RemovalsAndANewClientRunAreUndoneExactly) {
+    World world;
+    History history(world);
+    world.clientConnected(kClient, "c");
+    ASSERT_FALSE(world.createMesh(kMesh, {}));
+    addFan(world, kMesh, 20);
+    history.checkpoint(checkpoint(1), "c");
+    const std::uint64_t full = world.hash();
+    const std::uint32_t faces[] = {3, 4, 5};
+    GraphDiffView removal;
+    removal.removedFaces = faces;
+    ASSERT_FALSE(world.applyGraphDiff(kMesh, removal));
+    history.checkpoint(checkpoint(2), "c");
+    const std::uint64_t removed = world.hash();
+    world.removeClientEntities(kClient);
+    history.checkpoint(checkpoint(3), "c");
+    EXPECT_EQ(world.entityCount(), 0u);
+
+    ASSERT_TRUE(history.show(1));
+    EXPECT_EQ(history.shownWorld().hash(), full);
+    ASSERT_TRUE(history.show(2));
+    EXPECT_EQ(history.shownWorld().hash(), removed);
+    ASSERT_TRUE(history.show(3));
+    EXPECT_EQ(history.shownWorld().entityCount(), 0u);
+    ASSERT_TRUE(history.show(1));
+    EXPECT_EQ(history.shownWorld().mesh(kMesh)->graph().faceCount(), 20u);
+}
+
+TEST(HistoryTest, ClientsThatDoNotStepGetAStepPerTimeStep) {
+    World world;
+    History history(world);
+    history.setTimeStep(100ms);
+    const auto t0 = std::chrono::steady_clock::now();
+    world.clientConnected(kClient, "streamer");
+    ASSERT_FALSE(world.createMesh(kMesh, {}));
+    history.tick(t0);  // changes younger than a time step stay open
+    EXPECT_EQ(history.lastPosition(), 0u);
+    EXPECT_TRUE(history.hasOpenChanges());
+    history.tick(t0 + 150ms);
+    ASSERT_EQ(history.lastPosition(), 1u);
+    EXPECT_EQ(history.step(1).kind, HistoryStep::Kind::Time);
+    history.tick(t0 + 400ms);  // nothing changed since
+    EXPECT_EQ(history.lastPosition(), 1u);
+
+    // A stepping client's steps are its checkpoints, however long they take.
+    history.checkpoint(checkpoint(1), "streamer");
+    addFan(world, kMesh, 4);
+    history.tick(std::chrono::steady_clock::now() + 10s);
+    EXPECT_EQ(history.lastPosition(), 2u);
+    history.checkpoint(checkpoint(2), "streamer");
+    EXPECT_EQ(history.lastPosition(), 3u);
+    EXPECT_EQ(history.step(3).kind, HistoryStep::Kind::Checkpoint);
+    history.sessionEnded(SessionId{1});
+    move(world, 1, 2.0);
+    history.tick(std::chrono::steady_clock::now() + 1s);
+    EXPECT_EQ(history.lastPosition(), 4u);
+}
+
+TEST(HistoryTest, TheMemoryCapDropsTheOldestStepsAndSaysSo) {
+    World world;
+    History history(world);
+    std::vector<std::string> log;
+    history.setLog([&](const std::string& line) { log.push_back(line); });
+    history.setMemoryCap(2u << 20);
+    world.clientConnected(kClient, "big");
+    ASSERT_FALSE(world.createMesh(kMesh, {}));
+    addFan(world, kMesh, 2000);
+    history.checkpoint(checkpoint(1), "big");
+    std::map<std::size_t, std::uint64_t> hashes;
+    for (std::uint32_t s = 2; s <= 400; ++s) {
+        // Every vertex moves: about 48 KiB of changes per step.
+        std::vector<std::uint32_t> ids(2002);
+        std::vector<double> xyz;
+        for (std::uint32_t v = 0; v < ids.size(); ++v) {
+            ids[v] = v;
+            xyz.insert(xyz.end(), {double(v), double(s), 0.0});
+        }
+        ASSERT_FALSE(world.moveVertices(kMesh, ids, xyz));
+        history.checkpoint(checkpoint(s), "big");
+        hashes[s] = world.hash();
+        ASSERT_LE(history.stats().memoryBytes(), history.memoryCap() + (256u << 10));
+    }
+    EXPECT_GT(history.firstPosition(), 1u);
+    EXPECT_EQ(history.lastPosition(), 400u);
+    EXPECT_GT(history.stats().droppedSteps, 0u);
+    ASSERT_FALSE(log.empty());
+    EXPECT_NE(log.front().find("dropped the oldest steps 1 to"), std::string::npos) << log.front();
+    EXPECT_NE(log.front().find("h_memory_mib"), std::string::npos);
+    // What is kept still shows exactly; what was dropped is clamped to the oldest kept.
+    for (std::size_t p : {history.firstPosition() + 1, std::size_t(400), std::size_t(399)}) {
+        ASSERT_TRUE(history.show(p));
+        EXPECT_EQ(history.shownWorld().hash(), hashes[p]) << p;
+    }
+    ASSERT_TRUE(history.show(0));
+    EXPECT_EQ(history.shownPosition(), std::optional(history.firstPosition()));
+    EXPECT_LE(history.stats().memoryBytes(), 2 * history.stats().receivedBytes);
+}
+
+// The user of a viewer window: answers each checkpoint with Step and notes the live world
+// hash at it.
+class SteppingHost : public ViewerHost {
+public:
+    bool stepCheckpointReached(const StepCheckpointInfo&) override { return true; }
+};
+
+TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthGivesTheLiveHashAtEveryCheckpoint) {
+    TempDir dir;
+    ViewerCoreOptions options;
+    options.endpoint = dir.endpoint();
+    ViewerCore core(options);
+    SteppingHost host;
+    core.setHost(&host);
+    std::string error;
+    ASSERT_TRUE(core.start(&error)) << error;
+    ChildProcess demo(requiredEnv("NUBUCK_BIN_DIR") + "/delaunay3_demo",
+                      {"--points", "14", "--no-wait"}, dir.path() + "/demo.log",
+                      {"NUBUCK_VIEWER=" + core.endpoint()});
+
+    std::map<std::size_t, std::uint64_t> live;  // position -> world hash at the checkpoint
+    const auto deadline = std::chrono::steady_clock::now() + 90s;
+    while (demo.running() && std::chrono::steady_clock::now() < deadline) {
+        core.processIncoming();
+        core.tick(std::chrono::steady_clock::now());
+        if (!core.pendingCheckpoints().empty()) {
+            const StepCheckpointInfo waiting = core.pendingCheckpoints().front();
+            live[core.history().lastPosition()] = core.world().hash();
+            ASSERT_EQ(core.history().step(core.history().lastPosition()).phase, "insert");
+            // While the past is shown, the client's own events are refused.
+            if (live.size() == 3) {
+                ASSERT_TRUE(core.history().show(1));
+                std::string why;
+                EXPECT_FALSE(
+                    core.sendEvent(VertexEditedEvent{kMesh, EditReason::Drag, {}, {}}, &why));
+                EXPECT_NE(why.find("read-only"), std::string::npos) << why;
+                core.history().showLive();
+            }
+            ASSERT_TRUE(core.sendEvent(
+                StepPermissionEvent{waiting.session, waiting.checkpoint, StepMode::Step}, &error))
+                << error;
+        }
+        std::this_thread::sleep_for(2ms);
+    }
+    ASSERT_EQ(demo.wait(10s), std::optional(0)) << demo.output();
+    ASSERT_GE(live.size(), 11u);  // 14 points: the first 4 make one tetrahedron
+
+    std::vector<std::size_t> positions;
+    for (const auto& [position, hash] : live)
+        positions.push_back(position);
+    auto check = [&](std::size_t position) {
+        ASSERT_TRUE(core.history().show(position, &error)) << error;
+        ASSERT_EQ(core.shownWorld().hash(), live[position]) << "step " << position;
+    };
+    for (std::size_t p : positions)
+        check(p);
+    for (auto it = positions.rbegin(); it != positions.rend(); ++it)
+        check(*it);
+    for (std::size_t p : positions)
+        check(p);
+    core.history().showLive();
+    EXPECT_EQ(&core.shownWorld(), &core.world());
+    core.setHost(nullptr);
+}
+
+}  // namespace
+}  // namespace nb::viewer

@@ -1,0 +1,336 @@
+#include "viewer/core/history.h"
+
+#include <algorithm>
+#include <deque>
+
+#include "viewer/net/lecture_codec.h"
+
+namespace nb::viewer {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// The lecture number the history's frames carry (they never leave the process).
+constexpr std::uint64_t kHistoryLecture = 1;
+// Keyframes are at least this far apart in change bytes, so a history of tiny worlds does
+// not take a snapshot at every step.
+constexpr std::size_t kMinKeyframeSpacing = 64u << 10;
+
+std::string mib(std::size_t bytes) {
+    return std::to_string((bytes + (1u << 19)) >> 20) + " MiB";
+}
+
+}  // namespace
+
+class History::Impl final : public WorldJournal {
+public:
+    explicit Impl(World& w) : live(w), encoder(kHistoryLecture, w) {
+        keyframes.push_back({0, 0, encoder.snapshot(std::nullopt, {})});
+        stats.keyframeBytes = keyframes.back().snapshot.size();
+        stats.keyframes = 1;
+        live.addJournal(this);
+    }
+    ~Impl() override { live.removeJournal(this); }
+
+    // A change was applied: the current step is open from now on.
+    void changed() {
+        if (!open) {
+            open = true;
+            openedAt = Clock::now();
+        }
+        ++openChanges;
+    }
+
+    // --- WorldJournal: each call goes to the encoder, which stores the change -------------
+    CommandResult createMesh(MeshKey mesh, const MeshPropertiesUpdate& properties) override {
+        changed();
+        return encoder.createMesh(mesh, properties);
+    }
+    CommandResult createText(TextKey text, const TextPropertiesUpdate& properties) override {
+        changed();
+        return encoder.createText(text, properties);
+    }
+    CommandResult destroyEntity(EntityKey entity) override {
+        changed();
+        return encoder.destroyEntity(entity);
+    }
+    CommandResult setMeshProperties(MeshKey mesh, const MeshPropertiesUpdate& properties) override {
+        changed();
+        return encoder.setMeshProperties(mesh, properties);
+    }
+    CommandResult setTextProperties(TextKey text, const TextPropertiesUpdate& properties) override {
+        changed();
+        return encoder.setTextProperties(text, properties);
+    }
+    CommandResult applyTransformation(MeshKey mesh) override {
+        changed();
+        return encoder.applyTransformation(mesh);
+    }
+    CommandResult applyGraphDiff(MeshKey mesh, const GraphDiffView& diff) override {
+        changed();
+        return encoder.applyGraphDiff(mesh, diff);
+    }
+    void clientChanged(ClientInstance client, const std::string& name, bool connected) override {
+        changed();
+        encoder.clientChanged(client, name, connected);
+    }
+    void clientEntitiesRemoved(ClientInstance client) override {
+        changed();
+        encoder.clientEntitiesRemoved(client);
+    }
+    void graphEdited(MeshKey mesh, std::uint64_t revision) override {
+        changed();
+        encoder.graphEdited(mesh, revision);
+    }
+    void beforeGraphChange() override { encoder.beforeGraphChange(); }
+    void worldCleared() override {
+        changed();
+        encoder.worldCleared();
+    }
+
+    // --- Steps ---------------------------------------------------------------------------
+
+    // The step ending now: the changes since the last step, under `step`'s label.
+    void close(HistoryStep step) {
+        std::vector<std::string> frames = encoder.takeUpdates();
+        step.changes = frames.size();
+        for (std::string& frame : frames) {
+            step.bytes += frame.size();
+            updates.push_back(std::move(frame));
+        }
+        stats.changeBytes += step.bytes;
+        stats.receivedBytes += step.bytes;
+        sinceKeyframe += step.bytes;
+        steps.push_back(std::move(step));
+        stepEnds.push_back(firstUpdate + updates.size());
+        open = false;
+        openChanges = 0;
+        const std::size_t lastSize = keyframes.back().snapshot.size();
+        if (sinceKeyframe >= std::max(lastSize, kMinKeyframeSpacing))
+            takeKeyframe();
+        enforceCap();
+    }
+
+    void takeKeyframe() {
+        keyframes.push_back(
+            {lastPosition(), firstUpdate + updates.size(), encoder.snapshot(std::nullopt, {})});
+        stats.keyframeBytes += keyframes.back().snapshot.size();
+        stats.keyframes = keyframes.size();
+        sinceKeyframe = 0;
+    }
+
+    // Drops the oldest steps, a keyframe's worth at a time, while the history is too big.
+    void enforceCap() {
+        if (stats.memoryBytes() <= cap)
+            return;
+        if (keyframes.size() < 2)
+            takeKeyframe();  // the newest step becomes the oldest kept
+        const std::size_t before = firstPosition;
+        while (stats.memoryBytes() > cap && keyframes.size() >= 2)
+            dropOldestKeyframe();
+        if (firstPosition == before)
+            return;
+        stats.droppedSteps += firstPosition - before;
+        if (shown && *shown < firstPosition)
+            shown.reset();  // that step is gone: the view goes live
+        if (log) {
+            log("history: dropped the oldest steps " + std::to_string(before + 1) + " to " +
+                std::to_string(firstPosition) + " (the history holds at most " + mib(cap) +
+                ", console variable h_memory_mib)");
+        }
+    }
+
+    void dropOldestKeyframe() {
+        stats.keyframeBytes -= keyframes.front().snapshot.size();
+        keyframes.pop_front();
+        const Keyframe& base = keyframes.front();
+        while (firstUpdate < base.update) {
+            stats.changeBytes -= updates.front().size();
+            updates.pop_front();
+            ++firstUpdate;
+        }
+        while (firstPosition < base.position) {
+            steps.pop_front();
+            stepEnds.pop_front();
+            ++firstPosition;
+        }
+        stats.keyframes = keyframes.size();
+        // A shown past world beyond the new base stays valid.
+    }
+
+    std::size_t lastPosition() const { return firstPosition + steps.size(); }
+
+    // The first update after `position`.
+    std::size_t updateAt(std::size_t position) const {
+        return position == firstPosition ? keyframes.front().update
+                                         : stepEnds[position - firstPosition - 1];
+    }
+
+    // --- Showing the past ----------------------------------------------------------------
+
+    CommandResult rebuild(std::size_t position) {
+        // Forward from the position shown when that is cheaper than from a keyframe.
+        auto keyframe = std::prev(
+            std::upper_bound(keyframes.begin(), keyframes.end(), position,
+                             [](std::size_t p, const Keyframe& k) { return p < k.position; }));
+        std::size_t from = keyframe->update;
+        const bool forward =
+            pastPosition && *pastPosition <= position && *pastPosition >= keyframe->position;
+        if (forward) {
+            from = updateAt(*pastPosition);
+        } else {
+            net::LectureSnapshotInfo info;
+            const std::string& s = keyframe->snapshot;
+            pastPosition.reset();
+            if (CommandResult e = decoder.applySnapshot(
+                    {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()}, past, &info))
+                return e;
+        }
+        const std::size_t to = updateAt(position);
+        for (std::size_t u = from; u < to; ++u) {
+            const std::string& frame = updates[u - firstUpdate];
+            net::LectureUpdateHeader header;
+            net::LectureSideEffects effects;
+            CommandResult e = decoder.parseUpdate(
+                {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header);
+            if (!e)
+                e = decoder.applyUpdate(past, &effects);
+            if (e) {
+                pastPosition.reset();
+                return e;
+            }
+        }
+        pastPosition = position;
+        return std::nullopt;
+    }
+
+    struct Keyframe {
+        std::size_t position = 0;  // the world after this many steps
+        std::size_t update = 0;    // the first update after it
+        std::string snapshot;
+    };
+
+    World& live;
+    net::LectureEncoder encoder;
+    net::LectureDecoder decoder;
+    World past;
+    std::deque<std::string> updates;  // update firstUpdate + i at [i]
+    std::size_t firstUpdate = 0;
+    std::deque<HistoryStep> steps;     // step firstPosition + 1 + i at [i]
+    std::deque<std::size_t> stepEnds;  // the first update after each step
+    std::size_t firstPosition = 0;
+    std::deque<Keyframe> keyframes;  // by position; the first is the oldest kept
+    std::size_t sinceKeyframe = 0;
+    bool open = false;
+    std::size_t openChanges = 0;
+    Clock::time_point openedAt;
+    std::set<SessionId> stepping;
+    std::optional<std::size_t> shown;
+    std::optional<std::size_t> pastPosition;  // what `past` holds
+    std::size_t cap = std::size_t(1) << 30;
+    std::chrono::milliseconds timeStep{100};
+    std::function<void(const std::string&)> log;
+    HistoryStats stats;
+};
+
+History::History(World& live) : _impl(std::make_unique<Impl>(live)) {}
+History::~History() = default;
+
+void History::setLog(std::function<void(const std::string&)> log) {
+    _impl->log = std::move(log);
+}
+
+void History::setMemoryCap(std::size_t bytes) {
+    _impl->cap = bytes;
+}
+
+std::size_t History::memoryCap() const {
+    return _impl->cap;
+}
+
+void History::setTimeStep(std::chrono::milliseconds step) {
+    _impl->timeStep = step;
+}
+
+void History::checkpoint(const StepCheckpointInfo& checkpoint, const std::string& client) {
+    _impl->stepping.insert(checkpoint.session);
+    HistoryStep step;
+    step.kind = HistoryStep::Kind::Checkpoint;
+    step.client = client;
+    step.phase = checkpoint.phase;
+    step.description = checkpoint.description;
+    step.stepIndex = checkpoint.stepIndex;
+    step.checkpoint = checkpoint.checkpoint;
+    step.closedAt = Clock::now();
+    _impl->close(std::move(step));
+}
+
+void History::sessionEnded(SessionId session) {
+    _impl->stepping.erase(session);
+}
+
+void History::tick(std::chrono::steady_clock::time_point now) {
+    Impl& d = *_impl;
+    if (d.open && d.stepping.empty() && now - d.openedAt >= d.timeStep)
+        closeStep(now);
+}
+
+void History::closeStep(std::chrono::steady_clock::time_point now) {
+    if (!_impl->open)
+        return;
+    HistoryStep step;
+    step.closedAt = now;
+    _impl->close(std::move(step));
+}
+
+std::size_t History::firstPosition() const {
+    return _impl->firstPosition;
+}
+
+std::size_t History::lastPosition() const {
+    return _impl->lastPosition();
+}
+
+const HistoryStep& History::step(std::size_t position) const {
+    return _impl->steps.at(position - _impl->firstPosition - 1);
+}
+
+bool History::hasOpenChanges() const {
+    return _impl->open;
+}
+
+bool History::show(std::size_t position, std::string* error) {
+    Impl& d = *_impl;
+    position = std::clamp(position, d.firstPosition, d.lastPosition());
+    if (CommandResult e = d.rebuild(position)) {
+        d.shown.reset();
+        const std::string why =
+            "history: step " + std::to_string(position) + " could not be rebuilt: " + e->message;
+        if (error)
+            *error = why;
+        if (d.log)
+            d.log(why);
+        return false;
+    }
+    d.shown = position;
+    return true;
+}
+
+void History::showLive() {
+    _impl->shown.reset();
+}
+
+std::optional<std::size_t> History::shownPosition() const {
+    return _impl->shown;
+}
+
+const World& History::shownWorld() const {
+    return _impl->shown ? _impl->past : _impl->live;
+}
+
+HistoryStats History::stats() const {
+    return _impl->stats;
+}
+
+}  // namespace nb::viewer

@@ -1,0 +1,112 @@
+#pragma once
+// The viewer's history: every change the world applied, grouped into steps, so the view
+// can show any earlier step while the clients go on (the timeline, Shift+F10 / F10).
+//
+// A step ends where a client reached a step checkpoint (labelled with its phase and
+// description); while no connected client steps, changes are grouped by time instead
+// (a step per 100 ms of changes). Position p is the world after the first p steps of the
+// history; position 0 is where the history starts (the empty world, or the oldest step
+// kept once the memory cap dropped older ones).
+//
+// The history is a journal of the live world: each change is stored once, encoded as the
+// lecture stream encodes it (O(change)), and keyframes (snapshots of the whole world)
+// are taken whenever the changes since the last one have grown as large as the world.
+// Showing position p loads the nearest keyframe at or before p into a separate world and
+// applies the changes after it; from a position before p it only applies the changes in
+// between. So memory stays within about twice the changes received, and a seek costs at
+// most one world's worth of snapshot plus one world's worth of changes.
+//
+// The past world is read-only for everything but the history. All methods on the
+// world's thread.
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "viewer/world/animation_spec.h"
+#include "viewer/world/world.h"
+
+namespace nb::viewer {
+
+// One step of the history.
+struct HistoryStep {
+    enum class Kind : std::uint8_t { Checkpoint, Time };
+    Kind kind = Kind::Time;
+    std::string client;  // of the checkpoint; empty for time steps
+    std::string phase;
+    std::string description;
+    std::uint32_t stepIndex = 0;
+    std::uint32_t checkpoint = 0;
+    std::chrono::steady_clock::time_point closedAt;
+    std::size_t changes = 0;  // world changes in the step
+    std::size_t bytes = 0;    // their encoded size
+};
+
+struct HistoryStats {
+    std::size_t changeBytes = 0;    // encoded changes held
+    std::size_t keyframeBytes = 0;  // snapshots held
+    std::size_t keyframes = 0;
+    std::size_t droppedSteps = 0;   // by the memory cap, since the start
+    std::size_t receivedBytes = 0;  // every change ever recorded
+    std::size_t memoryBytes() const { return changeBytes + keyframeBytes; }
+};
+
+class History {
+public:
+    // Records every change of `live` from now on (as a journal of it).
+    explicit History(World& live);
+    ~History();
+    History(const History&) = delete;
+    History& operator=(const History&) = delete;
+
+    // Where messages go (the oldest steps were dropped, a seek failed).
+    void setLog(std::function<void(const std::string&)> log);
+    // The memory the history may hold (changes and keyframes); the oldest steps are
+    // dropped beyond it. Takes effect with the next step.
+    void setMemoryCap(std::size_t bytes);
+    std::size_t memoryCap() const;
+    // The step duration of clients that do not step.
+    void setTimeStep(std::chrono::milliseconds step);
+
+    // A client reached a step checkpoint: the changes since the last step become a step.
+    void checkpoint(const StepCheckpointInfo& checkpoint, const std::string& client);
+    // A session ended: its checkpoints no longer keep time steps from being made.
+    void sessionEnded(SessionId session);
+    // Makes a time step when changes are waiting, no connected client steps, and the
+    // first of them came a time step ago.
+    void tick(std::chrono::steady_clock::time_point now);
+    // Ends the current step now, whatever its age (a recording's end, tests).
+    void closeStep(std::chrono::steady_clock::time_point now);
+
+    // Positions run from firstPosition() (the oldest kept) to lastPosition() (the newest step).
+    std::size_t firstPosition() const;
+    std::size_t lastPosition() const;
+    // The step that ends at `position` (firstPosition() < position <= lastPosition()).
+    const HistoryStep& step(std::size_t position) const;
+    // Whether the live world has changes after the newest step.
+    bool hasOpenChanges() const;
+
+    // Shows the world at `position` (clamped to the kept ones). False with a reason when
+    // it could not be rebuilt (the view then stays live).
+    bool show(std::size_t position, std::string* error = nullptr);
+    // Shows the live world again.
+    void showLive();
+    // The position shown, or nothing while the live world is shown.
+    std::optional<std::size_t> shownPosition() const;
+    // The world shown: the past one while a position is shown, else the live one.
+    const World& shownWorld() const;
+
+    HistoryStats stats() const;
+
+private:
+    class Impl;
+    std::unique_ptr<Impl> _impl;
+};
+
+}  // namespace nb::viewer
