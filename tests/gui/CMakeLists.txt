@@ -32,6 +32,12 @@ nubuck_add_gui_test(nb_gui_step_controls_test
   LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq nubuck::client
   LABELS integration)
 
+# The timeline: steps of the past shown read-only, Shift+F10 / F10, the strip.
+nubuck_add_gui_test(nb_gui_timeline_test
+  SOURCES timeline_gui_test.cpp protocol_peer.h window_rig.h
+  LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq
+  LABELS timeline)
+
 # The built-in operators end to end: the main window with the real operator host process.
 if(TARGET nubuck-operators)
   nubuck_add_gui_test(nb_gui_operators_test

@@ -25,13 +25,38 @@ std::string mib(std::size_t bytes) {
 
 class History::Impl final : public WorldJournal {
 public:
-    explicit Impl(World& w) : live(w), encoder(kHistoryLecture, w) {
-        keyframes.push_back({0, 0, encoder.snapshot(std::nullopt, {})});
+    explicit Impl(World& w) : live(w), encoder(kHistoryLecture, w) { attach(); }
+    ~Impl() override { live.removeJournal(this); }
+
+    // Starts recording: the live world as it is becomes the oldest position kept.
+    void attach() {
+        keyframes.push_back(
+            {lastPosition(), firstUpdate + updates.size(), encoder.snapshot(std::nullopt, {})});
         stats.keyframeBytes = keyframes.back().snapshot.size();
         stats.keyframes = 1;
         live.addJournal(this);
+        attached = true;
     }
-    ~Impl() override { live.removeJournal(this); }
+
+    // Stops recording and forgets everything; the numbering of steps goes on.
+    void detach() {
+        live.removeJournal(this);
+        attached = false;
+        encoder.takeUpdates();
+        firstPosition = lastPosition();
+        firstUpdate += updates.size();
+        steps.clear();
+        stepEnds.clear();
+        updates.clear();
+        keyframes.clear();
+        stats.changeBytes = stats.keyframeBytes = stats.keyframes = 0;
+        sinceKeyframe = 0;
+        open = false;
+        openChanges = 0;
+        shown.reset();
+        pastPosition.reset();
+        past.clear();
+    }
 
     // A change was applied: the current step is open from now on.
     void changed() {
@@ -222,6 +247,7 @@ public:
     std::size_t firstPosition = 0;
     std::deque<Keyframe> keyframes;  // by position; the first is the oldest kept
     std::size_t sinceKeyframe = 0;
+    bool attached = false;
     bool open = false;
     std::size_t openChanges = 0;
     Clock::time_point openedAt;
@@ -242,7 +268,16 @@ void History::setLog(std::function<void(const std::string&)> log) {
 }
 
 void History::setMemoryCap(std::size_t bytes) {
-    _impl->cap = bytes;
+    Impl& d = *_impl;
+    d.cap = bytes;
+    if (bytes == 0 && d.attached)
+        d.detach();
+    else if (bytes > 0 && !d.attached)
+        d.attach();
+}
+
+bool History::recording() const {
+    return _impl->attached;
 }
 
 std::size_t History::memoryCap() const {
@@ -254,6 +289,8 @@ void History::setTimeStep(std::chrono::milliseconds step) {
 }
 
 void History::checkpoint(const StepCheckpointInfo& checkpoint, const std::string& client) {
+    if (!_impl->attached)
+        return;
     _impl->stepping.insert(checkpoint.session);
     HistoryStep step;
     step.kind = HistoryStep::Kind::Checkpoint;
@@ -302,6 +339,11 @@ bool History::hasOpenChanges() const {
 
 bool History::show(std::size_t position, std::string* error) {
     Impl& d = *_impl;
+    if (!d.attached) {
+        if (error)
+            *error = "the history is off (h_memory_mib 0)";
+        return false;
+    }
     position = std::clamp(position, d.firstPosition, d.lastPosition());
     if (CommandResult e = d.rebuild(position)) {
         d.shown.reset();

@@ -68,9 +68,11 @@ public:
     // Where messages go (the oldest steps were dropped, a seek failed).
     void setLog(std::function<void(const std::string&)> log);
     // The memory the history may hold (changes and keyframes); the oldest steps are
-    // dropped beyond it. Takes effect with the next step.
+    // dropped beyond it. Takes effect with the next step. 0 turns the history off (and
+    // forgets it); a cap again starts it afresh from the live world as it is.
     void setMemoryCap(std::size_t bytes);
     std::size_t memoryCap() const;
+    bool recording() const;
     // The step duration of clients that do not step.
     void setTimeStep(std::chrono::milliseconds step);
 

@@ -1,7 +1,7 @@
 # nb_viewer_ui: Qt widgets only. The render view, outliner, inspector and log; the main
 # window (a ViewerHost) with its menus, its operator panel (widget events through the
-# core), its step controls (answers to step checkpoints), its console (configuration
-# variables) and the core's event pump.
+# core), its step controls (answers to step checkpoints), its timeline (the history's
+# steps), its console (configuration variables) and the core's event pump.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 add_library(nb_viewer_ui STATIC
@@ -13,7 +13,9 @@ add_library(nb_viewer_ui STATIC
   operator_panel.cpp operator_panel.h
   outliner.cpp outliner.h
   render_view.cpp render_view.h
-  step_controls.cpp step_controls.h)
+  step_controls.cpp step_controls.h
+  timeline_bar.cpp timeline_bar.h
+  timeline_strip.cpp timeline_strip.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_ui

@@ -13,6 +13,7 @@
 #include "viewer/ui/outliner.h"
 #include "viewer/ui/render_view.h"
 #include "viewer/ui/step_controls.h"
+#include "viewer/ui/timeline_bar.h"
 
 #include "viewer/core/viewer_core.h"
 
@@ -47,7 +48,21 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     setWindowTitle(tr("Nubuck"));
     _renderView = new RenderView(_core.world(), this);
     _renderView->setObjectName(QStringLiteral("renderView"));
-    setCentralWidget(_renderView);
+    // The banner over the view says when it shows a step of the past.
+    _pastBanner = new QLabel(this);
+    _pastBanner->setObjectName(QStringLiteral("pastBanner"));
+    _pastBanner->setTextFormat(Qt::PlainText);
+    _pastBanner->setWordWrap(true);
+    _pastBanner->setStyleSheet(
+        QStringLiteral("QLabel { background: #ffb347; color: black; padding: 4px; }"));
+    _pastBanner->hide();
+    auto* central = new QWidget(this);
+    auto* centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    centralLayout->addWidget(_pastBanner);
+    centralLayout->addWidget(_renderView, 1);
+    setCentralWidget(central);
     connect(_renderView, &RenderView::renderError, this, [this](const QString& message) {
         _core.logMessage(LogLevel::Error, message.toStdString());
     });
@@ -76,7 +91,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _selection = std::make_unique<tools::SelectionTool>(_core, _picker);
     connect(_renderView, &RenderView::rightPressed, this, [this](QPointF at, bool shift) {
-        if (refuseEditWhileJoined()) {
+        if (refuseEdit()) {
             return;
         }
         if (_selection->press(_renderView->pickView(), {float(at.x()), float(at.y())}, shift)) {
@@ -92,7 +107,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     connect(_renderView, &RenderView::rightDragged, this, dragTo);
     connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
     connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
-        if (refuseEditWhileJoined()) {
+        if (refuseEdit()) {
             return;
         }
         _renderView->setGrabbing(
@@ -124,8 +139,14 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         worldChanged();
     });
 
+    _timeline = new TimelineBar(_core, this);
+    QDockWidget* timelineDock =
+        dock(_timeline, QStringLiteral("timeline"), tr("Timeline"), Qt::BottomDockWidgetArea);
+    connect(_timeline, &TimelineBar::shownChanged, this, &MainWindow::shownWorldChanged);
+
     _log = new LogWidget(this);
     QDockWidget* logDock = dock(_log, QStringLiteral("log"), tr("Log"), Qt::BottomDockWidgetArea);
+    splitDockWidget(timelineDock, logDock, Qt::Vertical);
     // The console is a tab behind the log.
     addConfigVariables();
     _console = new ConsoleWidget(_variables, this);
@@ -158,6 +179,8 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
 
     _stepControls = new StepControls(_core, this);
     addToolBar(Qt::TopToolBarArea, _stepControls);
+    // F10 while the past is shown steps through the history towards the live end.
+    _stepControls->setPastStep([this] { return _timeline->stepForward(); });
     // Shown from the first checkpoint a client waits at on (the Step menu is always
     // there): measured with a million-triangle mesh on a software renderer, the window
     // was about 20 MB larger in memory while the toolbar showed.
@@ -419,6 +442,9 @@ void MainWindow::rebuildOperatorMenus() {
 }
 
 void MainWindow::invokeOperator(OperatorKey key) {
+    if (refuseEdit()) {
+        return;
+    }
     std::string error;
     if (!_core.sendEvent(OperatorInvokedEvent{key}, &error)) {
         _core.logMessage(LogLevel::Error, "cannot invoke operator: " + error);
@@ -452,7 +478,7 @@ void MainWindow::widgetUpdated(const WidgetUpdate& update) {
 }
 
 void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
-    if (refuseEditWhileJoined()) {
+    if (refuseEdit()) {
         worldChanged();  // the outliner shows the presenter's values again
         return;
     }
@@ -463,7 +489,8 @@ void MainWindow::applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update) {
 }
 
 void MainWindow::worldChanged() {
-    _outliner->refresh(_core.world());
+    _timeline->refresh();
+    _outliner->refresh(_core.shownWorld());
     _inspector->refresh();
     _renderView->worldChanged();
 }
@@ -516,6 +543,7 @@ bool MainWindow::stepCheckpointReached(const StepCheckpointInfo& checkpoint) {
     if (checkpoint.wait) {
         _stepControls->refresh();
     }
+    _timeline->refresh();
     return true;
 }
 
@@ -628,12 +656,28 @@ std::optional<PointerState> MainWindow::pointer() const {
     return p;
 }
 
-bool MainWindow::refuseEditWhileJoined() {
-    if (!_core.joinedLecture()) {
+void MainWindow::shownWorldChanged() {
+    _renderView->setWorld(_core.shownWorld());
+    const QString banner = _timeline->bannerText();
+    _pastBanner->setText(banner);
+    _pastBanner->setVisible(!banner.isEmpty());
+    if (_renderView->grabbing()) {
+        _renderView->setGrabbing(false);
+        _selection->cancel();
+    }
+    _stepControls->refresh();
+    worldChanged();
+}
+
+bool MainWindow::refuseEdit() {
+    QString why;
+    if (const auto shown = _core.history().shownPosition()) {
+        why = QString::fromStdString(pastRefusal(*shown));
+    } else if (_core.joinedLecture()) {
+        why = tr("This viewer shows a lecture: its world is the presenter's, so editing is off");
+    } else {
         return false;
     }
-    const QString why =
-        tr("This viewer shows a lecture: its world is the presenter's, so editing is off");
     statusBar()->showMessage(why, 4000);
     _core.logMessage(LogLevel::Info, why.toStdString());
     return true;
@@ -693,6 +737,15 @@ void MainWindow::addConfigVariables() {
             _renderView->camera().setFovYDegrees(float(_variables.number("cam_fovY")));
             _renderView->update();
         });
+    _variables.add({"h_memory_mib", ConfigType::Int, "1024",
+                    "memory the timeline's history may hold, in MiB; the oldest steps are "
+                    "dropped beyond it; 0 keeps no history",
+                    0, 1 << 20},
+                   [this](const ConfigVariable&) {
+                       _core.history().setMemoryCap(std::size_t(_variables.integer("h_memory_mib"))
+                                                    << 20);
+                       _timeline->refresh();
+                   });
     _variables.add({"cam_up", ConfigType::Int, "0",
                     "the world's up axis, which the camera orbits about: 0 Z (Blender, CGAL), "
                     "1 Y (OpenGL, most mesh files); changing it resets the view",
@@ -769,7 +822,7 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
     if (request.format == ImageFormat::Svg) {
         const glm::ivec2 size(int(std::min<std::uint32_t>(request.width, 1u << 16)),
                               int(std::min<std::uint32_t>(request.height, 1u << 16)));
-        return scene::deliverSvg(_core.world(), _renderView->svgView(size), request);
+        return scene::deliverSvg(_core.shownWorld(), _renderView->svgView(size), request);
     }
     std::string error;
     const auto image =

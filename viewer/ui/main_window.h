@@ -35,6 +35,7 @@ class Inspector;
 class Outliner;
 class RenderView;
 class StepControls;
+class TimelineBar;
 
 /// Defaults of the console's screenshot_dir and screenshot_scale variables.
 struct MainWindowOptions {
@@ -91,6 +92,10 @@ public:
     QPushButton* popButton() const { return _popButton; }
     /// Step, Next Phase, Run, Abort for the oldest waiting step checkpoint.
     StepControls* stepControls() const { return _stepControls; }
+    /// The timeline under the view (TimelineBar) and the banner over the view while it
+    /// shows a step of the past.
+    TimelineBar* timeline() const { return _timeline; }
+    QLabel* pastBanner() const { return _pastBanner; }
     /// Edit Mode (Tab in the render view, or the button in the status bar): checked in edit
     /// mode, where a right click selects vertices of the selected meshes (SelectionTool).
     QAction* editModeAction() const { return _editMode; }
@@ -148,8 +153,11 @@ private:
     void refreshFrameStats();
     void buildLectureControls();
     void refreshLecture();
-    // True (and says why) when this viewer shows a lecture, whose world is read-only.
-    bool refuseEditWhileJoined();
+    // True (and says why) when the world shown is read-only: a lecture's copy, or a step
+    // of the history.
+    bool refuseEdit();
+    // The timeline moved: the view shows another world (a step of the past, or live).
+    void shownWorldChanged();
 
     ViewerCore& _core;
     MainWindowOptions _options;
@@ -168,6 +176,8 @@ private:
     QDockWidget* _operatorDock = nullptr;
     QPushButton* _popButton = nullptr;  // shown while an algorithm runs
     StepControls* _stepControls = nullptr;
+    TimelineBar* _timeline = nullptr;
+    QLabel* _pastBanner = nullptr;
     tools::WorldPicker _picker;  // one pick per click for the selection and the operator's input
     std::unique_ptr<tools::SelectionTool> _selection;
     std::unique_ptr<tools::OperatorInput> _operatorInput;

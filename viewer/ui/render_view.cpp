@@ -103,7 +103,8 @@ std::optional<std::pair<input::CameraKey, bool>> numpadKey(const QKeyEvent& even
 
 }  // namespace
 
-RenderView::RenderView(const World& world, QWidget* parent) : QOpenGLWidget(parent), _world(world) {
+RenderView::RenderView(const World& world, QWidget* parent)
+    : QOpenGLWidget(parent), _world(&world) {
     QSurfaceFormat format;
     format.setRenderableType(QSurfaceFormat::OpenGL);
     format.setVersion(3, 3);
@@ -176,10 +177,10 @@ void RenderView::paintGL() {
     }
     QElapsedTimer clock;
     clock.start();
-    if (!_framedOnce && !_world.meshes().empty()) {
+    if (!_framedOnce && !_world->meshes().empty()) {
         // The first content (not an empty mesh) gets framed, flat content seen along its
         // normal; later the user's view stays.
-        const input::Bounds bounds = scene::SceneSync::worldBounds(_world);
+        const input::Bounds bounds = scene::SceneSync::worldBounds(*_world);
         if (!bounds.isEmpty()) {
             _framedOnce = true;
             const glm::ivec2 px = devicePixels();
@@ -188,7 +189,7 @@ void RenderView::paintGL() {
         }
     }
     _gl->sync.setDefaultShading(_defaultShading);
-    _gl->sync.update(_world);
+    _gl->sync.update(*_world);
     const glm::ivec2 size = devicePixels();
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
@@ -202,13 +203,28 @@ void RenderView::paintGL() {
     _frameMs = _frameCount == 1 ? ms : 0.8 * _frameMs + 0.2 * ms;
 }
 
+void RenderView::setWorld(const World& world) {
+    if (&world == _world) {
+        return;
+    }
+    _world = &world;
+    if (_gl && context() != nullptr && isValid()) {
+        // Another world's meshes share keys with this one's: start the scene afresh.
+        makeCurrent();
+        _gl->scene.clear();
+        _gl->sync.invalidate();
+        doneCurrent();
+    }
+    update();
+}
+
 const render::FrameStats& RenderView::lastFrame() const {
     static const render::FrameStats none;
     return _gl ? _gl->renderer.lastFrame() : none;
 }
 
 void RenderView::frameScene() {
-    _controller.setSceneBounds(scene::SceneSync::worldBounds(_world));
+    _controller.setSceneBounds(scene::SceneSync::worldBounds(*_world));
     _controller.setViewportSize(devicePixels());
     _controller.key(input::CameraKey::Frame, {});
     emit cameraChanged();
@@ -226,7 +242,7 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     }
     makeCurrent();
     _gl->sync.setDefaultShading(_defaultShading);
-    _gl->sync.update(_world);
+    _gl->sync.update(*_world);
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
     params.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));

@@ -53,6 +53,10 @@ public:
     void keepView() { _framedOnce = true; }
     /// Schedules a repaint after the world changed.
     void worldChanged() { update(); }
+    /// Shows `world` from now on (a step of the history, or the live world again); it
+    /// must outlive the view or be replaced first. The scene is read afresh.
+    void setWorld(const World& world);
+    const World& world() const { return *_world; }
 
     /// Renders the current view into an image of `sizePx` (0 = the view's size in device
     /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
@@ -130,7 +134,7 @@ private:
                      QPointF position, double wheelDelta = 0.0);
     void reportKey(KeyAction action, const QKeyEvent& event);
 
-    const World& _world;
+    const World* _world;
     input::Camera _camera;
     render::Background _background;
     render::Lighting _lighting;

@@ -45,6 +45,8 @@ void StepControls::refresh() {
     for (QAction* action : {_step, _nextPhase, _run, _abort}) {
         action->setEnabled(any);
     }
+    // In the past, Step goes forward through the history.
+    _step->setEnabled(any || (_pastStep && _core.history().shownPosition()));
     if (!any) {
         _status->clear();
         return;
@@ -71,6 +73,10 @@ void StepControls::refresh() {
 }
 
 void StepControls::grant(StepMode mode) {
+    if (mode == StepMode::Step && _pastStep && _core.history().shownPosition()) {
+        _pastStep();
+        return;
+    }
     const std::vector<StepCheckpointInfo>& waiting = _core.pendingCheckpoints();
     if (waiting.empty()) {
         return;

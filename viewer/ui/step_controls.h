@@ -4,6 +4,8 @@
 
 #include <QToolBar>
 
+#include <functional>
+
 class QAction;
 class QLabel;
 
@@ -37,6 +39,9 @@ public:
 
     /// Shows the oldest waiting checkpoint, or disables the actions when none waits.
     void refresh();
+    /// While the view shows a step of the history, Step (F10) calls `step` instead of
+    /// answering a client: it moves one step towards the live end.
+    void setPastStep(std::function<bool()> step) { _pastStep = std::move(step); }
 
 private:
     void grant(StepMode mode);
@@ -47,6 +52,7 @@ private:
     QAction* _run = nullptr;
     QAction* _abort = nullptr;
     QLabel* _status = nullptr;
+    std::function<bool()> _pastStep;
 };
 
 }  // namespace nb::viewer::ui

@@ -1,0 +1,201 @@
+// The timeline of the real main window with the real viewer core: a raw protocol peer
+// builds a cube over three step checkpoints; Shift+F10 shows step 2's world (banner,
+// read-only: editing is refused), F10 goes forward to the live end, and F10 there
+// answers the client as the Step button always did. A click on the strip's start shows
+// the world before the cube.
+#include "protocol_peer.h"
+#include "window_rig.h"
+
+#include "viewer/ui/log_widget.h"
+#include "viewer/ui/main_window.h"
+#include "viewer/ui/render_view.h"
+#include "viewer/ui/step_controls.h"
+#include "viewer/ui/timeline_bar.h"
+#include "viewer/ui/timeline_strip.h"
+
+#include "viewer/core/viewer_core.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QTest>
+
+#include <map>
+#include <optional>
+
+using nb::viewer::testing::ProtocolPeer;
+
+namespace {
+
+constexpr std::uint64_t kInstance = 0x71e1;
+
+nubuck::v1::Envelope checkpoint(std::uint32_t id) {
+    nubuck::v1::Envelope envelope;
+    auto* c = envelope.mutable_step_checkpoint();
+    c->set_checkpoint(id);
+    c->set_phase(id == 1 ? "build" : "move");
+    c->set_description("checkpoint " + std::to_string(id));
+    c->set_step_index(id);
+    c->set_wait(true);
+    return envelope;
+}
+
+nubuck::v1::Envelope cube() {
+    nubuck::v1::Envelope diff;
+    auto* graph = diff.mutable_graph_diff();
+    graph->set_mesh(1);
+    graph->set_reset(true);
+    const double positions[] = {-0.5, -0.5, -0.5, 0.5, -0.5, -0.5, 0.5, 0.5, -0.5, -0.5, 0.5, -0.5,
+                                -0.5, -0.5, 0.5,  0.5, -0.5, 0.5,  0.5, 0.5, 0.5,  -0.5, 0.5, 0.5};
+    for (double p : positions) {
+        graph->mutable_added_vertices()->add_positions(p);
+    }
+    const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                    2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
+    graph->mutable_added_faces()->set_uniform_size(4);
+    for (std::uint32_t v : cycles) {
+        graph->mutable_added_faces()->add_vertex_ids(v);
+    }
+    return diff;
+}
+
+nubuck::v1::Envelope moveVertexZero(double to) {
+    nubuck::v1::Envelope diff;
+    auto* graph = diff.mutable_graph_diff();
+    graph->set_mesh(1);
+    graph->mutable_moved_vertices()->add_ids(0);
+    for (int i = 0; i < 3; ++i) {
+        graph->mutable_moved_vertices()->add_positions(to);
+    }
+    return diff;
+}
+
+std::optional<std::uint32_t> permission(ProtocolPeer& peer, int timeoutMs = 10000) {
+    const auto event = peer.waitFor(
+        [](const nubuck::v1::Envelope& e) {
+            return e.has_event() && e.event().has_step_permission();
+        },
+        timeoutMs);
+    if (!event) {
+        return std::nullopt;
+    }
+    return event->event().step_permission().checkpoint();
+}
+
+}  // namespace
+
+class TimelineGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        const std::string error = _rig.start();
+        QVERIFY2(error.empty(), error.c_str());
+        _peer = std::make_unique<ProtocolPeer>(_rig.core->endpoint());
+        QVERIFY(_peer->handshake("builder", kInstance));
+    }
+
+    void cleanup() {
+        _peer.reset();
+        _rig.stop();
+    }
+
+    void shiftF10ShowsTheStepBeforeReadOnlyAndF10ReturnsToLive() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ViewerCore& core = *_rig.core;
+        nb::viewer::ui::TimelineBar* timeline = window.timeline();
+        QAction* step = window.stepControls()->stepAction();
+
+        nubuck::v1::Envelope create;
+        create.mutable_create_mesh()->set_mesh(1);
+        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
+        _peer->send(create);
+        _peer->send(cube());
+        reach(1);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+        _peer->send(moveVertexZero(-1.0));
+        reach(2);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(2));
+        _peer->send(moveVertexZero(-2.0));
+        reach(3);
+        QCOMPARE(core.history().lastPosition(), std::size_t(3));
+        QVERIFY(!window.pastBanner()->isVisible());
+
+        // Shift+F10: step 2's world, with vertex 0 where checkpoint 2 had it.
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::ShiftModifier,
+            [&] { return timeline->shownPosition() == std::optional<std::size_t>(2); }));
+        QCOMPARE(core.shownWorld().hash(), _hashes[2]);
+        QVERIFY(&window.renderView()->world() == &core.shownWorld());
+        QVERIFY(&core.shownWorld() != &core.world());
+        QCOMPARE(vertexZeroX(core.shownWorld()), -1.0);
+        QCOMPARE(vertexZeroX(core.world()), -2.0);
+        QTRY_VERIFY(window.pastBanner()->isVisible());
+        QVERIFY2(window.pastBanner()->text().contains("step 2"),
+                 qPrintable(window.pastBanner()->text()));
+        QVERIFY(window.pastBanner()->text().contains("checkpoint 2"));
+        const std::uint64_t frames = window.renderView()->frameCount();
+        QTRY_VERIFY(window.renderView()->frameCount() > frames);  // the past is drawn
+
+        // Editing is refused with a message while the past is shown.
+        const std::uint64_t selection = core.world().selectionRevision();
+        const QPoint middle = window.renderView()->rect().center();
+        QTest::mouseClick(window.renderView(), Qt::RightButton, {}, middle);
+        QCOMPARE(core.world().selectionRevision(), selection);
+        QTRY_VERIFY(window.logWidget()->toPlainText().contains("read-only"));
+
+        // The client goes on meanwhile: a change arriving now is appended at the live end.
+        QCOMPARE(core.shownWorld().hash(), _hashes[2]);
+
+        // F10 in the past goes forward; at the live end the view is live again, and the
+        // client still waits until F10 is pressed once more.
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::NoModifier,
+            [&] { return !timeline->shownPosition().has_value(); }));
+        QTRY_VERIFY(!window.pastBanner()->isVisible());
+        QVERIFY(&window.renderView()->world() == &core.world());
+        QVERIFY(permission(*_peer, 300) == std::nullopt);
+        QVERIFY(step->isEnabled());
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(3));
+
+        // The strip's start is the world before the cube.
+        nb::viewer::ui::TimelineStrip* strip = timeline->strip();
+        QTest::mouseClick(strip, Qt::LeftButton, {}, QPoint(strip->xOf(0), strip->height() / 2));
+        QCOMPARE(timeline->shownPosition(), std::optional<std::size_t>(0));
+        QVERIFY(core.shownWorld().meshes().empty());
+        QVERIFY(strip->describe(1).contains("build"));
+        timeline->liveAction()->trigger();
+        QVERIFY(!timeline->shownPosition());
+    }
+
+private:
+    // Waits until the client waits at `id`, and notes the live world's hash there.
+    void reach(std::uint32_t id) {
+        _peer->send(checkpoint(id));
+        QTRY_VERIFY_WITH_TIMEOUT(!_rig.core->pendingCheckpoints().empty() &&
+                                     _rig.core->pendingCheckpoints().front().checkpoint == id,
+                                 10000);
+        _hashes[id] = _rig.core->world().hash();
+    }
+
+    std::optional<std::uint32_t> answer(QAction* step) {
+        step->trigger();
+        return permission(*_peer);
+    }
+
+    static double vertexZeroX(const nb::viewer::World& world) {
+        const nb::viewer::Mesh* mesh =
+            world.mesh(nb::viewer::MeshKey{nb::viewer::ClientInstance{kInstance}, 1});
+        if (mesh == nullptr) {
+            return 0.0;
+        }
+        const nb::viewer::MeshGraph& graph = mesh->graph();
+        return graph.position(graph.vertexSlot(nb::viewer::VertexId{0})).x;
+    }
+
+    nb::viewer::testing::WindowRig _rig;
+    std::unique_ptr<ProtocolPeer> _peer;
+    std::map<std::uint32_t, std::uint64_t> _hashes;
+};
+
+QTEST_MAIN(TimelineGuiTest)
+#include "timeline_gui_test.moc"
