@@ -12,6 +12,7 @@ add_executable(nubuck-bench
   classroom_benchmark.cpp classroom_benchmark.h
   event_benchmark.cpp event_benchmark.h
   frame_benchmark.cpp frame_benchmark.h
+  history_benchmark.cpp history_benchmark.h
   operator_benchmark.cpp operator_benchmark.h
   raw_zmq_baseline.cpp raw_zmq_baseline.h
   viewer_benchmarks.cpp viewer_benchmarks.h

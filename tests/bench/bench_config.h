@@ -29,6 +29,9 @@ struct BenchConfig {
     // Browser students (classroom.web_move_latency_p99): pages, and the world's points.
     std::size_t classroomBrowsers = 20;
     std::size_t classroomWebVertices = 100000;
+    // The timeline's history: checkpoints of delaunay3_demo-like insertions (about 12
+    // elements each).
+    std::size_t historyCheckpoints = 10000;
     std::string viewerBinary;     // the real `nubuck`
     std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)

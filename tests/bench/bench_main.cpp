@@ -15,6 +15,7 @@
 #include "classroom_benchmark.h"
 #include "event_benchmark.h"
 #include "frame_benchmark.h"
+#include "history_benchmark.h"
 #include "operator_benchmark.h"
 #include "raw_zmq_baseline.h"
 #include "viewer_benchmarks.h"
@@ -33,7 +34,7 @@ const char* const kUsage =
     "                     quick check (under a minute)\n"
     "  --json <file>      also write every figure (name, value, unit, baseline, goal) as JSON\n"
     "  --only <list>      comma-separated subset of: graph, events, memory, frame, operators,\n"
-    "                     classroom\n"
+    "                     classroom, history\n"
     "  --viewer <path>    the viewer binary (default: $NUBUCK_VIEWER_BINARY, else nubuck\n"
     "                     next to this program)\n"
     "  --verbose          say what is being measured on standard error\n"
@@ -52,8 +53,8 @@ int run(int argc, char** argv) {
     std::string helperMode;
     std::string helperEndpoint;
     std::set<std::string> only;
-    const std::set<std::string> known = {"graph", "events",    "memory",
-                                         "frame", "operators", "classroom"};
+    const std::set<std::string> known = {"graph",     "events",    "memory", "frame",
+                                         "operators", "classroom", "history"};
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* {
@@ -153,6 +154,7 @@ int run(int argc, char** argv) {
         config.classroomMoves = 5;
         config.classroomBrowsers = 2;
         config.classroomWebVertices = 10000;
+        config.historyCheckpoints = 1000;
     }
     auto selected = [&](const char* part) { return only.empty() || only.count(part) > 0; };
     auto say = [&](const char* what) {
@@ -183,6 +185,10 @@ int run(int argc, char** argv) {
     if (selected("classroom")) {
         say("classroom: a presenter, students and relays");
         runClassroomBenchmarks(config, report);
+    }
+    if (selected("history")) {
+        say("timeline: seeks in a history of insertions");
+        runHistoryBenchmarks(config, report);
     }
     if (selected("operators")) {
         say("operator host: spin box and Convex Hull to the world");

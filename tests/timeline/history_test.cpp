@@ -92,6 +92,7 @@ TEST(HistoryTest, EveryStepShowsTheWorldItHadAndTheLiveWorldGoesOn) {
         ASSERT_EQ(history.shownWorld().hash(), hashes[p]) << "position " << p;
     }
     ASSERT_EQ(history.shownPosition(), std::optional<std::size_t>(39));
+    EXPECT_GT(history.stats().stepsUndone, 30u);  // stepping back used the steps' inverses
     EXPECT_NE(&history.shownWorld(), &world);
 
     // The clients go on while the past is shown; their changes are appended.
@@ -203,6 +204,132 @@ TEST(HistoryTest, TheMemoryCapDropsTheOldestStepsAndSaysSo) {
     ASSERT_TRUE(history.show(0));
     EXPECT_EQ(history.shownPosition(), std::optional(history.firstPosition()));
     EXPECT_LE(history.stats().memoryBytes(), 2 * history.stats().receivedBytes);
+}
+
+// Steps back through the history one at a time from the newest, checking each hash.
+void expectStepsBack(History& history, const std::map<std::size_t, std::uint64_t>& hashes) {
+    ASSERT_TRUE(history.show(history.lastPosition()));
+    for (std::size_t p = history.lastPosition(); p-- > history.firstPosition();) {
+        ASSERT_TRUE(history.show(p));
+        ASSERT_EQ(history.shownWorld().hash(), hashes.at(p)) << "position " << p;
+    }
+}
+
+TEST(HistoryTest, StepsBackThroughTheInversesOfEveryKindOfGraphChange) {
+    World world;
+    History history(world);
+    std::map<std::size_t, std::uint64_t> hashes{{0, world.hash()}};
+    auto step = [&](std::uint32_t id) {
+        history.checkpoint(checkpoint(id), "c");
+        hashes[history.lastPosition()] = world.hash();
+    };
+    world.clientConnected(kClient, "c");
+    ASSERT_FALSE(world.createMesh(kMesh, {}));
+    // A square of two triangles (vertices 0-3 with exact text, faces 0-1), a dangling
+    // edge 50 to vertex 4 (without exact text), own colours and sizes, a label.
+    {
+        const double xyz[] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+        const std::vector<std::string_view> exact = {"0", "0", "0", "1", "0", "0",
+                                                     "1", "1", "0", "0", "1", "0"};
+        const std::uint32_t cycles[] = {0, 1, 2, 0, 2, 3};
+        GraphDiffView d;
+        d.addedVertices.positions = xyz;
+        d.addedVertices.exact = exact;
+        d.addedFaces.uniformSize = 3;
+        d.addedFaces.vertexIds = cycles;
+        d.addedFaces.firstImplicitEdgeId = 10;
+        const std::uint32_t faces[] = {0, 1};
+        const std::uint32_t rgba[] = {0xff0000ffu, 0x00ff00ffu};
+        d.colors.push_back({ElementKind::Face, faces, rgba});
+        const std::uint32_t vertices[] = {0, 1};
+        const float sizes[] = {3.0f, 4.0f};
+        d.sizes.push_back({ElementKind::Vertex, vertices, sizes});
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+        GraphDiffView e;
+        const double far[] = {5, 5, 5};
+        e.addedVertices.firstId = 4;
+        e.addedVertices.positions = far;
+        const std::uint32_t ends[] = {0, 4};
+        e.addedEdges.firstId = 50;
+        e.addedEdges.endpoints = ends;
+        const std::uint32_t labelled[] = {4};
+        e.labels.push_back({ElementKind::Vertex, labelled, {"far"}});
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, e));
+    }
+    step(1);
+    const std::size_t built = history.stats().stepsUndone;
+    {  // colours, sizes, flags and labels of existing elements change
+        GraphDiffView d;
+        const std::uint32_t faces[] = {0, 1};
+        const std::uint32_t rgba[] = {0x0000ffffu, 0xffff00ffu};
+        d.colors.push_back({ElementKind::Face, faces, rgba});
+        const std::uint32_t vertices[] = {1};
+        const float sizes[] = {9.0f};
+        d.sizes.push_back({ElementKind::Vertex, vertices, sizes});
+        const std::uint32_t hidden[] = {1};
+        d.flags.push_back({ElementKind::Face, ElementFlag::Visible, {}, hidden});
+        d.flags.push_back({ElementKind::Face, ElementFlag::Masked, hidden, {}});
+        const std::uint32_t labelled[] = {4, 2};
+        d.labels.push_back({ElementKind::Vertex, labelled, {"", "two"}});
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+    }
+    step(2);
+    {  // moves: with exact text, and of a vertex without it
+        GraphDiffView d;
+        const std::uint32_t ids[] = {2, 3};
+        const double to[] = {2, 2, 0, -1, 1, 0};
+        const std::vector<std::string_view> exact = {"2", "2", "0", "-1", "1", "0"};
+        d.movedVertices.ids = ids;
+        d.movedVertices.positions = to;
+        d.movedVertices.exact = exact;
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+        move(world, 4, 7.0);
+    }
+    step(3);
+    {  // removals that name everything they take: a face, then a vertex with its edges
+        GraphDiffView d;
+        const std::uint32_t faces[] = {1};
+        d.removedFaces = faces;
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+        GraphDiffView e;
+        const std::uint32_t edges[] = {50};
+        const std::uint32_t vertices[] = {4};
+        e.removedEdges = edges;
+        e.removedVertices = vertices;
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, e));
+    }
+    step(4);
+    {  // additions: a vertex and a face with new implicit edges
+        GraphDiffView d;
+        const double xyz[] = {2, 0, 0};
+        d.addedVertices.firstId = 9;
+        d.addedVertices.positions = xyz;
+        const std::uint32_t cycle[] = {1, 9, 2};
+        d.addedFaces.firstId = 7;
+        d.addedFaces.uniformSize = 3;
+        d.addedFaces.vertexIds = cycle;
+        d.addedFaces.firstImplicitEdgeId = 70;
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+        ASSERT_FALSE(world.createMesh(MeshKey{kClient, 2}, {}));
+    }
+    step(5);
+    const std::size_t invertible = 4;  // steps 2 to 5
+    {  // a removal that takes more than it names: vertex 9 goes with its face and edges
+        GraphDiffView d;
+        const std::uint32_t vertices[] = {9};
+        d.removedVertices = vertices;
+        ASSERT_FALSE(world.applyGraphDiff(kMesh, d));
+    }
+    step(6);
+    expectStepsBack(history, hashes);
+    EXPECT_EQ(history.stats().stepsUndone - built, invertible);
+    // And forwards again, then back once more (the inverses are reusable).
+    for (std::size_t p = 0; p <= history.lastPosition(); ++p) {
+        ASSERT_TRUE(history.show(p));
+        ASSERT_EQ(history.shownWorld().hash(), hashes.at(p)) << "position " << p;
+    }
+    expectStepsBack(history, hashes);
+    EXPECT_EQ(history.stats().stepsUndone - built, 2 * invertible);
 }
 
 // The user of a viewer window: answers each checkpoint with Step and notes the live world

@@ -5,6 +5,7 @@ find_package(cppzmq REQUIRED)
 add_library(nb_viewer_core STATIC
   animator.cpp animator.h
   config_variables.cpp config_variables.h
+  graph_diff_inverse.cpp graph_diff_inverse.h
   history.cpp history.h
   lecture_guard.cpp lecture_guard.h
   lecture_keys.cpp lecture_keys.h

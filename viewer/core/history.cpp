@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 
+#include "viewer/core/graph_diff_inverse.h"
 #include "viewer/net/lecture_codec.h"
 
 namespace nb::viewer {
@@ -25,6 +26,25 @@ std::string mib(std::size_t bytes) {
 
 class History::Impl final : public WorldJournal {
 public:
+    // How to take back one change of a step: destroy an entity the step created (no
+    // diffs), or apply `diffs` to the mesh `entity`.
+    // How to take back one change of a step: frames of the lecture encoding (as compact
+    // as the change itself), applied in order.
+    struct Undo {
+        std::vector<std::string> frames;
+    };
+    struct StepUndo {
+        bool invertible = false;
+        std::vector<Undo> ops;  // in the order the changes were made
+        std::size_t bytes = 0;
+    };
+
+    struct Keyframe {
+        std::size_t position = 0;  // the world after this many steps
+        std::size_t update = 0;    // the first update after it
+        std::string snapshot;
+    };
+
     explicit Impl(World& w) : live(w), encoder(kHistoryLecture, w) { attach(); }
     ~Impl() override { live.removeJournal(this); }
 
@@ -47,6 +67,10 @@ public:
         firstUpdate += updates.size();
         steps.clear();
         stepEnds.clear();
+        undos.clear();
+        undo.clear();
+        invertible = true;
+        stats.inverseBytes = 0;
         updates.clear();
         keyframes.clear();
         stats.changeBytes = stats.keyframeBytes = stats.keyframes = 0;
@@ -56,6 +80,12 @@ public:
         shown.reset();
         pastPosition.reset();
         past.clear();
+    }
+
+    // A change that the step's inverse cannot undo: stepping back over it rebuilds.
+    void opaque() {
+        changed();
+        invertible = false;
     }
 
     // A change was applied: the current step is open from now on.
@@ -70,47 +100,63 @@ public:
     // --- WorldJournal: each call goes to the encoder, which stores the change -------------
     CommandResult createMesh(MeshKey mesh, const MeshPropertiesUpdate& properties) override {
         changed();
+        undo.push_back(undoFrames([&] { undoEncoder.destroyEntity(EntityKey::mesh(mesh)); }));
         return encoder.createMesh(mesh, properties);
     }
     CommandResult createText(TextKey text, const TextPropertiesUpdate& properties) override {
         changed();
+        undo.push_back(undoFrames([&] { undoEncoder.destroyEntity(EntityKey::text(text)); }));
         return encoder.createText(text, properties);
     }
     CommandResult destroyEntity(EntityKey entity) override {
-        changed();
+        opaque();
         return encoder.destroyEntity(entity);
     }
     CommandResult setMeshProperties(MeshKey mesh, const MeshPropertiesUpdate& properties) override {
-        changed();
+        opaque();
         return encoder.setMeshProperties(mesh, properties);
     }
     CommandResult setTextProperties(TextKey text, const TextPropertiesUpdate& properties) override {
-        changed();
+        opaque();
         return encoder.setTextProperties(text, properties);
     }
     CommandResult applyTransformation(MeshKey mesh) override {
-        changed();
+        opaque();
         return encoder.applyTransformation(mesh);
+    }
+    void beforeGraphDiff(MeshKey mesh, const GraphDiffView& diff) override {
+        if (invertible)
+            invertible = inverter.before(live.mesh(mesh)->graph(), diff);
     }
     CommandResult applyGraphDiff(MeshKey mesh, const GraphDiffView& diff) override {
         changed();
+        if (invertible) {
+            std::vector<OwnedGraphDiff> diffs;
+            invertible = inverter.after(live.mesh(mesh)->graph(), diffs);
+            if (invertible) {
+                undo.push_back(undoFrames([&] {
+                    for (const OwnedGraphDiff& d : diffs)
+                        undoEncoder.applyGraphDiff(mesh, d.view());
+                }));
+            }
+        }
         return encoder.applyGraphDiff(mesh, diff);
     }
     void clientChanged(ClientInstance client, const std::string& name, bool connected) override {
-        changed();
+        opaque();
         encoder.clientChanged(client, name, connected);
     }
     void clientEntitiesRemoved(ClientInstance client) override {
-        changed();
+        opaque();
         encoder.clientEntitiesRemoved(client);
     }
     void graphEdited(MeshKey mesh, std::uint64_t revision) override {
-        changed();
+        opaque();
         encoder.graphEdited(mesh, revision);
     }
     void beforeGraphChange() override { encoder.beforeGraphChange(); }
     void worldCleared() override {
-        changed();
+        opaque();
         encoder.worldCleared();
     }
 
@@ -129,10 +175,22 @@ public:
         sinceKeyframe += step.bytes;
         steps.push_back(std::move(step));
         stepEnds.push_back(firstUpdate + updates.size());
+        StepUndo stepUndo;
+        stepUndo.invertible = invertible;
+        if (invertible) {
+            stepUndo.ops = std::move(undo);
+            for (const Undo& op : stepUndo.ops)
+                for (const std::string& frame : op.frames)
+                    stepUndo.bytes += frame.size();
+            stats.inverseBytes += stepUndo.bytes;
+        }
+        undos.push_back(std::move(stepUndo));
+        undo.clear();
+        invertible = true;
         open = false;
         openChanges = 0;
         const std::size_t lastSize = keyframes.back().snapshot.size();
-        if (sinceKeyframe >= std::max(lastSize, kMinKeyframeSpacing))
+        if (sinceKeyframe >= std::max(2 * lastSize, kMinKeyframeSpacing))
             takeKeyframe();
         enforceCap();
     }
@@ -176,6 +234,8 @@ public:
             ++firstUpdate;
         }
         while (firstPosition < base.position) {
+            stats.inverseBytes -= undos.front().bytes;
+            undos.pop_front();
             steps.pop_front();
             stepEnds.pop_front();
             ++firstPosition;
@@ -194,11 +254,72 @@ public:
 
     // --- Showing the past ----------------------------------------------------------------
 
+    // Applies one frame of the lecture encoding to the past world.
+    CommandResult applyFrame(const std::string& frame) {
+        net::LectureUpdateHeader header;
+        net::LectureSideEffects effects;
+        CommandResult e = decoder.parseUpdate(
+            {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header);
+        if (!e)
+            e = decoder.applyUpdate(past, &effects);
+        return e;
+    }
+
+    // The frames `encode` makes with the undo encoder.
+    template <class Encode>
+    Undo undoFrames(Encode encode) {
+        encode();
+        return Undo{undoEncoder.takeUpdates()};
+    }
+
+    // Bytes of the changes from `from` up to `to`.
+    std::size_t updateBytes(std::size_t from, std::size_t to) const {
+        std::size_t n = 0;
+        for (std::size_t p = from + 1; p <= to; ++p)
+            n += steps[p - firstPosition - 1].bytes;
+        return n;
+    }
+
+    // Steps back from the position shown to `position` through the steps' inverses, when
+    // every step in between has one and that is cheaper than rebuilding from `keyframe`.
+    bool undoTo(std::size_t position, const Keyframe& keyframe) {
+        if (!pastPosition || *pastPosition <= position || position < firstPosition)
+            return false;
+        std::size_t bytes = 0;
+        for (std::size_t p = position + 1; p <= *pastPosition; ++p) {
+            const StepUndo& u = undos[p - firstPosition - 1];
+            if (!u.invertible)
+                return false;
+            bytes += u.bytes;
+        }
+        if (bytes > keyframe.snapshot.size() + updateBytes(keyframe.position, position))
+            return false;
+        for (std::size_t p = *pastPosition; p > position; --p) {
+            const StepUndo& u = undos[p - firstPosition - 1];
+            for (auto op = u.ops.rbegin(); op != u.ops.rend(); ++op) {
+                CommandResult e;
+                for (const std::string& frame : op->frames) {
+                    if (!e)
+                        e = applyFrame(frame);
+                }
+                if (e) {
+                    pastPosition.reset();  // half undone: rebuild from a keyframe
+                    return false;
+                }
+            }
+            pastPosition = p - 1;
+            ++stats.stepsUndone;
+        }
+        return true;
+    }
+
     CommandResult rebuild(std::size_t position) {
         // Forward from the position shown when that is cheaper than from a keyframe.
         auto keyframe = std::prev(
             std::upper_bound(keyframes.begin(), keyframes.end(), position,
                              [](std::size_t p, const Keyframe& k) { return p < k.position; }));
+        if (undoTo(position, *keyframe))
+            return std::nullopt;
         std::size_t from = keyframe->update;
         const bool forward =
             pastPosition && *pastPosition <= position && *pastPosition >= keyframe->position;
@@ -214,14 +335,7 @@ public:
         }
         const std::size_t to = updateAt(position);
         for (std::size_t u = from; u < to; ++u) {
-            const std::string& frame = updates[u - firstUpdate];
-            net::LectureUpdateHeader header;
-            net::LectureSideEffects effects;
-            CommandResult e = decoder.parseUpdate(
-                {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header);
-            if (!e)
-                e = decoder.applyUpdate(past, &effects);
-            if (e) {
+            if (CommandResult e = applyFrame(updates[u - firstUpdate])) {
                 pastPosition.reset();
                 return e;
             }
@@ -229,12 +343,6 @@ public:
         pastPosition = position;
         return std::nullopt;
     }
-
-    struct Keyframe {
-        std::size_t position = 0;  // the world after this many steps
-        std::size_t update = 0;    // the first update after it
-        std::string snapshot;
-    };
 
     World& live;
     net::LectureEncoder encoder;
@@ -244,6 +352,12 @@ public:
     std::size_t firstUpdate = 0;
     std::deque<HistoryStep> steps;     // step firstPosition + 1 + i at [i]
     std::deque<std::size_t> stepEnds;  // the first update after each step
+    std::deque<StepUndo> undos;        // each step's inverse
+    std::vector<Undo> undo;            // of the open step
+    bool invertible = true;            // the open step has an exact inverse
+    GraphDiffInverter inverter;
+    World undoScratch;  // the undo encoder's world: never read (no direct edits)
+    net::LectureEncoder undoEncoder{kHistoryLecture, undoScratch};
     std::size_t firstPosition = 0;
     std::deque<Keyframe> keyframes;  // by position; the first is the oldest kept
     std::size_t sinceKeyframe = 0;

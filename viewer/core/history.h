@@ -50,11 +50,13 @@ struct HistoryStep {
 
 struct HistoryStats {
     std::size_t changeBytes = 0;    // encoded changes held
+    std::size_t inverseBytes = 0;   // the steps' inverses held
     std::size_t keyframeBytes = 0;  // snapshots held
     std::size_t keyframes = 0;
     std::size_t droppedSteps = 0;   // by the memory cap, since the start
     std::size_t receivedBytes = 0;  // every change ever recorded
-    std::size_t memoryBytes() const { return changeBytes + keyframeBytes; }
+    std::size_t stepsUndone = 0;    // steps taken back through their inverse
+    std::size_t memoryBytes() const { return changeBytes + inverseBytes + keyframeBytes; }
 };
 
 class History {

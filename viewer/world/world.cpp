@@ -238,6 +238,7 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     }
     for (WorldJournal* journal : _journals) {
         journal->beforeGraphChange();
+        journal->beforeGraphDiff(key, diff);
     }
     const std::size_t selectedBefore = mesh->_graph.selectedVertexCount();
     mesh->_graph.apply(diff, nextRevision(), &plan);

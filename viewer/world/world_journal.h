@@ -25,6 +25,9 @@ public:
     // A graph is about to change through a command (a diff, a transformation): direct
     // edits heard of before must be read now, before their slots change meaning.
     virtual void beforeGraphChange() = 0;
+    // A graph diff that passed validation is about to be applied to `mesh` (after
+    // beforeGraphChange()); the graph still holds what it will change.
+    virtual void beforeGraphDiff(MeshKey /*mesh*/, const GraphDiffView& /*diff*/) {}
     // Everything was removed (World::clear()).
     virtual void worldCleared() = 0;
 };
