@@ -6,6 +6,7 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
+#include "viewer/ui/inspector.h"
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/main_window.h"
 #include "viewer/ui/render_view.h"
@@ -156,6 +157,17 @@ private slots:
         QVERIFY(permission(*_peer, 300) == std::nullopt);
         QVERIFY(step->isEnabled());
         QVERIFY(answer(step) == std::optional<std::uint32_t>(3));
+
+        // The inspector tells the history of a selected vertex.
+        const nb::viewer::MeshKey cubeKey{nb::viewer::ClientInstance{kInstance}, 1};
+        const nb::viewer::VertexId zero{0};
+        core.world().setVerticesSelected(cubeKey, std::span(&zero, 1), true);
+        window.inspector()->setShown(true);
+        window.inspector()->refresh();
+        const QString report = window.inspector()->toPlainText();
+        QVERIFY2(report.contains("vertex 0: created at step 1 (build: checkpoint 1), moved at "
+                                 "steps 2, 3"),
+                 qPrintable(report.right(400)));
 
         // The strip's start is the world before the cube.
         nb::viewer::ui::TimelineStrip* strip = timeline->strip();

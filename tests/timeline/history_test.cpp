@@ -330,6 +330,31 @@ TEST(HistoryTest, StepsBackThroughTheInversesOfEveryKindOfGraphChange) {
     }
     expectStepsBack(history, hashes);
     EXPECT_EQ(history.stats().stepsUndone - built, 2 * invertible);
+
+    // What each step did, and each element's history.
+    const auto five = history.changesOf(5);
+    ASSERT_EQ(five.size(), 2u);
+    EXPECT_TRUE(five.at(MeshKey{kClient, 2}).created);
+    EXPECT_EQ(five.at(kMesh).addedVertices, std::vector<std::uint32_t>{9});
+    EXPECT_EQ(five.at(kMesh).addedFaces, std::vector<std::uint32_t>{7});
+    using What = ElementEvent::What;
+    auto events = [&](std::uint32_t vertex) {
+        std::vector<std::pair<std::size_t, What>> out;
+        for (const ElementEvent& e : history.elementHistory(kMesh, ElementKind::Vertex, vertex))
+            out.emplace_back(e.position, e.what);
+        return out;
+    };
+    using Events = std::vector<std::pair<std::size_t, What>>;
+    EXPECT_EQ(
+        events(4),
+        (Events{{1, What::Created}, {2, What::Changed}, {3, What::Moved}, {4, What::Removed}}));
+    EXPECT_EQ(events(2), (Events{{1, What::Created}, {2, What::Changed}, {3, What::Moved}}));
+    EXPECT_EQ(events(9), (Events{{5, What::Created}, {6, What::Removed}}));
+    EXPECT_TRUE(events(77).empty());
+    const auto faceOne = history.elementHistory(kMesh, ElementKind::Face, 1);
+    ASSERT_EQ(faceOne.size(), 3u);
+    EXPECT_EQ(faceOne[2].what, What::Removed);
+    EXPECT_EQ(faceOne[2].position, 4u);
 }
 
 // The user of a viewer window: answers each checkpoint with Step and notes the live world

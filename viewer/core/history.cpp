@@ -22,7 +22,86 @@ std::string mib(std::size_t bytes) {
     return std::to_string((bytes + (1u << 19)) >> 20) + " MiB";
 }
 
+// Notes what the world commands of a step do, per mesh, without applying them.
+class ChangeCollector final : public WorldCommands {
+public:
+    std::map<MeshKey, MeshStepChanges> meshes;
+
+    CommandResult createMesh(MeshKey mesh, const MeshPropertiesUpdate&) override {
+        meshes[mesh].created = true;
+        return std::nullopt;
+    }
+    CommandResult createText(TextKey, const TextPropertiesUpdate&) override { return std::nullopt; }
+    CommandResult destroyEntity(EntityKey entity) override {
+        if (entity.kind == EntityKind::Mesh)
+            meshes[MeshKey{entity.owner, entity.id}].destroyed = true;
+        return std::nullopt;
+    }
+    CommandResult setMeshProperties(MeshKey mesh, const MeshPropertiesUpdate&) override {
+        meshes[mesh].propertiesChanged = true;
+        return std::nullopt;
+    }
+    CommandResult setTextProperties(TextKey, const TextPropertiesUpdate&) override {
+        return std::nullopt;
+    }
+    CommandResult applyTransformation(MeshKey mesh) override {
+        meshes[mesh].propertiesChanged = true;
+        return std::nullopt;
+    }
+    CommandResult applyGraphDiff(MeshKey mesh, const GraphDiffView& diff) override {
+        MeshStepChanges& c = meshes[mesh];
+        c.reset = c.reset || diff.reset;
+        auto append = [](std::vector<std::uint32_t>& to, std::span<const std::uint32_t> ids) {
+            to.insert(to.end(), ids.begin(), ids.end());
+        };
+        append(c.removedFaces, diff.removedFaces);
+        append(c.removedEdges, diff.removedEdges);
+        append(c.removedVertices, diff.removedVertices);
+        for (std::size_t i = 0; i < diff.addedVertices.count(); ++i)
+            c.addedVertices.push_back(diff.addedVertices.idAt(i));
+        for (std::size_t i = 0; i < diff.addedEdges.count(); ++i)
+            c.addedEdges.push_back(diff.addedEdges.idAt(i));
+        for (std::size_t i = 0; i < diff.addedFaces.count(); ++i)
+            c.addedFaces.push_back(diff.addedFaces.idAt(i));
+        append(c.movedVertices, diff.movedVertices.ids);
+        auto changed = [&c](ElementKind kind) -> std::vector<std::uint32_t>& {
+            return kind == ElementKind::Vertex ? c.changedVertices
+                   : kind == ElementKind::Edge ? c.changedEdges
+                                               : c.changedFaces;
+        };
+        for (const ColorAttributeView& a : diff.colors)
+            append(changed(a.kind), a.ids);
+        for (const SizeAttributeView& a : diff.sizes)
+            append(changed(a.kind), a.ids);
+        for (const FlagAttributeView& a : diff.flags) {
+            append(changed(a.kind), a.setIds);
+            append(changed(a.kind), a.clearedIds);
+        }
+        for (const LabelAttributeView& a : diff.labels)
+            append(changed(a.kind), a.ids);
+        return std::nullopt;
+    }
+};
+
+bool contains(const std::vector<std::uint32_t>& ids, std::uint32_t id) {
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
 }  // namespace
+
+const char* elementEventName(ElementEvent::What what) {
+    switch (what) {
+        case ElementEvent::What::Created:
+            return "created";
+        case ElementEvent::What::Moved:
+            return "moved";
+        case ElementEvent::What::Changed:
+            return "changed";
+        case ElementEvent::What::Removed:
+            return "removed";
+    }
+    return "?";
+}
 
 class History::Impl final : public WorldJournal {
 public:
@@ -487,6 +566,56 @@ const World& History::shownWorld() const {
 
 HistoryStats History::stats() const {
     return _impl->stats;
+}
+
+std::map<MeshKey, MeshStepChanges> History::changesOf(std::size_t position) const {
+    const Impl& d = *_impl;
+    if (position <= d.firstPosition || position > d.lastPosition())
+        return {};
+    ChangeCollector collector;
+    net::LectureDecoder decoder;
+    for (std::size_t u = d.updateAt(position - 1); u < d.updateAt(position); ++u) {
+        const std::string& frame = d.updates[u - d.firstUpdate];
+        net::LectureUpdateHeader header;
+        if (!decoder.parseUpdate(
+                {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header))
+            (void)decoder.dispatchWorldChange(collector);
+    }
+    return std::move(collector.meshes);
+}
+
+std::vector<ElementEvent> History::elementHistory(MeshKey mesh, ElementKind kind,
+                                                  std::uint32_t id) const {
+    std::vector<ElementEvent> events;
+    bool alive = false;  // as far as the steps kept tell
+    for (std::size_t p = firstPosition() + 1; p <= lastPosition(); ++p) {
+        const std::map<MeshKey, MeshStepChanges> changes = changesOf(p);
+        const auto found = changes.find(mesh);
+        if (found == changes.end())
+            continue;
+        const MeshStepChanges& c = found->second;
+        const bool vertex = kind == ElementKind::Vertex, edge = kind == ElementKind::Edge;
+        const auto& added = vertex ? c.addedVertices : edge ? c.addedEdges : c.addedFaces;
+        const auto& removals = vertex ? c.removedVertices : edge ? c.removedEdges : c.removedFaces;
+        const auto& changed = vertex ? c.changedVertices : edge ? c.changedEdges : c.changedFaces;
+        const bool created = contains(added, id);
+        // A reset or the mesh's end takes the element only if it was there.
+        const bool removed = contains(removals, id) || (alive && (c.destroyed || c.reset));
+        if (removed && created) {
+            events.push_back(
+                {p, alive ? ElementEvent::What::Changed : ElementEvent::What::Created});
+        } else if (removed) {
+            events.push_back({p, ElementEvent::What::Removed});
+        } else if (created) {
+            events.push_back({p, ElementEvent::What::Created});
+        }
+        alive = created || (alive && !removed);
+        if (vertex && contains(c.movedVertices, id) && !created)
+            events.push_back({p, ElementEvent::What::Moved});
+        if (contains(changed, id) && !created)
+            events.push_back({p, ElementEvent::What::Changed});
+    }
+    return events;
 }
 
 }  // namespace nb::viewer

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -47,6 +48,27 @@ struct HistoryStep {
     std::size_t changes = 0;  // world changes in the step
     std::size_t bytes = 0;    // their encoded size
 };
+
+// What one step did to one mesh (ids of its elements).
+struct MeshStepChanges {
+    bool created = false;    // the mesh itself came in the step
+    bool destroyed = false;  // or went
+    bool reset = false;      // its whole graph was replaced
+    std::vector<std::uint32_t> addedVertices, addedEdges, addedFaces;
+    std::vector<std::uint32_t> removedVertices, removedEdges, removedFaces;
+    std::vector<std::uint32_t> movedVertices;
+    // Elements whose colour, size, flags or label changed, per kind.
+    std::vector<std::uint32_t> changedVertices, changedEdges, changedFaces;
+    bool propertiesChanged = false;
+};
+
+// One entry of an element's history.
+struct ElementEvent {
+    enum class What : std::uint8_t { Created, Moved, Changed, Removed };
+    std::size_t position = 0;  // the step
+    What what = What::Created;
+};
+const char* elementEventName(ElementEvent::What what);
 
 struct HistoryStats {
     std::size_t changeBytes = 0;    // encoded changes held
@@ -107,6 +129,15 @@ public:
     const World& shownWorld() const;
 
     HistoryStats stats() const;
+
+    // What the step ending at `position` did, per mesh (decoded from its changes, O(step)).
+    std::map<MeshKey, MeshStepChanges> changesOf(std::size_t position) const;
+    // When an element was created, moved, changed and removed, over the steps kept,
+    // oldest first (O(history): for an inspector, not for every frame). Removals are the
+    // ones a diff names, a reset's and the mesh's own; an edge or face that went with its
+    // vertex is not listed.
+    std::vector<ElementEvent> elementHistory(MeshKey mesh, ElementKind kind,
+                                             std::uint32_t id) const;
 
 private:
     class Impl;

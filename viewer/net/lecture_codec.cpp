@@ -553,6 +553,13 @@ CommandResult LectureDecoder::applyUpdate(World& world, LectureSideEffects* effe
     }
 }
 
+CommandResult LectureDecoder::dispatchWorldChange(WorldCommands& target) {
+    const pb::LectureUpdate& u = _impl->update;
+    if (u.change_case() != pb::LectureUpdate::kWorld)
+        return std::nullopt;
+    return wire_in::dispatchWorldBody(u.world(), ClientInstance{u.owner()}, target, _impl->diff);
+}
+
 CommandResult LectureDecoder::applySnapshot(std::span<const std::uint8_t> frame, World& world,
                                             LectureSnapshotInfo* info) {
     pb::LectureSnapshot& s = _impl->snapshot;

@@ -110,6 +110,9 @@ public:
     // Applies the last parsed update to `world`. An error leaves the world unchanged by it
     // (the student then resyncs).
     CommandResult applyUpdate(World& world, LectureSideEffects* effects);
+    // Gives the last parsed update's world change (a command or a graph diff) to
+    // `target`; updates of other kinds (clients, camera, pointer) are ignored.
+    CommandResult dispatchWorldChange(WorldCommands& target);
 
     // Replaces everything in `world` by the snapshot. A snapshot that does not parse or is
     // refused is an error and leaves `world` as it was; one whose content does not apply or

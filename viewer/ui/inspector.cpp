@@ -2,7 +2,10 @@
 
 #include <QFontDatabase>
 
+#include "viewer/core/history.h"
 #include "viewer/world/selection_report.h"
+
+#include <string>
 
 namespace nb::viewer::ui {
 
@@ -26,7 +29,64 @@ std::uint64_t Inspector::signature() const {
             h = (h ^ text->revision()) * 0x100000001B3ull;
         }
     }
+    if (_history) {
+        h = (h ^ (_history->lastPosition() + 1)) * 0x100000001B3ull;
+        h = (h ^ _history->firstPosition()) * 0x100000001B3ull;
+    }
     return h;
+}
+
+namespace {
+
+// "created at step 3 (insert: point 3 of 14), moved at steps 5, 9"
+std::string describeEvents(const History& history, const std::vector<ElementEvent>& events) {
+    std::string text;
+    for (std::size_t i = 0; i < events.size();) {
+        const ElementEvent::What what = events[i].what;
+        std::vector<std::size_t> positions;
+        for (; i < events.size() && events[i].what == what; ++i)
+            positions.push_back(events[i].position);
+        if (!text.empty())
+            text += ", ";
+        text += elementEventName(what);
+        text += positions.size() == 1 ? " at step " : " at steps ";
+        for (std::size_t k = 0; k < positions.size() && k < 12; ++k)
+            text += (k ? ", " : "") + std::to_string(positions[k]);
+        if (positions.size() > 12)
+            text += ", ... (" + std::to_string(positions.size()) + " in all)";
+        if (positions.size() == 1) {
+            const HistoryStep& step = history.step(positions.front());
+            if (!step.phase.empty() || !step.description.empty())
+                text +=
+                    " (" + step.phase + (step.phase.empty() ? "" : ": ") + step.description + ")";
+        }
+    }
+    return text.empty() ? "no change in the steps kept" : text;
+}
+
+}  // namespace
+
+std::string Inspector::historyReport() const {
+    if (!_history || _history->lastPosition() == _history->firstPosition()) {
+        return {};
+    }
+    constexpr std::size_t kMaxVertices = 20;
+    std::string text;
+    const Selection selection = _world.selection();
+    for (const SelectedVertices& selected : selection.vertices) {
+        std::size_t shown = 0;
+        for (VertexId v : selected.vertices) {
+            if (shown++ == kMaxVertices) {
+                text += "  (more vertices not shown)\n";
+                break;
+            }
+            text += "  vertex " + std::to_string(v.value) + ": " +
+                    describeEvents(*_history, _history->elementHistory(
+                                                  selected.mesh, ElementKind::Vertex, v.value)) +
+                    "\n";
+        }
+    }
+    return text.empty() ? text : "History (steps of the timeline)\n" + text;
 }
 
 void Inspector::refresh() {
@@ -39,7 +99,11 @@ void Inspector::refresh() {
     }
     _shownOnce = true;
     _shownSignature = now;
-    setPlainText(QString::fromStdString(selectionReport(_world)));
+    std::string report = selectionReport(_world);
+    if (const std::string history = historyReport(); !history.empty()) {
+        report += "\n" + history;
+    }
+    setPlainText(QString::fromStdString(report));
 }
 
 void Inspector::setShown(bool shown) {

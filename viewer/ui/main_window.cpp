@@ -83,6 +83,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
     // The inspector shares the outliner's place, as a tab behind it.
     _inspector = new Inspector(_core.world(), this);
+    _inspector->setHistory(&_core.history());
     QDockWidget* inspectorDock =
         dock(_inspector, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
     tabifyDockWidget(outlinerDock, inspectorDock);

@@ -84,6 +84,7 @@ public:
 
     RenderView* renderView() const { return _renderView; }
     Outliner* outliner() const { return _outliner; }
+    Inspector* inspector() const { return _inspector; }
     LogWidget* logWidget() const { return _log; }
     QLabel* connectionsLabel() const { return _connections; }
     OperatorPanel* operatorPanel() const { return _operatorPanel; }
