@@ -67,6 +67,8 @@ const char* const kUsage =
     "                           when no client has synced by then\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --quiet                  do not echo the log to standard error\n"
+    "  --history-mib <N>        memory the timeline's history may hold (default 1024; the\n"
+    "                           oldest steps go beyond it); 0 keeps no history\n"
     "  --reset-settings         forget the window's saved size, docks and console variables\n"
     "                           (kept in ~/.config/nubuck/nubuck.ini) and start from the defaults\n"
     "  --token <secret>         welcome only clients that send this access token (their\n"
@@ -105,6 +107,7 @@ struct Options {
     bool noRender = false;
     std::string screenshotPath;
     double timeoutSeconds = 0;  // 0: none
+    std::size_t historyBytes = std::size_t(1) << 30;
     std::uint32_t width = 1280;
     std::uint32_t height = 960;
     bool operators = true;
@@ -169,6 +172,20 @@ int parseArguments(int argc, char** argv, Options& o) {
             if (!v)
                 return kExitUsage;
             o.screenshotPath = v;
+        } else if (arg == "--history-mib") {
+            const char* v = value("--history-mib");
+            if (!v)
+                return kExitUsage;
+            char* end = nullptr;
+            const long long mib = std::strtoll(v, &end, 10);
+            if (end == v || *end != '\0' || mib < 0 || mib > (1ll << 20)) {
+                std::fprintf(stderr,
+                             "nubuck: --history-mib wants a number of MiB from 0 to 1048576, "
+                             "not '%s'\n",
+                             v);
+                return kExitUsage;
+            }
+            o.historyBytes = std::size_t(mib) << 20;
         } else if (arg == "--timeout") {
             const char* v = value("--timeout");
             if (!v)
@@ -565,6 +582,7 @@ int run(int argc, char** argv) {
         ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
     }
     coreOptions.accessToken = options.token;
+    coreOptions.historyBytes = options.historyBytes;
     if (!configureLecture(options, coreOptions) ||
         !configureClientEncryption(options, coreOptions)) {
         return kExitUsage;

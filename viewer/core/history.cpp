@@ -268,8 +268,9 @@ public:
         invertible = true;
         open = false;
         openChanges = 0;
-        const std::size_t lastSize = keyframes.back().snapshot.size();
-        if (sinceKeyframe >= std::max(2 * lastSize, kMinKeyframeSpacing))
+        // A keyframe once the changes since the last one outweigh the world (its memory is
+        // a few times its encoding): rebuilding from it is then cheaper than replaying.
+        if (sinceKeyframe >= std::max(live.memoryBytes(), kMinKeyframeSpacing))
             takeKeyframe();
         enforceCap();
     }

@@ -93,6 +93,7 @@ class ViewerCore::Impl final : public net::SessionMessages {
 public:
     explicit Impl(ViewerCoreOptions o) : options(std::move(o)) {
         history.setLog([this](const std::string& line) { viewerLog(LogLevel::Info, line); });
+        history.setMemoryCap(options.historyBytes);
     }
 
     ViewerCoreOptions options;

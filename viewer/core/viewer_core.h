@@ -43,6 +43,8 @@ struct ViewerCoreOptions {
     /// Non-empty (a Z85 CURVE secret key): the client endpoint is encrypted, and clients
     /// need the matching public key (a viewer listening beyond loopback).
     std::string curveSecretKey;
+    /// The memory the history of steps (the timeline) may hold; 0 keeps none.
+    std::size_t historyBytes = std::size_t(1) << 30;
     /// Set: publish this viewer's world, camera and pointer as a lecture.
     std::optional<LectureOptions> lecture;
     /// Set: show a presenter's lecture (a read-only copy: clients may query, not change).

@@ -738,15 +738,16 @@ void MainWindow::addConfigVariables() {
             _renderView->camera().setFovYDegrees(float(_variables.number("cam_fovY")));
             _renderView->update();
         });
-    _variables.add({"h_memory_mib", ConfigType::Int, "1024",
-                    "memory the timeline's history may hold, in MiB; the oldest steps are "
-                    "dropped beyond it; 0 keeps no history",
-                    0, 1 << 20},
-                   [this](const ConfigVariable&) {
-                       _core.history().setMemoryCap(std::size_t(_variables.integer("h_memory_mib"))
-                                                    << 20);
-                       _timeline->refresh();
-                   });
+    _variables.add(
+        {"h_memory_mib", ConfigType::Int,
+         std::to_string(_core.history().recording() ? _core.history().memoryCap() >> 20 : 0),
+         "memory the timeline's history may hold, in MiB; the oldest steps are "
+         "dropped beyond it; 0 keeps no history",
+         0, 1 << 20},
+        [this](const ConfigVariable&) {
+            _core.history().setMemoryCap(std::size_t(_variables.integer("h_memory_mib")) << 20);
+            _timeline->refresh();
+        });
     _variables.add({"cam_up", ConfigType::Int, "0",
                     "the world's up axis, which the camera orbits about: 0 Z (Blender, CGAL), "
                     "1 Y (OpenGL, most mesh files); changing it resets the view",
