@@ -6,6 +6,7 @@
 #include "protocol_peer.h"
 #include "window_rig.h"
 
+#include "viewer/ui/console_widget.h"
 #include "viewer/ui/inspector.h"
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/main_window.h"
@@ -169,6 +170,18 @@ private slots:
                                  "steps 2, 3"),
                  qPrintable(report.right(400)));
 
+        // The step that built the cube shows its faces as created (green), unless the
+        // highlight is switched off.
+        QVERIFY(timeline->show(1));
+        QVERIFY(window.renderView()->hasHighlights());
+        const int highlighted = greenPixels(window);
+        QVERIFY2(highlighted > 2000, qPrintable(QString::number(highlighted)));
+        window.console()->run("h_highlight 0");
+        QVERIFY(!window.renderView()->hasHighlights());
+        const int plain = greenPixels(window);
+        QVERIFY2(plain < highlighted / 10, qPrintable(QString::number(plain)));
+        window.console()->run("h_highlight 1");
+
         // The strip's start is the world before the cube.
         nb::viewer::ui::TimelineStrip* strip = timeline->strip();
         QTest::mouseClick(strip, Qt::LeftButton, {}, QPoint(strip->xOf(0), strip->height() / 2));
@@ -180,6 +193,24 @@ private slots:
     }
 
 private:
+    // Pixels of the view that are clearly green (the highlight of created elements).
+    static int greenPixels(nb::viewer::ui::MainWindow& window) {
+        std::string error;
+        const auto image = window.renderView()->renderScreenshot({0, 0}, error);
+        if (!image) {
+            qWarning("%s", error.c_str());
+            return -1;
+        }
+        int count = 0;
+        for (int y = 0; y < image->height; ++y) {
+            for (int x = 0; x < image->width; ++x) {
+                const std::uint8_t* p = image->pixel(x, y);
+                count += p[1] > p[0] + 50 && p[1] > p[2] + 40 ? 1 : 0;
+            }
+        }
+        return count;
+    }
+
     // Waits until the client waits at `id`, and notes the live world's hash there.
     void reach(std::uint32_t id) {
         _peer->send(checkpoint(id));

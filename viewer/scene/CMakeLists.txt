@@ -5,6 +5,7 @@ find_package(Qt6 REQUIRED COMPONENTS Gui)
 
 add_library(nb_viewer_scene STATIC
   camera_state.cpp camera_state.h
+  element_highlight.h
   element_labels.cpp element_labels.h
   label_budget.h
   label_image.cpp label_image.h

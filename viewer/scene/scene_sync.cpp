@@ -129,6 +129,37 @@ void SceneSync::setDefaultShading(ShadingMode mode) {
     _defaultShading = shadingOf(mode);
 }
 
+void SceneSync::setHighlights(std::map<MeshKey, ElementHighlight> highlights) {
+    // A mesh whose highlight changes is read again in full.
+    for (auto* side : {&_highlights, &highlights}) {
+        for (const auto& [key, highlight] : *side) {
+            const auto old = _highlights.find(key);
+            const auto now = highlights.find(key);
+            const bool same =
+                old != _highlights.end() && now != highlights.end() && old->second == now->second;
+            if (!same) {
+                if (auto tracked = _tracked.find(key); tracked != _tracked.end()) {
+                    _scene.destroyMesh(tracked->second.id);
+                    _tracked.erase(tracked);
+                }
+            }
+        }
+    }
+    _highlights = std::move(highlights);
+}
+
+render::Rgba8 SceneSync::highlighted(const std::unordered_map<Slot, HighlightColor>* colors,
+                                     Slot slot, render::Rgba8 color) {
+    if (colors == nullptr) {
+        return color;
+    }
+    const auto found = colors->find(slot);
+    if (found == colors->end()) {
+        return color;
+    }
+    return {found->second.r, found->second.g, found->second.b, color.a};
+}
+
 void SceneSync::invalidate() {
     _tracked.clear();
     _labels.clear();
@@ -211,6 +242,8 @@ void SceneSync::syncLabels(const World& world) {
 }
 
 void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& stats) {
+    const auto highlight = _highlights.find(mesh.key());
+    _highlight = highlight == _highlights.end() ? nullptr : &highlight->second;
     if (tracked.revision != 0 && mesh.createdRevision() > tracked.revision) {
         // Destroyed and created again under the same key since the last update.
         _scene.destroyMesh(tracked.id);
@@ -334,7 +367,9 @@ void SceneSync::writeVerticesChunk(const Mesh& mesh, render::RenderMesh& target,
             if (states[slot] & kStateSelected) {
                 color = kSelectedColor;
             }
-            _colors[i] = shown(color, states[slot]);
+            _colors[i] =
+                shown(highlighted(_highlight ? &_highlight->vertices : nullptr, slot, color),
+                      states[slot]);
         }
         target.writeVertexColors(begin, _colors);
     }
@@ -377,7 +412,9 @@ void SceneSync::writeEdgesChunk(const Mesh& mesh, render::RenderMesh& target, st
         _colors.resize(count);
         for (std::size_t i = 0; i < count; ++i) {
             const std::uint32_t slot = begin + std::uint32_t(i);
-            _colors[i] = shown(elementColor(colors, states[slot], slot, fallback), states[slot]);
+            _colors[i] = shown(highlighted(_highlight ? &_highlight->edges : nullptr, slot,
+                                           elementColor(colors, states[slot], slot, fallback)),
+                               states[slot]);
         }
         target.writeEdgeColors(begin, _colors);
     }
@@ -435,7 +472,9 @@ void SceneSync::writeTrianglesChunk(const Mesh& mesh, render::RenderMesh& target
                 _colors[i] = {0, 0, 0, 0};
                 continue;
             }
-            _colors[i] = shown(elementColor(colors, states[face], face, fallback), states[face]);
+            _colors[i] = shown(highlighted(_highlight ? &_highlight->faces : nullptr, face,
+                                           elementColor(colors, states[face], face, fallback)),
+                               states[face]);
         }
         target.writeTriangleColors(begin, _colors);
     }

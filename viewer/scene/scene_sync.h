@@ -2,6 +2,7 @@
 
 #include "viewer/input/camera.h"
 #include "viewer/render/render_scene.h"
+#include "viewer/scene/element_highlight.h"
 #include "viewer/scene/element_labels.h"
 #include "viewer/scene/label_budget.h"
 
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 namespace nb::viewer::scene {
@@ -55,6 +57,11 @@ public:
     /// How faces of meshes without a shading of their own (ShadingMode::Default) are lit:
     /// as meshes of `mode` are. Takes effect with the next update.
     void setDefaultShading(ShadingMode mode);
+
+    /// Colours that override the world's for some elements (element_highlight.h), e.g.
+    /// what the step of the history on screen changed. A mesh whose highlight changes is
+    /// read again in full with the next update; an empty map shows the world's own colours.
+    void setHighlights(std::map<MeshKey, ElementHighlight> highlights);
 
     /// The render mesh showing `mesh`, if it is synced.
     const render::RenderMesh* renderMesh(MeshKey mesh) const;
@@ -112,6 +119,11 @@ private:
     void resolveSizes(std::span<const float> sizes, std::span<const std::uint8_t> states,
                       std::uint32_t begin, std::size_t count, float fallback);
 
+    static render::Rgba8 highlighted(const std::unordered_map<Slot, HighlightColor>* colors,
+                                     Slot slot, render::Rgba8 color);
+
+    std::map<MeshKey, ElementHighlight> _highlights;
+    const ElementHighlight* _highlight = nullptr;  // of the mesh being synced
     render::RenderScene& _scene;
     render::FaceShading _defaultShading = render::FaceShading::Lit;
     std::map<MeshKey, Tracked> _tracked;

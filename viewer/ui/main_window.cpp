@@ -657,8 +657,56 @@ std::optional<PointerState> MainWindow::pointer() const {
     return p;
 }
 
+namespace {
+
+// What the step at `position` created (green), moved (blue) and changed (yellow), by slot
+// of the world that shows it.
+std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history,
+                                                          std::size_t position,
+                                                          const World& shown) {
+    constexpr scene::HighlightColor kCreated{60, 200, 90}, kMoved{40, 150, 255},
+        kChanged{250, 210, 40};
+    std::map<MeshKey, scene::ElementHighlight> out;
+    for (const auto& [key, changes] : history.changesOf(position)) {
+        const Mesh* mesh = shown.mesh(key);
+        if (mesh == nullptr) {
+            continue;
+        }
+        const MeshGraph& graph = mesh->graph();
+        scene::ElementHighlight& h = out[key];
+        auto mark = [&](auto& target, const std::vector<std::uint32_t>& ids, auto slotOf,
+                        scene::HighlightColor color) {
+            for (std::uint32_t id : ids) {
+                if (const Slot s = slotOf(id); s != kNoSlot) {
+                    target[s] = color;
+                }
+            }
+        };
+        auto vertex = [&](std::uint32_t id) { return graph.vertexSlot(VertexId{id}); };
+        auto edge = [&](std::uint32_t id) { return graph.edgeSlot(EdgeId{id}); };
+        auto face = [&](std::uint32_t id) { return graph.faceSlot(FaceId{id}); };
+        mark(h.vertices, changes.changedVertices, vertex, kChanged);
+        mark(h.edges, changes.changedEdges, edge, kChanged);
+        mark(h.faces, changes.changedFaces, face, kChanged);
+        mark(h.vertices, changes.movedVertices, vertex, kMoved);
+        mark(h.vertices, changes.addedVertices, vertex, kCreated);
+        mark(h.edges, changes.addedEdges, edge, kCreated);
+        mark(h.faces, changes.addedFaces, face, kCreated);
+        if (h.vertices.empty() && h.edges.empty() && h.faces.empty()) {
+            out.erase(key);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 void MainWindow::shownWorldChanged() {
     _renderView->setWorld(_core.shownWorld());
+    const auto shown = _core.history().shownPosition();
+    _renderView->setHighlights(shown && _variables.boolean("h_highlight")
+                                   ? stepHighlights(_core.history(), *shown, _core.shownWorld())
+                                   : std::map<MeshKey, scene::ElementHighlight>{});
     const QString banner = _timeline->bannerText();
     _pastBanner->setText(banner);
     _pastBanner->setVisible(!banner.isEmpty());
@@ -748,6 +796,10 @@ void MainWindow::addConfigVariables() {
             _core.history().setMemoryCap(std::size_t(_variables.integer("h_memory_mib")) << 20);
             _timeline->refresh();
         });
+    _variables.add({"h_highlight", ConfigType::Bool, "1",
+                    "a step of the past shows what it created (green), moved (blue) and "
+                    "changed (yellow)"},
+                   [this](const ConfigVariable&) { shownWorldChanged(); });
     _variables.add({"cam_up", ConfigType::Int, "0",
                     "the world's up axis, which the camera orbits about: 0 Z (Blender, CGAL), "
                     "1 Y (OpenGL, most mesh files); changing it resets the view",

@@ -189,6 +189,10 @@ void RenderView::paintGL() {
         }
     }
     _gl->sync.setDefaultShading(_defaultShading);
+    if (_highlightsChanged) {
+        _highlightsChanged = false;
+        _gl->sync.setHighlights(_highlights);
+    }
     _gl->sync.update(*_world);
     const glm::ivec2 size = devicePixels();
     render::FrameParams params;
@@ -201,6 +205,12 @@ void RenderView::paintGL() {
     ++_frameCount;
     const double ms = double(clock.nsecsElapsed()) / 1e6;
     _frameMs = _frameCount == 1 ? ms : 0.8 * _frameMs + 0.2 * ms;
+}
+
+void RenderView::setHighlights(std::map<MeshKey, scene::ElementHighlight> highlights) {
+    _highlights = std::move(highlights);
+    _highlightsChanged = true;
+    update();
 }
 
 void RenderView::setWorld(const World& world) {
@@ -242,6 +252,10 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     }
     makeCurrent();
     _gl->sync.setDefaultShading(_defaultShading);
+    if (_highlightsChanged) {
+        _highlightsChanged = false;
+        _gl->sync.setHighlights(_highlights);
+    }
     _gl->sync.update(*_world);
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();

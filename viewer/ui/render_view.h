@@ -4,6 +4,7 @@
 #include "viewer/input/camera_controller.h"
 #include "viewer/render/frame_stats.h"
 #include "viewer/render/rgba_image.h"
+#include "viewer/scene/element_highlight.h"
 #include "viewer/scene/svg_export.h"
 #include "viewer/tools/world_picking.h"
 
@@ -13,6 +14,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +59,10 @@ public:
     /// must outlive the view or be replaced first. The scene is read afresh.
     void setWorld(const World& world);
     const World& world() const { return *_world; }
+    /// Colours over the world's for some elements (what the step shown changed); empty
+    /// for none. Schedules a repaint.
+    void setHighlights(std::map<MeshKey, scene::ElementHighlight> highlights);
+    bool hasHighlights() const { return !_highlights.empty(); }
 
     /// Renders the current view into an image of `sizePx` (0 = the view's size in device
     /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
@@ -135,6 +141,8 @@ private:
     void reportKey(KeyAction action, const QKeyEvent& event);
 
     const World* _world;
+    std::map<MeshKey, scene::ElementHighlight> _highlights;
+    bool _highlightsChanged = false;
     input::Camera _camera;
     render::Background _background;
     render::Lighting _lighting;
