@@ -28,6 +28,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev clang-14 libfuzzer-14-dev
   qt6-websockets-dev qt6-httpserver-dev libjs-three chromium
   doxygen graphviz dpkg-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 )
 
 say() { printf '\033[1mnubuck:\033[0m %s\n' "$*" >&2; }

@@ -6,12 +6,13 @@
 #   core      sessions, step gate, animator, configuration variables, host interface
 #   web       browsers as lecture students: HTTP + WebSocket server and the page (Qt Network)
 #   render    the OpenGL renderer (no Qt widgets, no world)
+#   video     video files of rendered frames (FFmpeg: H.264/MP4, VP9/WebM)
 #   input     camera and picking math
 #   scene     world -> render scene sync, labels, SVG export, screenshot delivery
 #   tools     picking, selection, edit mode, operator input
 #   headless  the host without a display (EGL surfaceless)
 #   ui        Qt widgets only: main window, outliner, panels, log, console
 #   app       the `nubuck` process and the operator host's process
-foreach(layer IN ITEMS world net core web render input scene tools headless ui app)
+foreach(layer IN ITEMS world net core web render video input scene tools headless ui app)
   add_subdirectory(${layer})
 endforeach()
