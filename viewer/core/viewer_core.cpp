@@ -55,6 +55,7 @@ struct Peer {
     Clock::time_point lastSent;
     bool warnedNoHandshake = false;
     bool closing = false;  // said Goodbye; removed after the current frame
+    bool local = false;    // frames come from deliverLocal(), nothing is sent to it
 };
 
 // The world commands of a student viewer's clients: refused, the lecture's copy is the
@@ -154,7 +155,7 @@ public:
     net::OutgoingHeader header(Peer& peer) { return {peer.session.value, ++peer.sendSeq}; }
 
     void send(Peer& peer, const std::string& bytes) {
-        if (!socket)
+        if (!socket || peer.local)
             return;
         zmq::message_t id(peer.routingId.data(), peer.routingId.size());
         zmq::message_t body(bytes.data(), bytes.size());
@@ -251,7 +252,7 @@ public:
     void sendDueHeartbeats() {
         for (auto& entry : peers) {
             Peer& peer = entry.second;
-            if (peer.session && now - peer.lastSent >= options.heartbeatInterval)
+            if (peer.session && !peer.local && now - peer.lastSent >= options.heartbeatInterval)
                 send(peer, encoder.heartbeat(header(peer)));
         }
     }
@@ -317,6 +318,12 @@ public:
             return;
         }
         peer.lastSeq = h.seq;
+        dispatchParsed(peer, h.seq);
+    }
+
+    // Validates and applies the frame the decoder parsed last, from `peer`'s session.
+    // Returns false when it was rejected.
+    bool dispatchParsed(Peer& peer, std::uint64_t seq) {
         current = &peer;
         CommandResult result;
         try {
@@ -330,11 +337,64 @@ public:
         }
         current = nullptr;
         if (result) {
-            reject(peer, h.seq, *result);
+            reject(peer, seq, *result);
         }
         if (peer.closing) {
+            const std::string routingId = peer.routingId;
             peers.erase(routingId);
         }
+        return !result;
+    }
+
+    SessionId openLocalSession(const std::string& clientName, Clock::time_point t) {
+        now = std::max(now, t);
+        const SessionId session{nextSession++};
+        // A zero first byte: ZeroMQ reserves such routing ids, so no socket peer has one.
+        std::string routingId("\0local-", 7);
+        routingId += std::to_string(session.value);
+        Peer& peer = peers[routingId];
+        peer.routingId = routingId;
+        peer.session = session;
+        // Fixed per session ("local" and its number), so a playback is deterministic.
+        peer.instance = ClientInstance{0x6c6f63616c000000ull | session.value};
+        peer.name = clientName.empty() ? "client" : clientName;
+        peer.local = true;
+        peer.lastReceived = peer.lastSent = now;
+        world.clientConnected(peer.instance, peer.name);
+        liveSessions[session] = routingId;
+        sessionInfo[session] = SessionInfo{session, peer.instance, peer.name, true};
+        viewerLog(LogLevel::Info, "client '" + peer.name + "' played from a recording (session " +
+                                      std::to_string(session.value) + ")");
+        if (host)
+            host->connectionsChanged();
+        return session;
+    }
+
+    bool deliverLocal(SessionId session, std::span<const std::uint8_t> envelope,
+                      Clock::time_point t) {
+        Peer* peer = peerOf(session);
+        if (!peer || !peer->local)
+            return false;
+        now = std::max(now, t);
+        ++received;
+        peer->lastReceived = now;
+        const std::uint64_t seq = ++peer->lastSeq;
+        net::FrameHeader h;
+        if (auto e = decoder.parse(envelope, &h)) {
+            reject(*peer, seq, *e);
+            return false;
+        }
+        if (h.body != net::BodyKind::World && h.body != net::BodyKind::Session &&
+            h.body != net::BodyKind::Heartbeat && h.body != net::BodyKind::Goodbye) {
+            reject(
+                *peer, seq,
+                {ErrorCode::NotAllowed, "",
+                 std::string("a recorded ") + h.bodyName + " is not a client's message to play"});
+            return false;
+        }
+        const bool applied = dispatchParsed(*peer, seq);
+        notifyWorld();
+        return applied;
     }
 
     void handleHello(Peer& peer, const net::FrameHeader& h) {
@@ -461,7 +521,7 @@ public:
         now = std::max(now, t);  // drain() may have run past t
         for (auto it = peers.begin(); it != peers.end();) {
             Peer& peer = it->second;
-            if (now - peer.lastReceived > options.heartbeatTimeout) {
+            if (!peer.local && now - peer.lastReceived > options.heartbeatTimeout) {
                 if (peer.session)
                     endSession(peer, "no heartbeat for " +
                                          std::to_string(options.heartbeatTimeout.count()) + " ms");
@@ -865,6 +925,16 @@ bool ViewerCore::followPresenter() const {
 
 void ViewerCore::tick(std::chrono::steady_clock::time_point now) {
     _impl->tick(now);
+}
+
+SessionId ViewerCore::openLocalSession(const std::string& clientName,
+                                       std::chrono::steady_clock::time_point now) {
+    return _impl->openLocalSession(clientName, now);
+}
+
+bool ViewerCore::deliverLocal(SessionId session, std::span<const std::uint8_t> envelope,
+                              std::chrono::steady_clock::time_point now) {
+    return _impl->deliverLocal(session, envelope, now);
 }
 
 World& ViewerCore::world() {

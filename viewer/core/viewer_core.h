@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,20 @@ public:
     // Heartbeats, heartbeat timeouts, animations. Call every ~100 ms (also drains input,
     // as a safety net for the edge-triggered pollFd()).
     void tick(std::chrono::steady_clock::time_point now);
+
+    // --- Sessions inside this process (a recording the viewer plays itself) ---
+    // Opens a session whose frames come from deliverLocal() instead of the socket, as a
+    // client named `clientName` that said Hello at `now`. It never times out and is sent
+    // nothing (events and answers to it reach nobody); Goodbye ends it as any session.
+    SessionId openLocalSession(const std::string& clientName,
+                               std::chrono::steady_clock::time_point now);
+    // Handles one serialized Envelope of a local session at `now` (session and sequence
+    // numbers are not needed: the order of the calls is the order of the frames) exactly
+    // as a frame from the socket: decoded, validated and applied, or rejected and logged.
+    // Animations it starts start at `now`. Times that go back count as the latest time.
+    // False when the frame was rejected or the session is not a live local one.
+    bool deliverLocal(SessionId session, std::span<const std::uint8_t> envelope,
+                      std::chrono::steady_clock::time_point now);
 
     World& world();
     const World& world() const;

@@ -1,0 +1,67 @@
+#include "viewer/core/recording_player.h"
+
+#include "viewer/core/viewer_core.h"
+
+namespace nb::viewer {
+
+std::unique_ptr<RecordingPlayer> RecordingPlayer::open(const std::string& path, ViewerCore& core,
+                                                       std::chrono::steady_clock::time_point start,
+                                                       std::string& error) {
+    std::unique_ptr<RecordingPlayer> player(new RecordingPlayer(core, start));
+    // First pass: times only, so a broken file fails before any work.
+    std::unique_ptr<net::RecordingReader> scan = net::RecordingReader::open(path, error);
+    if (!scan)
+        return nullptr;
+    net::RecordedFrame frame;
+    std::int64_t first = -1, last = 0;
+    for (;;) {
+        const net::RecordingReader::Next next = scan->next(frame, false, error);
+        if (next == net::RecordingReader::Next::Error)
+            return nullptr;
+        if (next == net::RecordingReader::Next::End)
+            break;
+        if (first < 0)
+            first = frame.atMicros;
+        last = frame.atMicros;
+    }
+    player->_clientName = scan->clientName();
+    player->_duration = std::chrono::microseconds(first < 0 ? 0 : last - first);
+    player->_reader = net::RecordingReader::open(path, error);
+    if (!player->_reader)
+        return nullptr;
+    player->_session = core.openLocalSession(player->_clientName, start);
+    if (!player->readAhead(error))
+        return nullptr;
+    return player;
+}
+
+bool RecordingPlayer::readAhead(std::string& error) {
+    const net::RecordingReader::Next next = _reader->next(_next, true, error);
+    if (next == net::RecordingReader::Next::Error)
+        return false;
+    _haveNext = next == net::RecordingReader::Next::Message;
+    _done = !_haveNext;
+    if (_haveNext && _firstAtMicros < 0)
+        _firstAtMicros = _next.atMicros;
+    return true;
+}
+
+bool RecordingPlayer::advanceTo(std::chrono::nanoseconds sinceFirst, std::string& error) {
+    while (_haveNext) {
+        const std::chrono::microseconds at(_next.atMicros - _firstAtMicros);
+        if (at > sinceFirst)
+            break;
+        if (!_next.query) {
+            const auto* bytes = reinterpret_cast<const std::uint8_t*>(_next.envelope.data());
+            // A rejected message is logged by the core, as a live client's would be.
+            _core.deliverLocal(_session, {bytes, _next.envelope.size()}, _start + at);
+            ++_played;
+        }
+        if (!readAhead(error))
+            return false;
+    }
+    _core.tick(_start + sinceFirst);
+    return true;
+}
+
+}  // namespace nb::viewer
