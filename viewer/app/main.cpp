@@ -27,7 +27,9 @@
 #include "viewer/core/lecture_keys.h"
 #include "viewer/core/viewer_core.h"
 #include "viewer/headless/headless_host.h"
+#include "viewer/headless/recording_video.h"
 #include "viewer/ui/main_window.h"
+#include "viewer/video/video_options.h"
 #include "viewer/web/lecture_web_server.h"
 
 // The project version (CMakeLists.txt), the one the packages and the docs show.
@@ -46,6 +48,7 @@ constexpr int kExitUsage = 2;
 
 const char* const kUsage =
     "Usage: nubuck [options]\n"
+    "       nubuck --headless --video <file.mp4|file.webm> [--size WxH] [--fps N] RECORDING\n"
     "\n"
     "The Nubuck viewer: shows the meshes, animations and panels that algorithm clients\n"
     "send over ZeroMQ (protocol nubuck.v1).\n"
@@ -62,7 +65,11 @@ const char* const kUsage =
     "  --screenshot <file.png>  render the world to <file.png> once a client has synced\n"
     "                           (after its SyncQuery), then exit; <file.svg>: an SVG\n"
     "                           drawing of the view, hidden lines removed\n"
-    "  --size <W>x<H>           screenshot size in pixels (default 1280x960)\n"
+    "  --size <W>x<H>           screenshot or video size in pixels (default 1280x960)\n"
+    "  --video <file>           render the recording RECORDING (NUBUCK_RECORD=...) into a\n"
+    "                           video offline, frame i at i/fps, then exit; .mp4: H.264,\n"
+    "                           .webm: VP9 (the size must be even); needs no display\n"
+    "  --fps <N>                the video's frame rate, 1..240 (default 30)\n"
     "  --timeout <seconds>      stop after this long; with --screenshot, fail (exit 1)\n"
     "                           when no client has synced by then\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
@@ -94,9 +101,9 @@ const char* const kUsage =
     "  --version                show the version and exit\n"
     "\n"
     "Exit status:\n"
-    "  0  normal end (SIGINT/SIGTERM, or the screenshot was written)\n"
+    "  0  normal end (SIGINT/SIGTERM, or the screenshot or video was written)\n"
     "  1  failure (cannot listen on the endpoint, the screenshot failed or --timeout\n"
-    "     passed before a client synced)\n"
+    "     passed before a client synced, the recording or the video failed)\n"
     "  2  invalid command line\n";
 
 struct Options {
@@ -122,6 +129,9 @@ struct Options {
     std::string webKey;
     bool webInsecure = false;
     bool resetSettings = false;
+    std::string videoPath;
+    int fps = 30;
+    std::string recordingPath;  // the one argument that is no option (with --video)
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -230,6 +240,28 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.webInsecure = true;
         } else if (arg == "--reset-settings") {
             o.resetSettings = true;
+        } else if (arg == "--video") {
+            const char* v = value("--video");
+            if (!v)
+                return kExitUsage;
+            o.videoPath = v;
+        } else if (arg == "--fps") {
+            const char* v = value("--fps");
+            if (!v)
+                return kExitUsage;
+            char* end = nullptr;
+            const long fps = std::strtol(v, &end, 10);
+            if (end == v || *end != '\0' || fps < video::VideoOptions::kMinFps ||
+                fps > video::VideoOptions::kMaxFps) {
+                std::fprintf(stderr,
+                             "nubuck: --fps wants a whole number of frames per second, "
+                             "%d..%d, not '%s'\n",
+                             video::VideoOptions::kMinFps, video::VideoOptions::kMaxFps, v);
+                return kExitUsage;
+            }
+            o.fps = int(fps);
+        } else if (!arg.empty() && arg[0] != '-' && o.recordingPath.empty()) {
+            o.recordingPath = arg;
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -538,12 +570,69 @@ bool configureLecture(Options& options, ViewerCoreOptions& core) {
     return true;
 }
 
+// --video: the recording rendered offline into a video file, then exit. Every argument is
+// checked before anything is read or rendered.
+int runVideo(int& argc, char** argv, const Options& options) {
+    headless::RecordingVideoOptions job;
+    job.recordingPath = options.recordingPath;
+    job.video.path = options.videoPath;
+    job.video.widthPx = int(options.width);
+    job.video.heightPx = int(options.height);
+    job.video.fps = options.fps;
+    std::string error;
+    if (options.recordingPath.empty()) {
+        std::fprintf(stderr,
+                     "nubuck: --video needs the recording to render (nubuck --video "
+                     "out.mp4 run.nbrec)\n");
+        return kExitUsage;
+    }
+    if (!options.screenshotPath.empty()) {
+        std::fprintf(stderr, "nubuck: --video and --screenshot exclude each other\n");
+        return kExitUsage;
+    }
+    if (!job.video.validate(error)) {
+        std::fprintf(stderr, "nubuck: --video: %s\n", error.c_str());
+        return kExitUsage;
+    }
+    // Qt's offscreen platform gives the fonts of text labels; GL comes from EGL.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    if (!options.quiet) {
+        job.progress = [fps = options.fps](std::int64_t done, std::int64_t total) {
+            // About once per second of video, and at the end.
+            if (done % fps == 0 || done == total)
+                std::fprintf(stderr, "nubuck: video frame %lld/%lld\n", (long long)done,
+                             (long long)total);
+        };
+    }
+    headless::RecordingVideoStats stats;
+    if (!headless::renderRecordingVideo(job, stats, error)) {
+        std::fprintf(stderr, "nubuck: video failed: %s\n", error.c_str());
+        return kExitFailure;
+    }
+    std::fprintf(
+        stderr, "nubuck: wrote %s (%lld frames, %dx%d, %d fps, %.3f s of '%s', %zu messages)\n",
+        options.videoPath.c_str(), (long long)stats.frames, job.video.widthPx, job.video.heightPx,
+        job.video.fps, stats.durationSecs, stats.clientName.c_str(), stats.messages);
+    return kExitOk;
+}
+
 int run(int argc, char** argv) {
     useHugePages(argv);
     configureMemory();
     Options options;
     if (const int code = parseArguments(argc, argv, options); code >= 0) {
         return code;
+    }
+    if (!options.videoPath.empty()) {
+        return runVideo(argc, argv, options);
+    }
+    if (!options.recordingPath.empty()) {
+        std::fprintf(stderr,
+                     "nubuck: unknown argument '%s' (a recording is rendered with "
+                     "--video)\n%s",
+                     options.recordingPath.c_str(), kUsage);
+        return kExitUsage;
     }
     if (options.resetSettings) {
         const QString settings = ui::defaultSettingsPath();

@@ -65,13 +65,29 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
         view.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
         return scene::deliverSvg(_world, view, request);
     }
-    if (!_gl->context->makeCurrent()) {
-        result.error = "cannot make the headless GL context current";
+    std::string error;
+    const auto image = renderImage(size, error);
+    if (!image) {
+        result.error = error;
         return result;
     }
+    return scene::deliverScreenshot(*image, request);
+}
+
+std::optional<render::RgbaImage> HeadlessHost::renderImage(glm::ivec2 size, std::string& error) {
+    if (size.x <= 0 || size.y <= 0) {
+        error = "an image needs a positive width and height";
+        return std::nullopt;
+    }
+    if (!_gl->context->makeCurrent()) {
+        error = "cannot make the headless GL context current";
+        return std::nullopt;
+    }
     _gl->sync.update(_world);
-    if (!_cameraSet) {
-        _camera.frameContent(scene::SceneSync::worldBounds(_world), float(size.x) / float(size.y));
+    if (!_cameraSet && !(_options.frameOnce && _framed)) {
+        const input::Bounds bounds = scene::SceneSync::worldBounds(_world);
+        _camera.frameContent(bounds, float(size.x) / float(size.y));
+        _framed = !bounds.isEmpty();
     }
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
@@ -80,14 +96,9 @@ ScreenshotResult HeadlessHost::takeScreenshot(const ScreenshotRequest& request) 
     params.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
     render::OffscreenOptions options;
     options.samples = _options.samples;
-    std::string error;
-    const auto image = render::renderImage(_gl->renderer, _gl->scene, params, size, options, error);
+    auto image = render::renderImage(_gl->renderer, _gl->scene, params, size, options, error);
     _gl->context->doneCurrent();
-    if (!image) {
-        result.error = error;
-        return result;
-    }
-    return scene::deliverScreenshot(*image, request);
+    return image;
 }
 
 std::optional<CameraState> HeadlessHost::camera() const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "viewer/input/camera.h"
+#include "viewer/render/rgba_image.h"
 
 #include "viewer/core/viewer_host.h"
 
@@ -20,6 +21,10 @@ struct HeadlessHostOptions {
     glm::ivec2 defaultSizePx{1280, 960};
     /// Multisampling of screenshots.
     int samples = 4;
+    /// False: every image frames the world's content anew (screenshots) unless the camera
+    /// was set. True: the first image of a non-empty world frames it, and later images keep
+    /// that camera (a video's view does not follow its moving content).
+    bool frameOnce = false;
 };
 
 /// The ViewerHost of `nubuck --headless`: no display at all. It renders the world with an
@@ -38,6 +43,9 @@ public:
     ~HeadlessHost() override;
 
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    /// Renders the world as it is now, `sizePx` large (both positive), as a screenshot
+    /// would. Nullopt with the reason on failure.
+    std::optional<render::RgbaImage> renderImage(glm::ivec2 sizePx, std::string& error);
     std::optional<CameraState> camera() const override;
     std::string setCamera(const CameraState& camera, bool frameScene) override;
 
@@ -51,6 +59,7 @@ private:
     HeadlessHostOptions _options;
     input::Camera _camera;
     bool _cameraSet = false;
+    bool _framed = false;  // frameOnce: the camera framed the content once
     std::unique_ptr<Gl> _gl;
 };
 
