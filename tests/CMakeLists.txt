@@ -1,5 +1,5 @@
 # The test suite. Each folder holds one component's tests and labels them with its name
-# (client, viewer, render, gui, operators, integration, robustness, package, docs, bench), so
+# (client, viewer, render, gui, operators, integration, timeline, robustness, package, docs, bench), so
 # `ctest -L <label>` runs one part on its own. Folders whose component is not built
 # (NUBUCK_BUILD_VIEWER / NUBUCK_BUILD_OPERATORS off) are left out.
 set(NUBUCK_TEST_DIRS support client)
@@ -7,7 +7,7 @@ if(NUBUCK_BUILD_OPERATORS)
   list(APPEND NUBUCK_TEST_DIRS adapters operators)
 endif()
 if(NUBUCK_BUILD_VIEWER)
-  list(APPEND NUBUCK_TEST_DIRS viewer render gui integration classroom robustness fuzz package)
+  list(APPEND NUBUCK_TEST_DIRS viewer render gui integration timeline classroom robustness fuzz package)
   if(NUBUCK_BUILD_SAMPLES AND NUBUCK_BUILD_OPERATORS)
     list(APPEND NUBUCK_TEST_DIRS samples)
   endif()
