@@ -210,7 +210,7 @@ int parseArguments(int argc, char** argv, Options& o) {
         } else if (arg == "--lecture" || arg == "--lecture-key" || arg == "--allow" ||
                    arg == "--join" || arg == "--key" || arg == "--gen-key" ||
                    arg == "--listen-key" || arg == "--web" || arg == "--web-cert" ||
-                   arg == "--web-key") {
+                   arg == "--web-key" || arg == "--video") {
             const char* v = value(arg.c_str());
             if (!v)
                 return kExitUsage;
@@ -232,6 +232,7 @@ int parseArguments(int argc, char** argv, Options& o) {
                                   : arg == "--web"         ? o.web
                                   : arg == "--web-cert"    ? o.webCert
                                   : arg == "--web-key"     ? o.webKey
+                                  : arg == "--video"       ? o.videoPath
                                                            : o.studentKey;
             target = v;
         } else if (arg == "--no-secret") {
@@ -240,11 +241,6 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.webInsecure = true;
         } else if (arg == "--reset-settings") {
             o.resetSettings = true;
-        } else if (arg == "--video") {
-            const char* v = value("--video");
-            if (!v)
-                return kExitUsage;
-            o.videoPath = v;
         } else if (arg == "--fps") {
             const char* v = value("--fps");
             if (!v)

@@ -379,6 +379,13 @@ public:
         ++received;
         peer->lastReceived = now;
         const std::uint64_t seq = ++peer->lastSeq;
+        if (envelope.size() > options.maxFrameBytes) {
+            reject(*peer, seq,
+                   {ErrorCode::FrameTooLarge, "",
+                    "frame of " + std::to_string(envelope.size()) + " bytes exceeds the limit of " +
+                        std::to_string(options.maxFrameBytes)});
+            return false;
+        }
         net::FrameHeader h;
         if (auto e = decoder.parse(envelope, &h)) {
             reject(*peer, seq, *e);
