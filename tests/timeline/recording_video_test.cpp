@@ -209,6 +209,22 @@ void expectMatches(const RgbaImage& frame, const RgbaImage& screenshot, const ch
         << "%), worst channel " << c.maxChannelDifference << ", same size " << c.sameSize;
 }
 
+// How far the faces' red channel went from `before` to `after` in `during`, averaged over
+// the pixels of the blue faces of `before`.
+double colourProgress(const RgbaImage& before, const RgbaImage& during, const RgbaImage& after) {
+    double moved = 0, whole = 0;
+    for (int y = 0; y < before.height; ++y) {
+        for (int x = 0; x < before.width; ++x) {
+            const std::uint8_t* b = before.pixel(x, y);
+            if (int(b[2]) <= int(b[0]) + 60)
+                continue;  // background, an edge or a vertex
+            moved += double(during.pixel(x, y)[0]) - double(b[0]);
+            whole += double(after.pixel(x, y)[0]) - double(b[0]);
+        }
+    }
+    return whole > 0 ? moved / whole : -1.0;
+}
+
 class RecordingVideoFormatTest : public RecordingVideoTest,
                                  public ::testing::WithParamInterface<const char*> {};
 
@@ -242,10 +258,31 @@ TEST_P(RecordingVideoFormatTest, DecodesWithTheRecordingsFramesSizeRateAndPictur
     ASSERT_GT(moveMicros, 0u);
     const std::int64_t middle = std::int64_t((moveMicros * kFps + 999999) / 1000000) + 1;
     ASSERT_LT(middle, frames);
+    // The colour animation (0.4 s) came the next 0.3 s later; a frame near its half and
+    // one just after its end (the client waited for it, then 0.1 s, before moving again).
+    std::uint64_t animationMicros = 0;
+    for (const Record& r : file.records) {
+        if (r.atMicros - first > moveMicros + 200000) {
+            animationMicros = r.atMicros - first;
+            break;
+        }
+    }
+    ASSERT_GT(animationMicros, 0u);
+    const std::int64_t during = std::int64_t(((animationMicros + 200000) * kFps) / 1000000);
+    const std::int64_t after = std::int64_t(((animationMicros + 400000) * kFps + 999999) / 1000000);
+    const double expectedProgress = (double(during) / kFps - double(animationMicros) * 1e-6) / 0.4;
 
     testsupport::DecodedVideo video;
     std::string error;
-    ASSERT_TRUE(testsupport::decodeVideo(out, {middle}, video, error)) << error;
+    ASSERT_TRUE(testsupport::decodeVideo(out, {middle, during, after}, video, error)) << error;
+    ASSERT_EQ(video.picked.size(), 3u);
+    // The blend is linear in time and the faces' shading is linear in their colour, so over
+    // the faces the red channel has moved by the animation's progress at that frame's time.
+    const double progress =
+        colourProgress(video.picked[middle], video.picked[during], video.picked[after]);
+    EXPECT_NEAR(progress, expectedProgress, 0.05)
+        << "frame " << during << " at " << double(during) / kFps << " s, animation at "
+        << double(animationMicros) * 1e-6 << " s";
     EXPECT_EQ(video.codec, extension == ".mp4" ? "h264" : "vp9");
     EXPECT_EQ(video.width, kWidth);
     EXPECT_EQ(video.height, kHeight);
