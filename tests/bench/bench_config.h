@@ -29,6 +29,9 @@ struct BenchConfig {
     // Browser students (classroom.web_move_latency_p99): pages, and the world's points.
     std::size_t classroomBrowsers = 20;
     std::size_t classroomWebVertices = 100000;
+    // video.encode_overhead: frames of a torus of this many triangles, 1920x1080.
+    std::size_t videoTriangles = 200000;
+    int videoFrames = 30;
     std::string viewerBinary;     // the real `nubuck`
     std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)

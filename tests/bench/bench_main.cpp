@@ -17,6 +17,7 @@
 #include "frame_benchmark.h"
 #include "operator_benchmark.h"
 #include "raw_zmq_baseline.h"
+#include "video_benchmark.h"
 #include "viewer_benchmarks.h"
 
 namespace nb::bench {
@@ -33,7 +34,7 @@ const char* const kUsage =
     "                     quick check (under a minute)\n"
     "  --json <file>      also write every figure (name, value, unit, baseline, goal) as JSON\n"
     "  --only <list>      comma-separated subset of: graph, events, memory, frame, operators,\n"
-    "                     classroom\n"
+    "                     classroom, video\n"
     "  --viewer <path>    the viewer binary (default: $NUBUCK_VIEWER_BINARY, else nubuck\n"
     "                     next to this program)\n"
     "  --verbose          say what is being measured on standard error\n"
@@ -52,8 +53,8 @@ int run(int argc, char** argv) {
     std::string helperMode;
     std::string helperEndpoint;
     std::set<std::string> only;
-    const std::set<std::string> known = {"graph", "events",    "memory",
-                                         "frame", "operators", "classroom"};
+    const std::set<std::string> known = {"graph",     "events",    "memory", "frame",
+                                         "operators", "classroom", "video"};
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* {
@@ -153,6 +154,8 @@ int run(int argc, char** argv) {
         config.classroomMoves = 5;
         config.classroomBrowsers = 2;
         config.classroomWebVertices = 10000;
+        config.videoTriangles = 20000;
+        config.videoFrames = 5;
     }
     auto selected = [&](const char* part) { return only.empty() || only.count(part) > 0; };
     auto say = [&](const char* what) {
@@ -179,6 +182,10 @@ int run(int argc, char** argv) {
     if (selected("frame")) {
         say("faces-only frame time");
         runFrameBenchmark(config, report);
+    }
+    if (selected("video")) {
+        say("video: H.264 frames against headless screenshots");
+        runVideoBenchmark(config, report);
     }
     if (selected("classroom")) {
         say("classroom: a presenter, students and relays");

@@ -31,7 +31,7 @@ if(err OR count LESS 10)
 endif()
 set(required full_graph.throughput_ratio full_graph.wire_ratio vertex_move.latency_ratio
   vertex_move.wire_bytes event_round_trip.ratio viewer_memory.bytes_per_triangle
-  frame_time.faces_only_ratio operators.convex_hull_overhead)
+  frame_time.faces_only_ratio operators.convex_hull_overhead video.encode_overhead)
 set(time_units s ms us ns)
 math(EXPR last "${count} - 1")
 set(names "")

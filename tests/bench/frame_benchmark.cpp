@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "torus_mesh.h"
+#include "torus_world.h"
 #include "viewer/input/camera.h"
 #include "viewer/render/egl_headless_context.h"
 #include "viewer/render/frame_timing.h"
@@ -32,19 +33,10 @@ void runFrameBenchmark(const BenchConfig& config, Report& report) {
     const std::vector<std::uint32_t> triangles = grid.triangles();
 
     v::World world;
-    const v::MeshKey key{v::ClientInstance{1}, 1};
-    world.clientConnected(key.owner, "nubuck-bench");
     v::MeshPropertiesUpdate facesOnly;
     facesOnly.renderMode = v::kRenderFaces;
-    if (auto e = world.createMesh(key, facesOnly))
-        return fail("createMesh: " + e->message);
-    v::GraphDiffView diff;
-    diff.reset = true;
-    diff.addedVertices.positions = positions;
-    diff.addedFaces.uniformSize = 3;
-    diff.addedFaces.vertexIds = triangles;
-    if (auto e = world.applyGraphDiff(key, diff))
-        return fail("applyGraphDiff: " + e->message);
+    if (const std::string e = addTriangleMesh(world, positions, triangles, facesOnly); !e.empty())
+        return fail(e);
 
     v::render::Renderer renderer;
     if (!renderer.initialize(error))
