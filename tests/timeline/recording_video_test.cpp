@@ -96,9 +96,9 @@ void writeCut(const RecordingFile& file, std::uint64_t sinceFirstMicros, const s
     }
 }
 
-// The run: a square fan of four faces around a centre vertex; the centre moves (inside the
-// square, so the framing stays), the faces blend to new colours (an animation the client
-// waits for), and the centre moves once more.
+// The run: a square fan of four faces around a centre vertex and a step checkpoint; the
+// centre moves (inside the square, so the framing stays), the faces blend to new colours (an
+// animation the client waits for), and the centre moves once more.
 void recordRun(const std::string& endpoint, const std::string& file) {
     ConnectOptions options;
     options.endpoint = endpoint;
@@ -119,6 +119,9 @@ void recordRun(const std::string& endpoint, const std::string& file) {
     MeshProperties properties;
     properties.name = "fan";
     const MeshId mesh = session.createMesh(graph, properties);
+    // A step checkpoint (answered by the recording viewer at once): a point in time of the
+    // video, where nothing waits.
+    ASSERT_TRUE(session.tryStep({"build", "the fan", 1}));
     ASSERT_TRUE(session.trySync());
     std::this_thread::sleep_for(300ms);
     graph.setPosition(centre, Vec3{0.6, 0.5, 0});

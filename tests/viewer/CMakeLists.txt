@@ -9,7 +9,8 @@ nubuck_add_gtest(nb_viewer_world_test LABELS viewer
 target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 nubuck_add_gtest(nb_viewer_core_test LABELS viewer
-  SOURCES config_variables_test.cpp decoder_test.cpp lecture_codec_test.cpp viewer_core_test.cpp
+  SOURCES config_variables_test.cpp decoder_test.cpp lecture_codec_test.cpp recording_player_test.cpp
+          viewer_core_test.cpp
   LIBRARIES nb_viewer_core nb_viewer_net nb_proto cppzmq)
 target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
