@@ -84,7 +84,7 @@ foreach(entry
     "nubuck|viewer for visualizing and animating geometric algorithms"
     "nubuck-operators|the viewer's built-in operators (started by nubuck)"
     "nubuck-relay|re-publish a Nubuck lecture to more students"
-    "nubuck-replay|send a recorded client run to a Nubuck viewer again")
+    "nubuck-replay|send a recorded client run to a Nubuck viewer again, or render it into a video")
   string(REPLACE "|" ";" entry "${entry}")
   list(GET entry 0 program)
   list(GET entry 1 summary)

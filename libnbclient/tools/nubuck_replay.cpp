@@ -32,7 +32,12 @@ int usage() {
     std::fprintf(stderr,
                  "usage: nubuck-replay FILE [--speed X | --instant] [--no-steps] "
                  "[--viewer ENDPOINT] [--stay]\n"
-                 "       nubuck-replay FILE --video OUT.mp4|OUT.webm [--size WxH] [--fps N]\n");
+                 "       nubuck-replay FILE --video OUT.mp4|OUT.webm [--size WxH] [--fps N]\n"
+                 "\n"
+                 "--video renders the recording into a video file (.mp4: H.264, .webm: VP9)\n"
+                 "offline, without a display, frame i at i/fps after the first message, by\n"
+                 "'nubuck --headless --video' ($NUBUCK_VIEWER_BINARY, else nubuck beside this\n"
+                 "program); --size (even, default 1280x960) and --fps (1..240, default 30).\n");
     return 2;
 }
 

@@ -373,7 +373,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "@/v.mp4"}),
     [](const auto& test) { return std::string(test.param.name); });
 
-TEST_F(RecordingVideoTest, ABrokenRecordingOrAMissingViewerIsNamedAndLeavesNoFile) {
+TEST_F(RecordingVideoTest, ABrokenOrEndlessRecordingOrAMissingViewerIsNamedAndLeavesNoFile) {
     const std::string garbage = dir->path() + "/garbage.nbrec";
     std::ofstream(garbage) << "hello\n";
     const std::string out = dir->path() + "/garbage.mp4";
@@ -381,6 +381,23 @@ TEST_F(RecordingVideoTest, ABrokenRecordingOrAMissingViewerIsNamedAndLeavesNoFil
         runProgram(replayBinary(), {garbage, "--video", out}, dir->path() + "/garbage.log");
     EXPECT_EQ(run.code, 1) << run.output;
     EXPECT_NE(run.output.find("not a Nubuck recording"), std::string::npos) << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+
+    // A recording whose second message is dated ~35 years on (a corrupt time): refused
+    // instead of rendering for ever.
+    RecordingFile file = readRecording(recording);
+    ASSERT_GE(file.records.size(), 2u);
+    const std::uint64_t late = std::uint64_t(1) << 50;
+    for (int i = 0; i < 8; ++i)
+        file.records[1].bytes[i] = char((late >> (8 * i)) & 0xFF);
+    const std::string endless = dir->path() + "/endless.nbrec";
+    {
+        std::ofstream cut(endless, std::ios::binary);
+        cut << file.header << file.records[0].bytes << file.records[1].bytes;
+    }
+    run = runProgram(replayBinary(), {endless, "--video", out}, dir->path() + "/endless.log");
+    EXPECT_EQ(run.code, 1) << run.output;
+    EXPECT_NE(run.output.find("longer than a video of it may be"), std::string::npos) << run.output;
     EXPECT_FALSE(std::filesystem::exists(out));
 
     // The test environment names the viewer; a child inherits this process's environment.

@@ -50,6 +50,14 @@ public:
         _player = RecordingPlayer::open(_options.recordingPath, _core, start, error);
         if (!_player)
             return false;
+        // A corrupt time (up to 2^53 us) would make a video of centuries.
+        if (_player->duration() > std::chrono::hours(RecordingVideoOptions::kMaxHours)) {
+            error = _options.recordingPath + " lasts " +
+                    std::to_string(_player->duration().count() / 1000000) +
+                    " s: longer than a video of it may be (" +
+                    std::to_string(RecordingVideoOptions::kMaxHours) + " hours)";
+            return false;
+        }
         HeadlessHostOptions hostOptions;
         hostOptions.frameOnce = true;
         _host = HeadlessHost::create(_core.world(), hostOptions, error);

@@ -23,6 +23,8 @@ namespace nb::viewer::headless {
 
 struct RecordingVideoOptions {
     static constexpr int kMaxTailSecs = 60;
+    /// Longer recordings are refused (a corrupt time could ask for centuries of video).
+    static constexpr int kMaxHours = 24;
 
     std::string recordingPath;
     video::VideoOptions video;
