@@ -5,6 +5,7 @@
 #include "viewer/headless/headless_host.h"
 
 #include "viewer/core/viewer_core.h"
+#include "viewer/world/world.h"
 
 #include <QImage>
 
@@ -195,6 +196,46 @@ TEST_F(HeadlessHostTest, BadScreenshotRequestsGetAnError) {
     const auto reply = ask(query);
     ASSERT_TRUE(reply.has_value());
     EXPECT_NE(reply->error().find("no-such-dir"), std::string::npos) << reply->error();
+}
+
+// The camera of a video (frameOnce) frames the first image with content and keeps it while
+// the content moves; screenshots (the default) frame each image anew.
+TEST(HeadlessHostFraming, FrameOnceKeepsTheFirstFramingWhileContentMoves) {
+    for (const bool once : {true, false}) {
+        World world;
+        HeadlessHostOptions options;
+        options.frameOnce = once;
+        std::string error;
+        auto host = HeadlessHost::create(world, options, error);
+        ASSERT_NE(host, nullptr) << error;
+        const glm::ivec2 size{64, 48};
+        ASSERT_TRUE(host->renderImage(size, error)) << error;  // empty: nothing to frame
+        const MeshKey key{ClientInstance{1}, 1};
+        world.clientConnected(key.owner, "framing");
+        ASSERT_FALSE(world.createMesh(key, MeshPropertiesUpdate{}));
+        const double positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        const std::uint32_t triangle[] = {0, 1, 2};
+        GraphDiffView diff;
+        diff.reset = true;
+        diff.addedVertices.positions = positions;
+        diff.addedFaces.uniformSize = 3;
+        diff.addedFaces.vertexIds = triangle;
+        ASSERT_FALSE(world.applyGraphDiff(key, diff));
+        ASSERT_TRUE(host->renderImage(size, error)) << error;
+        const glm::dvec3 framedEye = host->camera()->eye;
+        const std::uint32_t moved[] = {1};
+        const double far[] = {40, 0, 0};
+        GraphDiffView move;
+        move.movedVertices.ids = moved;
+        move.movedVertices.positions = far;
+        ASSERT_FALSE(world.applyGraphDiff(key, move));
+        ASSERT_TRUE(host->renderImage(size, error)) << error;
+        if (once) {
+            EXPECT_EQ(host->camera()->eye, framedEye);
+        } else {
+            EXPECT_NE(host->camera()->eye, framedEye);
+        }
+    }
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 // Queries the recorded client asked (sync, snapshot, screenshot, ...) are left out: their
 // answers were for the recorded run. Step checkpoints are points in time: the core answers
 // them itself as for any host without step buttons, nothing waits.
+//
+// Not thread-safe: use it on the core's thread, as the core itself.
 
 #include <chrono>
 #include <cstdint>
