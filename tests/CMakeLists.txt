@@ -1,5 +1,6 @@
 # The test suite. Each folder holds one component's tests and labels them with its name
-# (client, viewer, render, gui, operators, integration, timeline, robustness, package, docs, bench), so
+# (client, viewer, render, gui, operators, integration, classroom, timeline, robustness,
+# samples, package, docs, bench), so
 # `ctest -L <label>` runs one part on its own. Folders whose component is not built
 # (NUBUCK_BUILD_VIEWER / NUBUCK_BUILD_OPERATORS off) are left out.
 set(NUBUCK_TEST_DIRS support client)

@@ -1,5 +1,13 @@
-# Timeline tests: recordings played by the viewer's own clock, their video export
-# (`nubuck-replay --video`), decoded again with FFmpeg's libraries.
+# The timeline (label `timeline`): the viewer's history of steps, shown again exactly; a
+# recording played by the viewer's own clock into a video (`nubuck-replay --video`),
+# decoded again with FFmpeg's libraries.
+if(TARGET delaunay3_demo)
+  nubuck_add_gtest(nb_timeline_history_test LABELS timeline
+    SOURCES history_test.cpp
+    LIBRARIES nb_viewer_core nb_test_support)
+  add_dependencies(nb_timeline_history_test delaunay3_demo)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NB_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "viewer/core/history.h"
 #include "viewer/core/lecture_publisher.h"
 #include "viewer/core/lecture_student.h"
 #include "viewer/core/viewer_host.h"
@@ -48,6 +49,9 @@ struct ViewerCoreOptions {
     /// Set: show a presenter's lecture (a read-only copy: clients may query, not change).
     std::optional<JoinOptions> join;
 };
+
+// Why an edit is refused while `position` of the history is shown.
+std::string pastRefusal(std::size_t position);
 
 class ViewerCore {
 public:
@@ -87,8 +91,15 @@ public:
     bool deliverLocal(SessionId session, std::span<const std::uint8_t> envelope,
                       std::chrono::steady_clock::time_point now);
 
+    // The live world: what clients change.
     World& world();
     const World& world() const;
+    // What the view shows: a step of the history while one is shown (read-only), else the
+    // live world.
+    const World& shownWorld() const;
+    // Every applied change, in steps (history.h).
+    History& history();
+    const History& history() const;
     const LogModel& log() const;
     const OperatorRegistry& operators() const;
     const PanelModel& panels() const;
