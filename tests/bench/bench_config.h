@@ -32,6 +32,9 @@ struct BenchConfig {
     // The timeline's history: checkpoints of delaunay3_demo-like insertions (about 12
     // elements each).
     std::size_t historyCheckpoints = 10000;
+    // video.encode_overhead: frames of a torus of this many triangles, 1920x1080.
+    std::size_t videoTriangles = 200000;
+    int videoFrames = 30;
     std::string viewerBinary;     // the real `nubuck`
     std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)
