@@ -453,6 +453,43 @@ Result<void> Graph::trySetPosition(VertexId vertex, const ExactPoint3& position)
     return {};
 }
 
+Result<void> Graph::trySetPositions(std::span<const double> xyz) {
+    if (xyz.size() != 3 * std::size_t(_vPos.size())) {
+        return Error{ErrorCode::InvalidArgument,
+                     "setPositions: " + std::to_string(xyz.size()) + " values for " +
+                         std::to_string(_vPos.size()) + " vertex ids (need x, y, z per id)",
+                     {},
+                     0};
+    }
+    // Checked whole first, so that a bad value leaves the graph unchanged.
+    for (std::uint32_t id = 0; id < _vPos.size(); ++id) {
+        if ((_vFlags[id] & kAlive) &&
+            !Vec3{xyz[3 * id], xyz[3 * id + 1], xyz[3 * id + 2]}.isFinite()) {
+            return Error{ErrorCode::NotFinite,
+                         "setPositions: the position of " + vertexName(VertexId{id}) +
+                             " is not finite (NaN or infinity)",
+                         {},
+                         0};
+        }
+    }
+    growTo(_vDirty, _vPos.size(), std::uint8_t{0});
+    for (std::uint32_t id = 0; id < _vPos.size(); ++id) {
+        if (!(_vFlags[id] & kAlive))
+            continue;
+        if (_vExact[id] != kNone) {
+            _exactFree.push_back(_vExact[id]);
+            _vExact[id] = kNone;
+        }
+        _vPos[id] = Vec3{xyz[3 * id], xyz[3 * id + 1], xyz[3 * id + 2]};
+        mark(_vDirty, _vDirtyList, id, detail::kMoved);
+    }
+    return {};
+}
+
+void Graph::setPositions(std::span<const double> xyz) {
+    trySetPositions(xyz).value();
+}
+
 void Graph::setPosition(VertexId vertex, const Vec3& position) {
     trySetPosition(vertex, position).value();
 }

@@ -251,13 +251,20 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
     }
 
     const auto& mv = diff.moved_vertices();
-    if (mv.positions_size() != 3 * mv.ids_size() ||
-        (mv.exact_size() != 0 && mv.exact_size() != 3 * mv.ids_size())) {
+    // A dense block (protocol 1.1) lists no ids: they are first_id, first_id + 1, ...
+    const bool denseMoves = mv.ids_size() == 0 && mv.positions_size() > 0;
+    const int moves = denseMoves ? mv.positions_size() / 3 : mv.ids_size();
+    if (mv.positions_size() != 3 * moves ||
+        (mv.exact_size() != 0 && mv.exact_size() != 3 * moves)) {
         return fieldError(ErrorCode::InvalidArgument, "moved_vertices",
                           "needs 3 positions (and 0 or 3 exact values) per id");
     }
-    for (int i = 0; i < mv.ids_size(); ++i) {
-        VertexId id{mv.ids(i)};
+    if (denseMoves && std::uint64_t(mv.first_id()) + std::uint64_t(moves) - 1 > 0xFFFFFFFFull) {
+        return fieldError(ErrorCode::InvalidArgument, "moved_vertices.first_id",
+                          "ids first_id + count overflow 32 bits");
+    }
+    for (int i = 0; i < moves; ++i) {
+        VertexId id{denseMoves ? mv.first_id() + std::uint32_t(i) : mv.ids(i)};
         if (!g.contains(id))
             return fieldError(ErrorCode::UnknownId, at("moved_vertices.ids", i),
                               "vertex " + std::to_string(id.value()) + " does not exist");

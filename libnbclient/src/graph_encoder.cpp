@@ -1,6 +1,7 @@
 // Graph deltas to GraphDiff chunks (the only place that writes graph protobufs).
 #include "graph_encoder.h"
 
+#include <algorithm>
 #include <unordered_map>
 #include <utility>
 
@@ -71,8 +72,9 @@ void putIds(google::protobuf::RepeatedField<std::uint32_t>* ids, std::uint32_t* 
 // (a block carries exact values for all its vertices or for none).
 class ChunkWriter {
 public:
-    ChunkWriter(std::uint32_t mesh, std::uint32_t update, std::size_t target)
-        : _mesh(mesh), _update(update), _target(target) {
+    ChunkWriter(std::uint32_t mesh, std::uint32_t update, std::size_t target,
+                const pb::UpdateTotals& totals, bool denseMoves)
+        : _mesh(mesh), _update(update), _target(target), _totals(totals), _denseMoves(denseMoves) {
         begin();
     }
 
@@ -140,7 +142,7 @@ public:
         reserve(29 + (exact ? exactBytes(*exact) : 0));
         _moveMode = mode;
         auto* moves = _diff->mutable_moved_vertices();
-        moves->add_ids(id);
+        _moveIds.push_back(id);
         const Vec3& p = A::position(g, id);
         moves->add_positions(p.x);
         moves->add_positions(p.y);
@@ -166,6 +168,16 @@ public:
             std::uint32_t first = 0;
             putIds(b->mutable_ids(), &first, _edgeIds);
             b->set_first_id(first);
+        }
+        if (!_moveIds.empty()) {
+            auto* m = _diff->mutable_moved_vertices();
+            std::uint32_t first = 0;
+            if (_denseMoves && _moveIds.size() >= kDenseMovesMinVertices) {
+                putIds(m->mutable_ids(), &first, _moveIds);
+                m->set_first_id(first);
+            } else {
+                m->mutable_ids()->Add(_moveIds.begin(), _moveIds.end());
+            }
         }
         if (!_faceIds.empty()) {
             auto* b = _diff->mutable_added_faces();
@@ -210,6 +222,9 @@ private:
         if (!_holding)
             return;
         _held.mutable_graph_diff()->set_more_follows(moreFollows);
+        // The first of several chunks tells the viewer what the whole update adds.
+        if (moreFollows && _out.empty())
+            *_held.mutable_graph_diff()->mutable_totals() = _totals;
         _out.emplace_back();
         _held.SerializeToString(&_out.back());
         _held.Clear();
@@ -231,6 +246,7 @@ private:
         _edgeIds.clear();
         _faceIds.clear();
         _faceSizes.clear();
+        _moveIds.clear();
         _vertexMode = -1;
         _moveMode = -1;
         haveImplicit = false;
@@ -238,10 +254,12 @@ private:
 
     std::uint32_t _mesh, _update;
     std::size_t _target;
+    pb::UpdateTotals _totals;
+    bool _denseMoves;
     pb::Envelope _envelope;
     pb::GraphDiff* _diff = nullptr;
     std::size_t _bytes = 0;
-    std::vector<std::uint32_t> _vertexIds, _edgeIds, _faceIds, _faceSizes;
+    std::vector<std::uint32_t> _vertexIds, _edgeIds, _faceIds, _faceSizes, _moveIds;
     int _vertexMode = -1, _moveMode = -1;
     std::uint32_t _firstImplicit = 0;
     std::uint64_t _generation = 0;
@@ -253,11 +271,33 @@ private:
 // Edge decisions during encoding.
 enum : std::uint8_t { kEdgeNew = 1, kEdgeDeferred = 2, kEdgeSent = 3 };
 
+// The edge {u, v} of a face corner. A graph built face by face numbers its edges in cycle
+// order, exactly as the implicit rule does, so the corner's edge is most often the next
+// implicit id: checking that one edge's ends first spares the search of u's rotation
+// (a graph has at most one edge {u, v}).
+std::uint32_t edgeOf(const Graph& g, const ChunkWriter& w, VertexId u, VertexId v) {
+    if (w.haveImplicit && w.nextImplicit < g.edgeIdBound() && A::edgeAlive(g, w.nextImplicit)) {
+        auto ends = A::ends(g, w.nextImplicit);
+        if ((ends[0] == u && ends[1] == v) || (ends[0] == v && ends[1] == u))
+            return w.nextImplicit;
+    }
+    return g.findEdge(u, v)->value();
+}
+
 }  // namespace
 
 std::vector<std::string> encodeGraphDelta(const Graph& g, const GraphDelta& d, std::uint32_t mesh,
-                                          std::uint32_t update, std::size_t target) {
-    ChunkWriter w(mesh, update, target);
+                                          std::uint32_t update, std::size_t target,
+                                          bool denseMoves) {
+    pb::UpdateTotals totals;
+    totals.set_vertices(std::uint32_t(d.addedVertices.size()));
+    totals.set_edges(std::uint32_t(d.addedEdges.size()));
+    totals.set_faces(std::uint32_t(d.addedFaces.size()));
+    std::uint64_t triangles = 0;
+    for (std::uint32_t f : d.addedFaces)
+        triangles += A::cycle(g, f).size() - 2;
+    totals.set_triangles(std::uint32_t(std::min<std::uint64_t>(triangles, 0xFFFFFFFFu)));
+    ChunkWriter w(mesh, update, target, totals, denseMoves);
     if (d.reset)
         w.diff().set_reset(true);
 
@@ -302,7 +342,7 @@ std::vector<std::string> encodeGraphDelta(const Graph& g, const GraphDelta& d, s
         for (std::size_t i = 0; i < cycle.size(); ++i) {
             VertexId u = cycle[i];
             VertexId v = cycle[(i + 1) % cycle.size()];
-            std::uint32_t e = g.findEdge(u, v)->value();
+            std::uint32_t e = edgeOf(g, w, u, v);
             if (edges.get(e) != kEdgeDeferred)
                 continue;
             auto ends = A::ends(g, e);

@@ -145,6 +145,7 @@ struct IoThread::Impl {
         phase = Phase::Connected;
         session = w.session;
         channel().sessionNumber = w.session;
+        channel().viewerProtocolMinor = w.protocolMinor;
         if (w.maxFrameBytes != 0) {
             channel().maxFrameBytes = std::min<std::uint32_t>(w.maxFrameBytes, kMaxFrameBytes);
         }

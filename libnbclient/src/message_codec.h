@@ -27,7 +27,7 @@
 namespace nb::detail {
 
 inline constexpr std::uint32_t kProtocolMajor = 1;
-inline constexpr std::uint32_t kProtocolMinor = 0;
+inline constexpr std::uint32_t kProtocolMinor = 1;
 inline constexpr std::size_t kMaxFrameBytes = 64u << 20;
 /// Room for the session and seq fields the I/O thread prepends.
 inline constexpr std::size_t kFrameHeaderBytes = 16;

@@ -346,24 +346,44 @@ Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, const Graph& graph) {
     NB_CORE_OR_CLOSED();
     std::vector<std::string> chunks;
     std::uint64_t version = 0;
+    detail::MeshRecord* record = nullptr;
+    bool copyMirror = false;
     {
         std::lock_guard lock(core.state().mutex);
         auto it = core.state().meshes.find(mesh.value());
         if (it == core.state().meshes.end())
             return unknown("mesh", mesh.value());
-        auto prepared = detail::prepareMeshUpdate(it->second, mesh.value(), graph,
-                                                  core.channel().maxFrameBytes.load());
+        record = &it->second;
+        // Frames made before any viewer answered go out in the form every 1.x viewer takes.
+        const bool denseMoves = core.channel().viewerProtocolMinor.load() >= 1;
+        auto prepared = detail::beginMeshUpdate(*record, mesh.value(), graph,
+                                                core.channel().maxFrameBytes.load(), denseMoves);
         if (!prepared)
             return prepared.error();
-        chunks = std::move(prepared).value();
-        if (!chunks.empty())
-            version = ++core.state().version;
+        chunks = std::move(prepared.value().chunks);
+        copyMirror = prepared.value().mirrorCopyPending;
+        if (!chunks.empty()) {
+            version = core.state().version + 1;
+            // A pending mirror copy commits the version only once the mirror holds the
+            // graph: a re-send before that sends the old mirror and keeps these chunks.
+            if (!copyMirror)
+                core.state().version = version;
+        }
     }
     UpdateStats stats;
     for (auto& chunk : chunks) {
         ++stats.frames;
         stats.bytes += chunk.size();
         core.pushStateful(version, std::move(chunk));
+    }
+    if (copyMirror) {
+        // A whole graph: copied after queueing, so the viewer applies the chunks
+        // meanwhile. Only the user's thread changes the version and the records (the I/O
+        // thread reads them under the mutex), so `record` and `version` are still ours.
+        Graph copy(graph);
+        std::lock_guard lock(core.state().mutex);
+        record->mirror = std::move(copy);
+        core.state().version = version;
     }
     return stats;
 }

@@ -59,6 +59,9 @@ struct SessionChannel {
     std::atomic<ConnectionState> state{ConnectionState::Connecting};
     std::atomic<std::uint32_t> sessionNumber{0};
     std::atomic<std::uint32_t> maxFrameBytes{static_cast<std::uint32_t>(kMaxFrameBytes)};
+    /// The protocol minor version of the viewer last connected (0 until then): 1.1 and
+    /// later take dense vertex moves.
+    std::atomic<std::uint32_t> viewerProtocolMinor{0};
     std::atomic<std::uint64_t> framesSent{0};
     std::atomic<std::uint64_t> bytesSent{0};
     std::atomic<std::uint64_t> framesReceived{0};

@@ -9,6 +9,17 @@ namespace nb::detail {
 
 Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint32_t mesh,
                                                    const Graph& graph, std::size_t maxFrameBytes) {
+    auto prepared = beginMeshUpdate(record, mesh, graph, maxFrameBytes);
+    if (!prepared)
+        return prepared.error();
+    if (prepared.value().mirrorCopyPending)
+        record.mirror = graph;
+    return std::move(prepared.value().chunks);
+}
+
+Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh,
+                                           const Graph& graph, std::size_t maxFrameBytes,
+                                           bool denseMoves) {
     using A = GraphAccess;
     const Graph& mirror = record.mirror;
     bool mirrorEmpty =
@@ -25,9 +36,11 @@ Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint
     }
     if (auto ok = validateDelta(graph, delta); !ok)
         return ok.error();
-    std::vector<std::string> chunks;
+    PreparedMeshUpdate prepared;
+    std::vector<std::string>& chunks = prepared.chunks;
     if (!delta.empty()) {
-        chunks = encodeGraphDelta(graph, delta, mesh, record.nextUpdate);
+        chunks = encodeGraphDelta(graph, delta, mesh, record.nextUpdate, kGraphChunkTargetBytes,
+                                  denseMoves);
         for (const auto& chunk : chunks) {
             if (chunk.size() + kFrameHeaderBytes > maxFrameBytes) {
                 return Error{ErrorCode::FrameTooLarge,
@@ -41,7 +54,7 @@ Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint
         }
         ++record.nextUpdate;
         if (delta.reset) {
-            record.mirror = graph;
+            prepared.mirrorCopyPending = true;
         } else {
             applyDelta(record.mirror, graph, delta);
         }
@@ -50,7 +63,7 @@ Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint
     A::consumeChanges(graph);
     record.sourceUid = A::uid(graph);
     record.sourceEpoch = A::epoch(graph);
-    return chunks;
+    return prepared;
 }
 
 std::vector<std::string> SessionState::encodeAll() {

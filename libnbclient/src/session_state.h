@@ -37,6 +37,22 @@ struct MeshRecord {
 Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint32_t mesh,
                                                    const Graph& graph, std::size_t maxFrameBytes);
 
+/// An update encoded by beginMeshUpdate.
+struct PreparedMeshUpdate {
+    std::vector<std::string> chunks;  ///< envelope bodies, empty when nothing changed
+    /// The update resets the mesh and the mirror has yet to become a copy of the graph
+    /// (`record.mirror = graph`), which the caller does before `graph` may change again.
+    bool mirrorCopyPending = false;
+};
+
+/// prepareMeshUpdate without the one step that costs O(graph) beyond the encoding: the
+/// copy of a reset graph into the mirror. Session::updateMesh queues the chunks first and
+/// copies while the viewer already applies them. `denseMoves`: the viewer takes dense
+/// move blocks (protocol 1.1).
+Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh,
+                                           const Graph& graph, std::size_t maxFrameBytes,
+                                           bool denseMoves = false);
+
 struct OperatorRecord {
     OperatorSpec spec;
     std::optional<WidgetSpec> panel;

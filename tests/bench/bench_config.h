@@ -22,6 +22,10 @@ struct BenchConfig {
     int frames = 10;
     // Repeats of the full-graph transfer (the median is reported).
     int graphRepeats = 3;
+    // The deforming surface (dynamic_mesh.update_ratio): every vertex of a mesh of this
+    // many triangles moves in each of these updates.
+    std::size_t dynamicTriangles = 262144;
+    int dynamicUpdates = 10;
     // The classroom figures: a presenter's world of this many points, these students.
     std::size_t classroomVertices = 1000000;
     std::size_t classroomStudents = 100;

@@ -148,6 +148,8 @@ int run(int argc, char** argv) {
         config.meshTriangles = 20000;
         config.frames = 3;
         config.graphRepeats = 2;
+        config.dynamicTriangles = 20000;
+        config.dynamicUpdates = 3;
         config.classroomVertices = 10000;
         config.classroomStudents = 4;
         config.classroomMoves = 5;

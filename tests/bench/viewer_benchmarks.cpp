@@ -8,11 +8,17 @@
 #include <thread>
 #include <vector>
 
+#include <cmath>
+
+#include <glm/ext/matrix_clip_space.hpp>
+
 #include "child_process.h"
 #include "nb/session.h"
 #include "nb/testing.h"
 #include "raw_zmq_baseline.h"
 #include "torus_mesh.h"
+#include "viewer/render/egl_headless_context.h"
+#include "viewer/render/frame_timing.h"
 
 namespace nb::bench {
 
@@ -84,20 +90,30 @@ struct ViewerUnderTest {
     }
 };
 
-Figure ratioFigure(std::string name, std::string description, double value,
+// A value beside its baseline, without a goal.
+Figure plainFigure(std::string name, std::string description, double value, std::string unit,
                    std::string baselineName, double baseline, std::string baselineUnit,
-                   GoalKind kind, double goal, std::string note) {
+                   std::string note) {
     Figure f;
     f.name = std::move(name);
     f.description = std::move(description);
     f.value = value;
-    f.unit = "x";
+    f.unit = std::move(unit);
     f.baselineName = std::move(baselineName);
     f.baseline = baseline;
     f.baselineUnit = std::move(baselineUnit);
+    f.note = std::move(note);
+    return f;
+}
+
+Figure ratioFigure(std::string name, std::string description, double value,
+                   std::string baselineName, double baseline, std::string baselineUnit,
+                   GoalKind kind, double goal, std::string note) {
+    Figure f =
+        plainFigure(std::move(name), std::move(description), value, "x", std::move(baselineName),
+                    baseline, std::move(baselineUnit), std::move(note));
     f.goalKind = kind;
     f.goal = goal;
-    f.note = std::move(note);
     return f;
 }
 
@@ -270,6 +286,133 @@ void vertexMoves(const BenchConfig& config, ViewerUnderTest& viewer, Report& rep
     report.add(b);
 }
 
+// The bare side of dynamic_mesh.update_ratio, in this process's own EGL context: one
+// upload of the moved positions (floats, as a renderer holds them) and one draw of the
+// triangles at `viewport`, each the median over `repeats`.
+struct BareUpdateSecs {
+    double uploadSecs = 0;
+    double drawSecs = 0;
+};
+
+std::optional<BareUpdateSecs> bareUpdate(const TorusGrid& grid, glm::ivec2 viewport, int repeats,
+                                         std::string& error) {
+    namespace render = nb::viewer::render;
+    std::unique_ptr<render::EglHeadlessContext> context = render::EglHeadlessContext::create(error);
+    if (!context)
+        return std::nullopt;
+    const std::vector<double> positions = grid.positions();
+    const std::vector<std::uint32_t> triangles = grid.triangles();
+    std::vector<glm::vec3> vertices;
+    vertices.reserve(positions.size() / 3);
+    float extent = 0;
+    for (std::size_t k = 0; k < positions.size(); k += 3) {
+        vertices.emplace_back(positions[k], positions[k + 1], positions[k + 2]);
+        for (int c = 0; c < 3; ++c)
+            extent = std::max(extent, std::abs(float(positions[k + c])));
+    }
+    std::vector<glm::uvec3> faces;
+    faces.reserve(triangles.size() / 3);
+    for (std::size_t k = 0; k < triangles.size(); k += 3)
+        faces.emplace_back(triangles[k], triangles[k + 1], triangles[k + 2]);
+    render::BareTriangleBaseline bare;
+    if (!bare.initialize(vertices, faces, error))
+        return std::nullopt;
+    const glm::mat4 clip = glm::ortho(-extent, extent, -extent, extent, -extent, extent);
+    std::vector<double> uploads, draws;
+    for (int r = 0; r < repeats; ++r) {
+        for (glm::vec3& v : vertices)
+            v *= 1.0f + 0.001f * float(r % 2 == 0 ? 1 : -1);
+        const auto start = Clock::now();
+        bare.uploadPositions(vertices);
+        uploads.push_back(secondsSince(start));
+        const std::optional<render::FrameTiming> frame =
+            bare.measureFrameTimeSecs(clip, viewport, 1, error);
+        if (!frame) {
+            bare.releaseGl();
+            return std::nullopt;
+        }
+        draws.push_back(frame->minSecs);
+    }
+    bare.releaseGl();
+    return BareUpdateSecs{median(uploads), median(draws)};
+}
+
+// A deforming surface: every vertex moves (Graph::setPositions) in each update, and the
+// clock runs from the client's call until a frame of the moved mesh is drawn (a
+// screenshot, which the viewer answers after applying the diff before it, uploading it
+// and drawing).
+void dynamicMesh(const BenchConfig& config, ViewerUnderTest& viewer, Report& report) {
+    const char* name = "dynamic_mesh.update_ratio";
+    const char* description = "every vertex moves: client call to frame drawn / bare transfer";
+    auto fail = [&](const std::string& why) {
+        report.notMeasured(name, description, "x", GoalKind::AtMost, 1.5, why);
+    };
+    const TorusGrid grid = TorusGrid::withTriangles(config.dynamicTriangles);
+    nb::Graph graph = grid.graph();
+    const std::vector<double> rest = grid.positions();
+    // Faces only, as the bare draw: the frame's share is the renderer's, not its edges'.
+    nb::MeshProperties facesOnly;
+    facesOnly.renderMode = nb::RenderMode::Faces;
+    const nb::MeshId mesh = viewer.session.createMesh(graph, facesOnly);
+    nb::ScreenshotRequest shot;
+    shot.width = 256;
+    shot.height = 256;
+    shot.returnPng = true;
+    // The first frame brings up the renderer and uploads the whole mesh.
+    if (const nb::Result<nb::Screenshot> warm = viewer.session.tryScreenshot(shot); !warm)
+        return fail("screenshot: " + warm.error().describe());
+    std::vector<double> times;
+    std::uint64_t updateBytes = 0;
+    std::vector<double> xyz(rest.size());
+    for (int r = 0; r < config.dynamicUpdates; ++r) {
+        const double scale = 1.0 + 0.01 * double(r % 5 + 1);
+        for (std::size_t k = 0; k < rest.size(); ++k)
+            xyz[k] = rest[k] * scale;
+        const std::uint64_t before = viewer.session.stats().bytesSent;
+        const auto start = Clock::now();
+        graph.setPositions(xyz);
+        const nb::Result<nb::UpdateStats> update = viewer.session.tryUpdateMesh(mesh, graph);
+        if (!update)
+            return fail("updateMesh failed: " + update.error().describe());
+        const nb::Result<nb::Screenshot> frame = viewer.session.tryScreenshot(shot);
+        if (!frame)
+            return fail("screenshot: " + frame.error().describe());
+        times.push_back(secondsSince(start));
+        updateBytes = viewer.session.stats().bytesSent - before;
+    }
+    viewer.session.destroy(mesh);
+    viewer.sync();
+
+    std::string error;
+    const harness::TempDir rawDir;
+    const std::vector<double> raw = measureRawTransferSecs(
+        config.selfBinary, rawDir.ipc("raw"), updateBytes, 4u << 20, config.dynamicUpdates, error);
+    if (raw.empty())
+        return fail("raw ZeroMQ baseline: " + error);
+    const std::optional<BareUpdateSecs> bare = bareUpdate(
+        grid, glm::ivec2(int(shot.width), int(shot.height)), config.dynamicUpdates, error);
+    if (!bare)
+        return fail("bare GL baseline: " + error);
+    const double nubuckSecs = median(times);
+    const double baseSecs = median(raw) + bare->uploadSecs + bare->drawSecs;
+    const std::string shape = std::to_string(grid.vertexCount()) + " vertices, " +
+                              std::to_string(grid.triangleCount()) + " triangles";
+    const std::string baselineName =
+        "raw ZeroMQ of the same bytes + bare GL upload + one bare draw";
+    report.add(plainFigure("dynamic_mesh.client_to_frame",
+                           "every vertex moved (" + shape +
+                               "), setPositions + updateMesh until a 256x256 frame is returned",
+                           nubuckSecs, "s", baselineName, baseSecs, "s",
+                           "median of " + std::to_string(times.size()) + "; " +
+                               std::to_string(updateBytes) + " B per update; baseline: raw " +
+                               std::to_string(median(raw)) + " s, upload " +
+                               std::to_string(bare->uploadSecs) + " s, draw " +
+                               std::to_string(bare->drawSecs) + " s"));
+    report.add(ratioFigure(name, description, nubuckSecs / baseSecs, baselineName, baseSecs, "s",
+                           GoalKind::AtMost, 1.5,
+                           "Nubuck seconds / (raw + upload + draw seconds), medians"));
+}
+
 }  // namespace
 
 void runGraphBenchmarks(const BenchConfig& config, Report& report) {
@@ -283,10 +426,13 @@ void runGraphBenchmarks(const BenchConfig& config, Report& report) {
                            1.5, viewer.error);
         report.notMeasured("vertex_move.wire_bytes", "one-vertex move bytes", "B", GoalKind::AtMost,
                            64, viewer.error);
+        report.notMeasured("dynamic_mesh.update_ratio", "every vertex moves", "x", GoalKind::AtMost,
+                           1.5, viewer.error);
         return;
     }
     fullGraph(config, viewer, report);
     vertexMoves(config, viewer, report);
+    dynamicMesh(config, viewer, report);
     viewer.session.close();
     viewer.process->signal(SIGTERM);
     if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "graph_encoder.h"
 #include "nb/testing.h"
 #include "nubuck/v1/envelope.pb.h"
+#include "session_state.h"
 #include "test_meshes.h"
 
 namespace nb {
@@ -69,6 +72,56 @@ TEST_F(DiffTest, MoveSendsOnlyTheMove) {
     EXPECT_EQ(d.added_vertices().positions_size(), 0);
     EXPECT_EQ(d.added_faces().vertex_ids_size(), 0);
     EXPECT_TRUE(viewer.sameContentAs(g));
+}
+
+TEST_F(DiffTest, SetPositionsSendsEveryLiveVertexAsMoved) {
+    Graph g = test::makeTorus(6, 8);
+    g.removeVertex(VertexId{5});
+    send(g);
+    std::vector<double> xyz(3 * std::size_t(g.vertexIdBound()));
+    for (std::size_t i = 0; i < xyz.size(); ++i)
+        xyz[i] = std::sin(double(i));
+    g.setPositions(xyz);
+    auto frames = send(g);
+    ASSERT_EQ(frames.size(), 1u);
+    pb::GraphDiff d = diffOf(frames[0]);
+    EXPECT_FALSE(d.reset());
+    // The testing encoder writes what any 1.x viewer takes: listed ids (no dense block).
+    EXPECT_EQ(d.moved_vertices().ids_size(), 47);
+    EXPECT_EQ(d.added_faces().vertex_ids_size(), 0);
+    EXPECT_TRUE(viewer.sameContentAs(g));
+}
+
+TEST(DenseMoves, ContiguousMovesGoWithoutIdsToNewViewers) {
+    Graph g = test::makeTorus(6, 8);
+    detail::MeshRecord record;
+    ASSERT_TRUE(detail::prepareMeshUpdate(record, 3, g, detail::kMaxFrameBytes).ok());
+    Graph viewer = g;
+    std::vector<double> xyz(3 * std::size_t(g.vertexIdBound()));
+    for (std::size_t i = 0; i < xyz.size(); ++i)
+        xyz[i] = std::cos(double(i));
+    g.setPositions(xyz);
+    auto dense = detail::beginMeshUpdate(record, 3, g, detail::kMaxFrameBytes, true);
+    ASSERT_TRUE(dense.ok()) << dense.error().describe();
+    ASSERT_EQ(dense.value().chunks.size(), 1u);
+    EXPECT_FALSE(dense.value().mirrorCopyPending);
+    pb::Envelope e;
+    ASSERT_TRUE(e.ParseFromString(dense.value().chunks[0]));
+    const pb::VertexMoves& mv = e.graph_diff().moved_vertices();
+    EXPECT_EQ(mv.ids_size(), 0);
+    EXPECT_EQ(mv.first_id(), 0u);
+    EXPECT_EQ(mv.positions_size(), 48 * 3);
+    ASSERT_TRUE(test::applyFrames(viewer, dense.value().chunks).ok());
+    EXPECT_TRUE(viewer.sameContentAs(g));
+
+    // A run with a hole is not dense: its ids are listed.
+    g.removeVertex(VertexId{20});
+    ASSERT_TRUE(detail::prepareMeshUpdate(record, 3, g, detail::kMaxFrameBytes).ok());
+    g.setPositions(xyz);
+    auto holed = detail::beginMeshUpdate(record, 3, g, detail::kMaxFrameBytes, true);
+    ASSERT_TRUE(holed.ok());
+    ASSERT_TRUE(e.ParseFromString(holed.value().chunks.at(0)));
+    EXPECT_EQ(e.graph_diff().moved_vertices().ids_size(), 47);
 }
 
 TEST_F(DiffTest, AddRecolorDelete) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "nb/graph.h"
 #include "test_meshes.h"
@@ -160,6 +162,41 @@ TEST(Graph, ExactPositions) {
     EXPECT_DOUBLE_EQ(g.position(v).x, 1.0 / 3.0);
     g.setPosition(v, Vec3{1, 2, 3});
     EXPECT_FALSE(g.hasExactPosition(v));
+}
+
+TEST(Graph, SetPositionsMovesEveryLiveVertex) {
+    Graph g = test::makeTorus(5, 6);
+    g.setPosition(VertexId{2}, ExactPoint3{Rational(1, 3), Rational(0), Rational(1)});
+    g.removeVertex(VertexId{4});
+    std::vector<double> xyz(3 * std::size_t(g.vertexIdBound()));
+    for (std::size_t i = 0; i < xyz.size(); ++i)
+        xyz[i] = 0.5 * double(i);
+    xyz[3 * 4] = std::nan("");  // a removed vertex's values are ignored
+    g.setPositions(xyz);
+    for (VertexId v : g.vertices()) {
+        const double x = 1.5 * double(v.value());
+        EXPECT_EQ(g.position(v), (Vec3{x, x + 0.5, x + 1.0})) << v.value();
+    }
+    EXPECT_FALSE(g.contains(VertexId{4}));
+    EXPECT_FALSE(g.hasExactPosition(VertexId{2}));  // a double position replaces exact ones
+    EXPECT_EQ(g.vertexCount(), 29u);
+}
+
+TEST(Graph, SetPositionsRejectsBadInputAndKeepsTheGraph) {
+    Graph g = test::makeTorus(5, 6);
+    const Graph before = g;
+    std::vector<double> xyz(3 * std::size_t(g.vertexIdBound()), 1.0);
+    auto shortList = g.trySetPositions(std::span<const double>(xyz).first(xyz.size() - 3));
+    ASSERT_FALSE(shortList.ok());
+    EXPECT_EQ(shortList.error().code, ErrorCode::InvalidArgument);
+    xyz[3 * 17 + 2] = std::numeric_limits<double>::infinity();
+    auto notFinite = g.trySetPositions(xyz);
+    ASSERT_FALSE(notFinite.ok());
+    EXPECT_EQ(notFinite.error().code, ErrorCode::NotFinite);
+    EXPECT_NE(notFinite.error().message.find("vertex 17"), std::string::npos)
+        << notFinite.error().message;
+    EXPECT_THROW(g.setPositions(xyz), Exception);
+    EXPECT_TRUE(g.sameContentAs(before));  // nothing was half applied
 }
 
 TEST(Graph, CopiesAndMoves) {

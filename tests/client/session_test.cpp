@@ -60,7 +60,7 @@ TEST(Session, RefusedVersionIsReported) {
     auto session = Session::tryConnect(optionsFor(dir.endpoint()));
     ASSERT_FALSE(session.ok());
     EXPECT_EQ(session.error().code, ErrorCode::Refused);
-    EXPECT_NE(session.error().message.find("client protocol 1.0"), std::string::npos)
+    EXPECT_NE(session.error().message.find("client protocol 1.1"), std::string::npos)
         << session.error().message;
     EXPECT_NE(session.error().message.find("viewer protocol 2"), std::string::npos)
         << session.error().message;

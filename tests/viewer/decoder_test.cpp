@@ -36,7 +36,29 @@ void PrintTo(const FieldCase& c, std::ostream* os) {
     *os << c.name;
 }
 
+// Moves of the vertices first_id, first_id + 1, ...: a dense block without ids.
+Envelope denseMoves(std::uint32_t firstId, std::size_t coordinates) {
+    Envelope e;
+    test::pb::GraphDiff* d = e.mutable_graph_diff();
+    d->set_mesh(1);
+    d->mutable_moved_vertices()->set_first_id(firstId);
+    for (std::size_t i = 0; i < coordinates; ++i)
+        d->mutable_moved_vertices()->add_positions(0.25 * double(i));
+    return e;
+}
+
 const FieldCase kFieldCases[] = {
+    {"dense moves not triples", [] { return denseMoves(0, 4); }, ErrorCode::CountMismatch,
+     "graph_diff.moved_vertices.positions"},
+    {"dense moves overflow", [] { return denseMoves(0xFFFFFFFFu, 6); }, ErrorCode::OutOfRange,
+     "graph_diff.moved_vertices.first_id"},
+    {"dense moves with ids",
+     [] {
+         Envelope e = denseMoves(3, 3);
+         e.mutable_graph_diff()->mutable_moved_vertices()->add_ids(1);
+         return e;
+     },
+     ErrorCode::Malformed, "graph_diff.moved_vertices.first_id"},
     {"colour kind",
      [] {
          Envelope e = test::tetrahedron(1);
@@ -266,6 +288,24 @@ TEST(DecoderTest, AppliesValidFrames) {
     EXPECT_EQ(mesh->graph().positions()[3 * mesh->graph().vertexSlot(VertexId{2}) + 1], 5.0);
 }
 
+TEST(DecoderTest, DenseMovesMoveTheirRunOrNothing) {
+    World world;
+    ASSERT_FALSE(process(world, test::createMesh(1)));
+    ASSERT_FALSE(process(world, test::tetrahedron(1)));
+    const MeshGraph& graph = world.mesh({ClientInstance{1}, 1})->graph();
+    ASSERT_FALSE(process(world, denseMoves(1, 6)));  // vertices 1 and 2
+    EXPECT_EQ(graph.position(graph.vertexSlot(VertexId{1})), glm::dvec3(0.0, 0.25, 0.5));
+    EXPECT_EQ(graph.position(graph.vertexSlot(VertexId{2})), glm::dvec3(0.75, 1.0, 1.25));
+    EXPECT_EQ(graph.position(graph.vertexSlot(VertexId{0})), glm::dvec3(0.0, 0.0, 0.0));
+
+    // Vertices 3 and 4: the tetrahedron has no vertex 4, so neither moves.
+    const CommandResult unknown = process(world, denseMoves(3, 6));
+    ASSERT_TRUE(unknown);
+    EXPECT_EQ(unknown->code, ErrorCode::UnknownId);
+    EXPECT_EQ(unknown->field, "graph_diff.moved_vertices.ids[1]") << unknown->message;
+    EXPECT_EQ(graph.position(graph.vertexSlot(VertexId{3})), glm::dvec3(0.0, 0.0, 1.0));
+}
+
 // Seeds for the fuzzer: valid frames with random byte flips, truncations and insertions.
 // Each must be rejected or applied, never crash, and a rejected one must not change the
 // world (processFrameForFuzzing aborts otherwise).
@@ -274,6 +314,7 @@ TEST(DecoderTest, MutatedFramesNeverCrash) {
     seeds.push_back(bytesOf(test::createMesh(1, "seed")));
     seeds.push_back(bytesOf(test::tetrahedron(1)));
     seeds.push_back(bytesOf(test::moveVertex(1, 0, 1, 2, 3)));
+    seeds.push_back(bytesOf(denseMoves(1, 9)));
     Envelope attrs = test::tetrahedron(1, 0, 0, 10);
     attrs.mutable_graph_diff()->set_reset(false);
     attrs.mutable_graph_diff()->add_removed_vertices(3);

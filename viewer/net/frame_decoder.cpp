@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <mutex>
+#include <numeric>
 
 #include "nubuck/v1/envelope.pb.h"
 #include "viewer/net/decode_support.h"
@@ -101,10 +102,40 @@ void rationals(const google::protobuf::RepeatedPtrField<pb::Rational>& field,
     }
 }
 
+// The moved ids: listed, or the dense run first_id, first_id + 1, ... of a block without
+// ids (protocol 1.1), one per x, y, z triple.
+CommandResult decodeMoveIds(const pb::VertexMoves& mv, VertexMovesView& out) {
+    out.denseIds.clear();
+    if (mv.ids_size() > 0 || mv.positions_size() == 0) {
+        if (mv.first_id() != 0 && mv.ids_size() > 0) {
+            return fail(ErrorCode::Malformed, "moved_vertices.first_id",
+                        "first_id is for a dense block, which lists no ids");
+        }
+        out.ids = view(mv.ids());
+        return std::nullopt;
+    }
+    const std::size_t n = std::size_t(mv.positions_size()) / 3;
+    if (std::size_t(mv.positions_size()) % 3 != 0) {
+        return fail(ErrorCode::CountMismatch, "moved_vertices.positions",
+                    std::to_string(mv.positions_size()) +
+                        " coordinates of a dense block are not x, y, z triples");
+    }
+    if (std::uint64_t(mv.first_id()) + n - 1 > 0xFFFFFFFFull) {
+        return fail(ErrorCode::OutOfRange, "moved_vertices.first_id",
+                    "ids first_id + count overflow 32 bits");
+    }
+    out.denseIds.resize(n);
+    std::iota(out.denseIds.begin(), out.denseIds.end(), mv.first_id());
+    out.ids = out.denseIds;
+    return std::nullopt;
+}
+
 CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.reset = d.reset();
     out.update = d.update();
     out.moreFollows = d.more_follows();
+    const pb::UpdateTotals& totals = d.totals();
+    out.totals = {totals.vertices(), totals.edges(), totals.faces(), totals.triangles()};
     out.removedFaces = view(d.removed_faces());
     out.removedEdges = view(d.removed_edges());
     out.removedVertices = view(d.removed_vertices());
@@ -125,7 +156,8 @@ CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.addedFaces.vertexIds = view(af.vertex_ids());
     out.addedFaces.firstImplicitEdgeId = af.first_implicit_edge_id();
     const pb::VertexMoves& mv = d.moved_vertices();
-    out.movedVertices.ids = view(mv.ids());
+    if (auto e = decodeMoveIds(mv, out.movedVertices))
+        return e;
     out.movedVertices.positions = view(mv.positions());
     rationals(mv.exact(), out.movedVertices.exact);
 
@@ -196,6 +228,7 @@ void clearKeepingCapacity(pb::GraphDiff& d) {
         d.mutable_added_faces()->Clear();
     if (d.has_moved_vertices())
         d.mutable_moved_vertices()->Clear();
+    d.clear_totals();
     d.mutable_colors()->Clear();
     d.mutable_sizes()->Clear();
     d.mutable_flags()->Clear();

@@ -313,7 +313,7 @@ std::string FrameEncoder::welcome(OutgoingHeader header, const WireLimits& limit
     pb::Welcome* w = _impl->start(header).mutable_welcome();
     w->set_session(header.session);
     w->set_protocol_major(1);
-    w->set_protocol_minor(0);
+    w->set_protocol_minor(1);
     w->set_viewer_name(viewerName);
     pb::Limits* l = w->mutable_limits();
     l->set_max_frame_bytes(limits.maxFrameBytes);
@@ -327,7 +327,7 @@ std::string FrameEncoder::refused(OutgoingHeader header, const std::string& reas
     pb::Refused* r = _impl->start(header).mutable_refused();
     r->set_reason(reason);
     r->set_protocol_major(1);
-    r->set_protocol_minor(0);
+    r->set_protocol_minor(1);
     return _impl->finish();
 }
 

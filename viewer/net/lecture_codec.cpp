@@ -114,6 +114,14 @@ void encodeDiff(const GraphDiffView& d, pb::GraphDiff* out) {
     out->set_reset(d.reset);
     out->set_update(d.update);
     out->set_more_follows(d.moreFollows);
+    const UpdateTotalsView& hint = d.totals;
+    if (hint.vertices != 0 || hint.edges != 0 || hint.faces != 0 || hint.triangles != 0) {
+        pb::UpdateTotals* totals = out->mutable_totals();
+        totals->set_vertices(hint.vertices);
+        totals->set_edges(hint.edges);
+        totals->set_faces(hint.faces);
+        totals->set_triangles(hint.triangles);
+    }
     append(out->mutable_removed_faces(), d.removedFaces);
     append(out->mutable_removed_edges(), d.removedEdges);
     append(out->mutable_removed_vertices(), d.removedVertices);

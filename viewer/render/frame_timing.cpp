@@ -98,6 +98,14 @@ std::optional<FrameTiming> BareTriangleBaseline::measureFrameTimeSecs(
     return timing;
 }
 
+void BareTriangleBaseline::uploadPositions(std::span<const glm::vec3> positions) {
+    glBindBuffer(GL_ARRAY_BUFFER, _buffers[0]);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions.size_bytes()),
+                    positions.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glFinish();
+}
+
 void BareTriangleBaseline::releaseGl() {
     _program.release();
     if (_vertexArray != 0) {

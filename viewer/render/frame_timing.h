@@ -54,6 +54,11 @@ public:
                                                     glm::ivec2 viewportPx, int frames,
                                                     std::string& error);
 
+    /// Replaces the positions (one glBufferSubData) and waits until GL holds them
+    /// (glFinish), so that the caller can time a bare upload. Expects initialize() to
+    /// have succeeded with as many positions.
+    void uploadPositions(std::span<const glm::vec3> positions);
+
     void releaseGl();
 
 private:

@@ -57,6 +57,9 @@ struct VertexMovesView {
     std::span<const std::uint32_t> ids;
     std::span<const double> positions;    // x, y, z per id
     std::vector<std::string_view> exact;  // empty, or x, y, z per id
+    // The ids of a dense block on the wire (first_id, first_id + 1, ...), written out by
+    // the decoder; `ids` views them. Kept with the reused view, so its pages stay mapped.
+    std::vector<std::uint32_t> denseIds;
 };
 
 struct ColorAttributeView {
@@ -84,10 +87,20 @@ struct LabelAttributeView {
     std::vector<std::string_view> labels;  // one per id; "" removes the label
 };
 
+// What the whole update adds (all its chunks), from its first chunk; a hint for
+// reserving memory, 0 = unknown. Nothing is checked against it.
+struct UpdateTotalsView {
+    std::uint32_t vertices = 0;
+    std::uint32_t edges = 0;
+    std::uint32_t faces = 0;
+    std::uint32_t triangles = 0;
+};
+
 struct GraphDiffView {
     bool reset = false;
     std::uint32_t update = 0;
     bool moreFollows = false;
+    UpdateTotalsView totals;
     std::span<const std::uint32_t> removedFaces;
     std::span<const std::uint32_t> removedEdges;
     std::span<const std::uint32_t> removedVertices;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,18 @@ namespace {
 class KeySet {
 public:
     explicit KeySet(std::size_t expected = 0) { grow(expected); }
+    // Uses `storage`'s memory for its table (a buffer kept between the chunks of an update,
+    // whose pages are mapped already); release() hands it back.
+    KeySet(std::size_t expected, std::vector<std::uint64_t>&& storage)
+        : _table(std::move(storage)) {
+        _table.clear();
+        grow(expected);
+    }
+    std::vector<std::uint64_t> release() {
+        _size = 0;
+        _mask = 0;
+        return std::move(_table);
+    }
     bool contains(std::uint64_t key) const {
         if (_size == 0) {
             return false;
@@ -56,6 +69,11 @@ private:
             capacity *= 2;
         if (capacity <= _table.size())
             return;
+        if (_size == 0) {
+            _table.assign(capacity, 0);  // in place when the storage is large enough
+            _mask = capacity - 1;
+            return;
+        }
         std::vector<std::uint64_t> old;
         old.swap(_table);
         _table.assign(capacity, 0);
@@ -131,6 +149,26 @@ private:
     std::size_t _rangeSize = 0;
 };
 
+// The ids a block adds: a block without listed ids adds the range first_id, first_id + 1,
+// ..., which needs no set (its ids are distinct, and contains() may answer for the whole
+// range at once, as every check that asks runs after the block's own); listed ids go in
+// a KeySet.
+class AddedIds {
+public:
+    AddedIds(std::uint32_t firstId, std::span<const std::uint32_t> ids, std::size_t count)
+        : _first(firstId), _range(ids.empty() ? count : 0), _listed(ids.empty() ? 0 : count) {}
+    bool contains(std::uint32_t id) const {
+        return _range > 0 ? std::uint32_t(id - _first) < _range : _listed.contains(id);
+    }
+    // Returns false when the id was added already.
+    bool insert(std::uint32_t id) { return _range > 0 || _listed.insert(id); }
+
+private:
+    std::uint32_t _first;
+    std::size_t _range;  // > 0: the block's ids are this range
+    KeySet _listed;
+};
+
 std::string indexed(const char* path, std::size_t i) {
     return std::string(path) + "[" + std::to_string(i) + "]";
 }
@@ -179,7 +217,7 @@ CommandError error(ErrorCode code, std::string field, std::string message) {
 
 class MeshGraph::Validation {
 public:
-    Validation(const MeshGraph& graph, const GraphDiffView& diff)
+    Validation(const MeshGraph& graph, const GraphDiffView& diff, DiffPlan* plan)
         : _g(graph),
           _d(diff),
           _base(!diff.reset),
@@ -187,9 +225,17 @@ public:
           _removedEdges(diff.removedEdges.size()),
           _removedVertices(diff.removedVertices.size()),
           _newVertices(diff.addedVertices),
-          _newEdgeIds(diff.addedEdges.count()),
-          _newFaceIds(diff.addedFaces.count()),
-          _newPairs(diff.addedEdges.count() + diff.addedFaces.vertexIds.size() / 2) {}
+          _newEdgeIds(diff.addedEdges.firstId, diff.addedEdges.ids, diff.addedEdges.count()),
+          _newFaceIds(diff.addedFaces.firstId, diff.addedFaces.ids, diff.addedFaces.count()),
+          _newPairs(diff.addedEdges.count() + diff.addedFaces.vertexIds.size() / 2,
+                    plan ? std::move(plan->pairScratch) : std::vector<std::uint64_t>()),
+          _plan(plan) {}
+
+    // Gives the pair set's memory back to the plan, for the next chunk.
+    ~Validation() {
+        if (_plan)
+            _plan->pairScratch = _newPairs.release();
+    }
 
     CommandResult run() {
         if (auto e = checkRemovals())
@@ -208,7 +254,6 @@ public:
     }
 
     std::uint64_t implicitEdges() const { return _implicitCount; }
-    void setPlan(DiffPlan* plan) { _plan = plan; }
 
 private:
     // --- The state after removals --------------------------------------------------------
@@ -570,13 +615,19 @@ private:
             return e;
         if (auto e = checkExact(m.exact, m.ids.size(), "moved_vertices.exact"))
             return e;
-        KeySet seen(m.ids.size());
+        // Ascending ids (a dense block, or a client's sorted list) are distinct without a
+        // set, whose fresh table cost more than the check when every vertex moves.
+        const bool ascending =
+            std::adjacent_find(m.ids.begin(), m.ids.end(), [](std::uint32_t a, std::uint32_t b) {
+                return a >= b;
+            }) == m.ids.end();
+        KeySet seen(ascending ? 0 : m.ids.size());
         for (std::size_t i = 0; i < m.ids.size(); ++i) {
             if (vertexRef(m.ids[i]) == kNoSlot) {
                 return error(ErrorCode::UnknownId, indexed("moved_vertices.ids", i),
                              "vertex " + std::to_string(m.ids[i]) + " does not exist in this mesh");
             }
-            if (!seen.insert(m.ids[i])) {
+            if (!ascending && !seen.insert(m.ids[i])) {
                 return error(ErrorCode::DuplicateId, indexed("moved_vertices.ids", i),
                              "vertex " + std::to_string(m.ids[i]) + " is moved twice");
             }
@@ -662,23 +713,24 @@ private:
     KeySet _removedEdges;
     KeySet _removedVertices;
     IdToIndex _newVertices;
-    KeySet _newEdgeIds;
-    KeySet _newFaceIds;
+    AddedIds _newEdgeIds;
+    AddedIds _newFaceIds;
     KeySet _newPairs;  // vertex-ref pairs of new edges (explicit and implicit)
     std::uint64_t _implicitCount = 0;
-    DiffPlan* _plan = nullptr;
+    DiffPlan* _plan;
     mutable std::vector<Slot> _cycle;
 };
 
 CommandResult MeshGraph::validate(const GraphDiffView& diff, DiffPlan* plan) const {
-    Validation validation(*this, diff);
-    validation.setPlan(plan);
-    CommandResult result = validation.run();
-    if (plan) {
-        plan->implicitEdges = validation.implicitEdges();
-        if (result)
-            plan->newEdgeAt.clear();
+    CommandResult result;
+    {
+        Validation validation(*this, diff, plan);
+        result = validation.run();
+        if (plan)
+            plan->implicitEdges = validation.implicitEdges();
     }
+    if (plan && result)
+        plan->newEdgeAt.clear();
     return result;
 }
 

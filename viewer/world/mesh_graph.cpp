@@ -542,6 +542,37 @@ void MeshGraph::clear(std::uint64_t revision) {
     _journal.recordFull(revision);
 }
 
+void MeshGraph::reserveForUpdate(const UpdateTotalsView& totals) {
+    // Up to a bound, so that a hint alone cannot make the viewer reserve gigabytes; the
+    // hash tables are sized by what arrives, as they are written to when reserved.
+    auto bounded = [](std::uint32_t n) { return std::min<std::size_t>(n, kMaxReserveHint); };
+    const std::size_t vertices = _vertices.alive + bounded(totals.vertices);
+    const std::size_t edges = _edges.alive + bounded(totals.edges);
+    const std::size_t faces = _faces.alive + bounded(totals.faces);
+    const std::size_t triangles = _triangleFaces.size() + bounded(totals.triangles);
+    if (totals.vertices > 0) {
+        _vertices.ids.reserve(vertices);
+        _vertices.states.reserve(vertices);
+        _positions.reserve(3 * vertices);
+    }
+    if (totals.edges > 0) {
+        _hintedEdges = edges;
+        _edges.ids.reserve(edges);
+        _edges.states.reserve(edges);
+        _edgeEndpoints.reserve(2 * edges);
+    }
+    if (totals.faces > 0) {
+        _faces.ids.reserve(faces);
+        _faces.states.reserve(faces);
+        _faceFirstTriangle.reserve(faces);
+        _faceTriangleCount.reserve(faces);
+    }
+    if (totals.triangles > 0) {
+        _triangles.reserve(3 * triangles);
+        _triangleFaces.reserve(triangles);
+    }
+}
+
 void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const DiffPlan* plan) {
     _applyRevision = revision;
     _revision = revision;
@@ -569,6 +600,7 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         }
     }
 
+    reserveForUpdate(diff.totals);
     // Additions: reserve once for the whole block (exact for a reset, geometric otherwise).
     const VertexBlockView& av = diff.addedVertices;
     const std::size_t nv = av.count();
@@ -596,8 +628,13 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     // The validation counted the implicit edges; without it, guess a closed triangle
     // mesh (1.5 edges per face).
     const std::size_t implicitEdges = plan ? std::size_t(plan->implicitEdges) : (nf * 3) / 2;
-    const std::size_t expectedEdges = _edges.alive + ne + implicitEdges;
+    std::size_t expectedEdges = _edges.alive + ne + implicitEdges;
     if (ne > 0 || nf > 0) {
+        // The update's hinted total, when this chunk's own edges make it plausible: the
+        // edge table is written to when reserved, so a bare hint does not size it.
+        const std::size_t hinted =
+            std::min(_hintedEdges, _edges.alive + 64 * (ne + implicitEdges) + 4096);
+        expectedEdges = std::max(expectedEdges, hinted);
         reserveElements(_edges, expectedEdges);
         growFor(_edgeEndpoints, expectedEdges * 2);
         _edgePairs.reserve(expectedEdges, [&](Slot s) {
@@ -620,13 +657,30 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         std::vector<Slot> cycle;
         std::uint32_t implicitId = af.firstImplicitEdgeId;
         std::size_t offset = 0;
+        const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
+        // The new edges' places in the edge table are fetched a few faces ahead (the
+        // table of a large mesh is far bigger than the caches; uniform faces only).
+        constexpr std::size_t kAheadCorners = 24;
+        auto prefetchEdge = [&](std::size_t at) {
+            if (at < af.vertexIds.size() && plan->newEdgeAt[at]) {
+                const std::size_t next =
+                    (at + 1) % af.uniformSize == 0 ? at + 1 - af.uniformSize : at + 1;
+                _edgePairs.prefetch(pairHash(vertexSlot(VertexId{af.vertexIds[at]}),
+                                             vertexSlot(VertexId{af.vertexIds[next]})));
+            }
+        };
+        const bool ahead = planned && af.uniformSize > 0;
         for (std::size_t i = 0; i < nf; ++i) {
             const std::size_t n = af.uniformSize > 0 ? af.uniformSize : af.sizes[i];
+            if (ahead) {
+                for (std::size_t k = 0; k < n; ++k) {
+                    prefetchEdge(offset + kAheadCorners + k);
+                }
+            }
             cycle.clear();
             for (std::size_t k = 0; k < n; ++k) {
                 cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));
             }
-            const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
             for (std::size_t k = 0; k < n; ++k) {
                 const Slot a = cycle[k], b = cycle[(k + 1) % n];
                 if (planned ? bool(plan->newEdgeAt[offset + k]) : edgeBetween(a, b) == kNoSlot) {
@@ -722,6 +776,9 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     // At the end of an update that added a good part of the mesh (a bulk load, often in
     // many chunks), drop the growth reserve. Shrinking costs O(mesh), so it waits until
     // the additions since the last shrink pay for it.
+    if (!diff.moreFollows) {
+        _hintedEdges = 0;
+    }
     _addedSinceShrink += nv + ne + nf;
     const std::size_t slots = _vertices.ids.size() + _edges.ids.size() + _faces.ids.size();
     if (!diff.moreFollows && _addedSinceShrink > 4096 && _addedSinceShrink * 4 >= slots) {

@@ -53,6 +53,10 @@ struct DiffPlan {
     // Per entry of added_faces.vertex_ids: the edge to the next cycle vertex is new, so
     // apply() need not look it up.
     std::vector<bool> newEdgeAt;
+    // Memory of validate()'s set of new edges, kept by a plan that is reused for the
+    // chunks of one update: a fresh table per chunk cost more in page faults than the
+    // checks themselves.
+    std::vector<std::uint64_t> pairScratch;
 };
 
 class MeshGraph {
@@ -197,6 +201,9 @@ private:
     Slot findId(const Elements& e, std::uint32_t id) const;
     // Makes room for `count` live elements in e's arrays and index.
     void reserveElements(Elements& e, std::size_t count);
+    // Makes room in the flat arrays for what a whole update adds (its first chunk's hint).
+    void reserveForUpdate(const UpdateTotalsView& totals);
+    static constexpr std::size_t kMaxReserveHint = std::size_t(1) << 24;
     void leaveIdentity(Elements& e);
     Slot allocate(Elements& e, std::uint32_t id);
     void release(Elements& e, Slot slot);
@@ -254,6 +261,7 @@ private:
     std::uint64_t _revision = 0;
     std::uint64_t _applyRevision = 0;   // stamp of the change being applied
     std::size_t _addedSinceShrink = 0;  // elements added since the last shrinkToFit()
+    std::size_t _hintedEdges = 0;       // edges the current update will have (its hint)
 };
 
 }  // namespace nb::viewer

@@ -232,8 +232,9 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     if (!mesh) {
         return unknownMesh(key, "mesh");
     }
-    DiffPlan plan;
+    DiffPlan& plan = _diffPlan;
     if (auto e = mesh->_graph.validate(diff, &plan)) {
+        plan = DiffPlan();
         return e;
     }
     if (_journal) {
@@ -241,6 +242,9 @@ CommandResult World::applyGraphDiff(MeshKey key, const GraphDiffView& diff) {
     }
     const std::size_t selectedBefore = mesh->_graph.selectedVertexCount();
     mesh->_graph.apply(diff, nextRevision(), &plan);
+    if (!diff.moreFollows) {
+        plan = DiffPlan();
+    }
     if (mesh->_graph.selectedVertexCount() != selectedBefore) {
         _selectionRevision = _revision;  // selected vertices were removed
     }

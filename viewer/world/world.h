@@ -189,6 +189,9 @@ private:
     std::uint64_t _revision = 0;
     std::uint64_t _structureRevision = 0;
     std::uint64_t _selectionRevision = 0;
+    // Reused by the chunks of one graph update (its buffers stay mapped), dropped after
+    // the last chunk.
+    DiffPlan _diffPlan;
 };
 
 }  // namespace nb::viewer

@@ -113,6 +113,16 @@ public:
     Result<void> trySetPosition(VertexId vertex, const Vec3& position);
     /// Like setPosition, returning the error instead of throwing.
     Result<void> trySetPosition(VertexId vertex, const ExactPoint3& position);
+    /// Sets the double positions of all vertices at once (a deforming surface): `xyz`
+    /// holds x, y, z for every id below vertexIdBound(), in id order, so
+    /// 3 * vertexIdBound() values; the values at unused ids are ignored. As with
+    /// setPosition, the vertices lose their exact positions. Expects the size to match and
+    /// the live vertices' values to be finite (throws nb::Exception otherwise, leaving the
+    /// graph unchanged). O(vertexIdBound()); the next update sends every live vertex as
+    /// moved, as one dense block when the ids are contiguous.
+    void setPositions(std::span<const double> xyz);
+    /// Like setPositions, returning the error instead of throwing.
+    Result<void> trySetPositions(std::span<const double> xyz);
 
     // --- edges ----------------------------------------------------------------------
     /// Adds the edge {u, v}. Expects both vertices to exist, u != v and no edge {u, v}.
