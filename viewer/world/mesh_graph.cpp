@@ -658,25 +658,8 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         std::uint32_t implicitId = af.firstImplicitEdgeId;
         std::size_t offset = 0;
         const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
-        // The new edges' places in the edge table are fetched a few faces ahead (the
-        // table of a large mesh is far bigger than the caches; uniform faces only).
-        constexpr std::size_t kAheadCorners = 24;
-        auto prefetchEdge = [&](std::size_t at) {
-            if (at < af.vertexIds.size() && plan->newEdgeAt[at]) {
-                const std::size_t next =
-                    (at + 1) % af.uniformSize == 0 ? at + 1 - af.uniformSize : at + 1;
-                _edgePairs.prefetch(pairHash(vertexSlot(VertexId{af.vertexIds[at]}),
-                                             vertexSlot(VertexId{af.vertexIds[next]})));
-            }
-        };
-        const bool ahead = planned && af.uniformSize > 0;
         for (std::size_t i = 0; i < nf; ++i) {
             const std::size_t n = af.uniformSize > 0 ? af.uniformSize : af.sizes[i];
-            if (ahead) {
-                for (std::size_t k = 0; k < n; ++k) {
-                    prefetchEdge(offset + kAheadCorners + k);
-                }
-            }
             cycle.clear();
             for (std::size_t k = 0; k < n; ++k) {
                 cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));

@@ -61,14 +61,6 @@ public:
         ++_size;
     }
 
-    // Asks the CPU to fetch the home position of `hash`: a bulk insert of keys known in
-    // advance overlaps the cache misses of a large table instead of waiting for each.
-    void prefetch(std::uint64_t hash) const {
-        if (!_table.empty()) {
-            __builtin_prefetch(&_table[home(hash)], 1);
-        }
-    }
-
     // Removes the entry of `slot` (whose key hashes to `hash`). Returns whether found.
     bool erase(std::uint64_t hash, Slot slot) {
         if (_table.empty()) {
