@@ -192,6 +192,24 @@ private slots:
         QVERIFY(!timeline->shownPosition());
     }
 
+    void aRecordingThatCannotBeReadIsRefusedWithItsName() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        QAction* open = nullptr;
+        for (QAction* action : window.findChildren<QAction*>()) {
+            if (action->objectName() == "actionOpenRecording") {
+                open = action;
+            }
+        }
+        QVERIFY(open != nullptr);
+        QCOMPARE(open->shortcut(), QKeySequence(QKeySequence::Open));
+        const QString missing = _rig.dir->filePath("none.nbrec");
+        const std::size_t before = _rig.core->history().lastPosition();
+        QVERIFY(!window.openRecording(missing));
+        QVERIFY(window.logWidget()->toPlainText().contains("cannot open the recording"));
+        QVERIFY(window.logWidget()->toPlainText().contains("none.nbrec"));
+        QCOMPARE(_rig.core->history().lastPosition(), before);
+    }
+
 private:
     // Pixels of the view that are clearly green (the highlight of created elements).
     static int greenPixels(nb::viewer::ui::MainWindow& window) {

@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <span>
 #include <string>
@@ -14,6 +16,7 @@
 
 #include "child_process.h"
 #include "viewer/core/history.h"
+#include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
 
 namespace nb::viewer {
@@ -364,7 +367,7 @@ public:
     bool stepCheckpointReached(const StepCheckpointInfo&) override { return true; }
 };
 
-TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthGivesTheLiveHashAtEveryCheckpoint) {
+TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthAndItsRecordingGiveTheLiveHashAtEveryCheckpoint) {
     TempDir dir;
     ViewerCoreOptions options;
     options.endpoint = dir.endpoint();
@@ -373,11 +376,13 @@ TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthGivesTheLiveHashAtEveryCheckpo
     core.setHost(&host);
     std::string error;
     ASSERT_TRUE(core.start(&error)) << error;
+    const std::string recording = dir.path() + "/run.nbrec";
     ChildProcess demo(requiredEnv("NUBUCK_BIN_DIR") + "/delaunay3_demo",
                       {"--points", "14", "--no-wait"}, dir.path() + "/demo.log",
-                      {"NUBUCK_VIEWER=" + core.endpoint()});
+                      {"NUBUCK_VIEWER=" + core.endpoint(), "NUBUCK_RECORD=" + recording});
 
     std::map<std::size_t, std::uint64_t> live;  // position -> world hash at the checkpoint
+    std::map<std::uint32_t, std::uint64_t> byCheckpoint;  // checkpoint id -> the same
     const auto deadline = std::chrono::steady_clock::now() + 90s;
     while (demo.running() && std::chrono::steady_clock::now() < deadline) {
         core.processIncoming();
@@ -385,6 +390,7 @@ TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthGivesTheLiveHashAtEveryCheckpo
         if (!core.pendingCheckpoints().empty()) {
             const StepCheckpointInfo waiting = core.pendingCheckpoints().front();
             live[core.history().lastPosition()] = core.world().hash();
+            byCheckpoint[waiting.checkpoint] = core.world().hash();
             ASSERT_EQ(core.history().step(core.history().lastPosition()).phase, "insert");
             // While the past is shown, the client's own events are refused.
             if (live.size() == 3) {
@@ -420,6 +426,43 @@ TEST(HistoryTest, Delaunay3DemoSteppedBackAndForthGivesTheLiveHashAtEveryCheckpo
     core.history().showLive();
     EXPECT_EQ(&core.shownWorld(), &core.world());
     core.setHost(nullptr);
+
+    // The run's recording, opened in another viewer's timeline at once: a step per
+    // checkpoint, each with the live run's world hash at that checkpoint.
+    ViewerCoreOptions otherOptions;
+    otherOptions.endpoint = dir.endpoint("other");
+    ViewerCore other(otherOptions);
+    ASSERT_TRUE(other.start(&error)) << error;
+    const std::optional<std::size_t> steps = playRecordingIntoHistory(recording, other, error);
+    ASSERT_TRUE(steps.has_value()) << error;
+    std::size_t matched = 0;
+    for (std::size_t p = 1; p <= other.history().lastPosition(); ++p) {
+        const HistoryStep& step = other.history().step(p);
+        if (step.kind != HistoryStep::Kind::Checkpoint)
+            continue;
+        ASSERT_EQ(step.client, "delaunay3_demo");
+        ASSERT_TRUE(other.history().show(p, &error)) << error;
+        ASSERT_EQ(other.shownWorld().hash(), byCheckpoint.at(step.checkpoint))
+            << "checkpoint " << step.checkpoint;
+        ++matched;
+    }
+    EXPECT_EQ(matched, byCheckpoint.size());
+    EXPECT_GE(*steps, matched);
+    EXPECT_TRUE(other.pendingCheckpoints().empty());  // nothing of a recording waits
+
+    // A cut recording is refused whole and changes nothing.
+    const std::string cut = dir.path() + "/cut.nbrec";
+    {
+        std::ifstream in(recording, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() - 7);
+    }
+    const std::size_t before = other.history().lastPosition();
+    const std::uint64_t hash = other.world().hash();
+    EXPECT_FALSE(playRecordingIntoHistory(cut, other, error).has_value());
+    EXPECT_NE(error.find("cut.nbrec"), std::string::npos) << error;
+    EXPECT_EQ(other.history().lastPosition(), before);
+    EXPECT_EQ(other.world().hash(), hash);
 }
 
 }  // namespace

@@ -47,8 +47,11 @@ constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
 const char* const kUsage =
-    "Usage: nubuck [options]\n"
+    "Usage: nubuck [options] [RECORDING]\n"
     "       nubuck --headless --video <file.mp4|file.webm> [--size WxH] [--fps N] RECORDING\n"
+    "\n"
+    "A RECORDING (NUBUCK_RECORD=run.nbrec of a client) opens in the window's timeline: its\n"
+    "run, step by step, to go through back and forth.\n"
     "\n"
     "The Nubuck viewer: shows the meshes, animations and panels that algorithm clients\n"
     "send over ZeroMQ (protocol nubuck.v1).\n"
@@ -392,6 +395,7 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
     setup.app = std::make_unique<QApplication>(argc, argv);
     ui::MainWindowOptions windowOptions;
     windowOptions.settingsPath = ui::defaultSettingsPath();
+    windowOptions.recordingToOpen = QString::fromStdString(options.recordingPath);
     auto window = std::make_unique<ui::MainWindow>(core, windowOptions);
     if (!window->restoredGeometry())
         window->resize(1280, 860);
@@ -640,10 +644,10 @@ int run(int argc, char** argv) {
     if (!options.videoPath.empty()) {
         return runVideo(argc, argv, options);
     }
-    if (!options.recordingPath.empty()) {
+    if (!options.recordingPath.empty() && options.headless) {
         std::fprintf(stderr,
-                     "nubuck: unknown argument '%s' (a recording is rendered with "
-                     "--video)\n%s",
+                     "nubuck: a recording opens in the window's timeline; headless it is "
+                     "rendered with --video (got '%s')\n%s",
                      options.recordingPath.c_str(), kUsage);
         return kExitUsage;
     }

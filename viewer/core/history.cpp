@@ -501,6 +501,10 @@ void History::sessionEnded(SessionId session) {
     _impl->stepping.erase(session);
 }
 
+bool History::clientsStep() const {
+    return !_impl->stepping.empty();
+}
+
 void History::tick(std::chrono::steady_clock::time_point now) {
     Impl& d = *_impl;
     if (d.open && d.stepping.empty() && now - d.openedAt >= d.timeStep)

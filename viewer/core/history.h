@@ -104,6 +104,9 @@ public:
     void checkpoint(const StepCheckpointInfo& checkpoint, const std::string& client);
     // A session ended: its checkpoints no longer keep time steps from being made.
     void sessionEnded(SessionId session);
+    // Whether a connected client has reached a checkpoint (then steps are its checkpoints,
+    // not time).
+    bool clientsStep() const;
     // Makes a time step when changes are waiting, no connected client steps, and the
     // first of them came a time step ago.
     void tick(std::chrono::steady_clock::time_point now);

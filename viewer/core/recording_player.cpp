@@ -2,6 +2,8 @@
 
 #include "viewer/core/viewer_core.h"
 
+#include <vector>
+
 namespace nb::viewer {
 
 std::unique_ptr<RecordingPlayer> RecordingPlayer::open(const std::string& path, ViewerCore& core,
@@ -62,6 +64,54 @@ bool RecordingPlayer::advanceTo(std::chrono::nanoseconds sinceFirst, std::string
     }
     _core.tick(_start + sinceFirst);
     return true;
+}
+
+std::optional<std::size_t> playRecordingIntoHistory(const std::string& path, ViewerCore& core,
+                                                    std::string& error) {
+    // The whole file is checked before anything is played (a cut file changes nothing).
+    std::unique_ptr<net::RecordingReader> scan = net::RecordingReader::open(path, error);
+    if (!scan)
+        return std::nullopt;
+    net::RecordedFrame frame;
+    for (;;) {
+        const net::RecordingReader::Next next = scan->next(frame, false, error);
+        if (next == net::RecordingReader::Next::Error)
+            return std::nullopt;
+        if (next == net::RecordingReader::Next::End)
+            break;
+    }
+    std::unique_ptr<net::RecordingReader> reader = net::RecordingReader::open(path, error);
+    if (!reader)
+        return std::nullopt;
+    History& history = core.history();
+    history.closeStep(std::chrono::steady_clock::now());  // what came before is a step
+    const std::size_t before = history.lastPosition();
+    const SessionId session =
+        core.openLocalSession(reader->clientName(), std::chrono::steady_clock::now());
+    constexpr std::int64_t kTimeStepMicros = 100000;
+    std::int64_t stepStart = -1;
+    for (;;) {
+        const net::RecordingReader::Next next = reader->next(frame, true, error);
+        if (next == net::RecordingReader::Next::Error)
+            return std::nullopt;  // checked above; only a file changed meanwhile gets here
+        if (next == net::RecordingReader::Next::End)
+            break;
+        // A client that never steps gets a step per 100 ms of its recorded time.
+        if (stepStart >= 0 && frame.atMicros - stepStart >= kTimeStepMicros &&
+            !history.clientsStep()) {
+            history.closeStep(std::chrono::steady_clock::now());
+            stepStart = -1;
+        }
+        if (frame.query)
+            continue;
+        if (stepStart < 0)
+            stepStart = frame.atMicros;
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(frame.envelope.data());
+        core.deliverLocal(session, {bytes, frame.envelope.size()},
+                          std::chrono::steady_clock::now());
+    }
+    history.closeStep(std::chrono::steady_clock::now());
+    return history.lastPosition() - before;
 }
 
 }  // namespace nb::viewer

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "viewer/net/recording_reader.h"
@@ -64,5 +65,13 @@ private:
     std::size_t _played = 0;
     SessionId _session;
 };
+
+/// Plays the whole recording at `path` into `core` at once, as a local session, so that
+/// the timeline holds its run: a step per step checkpoint, or per 100 ms of recorded time
+/// for a client that never steps (nothing waits; animations start when they are played).
+/// Returns the number of steps it added; nothing, with a message, for a file that cannot
+/// be read (checked whole before anything is played, so a cut file changes nothing).
+std::optional<std::size_t> playRecordingIntoHistory(const std::string& path, ViewerCore& core,
+                                                    std::string& error);
 
 }  // namespace nb::viewer

@@ -722,6 +722,8 @@ public:
     CommandResult onStepCheckpoint(StepCheckpointInfo checkpoint) override {
         checkpoint.session = sessionNow();
         history.checkpoint(checkpoint, current->name);
+        if (current->local)
+            return std::nullopt;  // a played recording's checkpoint: nobody waits there
         if (const std::optional<StepMode> answer = steps.arrive(checkpoint)) {
             // The user granted NEXT_PHASE (same phase) or RUN to this client before.
             sendStepPermission(*current, checkpoint, *answer);

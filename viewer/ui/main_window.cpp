@@ -15,6 +15,7 @@
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
 
+#include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
 
 #include <QAction>
@@ -23,6 +24,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QGuiApplication>
 #include <QInputDialog>
 #include <QKeySequence>
@@ -223,6 +225,10 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     connectionsChanged();
     worldChanged();
     restoreSettings();
+    if (!_options.recordingToOpen.isEmpty()) {
+        // Once the event loop runs (the core is started and the window is its host).
+        QTimer::singleShot(0, this, [this] { openRecording(_options.recordingToOpen); });
+    }
 }
 
 MainWindow::~MainWindow() {
@@ -333,6 +339,23 @@ void MainWindow::buildMenus() {
         menu->setObjectName(QStringLiteral("menu%1").arg(int(kind)));
         _menus[kind] = menu;
     }
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->setObjectName(QStringLiteral("menuFile"));
+    QAction* openRecordingAction = file->addAction(tr("Open &Recording..."), this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open a recording"), QString(),
+                                         tr("Nubuck recordings (*.nbrec);;All files (*)"));
+        if (!path.isEmpty()) {
+            openRecording(path);
+        }
+    });
+    openRecordingAction->setObjectName(QStringLiteral("actionOpenRecording"));
+    openRecordingAction->setShortcut(QKeySequence::Open);
+    openRecordingAction->setStatusTip(
+        tr("Play a client's recording (NUBUCK_RECORD) into the timeline, to go through its steps"));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("menuView"));
     QAction* frame =
@@ -716,6 +739,22 @@ void MainWindow::shownWorldChanged() {
     }
     _stepControls->refresh();
     worldChanged();
+}
+
+bool MainWindow::openRecording(const QString& path) {
+    std::string error;
+    const std::optional<std::size_t> steps =
+        playRecordingIntoHistory(path.toStdString(), _core, error);
+    if (!steps) {
+        _core.logMessage(LogLevel::Error, "cannot open the recording: " + error);
+        return false;
+    }
+    _core.logMessage(LogLevel::Info, "recording " + path.toStdString() + ": " +
+                                         std::to_string(*steps) +
+                                         " steps in the timeline (Shift+F10 steps back)");
+    _timeline->refresh();
+    worldChanged();
+    return true;
 }
 
 bool MainWindow::refuseEdit() {

@@ -47,6 +47,8 @@ struct MainWindowOptions {
     /// dock layout, console variables that differ from their defaults); empty = none are
     /// read or written. `nubuck` passes defaultSettingsPath().
     QString settingsPath;
+    /// A recording to open in the timeline once the window runs (`nubuck run.nbrec`).
+    QString recordingToOpen;
 };
 
 /// The settings file of `nubuck` ($XDG_CONFIG_HOME/nubuck/nubuck.ini, as QSettings puts it).
@@ -124,6 +126,11 @@ public:
     /// folder, named by the time, and logs where. Returns the path, or empty on failure
     /// (logged).
     QString saveScreenshot(ImageFormat format = ImageFormat::Png);
+
+    /// Plays a client's recording (NUBUCK_RECORD) into the timeline at once (File > Open
+    /// Recording, `nubuck run.nbrec`): its steps can then be gone through. Logs how many
+    /// steps it added, or why the file could not be read; returns whether it was read.
+    bool openRecording(const QString& path);
 
     // --- ViewerHost ------------------------------------------------------------------
     void worldChanged() override;
