@@ -14,16 +14,16 @@ namespace nb::bench {
 enum class GoalKind { None, AtMost, AtLeast };
 
 struct Figure {
-    std::string name;  // stable identifier, e.g. "full_graph.throughput_ratio"
-    std::string description;
-    std::optional<double> value;  // nothing = not measured
-    std::string unit;
-    std::string baselineName;  // what `value` is compared with (empty: an absolute goal)
-    std::optional<double> baseline;
-    std::string baselineUnit;
+    std::string name = {};  // stable identifier, e.g. "full_graph.throughput_ratio"
+    std::string description = {};
+    std::optional<double> value = {};  // nothing = not measured
+    std::string unit = {};
+    std::string baselineName = {};  // what `value` is compared with (empty: an absolute goal)
+    std::optional<double> baseline = {};
+    std::string baselineUnit = {};
     GoalKind goalKind = GoalKind::None;
     double goal = 0.0;
-    std::string note;  // how it was measured, or why it was not
+    std::string note = {};  // how it was measured, or why it was not
 
     // The value judged against the goal: nothing when there is no goal or no value.
     std::optional<bool> goalMet() const;

@@ -62,23 +62,6 @@ Insertion insertion(std::uint32_t step) {
     return in;
 }
 
-Figure figure(std::string name, std::string description, std::optional<double> value,
-              std::string unit, std::string baselineName, std::optional<double> baseline,
-              std::string baselineUnit, GoalKind kind, double goal, std::string note) {
-    Figure f;
-    f.name = std::move(name);
-    f.description = std::move(description);
-    f.value = value;
-    f.unit = std::move(unit);
-    f.baselineName = std::move(baselineName);
-    f.baseline = baseline;
-    f.baselineUnit = std::move(baselineUnit);
-    f.goalKind = kind;
-    f.goal = goal;
-    f.note = std::move(note);
-    return f;
-}
-
 }  // namespace
 
 void runHistoryBenchmarks(const BenchConfig& config, Report& report) {
@@ -161,25 +144,39 @@ void runHistoryBenchmarks(const BenchConfig& config, Report& report) {
     const std::string world_ =
         std::to_string(elements) + " elements, " + std::to_string(stats.keyframes) + " keyframes";
 
-    report.add(figure("history.seek_ratio",
-                      "seek back k steps (worst of k = 10, 100, 1000), " + size + ", " + world_,
-                      worst, "x", "", std::nullopt, "", GoalKind::AtMost, 2,
-                      notes + "seek: History::show from the newest step, best of 3; forward: "
-                              "the same steps' diffs applied to a world without history"));
-    report.add(figure("history.step_back_ms", "one step back (median of 20), " + size,
-                      stepBack * 1e3, "ms", "", std::nullopt, "", GoalKind::AtMost, 1000.0 / 60,
-                      "History::show(p - 1) from p; a frame at 60 Hz is 16.7 ms"));
+    report.add(Figure{
+        .name = "history.seek_ratio",
+        .description = "seek back k steps (worst of k = 10, 100, 1000), " + size + ", " + world_,
+        .value = worst,
+        .unit = "x",
+        .goalKind = GoalKind::AtMost,
+        .goal = 2,
+        .note = notes + "seek: History::show from the newest step, best of 3; forward: the same "
+                        "steps' diffs applied to a world without history"});
+    report.add(Figure{.name = "history.step_back_ms",
+                      .description = "one step back (median of 20), " + size,
+                      .value = stepBack * 1e3,
+                      .unit = "ms",
+                      .goalKind = GoalKind::AtMost,
+                      .goal = 1000.0 / 60,
+                      .note = "History::show(p - 1) from p; a frame at 60 Hz is 16.7 ms"});
     const double held = double(historyHeap > plainHeap ? historyHeap - plainHeap : 0);
-    report.add(figure("history.memory_ratio", "history heap / encoded changes, " + size,
-                      held / double(std::max<std::size_t>(stats.receivedBytes, 1)), "x",
-                      "encoded changes received", double(stats.receivedBytes), "B",
-                      GoalKind::AtMost, 2,
-                      "heap growth (mallinfo2) of world + history minus that of the world "
-                      "alone; counted by the history: " +
-                          std::to_string(stats.changeBytes) + " B of changes, " +
-                          std::to_string(stats.inverseBytes) + " B of their inverses, " +
-                          std::to_string(stats.keyframeBytes) + " B in " +
-                          std::to_string(stats.keyframes) + " keyframes"));
+    report.add(
+        Figure{.name = "history.memory_ratio",
+               .description = "history heap / encoded changes, " + size,
+               .value = held / double(std::max<std::size_t>(stats.receivedBytes, 1)),
+               .unit = "x",
+               .baselineName = "encoded changes received",
+               .baseline = double(stats.receivedBytes),
+               .baselineUnit = "B",
+               .goalKind = GoalKind::AtMost,
+               .goal = 2,
+               .note = "heap growth (mallinfo2) of world + history minus that of the world alone; "
+                       "counted by the history: " +
+                       std::to_string(stats.changeBytes) + " B of changes, " +
+                       std::to_string(stats.inverseBytes) + " B of their inverses, " +
+                       std::to_string(stats.keyframeBytes) + " B in " +
+                       std::to_string(stats.keyframes) + " keyframes"});
 }
 
 }  // namespace nb::bench

@@ -902,22 +902,7 @@ private:
             properties->mutable_world_position()->set_x(offsetX);
         }
         _peer->send(create);
-        nubuck::v1::Envelope diff;
-        auto* graph = diff.mutable_graph_diff();
-        graph->set_mesh(id);
-        graph->set_reset(true);
-        const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
-                                    -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
-                                    -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
-        for (double p : positions) {
-            graph->mutable_added_vertices()->add_positions(p);
-        }
-        const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
-                                        2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
-        graph->mutable_added_faces()->set_uniform_size(4);
-        for (std::uint32_t v : cycles) {
-            graph->mutable_added_faces()->add_vertex_ids(v);
-        }
+        nubuck::v1::Envelope diff = nb::viewer::testing::cubeGraphDiff(id);
         _peer->send(diff);
         QTRY_VERIFY_WITH_TIMEOUT(_core->world().mesh(meshKey(id)) != nullptr &&
                                      _core->world().mesh(meshKey(id))->graph().faceCount() == 6,

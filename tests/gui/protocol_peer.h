@@ -81,6 +81,19 @@ public:
         return true;
     }
 
+    /// The next StepPermission event the peer receives, or nothing within `timeoutMs`.
+    std::optional<nubuck::v1::StepPermission> waitForStepPermission(int timeoutMs = 10000) {
+        const auto event = waitFor(
+            [](const nubuck::v1::Envelope& e) {
+                return e.has_event() && e.event().has_step_permission();
+            },
+            timeoutMs);
+        if (!event) {
+            return std::nullopt;
+        }
+        return event->event().step_permission();
+    }
+
 private:
     zmq::context_t _context;
     zmq::socket_t _socket;
@@ -88,5 +101,26 @@ private:
     std::uint64_t _seq = 0;
     std::function<void()> _idle;
 };
+
+/// A GraphDiff that makes mesh `mesh` a unit cube around the origin (reset; vertices 0-7,
+/// six quads with implicit edges).
+inline nubuck::v1::Envelope cubeGraphDiff(std::uint32_t mesh) {
+    nubuck::v1::Envelope diff;
+    auto* graph = diff.mutable_graph_diff();
+    graph->set_mesh(mesh);
+    graph->set_reset(true);
+    const double positions[] = {-0.5, -0.5, -0.5, 0.5, -0.5, -0.5, 0.5, 0.5, -0.5, -0.5, 0.5, -0.5,
+                                -0.5, -0.5, 0.5,  0.5, -0.5, 0.5,  0.5, 0.5, 0.5,  -0.5, 0.5, 0.5};
+    for (double p : positions) {
+        graph->mutable_added_vertices()->add_positions(p);
+    }
+    const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
+                                    2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
+    graph->mutable_added_faces()->set_uniform_size(4);
+    for (std::uint32_t v : cycles) {
+        graph->mutable_added_faces()->add_vertex_ids(v);
+    }
+    return diff;
+}
 
 }  // namespace nb::viewer::testing

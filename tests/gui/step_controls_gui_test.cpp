@@ -42,16 +42,11 @@ nubuck::v1::Envelope checkpoint(std::uint32_t id, const std::string& phase,
 
 // The next StepPermission the peer receives, or nothing within `timeoutMs`.
 std::optional<Answer> permission(ProtocolPeer& peer, int timeoutMs = 10000) {
-    const auto event = peer.waitFor(
-        [](const nubuck::v1::Envelope& e) {
-            return e.has_event() && e.event().has_step_permission();
-        },
-        timeoutMs);
-    if (!event) {
+    const auto granted = peer.waitForStepPermission(timeoutMs);
+    if (!granted) {
         return std::nullopt;
     }
-    return Answer{event->event().step_permission().checkpoint(),
-                  event->event().step_permission().mode()};
+    return Answer{granted->checkpoint(), granted->mode()};
 }
 
 }  // namespace

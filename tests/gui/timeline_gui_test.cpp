@@ -41,25 +41,6 @@ nubuck::v1::Envelope checkpoint(std::uint32_t id) {
     return envelope;
 }
 
-nubuck::v1::Envelope cube() {
-    nubuck::v1::Envelope diff;
-    auto* graph = diff.mutable_graph_diff();
-    graph->set_mesh(1);
-    graph->set_reset(true);
-    const double positions[] = {-0.5, -0.5, -0.5, 0.5, -0.5, -0.5, 0.5, 0.5, -0.5, -0.5, 0.5, -0.5,
-                                -0.5, -0.5, 0.5,  0.5, -0.5, 0.5,  0.5, 0.5, 0.5,  -0.5, 0.5, 0.5};
-    for (double p : positions) {
-        graph->mutable_added_vertices()->add_positions(p);
-    }
-    const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
-                                    2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
-    graph->mutable_added_faces()->set_uniform_size(4);
-    for (std::uint32_t v : cycles) {
-        graph->mutable_added_faces()->add_vertex_ids(v);
-    }
-    return diff;
-}
-
 nubuck::v1::Envelope moveVertexZero(double to) {
     nubuck::v1::Envelope diff;
     auto* graph = diff.mutable_graph_diff();
@@ -72,15 +53,8 @@ nubuck::v1::Envelope moveVertexZero(double to) {
 }
 
 std::optional<std::uint32_t> permission(ProtocolPeer& peer, int timeoutMs = 10000) {
-    const auto event = peer.waitFor(
-        [](const nubuck::v1::Envelope& e) {
-            return e.has_event() && e.event().has_step_permission();
-        },
-        timeoutMs);
-    if (!event) {
-        return std::nullopt;
-    }
-    return event->event().step_permission().checkpoint();
+    const auto granted = peer.waitForStepPermission(timeoutMs);
+    return granted ? std::optional(granted->checkpoint()) : std::nullopt;
 }
 
 }  // namespace
@@ -111,7 +85,7 @@ private slots:
         create.mutable_create_mesh()->set_mesh(1);
         create.mutable_create_mesh()->mutable_properties()->set_name("cube");
         _peer->send(create);
-        _peer->send(cube());
+        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
         reach(1);
         QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
         _peer->send(moveVertexZero(-1.0));

@@ -8,18 +8,6 @@ namespace nb::viewer {
 
 namespace {
 
-Slot slotOf(const MeshGraph& g, ElementKind kind, std::uint32_t id) {
-    switch (kind) {
-        case ElementKind::Vertex:
-            return g.vertexSlot(VertexId{id});
-        case ElementKind::Edge:
-            return g.edgeSlot(EdgeId{id});
-        case ElementKind::Face:
-            return g.faceSlot(FaceId{id});
-    }
-    return kNoSlot;
-}
-
 std::size_t components(AnimatedProperty p) {
     return p == AnimatedProperty::Position ? 3 : p == AnimatedProperty::Color ? 4 : 1;
 }
@@ -99,7 +87,7 @@ CommandResult Animator::start(AnimationSpec spec, World& world, Clock::time_poin
         const std::size_t n = components(track.property);
         running.elements.reserve(track.ids.size());
         for (std::size_t i = 0; i < track.ids.size(); ++i) {
-            const Slot s = slotOf(mesh->graph(), track.kind, track.ids[i]);
+            const Slot s = mesh->graph().slotOf(track.kind, track.ids[i]);
             if (s == kNoSlot) {
                 return CommandError{ErrorCode::UnknownId, path + ".ids[" + std::to_string(i) + "]",
                                     "element " + std::to_string(track.ids[i]) +
@@ -148,7 +136,7 @@ bool Animator::step(Running& r, World& world, double elapsed) {
         }
         const std::size_t n = components(track.property);
         for (const Element& e : track.elements) {
-            const Slot s = slotOf(*g, track.kind, e.id);
+            const Slot s = g->slotOf(track.kind, e.id);
             if (s == kNoSlot) {
                 continue;
             }
@@ -194,7 +182,7 @@ void Animator::finish(Running& r, World& world) {
         std::uint64_t revision = 0;
         MeshGraph* g = world.editableGraph(track.mesh, &revision);
         for (const Element& e : track.elements) {
-            const Slot s = slotOf(*g, track.kind, e.id);
+            const Slot s = g->slotOf(track.kind, e.id);
             if (s != kNoSlot)
                 write(*g, track.kind, track.property, s, e.target, revision);
         }

@@ -45,18 +45,6 @@ bool alive(std::span<const std::uint8_t> states, Slot s) {
     return s != kNoSlot && s < states.size() && (states[s] & kStateAlive);
 }
 
-Slot slotOf(const MeshGraph& g, ElementKind kind, std::uint32_t id) {
-    switch (kind) {
-        case ElementKind::Vertex:
-            return g.vertexSlot(VertexId{id});
-        case ElementKind::Edge:
-            return g.edgeSlot(EdgeId{id});
-        case ElementKind::Face:
-            return g.faceSlot(FaceId{id});
-    }
-    return kNoSlot;
-}
-
 std::span<const std::uint8_t> statesOf(const MeshGraph& g, ElementKind kind) {
     switch (kind) {
         case ElementKind::Vertex:
@@ -255,7 +243,7 @@ bool GraphDiffInverter::before(const MeshGraph& g, const GraphDiffView& diff) {
 
     // Attributes of elements that stay get their old values back.
     auto existing = [&](ElementKind kind, std::uint32_t id) -> Slot {
-        const Slot s = slotOf(g, kind, id);
+        const Slot s = g.slotOf(kind, id);
         return alive(statesOf(g, kind), s) ? s : kNoSlot;
     };
     for (const ColorAttributeView& c : diff.colors) {

@@ -110,6 +110,9 @@ Slot MeshGraph::edgeSlot(EdgeId id) const {
 Slot MeshGraph::faceSlot(FaceId id) const {
     return findId(_faces, id.value);
 }
+Slot MeshGraph::slotOf(ElementKind kind, std::uint32_t id) const {
+    return findId(elements(kind), id);
+}
 
 Slot MeshGraph::edgeBetween(Slot a, Slot b) const {
     if (!(_vertices.states[a] & _vertices.states[b] & kStateHadEdge)) {

@@ -91,6 +91,8 @@ public:
     Slot vertexSlot(VertexId id) const;
     Slot edgeSlot(EdgeId id) const;
     Slot faceSlot(FaceId id) const;
+    // The slot of element `id` of `kind`, or kNoSlot.
+    Slot slotOf(ElementKind kind, std::uint32_t id) const;
     // The edge joining two vertex slots (either direction), or kNoSlot.
     Slot edgeBetween(Slot a, Slot b) const;
 
