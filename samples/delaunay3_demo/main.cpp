@@ -3,9 +3,13 @@
 // the next point, Run inserts the rest. The tetrahedra the last insertion made are drawn
 // orange, the others in pale colours of their own, each tetrahedron shrunk towards its
 // centre so that the inside of the triangulation shows; the "Explode" slider of the
-// operator's panel (Algorithms > Incremental Delaunay 3D) sets how far.
+// operator's panel (Algorithms > Incremental Delaunay 3D) sets how far. The new
+// tetrahedra of each insertion come in packed and explode to their place: an animation
+// of their corners, accelerating, that the demo waits for before the step
+// (--no-animations leaves it out).
 //
 //   delaunay3_demo [--points N] [--seed S] [--screenshots DIR] [--no-wait]
+//                  [--no-animations]
 //
 // With --screenshots it runs to the end without pausing, renders two views to DIR/*.png
 // and DIR/*.svg through the viewer and exits.
@@ -23,6 +27,7 @@
 #include <iterator>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,7 +45,11 @@ struct Options {
     unsigned seed = 3;
     std::string screenshotDir;
     bool wait = true;
+    bool animations = true;
 };
+
+// How long the new tetrahedra take to explode to their place, in seconds.
+constexpr double kExplodeSecs = 0.35;
 
 Options parseOptions(int argc, char** argv) {
     Options options;
@@ -55,10 +64,12 @@ Options parseOptions(int argc, char** argv) {
             options.screenshotDir = argv[++i];
         } else if (arg == "--no-wait") {
             options.wait = false;
+        } else if (arg == "--no-animations") {
+            options.animations = false;
         } else {
             std::fprintf(stderr,
                          "usage: delaunay3_demo [--points N] [--seed S] [--screenshots DIR] "
-                         "[--no-wait]\n");
+                         "[--no-wait] [--no-animations]\n");
             std::exit(2);
         }
     }
@@ -89,7 +100,9 @@ nb::Color paleColor(const void* cell) {
 class Demo {
 public:
     Demo(nb::Session& session, const Options& options)
-        : _session(session), _cells(nb::cgal::Triangulation3Mode::Cells, kDefaultShrink) {
+        : _session(session),
+          _animates(options.animations),
+          _cells(nb::cgal::Triangulation3Mode::Cells, kDefaultShrink) {
         CGAL::Random random(options.seed);
         CGAL::Random_points_in_sphere_3<Point> generator(1.0, random);
         for (int i = 0; i < options.points; ++i, ++generator) {
@@ -130,26 +143,96 @@ public:
         _points.setColor(point, kNewPoint);
         _points.setSize(point, 12.0f);
         _lastPoint = point;
-        show();
+        if (_animates && _shrink > 0.0) {
+            explodeNewCells();
+        } else {
+            show();
+        }
     }
 
     void setExplode(double percent) {
-        _cells.setShrink(std::clamp(percent, 0.0, 90.0) / 100.0);
+        _shrink = std::clamp(percent, 0.0, 90.0) / 100.0;
+        _cells.setShrink(_shrink);
         show();
     }
 
 private:
     static constexpr double kDefaultShrink = 0.25;
 
-    void show() {
+    // Shows the new cells packed (their corners at the points), then moves their corners
+    // to the shrunk places with a constant acceleration, the farthest in kExplodeSecs,
+    // as the thesis' MoveSimplicesAnimation pushed the simplices apart.
+    void explodeNewCells() {
+        nb::Graph& graph = _cells.graph();
+        _cells.setShrink(0.0);
+        cellsUpdate();
+        std::vector<nb::Vec3> packed(graph.vertexIdBound());
+        for (nb::VertexId v : graph.vertices()) {
+            packed[v.value()] = graph.position(v);
+        }
+        _cells.setShrink(_shrink);
+        cellsUpdate();
+        // The corners of the new cells, whose faces are orange (in the graph's 8 bits).
+        const nb::Color orange = nb::Color::fromRgba8(kNewCell.toRgba8());
+        std::set<std::uint32_t> corners;
+        for (nb::FaceId f : graph.faces()) {
+            const std::optional<nb::Color> c = graph.color(f);
+            if (c && *c == orange) {
+                for (nb::VertexId v : graph.faceVertices(f)) {
+                    corners.insert(v.value());
+                }
+            }
+        }
+        std::vector<nb::VertexId> ids;
+        std::vector<nb::Vec3> targets;
+        double farthest = 0.0;
+        for (std::uint32_t id : corners) {
+            const nb::VertexId v{id};
+            const nb::Vec3 to = graph.position(v), from = packed[id];
+            farthest = std::max(farthest, std::hypot(to.x - from.x, to.y - from.y, to.z - from.z));
+            ids.push_back(v);
+            targets.push_back(to);
+            graph.setPosition(v, from);
+        }
+        _session.updateMesh(_pointsMesh, _points);
+        _session.updateMesh(_cellsMesh, graph);
+        if (!ids.empty() && farthest > 0.0) {
+            nb::Animation explode;
+            explode.moveVertices(_cellsMesh, ids, targets)
+                .acceleration(2.0 * farthest / (kExplodeSecs * kExplodeSecs));
+            nb::Result<nb::AnimationId> started = _session.tryAnimate(explode);
+            nb::Result<void> waited =
+                started ? _session.tryWaitForAnimations(std::span(&started.value(), 1))
+                        : nb::Result<void>(started.error());
+            if (!waited) {
+                _session.log(
+                    "delaunay3_demo: the explosion was not shown: " + waited.error().message,
+                    nb::LogLevel::Warning);
+            }
+        }
+        // The graph as the animation left the viewer's copy.
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            graph.setPosition(ids[k], targets[k]);
+        }
+        _session.updateMesh(_cellsMesh, graph);
+    }
+
+    void cellsUpdate() {
         _cells.update(_delaunay, [this](Delaunay::Cell_handle c) -> std::optional<nb::Color> {
             return _newCells.count(&*c) ? kNewCell : paleColor(&*c);
         });
-        _session.updateMesh(_cellsMesh, _cells.graph());
+    }
+
+    // The points first: a new tetrahedron's corners are never shown without their point.
+    void show() {
+        cellsUpdate();
         _session.updateMesh(_pointsMesh, _points);
+        _session.updateMesh(_cellsMesh, _cells.graph());
     }
 
     nb::Session& _session;
+    bool _animates;
+    double _shrink = kDefaultShrink;
     std::vector<Point> _input;
     std::size_t _next = 0;
     Delaunay _delaunay;

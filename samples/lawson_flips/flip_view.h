@@ -1,6 +1,7 @@
 // FlipView: shows a LawsonFlips run in the viewer: the triangulation in the plane, its
 // points lifted onto the paraboloid beside it, and the tetrahedron of the four lifted
-// points of the edge being flipped; each state is a log line and a step checkpoint.
+// points of the edge being flipped; each state is a log line and a step checkpoint. The
+// edge a flip puts in blends its colour (an animation the view waits for).
 #pragma once
 
 #include <CGAL/Kernel_traits.h>
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,8 +53,8 @@ public:
     using Point = typename Triangulation::Point;
     using Point3 = typename Triangulation::Geom_traits::Point_3;
 
-    FlipView(nb::Session& session, const std::vector<Point>& points, bool pauses)
-        : _session(session), _points(points), _pauses(pauses) {
+    FlipView(nb::Session& session, const std::vector<Point>& points, bool pauses, bool animates)
+        : _session(session), _points(points), _pauses(pauses), _animates(animates) {
         _planeMesh = session.createMesh({.name = "Triangulation",
                                          .renderMode = nb::RenderMode::All,
                                          .defaultVertexColor = nb::Color{0.1f, 0.1f, 0.1f, 1.0f},
@@ -142,6 +144,34 @@ public:
         _session.updateMesh(_liftedMesh, lifted);
         _session.updateMesh(_tetrahedronMesh, tetrahedron);
         _session.setVisible(_tetrahedronMesh, quad.has_value());
+        _plane = std::move(plane);
+        _lifted = std::move(lifted);
+    }
+
+    // Blends the colour of edge `uv` (as the last show() drew it) to `target` in the plane
+    // and in the lifted copy over `secs` seconds, and waits until it is done. The next
+    // show() gives the edge its colour again.
+    void blendEdge(std::pair<std::uint32_t, std::uint32_t> uv, const nb::Color& target,
+                   double secs) {
+        if (!_animates) {
+            return;
+        }
+        nb::Animation animation;
+        for (const auto& [graph, mesh] :
+             {std::pair{&_plane, _planeMesh}, std::pair{&_lifted, _liftedMesh}}) {
+            if (auto e = graph->findEdge(nb::VertexId{uv.first}, nb::VertexId{uv.second})) {
+                animation.blendColors(mesh, std::span(&*e, 1), std::span(&target, 1));
+            }
+        }
+        animation.fixedTime(secs);
+        nb::Result<nb::AnimationId> started = _session.tryAnimate(animation);
+        nb::Result<void> waited =
+            started ? _session.tryWaitForAnimations(std::span(&started.value(), 1))
+                    : nb::Result<void>(started.error());
+        if (!waited) {
+            _session.log("lawson_flips: the colour blend was not shown: " + waited.error().message,
+                         nb::LogLevel::Warning);
+        }
     }
 
     // A log line and a step checkpoint; false once the user aborted.
@@ -164,7 +194,9 @@ private:
     nb::Session& _session;
     const std::vector<Point>& _points;
     bool _pauses;
+    bool _animates;
     std::size_t _steps = 0;
+    nb::Graph _plane, _lifted;  // as the last show() sent them
     nb::MeshId _planeMesh, _liftedMesh, _tetrahedronMesh;
 };
 

@@ -4,11 +4,13 @@
 // by increasing x: a fan of slivers), shows the points lifted onto the paraboloid
 // z = x^2 + y^2 beside it, and flips one illegal edge per step: first the illegal edge
 // is red and the tetrahedron of its four lifted points is shown with the edge on top,
-// then the flipped edge is green, on the bottom of the tetrahedron. Phases: initial
+// then the flipped edge comes in red and blends to green (an animation of 0.3 s), on
+// the bottom of the tetrahedron. Phases: initial
 // triangulation, flips, done; the result is checked against CGAL's
 // Delaunay_triangulation_2 (status 3 when they differ).
 //
 //   lawson_flips [--points N] [--seed S | --selection] [--screenshots DIR] [--no-wait]
+//                [--no-animations]
 //
 // --selection triangulates the vertices of the mesh selected in the viewer (their x and
 // y in world coordinates) instead of N random points.
@@ -53,7 +55,11 @@ struct Options {
     bool selection = false;
     std::string screenshotDir;
     bool wait = true;
+    bool animations = true;
 };
+
+// How long the flipped edge takes to blend from red to green.
+constexpr double kFlipBlendSecs = 0.3;
 
 Options parseOptions(int argc, char** argv) {
     Options options;
@@ -71,10 +77,12 @@ Options parseOptions(int argc, char** argv) {
             options.wait = false;
         } else if (arg == "--no-wait") {
             options.wait = false;
+        } else if (arg == "--no-animations") {
+            options.animations = false;
         } else {
             std::fprintf(stderr,
                          "usage: lawson_flips [--points N] [--seed S | --selection] "
-                         "[--screenshots DIR] [--no-wait]\n");
+                         "[--screenshots DIR] [--no-wait] [--no-animations]\n");
             std::exit(2);
         }
     }
@@ -195,7 +203,7 @@ int main(int argc, char** argv) {
         v->info() = i;
     }
     const bool pauses = options.screenshotDir.empty();
-    FlipView view(session, points, pauses);
+    FlipView view(session, points, pauses, options.animations);
     view.show(triangulation, std::nullopt, kIllegalColor, std::nullopt);
     bool going =
         view.step("initial triangulation", std::to_string(points.size()) + " points, " +
@@ -227,6 +235,9 @@ int main(int argc, char** argv) {
         }
         flipper.flip(*edge);
         const std::array<std::uint32_t, 4> flipped{edge->a, edge->b, edge->c, edge->d};
+        // The new edge comes in with the illegal one's colour and blends to its own.
+        view.show(triangulation, edgeKey(edge->c, edge->d), kIllegalColor, flipped);
+        view.blendEdge(edgeKey(edge->c, edge->d), kFlippedColor, kFlipBlendSecs);
         view.show(triangulation, edgeKey(edge->c, edge->d), kFlippedColor, flipped);
         going = view.step("flips", "flip " + n + ": " + std::to_string(edge->a) + "-" +
                                        std::to_string(edge->b) + " replaced by " +

@@ -6,13 +6,14 @@
 // Run (F5) finishes. The log explains every step with the exact orientation's sign.
 //
 //   preparata_hong [LEFT.geom RIGHT.geom | --selection | --full N [--seed S]]
-//                  [--screenshots DIR] [--no-wait]
+//                  [--screenshots DIR] [--no-wait] [--no-animations]
 //
 // Without input it merges O'Rourke's wedge and box (wedge.geom, box.geom beside this
 // file), whose shadow edges do not form a simple circuit. --selection merges the two
 // meshes selected in the viewer, in world coordinates. --full N runs the whole
 // divide-and-conquer algorithm on N random points, stepping through every leaf and
-// merge. The result is checked against CGAL's convex_hull_3; a mismatch exits with
+// merge. Before each merge its two inputs slide apart and back (--no-animations leaves
+// that out). The result is checked against CGAL's convex_hull_3; a mismatch exits with
 // status 3, input the merge cannot use with status 4 (and the reason).
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Random.h>
@@ -46,12 +47,13 @@ struct Options {
     unsigned seed = 5;
     std::string screenshotDir;
     bool wait = true;
+    bool animations = true;
 };
 
 [[noreturn]] void usage() {
     std::fprintf(stderr,
                  "usage: preparata_hong [LEFT.geom RIGHT.geom | --selection | --full N [--seed "
-                 "S]] [--screenshots DIR] [--no-wait]\n");
+                 "S]] [--screenshots DIR] [--no-wait] [--no-animations]\n");
     std::exit(2);
 }
 
@@ -76,6 +78,8 @@ Options parseOptions(int argc, char** argv) {
             options.wait = false;
         } else if (arg == "--no-wait") {
             options.wait = false;
+        } else if (arg == "--no-animations") {
+            options.animations = false;
         } else if (!arg.empty() && arg[0] != '-') {
             files.push_back(arg);
         } else {
@@ -264,7 +268,7 @@ int main(int argc, char** argv) {
     });
 
     const bool screenshots = !options.screenshotDir.empty();
-    MergeView<Kernel> view(session, !screenshots);
+    MergeView<Kernel> view(session, !screenshots, options.animations);
     std::vector<Point> allPoints;
     int mergeCount = 0, mostLeftVisits = 0, mostRightVisits = 0;
     bool wrapShot = false;

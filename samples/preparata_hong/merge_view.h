@@ -2,13 +2,20 @@
 // report of the merge becomes a log line and a step checkpoint; the drawing follows the
 // thesis' figure 3.8: the pivot edge red, the search cursors red (the best so far) and
 // yellow (the candidate being examined), the shadow edges purple, the band of new faces
-// semi-transparent. With `pauses` false it runs without waiting (screenshots, tests).
+// semi-transparent. Before the wrap joins them, the two inputs slide apart along x at a
+// constant velocity and come back accelerating, the pair about to be merged seen as two
+// (the animation is waited for before the first step). With `pauses` false it runs
+// without waiting for the user (screenshots, tests); with `animates` false without the
+// slide.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <functional>
+#include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "hull_merge.h"
@@ -49,7 +56,8 @@ public:
     // Called once per step in no-pause mode, after the step is drawn (for screenshots).
     using StepHook = std::function<void(MergePhase phase, std::size_t bandFaces)>;
 
-    MergeView(nb::Session& session, bool pauses) : _session(session), _pauses(pauses) {
+    MergeView(nb::Session& session, bool pauses, bool animates)
+        : _session(session), _pauses(pauses), _animates(animates) {
         _leftMesh = session.createMesh({.name = "Left polyhedron",
                                         .renderMode = nb::RenderMode::All,
                                         .defaultVertexColor = nb::Color{0.15f, 0.15f, 0.2f, 1.0f},
@@ -118,6 +126,7 @@ public:
             }
         }
         send();
+        slideApartAndBack();
     }
 
     bool phaseBegins(MergePhase phase) override {
@@ -209,6 +218,61 @@ private:
         _cursors.setSize(e, 4.0f);
     }
 
+    // How long each half of the slide takes, in seconds.
+    static constexpr double kSlideSecs = 0.5;
+
+    // The inputs moved apart along x by `offset` each (left to -x, right to +x): an
+    // animation of every vertex of both to there.
+    nb::Animation slidTo(double offset) const {
+        nb::Animation animation;
+        for (const auto& [graph, mesh, sign] :
+             {std::tuple{&_left, _leftMesh, -1.0}, std::tuple{&_right, _rightMesh, 1.0}}) {
+            std::vector<nb::VertexId> ids;
+            std::vector<nb::Vec3> targets;
+            for (nb::VertexId v : graph->vertices()) {
+                nb::Vec3 p = graph->position(v);
+                p.x += sign * offset;
+                ids.push_back(v);
+                targets.push_back(p);
+            }
+            animation.moveVertices(mesh, ids, targets);
+        }
+        return animation;
+    }
+
+    void slideApartAndBack() {
+        if (!_animates) {
+            return;
+        }
+        double lo = 1e300, hi = -1e300;
+        for (const nb::Graph* graph : {&_left, &_right}) {
+            for (nb::VertexId v : graph->vertices()) {
+                lo = std::min(lo, graph->position(v).x);
+                hi = std::max(hi, graph->position(v).x);
+            }
+        }
+        const double gap = 0.2 * (hi - lo);
+        if (!(gap > 0)) {
+            return;
+        }
+        // Apart at a constant speed, back from rest with a constant acceleration, each in
+        // kSlideSecs: d = v t and d = a t^2 / 2.
+        play(slidTo(gap).velocity(gap / kSlideSecs));
+        play(slidTo(0.0).acceleration(2.0 * gap / (kSlideSecs * kSlideSecs)));
+    }
+
+    // Starts an animation and waits until it ended; a refusal is logged, nothing more.
+    void play(const nb::Animation& animation) {
+        nb::Result<nb::AnimationId> started = _session.tryAnimate(animation);
+        nb::Result<void> waited =
+            started ? _session.tryWaitForAnimations(std::span(&started.value(), 1))
+                    : nb::Result<void>(started.error());
+        if (!waited) {
+            _session.log("preparata_hong: the slide was not shown: " + waited.error().message,
+                         nb::LogLevel::Warning);
+        }
+    }
+
     void send() {
         _session.updateMesh(_leftMesh, _left);
         _session.updateMesh(_rightMesh, _right);
@@ -240,6 +304,7 @@ private:
 
     nb::Session& _session;
     bool _pauses;
+    bool _animates;
     StepHook _hook;
     const HullMerge<Kernel>* _merge = nullptr;
     std::string _title;

@@ -8,10 +8,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <set>
 #include <string>
+#include <thread>
 
 #include "child_process.h"
 #include "nb/nb.h"
@@ -23,6 +27,50 @@ using nb::testsupport::ChildProcess;
 using nb::testsupport::requiredEnv;
 using nb::testsupport::TempDir;
 using namespace std::chrono_literals;
+
+// The viewer's world as another client sees it every 20 ms while a sample runs: what an
+// animation shows between two updates, which the world at the end no longer holds.
+class WorldWatch {
+public:
+    explicit WorldWatch(const std::string& endpoint)
+        : _thread([this, endpoint](std::stop_token stop) { watch(endpoint, stop); }) {}
+
+    // Stops watching; the snapshots taken, oldest first.
+    std::vector<nb::Snapshot> stop() {
+        _thread.request_stop();
+        _thread.join();
+        std::lock_guard lock(_mutex);
+        return std::move(_seen);
+    }
+
+private:
+    void watch(const std::string& endpoint, std::stop_token stop) {
+        nb::ConnectOptions options;
+        options.endpoint = endpoint;
+        options.clientName = "samples-watch";
+        nb::Result<nb::Session> session = nb::Session::tryConnect(options);
+        while (session && !stop.stop_requested()) {
+            nb::Result<nb::Snapshot> shot = session.value().trySnapshot();
+            if (shot) {
+                std::lock_guard lock(_mutex);
+                _seen.push_back(std::move(shot).value());
+            }
+            std::this_thread::sleep_for(20ms);
+        }
+    }
+
+    std::mutex _mutex;
+    std::vector<nb::Snapshot> _seen;
+    std::jthread _thread;
+};
+
+// The mesh called `name` in `world`, or nothing.
+const nb::MeshSnapshot* findMesh(const nb::Snapshot& world, const std::string& name) {
+    for (const nb::MeshSnapshot& mesh : world.meshes)
+        if (mesh.properties.name == name)
+            return &mesh;
+    return nullptr;
+}
 
 class SamplesTest : public ::testing::Test {
 protected:
@@ -70,9 +118,8 @@ protected:
     }
 
     static const nb::MeshSnapshot& meshNamed(const nb::Snapshot& world, const std::string& name) {
-        for (const nb::MeshSnapshot& mesh : world.meshes)
-            if (mesh.properties.name == name)
-                return mesh;
+        if (const nb::MeshSnapshot* mesh = findMesh(world, name))
+            return *mesh;
         throw std::runtime_error("no mesh named " + name);
     }
 
@@ -165,9 +212,45 @@ TEST_F(SamplesTest, CgalConvexHullShowsInputHullAndLabelExactly) {
     EXPECT_NE(world.texts[0].properties.text.value_or("").find("convex hull"), std::string::npos);
 }
 
+// Whether each corner of delaunay3_demo's tetrahedra is an inserted point shrunk towards
+// its cell's centroid by the demo's default 25 %.
+bool tetrahedraAtRest(const nb::Snapshot& world) {
+    const nb::MeshSnapshot* cells = findMesh(world, "Delaunay tetrahedra");
+    const nb::MeshSnapshot* points = findMesh(world, "Points");
+    if (!cells || !points)
+        return false;
+    std::map<std::uint32_t, std::set<std::uint32_t>> cellOf;  // corner -> its cell's corners
+    for (nb::FaceId f : cells->graph.faces())
+        for (nb::VertexId u : cells->graph.faceVertices(f))
+            for (nb::VertexId v : cells->graph.faceVertices(f))
+                cellOf[u.value()].insert(v.value());
+    for (const auto& [corner, cell] : cellOf) {
+        nb::Vec3 centroid{0, 0, 0};
+        for (std::uint32_t v : cell) {
+            const nb::Vec3 p = cells->graph.position(nb::VertexId{v});
+            centroid = {centroid.x + p.x / 4, centroid.y + p.y / 4, centroid.z + p.z / 4};
+        }
+        const nb::Vec3 c = cells->graph.position(nb::VertexId{corner});
+        const nb::Vec3 unshrunk{centroid.x + (c.x - centroid.x) / 0.75,
+                                centroid.y + (c.y - centroid.y) / 0.75,
+                                centroid.z + (c.z - centroid.z) / 0.75};
+        bool found = false;
+        for (nb::VertexId v : points->graph.vertices()) {
+            const nb::Vec3 p = points->graph.position(v);
+            found =
+                found || std::hypot(p.x - unshrunk.x, p.y - unshrunk.y, p.z - unshrunk.z) < 1e-9;
+        }
+        if (cell.size() != 4 || !found)
+            return false;
+    }
+    return true;
+}
+
 TEST_F(SamplesTest, Delaunay3DemoInsertsEveryPointStepByStep) {
     // A viewer without step buttons lets every checkpoint go on at once.
+    WorldWatch watch(_endpoint);
     runSample("delaunay3_demo", {"--points", "20", "--no-wait"});
+    const std::vector<nb::Snapshot> seen = watch.stop();
     const nb::Snapshot world = snapshot();
     const nb::MeshSnapshot& points = meshNamed(world, "Points");
     EXPECT_EQ(points.graph.vertexCount(), 20u);
@@ -192,6 +275,15 @@ TEST_F(SamplesTest, Delaunay3DemoInsertsEveryPointStepByStep) {
     EXPECT_GT(orange, 0u);
     EXPECT_EQ(orange % 4, 0u);
     EXPECT_LT(orange, cells.graph.faceCount());
+
+    // At rest, every corner of a tetrahedron is an inserted point moved a quarter of the
+    // way to its cell's centroid. While the new tetrahedra of an insertion explode from
+    // packed to there, their corners are not: the watch saw such states.
+    EXPECT_TRUE(tetrahedraAtRest(world));
+    const auto moving = std::count_if(seen.begin(), seen.end(), [](const nb::Snapshot& shot) {
+        return findMesh(shot, "Delaunay tetrahedra") && !tetrahedraAtRest(shot);
+    });
+    EXPECT_GT(moving, 0) << "no tetrahedra seen exploding in " << seen.size() << " snapshots";
 }
 
 TEST_F(SamplesTest, Delaunay3DemoRendersItsViewsHeadless) {
@@ -255,7 +347,9 @@ long eulerCharacteristic(const nb::Graph& graph) {
 
 TEST_F(SamplesTest, PreparataHongMergesWedgeAndBoxThroughATwiceVisitedShadowEdge) {
     std::string output;
+    WorldWatch watch(_endpoint);
     runSample("preparata_hong", {"--no-wait"}, &output);
+    const std::vector<nb::Snapshot> seen = watch.stop();
     // The sample compares its hull with CGAL's convex_hull_3 itself (exit status 3 if
     // they differ); the ridge of the wedge is a shadow edge on both of its sides.
     EXPECT_NE(output.find("equals CGAL's convex_hull_3"), std::string::npos) << output;
@@ -288,6 +382,31 @@ TEST_F(SamplesTest, PreparataHongMergesWedgeAndBoxThroughATwiceVisitedShadowEdge
         EXPECT_GE(purple, 3) << name;
     }
     EXPECT_GT(meshNamed(world, "Wrapping faces").graph.faceCount(), 0u);
+
+    // Before the wrap the inputs slid apart along x and came back: the left one was seen
+    // left of where it ends, the right one right of it.
+    auto xRange = [](const nb::Graph& graph) {
+        double lo = 1e300, hi = -1e300;
+        for (nb::VertexId v : graph.vertices()) {
+            lo = std::min(lo, graph.position(v).x);
+            hi = std::max(hi, graph.position(v).x);
+        }
+        return std::pair{lo, hi};
+    };
+    const double leftEnd = xRange(meshNamed(world, "Left polyhedron").graph).first;
+    const double rightEnd = xRange(meshNamed(world, "Right polyhedron").graph).second;
+    double leftmost = 1e300, rightmost = -1e300;
+    for (const nb::Snapshot& shot : seen) {
+        const nb::MeshSnapshot* left = findMesh(shot, "Left polyhedron");
+        const nb::MeshSnapshot* right = findMesh(shot, "Right polyhedron");
+        if (left && right && left->graph.vertexCount() > 0 && right->graph.vertexCount() > 0) {
+            leftmost = std::min(leftmost, xRange(left->graph).first);
+            rightmost = std::max(rightmost, xRange(right->graph).second);
+        }
+    }
+    const double width = rightEnd - leftEnd;
+    EXPECT_LT(leftmost, leftEnd - 0.05 * width) << "the left input never slid apart";
+    EXPECT_GT(rightmost, rightEnd + 0.05 * width) << "the right input never slid apart";
 }
 
 TEST_F(SamplesTest, PreparataHongRunsTheWholeDivideAndConquer) {
@@ -358,7 +477,9 @@ TEST_F(SamplesTest, PreparataHongRendersTheMergeHeadless) {
 
 TEST_F(SamplesTest, LawsonFlipsReachTheDelaunayTriangulation) {
     std::string output;
+    WorldWatch watch(_endpoint);
     runSample("lawson_flips", {"--points", "30", "--no-wait"}, &output);
+    const std::vector<nb::Snapshot> seen = watch.stop();
     EXPECT_NE(output.find("equal CGAL's Delaunay_triangulation_2"), std::string::npos) << output;
     EXPECT_EQ(output.find(" 0 flips"), std::string::npos) << "the start was already Delaunay";
 
@@ -394,6 +515,18 @@ TEST_F(SamplesTest, LawsonFlipsReachTheDelaunayTriangulation) {
     }
     EXPECT_FALSE(meshNamed(world, "Lifted tetrahedron").properties.visible.value_or(true))
         << "the tetrahedron of the last flip is put away when done";
+
+    // A flipped edge blends from red to green: colours between the two were seen.
+    int blending = 0;
+    for (const nb::Snapshot& shot : seen) {
+        if (const nb::MeshSnapshot* mesh = findMesh(shot, "Triangulation")) {
+            for (nb::EdgeId e : mesh->graph.edges()) {
+                const std::optional<nb::Color> c = mesh->graph.color(e);
+                blending += c && c->r > 0.25f && c->r < 0.75f && c->g > 0.25f && c->g < 0.55f;
+            }
+        }
+    }
+    EXPECT_GT(blending, 0) << "no edge between red and green in " << seen.size() << " snapshots";
 }
 
 TEST_F(SamplesTest, LawsonFlipsRenderAFlipHeadless) {

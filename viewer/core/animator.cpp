@@ -210,17 +210,11 @@ void Animator::addBarrier(AnimationBarrier barrier) {
     }
 }
 
-void Animator::removeSession(SessionId session) {
-    auto gone = [&](const AnimationBarrier& b) { return b.session == session; };
-    _barriers.erase(std::remove_if(_barriers.begin(), _barriers.end(), gone), _barriers.end());
-    _ready.erase(std::remove_if(_ready.begin(), _ready.end(), gone), _ready.end());
-}
-
-std::vector<AnimationBarrier> Animator::advance(World& world, Clock::time_point now) {
+template <class Ends>
+void Animator::finishWhere(World& world, Ends&& ends) {
     bool ended = false;
     for (auto it = _running.begin(); it != _running.end();) {
-        const double elapsed = std::chrono::duration<double>(now - it->started).count();
-        if (step(*it, world, std::max(0.0, elapsed))) {
+        if (ends(*it)) {
             finish(*it, world);
             it = _running.erase(it);
             ended = true;
@@ -231,6 +225,30 @@ std::vector<AnimationBarrier> Animator::advance(World& world, Clock::time_point 
     if (ended) {
         refreshSpecs();
     }
+}
+
+void Animator::finishWaitedFor(SessionId session, World& world) {
+    const auto waited = [&](const Running& r) {
+        return std::any_of(_barriers.begin(), _barriers.end(), [&](const AnimationBarrier& b) {
+            return b.session == session && r.session == session &&
+                   (b.animations.empty() || std::find(b.animations.begin(), b.animations.end(),
+                                                      r.animation) != b.animations.end());
+        });
+    };
+    finishWhere(world, waited);
+}
+
+void Animator::removeSession(SessionId session) {
+    auto gone = [&](const AnimationBarrier& b) { return b.session == session; };
+    _barriers.erase(std::remove_if(_barriers.begin(), _barriers.end(), gone), _barriers.end());
+    _ready.erase(std::remove_if(_ready.begin(), _ready.end(), gone), _ready.end());
+}
+
+std::vector<AnimationBarrier> Animator::advance(World& world, Clock::time_point now) {
+    finishWhere(world, [&](Running& r) {
+        const double elapsed = std::chrono::duration<double>(now - r.started).count();
+        return step(r, world, std::max(0.0, elapsed));
+    });
     std::vector<AnimationBarrier> result;
     result.swap(_ready);
     for (auto it = _barriers.begin(); it != _barriers.end();) {

@@ -25,6 +25,9 @@ public:
     // Ends an animation at once (targets applied). UnknownId when it is not running.
     CommandResult stop(SessionId session, std::uint32_t animation, World& world);
     void addBarrier(AnimationBarrier barrier);
+    // Ends at once (targets applied) the running animations that `session`'s barriers wait
+    // for, as if their time had passed; the next advance() reports the barriers.
+    void finishWaitedFor(SessionId session, World& world);
     // Drops a session's barriers (its client is gone); its animations run to the end.
     void removeSession(SessionId session);
 
@@ -58,6 +61,9 @@ private:
     // Writes the blend at `elapsedSecs`; returns true when the animation is over.
     bool step(Running& r, World& world, double elapsedSecs);
     void finish(Running& r, World& world);
+    // Finishes and drops every running animation for which `ends(running)` is true.
+    template <class Ends>
+    void finishWhere(World& world, Ends&& ends);
     void refreshSpecs();
     bool isRunning(SessionId session, std::uint32_t animation) const;
     bool satisfied(const AnimationBarrier& barrier) const;

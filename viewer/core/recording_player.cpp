@@ -109,6 +109,8 @@ std::optional<std::size_t> playRecordingIntoHistory(const std::string& path, Vie
         const auto* bytes = reinterpret_cast<const std::uint8_t*>(frame.envelope.data());
         core.deliverLocal(session, {bytes, frame.envelope.size()},
                           std::chrono::steady_clock::now());
+        // The recorded client went on only once the animations it waited for had ended.
+        core.finishAnimationsWaitedFor(session);
     }
     history.closeStep(std::chrono::steady_clock::now());
     return history.lastPosition() - before;

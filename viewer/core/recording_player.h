@@ -68,7 +68,8 @@ private:
 
 /// Plays the whole recording at `path` into `core` at once, as a local session, so that
 /// the timeline holds its run: a step per step checkpoint, or per 100 ms of recorded time
-/// for a client that never steps (nothing waits; animations start when they are played).
+/// for a client that never steps (nothing waits; animations start when they are played,
+/// and those the client waited for end at once, since its next message came after them).
 /// Returns the number of steps it added; nothing, with a message, for a file that cannot
 /// be read (checked whole before anything is played, so a cut file changes nothing).
 std::optional<std::size_t> playRecordingIntoHistory(const std::string& path, ViewerCore& core,

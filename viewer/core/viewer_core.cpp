@@ -962,6 +962,10 @@ bool ViewerCore::deliverLocal(SessionId session, std::span<const std::uint8_t> e
 World& ViewerCore::world() {
     return _impl->world;
 }
+void ViewerCore::finishAnimationsWaitedFor(SessionId session) {
+    _impl->animator.finishWaitedFor(session, _impl->world);
+}
+
 const World& ViewerCore::shownWorld() const {
     return _impl->history.shownWorld();
 }

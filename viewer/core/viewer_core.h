@@ -92,6 +92,10 @@ public:
     // False when the frame was rejected or the session is not a live local one.
     bool deliverLocal(SessionId session, std::span<const std::uint8_t> envelope,
                       std::chrono::steady_clock::time_point now);
+    // Ends at once, targets applied, the animations `session` waits for (WaitForAnimations),
+    // as if their time had passed: a recording played at once, whose client went on only
+    // after they ended. The waits are answered by the next tick().
+    void finishAnimationsWaitedFor(SessionId session);
 
     // The live world: what clients change.
     World& world();
