@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -85,6 +86,7 @@ struct Classroom {
     std::vector<std::string> relayLines;
     std::vector<harness::ChildProcess> students;
     std::vector<nb::Session> watchers;
+    std::vector<std::string> studentTraces;  // per watcher: its student's --lecture-trace
 
     std::vector<std::string> presenterArguments;  // besides the lecture's
     CurveKeyPair studentKeys;
@@ -115,7 +117,9 @@ struct Classroom {
                                       dir.path() + "/p.key",
                                       "--allow",
                                       dir.path() + "/allow",
-                                      "--no-secret"};
+                                      "--no-secret",
+                                      "--lecture-trace",
+                                      tracePath("p")};
         argv.insert(argv.end(), presenterArguments.begin(), presenterArguments.end());
         presenter = harness::ChildProcess::spawn(argv);
         if (!presenter) {
@@ -170,13 +174,18 @@ struct Classroom {
         return true;
     }
 
+    std::string tracePath(const std::string& name) const {
+        return dir.path() + "/" + name + ".trace";
+    }
+
     // Starts `count` students at `line` (numbered from `first`) and connects to each.
     bool addStudents(std::size_t count, const std::string& line, std::size_t first) {
         for (std::size_t i = 0; i < count; ++i) {
-            const std::string endpoint = dir.ipc("s" + std::to_string(first + i));
+            const std::string name = "s" + std::to_string(first + i);
             auto student = harness::ChildProcess::spawn(
                 {config.viewerBinary, "--headless", "--no-render", "--no-operators", "--quiet",
-                 "--listen", endpoint, "--join", line, "--key", dir.path() + "/s.key"});
+                 "--listen", dir.ipc(name), "--join", line, "--key", dir.path() + "/s.key",
+                 "--lecture-trace", tracePath(name)});
             if (!student) {
                 error = "cannot start a student";
                 return false;
@@ -184,10 +193,12 @@ struct Classroom {
             students.push_back(std::move(*student));
         }
         for (std::size_t i = 0; i < count; ++i) {
-            auto w = connect(dir.ipc("s" + std::to_string(first + i)), "probe", error);
+            const std::string name = "s" + std::to_string(first + i);
+            auto w = connect(dir.ipc(name), "probe", error);
             if (!w)
                 return false;
             watchers.push_back(std::move(*w));
+            studentTraces.push_back(tracePath(name));
         }
         return true;
     }
@@ -252,18 +263,78 @@ std::vector<double> ownMoves(Classroom& room, int count) {
     return times;
 }
 
-// Moves with every student in [from, to) joined; fills the per-student arrival times.
-bool studentMoves(Classroom& room, int count, std::size_t from, std::size_t to,
-                  std::vector<double>& arrivals, std::vector<double>& own) {
+std::int64_t nanosecondsOf(Clock::time_point t) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+
+// The students' arrival times of the moves, each from the student's own trace (when it
+// applied the move's update) against the move's start; the move's update is the first the
+// presenter published after the start. A student that took the move in a snapshot instead
+// (a resync) has no line for it: its probe's time stands in, and `fromProbes` counts them.
+struct MoveArrivals {
+    std::vector<double> traced;  // seconds, move by move, student by student
+    std::vector<double> probed;  // the same, as the marker probe saw them
+    std::size_t fromProbes = 0;
+};
+
+MoveArrivals traceArrivals(const Classroom& room, std::size_t from, std::size_t to,
+                           const std::vector<Clock::time_point>& starts,
+                           const std::vector<double>& probed) {
+    MoveArrivals result;
+    result.probed = probed;
+    const auto published = testsupport::readLectureTrace(room.tracePath("p"));
+    std::vector<std::map<std::uint64_t, std::int64_t>> applied;
+    for (std::size_t i = from; i < to; ++i)
+        applied.push_back(testsupport::readLectureTrace(room.studentTraces[i]));
+    for (std::size_t m = 0; m < starts.size(); ++m) {
+        const std::int64_t start = nanosecondsOf(starts[m]);
+        std::optional<std::uint64_t> update;
+        for (const auto& [sequence, ns] : published) {
+            if (ns >= start) {
+                update = sequence;
+                break;
+            }
+        }
+        for (std::size_t i = 0; i < applied.size(); ++i) {
+            const double probe = probed[m * applied.size() + i];
+            const auto it = update ? applied[i].find(*update) : applied[i].end();
+            if (it == applied[i].end()) {
+                result.traced.push_back(probe);
+                ++result.fromProbes;
+            } else {
+                result.traced.push_back(double(it->second - start) / 1e9);
+            }
+        }
+    }
+    return result;
+}
+
+// Moves with every student in [from, to) joined; the arrivals from the students' traces,
+// and the presenter's own move times in `own`.
+std::optional<MoveArrivals> studentMoves(Classroom& room, int count, std::size_t from,
+                                         std::size_t to, std::vector<double>& own) {
+    std::vector<Clock::time_point> starts;
+    std::vector<double> probed;
     for (int i = 0; i < count; ++i) {
         const Clock::time_point start = Clock::now();
+        starts.push_back(start);
         own.push_back(room.move());
         auto seen = room.arrivals(from, to, std::to_string(room.moves), start, 60s);
         if (!seen)
-            return false;
-        arrivals.insert(arrivals.end(), seen->begin(), seen->end());
+            return std::nullopt;
+        probed.insert(probed.end(), seen->begin(), seen->end());
     }
-    return true;
+    return traceArrivals(room, from, to, starts, probed);
+}
+
+// What the note says of how the arrivals were taken.
+std::string arrivalNote(const MoveArrivals& a) {
+    return "each student's own time of applying the move's update (--lecture-trace, the "
+           "machine's monotonic clock) from the client's call; " +
+           std::to_string(a.fromProbes) +
+           " taken from a snapshot instead (their probe times used); p99 as the marker probe "
+           "saw it: " +
+           std::to_string(percentile99(a.probed) * 1e3) + " ms";
 }
 
 Figure figure(std::string name, std::string description, std::optional<double> value,
@@ -451,17 +522,18 @@ void runClassroomBenchmarks(const BenchConfig& config, Report& report) {
         return failAll(room.error, 0);
     if (!room.arrivals(0, students, std::to_string(room.moves), Clock::now(), 300s))
         return failAll(room.error, 0);
-    std::vector<double> arrivals, own;
-    if (!studentMoves(room, config.classroomMoves, 0, students, arrivals, own))
+    std::vector<double> own;
+    const std::optional<MoveArrivals> arrivals =
+        studentMoves(room, config.classroomMoves, 0, students, own);
+    if (!arrivals)
         return failAll(room.error, 0);
     const double direct = median(alone);
-    const double p99 = percentile99(arrivals);
+    const double p99 = percentile99(arrivals->traced);
     report.add(figure(
         names[0], "one-vertex move until every student shows it, p99 (" + size + ")", p99 / direct,
         "x", "the presenter's own move (client to world), median", direct, GoalKind::AtMost, 3,
-        "p99 over " + std::to_string(arrivals.size()) + " arrivals: " + std::to_string(p99 * 1e3) +
-            " ms; a student is probed for a marker text set right after the move "
-            "(so the figure includes the probe's round trip)"));
+        "p99 over " + std::to_string(arrivals->traced.size()) +
+            " arrivals: " + std::to_string(p99 * 1e3) + " ms; " + arrivalNote(*arrivals)));
     report.add(figure(names[1], "presenter's own move with the students joined / without",
                       median(own) / direct, "x", "the same move with no student", direct,
                       GoalKind::AtMost, 1.1,
@@ -477,10 +549,9 @@ void runClassroomBenchmarks(const BenchConfig& config, Report& report) {
     report.add(bytes);
 
     // Relays: the same number of students, half behind each of two relays.
-    std::size_t before2 = room.students.size();
     room.watchers.clear();
+    room.studentTraces.clear();
     room.students.clear();
-    (void)before2;
     if (!room.startRelays(2))
         return failAll(room.error, 4);
     const std::size_t half = std::max<std::size_t>(1, students / 2);
@@ -489,14 +560,16 @@ void runClassroomBenchmarks(const BenchConfig& config, Report& report) {
         return failAll(room.error, 4);
     if (!room.arrivals(0, 2 * half, std::to_string(room.moves), Clock::now(), 300s))
         return failAll(room.error, 4);
-    std::vector<double> relayed, ownRelayed;
-    if (!studentMoves(room, config.classroomMoves, 0, 2 * half, relayed, ownRelayed))
+    std::vector<double> ownRelayed;
+    const std::optional<MoveArrivals> relayed =
+        studentMoves(room, config.classroomMoves, 0, 2 * half, ownRelayed);
+    if (!relayed)
         return failAll(room.error, 4);
-    const double relayP99 = percentile99(relayed);
-    report.add(figure(
-        names[4], "p99 through two relays / p99 joined directly (" + size + ")", relayP99 / p99,
-        "x", "the direct students' p99", p99, GoalKind::AtMost, 2,
-        "every relayed student showed every move; p99 " + std::to_string(relayP99 * 1e3) + " ms"));
+    const double relayP99 = percentile99(relayed->traced);
+    report.add(figure(names[4], "p99 through two relays / p99 joined directly (" + size + ")",
+                      relayP99 / p99, "x", "the direct students' p99", p99, GoalKind::AtMost, 2,
+                      "every relayed student showed every move; p99 " +
+                          std::to_string(relayP99 * 1e3) + " ms; " + arrivalNote(*relayed)));
 }
 
 }  // namespace nb::bench

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
@@ -69,8 +70,10 @@ struct Classroom {
         presenter = testsupport::startViewer(
             dir, dir.endpoint("presenter"), false,
             {"--lecture", lecture(), "--lecture-key", dir.path() + "/presenter.key", "--allow",
-             allow, "--no-secret"});
+             allow, "--no-secret", "--lecture-trace", trace("presenter")});
     }
+    // The --lecture-trace file of the presenter or of the student called `name`.
+    std::string trace(const std::string& name) const { return dir.path() + "/" + name + ".trace"; }
     std::string lecture() const { return "tcp://127.0.0.1:" + std::to_string(port); }
     // The join line with `key` (Z85) as the presenter's key, in hex as the line has it.
     std::string joinLine(const std::string& key) const {
@@ -80,7 +83,8 @@ struct Classroom {
                          const std::string& keyName = "student") {
         return testsupport::startViewer(
             dir, dir.endpoint(name), false,
-            {"--join", joinLine(serverKey), "--key", dir.path() + "/" + keyName + ".key"});
+            {"--join", joinLine(serverKey), "--key", dir.path() + "/" + keyName + ".key",
+             "--lecture-trace", trace(name)});
     }
 };
 
@@ -111,6 +115,16 @@ TEST(LectureTest, LateJoinerHoldsThePresentersWorldAndFollowsMovesAndTheCamera) 
     const std::uint64_t moved = hashOf(teacher);
     ASSERT_NE(moved, presented);
     ASSERT_TRUE(eventually([&] { return hashOf(watcher) == moved; })) << student.output();
+
+    // Both traces have the move's update: published by the presenter, then applied by the
+    // student (the snapshot's updates before it are in neither's student lines).
+    const auto published = testsupport::readLectureTrace(room.trace("presenter"));
+    const auto applied = testsupport::readLectureTrace(room.trace("student"));
+    ASSERT_FALSE(published.empty());
+    const auto [update, publishedAt] = *published.rbegin();
+    ASSERT_TRUE(applied.count(update)) << "update " << update << " not in the student's trace";
+    EXPECT_GE(applied.at(update), publishedAt);
+    EXPECT_LT(applied.size(), published.size()) << "the late joiner applied the older updates";
 
     // The student's world is read-only for its own clients.
     (void)watcher.tryCreateMesh(properties);

@@ -1,11 +1,13 @@
 // What the lecture tests and the classroom benchmark share: a free pair of loopback TCP
 // ports (a lecture uses PORT and PORT + 1), a CURVE key in the hex form of join lines,
-// and waiting for a condition. Header-only; needs cppzmq.
+// waiting for a condition, and reading a `--lecture-trace` file. Header-only; needs cppzmq.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
@@ -13,6 +15,17 @@
 #include <zmq.hpp>
 
 namespace nb::testsupport {
+
+/// A `nubuck --lecture-trace` file's lines: update number -> monotonic nanoseconds.
+inline std::map<std::uint64_t, std::int64_t> readLectureTrace(const std::string& path) {
+    std::map<std::uint64_t, std::int64_t> at;
+    std::ifstream in(path);
+    std::uint64_t sequence = 0;
+    std::int64_t ns = 0;
+    while (in >> sequence >> ns)
+        at.emplace(sequence, ns);
+    return at;
+}
 
 /// A TCP port p with p and p + 1 free on loopback just now; 0 when none was found. (Freed
 /// again before the caller binds them: another process could take them in between.)

@@ -101,6 +101,8 @@ const char* const kUsage =
     "  --web-cert <file>        with --web-key: HTTPS (PEM certificate and private key);\n"
     "  --web-key <file>         needed to serve browsers beyond this machine, unless\n"
     "  --web-insecure           plain HTTP is allowed explicitly (the lecture unencrypted)\n"
+    "  --lecture-trace <file>   write each lecture update's number and the monotonic clock\n"
+    "                           (ns) when it was published (--lecture) or applied (--join)\n"
     "\n"
     "  --help                   show this text and exit\n"
     "  --version                show the version and exit\n"
@@ -129,6 +131,7 @@ struct Options {
     bool noSecret = false;
     std::string join;
     std::string studentKey;
+    std::string lectureTrace;
     std::string listenKey;
     std::string web;
     std::string webCert;
@@ -230,7 +233,7 @@ int parseArguments(int argc, char** argv, Options& o) {
         } else if (arg == "--lecture" || arg == "--lecture-key" || arg == "--allow" ||
                    arg == "--join" || arg == "--key" || arg == "--gen-key" ||
                    arg == "--listen-key" || arg == "--web" || arg == "--web-cert" ||
-                   arg == "--web-key" || arg == "--video") {
+                   arg == "--web-key" || arg == "--video" || arg == "--lecture-trace") {
             const char* v = value(arg.c_str());
             if (!v)
                 return kExitUsage;
@@ -244,16 +247,17 @@ int parseArguments(int argc, char** argv, Options& o) {
                 std::printf("%s\n", keys.publicKey.c_str());
                 return kExitOk;
             }
-            std::string& target = arg == "--lecture"       ? o.lecture
-                                  : arg == "--lecture-key" ? o.lectureKey
-                                  : arg == "--allow"       ? o.allow
-                                  : arg == "--join"        ? o.join
-                                  : arg == "--listen-key"  ? o.listenKey
-                                  : arg == "--web"         ? o.web
-                                  : arg == "--web-cert"    ? o.webCert
-                                  : arg == "--web-key"     ? o.webKey
-                                  : arg == "--video"       ? o.videoPath
-                                                           : o.studentKey;
+            std::string& target = arg == "--lecture"         ? o.lecture
+                                  : arg == "--lecture-key"   ? o.lectureKey
+                                  : arg == "--allow"         ? o.allow
+                                  : arg == "--join"          ? o.join
+                                  : arg == "--listen-key"    ? o.listenKey
+                                  : arg == "--web"           ? o.web
+                                  : arg == "--web-cert"      ? o.webCert
+                                  : arg == "--web-key"       ? o.webKey
+                                  : arg == "--video"         ? o.videoPath
+                                  : arg == "--lecture-trace" ? o.lectureTrace
+                                                             : o.studentKey;
             target = v;
         } else if (arg == "--no-secret") {
             o.noSecret = true;
@@ -558,6 +562,7 @@ bool configureLecture(Options& options, ViewerCoreOptions& core) {
             }
             lecture.keys = *keys;
         }
+        lecture.tracePath = options.lectureTrace;
         core.lecture = lecture;
     }
     if (!options.join.empty()) {
@@ -581,6 +586,7 @@ bool configureLecture(Options& options, ViewerCoreOptions& core) {
             }
             join.keys = *keys;
         }
+        join.tracePath = options.lectureTrace;
         core.join = join;
         options.operators = false;  // a student's world is the presenter's: nothing to operate
     }

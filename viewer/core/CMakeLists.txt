@@ -11,6 +11,7 @@ add_library(nb_viewer_core STATIC
   lecture_keys.cpp lecture_keys.h
   lecture_publisher.cpp lecture_publisher.h
   lecture_student.cpp lecture_student.h
+  lecture_trace.cpp lecture_trace.h
   recording_player.cpp recording_player.h
   step_gate.cpp step_gate.h
   viewer_core.cpp viewer_core.h viewer_host.h)

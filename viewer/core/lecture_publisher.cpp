@@ -5,6 +5,7 @@
 #include <zmq.hpp>
 
 #include "viewer/core/lecture_guard.h"
+#include "viewer/core/lecture_trace.h"
 #include "viewer/net/lecture_codec.h"
 
 namespace nb::viewer {
@@ -31,6 +32,7 @@ public:
     net::LectureEncoder encoder;
     zmq::context_t context{1};
     std::unique_ptr<LectureGuard> guard;
+    std::unique_ptr<LectureTrace> trace;
     std::optional<zmq::socket_t> updates;
     std::optional<zmq::socket_t> snapshots;
     std::optional<CameraState> camera;
@@ -41,9 +43,12 @@ public:
 
     void send(std::chrono::steady_clock::time_point now) {
         std::vector<std::string> frames = encoder.takeUpdates();
+        std::uint64_t sequence = encoder.sequence() - frames.size();  // the frames' numbers follow
         for (const std::string& f : frames) {
             // A PUB never blocks: a student whose queue is full loses this one and resyncs.
             updates->send(zmq::buffer(f), zmq::send_flags::dontwait);
+            if (trace)
+                trace->record(++sequence, std::chrono::steady_clock::now());
         }
         if (!frames.empty())
             lastSent = now;
@@ -71,6 +76,8 @@ bool LecturePublisher::start(std::string* error) {
             p.options.endpoint + "'";
         return false;
     }
+    if (!p.options.tracePath.empty() && !(p.trace = LectureTrace::open(p.options.tracePath, error)))
+        return false;
     if (p.options.keys.secretKey.empty())
         p.options.keys = generateCurveKeyPair();
     LectureGuardOptions guard;

@@ -33,6 +33,7 @@ struct LectureOptions {
     bool useSecret = true;      // false: only allowlisted keys may join
     std::string presenterName = "nubuck";
     int highWaterMark = 10000;  // updates queued per student before it falls behind
+    std::string tracePath;      // set: each update's publication time (lecture_trace.h)
 };
 
 class LecturePublisher {

@@ -5,6 +5,7 @@
 
 #include <zmq.hpp>
 
+#include "viewer/core/lecture_trace.h"
 #include "viewer/net/lecture_codec.h"
 
 namespace nb::viewer {
@@ -53,6 +54,7 @@ public:
     Clock::time_point lastHeard{};
     std::vector<std::string> log;
     std::function<void(const std::string&)> forward;
+    std::unique_ptr<LectureTrace> trace;
 
     void say(std::string line) { log.push_back("lecture: " + std::move(line)); }
 
@@ -131,6 +133,8 @@ public:
         }
         status.sequence = h.sequence;
         ++status.updatesApplied;
+        if (trace)
+            trace->record(h.sequence, Clock::now());
         if (effects.camera) {
             camera = effects.camera;
             cameraChanged = true;
@@ -211,6 +215,8 @@ bool LectureStudent::start(std::string* error) {
         return false;
     }
     s.snapshotEndpoint = *snapshotEndpoint;
+    if (!s.options.tracePath.empty() && !(s.trace = LectureTrace::open(s.options.tracePath, error)))
+        return false;
     if (s.options.keys.secretKey.empty()) {
         if (!s.options.address.secret.empty()) {
             s.options.keys.secretKey = s.options.address.secret;

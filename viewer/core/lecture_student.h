@@ -51,6 +51,7 @@ struct JoinOptions {
     zmq::context_t* context = nullptr;
     std::chrono::milliseconds silenceTimeout{3000};
     std::size_t maxBufferedUpdates = 200000;  // while a snapshot is on its way
+    std::string tracePath;  // set: the time each update was applied (lecture_trace.h)
 };
 
 class LectureStudent {
