@@ -249,7 +249,7 @@ MeshProperties fromProto(const pb::MeshProperties& p) {
     if (p.has_name())
         out.name = p.name();
     if (p.has_render_mode())
-        out.renderMode = static_cast<RenderMode>(p.render_mode() & 7u);
+        out.renderMode = static_cast<RenderMode>(p.render_mode() & 15u);
     if (p.has_shading())
         out.shading = nbShading(p.shading());
     if (p.has_transparency_mode())

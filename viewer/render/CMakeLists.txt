@@ -16,6 +16,7 @@ add_library(nb_viewer_render STATIC
   frame_timing.cpp frame_timing.h
   gpu_buffer.cpp gpu_buffer.h
   offscreen_renderer.cpp offscreen_renderer.h
+  readable_detail.h
   render_mesh.cpp render_mesh.h
   render_scene.cpp render_scene.h
   renderer.cpp renderer.h

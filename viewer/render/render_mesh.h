@@ -99,6 +99,10 @@ struct RenderMeshStyle {
     float edgeWidthPx = 1.5f;
     float vertexSizePx = 4.0f;  ///< every vertex's size under ElementStyle::Lines (pixels)
     glm::mat4 worldFromLocal{1.0f};
+    /// Draws the vertices and edges only while they are readable on screen
+    /// (readable_detail.h), judged by `typicalEdgeLength` (the mesh's own units).
+    bool readableOnly = false;
+    float typicalEdgeLength = 0.0f;
     /// Highlight: every drawn color becomes mix(color, tint.rgb, tint.a); alpha 0 = none.
     glm::vec4 tint{0.0f};
 };

@@ -1,5 +1,7 @@
 #include "viewer/render/renderer.h"
 
+#include "viewer/render/readable_detail.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <deque>
@@ -14,6 +16,22 @@
 
 namespace nb::viewer::render {
 namespace {
+
+// The style's vertices and edges, less those too dense to read on screen when the style
+// asks for readable ones only.
+ReadableElements drawnDetail(const RenderMesh& mesh, const FrameParams& params) {
+    const RenderMeshStyle& style = mesh.style;
+    if (!style.readableOnly)
+        return {style.showEdges, style.showVertices, 1.0f};
+    ReadableElements readable = readableElementsInView(
+        style.showFaces && mesh.triangleCount() > 0, mesh.edgeCount() > 0, style.typicalEdgeLength,
+        mesh.vertexCount(), mesh.positionBoundsMin(), mesh.positionBoundsMax(), style.vertexSizePx,
+        params.viewFromWorld * style.worldFromLocal, params.clipFromView,
+        float(params.viewportPx.y));
+    readable.edges = readable.edges && style.showEdges;
+    readable.vertices = readable.vertices && style.showVertices;
+    return readable;
+}
 
 // The faces program comes in variants, one bit each: triangles in sorted order, a
 // per-pixel highlight, depth-peeled (never with sorted), smooth normals; and, chosen once
@@ -358,9 +376,10 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         if (!style.visible || style.transparency >= 1.0f) {
             return;
         }
+        const ReadableElements drawn = drawnDetail(mesh, params);
         _lastFrame.triangles += style.showFaces ? mesh.triangleCount() : 0;
-        _lastFrame.edges += style.showEdges ? mesh.edgeCount() : 0;
-        _lastFrame.points += style.showVertices ? mesh.vertexCount() : 0;
+        _lastFrame.edges += drawn.edges ? mesh.edgeCount() : 0;
+        _lastFrame.points += drawn.vertices ? mesh.vertexCount() : 0;
         if (style.transparency > 0.0f) {
             _transparentMeshes.push_back({centreDepthInView(mesh, params.viewFromWorld), &mesh});
             return;
@@ -468,7 +487,8 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
         drawFaces(mesh, params, viewFromLocal);
     }
     glActiveTexture(GL_TEXTURE0);
-    const bool edges = style.showEdges && mesh.edgeCount() > 0;
+    const ReadableElements drawn = drawnDetail(mesh, params);
+    const bool edges = drawn.edges && mesh.edgeCount() > 0;
     // Edges without widths of their own are all as wide as the style says.
     const float uniformWidth =
         style.elements == ElementStyle::Lines || !mesh.hasEdgeWidths() ? style.edgeWidthPx : 0.0f;
@@ -489,7 +509,7 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
         glDepthFunc(GL_LESS);
         glDepthMask(style.transparency > 0.0f ? GL_FALSE : GL_TRUE);
     }
-    if (!style.showVertices || mesh.vertexCount() == 0 || !mesh.hasVertexAttributes()) {
+    if (!drawn.vertices || mesh.vertexCount() == 0 || !mesh.hasVertexAttributes()) {
         return;
     }
     if (style.elements == ElementStyle::Impostors) {
@@ -500,9 +520,9 @@ void Renderer::drawMesh(RenderMesh& mesh, const FrameParams& params) {
     _points.use();
     setMatrices(_points, viewFromLocal, params.clipFromView);
     glUniform2fv(_points.uniform("uViewportPx"), 1, glm::value_ptr(viewport));
-    glUniform1f(_points.uniform("uSizeScale"), params.pixelScale);
+    glUniform1f(_points.uniform("uSizeScale"), params.pixelScale * drawn.vertexScale);
     glUniform1f(_points.uniform("uUniformSizePx"),
-                lines ? style.vertexSizePx * params.pixelScale : 0.0f);
+                lines ? style.vertexSizePx * params.pixelScale * drawn.vertexScale : 0.0f);
     glUniform1i(_points.uniform("uSquare"), lines ? 1 : 0);
     glUniform1f(_points.uniform("uDepthBias"), kPointDepthBias);
     glUniform1f(_points.uniform("uOpacity"), opacity);

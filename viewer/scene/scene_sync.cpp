@@ -118,6 +118,7 @@ render::RenderMeshStyle styleOf(const MeshProperties& properties) {
     style.vertexSizePx = properties.defaultVertexSize;
     style.elements = elementStyleOf(properties.elementStyle);
     style.hiddenLines = properties.hiddenLines;
+    style.readableOnly = properties.renderMode & kRenderReadable;
     glm::mat4 transform = glm::translate(glm::mat4(1.0f), glm::vec3(properties.worldPosition));
     style.worldFromLocal = glm::scale(transform, glm::vec3(properties.worldScale));
     return style;
@@ -257,7 +258,10 @@ void SceneSync::syncMesh(const Mesh& mesh, Tracked& tracked, SceneSyncStats& sta
     render::RenderMesh& target = _scene.mesh(tracked.id);
     const MeshGraph& graph = mesh.graph();
     const MeshProperties& properties = mesh.properties();
+    if (since == 0 || changes.full || changes.topology || !changes.vertices.empty())
+        tracked.typicalEdgeLength = float(graph.typicalEdgeLength());
     target.style = styleOf(properties);
+    target.style.typicalEdgeLength = tracked.typicalEdgeLength;
     target.style.culling = cullingOf(graph);
     target.style.transparencyOrder =
         transparencyOrderOf(properties.transparency, target.style.culling);

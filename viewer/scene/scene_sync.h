@@ -88,6 +88,9 @@ private:
         bool edgesSynced = false;
         bool edgeWidthsSynced = false;  // once an edge has its own width
         bool vertexAttributesSynced = false;
+        // The mean length of a sample of the mesh's edges (its own units), for the
+        // renderer's judgement of what is readable; renewed when the geometry changes.
+        float typicalEdgeLength = 0.0f;
     };
 
     struct TrackedLabel {

@@ -1,5 +1,7 @@
 #include "viewer/scene/svg_export.h"
 
+#include "viewer/render/readable_detail.h"
+
 #include "viewer/scene/element_labels.h"
 #include "viewer/world/world_position.h"
 
@@ -8,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace nb::viewer::scene {
 namespace {
@@ -245,6 +249,32 @@ glm::vec3 lit(const glm::vec3& base, const std::vector<glm::dvec3>& corners, boo
     return base * light;
 }
 
+// What the renderer draws of the mesh's vertices and edges in this view (all of them,
+// unless the mesh draws them where readable only).
+render::ReadableElements readableIn(const Mesh& mesh, const SvgView& view) {
+    const MeshProperties& p = mesh.properties();
+    const MeshGraph& g = mesh.graph();
+    if (!(p.renderMode & kRenderReadable))
+        return {};
+    glm::dvec3 low(1e300), high(-1e300);
+    const auto states = g.vertexStates();
+    for (Slot v = 0; v < g.vertexSlotCount(); ++v) {
+        if (states[v] & kStateAlive) {
+            low = glm::min(low, g.position(v));
+            high = glm::max(high, g.position(v));
+        }
+    }
+    if (g.vertexCount() == 0)
+        return {};
+    const glm::mat4 worldFromLocal = glm::scale(
+        glm::translate(glm::mat4(1.0f), glm::vec3(p.worldPosition)), glm::vec3(p.worldScale));
+    return render::readableElementsInView(
+        p.renderMode & kRenderFaces && g.faceCount() > 0,
+        p.renderMode & kRenderEdges && g.edgeCount() > 0, float(g.typicalEdgeLength()),
+        std::uint32_t(g.vertexCount()), glm::vec3(low), glm::vec3(high), p.defaultVertexSize,
+        view.viewFromWorld * worldFromLocal, view.clipFromView, float(view.sizePx.y));
+}
+
 std::size_t shownElements(const World& world) {
     std::size_t count = 0;
     for (const auto& [key, mesh] : world.meshes()) {
@@ -376,10 +406,11 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
         // Impostor spheres and cylinders have their sizes in world units, the others in pixels.
         const bool impostors = p.elementStyle == ElementStyle::Impostors;
+        const render::ReadableElements readable = readableIn(mesh, view);
         auto pixels = [&](double size, const glm::dvec3& at) {
             return impostors ? size * projection.pixelsPerUnit(at) : size * scale;
         };
-        if (p.renderMode & kRenderEdges) {
+        if (p.renderMode & kRenderEdges && readable.edges) {
             const auto states = g.edgeStates();
             const auto endpoints = g.edgeEndpoints();
             for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
@@ -434,7 +465,7 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                 }
             }
         }
-        if (p.renderMode & kRenderVertices) {
+        if (p.renderMode & kRenderVertices && readable.vertices) {
             for (Slot v = 0; v < vertexSlots; ++v) {
                 const ScreenPoint& s = points[v];
                 if (!shown(vertexStates[v]) || !s.inFront || occluders.covers(s.px, s.z)) {
@@ -444,7 +475,8 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
                     elementColor(g.vertexColors(), vertexStates[v], v, p.defaultVertexColor);
                 const double diameter =
                     pixels(elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize),
-                           worldOf(v));
+                           worldOf(v)) *
+                    (impostors ? 1.0 : readable.vertexScale);
                 if (color.a * opacity <= 0.0f || diameter <= 0.0) {
                     continue;
                 }

@@ -18,7 +18,8 @@ struct RenderModeChoice {
     std::uint32_t bits;
 };
 
-constexpr std::array<RenderModeChoice, 7> kRenderModes = {{
+constexpr std::array<RenderModeChoice, 8> kRenderModes = {{
+    {"Automatic: edges and vertices where readable", kRenderAll | kRenderReadable},
     {"Faces, edges, vertices", kRenderAll},
     {"Faces and edges", kRenderFaces | kRenderEdges},
     {"Faces", kRenderFaces},

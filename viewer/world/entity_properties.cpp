@@ -104,7 +104,7 @@ CommandResult checkNonNegative(const std::optional<float>& v, const char* field)
 }  // namespace
 
 CommandResult validateMeshProperties(const MeshPropertiesUpdate& p) {
-    if (p.renderMode && *p.renderMode > kRenderAll) {
+    if (p.renderMode && *p.renderMode > kRenderModeMask) {
         return fail(ErrorCode::OutOfRange, "render_mode",
                     "render mode " + std::to_string(*p.renderMode) +
                         " has bits other than vertices (1), edges (2), faces (4)");

@@ -17,6 +17,9 @@ enum RenderModeBits : std::uint32_t {
     kRenderEdges = 2,
     kRenderFaces = 4,
     kRenderAll = 7,
+    // Vertices and edges only while readable at the current zoom (the default).
+    kRenderReadable = 8,
+    kRenderModeMask = 15,
 };
 
 enum class ShadingMode : std::uint8_t {
@@ -47,7 +50,7 @@ enum class ElementStyle : std::uint8_t {
 
 struct MeshProperties {
     std::string name;
-    std::uint32_t renderMode = kRenderAll;
+    std::uint32_t renderMode = kRenderAll | kRenderReadable;
     ShadingMode shading = ShadingMode::Default;
     TransparencyMode transparency = TransparencyMode::Default;
     float opacity = 1.0f;

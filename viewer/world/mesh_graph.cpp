@@ -214,6 +214,20 @@ void MeshGraph::positionsMoved() {
     }
 }
 
+double MeshGraph::typicalEdgeLength() const {
+    const std::uint32_t slots = edgeSlotCount();
+    const std::uint32_t stride = std::max<std::uint32_t>(1, slots / 1024);
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::uint32_t e = 0; e < slots; e += stride) {
+        if (!(_edges.states[e] & kStateAlive))
+            continue;
+        sum += glm::length(position(_edgeEndpoints[2 * e]) - position(_edgeEndpoints[2 * e + 1]));
+        ++count;
+    }
+    return count ? sum / double(count) : 0.0;
+}
+
 int MeshGraph::orientation() const {
     if (!_orientationStale) {
         return _orientation;

@@ -164,6 +164,9 @@ public:
     // whose vertices move keeps its sign (turning a big surface inside out takes moving
     // almost all of it), and a mirroring transformPositions() flips it.
     int orientation() const;
+    // The mean length of up to about 1024 of the live edges, spread evenly over the slots
+    // (0 without edges): how far apart the mesh's elements typically are.
+    double typicalEdgeLength() const;
     static constexpr std::size_t kOrientationRecheckTriangles = 1u << 16;
 
     // --- Change tracking -----------------------------------------------------------------

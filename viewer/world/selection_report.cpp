@@ -43,7 +43,9 @@ std::string renderModeName(std::uint32_t mode) {
             out += out.empty() ? name : std::string(" + ") + name;
         }
     }
-    return out;
+    return out + (mode & kRenderReadable && mode & (kRenderVertices | kRenderEdges)
+                      ? " (where readable)"
+                      : "");
 }
 
 void describeMesh(std::string& out, const World& world, MeshKey key, const Mesh& mesh) {

@@ -16,13 +16,17 @@ namespace nb {
 /// @{
 
 /// Which elements a mesh draws; combine with `|`. `RenderMode::None` draws nothing but
-/// keeps the mesh selectable.
+/// keeps the mesh selectable. With `Readable`, vertices and edges are drawn only while
+/// they are readable at the current zoom (edges longer and vertices farther apart than a
+/// few pixels on screen): a dense surface shows shaded, and its edges appear as you zoom
+/// in. A mesh whose render mode is not set draws `All | Readable`.
 enum class RenderMode : std::uint32_t {
     None = 0,
     Vertices = 1,
     Edges = 2,
     Faces = 4,
     All = 7,
+    Readable = 8,
 };
 /// The union of two render modes.
 constexpr RenderMode operator|(RenderMode a, RenderMode b) {
