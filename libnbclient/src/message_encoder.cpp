@@ -167,6 +167,13 @@ void toProto(const WidgetSpec& w, pb::Widget* out) {
                 c->set_current(kind.current);
             } else if constexpr (std::is_same_v<T, LabelSpec>) {
                 out->mutable_label()->set_text(kind.text);
+            } else if constexpr (std::is_same_v<T, FilePathSpec>) {
+                auto* f = out->mutable_file_path();
+                f->set_path(kind.path);
+                f->set_mode(kind.mode == FileDialogMode::Save ? pb::FILE_DIALOG_MODE_SAVE
+                                                              : pb::FILE_DIALOG_MODE_OPEN);
+                for (const auto& extension : kind.extensions)
+                    f->add_extensions(extension);
             } else if constexpr (std::is_same_v<T, BoxSpec>) {
                 auto* box = out->mutable_box();
                 box->set_orientation(wireOrientation(kind.orientation));

@@ -61,6 +61,12 @@ Result<void> validateWidget(const WidgetSpec& w, std::set<std::uint32_t>& ids) {
             return invalid(w, "a combo box needs at least one item");
         if (c->current >= c->items.size())
             return invalid(w, "the current index is out of range");
+    } else if (auto* f = std::get_if<FilePathSpec>(&w.kind)) {
+        for (const std::string& extension : f->extensions) {
+            if (extension.size() < 2 || extension[0] != '.' ||
+                extension.find_first_of("/ *;()") != std::string::npos)
+                return invalid(w, "a file extension looks like \".obj\"");
+        }
     } else if (auto* box = std::get_if<BoxSpec>(&w.kind)) {
         for (const WidgetSpec& child : box->children) {
             if (auto r = validateWidget(child, ids); !r)
@@ -139,6 +145,13 @@ Panel& Panel::comboBox(WidgetId id, std::string text, std::vector<std::string> i
 Panel& Panel::label(WidgetId id, std::string text) {
     WidgetSpec w = makeWidget(id, {});
     w.kind = LabelSpec{std::move(text)};
+    return add(std::move(w));
+}
+
+Panel& Panel::filePath(WidgetId id, std::string text, FileDialogMode mode,
+                       std::vector<std::string> extensions, std::string path) {
+    WidgetSpec w = makeWidget(id, std::move(text));
+    w.kind = FilePathSpec{std::move(path), mode, std::move(extensions)};
     return add(std::move(w));
 }
 

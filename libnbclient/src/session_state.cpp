@@ -215,6 +215,9 @@ void SessionState::applyWidgetValue(std::uint32_t op, std::uint32_t widget,
             } else if constexpr (std::is_same_v<T, LabelSpec>) {
                 if (auto* s = std::get_if<std::string>(&update.value))
                     kind.text = *s;
+            } else if constexpr (std::is_same_v<T, FilePathSpec>) {
+                if (auto* s = std::get_if<std::string>(&update.value))
+                    kind.path = *s;
             }
         },
         w->kind);

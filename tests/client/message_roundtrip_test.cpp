@@ -107,12 +107,28 @@ TEST(RoundTrip, OperatorAndPanel) {
     EXPECT_EQ(root.box().children(1).box().orientation(), pb::ORIENTATION_HORIZONTAL);
     EXPECT_EQ(root.box().children(1).box().children(0).combo_box().current(), 1u);
     EXPECT_GE(root.box().children(1).id(), 0x80000000u);
+
+    Panel files;
+    files.filePath(WidgetId{3}, "File", FileDialogMode::Save, {".obj", ".geom"}, "a.obj");
+    ASSERT_TRUE(files.validate().ok());
+    const pb::Widget& path =
+        parse(encodeDefinePanel(4, files.root())).define_panel().root().box().children(0);
+    ASSERT_TRUE(path.has_file_path());
+    EXPECT_EQ(path.text(), "File");
+    EXPECT_EQ(path.file_path().path(), "a.obj");
+    EXPECT_EQ(path.file_path().mode(), pb::FILE_DIALOG_MODE_SAVE);
+    ASSERT_EQ(path.file_path().extensions_size(), 2);
+    EXPECT_EQ(path.file_path().extensions(1), ".geom");
 }
 
 TEST(RoundTrip, PanelValidation) {
     EXPECT_FALSE(Panel().button(WidgetId{1}, "a").button(WidgetId{1}, "b").validate().ok());
     EXPECT_FALSE(Panel().intSpinBox(WidgetId{1}, "a", 11, 0, 10).validate().ok());
     EXPECT_FALSE(Panel().slider(WidgetId{1}, "a", 0, 1, 0).validate().ok());
+    EXPECT_FALSE(
+        Panel().filePath(WidgetId{1}, "f", FileDialogMode::Open, {"obj"}).validate().ok());
+    EXPECT_FALSE(
+        Panel().filePath(WidgetId{1}, "f", FileDialogMode::Open, {"*.obj"}).validate().ok());
     EXPECT_FALSE(Panel().comboBox(WidgetId{1}, "a", {}, 0).validate().ok());
     EXPECT_FALSE(Panel().comboBox(WidgetId{1}, "a", {"x"}, 1).validate().ok());
     EXPECT_FALSE(Panel().beginBox(Orientation::Vertical).validate().ok());

@@ -584,6 +584,38 @@ private slots:
         QCOMPARE(freshFrame().pixelColor(first * ratio), unselected);
     }
 
+    void aSelectsAllAltANone() {
+        sendCube(1);
+        sendCube(2, 2.0);
+        nb::viewer::ui::RenderView* view = _window->renderView();
+        view->setFocus();
+        using nb::viewer::testing::pressInActiveWindow;
+        // Object mode: every mesh, then none; the clients hear of each.
+        QVERIFY(pressInActiveWindow(_window, view, Qt::Key_A, Qt::NoModifier,
+                                    [&] { return isSelected(1) && isSelected(2); }));
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{1, 2}));
+        QVERIFY(pressInActiveWindow(_window, view, Qt::Key_A, Qt::AltModifier,
+                                    [&] { return !isSelected(1) && !isSelected(2); }));
+        QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{}));
+        // Edit mode: every vertex of the selected mesh only, then none (the mesh stays).
+        QTest::mouseClick(view, Qt::RightButton, {}, widgetPointOf({0, 0, 0}));
+        QVERIFY(isSelected(1) && !isSelected(2));
+        _window->editModeAction()->setChecked(true);
+        const auto selectedVertices = [&] {
+            std::size_t n = 0;
+            for (const auto& v : _core->world().selection().vertices) {
+                n += v.mesh == meshKey(1) ? v.vertices.size() : 1000;  // only mesh 1's
+            }
+            return n;
+        };
+        QVERIFY(pressInActiveWindow(_window, view, Qt::Key_A, Qt::NoModifier,
+                                    [&] { return selectedVertices() == 8; }));
+        QVERIFY(pressInActiveWindow(_window, view, Qt::Key_A, Qt::AltModifier,
+                                    [&] { return selectedVertices() == 0; }));
+        QVERIFY(isSelected(1));
+        QVERIFY(findAction(_window->findChild<QMenu*>("menuView"), "Select &All") != nullptr);
+    }
+
     void outlinerClickSelects() {
         sendCube(1);
         sendCube(2, 2.0);

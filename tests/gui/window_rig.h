@@ -70,8 +70,9 @@ struct WindowRig {
     std::unique_ptr<ui::MainWindow> window;
     std::unique_ptr<ui::CoreEventPump> pump;
 
-    /// Starts everything and shows the window; returns why not, or empty.
-    std::string start() {
+    /// Starts everything and shows the window (with `windowOptions`, screenshots into the
+    /// rig's folder); returns why not, or empty.
+    std::string start(ui::MainWindowOptions windowOptions = {}) {
         dir = std::make_unique<QTemporaryDir>();
         if (!dir->isValid()) {
             return "no temporary folder";
@@ -83,7 +84,6 @@ struct WindowRig {
         if (!core->start(&error)) {
             return error;
         }
-        ui::MainWindowOptions windowOptions;
         windowOptions.screenshotDir = dir->path();
         window = std::make_unique<ui::MainWindow>(*core, windowOptions);
         core->setHost(window.get());

@@ -117,6 +117,27 @@ protected:
         viewer->sendEvent(e);
     }
 
+    void pathWidget(const std::string& label, std::uint32_t widgetId, const std::string& path) {
+        pb::Event e;
+        e.mutable_widget()->set_op(op(label));
+        e.mutable_widget()->set_widget(widgetId);
+        e.mutable_widget()->mutable_value()->set_text(path);
+        viewer->sendEvent(e);
+    }
+
+    // The next log line at `level` or above that contains `text`.
+    std::optional<std::string> logged(const std::string& text,
+                                      pb::LogLevel level = pb::LOG_LEVEL_ERROR) {
+        auto e = viewer->waitFor([&](const pb::Envelope& x) {
+            return x.has_log() && x.log().level() >= level &&
+                   x.log().text().find(text) != std::string::npos;
+        });
+        if (!e) {
+            return std::nullopt;
+        }
+        return e->log().text();
+    }
+
     std::optional<pb::OperatorFinished> finished(const std::string& label) {
         const auto id = op(label);
         auto e = viewer->waitFor([id](const pb::Envelope& x) {
@@ -395,17 +416,46 @@ TEST_F(OperatorHostTest, DeclinedInvocationKeepsThePreviousOperatorActive) {
     EXPECT_EQ(graph->removed_vertices_size(), 97);
 }
 
-TEST_F(OperatorHostTest, LoadingAMalformedFileDeclinesNamingTheLine) {
+TEST_F(OperatorHostTest, LoadingAMalformedFileLogsAnErrorNamingTheFileAndLine) {
+    const auto path = folder / "sub" / "broken.off";
+    std::filesystem::create_directories(path.parent_path());
     {
-        std::ofstream bad(folder / "broken.off");
+        std::ofstream bad(path);
         bad << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n";
     }
     startHost();
     invoke("Load Mesh");
     const auto f = finished("Load Mesh");
     ASSERT_TRUE(f);
-    EXPECT_TRUE(f->declined());
-    EXPECT_NE(f->reason().find("broken.off:5:"), std::string::npos) << f->reason();
+    EXPECT_FALSE(f->declined()) << f->reason();  // it waits for a file
+    pathWidget("Load Mesh", widgets::kLoadPath, path.string());
+    const auto error = logged(path.string() + ":5:");
+    ASSERT_TRUE(error);
+    EXPECT_NE(error->find("cannot load"), std::string::npos) << *error;
+    // A missing file is an error naming it, too.
+    pathWidget("Load Mesh", widgets::kLoadPath, (folder / "missing.obj").string());
+    EXPECT_TRUE(logged((folder / "missing.obj").string()));
+}
+
+TEST_F(OperatorHostTest, LoadMeshOffersAFilePathWidgetForMeshFiles) {
+    host = std::make_unique<HostThread>(endpoint, folder);
+    const auto id = static_cast<std::uint32_t>(BuiltinOperatorIndex::LoadMesh);
+    auto e = viewer->waitFor([id](const pb::Envelope& x) {
+        return x.has_define_panel() && x.define_panel().op() == id;
+    });
+    ASSERT_TRUE(e);
+    const pb::Widget* path = nullptr;
+    for (const pb::Widget& w : e->define_panel().root().box().children()) {
+        if (w.id() == widgets::kLoadPath) {
+            path = &w;
+        }
+    }
+    ASSERT_NE(path, nullptr);
+    ASSERT_TRUE(path->has_file_path());
+    EXPECT_EQ(path->file_path().mode(), pb::FILE_DIALOG_MODE_OPEN);
+    const std::vector<std::string> extensions(path->file_path().extensions().begin(),
+                                              path->file_path().extensions().end());
+    EXPECT_EQ(extensions, (std::vector<std::string>{".obj", ".off", ".ply", ".geom"}));
 }
 
 TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
@@ -421,19 +471,28 @@ TEST_F(OperatorHostTest, LoadAndSaveKeepExactCoordinates) {
     viewer->snapshot = [] { return cubeSnapshot(5, 77); };
     startHost();
     invoke("Load Mesh");
+    ASSERT_TRUE(finished("Load Mesh"));
+    pathWidget("Load Mesh", widgets::kLoadPath, "octa.geom");  // relative: the mesh folder
     auto graph = nextGraph();
     ASSERT_TRUE(graph);
     ASSERT_EQ(graph->added_vertices().exact_size(), 6 * 3);
     EXPECT_EQ(graph->added_vertices().exact(0).value(), "2/7");
-    ASSERT_TRUE(finished("Load Mesh"));
 
-    invoke("Save Mesh");  // saves the selected "input cube"
+    invoke("Save Mesh");  // the selected "input cube"; saved once a path comes
     const auto f = finished("Save Mesh");
     ASSERT_TRUE(f);
     EXPECT_FALSE(f->declined()) << f->reason();
-    const auto saved = readMesh(folder / "input_cube.geom");
+    const auto target = folder / "out" / "cube.geom";
+    std::filesystem::create_directories(target.parent_path());
+    pathWidget("Save Mesh", widgets::kSavePath, target.string());
+    ASSERT_TRUE(logged("Saved 'input cube' to " + target.string(), pb::LOG_LEVEL_INFO));
+    const auto saved = readMesh(target);
     EXPECT_EQ(saved.vertexCount(), 9u);
     EXPECT_EQ(saved.exact[0].x, "-1/3");
+    // The extension names the format; others are refused, naming the path.
+    pathWidget("Save Mesh", widgets::kSavePath, (folder / "cube.ply").string());
+    EXPECT_TRUE(logged((folder / "cube.ply").string() + ": the extension must be"));
+    EXPECT_FALSE(std::filesystem::exists(folder / "cube.ply"));
 }
 
 pb::Selection vertexSelection(std::uint32_t mesh, std::uint64_t owner,

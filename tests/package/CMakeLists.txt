@@ -1,4 +1,5 @@
-# `package`: install into a temporary prefix and build a sample against it.
+# `package`: install into a temporary prefix and build a sample and README.md's C++
+# listings (warnings are errors) against it.
 nubuck_add_test(package_install_and_use
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}"
   LABELS package

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs Nubuck into a temporary prefix, then builds samples/hello_mesh against it the
-# way a user's project would: with find_package(Nubuck), and again with pkg-config. The
+# way a user's project would: with find_package(Nubuck), and again with pkg-config; builds
+# every C++ listing of README.md the same way with -Wall -Wextra -Wpedantic -Werror. The
 # CMake-built sample then runs against the installed viewer.
 #   package_test.sh <build dir> <source dir>
 set -euo pipefail
@@ -38,6 +39,19 @@ PKG_CONFIG_PATH=$(dirname "$pc")
 flags=$(pkg-config --cflags --libs nubuck-client)
 # shellcheck disable=SC2086
 g++ -std=c++20 "$source_dir/samples/hello_mesh/main.cpp" -o "$work/hello_pc" $flags
+
+echo "== README.md's C++ listings, warning-free, as an outside project"
+# Every \`\`\`cpp block of the README becomes a program of one CMake project built
+# against the installed package with -Wall -Wextra -Wpedantic -Werror, with the
+# hello_mesh sample beside them.
+readme="$work/readme"
+bash "$source_dir/tests/package/extract_cpp_listings.sh" "$source_dir/README.md" "$readme"
+cp "$source_dir/samples/hello_mesh/main.cpp" "$readme/hello_mesh.cpp"
+cmake -S "$readme" -B "$readme/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release >"$work/readme-configure.log" ||
+  { cat "$work/readme-configure.log"; exit 1; }
+cmake --build "$readme/build" >"$work/readme-build.log" 2>&1 ||
+  { cat "$work/readme-build.log"; exit 1; }
 
 echo "== run the sample against the installed viewer"
 endpoint="ipc://$work/viewer"

@@ -89,6 +89,14 @@ const FieldCase kFieldCases[] = {
          return e;
      },
      ErrorCode::OutOfRange, "define_panel.root.slider.minimum"},
+    {"file dialog mode",
+     [] {
+         Envelope e;
+         test::pb::Widget* w = e.mutable_define_panel()->mutable_root();
+         w->mutable_file_path()->set_mode(test::pb::FileDialogMode(7));
+         return e;
+     },
+     ErrorCode::OutOfRange, "define_panel.root.file_path.mode"},
     {"screenshot nowhere",
      [] {
          Envelope e;

@@ -73,6 +73,25 @@ TEST(PanelModelTest, UpdatesChangeTheStoredPanel) {
     EXPECT_EQ(std::get<ComboBoxSpec>(findWidget(panels.find(u.op)->root, 3)->kind).current, 2u);
 }
 
+TEST(PanelModelTest, AFilePathTakesATextUpdate) {
+    PanelModel panels;
+    PanelSpec panel = samplePanel();
+    std::get<BoxLayoutSpec>(panel.root.kind)
+        .children.push_back(WidgetSpec{5, "file", "", false,
+                                       FilePathSpec{"", FileDialogMode::Save, {".obj"}}});
+    panels.define(std::move(panel));
+    WidgetUpdate u;
+    u.op = {SessionId{1}, 4};
+    u.widget = 5;
+    u.value = std::string("/tmp/a.obj");
+    ASSERT_FALSE(panels.update(u));
+    const auto& file = std::get<FilePathSpec>(findWidget(panels.find(u.op)->root, 5)->kind);
+    EXPECT_EQ(file.path, "/tmp/a.obj");
+    EXPECT_EQ(file.mode, FileDialogMode::Save);
+    u.value = 3.0;  // not a number field
+    EXPECT_TRUE(panels.update(u));
+}
+
 TEST(PanelModelTest, BadUpdatesAreRejectedWithoutChanges) {
     PanelModel panels;
     panels.define(samplePanel());

@@ -391,5 +391,29 @@ TEST_F(SelectionToolTest, EditModeSelectsVerticesOfTheSelectedMeshesInOrder) {
     EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{2});
 }
 
+TEST_F(SelectionToolTest, SelectAllAndNoneInObjectAndEditMode) {
+    // Object mode: every mesh, then none.
+    EXPECT_TRUE(tool->selectAll());
+    EXPECT_EQ(nextSelection(), (std::vector<std::uint32_t>{1, 2}));
+    EXPECT_TRUE(selected(1) && selected(2));
+    EXPECT_TRUE(tool->selectNone());
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{});
+    EXPECT_FALSE(tool->selectNone());  // nothing left to clear
+    // Edit mode: every vertex of the selected meshes only; None keeps the meshes.
+    tool->selectMesh(mesh(1), false);
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{1});
+    tool->setMode(SelectionTool::Mode::Edit);
+    EXPECT_TRUE(tool->selectAll());
+    const Selection all = core->world().selection();
+    ASSERT_EQ(all.vertices.size(), 1u);
+    EXPECT_EQ(all.vertices[0].mesh, mesh(1));
+    EXPECT_EQ(all.vertices[0].vertices.size(),
+              core->world().mesh(mesh(1))->graph().vertexCount());
+    EXPECT_TRUE(tool->selectNone());
+    EXPECT_TRUE(core->world().selection().vertices.empty());
+    EXPECT_TRUE(selected(1));
+    EXPECT_FALSE(selected(2));
+}
+
 }  // namespace
 }  // namespace nb::viewer

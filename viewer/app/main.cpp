@@ -47,11 +47,12 @@ constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
 const char* const kUsage =
-    "Usage: nubuck [options] [RECORDING]\n"
+    "Usage: nubuck [options] [RECORDING] [MESH-FILE...]\n"
     "       nubuck --headless --video <file.mp4|file.webm> [--size WxH] [--fps N] RECORDING\n"
     "\n"
     "A RECORDING (NUBUCK_RECORD=run.nbrec of a client) opens in the window's timeline: its\n"
-    "run, step by step, to go through back and forth.\n"
+    "run, step by step, to go through back and forth. Each MESH-FILE (.obj .off .ply .geom)\n"
+    "opens in a new mesh, as File > Open does.\n"
     "\n"
     "The Nubuck viewer: shows the meshes, animations and panels that algorithm clients\n"
     "send over ZeroMQ (protocol nubuck.v1).\n"
@@ -79,8 +80,9 @@ const char* const kUsage =
     "  --quiet                  do not echo the log to standard error\n"
     "  --history-mib <N>        memory the timeline's history may hold (default 1024; the\n"
     "                           oldest steps go beyond it); 0 keeps no history\n"
-    "  --reset-settings         forget the window's saved size, docks and console variables\n"
-    "                           (kept in ~/.config/nubuck/nubuck.ini) and start from the defaults\n"
+    "  --reset-settings         forget the window's saved size, docks, console variables and\n"
+    "                           recent files (kept in ~/.config/nubuck/nubuck.ini) and start\n"
+    "                           from the defaults\n"
     "  --token <secret>         welcome only clients that send this access token (their\n"
     "                           NUBUCK_TOKEN); default: $NUBUCK_TOKEN, else anyone\n"
     "\n"
@@ -137,7 +139,8 @@ struct Options {
     bool resetSettings = false;
     std::string videoPath;
     int fps = 30;
-    std::string recordingPath;  // the one argument that is no option (with --video)
+    std::string recordingPath;  // the .nbrec argument (with --video: the one argument)
+    std::vector<std::string> meshPaths;  // the other arguments: mesh files to open
 };
 
 bool parseSize(const std::string& text, std::uint32_t& w, std::uint32_t& h) {
@@ -276,8 +279,11 @@ int parseArguments(int argc, char** argv, Options& o) {
                 return kExitUsage;
             }
             o.fps = int(fps);
-        } else if (!arg.empty() && arg[0] != '-' && o.recordingPath.empty()) {
+        } else if (!arg.empty() && arg[0] != '-' && arg.ends_with(".nbrec") &&
+                   o.recordingPath.empty()) {
             o.recordingPath = arg;
+        } else if (!arg.empty() && arg[0] != '-') {
+            o.meshPaths.push_back(arg);
         } else {
             std::fprintf(stderr, "nubuck: unknown option '%s'\n%s", arg.c_str(), kUsage);
             return kExitUsage;
@@ -396,6 +402,8 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
     ui::MainWindowOptions windowOptions;
     windowOptions.settingsPath = ui::defaultSettingsPath();
     windowOptions.recordingToOpen = QString::fromStdString(options.recordingPath);
+    for (const std::string& path : options.meshPaths)
+        windowOptions.filesToOpen << QString::fromStdString(path);
     auto window = std::make_unique<ui::MainWindow>(core, windowOptions);
     if (!window->restoredGeometry())
         window->resize(1280, 860);
@@ -642,7 +650,23 @@ int run(int argc, char** argv) {
         return code;
     }
     if (!options.videoPath.empty()) {
+        if (!options.meshPaths.empty() && options.recordingPath.empty()) {
+            options.recordingPath = options.meshPaths.front();  // checked as a recording
+            options.meshPaths.erase(options.meshPaths.begin());
+        }
+        if (!options.meshPaths.empty()) {
+            std::fprintf(stderr, "nubuck: --video renders one recording (got '%s' too)\n",
+                         options.meshPaths.front().c_str());
+            return kExitUsage;
+        }
         return runVideo(argc, argv, options);
+    }
+    if (!options.meshPaths.empty() && (options.headless || !options.operators)) {
+        std::fprintf(stderr,
+                     "nubuck: mesh files (%s) open in the window, loaded by the operator host; "
+                     "not with --headless or --no-operators\n%s",
+                     options.meshPaths.front().c_str(), kUsage);
+        return kExitUsage;
     }
     if (!options.recordingPath.empty() && options.headless) {
         std::fprintf(stderr,

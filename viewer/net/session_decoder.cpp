@@ -95,6 +95,19 @@ CommandResult decodeWidget(const pb::Widget& w, const std::string& path, int dep
         case pb::Widget::kLabel:
             out.kind = LabelSpec{w.label().text()};
             break;
+        case pb::Widget::kFilePath: {
+            const pb::FilePath& f = w.file_path();
+            if (f.mode() != pb::FILE_DIALOG_MODE_UNSPECIFIED &&
+                f.mode() != pb::FILE_DIALOG_MODE_OPEN && f.mode() != pb::FILE_DIALOG_MODE_SAVE) {
+                return fail(ErrorCode::OutOfRange, path + ".file_path.mode",
+                            "unknown file dialog mode " + std::to_string(f.mode()));
+            }
+            out.kind = FilePathSpec{f.path(),
+                                    f.mode() == pb::FILE_DIALOG_MODE_SAVE ? FileDialogMode::Save
+                                                                          : FileDialogMode::Open,
+                                    {f.extensions().begin(), f.extensions().end()}};
+            break;
+        }
         case pb::Widget::kBox: {
             BoxLayoutSpec box;
             box.orientation = orientation(w.box().orientation());

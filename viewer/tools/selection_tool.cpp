@@ -154,6 +154,55 @@ bool SelectionTool::setMode(Mode mode) {
     return true;
 }
 
+bool SelectionTool::selectAll() {
+    World& world = _core.world();
+    const std::uint64_t before = world.revision();
+    if (_mode == Mode::Object) {
+        for (const auto& [key, mesh] : world.meshes()) {
+            world.setEntitySelected(EntityKey::mesh(key), true);
+        }
+    } else {
+        std::vector<VertexId> live;
+        for (const auto& [key, mesh] : world.meshes()) {
+            if (!world.isSelected(EntityKey::mesh(key))) {
+                continue;
+            }
+            const MeshGraph& graph = mesh->graph();
+            live.clear();
+            for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+                if (graph.vertexStates()[s] & kStateAlive) {
+                    live.push_back(VertexId{graph.vertexIds()[s]});
+                }
+            }
+            world.setVerticesSelected(key, live, true);
+        }
+    }
+    if (world.revision() == before) {
+        return false;
+    }
+    selectionChanged();
+    return true;
+}
+
+bool SelectionTool::selectNone() {
+    World& world = _core.world();
+    const std::uint64_t before = world.revision();
+    if (_mode == Mode::Object) {
+        world.clearEntitySelection();
+    } else {
+        for (const SelectedVertices& selected : world.selection().vertices) {
+            if (world.isSelected(EntityKey::mesh(selected.mesh))) {
+                world.clearVertexSelection(selected.mesh);
+            }
+        }
+    }
+    if (world.revision() == before) {
+        return false;
+    }
+    selectionChanged();
+    return true;
+}
+
 bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
     World& world = _core.world();
     const std::uint64_t before = world.revision();

@@ -67,6 +67,12 @@ public:
     bool cancel();
     /// A click on a mesh in the outliner: selects it alone, or with Shift toggles it.
     void selectMesh(MeshKey mesh, bool shift);
+    /// Select All (A): in object mode every mesh, in edit mode every vertex of the
+    /// selected meshes. Returns true (and tells the clients) when the selection changed.
+    bool selectAll();
+    /// Select None (Alt+A): in object mode no mesh, in edit mode no vertex of the selected
+    /// meshes (they stay selected). Returns true when the selection changed.
+    bool selectNone();
 
     /// Switches between object and edit mode (see above). Returns true when the world's
     /// selection changed.

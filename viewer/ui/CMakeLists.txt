@@ -9,9 +9,12 @@ add_library(nb_viewer_ui STATIC
   core_event_pump.cpp core_event_pump.h
   inspector.cpp inspector.h
   log_widget.cpp log_widget.h
+  file_dialogs.cpp file_dialogs.h
+  file_menu.cpp file_menu.h
   main_window.cpp main_window.h
   operator_panel.cpp operator_panel.h
   outliner.cpp outliner.h
+  recent_files.cpp recent_files.h
   render_view.cpp render_view.h
   step_controls.cpp step_controls.h
   timeline_bar.cpp timeline_bar.h

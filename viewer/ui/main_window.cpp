@@ -7,6 +7,7 @@
 #include "viewer/tools/operator_input.h"
 #include "viewer/tools/selection_tool.h"
 #include "viewer/ui/console_widget.h"
+#include "viewer/ui/file_menu.h"
 #include "viewer/ui/inspector.h"
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/operator_panel.h"
@@ -24,7 +25,6 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QGuiApplication>
 #include <QInputDialog>
 #include <QKeySequence>
@@ -158,7 +158,12 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     tabifyDockWidget(logDock, consoleDock);
     logDock->raise();
 
-    _operatorPanel = new OperatorPanel(_core, this);
+    _files = new FileMenu(
+        _core, this,
+        {[this](OperatorKey key) { return invokeOperator(key); },
+         [this](const QString& path) { return openRecording(path); }});
+    connect(_renderView, &RenderView::filesDropped, _files, &FileMenu::openFiles);
+    _operatorPanel = new OperatorPanel(_core, _files->dialogs(), this);
     _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
     _operatorDock = new QDockWidget(tr("Operator"), this);
     _operatorDock->setObjectName(QStringLiteral("operatorDock"));
@@ -228,6 +233,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     if (!_options.recordingToOpen.isEmpty()) {
         // Once the event loop runs (the core is started and the window is its host).
         QTimer::singleShot(0, this, [this] { openRecording(_options.recordingToOpen); });
+    }
+    if (!_options.filesToOpen.isEmpty()) {
+        QTimer::singleShot(0, this, [this] { _files->openFiles(_options.filesToOpen); });
     }
 }
 
@@ -307,6 +315,7 @@ void MainWindow::restoreSettings() {
         }
     }
     settings.endGroup();
+    _files->readSettings(settings);
 }
 
 void MainWindow::saveSettings() {
@@ -322,6 +331,7 @@ void MainWindow::saveSettings() {
             settings.setValue(QString::fromStdString(v->name), QString::fromStdString(v->value));
     }
     settings.endGroup();
+    _files->writeSettings(settings);
     settings.sync();
     if (settings.status() != QSettings::NoError) {
         _core.logMessage(LogLevel::Warning,
@@ -341,18 +351,7 @@ void MainWindow::buildMenus() {
     }
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
-    QAction* openRecordingAction = file->addAction(tr("Open &Recording..."), this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Open a recording"), QString(),
-                                         tr("Nubuck recordings (*.nbrec);;All files (*)"));
-        if (!path.isEmpty()) {
-            openRecording(path);
-        }
-    });
-    openRecordingAction->setObjectName(QStringLiteral("actionOpenRecording"));
-    openRecordingAction->setShortcut(QKeySequence::Open);
-    openRecordingAction->setStatusTip(
-        tr("Play a client's recording (NUBUCK_RECORD) into the timeline, to go through its steps"));
+    _files->addTo(file);
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -368,6 +367,25 @@ void MainWindow::buildMenus() {
     });
     view->addSeparator();
     view->addAction(_editMode);
+    // A and Alt+A belong to the render view (elsewhere they are typed text).
+    auto selectAction = [this, view](const QString& text, const QString& name,
+                                     const QKeySequence& keys, bool all) {
+        QAction* action = view->addAction(text, this, [this, all] {
+            if (!refuseEdit() && (all ? _selection->selectAll() : _selection->selectNone())) {
+                worldChanged();
+            }
+        });
+        action->setObjectName(name);
+        action->setShortcut(keys);
+        action->setShortcutContext(Qt::WidgetShortcut);
+        action->setToolTip(tr("Object mode: all meshes; edit mode: the vertices of the "
+                              "selected meshes"));
+        _renderView->addAction(action);
+    };
+    selectAction(tr("Select &All"), QStringLiteral("actionSelectAll"), QKeySequence(Qt::Key_A),
+                 true);
+    selectAction(tr("Select &None"), QStringLiteral("actionSelectNone"),
+                 QKeySequence(Qt::ALT | Qt::Key_A), false);
     view->addSeparator();
     QAction* screenshot =
         view->addAction(tr("Save &Screenshot"), this, [this] { saveScreenshot(); });
@@ -465,17 +483,19 @@ void MainWindow::rebuildOperatorMenus() {
     }
 }
 
-void MainWindow::invokeOperator(OperatorKey key) {
+bool MainWindow::invokeOperator(OperatorKey key) {
     if (refuseEdit()) {
-        return;
+        return false;
     }
     std::string error;
-    if (!_core.sendEvent(OperatorInvokedEvent{key}, &error)) {
+    const bool sent = _core.sendEvent(OperatorInvokedEvent{key}, &error);
+    if (!sent) {
         _core.logMessage(LogLevel::Error, "cannot invoke operator: " + error);
     }
     _lastInvoked = key;
     rebuildOperatorMenus();  // the invoked operator is now the active one
     showOperatorPanel();
+    return sent;
 }
 
 void MainWindow::showOperatorPanel() {
@@ -495,6 +515,7 @@ void MainWindow::showOperatorPanel() {
 
 void MainWindow::panelChanged(OperatorKey op) {
     _operatorPanel->panelChanged(op);
+    _files->operatorsChanged();  // Load Mesh is usable once its panel is there
 }
 
 void MainWindow::widgetUpdated(const WidgetUpdate& update) {
@@ -521,10 +542,12 @@ void MainWindow::worldChanged() {
 
 void MainWindow::logAppended(const LogEntry& entry) {
     _log->append(entry);
+    _files->logAppended(entry);
 }
 
 void MainWindow::operatorsChanged() {
     rebuildOperatorMenus();
+    _files->operatorsChanged();
     showOperatorPanel();
     const std::optional<OperatorKey> running = _core.operators().running();
     const OperatorSpec* spec = running ? _core.operators().find(*running) : nullptr;

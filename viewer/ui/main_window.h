@@ -10,6 +10,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
 
 #include <map>
 #include <memory>
@@ -29,6 +30,7 @@ class ViewerCore;
 namespace nb::viewer::ui {
 
 class ConsoleWidget;
+class FileMenu;
 class LogWidget;
 class OperatorPanel;
 class Inspector;
@@ -49,6 +51,9 @@ struct MainWindowOptions {
     QString settingsPath;
     /// A recording to open in the timeline once the window runs (`nubuck run.nbrec`).
     QString recordingToOpen;
+    /// Mesh files to open once the operator host has registered Load Mesh
+    /// (`nubuck a.obj b.off`).
+    QStringList filesToOpen;
 };
 
 /// The settings file of `nubuck` ($XDG_CONFIG_HOME/nubuck/nubuck.ini, as QSettings puts it).
@@ -65,7 +70,8 @@ QString defaultSettingsPath();
 /// when none is active, of the most recently invoked one that is still registered). An
 /// invoked algorithm blocks the other operators' menu entries until it finishes or the
 /// "Pop operator" button above its panel ends it. A View menu
-/// holds the camera actions and the screenshot (F12). The Stepping toolbar (and the Step
+/// holds the camera actions and the screenshot (F12); the File menu opens and saves files
+/// (FileMenu), and files dropped onto the view open as File > Open does. The Stepping toolbar (and the Step
 /// menu) answers the step checkpoints clients wait at (StepControls).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
@@ -131,6 +137,9 @@ public:
     /// Recording, `nubuck run.nbrec`): its steps can then be gone through. Logs how many
     /// steps it added, or why the file could not be read; returns whether it was read.
     bool openRecording(const QString& path);
+    /// File > Open..., Save As..., Recent Files and the files dropped onto the view; its
+    /// FileDialogs also serve the operator panel's file-path widgets.
+    FileMenu* fileMenu() const { return _files; }
 
     // --- ViewerHost ------------------------------------------------------------------
     void worldChanged() override;
@@ -149,7 +158,7 @@ public:
 private:
     void buildMenus();
     void rebuildOperatorMenus();
-    void invokeOperator(OperatorKey key);
+    bool invokeOperator(OperatorKey key);
     void popRunningOperator();
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
@@ -175,6 +184,7 @@ private:
     Inspector* _inspector = nullptr;
     LogWidget* _log = nullptr;
     ConfigVariables _variables;
+    FileMenu* _files = nullptr;
     ConsoleWidget* _console = nullptr;
     QLabel* _connections = nullptr;
     QLabel* _frameStats = nullptr;  // r_stats 1: frame time, triangles, uploads

@@ -1,18 +1,22 @@
 #include "viewer/ui/operator_panel.h"
 
 #include "viewer/core/viewer_core.h"
+#include "viewer/ui/file_dialogs.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QToolButton>
 
 #include <algorithm>
 #include <climits>
@@ -59,12 +63,14 @@ bool hasCaptionLabel(const WidgetSpec& spec) {
     return !spec.text.empty() && (std::holds_alternative<SpinBoxSpec>(spec.kind) ||
                                   std::holds_alternative<SliderSpec>(spec.kind) ||
                                   std::holds_alternative<ComboBoxSpec>(spec.kind) ||
-                                  std::holds_alternative<LabelSpec>(spec.kind));
+                                  std::holds_alternative<LabelSpec>(spec.kind) ||
+                                  std::holds_alternative<FilePathSpec>(spec.kind));
 }
 
 }  // namespace
 
-OperatorPanel::OperatorPanel(ViewerCore& core, QWidget* parent) : QWidget(parent), _core(core) {
+OperatorPanel::OperatorPanel(ViewerCore& core, const FileDialogs& dialogs, QWidget* parent)
+    : QWidget(parent), _core(core), _dialogs(dialogs) {
     _layout = new QVBoxLayout(this);
     _empty = new QLabel(this);
     _empty->setObjectName(QStringLiteral("emptyPanel"));
@@ -126,6 +132,8 @@ void OperatorPanel::keepShownValue(const Built& built, WidgetSpec& spec) const {
         if (index >= 0 && std::size_t(index) < combo->items.size()) {
             combo->current = std::uint32_t(index);
         }
+    } else if (auto* file = std::get_if<FilePathSpec>(&spec.kind)) {
+        file->path = static_cast<QLineEdit*>(built.widget)->text().toStdString();
     }
 }
 
@@ -263,6 +271,8 @@ QWidget* OperatorPanel::buildField(const WidgetSpec& spec) {
             }
         });
         built.widget = combo;
+    } else if (const auto* file = std::get_if<FilePathSpec>(&spec.kind)) {
+        outer = buildFilePath(id, *file, built);
     } else {
         auto* label = new QLabel;
         label->setWordWrap(true);
@@ -308,7 +318,44 @@ void OperatorPanel::applyState(const Built& built, const WidgetSpec& spec) {
         widget->setCurrentIndex(int(std::min<std::size_t>(combo->current, combo->items.size())));
     } else if (const auto* label = std::get_if<LabelSpec>(&spec.kind)) {
         static_cast<QLabel*>(built.widget)->setText(qs(label->text));
+    } else if (const auto* file = std::get_if<FilePathSpec>(&spec.kind)) {
+        static_cast<QLineEdit*>(built.widget)->setText(qs(file->path));
     }
+}
+
+QWidget* OperatorPanel::buildFilePath(std::uint32_t id, const FilePathSpec& spec, Built& built) {
+    auto* outer = new QWidget;
+    auto* row = new QHBoxLayout(outer);
+    row->setContentsMargins(0, 0, 0, 0);
+    auto* edit = new QLineEdit;
+    auto* browse = new QToolButton;
+    browse->setText(QStringLiteral("..."));
+    browse->setObjectName(QStringLiteral("widget%1Browse").arg(id));
+    browse->setToolTip(spec.mode == FileDialogMode::Save ? tr("Choose where to save")
+                                                         : tr("Choose a file"));
+    row->addWidget(edit, 1);
+    row->addWidget(browse);
+    // Typed paths go out once, when editing ends with a change (not on every key).
+    connect(edit, &QLineEdit::editingFinished, this, [this, id, edit] {
+        if (edit->isModified()) {
+            edit->setModified(false);
+            send(id, edit->text().toStdString());
+        }
+    });
+    const FileDialogs::Chooser& chooser =
+        spec.mode == FileDialogMode::Save ? _dialogs.save : _dialogs.open;
+    const QString filter = nameFilter(tr("Files"), spec.extensions);
+    connect(browse, &QToolButton::clicked, this, [this, id, edit, &chooser, filter] {
+        const QString folder = QFileInfo(edit->text()).absolutePath();
+        const QString path = chooser(this, tr("Choose a file"), folder, filter);
+        if (!path.isEmpty()) {
+            edit->setText(path);
+            edit->setModified(false);
+            send(id, path.toStdString());
+        }
+    });
+    built.widget = edit;
+    return outer;
 }
 
 void OperatorPanel::send(std::uint32_t widget, WidgetValue value) {

@@ -20,20 +20,26 @@ class ViewerCore;
 
 namespace nb::viewer::ui {
 
+struct FileDialogs;
+
 /// The panel of one operator, built as Qt widgets from the PanelSpec the core keeps:
-/// buttons, checkboxes, spin boxes, sliders, combo boxes and labels in vertical
+/// buttons, checkboxes, spin boxes, sliders, combo boxes, labels and file paths in vertical
 /// (form-like: captions left of fields) or horizontal boxes. User changes go to the
 /// operator's client as widget events through ViewerCore::sendEvent. Client updates are
 /// read back from the core's PanelModel and applied with the widget's signals blocked, so
 /// they never echo an event to the client. A spin box with the progress-bar look is a
-/// spin box with a progress bar beside it that follows its value.
+/// spin box with a progress bar beside it that follows its value. A file path is a line
+/// edit (its path goes to the client when editing finishes) and a "..." button that asks
+/// through the window's FileDialogs and sends the chosen path.
 ///
-/// Every widget's object name is "widget<id>" (tests and style sheets find them by it).
+/// Every widget's object name is "widget<id>" (tests and style sheets find them by it);
+/// a file path's button is "widget<id>Browse".
 class OperatorPanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit OperatorPanel(ViewerCore& core, QWidget* parent = nullptr);
+    /// `dialogs` serve the file-path widgets; they must outlive the panel.
+    OperatorPanel(ViewerCore& core, const FileDialogs& dialogs, QWidget* parent = nullptr);
 
     /// Shows the panel of `op`, or the empty state for nullopt. Rebuilds the widgets.
     void showOperator(std::optional<OperatorKey> op);
@@ -62,8 +68,10 @@ private:
     void applyState(const Built& built, const WidgetSpec& spec);
     void keepShownValue(const Built& built, WidgetSpec& spec) const;
     void send(std::uint32_t widget, WidgetValue value);
+    QWidget* buildFilePath(std::uint32_t id, const FilePathSpec& spec, Built& built);
 
     ViewerCore& _core;
+    const FileDialogs& _dialogs;
     std::optional<OperatorKey> _op;
     QVBoxLayout* _layout = nullptr;
     QLabel* _empty = nullptr;

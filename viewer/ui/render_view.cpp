@@ -6,7 +6,10 @@
 
 #include "viewer/ui/render_view.h"
 
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QElapsedTimer>
+#include <QMimeData>
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -112,6 +115,7 @@ RenderView::RenderView(const World& world, QWidget* parent)
     format.setDepthBufferSize(24);
     setFormat(format);
     setFocusPolicy(Qt::StrongFocus);
+    setAcceptDrops(true);
     setMouseTracking(true);  // moves without a button held reach the active operator
     setMinimumSize(160, 120);
 }
@@ -454,6 +458,36 @@ void RenderView::keyReleaseEvent(QKeyEvent* event) {
         reportKey(KeyAction::Release, *event);
     }
     QOpenGLWidget::keyReleaseEvent(event);
+}
+
+namespace {
+
+QStringList localFiles(const QMimeData* data) {
+    QStringList paths;
+    if (data != nullptr) {
+        for (const QUrl& url : data->urls()) {
+            if (url.isLocalFile()) {
+                paths << url.toLocalFile();
+            }
+        }
+    }
+    return paths;
+}
+
+}  // namespace
+
+void RenderView::dragEnterEvent(QDragEnterEvent* event) {
+    if (!localFiles(event->mimeData()).isEmpty()) {
+        event->acceptProposedAction();
+    }
+}
+
+void RenderView::dropEvent(QDropEvent* event) {
+    const QStringList paths = localFiles(event->mimeData());
+    if (!paths.isEmpty()) {
+        event->acceptProposedAction();
+        emit filesDropped(paths);
+    }
 }
 
 }  // namespace nb::viewer::ui

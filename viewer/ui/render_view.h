@@ -118,6 +118,8 @@ signals:
     void operatorKey(const nb::viewer::KeyEventData& event);
     /// GL could not be initialized (message for the log).
     void renderError(const QString& message);
+    /// Local files were dropped onto the view (absolute paths, in the drop's order).
+    void filesDropped(const QStringList& paths);
 
 protected:
     void initializeGL() override;
@@ -130,6 +132,8 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     struct Gl;  // renderer, scene and sync: GL types stay out of this Qt header

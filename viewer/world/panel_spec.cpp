@@ -89,8 +89,9 @@ CommandResult PanelModel::update(const WidgetUpdate& u) {
             }
         }
         if (std::holds_alternative<std::string>(u.value) &&
-            !std::holds_alternative<LabelSpec>(w->kind)) {
-            return wrongKind("no text (not a label)");
+            !std::holds_alternative<LabelSpec>(w->kind) &&
+            !std::holds_alternative<FilePathSpec>(w->kind)) {
+            return wrongKind("no text (not a label or file path)");
         }
     }
     if ((u.minimum || u.maximum) && !ranged) {
@@ -159,6 +160,9 @@ CommandResult PanelModel::update(const WidgetUpdate& u) {
             } else if constexpr (std::is_same_v<T, LabelSpec>) {
                 if (auto* v = std::get_if<std::string>(&u.value))
                     kind.text = *v;
+            } else if constexpr (std::is_same_v<T, FilePathSpec>) {
+                if (auto* v = std::get_if<std::string>(&u.value))
+                    kind.path = *v;
             }
         },
         w->kind);

@@ -40,13 +40,20 @@ struct ComboBoxSpec {
 struct LabelSpec {
     std::string text;
 };
+enum class FileDialogMode : std::uint8_t { Open = 0, Save = 1 };
+// A path field with a "..." button opening a file dialog; its value is the path text.
+struct FilePathSpec {
+    std::string path;
+    FileDialogMode mode = FileDialogMode::Open;
+    std::vector<std::string> extensions;  // ".obj"; empty: any file
+};
 struct BoxLayoutSpec {
     Orientation orientation = Orientation::Vertical;
     std::vector<WidgetSpec> children;
 };
 
 using WidgetKindSpec = std::variant<ButtonSpec, CheckboxSpec, SpinBoxSpec, SliderSpec, ComboBoxSpec,
-                                    LabelSpec, BoxLayoutSpec>;
+                                    LabelSpec, BoxLayoutSpec, FilePathSpec>;
 
 struct WidgetSpec {
     std::uint32_t id = 0;  // unique within the panel
@@ -56,7 +63,7 @@ struct WidgetSpec {
     WidgetKindSpec kind;
 };
 
-// A widget value: none (button click), checked, number, combo index, or label text.
+// A widget value: none (button click), checked, number, combo index, or label text or path.
 using WidgetValue = std::variant<std::monostate, bool, double, std::uint32_t, std::string>;
 
 struct WidgetUpdate {

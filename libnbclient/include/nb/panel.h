@@ -75,6 +75,24 @@ struct LabelSpec {
     std::string text{};
     friend bool operator==(const LabelSpec&, const LabelSpec&) = default;
 };
+/// Whether a file-path widget's dialog chooses a file to read or one to write.
+enum class FileDialogMode : std::uint8_t {
+    Open,  ///< an existing file
+    Save   ///< a file to write (the viewer asks before overwriting one)
+};
+/// A path: a line edit and a "..." button that opens the viewer's file dialog. The user's
+/// choice, typed or from the dialog, arrives as a `std::string` value: the path as the
+/// viewer's file system names it (absolute when chosen in the dialog). Update the shown
+/// path with a `std::string` WidgetUpdate value.
+struct FilePathSpec {
+    /// The initial path; may be empty.
+    std::string path{};
+    /// Open or save dialog.
+    FileDialogMode mode = FileDialogMode::Open;
+    /// The dialog's filter, each with its dot (".obj"); empty: any file.
+    std::vector<std::string> extensions{};
+    friend bool operator==(const FilePathSpec&, const FilePathSpec&) = default;
+};
 struct WidgetSpec;
 /// A box of widgets laid out in a row or a column.
 struct BoxSpec {
@@ -97,7 +115,7 @@ struct WidgetSpec {
     bool disabled = false;
     /// What kind of widget it is, with its kind's settings.
     std::variant<ButtonSpec, CheckboxSpec, SpinBoxSpec, SliderSpec, ComboBoxSpec, LabelSpec,
-                 BoxSpec>
+                 BoxSpec, FilePathSpec>
         kind{};
     friend bool operator==(const WidgetSpec&, const WidgetSpec&) = default;
 };
@@ -141,6 +159,10 @@ public:
                     std::uint32_t current = 0);
     /// Appends a line of text.
     Panel& label(WidgetId id, std::string text);
+    /// Appends a file path field with a "..." button that opens the viewer's file dialog
+    /// (open or save, filtered to `extensions` such as ".obj"; empty: any file).
+    Panel& filePath(WidgetId id, std::string text, FileDialogMode mode,
+                    std::vector<std::string> extensions = {}, std::string path = {});
     /// Appends any widget spec (e.g. one built by hand).
     Panel& add(WidgetSpec widget);
 
@@ -157,7 +179,7 @@ public:
     /// The root box. Open boxes are included as they are.
     const WidgetSpec& root() const { return _root; }
     /// Checks unique ids, min <= value <= max, step > 0, finite numbers, combo indices,
-    /// balanced boxes.
+    /// file extensions that start with a dot, balanced boxes.
     Result<void> validate() const;
 
 private:

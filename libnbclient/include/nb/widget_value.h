@@ -13,7 +13,7 @@ namespace nb {
 /// @{
 
 /// Empty (a button click), a checkbox state, a spin box / slider number, a combo box
-/// index or a label text.
+/// index, a label text or a file path.
 using WidgetValue = std::variant<std::monostate, bool, double, std::uint32_t, std::string>;
 
 /// @}

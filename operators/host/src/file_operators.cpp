@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "nb/ops/graph_conversion.h"
 #include "nb/ops/mesh_io.h"
@@ -11,7 +14,7 @@
 namespace nb::ops {
 namespace {
 
-constexpr const char* kNoFiles = "(no mesh files)";
+const std::vector<std::string> kLoadExtensions = {".obj", ".off", ".ply", ".geom"};
 constexpr std::array<const char*, 3> kSaveExtensions = {".geom", ".obj", ".off"};
 
 // A file name from a mesh name: letters, digits, '-', '_' and '.'; never empty, never
@@ -28,86 +31,51 @@ std::string fileStem(const std::string& name) {
     return out.empty() ? "mesh" : out.substr(0, 100);
 }
 
+// The path a file-path widget event carries, relative ones taken from `folder`; nullopt
+// for another widget or an empty path.
+std::optional<std::filesystem::path> chosenPath(const WidgetEvent& event, std::uint32_t widget,
+                                                const std::filesystem::path& folder) {
+    const auto* text = std::get_if<std::string>(&event.value);
+    if (event.widget.value() != widget || text == nullptr || text->empty()) {
+        return std::nullopt;
+    }
+    const std::filesystem::path path(*text);
+    return path.is_relative() ? folder / path : path;
+}
+
 }  // namespace
 
 // ---- Load -------------------------------------------------------------------------------
 
 OperatorSpec LoadMeshOperator::spec() const {
     return {Menu::Scene, "Load Mesh",
-            "Ctrl+O",    OperatorKind::Generator,
-            "",          "Load a .obj, .off, .ply or .geom file from the mesh folder"};
+            "",          OperatorKind::Generator,
+            "",          "Load a .obj, .off, .ply or .geom file into a new mesh"};
 }
 
 Panel LoadMeshOperator::panel() const {
-    auto files = scan();
-    if (files.empty()) {
-        files.push_back(kNoFiles);  // a combo box needs an item
-    }
     Panel p;
-    p.label(WidgetId(101), "Folder: " + _folder.string())
-        .comboBox(WidgetId(widgets::kLoadFile), "File", std::move(files), 0)
-        .button(WidgetId(widgets::kLoadRescan), "Rescan folder")
+    p.filePath(WidgetId(widgets::kLoadPath), "File", FileDialogMode::Open, kLoadExtensions)
+        .tooltip("A relative path is read from " + _folder.string())
         .label(WidgetId(widgets::kStatus), "");
     return p;
 }
 
-std::vector<std::string> LoadMeshOperator::scan() const {
-    std::vector<std::string> files;
-    std::error_code ec;
-    for (auto it = std::filesystem::directory_iterator(_folder, ec);
-         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec) && formatFromPath(it->path())) {
-            files.push_back(it->path().filename().string());
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-void LoadMeshOperator::publishFiles(OperatorContext& context) {
-    WidgetUpdate update;
-    update.items = _files.empty() ? std::vector<std::string>{kNoFiles} : _files;
-    update.value =
-        std::min<std::uint32_t>(_current, static_cast<std::uint32_t>(update.items.size() - 1));
-    context.session().updateWidget(id(), WidgetId(widgets::kLoadFile), update);
-}
-
 InvokeOutcome LoadMeshOperator::invoke(OperatorContext& context) {
-    _files = scan();
-    publishFiles(context);
-    if (_files.empty()) {
-        return InvokeOutcome::declined("no mesh files (.obj .off .ply .geom) in " +
-                                       _folder.string());
-    }
-    _current = std::min<std::uint32_t>(_current, static_cast<std::uint32_t>(_files.size() - 1));
     _result.reset();
-    if (auto problem = load(context); !problem.empty()) {
-        return InvokeOutcome::declined(problem);
-    }
+    setStatus(context, WidgetId(widgets::kStatus), "choose a file (.obj .off .ply .geom)");
     return InvokeOutcome::done();
 }
 
 void LoadMeshOperator::widgetChanged(OperatorContext& context, const WidgetEvent& event) {
-    if (event.widget.value() == widgets::kLoadRescan) {
-        _files = scan();
-        publishFiles(context);
-        return;
-    }
-    if (event.widget.value() != widgets::kLoadFile) {
-        return;
-    }
-    const auto* i = std::get_if<std::uint32_t>(&event.value);
-    if (!i || *i >= _files.size()) {
-        return;
-    }
-    _current = *i;
-    if (auto problem = load(context); !problem.empty()) {
-        context.error(problem);
+    if (const auto path = chosenPath(event, widgets::kLoadPath, _folder)) {
+        if (auto problem = load(context, *path); !problem.empty()) {
+            context.error(problem);
+        }
     }
 }
 
-std::string LoadMeshOperator::load(OperatorContext& context) {
-    const auto path = _folder / _files[_current];
+std::string LoadMeshOperator::load(OperatorContext& context, const std::filesystem::path& path) {
     try {
         const PolyMesh mesh = readMesh(path);
         _result.setName(context.session(), path.stem().string());
@@ -120,6 +88,10 @@ std::string LoadMeshOperator::load(OperatorContext& context) {
                                     (mesh.hasExact() ? ", exact" : "");
         context.info("Loaded " + path.string() + ": " + summary);
         setStatus(context, WidgetId(widgets::kStatus), summary);
+        // The panel shows the file loaded, whoever chose it (the panel, File > Open, a drop).
+        WidgetUpdate shown;
+        shown.value = path.string();
+        context.session().updateWidget(id(), WidgetId(widgets::kLoadPath), shown);
         return {};
     } catch (const MeshFileError& e) {
         setStatus(context, WidgetId(widgets::kStatus), e.what());
@@ -130,54 +102,61 @@ std::string LoadMeshOperator::load(OperatorContext& context) {
 // ---- Save -------------------------------------------------------------------------------
 
 OperatorSpec SaveMeshOperator::spec() const {
-    return {
-        Menu::Scene, "Save Mesh",
-        "Ctrl+S",    OperatorKind::Mesh,
-        "",          "Save the selected meshes to the mesh folder (.geom keeps exact coordinates)"};
+    return {Menu::Scene, "Save Mesh",
+            "Ctrl+S",    OperatorKind::Mesh,
+            "",          "Save the selected meshes to a file (.geom keeps exact coordinates)"};
 }
 
 Panel SaveMeshOperator::panel() const {
     Panel p;
-    p.label(WidgetId(101), "Folder: " + _folder.string())
-        .comboBox(WidgetId(widgets::kSaveFormat), "Format",
-                  {kSaveExtensions.begin(), kSaveExtensions.end()}, _format)
+    p.filePath(WidgetId(widgets::kSavePath), "File", FileDialogMode::Save,
+               {kSaveExtensions.begin(), kSaveExtensions.end()})
+        .tooltip("A relative path is written into " + _folder.string())
         .label(WidgetId(widgets::kStatus), "");
     return p;
 }
 
 InvokeOutcome SaveMeshOperator::invoke(OperatorContext& context) {
-    if (auto problem = save(context); !problem.empty()) {
-        return InvokeOutcome::declined(problem);
+    auto selected = context.selectedMeshes();
+    if (auto* reason = std::get_if<std::string>(&selected)) {
+        return InvokeOutcome::declined(*reason);
     }
+    setStatus(context, WidgetId(widgets::kStatus), "choose a file (.geom .obj .off)");
     return InvokeOutcome::done();
 }
 
 void SaveMeshOperator::widgetChanged(OperatorContext& context, const WidgetEvent& event) {
-    const auto* i = std::get_if<std::uint32_t>(&event.value);
-    if (event.widget.value() != widgets::kSaveFormat || !i || *i >= kSaveExtensions.size()) {
-        return;
-    }
-    _format = *i;
-    if (auto problem = save(context); !problem.empty()) {
-        context.error("Save Mesh: " + problem);
+    if (const auto path = chosenPath(event, widgets::kSavePath, _folder)) {
+        if (auto problem = save(context, *path); !problem.empty()) {
+            context.error("Save Mesh: " + problem);
+        }
     }
 }
 
-std::string SaveMeshOperator::save(OperatorContext& context) {
+std::string SaveMeshOperator::save(OperatorContext& context, const std::filesystem::path& path) {
+    const std::string extension = path.extension().string();
+    if (std::find(kSaveExtensions.begin(), kSaveExtensions.end(), extension) ==
+        kSaveExtensions.end()) {
+        return "cannot save " + path.string() + ": the extension must be .geom, .obj or .off";
+    }
     auto selected = context.selectedMeshes();
     if (auto* reason = std::get_if<std::string>(&selected)) {
-        return *reason;
+        return "cannot save " + path.string() + ": " + *reason;
     }
+    const auto& meshes = std::get<std::vector<SelectedMesh>>(selected);
     std::string status;
-    for (const auto& m : std::get<std::vector<SelectedMesh>>(selected)) {
-        const auto path = _folder / (fileStem(m.name) + kSaveExtensions[_format]);
+    for (const auto& m : meshes) {
+        const auto target =
+            meshes.size() == 1
+                ? path
+                : path.parent_path() / (path.stem().string() + "-" + fileStem(m.name) + extension);
         try {
-            const auto lost = writeMesh(toPolyMesh(m.graph), path);
-            context.info("Saved '" + m.name + "' to " + path.string() +
+            const auto lost = writeMesh(toPolyMesh(m.graph), target);
+            context.info("Saved '" + m.name + "' to " + target.string() +
                          (lost.empty() ? std::string() : " (" + lost + ")"));
-            status = "saved " + path.filename().string();
+            status = "saved " + target.filename().string();
         } catch (const MeshFileError& e) {
-            return std::string("cannot save: ") + e.what();
+            return std::string("cannot save ") + e.what();
         }
     }
     setStatus(context, WidgetId(widgets::kStatus), status);

@@ -37,8 +37,8 @@ void usage(std::ostream& out) {
            "  --viewer ENDPOINT  the viewer to connect to (default: $NUBUCK_VIEWER, else "
         << nb::kDefaultEndpoint
         << ")\n"
-           "  --mesh-dir DIR     where Load Mesh looks and Save Mesh writes (default:\n"
-           "                     $NUBUCK_MESH_DIR, else the working directory)\n"
+           "  --mesh-dir DIR     where relative paths of Load Mesh and Save Mesh lead\n"
+           "                     (default: $NUBUCK_MESH_DIR, else the working directory)\n"
            "  --stay             keep waiting for a viewer after losing it\n"
            "  --exit-after-loss SECONDS\n"
            "                     exit this long after the viewer went away (default 10)\n";

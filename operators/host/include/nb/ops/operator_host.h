@@ -36,7 +36,7 @@ public:
     OperatorHost& operator=(const OperatorHost&) = delete;
 
     /// Registers the seven built-in operators in the order of BuiltinOperatorIndex.
-    /// `meshFolder` is where Load Mesh looks and Save Mesh writes.
+    /// `meshFolder` is where relative paths of Load Mesh and Save Mesh lead.
     void addBuiltinOperators(const std::filesystem::path& meshFolder);
     /// Registers one operator (spec and panel) and takes ownership.
     OperatorId add(std::unique_ptr<BuiltinOperator> op);

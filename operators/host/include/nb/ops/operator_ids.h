@@ -14,8 +14,8 @@ enum class BuiltinOperatorIndex : std::uint32_t {
     ConvexHull = 3,      // Object > "Convex Hull", Ctrl+H, mesh operator
     Delaunay = 4,        // Object > "Delaunay Triangulation", Ctrl+D, mesh operator
     Voronoi = 5,         // Object > "Voronoi Diagram", Ctrl+Shift+D, mesh operator
-    LoadMesh = 6,        // Scene > "Load Mesh", Ctrl+O, generator
-    SaveMesh = 7,        // Scene > "Save Mesh", Ctrl+S, mesh operator
+    LoadMesh = 6,        // Scene > "Load Mesh", generator (File > Open uses it)
+    SaveMesh = 7,        // Scene > "Save Mesh", Ctrl+S, mesh operator (File > Save As)
     Delete = 8,          // Object > "Delete", X (or Delete), mesh operator
     Join = 9,            // Object > "Join", J, mesh operator
     Transform = 10,      // Object > "Transform", T, mesh operator with a live panel
@@ -53,11 +53,10 @@ inline constexpr std::uint32_t kExplode = 2;  // slider 0..100: how far the tetr
 inline constexpr std::uint32_t kVoronoiMargin = 2;  // decimal spin box: box margin / extent
 
 // Load Mesh
-inline constexpr std::uint32_t kLoadFile = 1;    // combo: the mesh files of the mesh folder
-inline constexpr std::uint32_t kLoadRescan = 2;  // button: list the folder again
+inline constexpr std::uint32_t kLoadPath = 3;  // file path (open): .obj .off .ply .geom
 
 // Save Mesh
-inline constexpr std::uint32_t kSaveFormat = 1;  // combo: .geom .obj .off
+inline constexpr std::uint32_t kSavePath = 2;  // file path (save): .geom .obj .off
 
 // Transform: decimal spin boxes (world position x y z, world scale x y z) and a button
 inline constexpr std::uint32_t kTranslateX = 1;
