@@ -616,6 +616,33 @@ private slots:
         QVERIFY(findAction(_window->findChild<QMenu*>("menuView"), "Select &All") != nullptr);
     }
 
+    void gridAndAxesToggleFromTheViewMenuAndTheConsole() {
+        sendCube(1);
+        const QImage plain = freshFrame();
+        QAction* grid = _window->findChild<QAction*>("actionGrid");
+        QVERIFY(grid != nullptr);
+        QVERIFY(!grid->isChecked());  // off by default: golden images stay as they are
+        QVERIFY(!_window->configVariables().boolean("r_grid"));
+        grid->trigger();
+        QVERIFY(_window->configVariables().boolean("r_grid"));
+        QVERIFY(_window->renderView()->gridVisible());
+        const QImage withGrid = freshFrame();
+        QVERIFY(withGrid != plain);
+        // The console turns it off again, and the menu follows.
+        QVERIFY(_window->configVariables().set("r_grid", "0").empty());
+        QVERIFY(!grid->isChecked());
+        QCOMPARE(freshFrame(), plain);
+        // Screenshots draw it too.
+        _window->configVariables().set("r_grid", "1");
+        std::string error;
+        const auto shot = _window->renderView()->renderScreenshot({64, 48}, error);
+        QVERIFY2(shot.has_value(), error.c_str());
+        _window->configVariables().set("r_grid", "0");
+        const auto plainShot = _window->renderView()->renderScreenshot({64, 48}, error);
+        QVERIFY(plainShot.has_value());
+        QVERIFY(shot->pixels != plainShot->pixels);
+    }
+
     void outlinerClickSelects() {
         sendCube(1);
         sendCube(2, 2.0);

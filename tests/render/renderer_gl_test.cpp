@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstring>
 
 namespace nb::viewer::render {
@@ -443,6 +444,46 @@ TEST_F(RendererGlTest, FrameTimingWithoutAFramebufferMeasuresNothing) {
     EXPECT_FALSE(baseline.measureFrameTimeSecs(glm::mat4(1.0f), {0, 0}, 3, error).has_value());
     EXPECT_NE(error.find("framebuffer"), std::string::npos) << error;
     baseline.releaseGl();
+}
+
+// Pixels of `image` that are clearly of one primary colour (0 red, 1 green, 2 blue).
+long long primaryPixels(const RgbaImage& image, int channel) {
+    long long n = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            const int others = std::max(p[(channel + 1) % 3], p[(channel + 2) % 3]);
+            n += p[channel] > 150 && others < 110 ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+TEST_F(RendererGlTest, GridAndAxesAreDrawnOnlyWhenAskedFor) {
+    const glm::ivec2 size{128, 96};
+    std::string error;
+    FrameParams params = testing::frameFor(_camera, size);
+    const auto plain = renderImage(_renderer, _scene, params, size, {}, error);
+    ASSERT_TRUE(plain) << error;
+    // The default frame has no grid: nothing red, green or blue on the grey background.
+    EXPECT_EQ(primaryPixels(*plain, 0), 0);
+    EXPECT_EQ(primaryPixels(*plain, 2), 0);
+
+    params.grid = gridFor(1.0f, 2);  // z up: the grid in the xy-plane, the z axis upright
+    EXPECT_TRUE(params.grid.visible);
+    EXPECT_EQ(params.grid.spacing, 1.0f);
+    const auto grid = renderImage(_renderer, _scene, params, size, {}, error);
+    ASSERT_TRUE(grid) << error;
+    EXPECT_GT(pixelsDifferentFrom(*plain, *grid), 200);
+    EXPECT_GT(primaryPixels(*grid, 0), 10);  // the x axis
+    EXPECT_GT(primaryPixels(*grid, 1), 10);  // the y axis
+    EXPECT_GT(primaryPixels(*grid, 2), 10);  // the z axis
+
+    // The spacing follows the content: a power of ten, enough lines to cover it.
+    EXPECT_EQ(gridFor(37.0f, 2).spacing, 10.0f);
+    EXPECT_EQ(gridFor(37.0f, 2).halfLines, 5);
+    EXPECT_FLOAT_EQ(gridFor(0.3f, 1).spacing, 0.1f);
+    EXPECT_EQ(gridFor(0.0f, 1).spacing, 1.0f);
 }
 
 }  // namespace

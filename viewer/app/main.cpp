@@ -77,6 +77,8 @@ const char* const kUsage =
     "  --timeout <seconds>      stop after this long; with --screenshot, fail (exit 1)\n"
     "                           when no client has synced by then\n"
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
+    "  --grid                   draw the ground grid and the axes (the console's r_grid 1);\n"
+    "                           headless: in every screenshot\n"
     "  --quiet                  do not echo the log to standard error\n"
     "  --history-mib <N>        memory the timeline's history may hold (default 1024; the\n"
     "                           oldest steps go beyond it); 0 keeps no history\n"
@@ -124,6 +126,7 @@ struct Options {
     std::uint32_t height = 960;
     bool operators = true;
     bool quiet = false;
+    bool grid = false;
     std::string token;
     std::string lecture;
     std::string lectureKey;
@@ -223,6 +226,8 @@ int parseArguments(int argc, char** argv, Options& o) {
             }
         } else if (arg == "--no-operators") {
             o.operators = false;
+        } else if (arg == "--grid") {
+            o.grid = true;
         } else if (arg == "--quiet") {
             o.quiet = true;
         } else if (arg == "--token") {
@@ -384,7 +389,9 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
         qputenv("QT_QPA_PLATFORM", "offscreen");
         setup.app = std::make_unique<QGuiApplication>(argc, argv);
         std::string error;
-        setup.host = headless::HeadlessHost::create(core.world(), {}, error);
+        headless::HeadlessHostOptions hostOptions;
+        hostOptions.grid = options.grid;
+        setup.host = headless::HeadlessHost::create(core.world(), hostOptions, error);
         if (!setup.host) {
             std::fprintf(
                 stderr, "nubuck: headless rendering unavailable (%s); serving clients without it\n",
@@ -405,6 +412,8 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
     for (const std::string& path : options.meshPaths)
         windowOptions.filesToOpen << QString::fromStdString(path);
     auto window = std::make_unique<ui::MainWindow>(core, windowOptions);
+    if (options.grid)
+        window->configVariables().set("r_grid", "1");  // over the saved settings
     if (!window->restoredGeometry())
         window->resize(1280, 860);
     window->show();

@@ -3,6 +3,7 @@
 #include "viewer/render/egl_headless_context.h"
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
+#include "viewer/scene/scene_grid.h"
 #include "viewer/scene/camera_state.h"
 #include "viewer/scene/scene_sync.h"
 #include "viewer/scene/screenshot_delivery.h"
@@ -92,6 +93,9 @@ std::optional<render::RgbaImage> HeadlessHost::renderImage(glm::ivec2 size, std:
     render::FrameParams params;
     params.viewFromWorld = _camera.viewFromWorld();
     params.clipFromView = _camera.clipFromView(float(size.x) / float(size.y));
+    if (_options.grid) {
+        params.grid = scene::sceneGrid(_world, _camera.upAxis());
+    }
     // Keep lines and points as thick, relative to the image, as in a 960 px tall view.
     params.pixelScale = std::max(1.0f, float(size.y) / float(_options.defaultSizePx.y));
     render::OffscreenOptions options;

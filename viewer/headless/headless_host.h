@@ -25,6 +25,8 @@ struct HeadlessHostOptions {
     /// was set. True: the first image of a non-empty world frames it, and later images keep
     /// that camera (a video's view does not follow its moving content).
     bool frameOnce = false;
+    /// Draws the ground grid and the axes in every image (`nubuck --headless --grid`).
+    bool grid = false;
 };
 
 /// The ViewerHost of `nubuck --headless`: no display at all. It renders the world with an

@@ -92,6 +92,7 @@ const ProgramTable& programTable() {
                            "impostors.frag", "#define NB_CYLINDER 1\n"});
         t.specs.push_back({"labels", "labels.vert", "", "labels.frag"});
         t.specs.push_back({"bare", "bare.vert", "", "bare.frag"});
+        t.specs.push_back({"grid", "grid.vert", "", "grid.frag"});
         return t;
     }();
     return table;
@@ -257,7 +258,7 @@ bool Renderer::initialize(std::string& error, bool allowXyzTexels) {
                  build(_points, "points") && build(_labels, "labels") &&
                  build(_peelComposite, "peel_composite") &&
                  build(_impostorSpheres, "impostor_spheres") &&
-                 build(_impostorCylinders, "impostor_cylinders");
+                 build(_impostorCylinders, "impostor_cylinders") && build(_grid, "grid");
     // The other variants are built when first drawn: most scenes need none of them.
     built = built && build(_faces[0], facesProgramName(0, _xyzTexels));
     _failedFacesVariants = 0;
@@ -284,11 +285,32 @@ void Renderer::releaseGl() {
     _impostorSpheres.release();
     _impostorCylinders.release();
     _labels.release();
+    _grid.release();
     if (_emptyVertexArray != 0) {
         glDeleteVertexArrays(1, &_emptyVertexArray);
         _emptyVertexArray = 0;
     }
     _initialized = false;
+}
+
+void Renderer::drawGrid(const FrameParams& params) {
+    const Grid& grid = params.grid;
+    if (!grid.visible || grid.halfLines <= 0 || !(grid.spacing > 0.0f)) {
+        return;
+    }
+    // The axes drawn after the grid line under them win at equal depth.
+    glDepthFunc(GL_LEQUAL);
+    _grid.use();
+    const glm::mat4 clipFromWorld = params.clipFromView * params.viewFromWorld;
+    glUniformMatrix4fv(_grid.uniform("uClipFromWorld"), 1, GL_FALSE,
+                       glm::value_ptr(clipFromWorld));
+    glUniform1f(_grid.uniform("uSpacing"), grid.spacing);
+    glUniform1i(_grid.uniform("uHalfLines"), grid.halfLines);
+    glUniform1i(_grid.uniform("uUpAxis"), grid.upAxis == 1 ? 1 : 2);
+    glUniform3fv(_grid.uniform("uGridColor"), 1, glm::value_ptr(grid.color));
+    glBindVertexArray(_emptyVertexArray);
+    const GLsizei lines = 2 * (2 * grid.halfLines + 1) + 3;
+    glDrawArrays(GL_LINES, 0, 2 * lines);
 }
 
 void Renderer::releaseFreedMemory() {
@@ -348,6 +370,7 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
     glEnable(GL_DEPTH_TEST);
+    drawGrid(params);
     glDepthFunc(GL_LESS);
     // Opaque meshes in id order; transparent ones afterwards, back to front by the depth of
     // their box's centre (ties in id order), blended over what is behind them.

@@ -30,6 +30,8 @@ struct FrameParams {
     glm::ivec2 imageSizePx{0, 0};
     Background background;
     Lighting lighting;
+    /// The ground grid and axes; not drawn unless `grid.visible`.
+    Grid grid;
     /// Multiplies point sizes and line widths (a 4x screenshot wants thicker lines).
     float pixelScale = 1.0f;
 };
@@ -46,6 +48,7 @@ struct GlLimits {
 };
 
 /// The OpenGL 3.3 core renderer: draws a RenderScene with the GL context it is given.
+/// Over the background it draws the ground grid and axes when FrameParams::grid asks.
 ///
 /// It knows no windowing system: the Qt render view calls it inside paintGL, the headless
 /// host with an EGL surfaceless context and an offscreen framebuffer. Per mesh it draws
@@ -130,6 +133,7 @@ private:
     // frame; false (nothing drawn) when the peeling targets cannot be made.
     bool peelTransparentFaces(RenderScene& scene, const FrameParams& params);
     void drawFullViewport(GLuint texture, bool premultiply);
+    void drawGrid(const FrameParams& params);
 
     bool _initialized = false;
     FrameStats _lastFrame;
@@ -147,6 +151,7 @@ private:
     ShaderProgram _impostorSpheres;
     ShaderProgram _impostorCylinders;
     ShaderProgram _labels;
+    ShaderProgram _grid;
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;

@@ -10,6 +10,7 @@ add_library(nb_viewer_scene STATIC
   label_budget.h
   label_image.cpp label_image.h
   screenshot_delivery.cpp screenshot_delivery.h
+  scene_grid.h
   scene_sync.cpp scene_sync.h
   svg_export.cpp svg_export.h)
 nubuck_set_defaults(nb_viewer_scene)

@@ -34,6 +34,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
@@ -365,6 +366,13 @@ void MainWindow::buildMenus() {
         _renderView->camera().reset();
         _renderView->update();
     });
+    _grid = view->addAction(tr("&Grid and Axes"));
+    _grid->setObjectName(QStringLiteral("actionGrid"));
+    _grid->setCheckable(true);
+    _grid->setChecked(_renderView->gridVisible());
+    _grid->setToolTip(tr("The ground grid and the x, y, z axes (console: r_grid)"));
+    connect(_grid, &QAction::toggled, this,
+            [this](bool on) { _variables.set("r_grid", on ? "1" : "0"); });
     view->addSeparator();
     view->addAction(_editMode);
     // A and Alt+A belong to the render view (elsewhere they are typed text).
@@ -841,6 +849,17 @@ void MainWindow::addConfigVariables() {
     _variables.add({"r_bgBottom", ConfigType::Color, colorText(background.bottom),
                     "background colour at the bottom of the view"},
                    setBackground);
+    _variables.add({"r_grid", ConfigType::Bool, "0",
+                    "draw the ground grid (normal to the up axis) and the x, y, z axes in red, "
+                    "green and blue; in screenshots too"},
+                   [this](const ConfigVariable&) {
+                       const bool on = _variables.boolean("r_grid");
+                       _renderView->setGridVisible(on);
+                       if (_grid != nullptr) {
+                           const QSignalBlocker blocker(_grid);
+                           _grid->setChecked(on);
+                       }
+                   });
     _variables.add(
         {"cam_fovY", ConfigType::Double, std::to_string(_renderView->camera().fovYDegrees()),
          "vertical field of view of the perspective camera, in degrees", 5.0, 150.0},

@@ -113,7 +113,7 @@ public:
     /// The menu that shows operators of `menu` (Unspecified ones go to Algorithms).
     QMenu* operatorMenu(OperatorMenu menu) const;
     /// The console (a tab beside the log) and the configuration variables it sets:
-    /// r_lightingModel, r_ambient, r_bgTop, r_bgBottom, cam_fovY, screenshot_width,
+    /// r_lightingModel, r_ambient, r_bgTop, r_bgBottom, r_grid, cam_fovY, screenshot_width,
     /// screenshot_height, screenshot_keepAspect, screenshot_scale, screenshot_dir.
     ConsoleWidget* console() const { return _console; }
     ConfigVariables& configVariables() { return _variables; }
@@ -189,6 +189,7 @@ private:
     QLabel* _connections = nullptr;
     QLabel* _frameStats = nullptr;  // r_stats 1: frame time, triangles, uploads
     QAction* _editMode = nullptr;
+    QAction* _grid = nullptr;  // View > Grid and Axes, the r_grid variable
     QLabel* _modeLabel = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;

@@ -2,6 +2,7 @@
 // OpenGL header, which then finds GL already declared.
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
+#include "viewer/scene/scene_grid.h"
 #include "viewer/scene/scene_sync.h"
 
 #include "viewer/ui/render_view.h"
@@ -205,6 +206,9 @@ void RenderView::paintGL() {
     params.viewportPx = size;
     params.background = _background;
     params.lighting = _lighting;
+    if (_gridVisible) {
+        params.grid = scene::sceneGrid(*_world, _camera.upAxis());
+    }
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
     const double ms = double(clock.nsecsElapsed()) / 1e6;
@@ -229,6 +233,11 @@ void RenderView::setWorld(const World& world) {
         _gl->sync.invalidate();
         doneCurrent();
     }
+    update();
+}
+
+void RenderView::setGridVisible(bool visible) {
+    _gridVisible = visible;
     update();
 }
 
@@ -266,6 +275,9 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     params.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
     params.background = _background;
     params.lighting = _lighting;
+    if (_gridVisible) {
+        params.grid = scene::sceneGrid(*_world, _camera.upAxis());
+    }
     // Lines and points keep their on-screen size relative to the image height.
     params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
     render::OffscreenOptions options;

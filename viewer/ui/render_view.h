@@ -78,6 +78,9 @@ public:
     void setLighting(const render::Lighting& lighting);
     void setDefaultShading(ShadingMode mode);
     const render::Background& background() const { return _background; }
+    /// Draws the ground grid and the axes (r_grid), in the view and its screenshots.
+    void setGridVisible(bool visible);
+    bool gridVisible() const { return _gridVisible; }
     const render::Lighting& lighting() const { return _lighting; }
 
     /// "renderer, version" of the GL context, empty before initialization.
@@ -149,6 +152,7 @@ private:
     bool _highlightsChanged = false;
     input::Camera _camera;
     render::Background _background;
+    bool _gridVisible = false;
     render::Lighting _lighting;
     ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
