@@ -11,6 +11,9 @@ nubuck_add_gtest(nb_integration_viewer_test LABELS integration
 target_include_directories(nb_integration_viewer_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/viewer"
   "${PROJECT_SOURCE_DIR}/tests/support")
 add_dependencies(nb_integration_viewer_test nubuck)
+if(TARGET nubuck-operators)
+  add_dependencies(nb_integration_viewer_test nubuck-operators)  # nubuck FILE... loads with it
+endif()
 
 # Recordings and nubuck-replay against the real viewer.
 nubuck_add_gtest(nb_integration_recording_test LABELS integration client

@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 #include <array>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "scene_pixels.h"
 #include "test_peer.h"
@@ -295,6 +297,48 @@ TEST_F(ViewerProcessTest, ResetSettingsForgetsTheSavedWindow) {
     EXPECT_EQ(*code, 0) << viewer->log();
     EXPECT_FALSE(std::filesystem::exists(settings)) << viewer->log();
     EXPECT_NE(viewer->log().find("settings reset"), std::string::npos) << viewer->log();
+}
+
+TEST_F(ViewerProcessTest, MeshFilesOnTheCommandLineOpenInTheWindow) {
+    if (std::getenv("DISPLAY") == nullptr) {
+        GTEST_SKIP() << "no display for the window";
+    }
+    const auto cube = dir.path() / "cube.off";
+    std::ofstream(cube) << "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n"
+                           "0 1 1\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n"
+                           "4 3 0 4 7\n";
+    // The window keeps its settings: in this test's folder, not the user's.
+    const char* old = std::getenv("XDG_CONFIG_HOME");
+    const std::string saved = old ? old : "";
+    ::setenv("XDG_CONFIG_HOME", (dir.path() / "config").c_str(), 1);
+    ViewerProcess viewer({"--listen", dir.endpoint(), cube.string()}, dir.path() / "viewer.log");
+    if (old)
+        ::setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+    else
+        ::unsetenv("XDG_CONFIG_HOME");
+    ASSERT_TRUE(waitForFile(dir.path() / "v", 15s)) << viewer.log();
+    TestPeer peer(context, dir.endpoint());
+    ASSERT_TRUE(peer.hello("integration", 0xF11E)) << viewer.log();
+    // The operator host starts, registers Load Mesh, and loads the cube.
+    int vertices = 0;
+    for (int attempt = 0; attempt < 100 && vertices == 0; ++attempt) {
+        if (const auto snapshot = peer.snapshot()) {
+            for (const auto& mesh : snapshot->meshes()) {
+                if (mesh.properties().name() == "cube")
+                    vertices = mesh.graph().added_vertices().positions_size() / 3;
+            }
+        }
+        if (vertices == 0)
+            std::this_thread::sleep_for(200ms);
+    }
+    EXPECT_EQ(vertices, 8) << viewer.log();
+
+    // Headless, mesh files have nobody to load them: refused at once.
+    ViewerProcess refused({"--headless", cube.string()}, dir.path() / "refused.log");
+    const auto code = refused.waitExit(30s);
+    ASSERT_TRUE(code);
+    EXPECT_EQ(*code, 2) << refused.log();
+    EXPECT_NE(refused.log().find("open in the window"), std::string::npos) << refused.log();
 }
 
 }  // namespace
