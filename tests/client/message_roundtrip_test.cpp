@@ -125,8 +125,7 @@ TEST(RoundTrip, PanelValidation) {
     EXPECT_FALSE(Panel().button(WidgetId{1}, "a").button(WidgetId{1}, "b").validate().ok());
     EXPECT_FALSE(Panel().intSpinBox(WidgetId{1}, "a", 11, 0, 10).validate().ok());
     EXPECT_FALSE(Panel().slider(WidgetId{1}, "a", 0, 1, 0).validate().ok());
-    EXPECT_FALSE(
-        Panel().filePath(WidgetId{1}, "f", FileDialogMode::Open, {"obj"}).validate().ok());
+    EXPECT_FALSE(Panel().filePath(WidgetId{1}, "f", FileDialogMode::Open, {"obj"}).validate().ok());
     EXPECT_FALSE(
         Panel().filePath(WidgetId{1}, "f", FileDialogMode::Open, {"*.obj"}).validate().ok());
     EXPECT_FALSE(Panel().comboBox(WidgetId{1}, "a", {}, 0).validate().ok());

@@ -175,7 +175,8 @@ private slots:
             }
         }
         QVERIFY(open != nullptr);
-        QCOMPARE(open->shortcut(), QKeySequence(QKeySequence::Open));
+        // Ctrl+O is File > Open..., which opens recordings as well as mesh files.
+        QVERIFY(open->shortcut().isEmpty());
         const QString missing = _rig.dir->filePath("none.nbrec");
         const std::size_t before = _rig.core->history().lastPosition();
         QVERIFY(!window.openRecording(missing));

@@ -77,8 +77,8 @@ TEST(PanelModelTest, AFilePathTakesATextUpdate) {
     PanelModel panels;
     PanelSpec panel = samplePanel();
     std::get<BoxLayoutSpec>(panel.root.kind)
-        .children.push_back(WidgetSpec{5, "file", "", false,
-                                       FilePathSpec{"", FileDialogMode::Save, {".obj"}}});
+        .children.push_back(
+            WidgetSpec{5, "file", "", false, FilePathSpec{"", FileDialogMode::Save, {".obj"}}});
     panels.define(std::move(panel));
     WidgetUpdate u;
     u.op = {SessionId{1}, 4};

@@ -407,8 +407,7 @@ TEST_F(SelectionToolTest, SelectAllAndNoneInObjectAndEditMode) {
     const Selection all = core->world().selection();
     ASSERT_EQ(all.vertices.size(), 1u);
     EXPECT_EQ(all.vertices[0].mesh, mesh(1));
-    EXPECT_EQ(all.vertices[0].vertices.size(),
-              core->world().mesh(mesh(1))->graph().vertexCount());
+    EXPECT_EQ(all.vertices[0].vertices.size(), core->world().mesh(mesh(1))->graph().vertexCount());
     EXPECT_TRUE(tool->selectNone());
     EXPECT_TRUE(core->world().selection().vertices.empty());
     EXPECT_TRUE(selected(1));

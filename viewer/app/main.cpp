@@ -142,7 +142,7 @@ struct Options {
     bool resetSettings = false;
     std::string videoPath;
     int fps = 30;
-    std::string recordingPath;  // the .nbrec argument (with --video: the one argument)
+    std::string recordingPath;           // the .nbrec argument (with --video: the one argument)
     std::vector<std::string> meshPaths;  // the other arguments: mesh files to open
 };
 

@@ -3,8 +3,8 @@
 #include "viewer/render/egl_headless_context.h"
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
-#include "viewer/scene/scene_grid.h"
 #include "viewer/scene/camera_state.h"
+#include "viewer/scene/scene_grid.h"
 #include "viewer/scene/scene_sync.h"
 #include "viewer/scene/screenshot_delivery.h"
 

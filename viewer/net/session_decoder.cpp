@@ -102,10 +102,10 @@ CommandResult decodeWidget(const pb::Widget& w, const std::string& path, int dep
                 return fail(ErrorCode::OutOfRange, path + ".file_path.mode",
                             "unknown file dialog mode " + std::to_string(f.mode()));
             }
-            out.kind = FilePathSpec{f.path(),
-                                    f.mode() == pb::FILE_DIALOG_MODE_SAVE ? FileDialogMode::Save
-                                                                          : FileDialogMode::Open,
-                                    {f.extensions().begin(), f.extensions().end()}};
+            out.kind = FilePathSpec{
+                f.path(),
+                f.mode() == pb::FILE_DIALOG_MODE_SAVE ? FileDialogMode::Save : FileDialogMode::Open,
+                {f.extensions().begin(), f.extensions().end()}};
             break;
         }
         case pb::Widget::kBox: {

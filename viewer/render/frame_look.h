@@ -45,9 +45,8 @@ inline Grid gridFor(float extentFromOrigin, int upAxis) {
     Grid grid;
     grid.visible = true;
     grid.upAxis = upAxis;
-    const float extent = std::isfinite(extentFromOrigin) && extentFromOrigin > 1e-6f
-                             ? extentFromOrigin
-                             : 1.0f;
+    const float extent =
+        std::isfinite(extentFromOrigin) && extentFromOrigin > 1e-6f ? extentFromOrigin : 1.0f;
     grid.spacing = std::pow(10.0f, std::floor(std::log10(extent)));
     grid.halfLines = std::clamp(int(std::ceil(extent / grid.spacing)) + 1, 2, 20);
     return grid;

@@ -302,8 +302,7 @@ void Renderer::drawGrid(const FrameParams& params) {
     glDepthFunc(GL_LEQUAL);
     _grid.use();
     const glm::mat4 clipFromWorld = params.clipFromView * params.viewFromWorld;
-    glUniformMatrix4fv(_grid.uniform("uClipFromWorld"), 1, GL_FALSE,
-                       glm::value_ptr(clipFromWorld));
+    glUniformMatrix4fv(_grid.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
     glUniform1f(_grid.uniform("uSpacing"), grid.spacing);
     glUniform1i(_grid.uniform("uHalfLines"), grid.halfLines);
     glUniform1i(_grid.uniform("uUpAxis"), grid.upAxis == 1 ? 1 : 2);

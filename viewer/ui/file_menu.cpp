@@ -71,8 +71,8 @@ void FileMenu::addTo(QMenu* file) {
 std::vector<std::string> FileMenu::meshExtensions() const {
     if (const auto op = findOperator(kLoadOperator)) {
         if (const auto widget = filePathWidget(*op)) {
-            const auto& spec = std::get<FilePathSpec>(
-                findWidget(_core.panels().find(*op)->root, *widget)->kind);
+            const auto& spec =
+                std::get<FilePathSpec>(findWidget(_core.panels().find(*op)->root, *widget)->kind);
             if (!spec.extensions.empty()) {
                 return spec.extensions;
             }
@@ -145,8 +145,8 @@ bool FileMenu::openFile(const QString& given) {
     if (!findOperator(kLoadOperator)) {
         // The operator host starts with the window; it registers Load Mesh soon.
         _waiting.append(path);
-        _core.logMessage(LogLevel::Info, "opening " + path.toStdString() +
-                                             " once the operator host has started");
+        _core.logMessage(LogLevel::Info,
+                         "opening " + path.toStdString() + " once the operator host has started");
         return true;
     }
     return request(kLoadOperator, path);

@@ -159,10 +159,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     tabifyDockWidget(logDock, consoleDock);
     logDock->raise();
 
-    _files = new FileMenu(
-        _core, this,
-        {[this](OperatorKey key) { return invokeOperator(key); },
-         [this](const QString& path) { return openRecording(path); }});
+    _files = new FileMenu(_core, this,
+                          {[this](OperatorKey key) { return invokeOperator(key); },
+                           [this](const QString& path) { return openRecording(path); }});
     connect(_renderView, &RenderView::filesDropped, _files, &FileMenu::openFiles);
     _operatorPanel = new OperatorPanel(_core, _files->dialogs(), this);
     _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
@@ -386,8 +385,9 @@ void MainWindow::buildMenus() {
         action->setObjectName(name);
         action->setShortcut(keys);
         action->setShortcutContext(Qt::WidgetShortcut);
-        action->setToolTip(tr("Object mode: all meshes; edit mode: the vertices of the "
-                              "selected meshes"));
+        action->setToolTip(
+            tr("Object mode: all meshes; edit mode: the vertices of the "
+               "selected meshes"));
         _renderView->addAction(action);
     };
     selectAction(tr("Select &All"), QStringLiteral("actionSelectAll"), QKeySequence(Qt::Key_A),

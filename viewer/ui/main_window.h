@@ -71,8 +71,8 @@ QString defaultSettingsPath();
 /// invoked algorithm blocks the other operators' menu entries until it finishes or the
 /// "Pop operator" button above its panel ends it. A View menu
 /// holds the camera actions and the screenshot (F12); the File menu opens and saves files
-/// (FileMenu), and files dropped onto the view open as File > Open does. The Stepping toolbar (and the Step
-/// menu) answers the step checkpoints clients wait at (StepControls).
+/// (FileMenu), and files dropped onto the view open as File > Open does. The Stepping toolbar (and
+/// the Step menu) answers the step checkpoints clients wait at (StepControls).
 ///
 /// The core calls the ViewerHost methods on the GUI thread; the window reads the core's
 /// models there. `core` must outlive the window. The owner installs the window as the
