@@ -111,8 +111,8 @@ TEST(RoundTrip, OperatorAndPanel) {
     Panel files;
     files.filePath(WidgetId{3}, "File", FileDialogMode::Save, {".obj", ".geom"}, "a.obj");
     ASSERT_TRUE(files.validate().ok());
-    const pb::Widget& path =
-        parse(encodeDefinePanel(4, files.root())).define_panel().root().box().children(0);
+    const pb::Envelope withPath = parse(encodeDefinePanel(4, files.root()));
+    const pb::Widget& path = withPath.define_panel().root().box().children(0);
     ASSERT_TRUE(path.has_file_path());
     EXPECT_EQ(path.text(), "File");
     EXPECT_EQ(path.file_path().path(), "a.obj");

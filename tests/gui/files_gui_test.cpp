@@ -91,7 +91,9 @@ private slots:
         QCOMPARE(_core->world().mesh(cube)->graph().faceCount(), std::size_t(6));
         QCOMPARE(_window->fileMenu()->recentFiles().paths(), QStringList{_cube});
         // The Load Mesh panel shows the file it loaded.
-        QTRY_COMPARE_WITH_TIMEOUT(pathEdit(nb::ops::widgets::kLoadPath)->text(), _cube, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(pathEdit(nb::ops::widgets::kLoadPath) != nullptr &&
+                                     pathEdit(nb::ops::widgets::kLoadPath)->text() == _cube,
+                                 5000);
         // A second file opens beside the first.
         _window->fileMenu()->openFile(_tetra);
         QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000);
@@ -118,7 +120,7 @@ private slots:
         edit->selectAll();
         QTest::keyClicks(edit, _cube);
         QTest::keyClick(edit, Qt::Key_Return);
-        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().begin()->second.graph().vertexCount(),
+        QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().begin()->second->graph().vertexCount(),
                                   std::size_t(8), 10000);
         QCOMPARE(_core->world().meshes().size(), std::size_t(1));
     }
@@ -191,13 +193,13 @@ private slots:
         options.settingsPath = settings;
         start(false, options);
         QMenu* recent = _window->fileMenu()->recentMenu();
-        QCOMPARE(recent->actions().size(), 2);
+        QCOMPARE(recent->actions().size(), qsizetype(2));
         QVERIFY(QFile::remove(_tetra));
         QAction* missing = recent->actions().at(1);
         QCOMPARE(missing->data().toString(), _tetra);
         missing->trigger();
-        QCOMPARE(_window->fileMenu()->recentFiles().paths(), QStringList{_cube});
-        QCOMPARE(recent->actions().size(), 1);
+        QTRY_COMPARE(_window->fileMenu()->recentFiles().paths(), QStringList{_cube});
+        QTRY_COMPARE(recent->actions().size(), qsizetype(1));
         QVERIFY2(_errors.size() == 1 && _errors[0].contains(QStringLiteral("no longer exists")),
                  qPrintable(_errors.join(u'|')));
         recent->actions().at(0)->trigger();
@@ -282,7 +284,7 @@ private:
         MeshKey found{};
         const auto has = [&] {
             for (const auto& [key, mesh] : _core->world().meshes()) {
-                if (mesh.graph().vertexCount() == vertices) {
+                if (mesh->graph().vertexCount() == vertices) {
                     found = key;
                     return true;
                 }

@@ -598,6 +598,8 @@ private slots:
                                     [&] { return !isSelected(1) && !isSelected(2); }));
         QCOMPARE(lastSelectionEvent(), std::optional(std::vector<std::uint32_t>{}));
         // Edit mode: every vertex of the selected mesh only, then none (the mesh stays).
+        view->frameScene();
+        freshFrame();
         QTest::mouseClick(view, Qt::RightButton, {}, widgetPointOf({0, 0, 0}));
         QVERIFY(isSelected(1) && !isSelected(2));
         _window->editModeAction()->setChecked(true);

@@ -9,6 +9,7 @@
 #include <QKeySequence>
 #include <QMenu>
 #include <QSettings>
+#include <QTimer>
 #include <QWidget>
 
 #include <algorithm>
@@ -259,7 +260,10 @@ void FileMenu::rebuildRecentMenu() {
     for (const QString& path : _recent.paths()) {
         const QString text = number <= 9 ? QStringLiteral("&%1 %2").arg(number).arg(path)
                                          : QStringLiteral("%1 %2").arg(number).arg(path);
-        QAction* action = _recentMenu->addAction(text, this, [this, path] { openRecent(path); });
+        // Later: opening rebuilds this menu, which deletes the action being triggered.
+        QAction* action = _recentMenu->addAction(text, this, [this, path] {
+            QTimer::singleShot(0, this, [this, path] { openRecent(path); });
+        });
         action->setData(path);
         ++number;
     }
