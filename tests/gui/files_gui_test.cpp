@@ -1,11 +1,12 @@
 // Files opened and saved the desktop way, end to end: the real main window and viewer core
 // with the real operator host process (nubuck-operators), real files in a temporary folder.
 // File > Open loads a mesh through the host's Load Mesh; the Load Mesh panel's file-path
-// widget ("..." button) does the same; Save As writes the selected mesh; Recent Files keeps
-// what was opened, in the settings too, and drops a missing file with a message; files
-// dropped onto the view and the window's files to open (`nubuck FILE...`) load; a broken
-// file shows its error in the log and in a message box that does not block. The file
-// dialogs are replaced by choosers that answer at once (a modal dialog would wait).
+// widget ("..." button) does the same, and Save Mesh's asks where to save; Save As writes
+// the selected mesh; Recent Files keeps what was opened, in the settings too, and drops a
+// missing file with a message; files dropped onto the view and the window's files to open
+// (`nubuck FILE...`) load; a broken file shows its error in the log and in a message box
+// that does not block. The file dialogs are replaced by choosers that answer at once (a
+// modal dialog would wait).
 #include "window_rig.h"
 
 #include "viewer/ui/file_menu.h"
@@ -155,6 +156,33 @@ private slots:
         // The saved file opens again.
         _window->fileMenu()->openFile(target + ".obj");
         QTRY_COMPARE_WITH_TIMEOUT(_core->world().meshes().size(), std::size_t(2), 10000);
+    }
+
+    void theSavePanelsButtonAsksWhereToSave() {
+        start();
+        _window->fileMenu()->openFile(_tetra);
+        const MeshKey tetra = waitForMesh(4);
+        _core->world().setEntitySelected(nb::viewer::EntityKey::mesh(tetra), true);
+        _window->worldChanged();
+        QAction* save = findAction(_window->operatorMenu(OperatorMenu::Scene), "Save Mesh");
+        QVERIFY(save != nullptr);
+        save->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(
+            _window->operatorPanel()->findChild<QToolButton*>(
+                QStringLiteral("widget%1Browse").arg(nb::ops::widgets::kSavePath)) != nullptr,
+            10000);
+        const QString target = _files.filePath("tetra-copy.geom");
+        _chosen = target;
+        _window->operatorPanel()
+            ->findChild<QToolButton*>(
+                QStringLiteral("widget%1Browse").arg(nb::ops::widgets::kSavePath))
+            ->click();
+        QCOMPARE(_asked, QStringLiteral("save"));
+        QVERIFY2(_filter.contains(QStringLiteral("*.geom")) &&
+                     !_filter.contains(QStringLiteral("*.ply")),
+                 qPrintable(_filter));
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(target), 10000);
+        QCOMPARE(pathEdit(nb::ops::widgets::kSavePath)->text(), target);
     }
 
     void aBrokenFileShowsItsErrorInTheLogAndAMessageBox() {
