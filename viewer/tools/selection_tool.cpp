@@ -102,11 +102,7 @@ bool SelectionTool::pressInEditMode(const PickView& view, glm::vec2 cursorPx, bo
     if (hit) {
         clickVertex(hit->first, hit->second, shift);
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 void SelectionTool::clickVertex(MeshKey key, VertexId vertex, bool shift) {
@@ -147,11 +143,7 @@ bool SelectionTool::setMode(Mode mode) {
             world.clearVertexSelection(selected.mesh);
         }
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 bool SelectionTool::selectAll() {
@@ -177,11 +169,7 @@ bool SelectionTool::selectAll() {
             world.setVerticesSelected(key, live, true);
         }
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 bool SelectionTool::selectNone() {
@@ -196,11 +184,7 @@ bool SelectionTool::selectNone() {
             }
         }
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
@@ -220,11 +204,7 @@ bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
             world.setEntitySelected(entity, true);
         }
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey key,
@@ -359,6 +339,14 @@ void SelectionTool::release() {
 
 void SelectionTool::selectMesh(MeshKey mesh, bool shift) {
     applyMeshClick(mesh, shift);
+}
+
+bool SelectionTool::changedSince(std::uint64_t revision) {
+    if (_core.world().revision() == revision) {
+        return false;
+    }
+    selectionChanged();
+    return true;
 }
 
 void SelectionTool::selectionChanged() {

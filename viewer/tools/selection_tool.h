@@ -108,6 +108,8 @@ private:
     // `through` (world space) under the cursor. False when the cursor's ray misses it.
     bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
     void selectionChanged();
+    // Tells the clients (and returns true) when the world changed since `revision`.
+    bool changedSince(std::uint64_t revision);
     void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
                         const std::vector<double>& positions);
 
