@@ -238,5 +238,29 @@ TEST(HeadlessHostFraming, FrameOnceKeepsTheFirstFramingWhileContentMoves) {
     }
 }
 
+// `nubuck --headless --grid`: every image has the ground grid and the axes; without the
+// option none has (the golden images are rendered without it).
+TEST(HeadlessHostGrid, TheGridOptionDrawsTheGridAndAxesInEveryImage) {
+    World world;
+    std::vector<std::uint8_t> pixels[2];
+    for (const bool grid : {false, true}) {
+        HeadlessHostOptions options;
+        options.grid = grid;
+        std::string error;
+        auto host = HeadlessHost::create(world, options, error);
+        ASSERT_NE(host, nullptr) << error;
+        const auto image = host->renderImage({64, 48}, error);
+        ASSERT_TRUE(image) << error;
+        pixels[grid] = image->pixels;
+        long long red = 0;  // the x axis
+        for (std::size_t p = 0; p + 3 < image->pixels.size(); p += 4) {
+            red +=
+                image->pixels[p] > 150 && image->pixels[p + 1] < 110 && image->pixels[p + 2] < 110;
+        }
+        EXPECT_EQ(red > 0, grid) << red << " red pixels";
+    }
+    EXPECT_NE(pixels[0], pixels[1]);
+}
+
 }  // namespace
 }  // namespace nb::viewer::headless
