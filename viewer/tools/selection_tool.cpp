@@ -102,11 +102,7 @@ bool SelectionTool::pressInEditMode(const PickView& view, glm::vec2 cursorPx, bo
     if (hit) {
         clickVertex(hit->first, hit->second, shift);
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 void SelectionTool::clickVertex(MeshKey key, VertexId vertex, bool shift) {
@@ -147,11 +143,48 @@ bool SelectionTool::setMode(Mode mode) {
             world.clearVertexSelection(selected.mesh);
         }
     }
-    if (world.revision() == before) {
-        return false;
+    return changedSince(before);
+}
+
+bool SelectionTool::selectAll() {
+    World& world = _core.world();
+    const std::uint64_t before = world.revision();
+    if (_mode == Mode::Object) {
+        for (const auto& [key, mesh] : world.meshes()) {
+            world.setEntitySelected(EntityKey::mesh(key), true);
+        }
+    } else {
+        std::vector<VertexId> live;
+        for (const auto& [key, mesh] : world.meshes()) {
+            if (!world.isSelected(EntityKey::mesh(key))) {
+                continue;
+            }
+            const MeshGraph& graph = mesh->graph();
+            live.clear();
+            for (Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+                if (graph.vertexStates()[s] & kStateAlive) {
+                    live.push_back(VertexId{graph.vertexIds()[s]});
+                }
+            }
+            world.setVerticesSelected(key, live, true);
+        }
     }
-    selectionChanged();
-    return true;
+    return changedSince(before);
+}
+
+bool SelectionTool::selectNone() {
+    World& world = _core.world();
+    const std::uint64_t before = world.revision();
+    if (_mode == Mode::Object) {
+        world.clearEntitySelection();
+    } else {
+        for (const SelectedVertices& selected : world.selection().vertices) {
+            if (world.isSelected(EntityKey::mesh(selected.mesh))) {
+                world.clearVertexSelection(selected.mesh);
+            }
+        }
+    }
+    return changedSince(before);
 }
 
 bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
@@ -171,11 +204,7 @@ bool SelectionTool::applyMeshClick(std::optional<MeshKey> mesh, bool shift) {
             world.setEntitySelected(entity, true);
         }
     }
-    if (world.revision() == before) {
-        return false;
-    }
-    selectionChanged();
-    return true;
+    return changedSince(before);
 }
 
 bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKey key,
@@ -310,6 +339,14 @@ void SelectionTool::release() {
 
 void SelectionTool::selectMesh(MeshKey mesh, bool shift) {
     applyMeshClick(mesh, shift);
+}
+
+bool SelectionTool::changedSince(std::uint64_t revision) {
+    if (_core.world().revision() == revision) {
+        return false;
+    }
+    selectionChanged();
+    return true;
 }
 
 void SelectionTool::selectionChanged() {

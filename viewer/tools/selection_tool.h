@@ -67,6 +67,12 @@ public:
     bool cancel();
     /// A click on a mesh in the outliner: selects it alone, or with Shift toggles it.
     void selectMesh(MeshKey mesh, bool shift);
+    /// Select All (A): in object mode every mesh, in edit mode every vertex of the
+    /// selected meshes. Returns true (and tells the clients) when the selection changed.
+    bool selectAll();
+    /// Select None (Alt+A): in object mode no mesh, in edit mode no vertex of the selected
+    /// meshes (they stay selected). Returns true when the selection changed.
+    bool selectNone();
 
     /// Switches between object and edit mode (see above). Returns true when the world's
     /// selection changed.
@@ -102,6 +108,8 @@ private:
     // `through` (world space) under the cursor. False when the cursor's ray misses it.
     bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
     void selectionChanged();
+    // Tells the clients (and returns true) when the world changed since `revision`.
+    bool changedSince(std::uint64_t revision);
     void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
                         const std::vector<double>& positions);
 

@@ -7,6 +7,7 @@
 #include "viewer/tools/operator_input.h"
 #include "viewer/tools/selection_tool.h"
 #include "viewer/ui/console_widget.h"
+#include "viewer/ui/file_menu.h"
 #include "viewer/ui/inspector.h"
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/operator_panel.h"
@@ -24,7 +25,6 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QGuiApplication>
 #include <QInputDialog>
 #include <QKeySequence>
@@ -34,6 +34,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
@@ -158,7 +159,11 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     tabifyDockWidget(logDock, consoleDock);
     logDock->raise();
 
-    _operatorPanel = new OperatorPanel(_core, this);
+    _files = new FileMenu(_core, this,
+                          {[this](OperatorKey key) { return invokeOperator(key); },
+                           [this](const QString& path) { return openRecording(path); }});
+    connect(_renderView, &RenderView::filesDropped, _files, &FileMenu::openFiles);
+    _operatorPanel = new OperatorPanel(_core, _files->dialogs(), this);
     _operatorPanel->setObjectName(QStringLiteral("operatorPanel"));
     _operatorDock = new QDockWidget(tr("Operator"), this);
     _operatorDock->setObjectName(QStringLiteral("operatorDock"));
@@ -228,6 +233,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     if (!_options.recordingToOpen.isEmpty()) {
         // Once the event loop runs (the core is started and the window is its host).
         QTimer::singleShot(0, this, [this] { openRecording(_options.recordingToOpen); });
+    }
+    if (!_options.filesToOpen.isEmpty()) {
+        QTimer::singleShot(0, this, [this] { _files->openFiles(_options.filesToOpen); });
     }
 }
 
@@ -307,6 +315,7 @@ void MainWindow::restoreSettings() {
         }
     }
     settings.endGroup();
+    _files->readSettings(settings);
 }
 
 void MainWindow::saveSettings() {
@@ -322,6 +331,7 @@ void MainWindow::saveSettings() {
             settings.setValue(QString::fromStdString(v->name), QString::fromStdString(v->value));
     }
     settings.endGroup();
+    _files->writeSettings(settings);
     settings.sync();
     if (settings.status() != QSettings::NoError) {
         _core.logMessage(LogLevel::Warning,
@@ -341,18 +351,7 @@ void MainWindow::buildMenus() {
     }
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
-    QAction* openRecordingAction = file->addAction(tr("Open &Recording..."), this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Open a recording"), QString(),
-                                         tr("Nubuck recordings (*.nbrec);;All files (*)"));
-        if (!path.isEmpty()) {
-            openRecording(path);
-        }
-    });
-    openRecordingAction->setObjectName(QStringLiteral("actionOpenRecording"));
-    openRecordingAction->setShortcut(QKeySequence::Open);
-    openRecordingAction->setStatusTip(
-        tr("Play a client's recording (NUBUCK_RECORD) into the timeline, to go through its steps"));
+    _files->addTo(file);
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -366,8 +365,35 @@ void MainWindow::buildMenus() {
         _renderView->camera().reset();
         _renderView->update();
     });
+    _grid = view->addAction(tr("&Grid and Axes"));
+    _grid->setObjectName(QStringLiteral("actionGrid"));
+    _grid->setCheckable(true);
+    _grid->setChecked(_renderView->gridVisible());
+    _grid->setToolTip(tr("The ground grid and the x, y, z axes (console: r_grid)"));
+    connect(_grid, &QAction::toggled, this,
+            [this](bool on) { _variables.set("r_grid", on ? "1" : "0"); });
     view->addSeparator();
     view->addAction(_editMode);
+    // A and Alt+A belong to the render view (elsewhere they are typed text).
+    auto selectAction = [this, view](const QString& text, const QString& name,
+                                     const QKeySequence& keys, bool all) {
+        QAction* action = view->addAction(text, this, [this, all] {
+            if (!refuseEdit() && (all ? _selection->selectAll() : _selection->selectNone())) {
+                worldChanged();
+            }
+        });
+        action->setObjectName(name);
+        action->setShortcut(keys);
+        action->setShortcutContext(Qt::WidgetShortcut);
+        action->setToolTip(
+            tr("Object mode: all meshes; edit mode: the vertices of the "
+               "selected meshes"));
+        _renderView->addAction(action);
+    };
+    selectAction(tr("Select &All"), QStringLiteral("actionSelectAll"), QKeySequence(Qt::Key_A),
+                 true);
+    selectAction(tr("Select &None"), QStringLiteral("actionSelectNone"),
+                 QKeySequence(Qt::ALT | Qt::Key_A), false);
     view->addSeparator();
     QAction* screenshot =
         view->addAction(tr("Save &Screenshot"), this, [this] { saveScreenshot(); });
@@ -465,17 +491,19 @@ void MainWindow::rebuildOperatorMenus() {
     }
 }
 
-void MainWindow::invokeOperator(OperatorKey key) {
+bool MainWindow::invokeOperator(OperatorKey key) {
     if (refuseEdit()) {
-        return;
+        return false;
     }
     std::string error;
-    if (!_core.sendEvent(OperatorInvokedEvent{key}, &error)) {
+    const bool sent = _core.sendEvent(OperatorInvokedEvent{key}, &error);
+    if (!sent) {
         _core.logMessage(LogLevel::Error, "cannot invoke operator: " + error);
     }
     _lastInvoked = key;
     rebuildOperatorMenus();  // the invoked operator is now the active one
     showOperatorPanel();
+    return sent;
 }
 
 void MainWindow::showOperatorPanel() {
@@ -495,6 +523,7 @@ void MainWindow::showOperatorPanel() {
 
 void MainWindow::panelChanged(OperatorKey op) {
     _operatorPanel->panelChanged(op);
+    _files->operatorsChanged();  // Load Mesh is usable once its panel is there
 }
 
 void MainWindow::widgetUpdated(const WidgetUpdate& update) {
@@ -521,10 +550,12 @@ void MainWindow::worldChanged() {
 
 void MainWindow::logAppended(const LogEntry& entry) {
     _log->append(entry);
+    _files->logAppended(entry);
 }
 
 void MainWindow::operatorsChanged() {
     rebuildOperatorMenus();
+    _files->operatorsChanged();
     showOperatorPanel();
     const std::optional<OperatorKey> running = _core.operators().running();
     const OperatorSpec* spec = running ? _core.operators().find(*running) : nullptr;
@@ -818,6 +849,17 @@ void MainWindow::addConfigVariables() {
     _variables.add({"r_bgBottom", ConfigType::Color, colorText(background.bottom),
                     "background colour at the bottom of the view"},
                    setBackground);
+    _variables.add({"r_grid", ConfigType::Bool, "0",
+                    "draw the ground grid (normal to the up axis) and the x, y, z axes in red, "
+                    "green and blue; in screenshots too"},
+                   [this](const ConfigVariable&) {
+                       const bool on = _variables.boolean("r_grid");
+                       _renderView->setGridVisible(on);
+                       if (_grid != nullptr) {
+                           const QSignalBlocker blocker(_grid);
+                           _grid->setChecked(on);
+                       }
+                   });
     _variables.add(
         {"cam_fovY", ConfigType::Double, std::to_string(_renderView->camera().fovYDegrees()),
          "vertical field of view of the perspective camera, in degrees", 5.0, 150.0},

@@ -2,11 +2,15 @@
 // OpenGL header, which then finds GL already declared.
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
+#include "viewer/scene/scene_grid.h"
 #include "viewer/scene/scene_sync.h"
 
 #include "viewer/ui/render_view.h"
 
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QElapsedTimer>
+#include <QMimeData>
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -112,6 +116,7 @@ RenderView::RenderView(const World& world, QWidget* parent)
     format.setDepthBufferSize(24);
     setFormat(format);
     setFocusPolicy(Qt::StrongFocus);
+    setAcceptDrops(true);
     setMouseTracking(true);  // moves without a button held reach the active operator
     setMinimumSize(160, 120);
 }
@@ -201,6 +206,9 @@ void RenderView::paintGL() {
     params.viewportPx = size;
     params.background = _background;
     params.lighting = _lighting;
+    if (_gridVisible) {
+        params.grid = scene::sceneGrid(*_world, _camera.upAxis());
+    }
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
     const double ms = double(clock.nsecsElapsed()) / 1e6;
@@ -225,6 +233,11 @@ void RenderView::setWorld(const World& world) {
         _gl->sync.invalidate();
         doneCurrent();
     }
+    update();
+}
+
+void RenderView::setGridVisible(bool visible) {
+    _gridVisible = visible;
     update();
 }
 
@@ -262,6 +275,9 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     params.clipFromView = _camera.clipFromView(float(sizePx.x) / float(sizePx.y));
     params.background = _background;
     params.lighting = _lighting;
+    if (_gridVisible) {
+        params.grid = scene::sceneGrid(*_world, _camera.upAxis());
+    }
     // Lines and points keep their on-screen size relative to the image height.
     params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
     render::OffscreenOptions options;
@@ -454,6 +470,36 @@ void RenderView::keyReleaseEvent(QKeyEvent* event) {
         reportKey(KeyAction::Release, *event);
     }
     QOpenGLWidget::keyReleaseEvent(event);
+}
+
+namespace {
+
+QStringList localFiles(const QMimeData* data) {
+    QStringList paths;
+    if (data != nullptr) {
+        for (const QUrl& url : data->urls()) {
+            if (url.isLocalFile()) {
+                paths << url.toLocalFile();
+            }
+        }
+    }
+    return paths;
+}
+
+}  // namespace
+
+void RenderView::dragEnterEvent(QDragEnterEvent* event) {
+    if (!localFiles(event->mimeData()).isEmpty()) {
+        event->acceptProposedAction();
+    }
+}
+
+void RenderView::dropEvent(QDropEvent* event) {
+    const QStringList paths = localFiles(event->mimeData());
+    if (!paths.isEmpty()) {
+        event->acceptProposedAction();
+        emit filesDropped(paths);
+    }
 }
 
 }  // namespace nb::viewer::ui

@@ -78,6 +78,9 @@ public:
     void setLighting(const render::Lighting& lighting);
     void setDefaultShading(ShadingMode mode);
     const render::Background& background() const { return _background; }
+    /// Draws the ground grid and the axes (r_grid), in the view and its screenshots.
+    void setGridVisible(bool visible);
+    bool gridVisible() const { return _gridVisible; }
     const render::Lighting& lighting() const { return _lighting; }
 
     /// "renderer, version" of the GL context, empty before initialization.
@@ -118,6 +121,8 @@ signals:
     void operatorKey(const nb::viewer::KeyEventData& event);
     /// GL could not be initialized (message for the log).
     void renderError(const QString& message);
+    /// Local files were dropped onto the view (absolute paths, in the drop's order).
+    void filesDropped(const QStringList& paths);
 
 protected:
     void initializeGL() override;
@@ -130,6 +135,8 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     struct Gl;  // renderer, scene and sync: GL types stay out of this Qt header
@@ -145,6 +152,7 @@ private:
     bool _highlightsChanged = false;
     input::Camera _camera;
     render::Background _background;
+    bool _gridVisible = false;
     render::Lighting _lighting;
     ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
