@@ -23,6 +23,7 @@
 #include "nb/selection.h"
 #include "nb/snapshot.h"
 #include "nb/text_properties.h"
+#include "nb/video.h"
 
 namespace nb::detail {
 
@@ -61,11 +62,19 @@ std::string encodeWaitForAnimations(std::uint32_t barrier, std::span<const Anima
 std::string encodeStepCheckpoint(std::uint32_t checkpoint, const StepCheckpoint& spec, bool wait);
 std::string encodeSetCamera(const Camera& camera, bool frameScene);
 
-enum class QueryKind : std::uint8_t { Selection, Snapshot, WorldHash, Camera, Sync, Screenshot };
+enum class QueryKind : std::uint8_t {
+    Selection,
+    Snapshot,
+    WorldHash,
+    Camera,
+    Sync,
+    Screenshot,
+    Video
+};
 /// `entities` limits a snapshot query to those entities (empty: the whole world).
 std::string encodeQuery(std::uint32_t query, QueryKind kind,
                         const ScreenshotRequest& screenshot = {},
-                        std::span<const EntityRef> entities = {});
+                        std::span<const EntityRef> entities = {}, const VideoRequest& video = {});
 
 // --- viewer -> client ---------------------------------------------------------------
 struct WelcomeMessage {
@@ -97,7 +106,8 @@ using EventMessage = std::variant<OperatorInvokedEvent, OperatorFinishRequestEve
 struct QueryReplyMessage {
     std::uint32_t query = 0;
     std::string error;
-    std::variant<std::monostate, Selection, Snapshot, WorldHash, Camera, std::uint64_t, Screenshot>
+    std::variant<std::monostate, Selection, Snapshot, WorldHash, Camera, std::uint64_t, Screenshot,
+                 Video>
         result;
 };
 using IncomingMessage =

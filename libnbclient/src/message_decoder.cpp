@@ -260,6 +260,12 @@ Result<QueryReplyMessage> replyFrom(const pb::QueryReply& r) {
             out.result = std::move(shot);
             break;
         }
+        case pb::QueryReply::kVideo: {
+            const auto& v = r.video();
+            out.result = Video{v.path(),   v.width(),     v.height(), v.fps(),
+                               v.frames(), v.from_step(), v.to_step()};
+            break;
+        }
         default:
             break;
     }

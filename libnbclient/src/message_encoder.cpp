@@ -612,7 +612,7 @@ std::string encodeSetCamera(const Camera& camera, bool frameScene) {
 }
 
 std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotRequest& screenshot,
-                        std::span<const EntityRef> entities) {
+                        std::span<const EntityRef> entities, const VideoRequest& video) {
     pb::Envelope e;
     auto* q = e.mutable_query();
     q->set_query(query);
@@ -648,6 +648,17 @@ std::string encodeQuery(std::uint32_t query, QueryKind kind, const ScreenshotReq
             s->set_return_png(screenshot.returnPng);
             s->set_format(screenshot.format == ImageFormat::Svg ? pb::IMAGE_FORMAT_SVG
                                                                 : pb::IMAGE_FORMAT_PNG);
+            break;
+        }
+        case QueryKind::Video: {
+            auto* v = q->mutable_video();
+            v->set_path(video.path);
+            v->set_width(video.width);
+            v->set_height(video.height);
+            v->set_fps(video.fps);
+            v->set_from_step(video.fromStep);
+            v->set_to_step(video.toStep);
+            v->set_step_secs(video.stepSecs);
             break;
         }
     }

@@ -336,6 +336,12 @@ Result<void> Session::tryApplyTransformation(MeshId mesh) {
                                });
 }
 
+bool Session::saveVideo(const VideoRequest& request) {
+    auto r = trySaveVideo(request);
+    reportIfError(_core.get(), r);
+    return r.ok();
+}
+
 void Session::applyTransformation(MeshId mesh) {
     reportIfError(_core.get(), tryApplyTransformation(mesh));
 }

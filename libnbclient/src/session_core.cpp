@@ -276,15 +276,16 @@ Result<Notice> SessionCore::request(std::string body, const Matcher& match,
 }
 
 Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotRequest& screenshot,
-                                             std::span<const EntityRef> entities) {
+                                             std::span<const EntityRef> entities,
+                                             const VideoRequest& video) {
     if (_closed)
         return closedError();
     std::uint32_t id = nextQuery++;
-    std::string body = encodeQuery(id, kind, screenshot, entities);
+    std::string body = encodeQuery(id, kind, screenshot, entities, video);
     if (auto ok = checkSize(body.size(), "the query"); !ok)
         return ok.error();
-    // A screenshot may keep the viewer busy past the heartbeat timeout (a software
-    // renderer, a large view): wait for it as long as for the reply itself.
+    // A screenshot or a video may keep the viewer busy past the heartbeat timeout (a
+    // software renderer, a large view, many frames): wait for it as long as for the reply.
     struct Patience {
         SessionChannel& channel;
         bool on;
@@ -292,9 +293,11 @@ Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotReq
             if (on)
                 channel.patienceMs = 0;
         }
-    } patience{_channel, kind == QueryKind::Screenshot};
+    } patience{_channel, kind == QueryKind::Screenshot || kind == QueryKind::Video};
+    const std::chrono::milliseconds timeout =
+        kind == QueryKind::Video ? kVideoPatience : _options.requestTimeout;
     if (patience.on)
-        _channel.patienceMs = _options.requestTimeout.count();
+        _channel.patienceMs = timeout.count();
     auto notice = request(
         std::move(body),
         [&](Notice& n) {
@@ -303,7 +306,7 @@ Result<QueryReplyMessage> SessionCore::query(QueryKind kind, const ScreenshotReq
             auto* r = std::get_if<QueryReplyMessage>(n.message.get());
             return r && r->query == id;
         },
-        _options.requestTimeout, "reply to the query");
+        timeout, "reply to the query");
     if (!notice)
         return notice.error();
     auto reply = std::get<QueryReplyMessage>(std::move(*notice.value().message));

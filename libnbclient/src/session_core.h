@@ -98,9 +98,12 @@ public:
     Result<Notice> request(std::string body, const Matcher& match,
                            std::optional<std::chrono::milliseconds> timeout, const char* what);
 
-    /// Sends a query and waits for its reply.
+    /// Sends a query and waits for its reply (a video's up to kVideoPatience).
     Result<QueryReplyMessage> query(QueryKind kind, const ScreenshotRequest& screenshot = {},
-                                    std::span<const EntityRef> entities = {});
+                                    std::span<const EntityRef> entities = {},
+                                    const VideoRequest& video = {});
+    /// How long a video query may keep the viewer silent and the user waiting.
+    static constexpr std::chrono::milliseconds kVideoPatience{std::chrono::hours(1)};
 
     void close();
 

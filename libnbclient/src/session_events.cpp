@@ -274,6 +274,14 @@ Result<Screenshot> Session::tryScreenshot(const ScreenshotRequest& request) {
     return resultOf<Screenshot>(_core->query(detail::QueryKind::Screenshot, request), "screenshot");
 }
 
+Result<Video> Session::trySaveVideo(const VideoRequest& request) {
+    if (!_core)
+        return SessionCore::closedError();
+    if (request.path.empty())
+        return Error{ErrorCode::InvalidArgument, "a video needs a path to be written to", {}, 0};
+    return resultOf<Video>(_core->query(detail::QueryKind::Video, {}, {}, request), "video");
+}
+
 Result<Camera> Session::tryCamera() {
     if (!_core)
         return SessionCore::closedError();

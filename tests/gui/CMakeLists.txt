@@ -38,6 +38,17 @@ nubuck_add_gui_test(nb_gui_timeline_test
   LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq
   LABELS timeline)
 
+# File > Export Video... and a client's VideoQuery in the window; the files are decoded
+# with FFmpeg's libraries (tests/timeline/decoded_video.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NB_GUI_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+nubuck_add_gui_test(nb_gui_video_export_test
+  SOURCES video_export_gui_test.cpp protocol_peer.h window_rig.h
+    ${PROJECT_SOURCE_DIR}/tests/timeline/decoded_video.cpp
+  LIBRARIES nb_viewer_ui nb_viewer_core nb_proto cppzmq PkgConfig::NB_GUI_FFMPEG
+  LABELS timeline)
+target_include_directories(nb_gui_video_export_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/timeline")
+
 # The built-in operators end to end: the main window with the real operator host process.
 if(TARGET nubuck-operators)
   nubuck_add_gui_test(nb_gui_operators_test

@@ -12,7 +12,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NB_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 nubuck_add_gtest(nb_timeline_video_test LABELS timeline
-  SOURCES recording_video_test.cpp decoded_video.cpp decoded_video.h
+  SOURCES recording_video_test.cpp video_request_test.cpp decoded_video.cpp decoded_video.h
   LIBRARIES nb_test_support nbclient nb_viewer_render PkgConfig::NB_TEST_FFMPEG
   TIMEOUT 300)
 target_include_directories(nb_timeline_video_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/render")

@@ -316,6 +316,9 @@ public:
     ScreenshotResult takeScreenshot(const ScreenshotRequest& r) override {
         return _inner.takeScreenshot(r);
     }
+    VideoResult saveVideo(const VideoRequest& r, History& h) override {
+        return _inner.saveVideo(r, h);
+    }
     std::optional<CameraState> camera() const override { return _inner.camera(); }
     std::string setCamera(const CameraState& c, bool frame) override {
         return _inner.setCamera(c, frame);
@@ -620,6 +623,7 @@ int runVideo(int& argc, char** argv, const Options& options) {
             if (done % fps == 0 || done == total)
                 std::fprintf(stderr, "nubuck: video frame %lld/%lld\n", (long long)done,
                              (long long)total);
+            return true;
         };
     }
     headless::RecordingVideoStats stats;

@@ -781,6 +781,20 @@ public:
                             "rendering)";
                     }
                     send(peer, encoder.screenshot(header(peer), q.query, result));
+                } else if constexpr (std::is_same_v<T, VideoRequest>) {
+                    VideoResult result;
+                    if (host) {
+                        // The newest changes become a step, so the video reaches them.
+                        if (history.hasOpenChanges())
+                            history.closeStep(std::chrono::steady_clock::now());
+                        notifyWorld();
+                        result = host->saveVideo(kind, history);
+                    } else {
+                        result.error =
+                            "this viewer has no renderer (videos need a window or headless "
+                            "rendering)";
+                    }
+                    send(peer, encoder.video(header(peer), q.query, result));
                 }
             },
             q.kind);

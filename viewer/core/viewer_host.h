@@ -20,6 +20,8 @@
 
 namespace nb::viewer {
 
+class History;
+
 // A connected (or recently disconnected) client session, for status displays.
 struct SessionInfo {
     SessionId session;
@@ -60,6 +62,13 @@ public:
         ScreenshotResult result;
         result.error =
             "this viewer has no renderer (screenshots need a window or headless rendering)";
+        return result;
+    }
+    // Renders steps of `history` into a video file (VideoQuery). Synchronous; the host
+    // may show progress and let the user cancel (an error then).
+    virtual VideoResult saveVideo(const VideoRequest& /*request*/, History& /*history*/) {
+        VideoResult result;
+        result.error = "this viewer has no renderer (videos need a window or headless rendering)";
         return result;
     }
     virtual std::optional<CameraState> camera() const { return std::nullopt; }

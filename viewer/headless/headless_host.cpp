@@ -1,5 +1,7 @@
 #include "viewer/headless/headless_host.h"
 
+#include "viewer/headless/history_video.h"
+
 #include "viewer/render/egl_headless_context.h"
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
@@ -99,6 +101,11 @@ std::optional<render::RgbaImage> HeadlessHost::renderImage(glm::ivec2 size, std:
     auto image = render::renderImage(_gl->renderer, _gl->scene, params, size, options, error);
     _gl->context->doneCurrent();
     return image;
+}
+
+VideoResult HeadlessHost::saveVideo(const VideoRequest& request, History& history) {
+    return saveHistoryVideo(
+        request, history, _cameraSet ? std::optional(scene::cameraStateOf(_camera)) : std::nullopt);
 }
 
 std::optional<CameraState> HeadlessHost::camera() const {

@@ -11,8 +11,9 @@
 #include <string>
 
 namespace nb::viewer {
+class History;
 class World;
-}
+}  // namespace nb::viewer
 
 namespace nb::viewer::headless {
 
@@ -43,6 +44,8 @@ public:
     ~HeadlessHost() override;
 
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    /// Renders the steps asked for (history_video.h), with the camera that was set, if any.
+    VideoResult saveVideo(const VideoRequest& request, History& history) override;
     /// Renders the world as it is now, `sizePx` large (both positive), as a screenshot
     /// would. Nullopt with the reason on failure.
     std::optional<render::RgbaImage> renderImage(glm::ivec2 sizePx, std::string& error);

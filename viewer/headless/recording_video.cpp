@@ -91,8 +91,10 @@ public:
             }
             if (!_writer->write(*image, error))
                 return false;
-            if (_options.progress)
-                _options.progress(i + 1, std::max(frames, i + 1));
+            if (_options.progress && !_options.progress(i + 1, std::max(frames, i + 1))) {
+                error = "cancelled: " + _options.video.path + " was not written";
+                return false;
+            }
         }
         if (!_writer->finish(error))
             return false;

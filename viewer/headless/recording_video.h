@@ -29,8 +29,9 @@ struct RecordingVideoOptions {
     std::string recordingPath;
     video::VideoOptions video;
     /// Called after each frame with the frames done and the frames known so far (the
-    /// total grows only while an animation outlasts the recording).
-    std::function<void(std::int64_t done, std::int64_t total)> progress;
+    /// total grows only while an animation outlasts the recording); returning false
+    /// cancels the export (an error, and the partial file is removed).
+    std::function<bool(std::int64_t done, std::int64_t total)> progress;
 };
 
 struct RecordingVideoStats {

@@ -427,6 +427,24 @@ std::string FrameEncoder::screenshot(OutgoingHeader header, std::uint32_t query,
     return _impl->finish();
 }
 
+std::string FrameEncoder::video(OutgoingHeader header, std::uint32_t query,
+                                const VideoResult& result) {
+    pb::QueryReply* r = _impl->reply(header, query);
+    if (!result.error.empty()) {
+        r->set_error(result.error);
+        return _impl->finish();
+    }
+    pb::Video* v = r->mutable_video();
+    v->set_path(result.path);
+    v->set_width(result.width);
+    v->set_height(result.height);
+    v->set_fps(result.fps);
+    v->set_frames(result.frames);
+    v->set_from_step(result.fromStep);
+    v->set_to_step(result.toStep);
+    return _impl->finish();
+}
+
 std::string FrameEncoder::event(OutgoingHeader header, const ViewerEvent& event,
                                 const World& world) {
     pb::Event* e = _impl->start(header).mutable_event();

@@ -55,6 +55,7 @@ public:
     std::string synced(OutgoingHeader header, std::uint32_t query, std::uint64_t seq);
     std::string screenshot(OutgoingHeader header, std::uint32_t query,
                            const ScreenshotResult& result);
+    std::string video(OutgoingHeader header, std::uint32_t query, const VideoResult& result);
 
     // SelectionChanged events carry `world`'s current selection.
     std::string event(OutgoingHeader header, const ViewerEvent& event, const World& world);

@@ -1,5 +1,6 @@
 #include "viewer/net/session_decoder.h"
 
+#include <cmath>
 #include <set>
 
 #include "viewer/net/decode_support.h"
@@ -283,6 +284,19 @@ CommandResult decodeQuery(const pb::Envelope& env, ClientInstance sender, QueryM
             out.kind = ScreenshotRequest{
                 s.width(), s.height(), s.path(), s.return_png(),
                 s.format() == pb::IMAGE_FORMAT_SVG ? ImageFormat::Svg : ImageFormat::Png};
+            break;
+        }
+        case pb::Query::kVideo: {
+            // The host checks the rest (size, rate, range, the file) before any work.
+            const pb::VideoQuery& v = q.video();
+            if (v.path().empty())
+                return fail(ErrorCode::OutOfRange, "video.path", "a video needs a file to go to");
+            if (!std::isfinite(v.step_secs()) || v.step_secs() < 0.0) {
+                return fail(ErrorCode::OutOfRange, "video.step_secs",
+                            "a step's duration is 0 (the default) or positive");
+            }
+            out.kind = VideoRequest{v.path(),      v.width(),   v.height(),   v.fps(),
+                                    v.from_step(), v.to_step(), v.step_secs()};
             break;
         }
         case pb::Query::KIND_NOT_SET:

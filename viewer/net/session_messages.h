@@ -48,7 +48,7 @@ struct QueryMessage {
     std::uint32_t query = 0;
     std::uint64_t seq = 0;  // the envelope's sequence number (SyncQuery answers with it)
     std::variant<SelectionQuery, SnapshotQuery, WorldHashQuery, CameraQuery, SyncQuery,
-                 ScreenshotRequest>
+                 ScreenshotRequest, VideoRequest>
         kind;
 };
 

@@ -1,7 +1,8 @@
 # nb_viewer_ui: Qt widgets only. The render view, outliner, inspector and log; the main
 # window (a ViewerHost) with its menus, its operator panel (widget events through the
 # core), its step controls (answers to step checkpoints), its timeline (the history's
-# steps), its console (configuration variables) and the core's event pump.
+# steps) and its video export (rendered offline by nb_viewer_headless), its console
+# (configuration variables) and the core's event pump.
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 
 add_library(nb_viewer_ui STATIC
@@ -15,11 +16,14 @@ add_library(nb_viewer_ui STATIC
   render_view.cpp render_view.h
   step_controls.cpp step_controls.h
   timeline_bar.cpp timeline_bar.h
-  timeline_strip.cpp timeline_strip.h)
+  timeline_strip.cpp timeline_strip.h
+  video_export.cpp video_export.h
+  video_export_dialog.cpp video_export_dialog.h)
 nubuck_set_defaults(nb_viewer_ui)
 set_target_properties(nb_viewer_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(nb_viewer_ui
-  PUBLIC nb_viewer_scene nb_viewer_tools nb_viewer_core Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC nb_viewer_scene nb_viewer_tools nb_viewer_core nb_viewer_headless Qt6::Widgets
+    Qt6::OpenGLWidgets
   PRIVATE Qt6::OpenGL)
 
 # Sanitizer builds: the programs that draw through GLX (everything that links this

@@ -14,9 +14,11 @@
 #include "viewer/ui/render_view.h"
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
+#include "viewer/ui/video_export.h"
 
 #include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
+#include "viewer/headless/history_video.h"
 
 #include <QAction>
 #include <QClipboard>
@@ -31,6 +33,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QOpenGLContext>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -353,6 +356,12 @@ void MainWindow::buildMenus() {
     openRecordingAction->setShortcut(QKeySequence::Open);
     openRecordingAction->setStatusTip(
         tr("Play a client's recording (NUBUCK_RECORD) into the timeline, to go through its steps"));
+    file->addSeparator();
+    _exportVideo = file->addAction(tr("Export &Video..."), this, [this] { exportVideo(); });
+    _exportVideo->setObjectName(QStringLiteral("actionExportVideo"));
+    _exportVideo->setStatusTip(
+        tr("Render steps of the timeline, or a recording, into an MP4 or "
+           "WebM file"));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -757,6 +766,32 @@ bool MainWindow::openRecording(const QString& path) {
     return true;
 }
 
+void MainWindow::exportVideo() {
+    VideoExportDialog dialog(_core.history(), this);
+    if (dialog.exec() == QDialog::Accepted)
+        exportVideo(dialog.settings());
+}
+
+bool MainWindow::exportVideo(const VideoExportSettings& settings) {
+    if (_exportingVideo)
+        return false;
+    _exportingVideo = true;
+    _exportVideo->setEnabled(false);
+    std::string error;
+    const std::optional<std::int64_t> frames =
+        exportVideoWithProgress(this, _core.history(), settings, camera(), error);
+    _exportingVideo = false;
+    _exportVideo->setEnabled(true);
+    worldChanged();
+    if (!frames) {
+        _core.logMessage(LogLevel::Error, "video export: " + error);
+        return false;
+    }
+    _core.logMessage(LogLevel::Info,
+                     "wrote " + settings.video.path + " (" + std::to_string(*frames) + " frames)");
+    return true;
+}
+
 bool MainWindow::refuseEdit() {
     QString why;
     if (const auto shown = _core.history().shownPosition()) {
@@ -927,6 +962,24 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
         return result;
     }
     return scene::deliverScreenshot(*image, request);
+}
+
+VideoResult MainWindow::saveVideo(const VideoRequest& request, History& history) {
+    if (_exportingVideo) {
+        VideoResult refused;
+        refused.error = "the viewer is exporting another video (File > Export Video...)";
+        return refused;
+    }
+    if (QOpenGLContext* context = QOpenGLContext::currentContext())
+        context->doneCurrent();  // EGL refuses a context while Qt's GLX one is current
+    VideoResult result = headless::saveHistoryVideo(request, history, camera());
+    worldChanged();
+    if (result.error.empty()) {
+        _core.logMessage(LogLevel::Info, "wrote " + result.path + " (" +
+                                             std::to_string(result.frames) +
+                                             " frames) for a client");
+    }
+    return result;
 }
 
 std::optional<CameraState> MainWindow::camera() const {

@@ -5,6 +5,7 @@
 #include "viewer/tools/operator_input.h"
 #include "viewer/tools/selection_tool.h"
 #include "viewer/tools/world_picking.h"
+#include "viewer/ui/video_export_dialog.h"
 #include "viewer/world/entity_properties.h"
 #include "viewer/world/operator_registry.h"
 
@@ -132,6 +133,15 @@ public:
     /// steps it added, or why the file could not be read; returns whether it was read.
     bool openRecording(const QString& path);
 
+    /// File > Export Video...: asks what to render (VideoExportDialog), then renders it
+    /// offline with a progress dialog and Cancel (exportVideo(settings)).
+    void exportVideo();
+    /// Renders steps of the timeline or a recording into a video file with a progress
+    /// dialog (video_export.h); logs where it went, or why not (a cancel removes the
+    /// file). Timeline frames use the view's camera. Returns whether it was written.
+    bool exportVideo(const VideoExportSettings& settings);
+    QAction* exportVideoAction() const { return _exportVideo; }
+
     // --- ViewerHost ------------------------------------------------------------------
     void worldChanged() override;
     void logAppended(const LogEntry& entry) override;
@@ -142,6 +152,10 @@ public:
     bool stepCheckpointReached(const StepCheckpointInfo& checkpoint) override;
     void clientDisconnected(SessionId session) override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    /// A client's VideoQuery, rendered with the view's camera; no progress dialog (its
+    /// events would reach the core inside this call), refused while a File > Export
+    /// Video... runs.
+    VideoResult saveVideo(const VideoRequest& request, History& history) override;
     std::optional<CameraState> camera() const override;
     std::optional<PointerState> pointer() const override;
     std::string setCamera(const CameraState& camera, bool frameScene) override;
@@ -186,7 +200,9 @@ private:
     StepControls* _stepControls = nullptr;
     TimelineBar* _timeline = nullptr;
     QLabel* _pastBanner = nullptr;
-    tools::WorldPicker _picker;  // one pick per click for the selection and the operator's input
+    QAction* _exportVideo = nullptr;
+    bool _exportingVideo = false;  // File > Export Video... is rendering
+    tools::WorldPicker _picker;    // one pick per click for the selection and the operator's input
     std::unique_ptr<tools::SelectionTool> _selection;
     std::unique_ptr<tools::OperatorInput> _operatorInput;
     QTimer* _moveFlush = nullptr;  // sends the operator's coalesced mouse move

@@ -1,5 +1,5 @@
 #pragma once
-// Requests the core forwards to its host (camera, screenshots), as plain values.
+// Requests the core forwards to its host (camera, screenshots, videos), as plain values.
 
 #include <cstdint>
 #include <string>
@@ -42,6 +42,29 @@ struct ScreenshotResult {
     std::string path;
     std::vector<std::uint8_t> png;  // filled when requested
     std::string svg;                // ImageFormat::Svg, filled when requested
+};
+
+// A video of steps of the timeline (the history): positions fromStep..toStep, each shown
+// for stepSecs. Zeros take the defaults.
+struct VideoRequest {
+    std::string path;            // .mp4 (H.264) or .webm (VP9)
+    std::uint32_t width = 0;     // 0 = 1280
+    std::uint32_t height = 0;    // 0 = 960
+    std::uint32_t fps = 0;       // 0 = 30
+    std::uint32_t fromStep = 0;  // 0 = the oldest step kept
+    std::uint32_t toStep = 0;    // 0 = the newest step
+    double stepSecs = 0.0;       // 0 = 1 s
+};
+
+struct VideoResult {
+    std::string error;  // non-empty: failed, and no file was left behind
+    std::string path;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::uint32_t fps = 0;
+    std::uint64_t frames = 0;
+    std::uint32_t fromStep = 0;  // the range rendered
+    std::uint32_t toStep = 0;
 };
 
 }  // namespace nb::viewer

@@ -26,4 +26,5 @@
 #include "nb/snapshot.h"
 #include "nb/text_properties.h"
 #include "nb/vec3.h"
+#include "nb/video.h"
 #include "nb/widget_value.h"

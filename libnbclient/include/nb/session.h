@@ -28,6 +28,7 @@
 #include "nb/selection.h"
 #include "nb/snapshot.h"
 #include "nb/text_properties.h"
+#include "nb/video.h"
 
 #if defined(__GNUC__)
 /// Lets the compiler check printf-style format strings (Session::logf).
@@ -327,6 +328,17 @@ public:
     Result<void> trySync();
     /// Renders the view to PNG or SVG (see ScreenshotRequest); headless viewers render too.
     Result<Screenshot> tryScreenshot(const ScreenshotRequest& request = {});
+    /// Asks the viewer for a video of steps of its timeline (see VideoRequest), e.g. of
+    /// this run at its end; changes not yet in a step become one first. Returns once the
+    /// file is written (rendering may take a while; the wait is the request timeout,
+    /// ConnectOptions::requestTimeout, on top of the viewer's work), or the viewer's
+    /// error: an unknown container, an odd size, an unwritable path, an empty range, a
+    /// viewer without a renderer, or the user's Cancel in the window's progress dialog.
+    /// Arguments are checked before any frame is rendered, and a failed video leaves no
+    /// file behind.
+    Result<Video> trySaveVideo(const VideoRequest& request);
+    /// trySaveVideo that reports a failure to the error handler; whether it was written.
+    bool saveVideo(const VideoRequest& request);
     /// The viewer's camera.
     Result<Camera> tryCamera();
     /// Moves the viewer's camera.
