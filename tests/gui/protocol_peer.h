@@ -123,4 +123,30 @@ inline nubuck::v1::Envelope cubeGraphDiff(std::uint32_t mesh) {
     return diff;
 }
 
+/// A StepCheckpoint the client waits at.
+inline nubuck::v1::Envelope stepCheckpoint(std::uint32_t id, const std::string& phase,
+                                           const std::string& description,
+                                           std::uint32_t stepIndex) {
+    nubuck::v1::Envelope envelope;
+    auto* c = envelope.mutable_step_checkpoint();
+    c->set_checkpoint(id);
+    c->set_phase(phase);
+    c->set_description(description);
+    c->set_step_index(stepIndex);
+    c->set_wait(true);
+    return envelope;
+}
+
+/// A GraphDiff that moves vertex 0 of mesh `mesh` to (to, to, to).
+inline nubuck::v1::Envelope moveVertexZero(std::uint32_t mesh, double to) {
+    nubuck::v1::Envelope diff;
+    auto* graph = diff.mutable_graph_diff();
+    graph->set_mesh(mesh);
+    graph->mutable_moved_vertices()->add_ids(0);
+    for (int i = 0; i < 3; ++i) {
+        graph->mutable_moved_vertices()->add_positions(to);
+    }
+    return diff;
+}
+
 }  // namespace nb::viewer::testing

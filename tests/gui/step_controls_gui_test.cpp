@@ -28,17 +28,7 @@ namespace {
 
 using Answer = std::pair<std::uint32_t, nubuck::v1::StepMode>;
 
-nubuck::v1::Envelope checkpoint(std::uint32_t id, const std::string& phase,
-                                const std::string& description, std::uint32_t stepIndex) {
-    nubuck::v1::Envelope envelope;
-    auto* c = envelope.mutable_step_checkpoint();
-    c->set_checkpoint(id);
-    c->set_phase(phase);
-    c->set_description(description);
-    c->set_step_index(stepIndex);
-    c->set_wait(true);
-    return envelope;
-}
+using nb::viewer::testing::stepCheckpoint;
 
 // The next StepPermission the peer receives, or nothing within `timeoutMs`.
 std::optional<Answer> permission(ProtocolPeer& peer, int timeoutMs = 10000) {
@@ -77,7 +67,7 @@ private slots:
     }
 
     void stepShowsTheCheckpointAndAnswersIt() {
-        _peer->send(checkpoint(11, "sweep", "edge 4-7", 3));
+        _peer->send(stepCheckpoint(11, "sweep", "edge 4-7", 3));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
         QVERIFY(_steps->isVisible());
         for (QAction* action : actions()) {
@@ -97,7 +87,7 @@ private slots:
         QVERIFY(_steps->isVisible());
 
         // The key does the same, from the render view.
-        _peer->send(checkpoint(12, "sweep", "edge 7-2", 4));
+        _peer->send(stepCheckpoint(12, "sweep", "edge 7-2", 4));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
         QVERIFY(nb::viewer::testing::pressInActiveWindow(
             _rig.window.get(), _rig.window->renderView(), Qt::Key_F10, Qt::NoModifier,
@@ -107,16 +97,16 @@ private slots:
     }
 
     void nextPhaseStepsThroughThePhaseAndStopsAtTheNext() {
-        _peer->send(checkpoint(1, "sweep", "a", 1));
+        _peer->send(stepCheckpoint(1, "sweep", "a", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->nextPhaseAction()->isEnabled(), 10000);
         _steps->nextPhaseAction()->trigger();
         QCOMPARE(permission(*_peer), std::optional(Answer{1, nubuck::v1::STEP_MODE_NEXT_PHASE}));
         for (std::uint32_t id : {2u, 3u, 4u}) {
-            _peer->send(checkpoint(id, "sweep", "b", id));
+            _peer->send(stepCheckpoint(id, "sweep", "b", id));
             QCOMPARE(permission(*_peer), std::optional(Answer{id, nubuck::v1::STEP_MODE_STEP}));
             QVERIFY(!_steps->stepAction()->isEnabled());
         }
-        _peer->send(checkpoint(5, "merge", "first bridge", 1));
+        _peer->send(stepCheckpoint(5, "merge", "first bridge", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
         QVERIFY(_steps->statusLabel()->text().contains("merge"));
         QVERIFY(!permission(*_peer, 300).has_value());  // it waits for the user
@@ -125,19 +115,19 @@ private slots:
     }
 
     void runAnswersLaterCheckpointsAtOnce() {
-        _peer->send(checkpoint(1, "sweep", "a", 1));
+        _peer->send(stepCheckpoint(1, "sweep", "a", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->runAction()->isEnabled(), 10000);
         _steps->runAction()->trigger();
         QCOMPARE(permission(*_peer), std::optional(Answer{1, nubuck::v1::STEP_MODE_RUN}));
         for (std::uint32_t id : {2u, 3u}) {
-            _peer->send(checkpoint(id, id == 2 ? "sweep" : "merge", "b", id));
+            _peer->send(stepCheckpoint(id, id == 2 ? "sweep" : "merge", "b", id));
             QCOMPARE(permission(*_peer), std::optional(Answer{id, nubuck::v1::STEP_MODE_RUN}));
         }
         QVERIFY(!_steps->stepAction()->isEnabled());
     }
 
     void abortSendsAbort() {
-        _peer->send(checkpoint(9, "sweep", "a", 1));
+        _peer->send(stepCheckpoint(9, "sweep", "a", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->abortAction()->isEnabled(), 10000);
         _steps->abortAction()->trigger();
         QCOMPARE(permission(*_peer), std::optional(Answer{9, nubuck::v1::STEP_MODE_ABORT}));
@@ -145,11 +135,11 @@ private slots:
     }
 
     void theOldestOfSeveralWaitingClientsIsAnswered() {
-        _peer->send(checkpoint(1, "sweep", "first", 1));
+        _peer->send(stepCheckpoint(1, "sweep", "first", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
         ProtocolPeer second(_rig.core->endpoint());
         QVERIFY(second.handshake("second", 0x5ec0));
-        second.send(checkpoint(1, "hull", "second", 1));
+        second.send(stepCheckpoint(1, "hull", "second", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->statusLabel()->text().contains("1 more waiting"), 10000);
         QVERIFY(_steps->statusLabel()->text().contains("stepper"));
         _steps->stepAction()->trigger();
@@ -161,7 +151,7 @@ private slots:
     }
 
     void aClientThatLeavesWhileWaitingDisablesTheControls() {
-        _peer->send(checkpoint(1, "sweep", "a", 1));
+        _peer->send(stepCheckpoint(1, "sweep", "a", 1));
         QTRY_VERIFY_WITH_TIMEOUT(_steps->stepAction()->isEnabled(), 10000);
         nubuck::v1::Envelope bye;
         bye.mutable_goodbye();

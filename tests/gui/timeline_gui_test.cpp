@@ -31,25 +31,12 @@ namespace {
 constexpr std::uint64_t kInstance = 0x71e1;
 
 nubuck::v1::Envelope checkpoint(std::uint32_t id) {
-    nubuck::v1::Envelope envelope;
-    auto* c = envelope.mutable_step_checkpoint();
-    c->set_checkpoint(id);
-    c->set_phase(id == 1 ? "build" : "move");
-    c->set_description("checkpoint " + std::to_string(id));
-    c->set_step_index(id);
-    c->set_wait(true);
-    return envelope;
+    return nb::viewer::testing::stepCheckpoint(id, id == 1 ? "build" : "move",
+                                               "checkpoint " + std::to_string(id), id);
 }
 
 nubuck::v1::Envelope moveVertexZero(double to) {
-    nubuck::v1::Envelope diff;
-    auto* graph = diff.mutable_graph_diff();
-    graph->set_mesh(1);
-    graph->mutable_moved_vertices()->add_ids(0);
-    for (int i = 0; i < 3; ++i) {
-        graph->mutable_moved_vertices()->add_positions(to);
-    }
-    return diff;
+    return nb::viewer::testing::moveVertexZero(1, to);
 }
 
 std::optional<std::uint32_t> permission(ProtocolPeer& peer, int timeoutMs = 10000) {

@@ -36,28 +36,6 @@ namespace {
 
 constexpr std::uint64_t kInstance = 0x71e2;
 
-nubuck::v1::Envelope checkpoint(std::uint32_t id) {
-    nubuck::v1::Envelope envelope;
-    auto* c = envelope.mutable_step_checkpoint();
-    c->set_checkpoint(id);
-    c->set_phase("build");
-    c->set_description("checkpoint " + std::to_string(id));
-    c->set_step_index(id);
-    c->set_wait(true);
-    return envelope;
-}
-
-nubuck::v1::Envelope moveVertexZero(double to) {
-    nubuck::v1::Envelope diff;
-    auto* graph = diff.mutable_graph_diff();
-    graph->set_mesh(1);
-    graph->mutable_moved_vertices()->add_ids(0);
-    for (int i = 0; i < 3; ++i) {
-        graph->mutable_moved_vertices()->add_positions(to);
-    }
-    return diff;
-}
-
 }  // namespace
 
 class VideoExportGuiTest : public QObject {
@@ -212,15 +190,16 @@ private:
         _peer->send(create);
         _peer->send(nb::viewer::testing::cubeGraphDiff(1));
         reachAndStep(1);
-        _peer->send(moveVertexZero(-1.0));
+        _peer->send(nb::viewer::testing::moveVertexZero(1, -1.0));
         reachAndStep(2);
-        _peer->send(moveVertexZero(-2.0));
+        _peer->send(nb::viewer::testing::moveVertexZero(1, -2.0));
         reachAndStep(3);
         QCOMPARE(_rig.core->history().lastPosition(), std::size_t(3));
     }
 
     void reachAndStep(std::uint32_t id) {
-        _peer->send(checkpoint(id));
+        _peer->send(nb::viewer::testing::stepCheckpoint(id, "build",
+                                                        "checkpoint " + std::to_string(id), id));
         QTRY_VERIFY_WITH_TIMEOUT(!_rig.core->pendingCheckpoints().empty() &&
                                      _rig.core->pendingCheckpoints().front().checkpoint == id,
                                  10000);
