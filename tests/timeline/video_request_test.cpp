@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "child_process.h"
@@ -126,6 +127,7 @@ struct BadRequest {
     const char* name;
     VideoRequest request;  // "@" in the path is the test's folder
     const char* message;
+    friend void PrintTo(const BadRequest& bad, std::ostream* out) { *out << bad.name; }
 };
 
 class VideoRequestArgumentsTest : public VideoRequestTest,

@@ -293,7 +293,7 @@ CommandResult decodeQuery(const pb::Envelope& env, ClientInstance sender, QueryM
                 return fail(ErrorCode::OutOfRange, "video.path", "a video needs a file to go to");
             if (!std::isfinite(v.step_secs()) || v.step_secs() < 0.0) {
                 return fail(ErrorCode::OutOfRange, "video.step_secs",
-                            "a step's duration is 0 (the default) or positive");
+                            "step_secs is 0 (the default) or a positive number of seconds");
             }
             out.kind = VideoRequest{v.path(),      v.width(),   v.height(),   v.fps(),
                                     v.from_step(), v.to_step(), v.step_secs()};
