@@ -8,6 +8,10 @@ if(TARGET delaunay3_demo)
   add_dependencies(nb_timeline_history_test delaunay3_demo)
 endif()
 
+nubuck_add_gtest(nb_timeline_playback_test LABELS timeline
+  SOURCES history_playback_test.cpp
+  LIBRARIES nb_viewer_core)
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NB_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 

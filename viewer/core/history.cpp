@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <utility>
 
 #include "viewer/core/graph_diff_inverse.h"
 #include "viewer/net/lecture_codec.h"
@@ -142,6 +143,7 @@ public:
         live.removeJournal(this);
         attached = false;
         encoder.takeUpdates();
+        openFrames.clear();
         firstPosition = lastPosition();
         firstUpdate += updates.size();
         steps.clear();
@@ -151,6 +153,7 @@ public:
         invertible = true;
         stats.inverseBytes = 0;
         updates.clear();
+        updateMicros.clear();
         keyframes.clear();
         stats.changeBytes = stats.keyframeBytes = stats.keyframes = 0;
         sinceKeyframe = 0;
@@ -158,6 +161,7 @@ public:
         openChanges = 0;
         shown.reset();
         pastPosition.reset();
+        pastExtra = 0;
         past.clear();
     }
 
@@ -243,11 +247,23 @@ public:
 
     // The step ending now: the changes since the last step, under `step`'s label.
     void close(HistoryStep step) {
+        // The frames seen while animations ran keep their times from the first of them;
+        // the rest came with (or after) the last one.
+        const std::int64_t lastMicros =
+            openFrames.empty() ? 0 : micros(openFrames.back().second - openFrames.front().second);
+        for (auto& [frame, at] : openFrames) {
+            updateMicros.push_back(micros(at - openFrames.front().second));
+            step.bytes += frame.size();
+            updates.push_back(std::move(frame));
+        }
+        step.changes = openFrames.size();
+        openFrames.clear();
         std::vector<std::string> frames = encoder.takeUpdates();
-        step.changes = frames.size();
+        step.changes += frames.size();
         for (std::string& frame : frames) {
             step.bytes += frame.size();
             updates.push_back(std::move(frame));
+            updateMicros.push_back(lastMicros);
         }
         stats.changeBytes += step.bytes;
         stats.receivedBytes += step.bytes;
@@ -311,6 +327,7 @@ public:
         while (firstUpdate < base.update) {
             stats.changeBytes -= updates.front().size();
             updates.pop_front();
+            updateMicros.pop_front();
             ++firstUpdate;
         }
         while (firstPosition < base.position) {
@@ -394,6 +411,20 @@ public:
     }
 
     CommandResult rebuild(std::size_t position) {
+        if (pastExtra != 0) {
+            // Part of step *pastPosition + 1 is in `past` (it was playing): forward from
+            // there, else from a keyframe (a step's inverse undoes whole steps only).
+            const std::size_t extra = std::exchange(pastExtra, 0);
+            if (pastPosition && position > *pastPosition && *pastPosition >= firstPosition) {
+                const std::size_t from = updateAt(*pastPosition) + extra;
+                pastPosition.reset();
+                if (CommandResult e = applyUpdates(from, updateAt(position)))
+                    return e;
+                pastPosition = position;
+                return std::nullopt;
+            }
+            pastPosition.reset();
+        }
         // Forward from the position shown when that is cheaper than from a keyframe.
         auto keyframe = std::prev(
             std::upper_bound(keyframes.begin(), keyframes.end(), position,
@@ -413,15 +444,50 @@ public:
                     {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()}, past, &info))
                 return e;
         }
-        const std::size_t to = updateAt(position);
-        for (std::size_t u = from; u < to; ++u) {
-            if (CommandResult e = applyFrame(updates[u - firstUpdate])) {
-                pastPosition.reset();
-                return e;
-            }
+        if (CommandResult e = applyUpdates(from, updateAt(position))) {
+            pastPosition.reset();
+            return e;
         }
         pastPosition = position;
         return std::nullopt;
+    }
+
+    // Applies updates [from, to) to the past world.
+    CommandResult applyUpdates(std::size_t from, std::size_t to) {
+        for (std::size_t u = from; u < to; ++u) {
+            if (CommandResult e = applyFrame(updates[u - firstUpdate]))
+                return e;
+        }
+        return std::nullopt;
+    }
+
+    // The past world within the step ending at `position` (> firstPosition): the world
+    // before it and the step's updates seen up to `elapsedMicros` into it.
+    CommandResult play(std::size_t position, std::int64_t elapsedMicros) {
+        const std::size_t begin = updateAt(position - 1);
+        const std::size_t end = updateAt(position);
+        std::size_t upto = begin;
+        while (upto < end && updateMicros[upto - firstUpdate] <= elapsedMicros)
+            ++upto;
+        if (upto == end)
+            return rebuild(position);
+        const bool goesOn =
+            pastPosition && *pastPosition == position - 1 && begin + pastExtra <= upto;
+        if (!goesOn) {
+            if (CommandResult e = rebuild(position - 1))
+                return e;
+        }
+        if (CommandResult e = applyUpdates(begin + pastExtra, upto)) {
+            pastPosition.reset();
+            pastExtra = 0;
+            return e;
+        }
+        pastExtra = upto - begin;
+        return std::nullopt;
+    }
+
+    static std::int64_t micros(Clock::duration d) {
+        return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
     }
 
     World& live;
@@ -429,6 +495,11 @@ public:
     net::LectureDecoder decoder;
     World past;
     std::deque<std::string> updates;  // update firstUpdate + i at [i]
+    // When update firstUpdate + i was seen, from its step's first frame (stepping forward
+    // plays a step's animations at these times).
+    std::deque<std::int64_t> updateMicros;
+    // The open step's frames taken while animations ran, with the time of each.
+    std::vector<std::pair<std::string, Clock::time_point>> openFrames;
     std::size_t firstUpdate = 0;
     std::deque<HistoryStep> steps;     // step firstPosition + 1 + i at [i]
     std::deque<std::size_t> stepEnds;  // the first update after each step
@@ -448,6 +519,7 @@ public:
     std::set<SessionId> stepping;
     std::optional<std::size_t> shown;
     std::optional<std::size_t> pastPosition;  // what `past` holds
+    std::size_t pastExtra = 0;  // and this many updates of step *pastPosition + 1 (playing)
     std::size_t cap = std::size_t(1) << 30;
     std::chrono::milliseconds timeStep{100};
     std::function<void(const std::string&)> log;
@@ -547,6 +619,43 @@ bool History::show(std::size_t position, std::string* error) {
         d.shown.reset();
         const std::string why =
             "history: step " + std::to_string(position) + " could not be rebuilt: " + e->message;
+        if (error)
+            *error = why;
+        if (d.log)
+            d.log(why);
+        return false;
+    }
+    d.shown = position;
+    return true;
+}
+
+void History::frame(std::chrono::steady_clock::time_point now) {
+    Impl& d = *_impl;
+    if (!d.attached)
+        return;
+    for (std::string& update : d.encoder.takeUpdates())
+        d.openFrames.emplace_back(std::move(update), now);
+}
+
+std::chrono::microseconds History::stepDuration(std::size_t position) const {
+    const Impl& d = *_impl;
+    if (position <= d.firstPosition || position > d.lastPosition())
+        return {};
+    const std::size_t begin = d.updateAt(position - 1);
+    const std::size_t end = d.updateAt(position);
+    return std::chrono::microseconds(end > begin ? d.updateMicros[end - 1 - d.firstUpdate] : 0);
+}
+
+bool History::showPlaying(std::size_t position, std::chrono::microseconds elapsed,
+                          std::string* error) {
+    Impl& d = *_impl;
+    if (!d.attached || position <= d.firstPosition || position > d.lastPosition() ||
+        elapsed >= stepDuration(position))
+        return show(position, error);
+    if (CommandResult e = d.play(position, elapsed.count())) {
+        d.shown.reset();
+        const std::string why =
+            "history: step " + std::to_string(position) + " could not be played: " + e->message;
         if (error)
             *error = why;
         if (d.log)

@@ -113,6 +113,11 @@ public:
     // Ends the current step now, whatever its age (a recording's end, tests).
     void closeStep(std::chrono::steady_clock::time_point now);
 
+    // The viewer advanced its animations at `now`: the changes of the open step so far
+    // are taken as one frame seen then, so that stepping forward over the step later
+    // plays them at their times (showPlaying) instead of jumping to its end.
+    void frame(std::chrono::steady_clock::time_point now);
+
     // Positions run from firstPosition() (the oldest kept) to lastPosition() (the newest step).
     std::size_t firstPosition() const;
     std::size_t lastPosition() const;
@@ -124,6 +129,16 @@ public:
     // Shows the world at `position` (clamped to the kept ones). False with a reason when
     // it could not be rebuilt (the view then stays live).
     bool show(std::size_t position, std::string* error = nullptr);
+    // How long the step ending at `position` played: from its first animation frame to its
+    // last (0 for a step whose changes came at once).
+    std::chrono::microseconds stepDuration(std::size_t position) const;
+    // Shows the step ending at `position` `elapsed` into it: the world before the step with
+    // the step's frames seen up to that time (a step's animations as they ran); the
+    // position shown is `position`. At or beyond stepDuration(position) this is
+    // show(position). Called with growing times, each call applies only the frames in
+    // between. False with a reason when it could not be rebuilt (the view then stays live).
+    bool showPlaying(std::size_t position, std::chrono::microseconds elapsed,
+                     std::string* error = nullptr);
     // Shows the live world again.
     void showLive();
     // The position shown, or nothing while the live world is shown.

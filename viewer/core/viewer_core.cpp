@@ -565,12 +565,16 @@ public:
             followCamera();
         }
         serveLecture();
+        const bool animating = animator.running();
         for (const AnimationBarrier& b : animator.advance(world, now)) {
             if (Peer* p = peerOf(b.session)) {
                 send(*p,
                      encoder.event(header(*p), AnimationsDoneEvent{b.session, b.barrier}, world));
             }
         }
+        // The animations' frames, with their times, for a step forward in the past.
+        if (animating)
+            history.frame(now);
         notifyWorld();
     }
 
