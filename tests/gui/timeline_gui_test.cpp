@@ -2,7 +2,7 @@
 // builds a cube over three step checkpoints; Shift+F10 shows step 2's world (banner,
 // read-only: editing is refused), F10 goes forward to the live end, and F10 there
 // answers the client as the Step button always did. A click on the strip's start shows
-// the world before the cube.
+// the world before the cube. F10 in the past plays a step's animation as it ran.
 #include "protocol_peer.h"
 #include "window_rig.h"
 
@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QTest>
 
+#include <chrono>
 #include <map>
 #include <optional>
 
@@ -151,6 +152,70 @@ private slots:
         QVERIFY(strip->describe(1).contains("build"));
         timeline->liveAction()->trigger();
         QVERIFY(!timeline->shownPosition());
+    }
+
+    // F10 in the past plays the next step's animation as it ran, Shift+F10 jumps back to
+    // the step's start.
+    void f10InThePastPlaysTheStepsAnimation() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ViewerCore& core = *_rig.core;
+        nb::viewer::ui::TimelineBar* timeline = window.timeline();
+        QAction* step = window.stepControls()->stepAction();
+
+        nubuck::v1::Envelope create;
+        create.mutable_create_mesh()->set_mesh(1);
+        _peer->send(create);
+        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
+        reach(1);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+        nubuck::v1::Envelope animation;
+        auto* spec = animation.mutable_animation();
+        spec->set_animation(1);
+        spec->set_duration_secs(0.8);
+        auto* track = spec->add_tracks();
+        track->set_mesh(1);
+        track->set_kind(nubuck::v1::ELEMENT_KIND_VERTEX);
+        track->add_ids(0);
+        track->set_property(nubuck::v1::ANIMATED_PROPERTY_POSITION);
+        for (double target : {-2.5, -0.5, -0.5}) {
+            track->add_targets(target);
+        }
+        _peer->send(animation);
+        QTRY_COMPARE_WITH_TIMEOUT(vertexZeroX(core.world()), -2.5, 10000);
+        reach(2);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(2));
+        QVERIFY(core.history().stepDuration(2) > std::chrono::milliseconds(400));
+
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::ShiftModifier,
+            [&] { return timeline->shownPosition() == std::optional<std::size_t>(1); }));
+        QCOMPARE(vertexZeroX(core.shownWorld()), -0.5);
+        // F10: the animation plays, from the start to the target, then the view is live.
+        double between = 0.0;
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::NoModifier,
+            [&] { return timeline->playingPosition() == std::optional<std::size_t>(2); }));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            [&] {
+                const double x = vertexZeroX(core.shownWorld());
+                if (x < -0.7 && x > -2.3) {
+                    between = x;
+                }
+                return between != 0.0 || !timeline->playingPosition();
+            }(),
+            5000);
+        QVERIFY2(between != 0.0, "no frame of the animation was shown");
+        QVERIFY(timeline->shownPosition() == std::optional<std::size_t>(2));
+        QTRY_VERIFY_WITH_TIMEOUT(!timeline->playingPosition(), 5000);
+        QVERIFY(!timeline->shownPosition());  // the step played was the live end
+        QCOMPARE(vertexZeroX(core.shownWorld()), -2.5);
+
+        // Shift+F10 from the live end: step 1 at once, the animation's start.
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::ShiftModifier,
+            [&] { return timeline->shownPosition() == std::optional<std::size_t>(1); }));
+        QVERIFY(!timeline->playingPosition());
+        QCOMPARE(vertexZeroX(core.shownWorld()), -0.5);
     }
 
     void aRecordingThatCannotBeReadIsRefusedWithItsName() {

@@ -56,6 +56,10 @@ TimelineBar::TimelineBar(ViewerCore& core, QWidget* parent) : QWidget(parent), _
     layout->addLayout(buttons);
     layout->addWidget(_strip);
 
+    _playTimer = new QTimer(this);
+    _playTimer->setInterval(16);
+    connect(_playTimer, &QTimer::timeout, this, &TimelineBar::playFrame);
+
     _timer = new QTimer(this);
     _timer->setInterval(250);
     connect(_timer, &QTimer::timeout, this, &TimelineBar::refresh);
@@ -64,6 +68,7 @@ TimelineBar::TimelineBar(ViewerCore& core, QWidget* parent) : QWidget(parent), _
 }
 
 bool TimelineBar::show(std::size_t position) {
+    stopPlaying();
     History& history = _core.history();
     bool ok = true;
     if (position >= history.lastPosition() && !history.hasOpenChanges()) {
@@ -86,6 +91,7 @@ bool TimelineBar::stepBack() {
     if (from <= history.firstPosition()) {
         return false;
     }
+    stopPlaying();
     const bool ok = _core.history().show(from - 1);
     changed();
     return ok;
@@ -96,15 +102,60 @@ bool TimelineBar::stepForward() {
     if (!shown) {
         return false;
     }
-    return show(*shown + 1);
+    if (_playing) {
+        return show(*_playing);  // the step playing: at its end at once
+    }
+    const std::size_t next = *shown + 1;
+    if (next > _core.history().lastPosition() ||
+        _core.history().stepDuration(next) == std::chrono::microseconds(0)) {
+        return show(next);
+    }
+    if (!_core.history().showPlaying(next, std::chrono::microseconds(0))) {
+        changed();
+        return false;
+    }
+    _playing = next;
+    _playStart = std::chrono::steady_clock::now();
+    _playTimer->start();
+    changed();
+    return true;
+}
+
+std::optional<std::size_t> TimelineBar::playingPosition() const {
+    return _playing;
+}
+
+void TimelineBar::playFrame() {
+    if (!_playing) {
+        return;
+    }
+    const std::size_t position = *_playing;
+    const auto elapsed = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - _playStart);
+    if (shownPosition() != position || elapsed >= _core.history().stepDuration(position)) {
+        show(position);  // the end (or the history moved on): the step itself
+        return;
+    }
+    if (!_core.history().showPlaying(position, elapsed)) {
+        stopPlaying();
+    }
+    changed();
+    emit shownChanged();  // the same step, another frame of it
+}
+
+void TimelineBar::stopPlaying() {
+    _playing.reset();
+    _playTimer->stop();
 }
 
 void TimelineBar::jumpToStart() {
+    stopPlaying();
     _core.history().show(_core.history().firstPosition());
     changed();
 }
 
 void TimelineBar::backToLive() {
+    stopPlaying();
     _core.history().showLive();
     changed();
 }

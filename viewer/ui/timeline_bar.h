@@ -2,6 +2,7 @@
 
 #include <QWidget>
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 
@@ -22,6 +23,11 @@ class TimelineStrip;
 /// through the core's history (ViewerCore::history()); while a step of the past is shown
 /// the world is read-only and clients' changes go on arriving at the live end.
 ///
+/// Step Forward in the past plays the next step's animations as they ran (the frames the
+/// history kept with their times, History::showPlaying) before it shows the step's end;
+/// pressed again while a step plays, it shows that step's end at once. Step Back, Start,
+/// Live and the strip jump at once (a step back shows the start of the step shown).
+///
 /// Step Forward at the live end does nothing here: the Step action (F10, StepControls)
 /// then answers the waiting client. Reaching the live end shows the live world again.
 /// The bar refreshes itself on a timer (steps of clients that do not step close on time)
@@ -38,6 +44,8 @@ public:
     bool stepBack();
     /// False at the live end (nothing to step through here).
     bool stepForward();
+    /// The step being played by Step Forward, if one is.
+    std::optional<std::size_t> playingPosition() const;
     void jumpToStart();
     void backToLive();
     /// The position shown; nothing while live.
@@ -61,6 +69,9 @@ signals:
 
 private:
     void changed();
+    // The next frame of the step being played; its end shows the step (or the live world).
+    void playFrame();
+    void stopPlaying();
 
     ViewerCore& _core;
     TimelineStrip* _strip = nullptr;
@@ -70,6 +81,9 @@ private:
     QAction* _stepForward = nullptr;
     QAction* _live = nullptr;
     QTimer* _timer = nullptr;
+    QTimer* _playTimer = nullptr;  // while Step Forward plays a step
+    std::optional<std::size_t> _playing;
+    std::chrono::steady_clock::time_point _playStart;
     std::size_t _seenLast = 0;
     std::optional<std::size_t> _seenShown;
 };
