@@ -11,6 +11,9 @@ endif()
 nubuck_add_gtest(nb_timeline_playback_test LABELS timeline
   SOURCES history_playback_test.cpp
   LIBRARIES nb_viewer_core)
+nubuck_add_gtest(nb_timeline_element_history_test LABELS timeline
+  SOURCES element_history_test.cpp
+  LIBRARIES nb_viewer_core)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NB_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)

@@ -88,6 +88,32 @@ bool contains(const std::vector<std::uint32_t>& ids, std::uint32_t id) {
     return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// Whether edge or face `id` of `graph` goes along when a diff removes `vertices` and
+// `edges` (a vertex takes its edges and faces, an edge its faces).
+bool goesAlong(const MeshGraph& graph, ElementKind kind, std::uint32_t id,
+               const std::vector<std::uint32_t>& vertices,
+               const std::vector<std::uint32_t>& edges) {
+    const auto ids = graph.vertexIds();
+    if (kind == ElementKind::Edge) {
+        const Slot e = graph.edgeSlot(EdgeId{id});
+        return e != kNoSlot && (contains(vertices, ids[graph.edgeEndpoints()[2 * e]]) ||
+                                contains(vertices, ids[graph.edgeEndpoints()[2 * e + 1]]));
+    }
+    const Slot f = graph.faceSlot(FaceId{id});
+    if (kind != ElementKind::Face || f == kNoSlot)
+        return false;
+    std::vector<Slot> cycle;
+    graph.faceCycle(f, cycle);
+    for (std::size_t i = 0; i < cycle.size(); ++i) {
+        if (contains(vertices, ids[cycle[i]]))
+            return true;
+        const Slot e = graph.edgeBetween(cycle[i], cycle[(i + 1) % cycle.size()]);
+        if (e != kNoSlot && contains(edges, graph.edgeIds()[e]))
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 const char* elementEventName(ElementEvent::What what) {
@@ -452,6 +478,43 @@ public:
         return std::nullopt;
     }
 
+    // A world of its own moved forward through the history, for the questions of an
+    // inspector that need the world before a step (what a removal took along).
+    struct Scratch {
+        World world;
+        net::LectureDecoder decoder;
+        std::optional<std::size_t> at;
+    };
+    CommandResult advance(Scratch& s, std::size_t position) const {
+        if (!s.at || *s.at > position || *s.at < firstPosition) {
+            const Keyframe& k = *std::prev(
+                std::upper_bound(keyframes.begin(), keyframes.end(), position,
+                                 [](std::size_t p, const Keyframe& f) { return p < f.position; }));
+            net::LectureSnapshotInfo info;
+            s.at.reset();
+            if (CommandResult e = s.decoder.applySnapshot(
+                    {reinterpret_cast<const std::uint8_t*>(k.snapshot.data()), k.snapshot.size()},
+                    s.world, &info))
+                return e;
+            s.at = k.position;
+        }
+        for (std::size_t u = updateAt(*s.at); u < updateAt(position); ++u) {
+            const std::string& frame = updates[u - firstUpdate];
+            net::LectureUpdateHeader header;
+            net::LectureSideEffects effects;
+            CommandResult e = s.decoder.parseUpdate(
+                {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header);
+            if (!e)
+                e = s.decoder.applyUpdate(s.world, &effects);
+            if (e) {
+                s.at.reset();
+                return e;
+            }
+        }
+        s.at = position;
+        return std::nullopt;
+    }
+
     // Applies updates [from, to) to the past world.
     CommandResult applyUpdates(std::size_t from, std::size_t to) {
         for (std::size_t u = from; u < to; ++u) {
@@ -702,6 +765,7 @@ std::vector<ElementEvent> History::elementHistory(MeshKey mesh, ElementKind kind
                                                   std::uint32_t id) const {
     std::vector<ElementEvent> events;
     bool alive = false;  // as far as the steps kept tell
+    Impl::Scratch scratch;
     for (std::size_t p = firstPosition() + 1; p <= lastPosition(); ++p) {
         const std::map<MeshKey, MeshStepChanges> changes = changesOf(p);
         const auto found = changes.find(mesh);
@@ -723,13 +787,55 @@ std::vector<ElementEvent> History::elementHistory(MeshKey mesh, ElementKind kind
         } else if (created) {
             events.push_back({p, ElementEvent::What::Created});
         }
-        alive = created || (alive && !removed);
+        // Went with a removed vertex or edge the diff named (whether it was there is the
+        // world's before the step to say: a face's implicit edges come unnamed).
+        bool along = false;
+        if (!vertex && !removed &&
+            (!c.removedVertices.empty() || (!edge && !c.removedEdges.empty()))) {
+            const Mesh* before = nullptr;
+            if (!_impl->advance(scratch, p - 1))
+                before = scratch.world.mesh(mesh);
+            along = before != nullptr &&
+                    goesAlong(before->graph(), kind, id, c.removedVertices, c.removedEdges);
+            if (along)
+                events.push_back({p, ElementEvent::What::Removed});
+        }
+        alive = created || (alive && !removed && !along);
         if (vertex && contains(c.movedVertices, id) && !created)
             events.push_back({p, ElementEvent::What::Moved});
         if (contains(changed, id) && !created)
             events.push_back({p, ElementEvent::What::Changed});
     }
     return events;
+}
+
+History::RemovedAlong History::removedAlong(MeshKey mesh, std::uint32_t vertex,
+                                            std::size_t position) const {
+    RemovedAlong along;
+    if (position <= firstPosition() || position > lastPosition())
+        return along;
+    Impl::Scratch scratch;
+    if (_impl->advance(scratch, position - 1))
+        return along;
+    const Mesh* before = scratch.world.mesh(mesh);
+    const Slot v = before ? before->graph().vertexSlot(VertexId{vertex}) : kNoSlot;
+    if (v == kNoSlot)
+        return along;
+    const MeshGraph& g = before->graph();
+    for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+        if ((g.edgeStates()[e] & kStateAlive) &&
+            (g.edgeEndpoints()[2 * e] == v || g.edgeEndpoints()[2 * e + 1] == v))
+            along.edges.push_back(g.edgeIds()[e]);
+    }
+    std::vector<Slot> cycle;
+    for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+        if (!(g.faceStates()[f] & kStateAlive))
+            continue;
+        g.faceCycle(f, cycle);
+        if (std::find(cycle.begin(), cycle.end(), v) != cycle.end())
+            along.faces.push_back(g.faceIds()[f]);
+    }
+    return along;
 }
 
 }  // namespace nb::viewer

@@ -152,10 +152,18 @@ public:
     std::map<MeshKey, MeshStepChanges> changesOf(std::size_t position) const;
     // When an element was created, moved, changed and removed, over the steps kept,
     // oldest first (O(history): for an inspector, not for every frame). Removals are the
-    // ones a diff names, a reset's and the mesh's own; an edge or face that went with its
-    // vertex is not listed.
+    // ones a diff names, a reset's and the mesh's own, and for an edge or a face also the
+    // removal of a vertex it touched (and for a face, of one of its edges): it went along.
     std::vector<ElementEvent> elementHistory(MeshKey mesh, ElementKind kind,
                                              std::uint32_t id) const;
+
+    // The edges and faces that were around vertex `vertex` of `mesh` before the step
+    // ending at `position`: those that went along when the step removed the vertex
+    // (O(history + mesh): for an inspector). Empty when the vertex was not there.
+    struct RemovedAlong {
+        std::vector<std::uint32_t> edges, faces;
+    };
+    RemovedAlong removedAlong(MeshKey mesh, std::uint32_t vertex, std::size_t position) const;
 
 private:
     class Impl;

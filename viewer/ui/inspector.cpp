@@ -64,6 +64,34 @@ std::string describeEvents(const History& history, const std::vector<ElementEven
     return text.empty() ? "no change in the steps kept" : text;
 }
 
+// "; edges 4, 5 and face 2 went with it at step 7", for each step that removed `vertex`.
+std::string describeRemovedAlong(const History& history, MeshKey mesh, std::uint32_t vertex,
+                                 const std::vector<ElementEvent>& events) {
+    auto list = [](const char* one, const char* many, const std::vector<std::uint32_t>& ids) {
+        std::string text = ids.size() == 1 ? one : many;
+        for (std::size_t k = 0; k < ids.size() && k < 12; ++k)
+            text += (k ? ", " : " ") + std::to_string(ids[k]);
+        return ids.size() > 12 ? text + ", ..." : text;
+    };
+    std::string text;
+    for (const ElementEvent& event : events) {
+        if (event.what != ElementEvent::What::Removed)
+            continue;
+        const History::RemovedAlong along = history.removedAlong(mesh, vertex, event.position);
+        if (along.edges.empty() && along.faces.empty())
+            continue;
+        text += "; ";
+        if (!along.edges.empty())
+            text += list("edge", "edges", along.edges);
+        if (!along.edges.empty() && !along.faces.empty())
+            text += " and ";
+        if (!along.faces.empty())
+            text += list("face", "faces", along.faces);
+        text += " went with it at step " + std::to_string(event.position);
+    }
+    return text;
+}
+
 }  // namespace
 
 std::string Inspector::historyReport() const {
@@ -80,10 +108,11 @@ std::string Inspector::historyReport() const {
                 text += "  (more vertices not shown)\n";
                 break;
             }
+            const std::vector<ElementEvent> events =
+                _history->elementHistory(selected.mesh, ElementKind::Vertex, v.value);
             text += "  vertex " + std::to_string(v.value) + ": " +
-                    describeEvents(*_history, _history->elementHistory(
-                                                  selected.mesh, ElementKind::Vertex, v.value)) +
-                    "\n";
+                    describeEvents(*_history, events) +
+                    describeRemovedAlong(*_history, selected.mesh, v.value, events) + "\n";
         }
     }
     return text.empty() ? text : "History (steps of the timeline)\n" + text;
