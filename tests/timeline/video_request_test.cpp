@@ -123,6 +123,53 @@ TEST_F(VideoRequestTest, ARangeShowsItsFirstAndLastStep) {
     EXPECT_GT(across.differingFraction, 0.05) << across.differingPixels << " pixels differ";
 }
 
+// A step whose animation ran is played in the video at the animation's times: it gets
+// as many frames as the play lasted (more than the step's own), and its frames between
+// show the blend part of the way.
+TEST_F(VideoRequestTest, AnAnimatedStepPlaysItsAnimation) {
+    Graph graph;
+    const VertexId corners[4] = {graph.addVertex(Vec3{-1, -1, 0}), graph.addVertex(Vec3{1, -1, 0}),
+                                 graph.addVertex(Vec3{1, 1, 0}), graph.addVertex(Vec3{-1, 1, 0})};
+    std::vector<FaceId> faces{graph.addFace({corners[0], corners[1], corners[2], corners[3]})};
+    graph.setColor(faces[0], Color{0.1f, 0.2f, 0.9f, 1});
+    const MeshId mesh = session->createMesh(graph);
+    ASSERT_TRUE(session->tryStep({"build", "the square", 1}));
+    const std::vector<Color> targets{Color{0.95f, 0.6f, 0.1f, 1}};
+    Animation blend;
+    blend.blendColors(mesh, faces, targets).fixedTime(1.0);
+    session->animate(blend);
+    Result<void> waited = session->tryWaitForAnimations();
+    ASSERT_TRUE(waited) << waited.error().message;
+    ASSERT_TRUE(session->tryStep({"paint", "the square", 2}));
+
+    const std::string out = dir.path() + "/played.mp4";
+    VideoRequest request{out, kWidth, kHeight, 10};
+    request.fromStep = 2;
+    request.toStep = 2;
+    request.stepSecs = 0.1;  // 1 frame for a step that did not play
+    Result<Video> video = session->trySaveVideo(request);
+    ASSERT_TRUE(video) << video.error().message;
+    // The blend ran about 1 s (ticks of 50 ms): about ten frames more than the one.
+    EXPECT_GE(video.value().frames, 8u);
+    EXPECT_LE(video.value().frames, 13u);
+
+    testsupport::DecodedVideo decoded;
+    std::string error;
+    const std::int64_t middle = std::int64_t(video.value().frames / 2);
+    ASSERT_TRUE(testsupport::decodeVideo(out, {middle}, decoded, error)) << error;
+    EXPECT_EQ(decoded.frames, std::int64_t(video.value().frames));
+    // The face's red channel at the image centre: low at the start, high at the end, and
+    // part of the way between.
+    auto red = [](const viewer::render::RgbaImage& image) {
+        return int(image.pixel(image.width / 2, image.height / 2)[0]);
+    };
+    const int first = red(decoded.first), between = red(decoded.picked.at(middle)),
+              last = red(decoded.last);
+    EXPECT_LT(first + 60, last) << first << " " << last;
+    EXPECT_GT(between, first + 20) << first << " " << between << " " << last;
+    EXPECT_LT(between, last - 20) << first << " " << between << " " << last;
+}
+
 struct BadRequest {
     const char* name;
     VideoRequest request;  // "@" in the path is the test's folder

@@ -1,5 +1,6 @@
 #include "viewer/headless/history_video.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -35,8 +36,17 @@ std::int64_t HistoryVideoOptions::framesPerStep() const {
     return std::max<std::int64_t>(1, std::llround(stepSecs * video.fps));
 }
 
-std::int64_t HistoryVideoOptions::frameCount() const {
-    return std::int64_t(toPosition - fromPosition + 1) * framesPerStep();
+std::int64_t HistoryVideoOptions::framesOfStep(const History& history, std::size_t position) const {
+    const std::int64_t playMicros = history.stepDuration(position).count();
+    const std::int64_t playing = (playMicros * video.fps + 999999) / 1000000 + 1;
+    return std::max(framesPerStep(), playMicros > 0 ? playing : 0);
+}
+
+std::int64_t HistoryVideoOptions::frameCount(const History& history) const {
+    std::int64_t n = 0;
+    for (std::size_t p = fromPosition; p <= toPosition; ++p)
+        n += framesOfStep(history, p);
+    return n;
 }
 
 bool checkHistoryVideo(const HistoryVideoOptions& options, const History& history,
@@ -133,32 +143,40 @@ std::optional<std::int64_t> renderHistoryVideo(History& history, const HistoryVi
     } removeUnlessFinished{writer, options.video.path, finished};
 
     const glm::ivec2 size(options.video.widthPx, options.video.heightPx);
-    const std::int64_t perStep = options.framesPerStep();
-    const std::int64_t total = options.frameCount();
+    const std::int64_t total = options.frameCount(history);
     std::optional<render::RgbaImage> image;
-    for (std::int64_t i = 0; i < total; ++i) {
-        const std::size_t position = options.fromPosition + std::size_t(i / perStep);
-        // A step's frames are all alike: rendered once.
-        if (i % perStep == 0) {
-            if (!history.show(position, &error))
+    std::int64_t done = 0;
+    for (std::size_t position = options.fromPosition; position <= options.toPosition; ++position) {
+        const std::chrono::microseconds play = history.stepDuration(position);
+        const std::int64_t frames = options.framesOfStep(history, position);
+        bool atEnd = false;
+        for (std::int64_t k = 0; k < frames; ++k) {
+            // Frames after the step's play are all alike: rendered once.
+            const std::chrono::microseconds at(k * 1000000 / options.video.fps);
+            if (!atEnd) {
+                atEnd = at >= play;
+                if (!(atEnd ? history.show(position, &error)
+                            : history.showPlaying(position, at, &error)))
+                    return std::nullopt;
+                image = host->renderImage(size, error);
+                if (!image) {
+                    error = "step " + std::to_string(position) + ": " + error;
+                    return std::nullopt;
+                }
+            }
+            if (!writer->write(*image, error))
                 return std::nullopt;
-            image = host->renderImage(size, error);
-            if (!image) {
-                error = "step " + std::to_string(position) + ": " + error;
+            ++done;
+            if (options.progress && !options.progress(done, total)) {
+                error = "cancelled: " + options.video.path + " was not written";
                 return std::nullopt;
             }
-        }
-        if (!writer->write(*image, error))
-            return std::nullopt;
-        if (options.progress && !options.progress(i + 1, total)) {
-            error = "cancelled: " + options.video.path + " was not written";
-            return std::nullopt;
         }
     }
     if (!writer->finish(error))
         return std::nullopt;
     finished = true;
-    return total;
+    return done;
 }
 
 VideoResult saveHistoryVideo(const VideoRequest& request, History& history,

@@ -4,8 +4,10 @@
 // for a fixed number of frames, so the video shows the algorithm step by step. Nothing
 // waits for wall time or reads the screen; the same range gives the same frames.
 //
-// Frames: (toPosition - fromPosition + 1) * framesPerStep, where framesPerStep is
-// round(stepSecs * fps), at least 1; frame i shows position fromPosition + i / framesPerStep.
+// Frames: framesPerStep = round(stepSecs * fps), at least 1, per position of the range, or
+// more for a step whose animations ran longer (History::stepDuration): ceil(duration * fps)
+// + 1. Frame k of a step shows it k / fps into its play (History::showPlaying: its
+// animations at their times), then its end.
 //
 // Used by the window (File > Export Video...) and by both hosts' answer to a client's
 // VideoQuery.
@@ -41,7 +43,10 @@ struct HistoryVideoOptions {
 
     /// round(stepSecs * fps), at least 1.
     std::int64_t framesPerStep() const;
-    std::int64_t frameCount() const;
+    /// The frames of the step at `position`: framesPerStep(), or more while it played.
+    std::int64_t framesOfStep(const History& history, std::size_t position) const;
+    /// Of the whole range.
+    std::int64_t frameCount(const History& history) const;
 };
 
 /// Fills `options` from a client's request (zeros take their defaults: 1280 x 960, 30 fps,

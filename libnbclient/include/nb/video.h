@@ -42,7 +42,8 @@ struct Video {
     std::uint32_t height = 0;
     /// Frames per second.
     std::uint32_t fps = 0;
-    /// Frames written: (toStep - fromStep + 1) * round(stepSecs * fps).
+    /// Frames written: round(stepSecs * fps) per step, more for a step whose animations
+    /// ran longer (the video plays them at their times).
     std::uint64_t frames = 0;
     /// The first step rendered.
     std::uint32_t fromStep = 0;
