@@ -123,6 +123,15 @@ inline nubuck::v1::Envelope cubeGraphDiff(std::uint32_t mesh) {
     return diff;
 }
 
+/// Sends CreateMesh `mesh` named `name` and makes it the unit cube (cubeGraphDiff).
+inline void sendCube(ProtocolPeer& peer, std::uint32_t mesh, const std::string& name) {
+    nubuck::v1::Envelope create;
+    create.mutable_create_mesh()->set_mesh(mesh);
+    create.mutable_create_mesh()->mutable_properties()->set_name(name);
+    peer.send(create);
+    peer.send(cubeGraphDiff(mesh));
+}
+
 /// A StepCheckpoint the client waits at.
 inline nubuck::v1::Envelope stepCheckpoint(std::uint32_t id, const std::string& phase,
                                            const std::string& description,

@@ -69,13 +69,7 @@ private slots:
         nb::viewer::ui::TimelineBar* timeline = window.timeline();
         QAction* step = window.stepControls()->stepAction();
 
-        nubuck::v1::Envelope create;
-        create.mutable_create_mesh()->set_mesh(1);
-        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
-        _peer->send(create);
-        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
-        reach(1);
-        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+        cubeAtStepOne(step);
         _peer->send(moveVertexZero(-1.0));
         reach(2);
         QVERIFY(answer(step) == std::optional<std::uint32_t>(2));
@@ -162,12 +156,7 @@ private slots:
         nb::viewer::ui::TimelineBar* timeline = window.timeline();
         QAction* step = window.stepControls()->stepAction();
 
-        nubuck::v1::Envelope create;
-        create.mutable_create_mesh()->set_mesh(1);
-        _peer->send(create);
-        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
-        reach(1);
-        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+        cubeAtStepOne(step);
         nubuck::v1::Envelope animation;
         auto* spec = animation.mutable_animation();
         spec->set_animation(1);
@@ -253,6 +242,13 @@ private:
             }
         }
         return count;
+    }
+
+    // The cube, then checkpoint 1 answered: step 1 of the history.
+    void cubeAtStepOne(QAction* step) {
+        nb::viewer::testing::sendCube(*_peer, 1, "cube");
+        reach(1);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
     }
 
     // Waits until the client waits at `id`, and notes the live world's hash there.

@@ -184,11 +184,7 @@ private:
     // A cube, then two moves of vertex 0, each ending at a checkpoint the Step button
     // answers: positions 1, 2 and 3 of the history.
     void buildThreeSteps() {
-        nubuck::v1::Envelope create;
-        create.mutable_create_mesh()->set_mesh(1);
-        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
-        _peer->send(create);
-        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
+        nb::viewer::testing::sendCube(*_peer, 1, "cube");
         reachAndStep(1);
         _peer->send(nb::viewer::testing::moveVertexZero(1, -1.0));
         reachAndStep(2);

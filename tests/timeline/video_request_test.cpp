@@ -68,11 +68,7 @@ protected:
 TEST_F(VideoRequestTest, TheRunsVideoDecodesWithTheStepsFramesSizeAndRate) {
     runThreeSteps();
     const std::string out = dir.path() + "/run.mp4";
-    VideoRequest request;
-    request.path = out;
-    request.width = kWidth;
-    request.height = kHeight;
-    request.fps = 10;
+    VideoRequest request{out, kWidth, kHeight, 10};
     request.stepSecs = 0.5;  // 5 frames per step
     Result<Video> video = session->trySaveVideo(request);
     ASSERT_TRUE(video) << video.error().message;
@@ -96,11 +92,7 @@ TEST_F(VideoRequestTest, ARangeShowsItsFirstAndLastStep) {
     runThreeSteps();
     ASSERT_TRUE(session->trySync());
     const std::string out = dir.path() + "/range.webm";
-    VideoRequest request;
-    request.path = out;
-    request.width = kWidth;
-    request.height = kHeight;
-    request.fps = 4;
+    VideoRequest request{out, kWidth, kHeight, 4};
     Result<Video> all = session->trySaveVideo({dir.path() + "/all.mp4", kWidth, kHeight, 4});
     ASSERT_TRUE(all) << all.error().message;
     // The last two steps: the moved centre, then the painted faces.

@@ -515,6 +515,23 @@ public:
         return std::nullopt;
     }
 
+    // `position` is shown once the past world holds it (`e` empty); otherwise the view goes
+    // live and the reason is told.
+    bool shownAfter(std::size_t position, CommandResult e, const char* how, std::string* error) {
+        if (!e) {
+            shown = position;
+            return true;
+        }
+        shown.reset();
+        const std::string why = "history: step " + std::to_string(position) + " could not be " +
+                                how + ": " + e->message;
+        if (error)
+            *error = why;
+        if (log)
+            log(why);
+        return false;
+    }
+
     // Applies updates [from, to) to the past world.
     CommandResult applyUpdates(std::size_t from, std::size_t to) {
         for (std::size_t u = from; u < to; ++u) {
@@ -678,18 +695,7 @@ bool History::show(std::size_t position, std::string* error) {
         return false;
     }
     position = std::clamp(position, d.firstPosition, d.lastPosition());
-    if (CommandResult e = d.rebuild(position)) {
-        d.shown.reset();
-        const std::string why =
-            "history: step " + std::to_string(position) + " could not be rebuilt: " + e->message;
-        if (error)
-            *error = why;
-        if (d.log)
-            d.log(why);
-        return false;
-    }
-    d.shown = position;
-    return true;
+    return d.shownAfter(position, d.rebuild(position), "rebuilt", error);
 }
 
 void History::frame(std::chrono::steady_clock::time_point now) {
@@ -715,18 +721,7 @@ bool History::showPlaying(std::size_t position, std::chrono::microseconds elapse
     if (!d.attached || position <= d.firstPosition || position > d.lastPosition() ||
         elapsed >= stepDuration(position))
         return show(position, error);
-    if (CommandResult e = d.play(position, elapsed.count())) {
-        d.shown.reset();
-        const std::string why =
-            "history: step " + std::to_string(position) + " could not be played: " + e->message;
-        if (error)
-            *error = why;
-        if (d.log)
-            d.log(why);
-        return false;
-    }
-    d.shown = position;
-    return true;
+    return d.shownAfter(position, d.play(position, elapsed.count()), "played", error);
 }
 
 void History::showLive() {
