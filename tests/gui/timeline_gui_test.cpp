@@ -207,6 +207,38 @@ private slots:
         QCOMPARE(vertexZeroX(core.shownWorld()), -0.5);
     }
 
+    // The step that removed vertex 0 (and with it three edges and three faces) shows them
+    // ghosted, faded red where they were, unless the highlight is switched off.
+    void theStepShownGhostsWhatItRemoved() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::TimelineBar* timeline = window.timeline();
+        cubeAtStepOne(window.stepControls()->stepAction());
+        nubuck::v1::Envelope remove;
+        remove.mutable_graph_diff()->set_mesh(1);
+        remove.mutable_graph_diff()->add_removed_vertices(0);
+        _peer->send(remove);
+        reach(2);
+        QVERIFY(answer(window.stepControls()->stepAction()) == std::optional<std::uint32_t>(2));
+        reach(3);  // the live end is beyond step 2
+        // Seen from vertex 0's corner, the ghosts are in front of the faces left.
+        nb::viewer::CameraState camera;
+        camera.eye = {-2.5, -2.0, -3.0};
+        QVERIFY(window.setCamera(camera, false).empty());
+
+        QVERIFY(timeline->show(2));
+        QVERIFY(window.renderView()->hasGhosts());
+        const int ghosted = redPixels(window);
+        QVERIFY2(ghosted > 2000, qPrintable(QString::number(ghosted)));
+        QVERIFY(timeline->show(1));  // the step before removed nothing
+        QVERIFY(!window.renderView()->hasGhosts());
+        QVERIFY(timeline->show(2));
+        window.console()->run("h_highlight 0");
+        QVERIFY(!window.renderView()->hasGhosts());
+        const int plain = redPixels(window);
+        QVERIFY2(plain < ghosted / 10, qPrintable(QString::number(plain)));
+        window.console()->run("h_highlight 1");
+    }
+
     void aRecordingThatCannotBeReadIsRefusedWithItsName() {
         nb::viewer::ui::MainWindow& window = *_rig.window;
         QAction* open = nullptr;
@@ -226,8 +258,9 @@ private slots:
     }
 
 private:
-    // Pixels of the view that are clearly green (the highlight of created elements).
-    static int greenPixels(nb::viewer::ui::MainWindow& window) {
+    // Pixels of the view that `counts`.
+    template <class Counts>
+    static int countPixels(nb::viewer::ui::MainWindow& window, Counts counts) {
         std::string error;
         const auto image = window.renderView()->renderScreenshot({0, 0}, error);
         if (!image) {
@@ -237,11 +270,16 @@ private:
         int count = 0;
         for (int y = 0; y < image->height; ++y) {
             for (int x = 0; x < image->width; ++x) {
-                const std::uint8_t* p = image->pixel(x, y);
-                count += p[1] > p[0] + 50 && p[1] > p[2] + 40 ? 1 : 0;
+                count += counts(image->pixel(x, y)) ? 1 : 0;
             }
         }
         return count;
+    }
+
+    // Pixels of the view that are clearly green (the highlight of created elements).
+    static int greenPixels(nb::viewer::ui::MainWindow& window) {
+        return countPixels(
+            window, [](const std::uint8_t* p) { return p[1] > p[0] + 50 && p[1] > p[2] + 40; });
     }
 
     // The cube, then checkpoint 1 answered: step 1 of the history.
@@ -249,6 +287,12 @@ private:
         nb::viewer::testing::sendCube(*_peer, 1, "cube");
         reach(1);
         QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+    }
+
+    // Pixels of the view that are clearly red (ghosts, faded over grey).
+    static int redPixels(nb::viewer::ui::MainWindow& window) {
+        return countPixels(
+            window, [](const std::uint8_t* p) { return p[0] > p[1] + 25 && p[0] > p[2] + 25; });
     }
 
     // Waits until the client waits at `id`, and notes the live world's hash there.

@@ -1,7 +1,8 @@
 // What a removal took along, in the history of elements: a diff that names only a vertex
 // removes its edges and faces too, and their histories say so (History::elementHistory);
-// History::removedAlong names them for the vertex (the Inspector's report). An edge that
-// did not touch the vertex stays.
+// History::removedAlong names them for the vertex (the Inspector's report), and
+// History::removedGeometry says where they were (the ghosts). An edge that did not touch
+// the vertex stays.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +94,17 @@ TEST_F(ElementHistoryTest, TheVertexNamesWhatWentAlong) {
     // Vertex 3 was not removed; before step 2 it had edge 5 only.
     EXPECT_EQ(history.removedAlong(kMesh, 3, 2).edges, std::vector<std::uint32_t>{5});
     EXPECT_TRUE(history.removedAlong(kMesh, 2, 1).edges.empty());  // not there before step 1
+}
+
+// The ghosts of step 2: where vertex 2, its three edges and the face were before it.
+TEST_F(ElementHistoryTest, TheRemovedGeometryIsWhereTheElementsWere) {
+    const auto ghosts = history.removedGeometry(2);
+    ASSERT_EQ(ghosts.size(), 1u);
+    const History::RemovedGeometry& g = ghosts.at(kMesh);
+    EXPECT_EQ(g.points, (std::vector<double>{0, 1, 0}));
+    EXPECT_EQ(g.segments.size(), 3u * 2 * 3);
+    EXPECT_EQ(g.triangles.size(), 1u * 3 * 3);
+    EXPECT_TRUE(history.removedGeometry(1).empty());  // step 1 removed nothing
 }
 
 }  // namespace

@@ -833,4 +833,71 @@ History::RemovedAlong History::removedAlong(MeshKey mesh, std::uint32_t vertex,
     return along;
 }
 
+std::map<MeshKey, History::RemovedGeometry> History::removedGeometry(std::size_t position) const {
+    std::map<MeshKey, RemovedGeometry> out;
+    if (position <= firstPosition() || position > lastPosition())
+        return out;
+    Impl::Scratch scratch;
+    for (const auto& [key, c] : changesOf(position)) {
+        const bool all = c.destroyed && !c.created;
+        if (!all && c.removedVertices.empty() && c.removedEdges.empty() && c.removedFaces.empty())
+            continue;
+        if (!scratch.at && _impl->advance(scratch, position - 1))
+            return out;
+        const Mesh* before = scratch.world.mesh(key);
+        if (before == nullptr)
+            continue;
+        const MeshGraph& g = before->graph();
+        const auto ids = [&g](ElementKind kind) {
+            return kind == ElementKind::Vertex ? g.vertexIds()
+                   : kind == ElementKind::Edge ? g.edgeIds()
+                                               : g.faceIds();
+        };
+        std::vector<bool> goneVertex(g.vertexSlotCount(), all), goneEdge(g.edgeSlotCount(), all);
+        for (std::uint32_t id : c.removedVertices)
+            if (const Slot s = g.vertexSlot(VertexId{id}); s != kNoSlot)
+                goneVertex[s] = true;
+        RemovedGeometry& r = out[key];
+        r.worldPosition = before->properties().worldPosition;
+        r.worldScale = before->properties().worldScale;
+        auto put = [&g](std::vector<double>& to, Slot v) {
+            to.insert(to.end(), g.positions().begin() + 3 * v, g.positions().begin() + 3 * v + 3);
+        };
+        for (Slot v = 0; v < g.vertexSlotCount(); ++v)
+            if (goneVertex[v] && (g.vertexStates()[v] & kStateAlive))
+                put(r.points, v);
+        for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+            if (!(g.edgeStates()[e] & kStateAlive))
+                continue;
+            const Slot a = g.edgeEndpoints()[2 * e], b = g.edgeEndpoints()[2 * e + 1];
+            goneEdge[e] = goneEdge[e] || goneVertex[a] || goneVertex[b] ||
+                          contains(c.removedEdges, ids(ElementKind::Edge)[e]);
+            if (goneEdge[e]) {
+                put(r.segments, a);
+                put(r.segments, b);
+            }
+        }
+        std::vector<Slot> cycle;
+        for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+            if (!(g.faceStates()[f] & kStateAlive))
+                continue;
+            bool gone = all || contains(c.removedFaces, ids(ElementKind::Face)[f]);
+            g.faceCycle(f, cycle);
+            for (std::size_t i = 0; !gone && i < cycle.size(); ++i) {
+                const Slot e = g.edgeBetween(cycle[i], cycle[(i + 1) % cycle.size()]);
+                gone = goneVertex[cycle[i]] || (e != kNoSlot && goneEdge[e]);
+            }
+            if (!gone)
+                continue;
+            const std::uint32_t first = g.faceFirstTriangle()[f];
+            for (std::uint32_t t = first; t < first + g.faceTriangleCount()[f]; ++t)
+                for (int k = 0; k < 3; ++k)
+                    put(r.triangles, g.triangles()[3 * t + k]);
+        }
+        if (r.points.empty() && r.segments.empty() && r.triangles.empty())
+            out.erase(key);
+    }
+    return out;
+}
+
 }  // namespace nb::viewer

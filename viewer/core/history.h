@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "viewer/world/animation_spec.h"
 #include "viewer/world/world.h"
 
@@ -164,6 +166,18 @@ public:
         std::vector<std::uint32_t> edges, faces;
     };
     RemovedAlong removedAlong(MeshKey mesh, std::uint32_t vertex, std::size_t position) const;
+
+    // Where the elements were that the step ending at `position` removed, named or taken
+    // along (a destroyed mesh: all of it), in each mesh's own coordinates, from the world
+    // before the step, to draw them ghosted (O(history + meshes changed)).
+    struct RemovedGeometry {
+        std::vector<double> points;     // xyz per removed vertex
+        std::vector<double> segments;   // two xyz per removed edge
+        std::vector<double> triangles;  // three xyz per triangle of a removed face
+        glm::dvec3 worldPosition{0.0};  // the mesh's placement before the step
+        glm::dvec3 worldScale{1.0};
+    };
+    std::map<MeshKey, RemovedGeometry> removedGeometry(std::size_t position) const;
 
 private:
     class Impl;

@@ -146,6 +146,50 @@ void SceneSync::setHighlights(std::map<MeshKey, ElementHighlight> highlights) {
         }
     }
     _highlights = std::move(highlights);
+    syncGhosts();
+}
+
+void SceneSync::syncGhosts() {
+    for (render::RenderMeshId id : _ghostMeshes)
+        _scene.destroyMesh(id);
+    _ghostMeshes.clear();
+    for (const auto& [key, highlight] : _highlights) {
+        const Ghosts& g = highlight.ghosts;
+        if (g.empty())
+            continue;
+        const render::RenderMeshId id{_nextRenderId++};
+        _ghostMeshes.push_back(id);
+        render::RenderMesh& mesh = _scene.mesh(id);
+        // Every point, segment end and corner is a vertex of its own; only the points show.
+        std::vector<glm::vec3> positions = g.points;
+        positions.insert(positions.end(), g.segments.begin(), g.segments.end());
+        positions.insert(positions.end(), g.triangles.begin(), g.triangles.end());
+        mesh.resizeVertices(std::uint32_t(positions.size()));
+        mesh.writeVertexPositions(0, positions);
+        std::vector<render::Rgba8> colors(positions.size(), render::Rgba8{0, 0, 0, 0});
+        std::fill(colors.begin(), colors.begin() + std::ptrdiff_t(g.points.size()), kGhostColor);
+        mesh.writeVertexColors(0, colors);
+        const std::vector<float> sizes(positions.size(), 6.0f);
+        mesh.writeVertexSizes(0, sizes);
+        const auto segmentsFrom = std::uint32_t(g.points.size());
+        std::vector<glm::uvec2> edges;
+        for (std::uint32_t i = 0; i + 1 < g.segments.size(); i += 2)
+            edges.emplace_back(segmentsFrom + i, segmentsFrom + i + 1);
+        mesh.resizeEdges(std::uint32_t(edges.size()), false);
+        mesh.writeEdges(0, edges);
+        mesh.writeEdgeColors(0, std::vector<render::Rgba8>(edges.size(), kGhostColor));
+        const auto trianglesFrom = std::uint32_t(segmentsFrom + g.segments.size());
+        std::vector<glm::uvec3> triangles;
+        for (std::uint32_t i = 0; i + 2 < g.triangles.size(); i += 3)
+            triangles.emplace_back(trianglesFrom + i, trianglesFrom + i + 1, trianglesFrom + i + 2);
+        mesh.resizeTriangles(std::uint32_t(triangles.size()));
+        mesh.writeTriangles(0, triangles);
+        mesh.writeTriangleColors(0, std::vector<render::Rgba8>(triangles.size(), kGhostColor));
+        mesh.style.transparency = kGhostTransparency;
+        mesh.style.transparencyOrder = render::TransparencyOrder::SortedTriangles;
+        const glm::mat4 at = glm::translate(glm::mat4(1.0f), glm::vec3(g.worldPosition));
+        mesh.style.worldFromLocal = glm::scale(at, glm::vec3(g.worldScale));
+    }
 }
 
 render::Rgba8 SceneSync::highlighted(const std::unordered_map<Slot, HighlightColor>* colors,
@@ -161,6 +205,8 @@ render::Rgba8 SceneSync::highlighted(const std::unordered_map<Slot, HighlightCol
 }
 
 void SceneSync::invalidate() {
+    _ghostMeshes.clear();  // the scene was emptied
+    syncGhosts();
     _tracked.clear();
     _labels.clear();
     _elementLabels.invalidate();

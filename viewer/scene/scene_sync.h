@@ -61,6 +61,8 @@ public:
     /// Colours that override the world's for some elements (element_highlight.h), e.g.
     /// what the step of the history on screen changed. A mesh whose highlight changes is
     /// read again in full with the next update; an empty map shows the world's own colours.
+    /// Ghosts become render meshes of their own (faded, kGhostColor), drawn after the
+    /// world's.
     void setHighlights(std::map<MeshKey, ElementHighlight> highlights);
 
     /// The render mesh showing `mesh`, if it is synced.
@@ -69,6 +71,9 @@ public:
     /// The world-space box around every visible mesh's live vertices.
     static input::Bounds worldBounds(const World& world);
 
+    /// The colour of ghosts (what the step shown removed), drawn kGhostTransparency faded.
+    static constexpr render::Rgba8 kGhostColor{230, 60, 60, 255};
+    static constexpr float kGhostTransparency = 0.6f;
     /// The color shown for selected vertices.
     static constexpr render::Rgba8 kSelectedColor{255, 150, 20, 255};
     /// The tint of selected meshes (rgb, amount): every drawn color leans towards it.
@@ -122,7 +127,11 @@ private:
     static render::Rgba8 highlighted(const std::unordered_map<Slot, HighlightColor>* colors,
                                      Slot slot, render::Rgba8 color);
 
+    // Makes the render meshes of the highlights' ghosts afresh.
+    void syncGhosts();
+
     std::map<MeshKey, ElementHighlight> _highlights;
+    std::vector<render::RenderMeshId> _ghostMeshes;
     const ElementHighlight* _highlight = nullptr;  // of the mesh being synced
     render::RenderScene& _scene;
     render::FaceShading _defaultShading = render::FaceShading::Lit;

@@ -692,7 +692,7 @@ std::optional<PointerState> MainWindow::pointer() const {
 namespace {
 
 // What the step at `position` created (green), moved (blue) and changed (yellow), by slot
-// of the world that shows it.
+// of the world that shows it, and the ghosts of what it removed.
 std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history,
                                                           std::size_t position,
                                                           const World& shown) {
@@ -727,6 +727,21 @@ std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history
         if (h.vertices.empty() && h.edges.empty() && h.faces.empty()) {
             out.erase(key);
         }
+    }
+    auto points = [](const std::vector<double>& xyz) {
+        std::vector<glm::vec3> out;
+        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+            out.emplace_back(float(xyz[i]), float(xyz[i + 1]), float(xyz[i + 2]));
+        }
+        return out;
+    };
+    for (const auto& [key, removed] : history.removedGeometry(position)) {
+        scene::Ghosts& g = out[key].ghosts;
+        g.points = points(removed.points);
+        g.segments = points(removed.segments);
+        g.triangles = points(removed.triangles);
+        g.worldPosition = removed.worldPosition;
+        g.worldScale = removed.worldScale;
     }
     return out;
 }

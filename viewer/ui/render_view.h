@@ -63,6 +63,15 @@ public:
     /// for none. Schedules a repaint.
     void setHighlights(std::map<MeshKey, scene::ElementHighlight> highlights);
     bool hasHighlights() const { return !_highlights.empty(); }
+    /// Whether a highlight holds ghosts (what the step shown removed).
+    bool hasGhosts() const {
+        for (const auto& entry : _highlights) {
+            if (!entry.second.ghosts.empty()) {
+                return true;
+            }
+        }
+        return false;
+    }
 
     /// Renders the current view into an image of `sizePx` (0 = the view's size in device
     /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
