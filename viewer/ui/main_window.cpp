@@ -751,9 +751,14 @@ std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history
 void MainWindow::shownWorldChanged() {
     _renderView->setWorld(_core.shownWorld());
     const auto shown = _core.history().shownPosition();
-    _renderView->setHighlights(shown && _variables.boolean("h_highlight")
-                                   ? stepHighlights(_core.history(), *shown, _core.shownWorld())
-                                   : std::map<MeshKey, scene::ElementHighlight>{});
+    // The frames of a step being played keep the highlights of its first (they cost
+    // O(step) to find); its end finds them again.
+    if (!_timeline->playingPosition() || shown != _highlightedPosition) {
+        _renderView->setHighlights(shown && _variables.boolean("h_highlight")
+                                       ? stepHighlights(_core.history(), *shown, _core.shownWorld())
+                                       : std::map<MeshKey, scene::ElementHighlight>{});
+        _highlightedPosition = shown;
+    }
     const QString banner = _timeline->bannerText();
     _pastBanner->setText(banner);
     _pastBanner->setVisible(!banner.isEmpty());

@@ -200,6 +200,7 @@ private:
     StepControls* _stepControls = nullptr;
     TimelineBar* _timeline = nullptr;
     QLabel* _pastBanner = nullptr;
+    std::optional<std::size_t> _highlightedPosition;  // the step the highlights are of
     QAction* _exportVideo = nullptr;
     bool _exportingVideo = false;  // File > Export Video... is rendering
     tools::WorldPicker _picker;    // one pick per click for the selection and the operator's input
