@@ -2,8 +2,8 @@
 // peer builds a cube over three step checkpoints; the dialog offers the whole history,
 // refuses an odd size in place, and renders the chosen steps offline under a progress
 // dialog into a file that libavformat decodes with the frames, size and rate asked for.
-// Cancel in the progress dialog stops the work and leaves no file. A client's VideoQuery
-// is answered by the window as well.
+// Cancel in the progress dialog stops the work and leaves no file. A recording file is
+// exported whole. A client's VideoQuery is answered by the window as well.
 #include "protocol_peer.h"
 #include "window_rig.h"
 
@@ -28,6 +28,7 @@
 #include <QTimer>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 using nb::viewer::testing::ProtocolPeer;
@@ -141,6 +142,37 @@ private slots:
         QVERIFY(window.exportVideoAction()->isEnabled());
     }
 
+    // The dialog's other source: a recording file, rendered as `nubuck-replay --video`
+    // does (ceil(duration x fps) + 1 frames).
+    void aRecordingIsExportedWhole() {
+        const std::string recording = _rig.dir->filePath("run.nbrec").toStdString();
+        {
+            std::ofstream out(recording, std::ios::binary);
+            out << "NUBUCK-RECORDING 1\nrecorded\n";
+            nubuck::v1::Envelope create;
+            create.mutable_create_mesh()->set_mesh(1);
+            writeRecord(out, 0, create);
+            writeRecord(out, 0, nb::viewer::testing::cubeGraphDiff(1));
+            writeRecord(out, 500000, nb::viewer::testing::moveVertexZero(1, -1.0));
+        }
+        nb::viewer::ui::VideoExportSettings settings;
+        settings.source = nb::viewer::ui::VideoExportSettings::Source::Recording;
+        settings.recordingPath = QString::fromStdString(recording);
+        settings.video.path = _rig.dir->filePath("recording.webm").toStdString();
+        settings.video.widthPx = 160;
+        settings.video.heightPx = 120;
+        settings.video.fps = 10;
+        QVERIFY(_rig.window->exportVideo(settings));
+        nb::testsupport::DecodedVideo video;
+        std::string error;
+        QVERIFY2(nb::testsupport::decodeVideo(settings.video.path, {}, video, error),
+                 error.c_str());
+        QCOMPARE(video.codec, std::string("vp9"));
+        QCOMPARE(video.frames, std::int64_t(6));  // 0.5 s at 10 fps, and the first
+        // The timeline is the window's own still: the recording went into a core of its own.
+        QCOMPARE(_rig.core->history().lastPosition(), std::size_t(3));
+    }
+
     void aClientsVideoQueryIsAnsweredByTheWindow() {
         const std::string out = _rig.dir->filePath("client.mp4").toStdString();
         nubuck::v1::Envelope query;
@@ -181,6 +213,21 @@ private slots:
     }
 
 private:
+    // One record of a recording file (proto/PROTOCOL.md "Recordings").
+    static void writeRecord(std::ofstream& out, std::uint64_t atMicros,
+                            const nubuck::v1::Envelope& envelope) {
+        const std::string body = envelope.SerializeAsString();
+        char head[12];
+        for (int i = 0; i < 8; ++i) {
+            head[i] = char((atMicros >> (8 * i)) & 0xFF);
+        }
+        for (int i = 0; i < 4; ++i) {
+            head[8 + i] = char((body.size() >> (8 * i)) & 0xFF);
+        }
+        out.write(head, 12);
+        out << body;
+    }
+
     // A cube, then two moves of vertex 0, each ending at a checkpoint the Step button
     // answers: positions 1, 2 and 3 of the history.
     void buildThreeSteps() {
