@@ -2,7 +2,7 @@
 // builds a cube over three step checkpoints; Shift+F10 shows step 2's world (banner,
 // read-only: editing is refused), F10 goes forward to the live end, and F10 there
 // answers the client as the Step button always did. A click on the strip's start shows
-// the world before the cube.
+// the world before the cube. F10 in the past plays a step's animation as it ran.
 #include "protocol_peer.h"
 #include "window_rig.h"
 
@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QTest>
 
+#include <chrono>
 #include <map>
 #include <optional>
 
@@ -31,25 +32,12 @@ namespace {
 constexpr std::uint64_t kInstance = 0x71e1;
 
 nubuck::v1::Envelope checkpoint(std::uint32_t id) {
-    nubuck::v1::Envelope envelope;
-    auto* c = envelope.mutable_step_checkpoint();
-    c->set_checkpoint(id);
-    c->set_phase(id == 1 ? "build" : "move");
-    c->set_description("checkpoint " + std::to_string(id));
-    c->set_step_index(id);
-    c->set_wait(true);
-    return envelope;
+    return nb::viewer::testing::stepCheckpoint(id, id == 1 ? "build" : "move",
+                                               "checkpoint " + std::to_string(id), id);
 }
 
 nubuck::v1::Envelope moveVertexZero(double to) {
-    nubuck::v1::Envelope diff;
-    auto* graph = diff.mutable_graph_diff();
-    graph->set_mesh(1);
-    graph->mutable_moved_vertices()->add_ids(0);
-    for (int i = 0; i < 3; ++i) {
-        graph->mutable_moved_vertices()->add_positions(to);
-    }
-    return diff;
+    return nb::viewer::testing::moveVertexZero(1, to);
 }
 
 std::optional<std::uint32_t> permission(ProtocolPeer& peer, int timeoutMs = 10000) {
@@ -81,13 +69,7 @@ private slots:
         nb::viewer::ui::TimelineBar* timeline = window.timeline();
         QAction* step = window.stepControls()->stepAction();
 
-        nubuck::v1::Envelope create;
-        create.mutable_create_mesh()->set_mesh(1);
-        create.mutable_create_mesh()->mutable_properties()->set_name("cube");
-        _peer->send(create);
-        _peer->send(nb::viewer::testing::cubeGraphDiff(1));
-        reach(1);
-        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+        cubeAtStepOne(step);
         _peer->send(moveVertexZero(-1.0));
         reach(2);
         QVERIFY(answer(step) == std::optional<std::uint32_t>(2));
@@ -166,6 +148,97 @@ private slots:
         QVERIFY(!timeline->shownPosition());
     }
 
+    // F10 in the past plays the next step's animation as it ran, Shift+F10 jumps back to
+    // the step's start.
+    void f10InThePastPlaysTheStepsAnimation() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ViewerCore& core = *_rig.core;
+        nb::viewer::ui::TimelineBar* timeline = window.timeline();
+        QAction* step = window.stepControls()->stepAction();
+
+        cubeAtStepOne(step);
+        nubuck::v1::Envelope animation;
+        auto* spec = animation.mutable_animation();
+        spec->set_animation(1);
+        spec->set_duration_secs(0.8);
+        auto* track = spec->add_tracks();
+        track->set_mesh(1);
+        track->set_kind(nubuck::v1::ELEMENT_KIND_VERTEX);
+        track->add_ids(0);
+        track->set_property(nubuck::v1::ANIMATED_PROPERTY_POSITION);
+        for (double target : {-2.5, -0.5, -0.5}) {
+            track->add_targets(target);
+        }
+        _peer->send(animation);
+        QTRY_COMPARE_WITH_TIMEOUT(vertexZeroX(core.world()), -2.5, 10000);
+        reach(2);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(2));
+        QVERIFY(core.history().stepDuration(2) > std::chrono::milliseconds(400));
+
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::ShiftModifier,
+            [&] { return timeline->shownPosition() == std::optional<std::size_t>(1); }));
+        QCOMPARE(vertexZeroX(core.shownWorld()), -0.5);
+        // F10: the animation plays, from the start to the target, then the view is live.
+        double between = 0.0;
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::NoModifier,
+            [&] { return timeline->playingPosition() == std::optional<std::size_t>(2); }));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            [&] {
+                const double x = vertexZeroX(core.shownWorld());
+                if (x < -0.7 && x > -2.3) {
+                    between = x;
+                }
+                return between != 0.0 || !timeline->playingPosition();
+            }(),
+            5000);
+        QVERIFY2(between != 0.0, "no frame of the animation was shown");
+        QVERIFY(timeline->shownPosition() == std::optional<std::size_t>(2));
+        QTRY_VERIFY_WITH_TIMEOUT(!timeline->playingPosition(), 5000);
+        QVERIFY(!timeline->shownPosition());  // the step played was the live end
+        QCOMPARE(vertexZeroX(core.shownWorld()), -2.5);
+
+        // Shift+F10 from the live end: step 1 at once, the animation's start.
+        QVERIFY(nb::viewer::testing::pressInActiveWindow(
+            &window, window.renderView(), Qt::Key_F10, Qt::ShiftModifier,
+            [&] { return timeline->shownPosition() == std::optional<std::size_t>(1); }));
+        QVERIFY(!timeline->playingPosition());
+        QCOMPARE(vertexZeroX(core.shownWorld()), -0.5);
+    }
+
+    // The step that removed vertex 0 (and with it three edges and three faces) shows them
+    // ghosted, faded red where they were, unless the highlight is switched off.
+    void theStepShownGhostsWhatItRemoved() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::TimelineBar* timeline = window.timeline();
+        cubeAtStepOne(window.stepControls()->stepAction());
+        nubuck::v1::Envelope remove;
+        remove.mutable_graph_diff()->set_mesh(1);
+        remove.mutable_graph_diff()->add_removed_vertices(0);
+        _peer->send(remove);
+        reach(2);
+        QVERIFY(answer(window.stepControls()->stepAction()) == std::optional<std::uint32_t>(2));
+        reach(3);  // the live end is beyond step 2
+        // Seen from vertex 0's corner, the ghosts are in front of the faces left.
+        nb::viewer::CameraState camera;
+        camera.eye = {-2.5, -2.0, -3.0};
+        QVERIFY(window.setCamera(camera, false).empty());
+
+        QVERIFY(timeline->show(2));
+        QVERIFY(window.renderView()->hasGhosts());
+        const int ghosted = redPixels(window);
+        QVERIFY2(ghosted > 2000, qPrintable(QString::number(ghosted)));
+        QVERIFY(timeline->show(1));  // the step before removed nothing
+        QVERIFY(!window.renderView()->hasGhosts());
+        QVERIFY(timeline->show(2));
+        window.console()->run("h_highlight 0");
+        QVERIFY(!window.renderView()->hasGhosts());
+        const int plain = redPixels(window);
+        QVERIFY2(plain < ghosted / 10, qPrintable(QString::number(plain)));
+        window.console()->run("h_highlight 1");
+    }
+
     void aRecordingThatCannotBeReadIsRefusedWithItsName() {
         nb::viewer::ui::MainWindow& window = *_rig.window;
         QAction* open = nullptr;
@@ -186,8 +259,9 @@ private slots:
     }
 
 private:
-    // Pixels of the view that are clearly green (the highlight of created elements).
-    static int greenPixels(nb::viewer::ui::MainWindow& window) {
+    // Pixels of the view that `counts`.
+    template <class Counts>
+    static int countPixels(nb::viewer::ui::MainWindow& window, Counts counts) {
         std::string error;
         const auto image = window.renderView()->renderScreenshot({0, 0}, error);
         if (!image) {
@@ -197,11 +271,29 @@ private:
         int count = 0;
         for (int y = 0; y < image->height; ++y) {
             for (int x = 0; x < image->width; ++x) {
-                const std::uint8_t* p = image->pixel(x, y);
-                count += p[1] > p[0] + 50 && p[1] > p[2] + 40 ? 1 : 0;
+                count += counts(image->pixel(x, y)) ? 1 : 0;
             }
         }
         return count;
+    }
+
+    // Pixels of the view that are clearly green (the highlight of created elements).
+    static int greenPixels(nb::viewer::ui::MainWindow& window) {
+        return countPixels(
+            window, [](const std::uint8_t* p) { return p[1] > p[0] + 50 && p[1] > p[2] + 40; });
+    }
+
+    // The cube, then checkpoint 1 answered: step 1 of the history.
+    void cubeAtStepOne(QAction* step) {
+        nb::viewer::testing::sendCube(*_peer, 1, "cube");
+        reach(1);
+        QVERIFY(answer(step) == std::optional<std::uint32_t>(1));
+    }
+
+    // Pixels of the view that are clearly red (ghosts, faded over grey).
+    static int redPixels(nb::viewer::ui::MainWindow& window) {
+        return countPixels(
+            window, [](const std::uint8_t* p) { return p[0] > p[1] + 25 && p[0] > p[2] + 25; });
     }
 
     // Waits until the client waits at `id`, and notes the live world's hash there.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <utility>
 
 #include "viewer/core/graph_diff_inverse.h"
 #include "viewer/net/lecture_codec.h"
@@ -87,6 +88,32 @@ bool contains(const std::vector<std::uint32_t>& ids, std::uint32_t id) {
     return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// Whether edge or face `id` of `graph` goes along when a diff removes `vertices` and
+// `edges` (a vertex takes its edges and faces, an edge its faces).
+bool goesAlong(const MeshGraph& graph, ElementKind kind, std::uint32_t id,
+               const std::vector<std::uint32_t>& vertices,
+               const std::vector<std::uint32_t>& edges) {
+    const auto ids = graph.vertexIds();
+    if (kind == ElementKind::Edge) {
+        const Slot e = graph.edgeSlot(EdgeId{id});
+        return e != kNoSlot && (contains(vertices, ids[graph.edgeEndpoints()[2 * e]]) ||
+                                contains(vertices, ids[graph.edgeEndpoints()[2 * e + 1]]));
+    }
+    const Slot f = graph.faceSlot(FaceId{id});
+    if (kind != ElementKind::Face || f == kNoSlot)
+        return false;
+    std::vector<Slot> cycle;
+    graph.faceCycle(f, cycle);
+    for (std::size_t i = 0; i < cycle.size(); ++i) {
+        if (contains(vertices, ids[cycle[i]]))
+            return true;
+        const Slot e = graph.edgeBetween(cycle[i], cycle[(i + 1) % cycle.size()]);
+        if (e != kNoSlot && contains(edges, graph.edgeIds()[e]))
+            return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 const char* elementEventName(ElementEvent::What what) {
@@ -142,6 +169,7 @@ public:
         live.removeJournal(this);
         attached = false;
         encoder.takeUpdates();
+        openFrames.clear();
         firstPosition = lastPosition();
         firstUpdate += updates.size();
         steps.clear();
@@ -151,6 +179,7 @@ public:
         invertible = true;
         stats.inverseBytes = 0;
         updates.clear();
+        updateMicros.clear();
         keyframes.clear();
         stats.changeBytes = stats.keyframeBytes = stats.keyframes = 0;
         sinceKeyframe = 0;
@@ -158,6 +187,7 @@ public:
         openChanges = 0;
         shown.reset();
         pastPosition.reset();
+        pastExtra = 0;
         past.clear();
     }
 
@@ -243,11 +273,23 @@ public:
 
     // The step ending now: the changes since the last step, under `step`'s label.
     void close(HistoryStep step) {
+        // The frames seen while animations ran keep their times from the first of them;
+        // the rest came with (or after) the last one.
+        const std::int64_t lastMicros =
+            openFrames.empty() ? 0 : micros(openFrames.back().second - openFrames.front().second);
+        for (auto& [frame, at] : openFrames) {
+            updateMicros.push_back(micros(at - openFrames.front().second));
+            step.bytes += frame.size();
+            updates.push_back(std::move(frame));
+        }
+        step.changes = openFrames.size();
+        openFrames.clear();
         std::vector<std::string> frames = encoder.takeUpdates();
-        step.changes = frames.size();
+        step.changes += frames.size();
         for (std::string& frame : frames) {
             step.bytes += frame.size();
             updates.push_back(std::move(frame));
+            updateMicros.push_back(lastMicros);
         }
         stats.changeBytes += step.bytes;
         stats.receivedBytes += step.bytes;
@@ -311,6 +353,7 @@ public:
         while (firstUpdate < base.update) {
             stats.changeBytes -= updates.front().size();
             updates.pop_front();
+            updateMicros.pop_front();
             ++firstUpdate;
         }
         while (firstPosition < base.position) {
@@ -394,6 +437,20 @@ public:
     }
 
     CommandResult rebuild(std::size_t position) {
+        if (pastExtra != 0) {
+            // Part of step *pastPosition + 1 is in `past` (it was playing): forward from
+            // there, else from a keyframe (a step's inverse undoes whole steps only).
+            const std::size_t extra = std::exchange(pastExtra, 0);
+            if (pastPosition && position > *pastPosition && *pastPosition >= firstPosition) {
+                const std::size_t from = updateAt(*pastPosition) + extra;
+                pastPosition.reset();
+                if (CommandResult e = applyUpdates(from, updateAt(position)))
+                    return e;
+                pastPosition = position;
+                return std::nullopt;
+            }
+            pastPosition.reset();
+        }
         // Forward from the position shown when that is cheaper than from a keyframe.
         auto keyframe = std::prev(
             std::upper_bound(keyframes.begin(), keyframes.end(), position,
@@ -413,15 +470,104 @@ public:
                     {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()}, past, &info))
                 return e;
         }
-        const std::size_t to = updateAt(position);
-        for (std::size_t u = from; u < to; ++u) {
-            if (CommandResult e = applyFrame(updates[u - firstUpdate])) {
-                pastPosition.reset();
-                return e;
-            }
+        if (CommandResult e = applyUpdates(from, updateAt(position))) {
+            pastPosition.reset();
+            return e;
         }
         pastPosition = position;
         return std::nullopt;
+    }
+
+    // A world of its own moved forward through the history, for the questions of an
+    // inspector that need the world before a step (what a removal took along).
+    struct Scratch {
+        World world;
+        net::LectureDecoder decoder;
+        std::optional<std::size_t> at;
+    };
+    CommandResult advance(Scratch& s, std::size_t position) const {
+        if (!s.at || *s.at > position || *s.at < firstPosition) {
+            const Keyframe& k = *std::prev(
+                std::upper_bound(keyframes.begin(), keyframes.end(), position,
+                                 [](std::size_t p, const Keyframe& f) { return p < f.position; }));
+            net::LectureSnapshotInfo info;
+            s.at.reset();
+            if (CommandResult e = s.decoder.applySnapshot(
+                    {reinterpret_cast<const std::uint8_t*>(k.snapshot.data()), k.snapshot.size()},
+                    s.world, &info))
+                return e;
+            s.at = k.position;
+        }
+        for (std::size_t u = updateAt(*s.at); u < updateAt(position); ++u) {
+            const std::string& frame = updates[u - firstUpdate];
+            net::LectureUpdateHeader header;
+            net::LectureSideEffects effects;
+            CommandResult e = s.decoder.parseUpdate(
+                {reinterpret_cast<const std::uint8_t*>(frame.data()), frame.size()}, &header);
+            if (!e)
+                e = s.decoder.applyUpdate(s.world, &effects);
+            if (e) {
+                s.at.reset();
+                return e;
+            }
+        }
+        s.at = position;
+        return std::nullopt;
+    }
+
+    // `position` is shown once the past world holds it (`e` empty); otherwise the view goes
+    // live and the reason is told.
+    bool shownAfter(std::size_t position, CommandResult e, const char* how, std::string* error) {
+        if (!e) {
+            shown = position;
+            return true;
+        }
+        shown.reset();
+        const std::string why = "history: step " + std::to_string(position) + " could not be " +
+                                how + ": " + e->message;
+        if (error)
+            *error = why;
+        if (log)
+            log(why);
+        return false;
+    }
+
+    // Applies updates [from, to) to the past world.
+    CommandResult applyUpdates(std::size_t from, std::size_t to) {
+        for (std::size_t u = from; u < to; ++u) {
+            if (CommandResult e = applyFrame(updates[u - firstUpdate]))
+                return e;
+        }
+        return std::nullopt;
+    }
+
+    // The past world within the step ending at `position` (> firstPosition): the world
+    // before it and the step's updates seen up to `elapsedMicros` into it.
+    CommandResult play(std::size_t position, std::int64_t elapsedMicros) {
+        const std::size_t begin = updateAt(position - 1);
+        const std::size_t end = updateAt(position);
+        std::size_t upto = begin;
+        while (upto < end && updateMicros[upto - firstUpdate] <= elapsedMicros)
+            ++upto;
+        if (upto == end)
+            return rebuild(position);
+        const bool goesOn =
+            pastPosition && *pastPosition == position - 1 && begin + pastExtra <= upto;
+        if (!goesOn) {
+            if (CommandResult e = rebuild(position - 1))
+                return e;
+        }
+        if (CommandResult e = applyUpdates(begin + pastExtra, upto)) {
+            pastPosition.reset();
+            pastExtra = 0;
+            return e;
+        }
+        pastExtra = upto - begin;
+        return std::nullopt;
+    }
+
+    static std::int64_t micros(Clock::duration d) {
+        return std::chrono::duration_cast<std::chrono::microseconds>(d).count();
     }
 
     World& live;
@@ -429,6 +575,11 @@ public:
     net::LectureDecoder decoder;
     World past;
     std::deque<std::string> updates;  // update firstUpdate + i at [i]
+    // When update firstUpdate + i was seen, from its step's first frame (stepping forward
+    // plays a step's animations at these times).
+    std::deque<std::int64_t> updateMicros;
+    // The open step's frames taken while animations ran, with the time of each.
+    std::vector<std::pair<std::string, Clock::time_point>> openFrames;
     std::size_t firstUpdate = 0;
     std::deque<HistoryStep> steps;     // step firstPosition + 1 + i at [i]
     std::deque<std::size_t> stepEnds;  // the first update after each step
@@ -448,6 +599,7 @@ public:
     std::set<SessionId> stepping;
     std::optional<std::size_t> shown;
     std::optional<std::size_t> pastPosition;  // what `past` holds
+    std::size_t pastExtra = 0;  // and this many updates of step *pastPosition + 1 (playing)
     std::size_t cap = std::size_t(1) << 30;
     std::chrono::milliseconds timeStep{100};
     std::function<void(const std::string&)> log;
@@ -543,18 +695,33 @@ bool History::show(std::size_t position, std::string* error) {
         return false;
     }
     position = std::clamp(position, d.firstPosition, d.lastPosition());
-    if (CommandResult e = d.rebuild(position)) {
-        d.shown.reset();
-        const std::string why =
-            "history: step " + std::to_string(position) + " could not be rebuilt: " + e->message;
-        if (error)
-            *error = why;
-        if (d.log)
-            d.log(why);
-        return false;
-    }
-    d.shown = position;
-    return true;
+    return d.shownAfter(position, d.rebuild(position), "rebuilt", error);
+}
+
+void History::frame(std::chrono::steady_clock::time_point now) {
+    Impl& d = *_impl;
+    if (!d.attached)
+        return;
+    for (std::string& update : d.encoder.takeUpdates())
+        d.openFrames.emplace_back(std::move(update), now);
+}
+
+std::chrono::microseconds History::stepDuration(std::size_t position) const {
+    const Impl& d = *_impl;
+    if (position <= d.firstPosition || position > d.lastPosition())
+        return {};
+    const std::size_t begin = d.updateAt(position - 1);
+    const std::size_t end = d.updateAt(position);
+    return std::chrono::microseconds(end > begin ? d.updateMicros[end - 1 - d.firstUpdate] : 0);
+}
+
+bool History::showPlaying(std::size_t position, std::chrono::microseconds elapsed,
+                          std::string* error) {
+    Impl& d = *_impl;
+    if (!d.attached || position <= d.firstPosition || position > d.lastPosition() ||
+        elapsed >= stepDuration(position))
+        return show(position, error);
+    return d.shownAfter(position, d.play(position, elapsed.count()), "played", error);
 }
 
 void History::showLive() {
@@ -593,6 +760,7 @@ std::vector<ElementEvent> History::elementHistory(MeshKey mesh, ElementKind kind
                                                   std::uint32_t id) const {
     std::vector<ElementEvent> events;
     bool alive = false;  // as far as the steps kept tell
+    Impl::Scratch scratch;
     for (std::size_t p = firstPosition() + 1; p <= lastPosition(); ++p) {
         const std::map<MeshKey, MeshStepChanges> changes = changesOf(p);
         const auto found = changes.find(mesh);
@@ -614,13 +782,122 @@ std::vector<ElementEvent> History::elementHistory(MeshKey mesh, ElementKind kind
         } else if (created) {
             events.push_back({p, ElementEvent::What::Created});
         }
-        alive = created || (alive && !removed);
+        // Went with a removed vertex or edge the diff named (whether it was there is the
+        // world's before the step to say: a face's implicit edges come unnamed).
+        bool along = false;
+        if (!vertex && !removed &&
+            (!c.removedVertices.empty() || (!edge && !c.removedEdges.empty()))) {
+            const Mesh* before = nullptr;
+            if (!_impl->advance(scratch, p - 1))
+                before = scratch.world.mesh(mesh);
+            along = before != nullptr &&
+                    goesAlong(before->graph(), kind, id, c.removedVertices, c.removedEdges);
+            if (along)
+                events.push_back({p, ElementEvent::What::Removed});
+        }
+        alive = created || (alive && !removed && !along);
         if (vertex && contains(c.movedVertices, id) && !created)
             events.push_back({p, ElementEvent::What::Moved});
         if (contains(changed, id) && !created)
             events.push_back({p, ElementEvent::What::Changed});
     }
     return events;
+}
+
+History::RemovedAlong History::removedAlong(MeshKey mesh, std::uint32_t vertex,
+                                            std::size_t position) const {
+    RemovedAlong along;
+    if (position <= firstPosition() || position > lastPosition())
+        return along;
+    Impl::Scratch scratch;
+    if (_impl->advance(scratch, position - 1))
+        return along;
+    const Mesh* before = scratch.world.mesh(mesh);
+    const Slot v = before ? before->graph().vertexSlot(VertexId{vertex}) : kNoSlot;
+    if (v == kNoSlot)
+        return along;
+    const MeshGraph& g = before->graph();
+    for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+        if ((g.edgeStates()[e] & kStateAlive) &&
+            (g.edgeEndpoints()[2 * e] == v || g.edgeEndpoints()[2 * e + 1] == v))
+            along.edges.push_back(g.edgeIds()[e]);
+    }
+    std::vector<Slot> cycle;
+    for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+        if (!(g.faceStates()[f] & kStateAlive))
+            continue;
+        g.faceCycle(f, cycle);
+        if (std::find(cycle.begin(), cycle.end(), v) != cycle.end())
+            along.faces.push_back(g.faceIds()[f]);
+    }
+    return along;
+}
+
+std::map<MeshKey, History::RemovedGeometry> History::removedGeometry(std::size_t position) const {
+    std::map<MeshKey, RemovedGeometry> out;
+    if (position <= firstPosition() || position > lastPosition())
+        return out;
+    Impl::Scratch scratch;
+    for (const auto& [key, c] : changesOf(position)) {
+        const bool all = c.destroyed && !c.created;
+        if (!all && c.removedVertices.empty() && c.removedEdges.empty() && c.removedFaces.empty())
+            continue;
+        if (!scratch.at && _impl->advance(scratch, position - 1))
+            return out;
+        const Mesh* before = scratch.world.mesh(key);
+        if (before == nullptr)
+            continue;
+        const MeshGraph& g = before->graph();
+        const auto ids = [&g](ElementKind kind) {
+            return kind == ElementKind::Vertex ? g.vertexIds()
+                   : kind == ElementKind::Edge ? g.edgeIds()
+                                               : g.faceIds();
+        };
+        std::vector<bool> goneVertex(g.vertexSlotCount(), all), goneEdge(g.edgeSlotCount(), all);
+        for (std::uint32_t id : c.removedVertices)
+            if (const Slot s = g.vertexSlot(VertexId{id}); s != kNoSlot)
+                goneVertex[s] = true;
+        RemovedGeometry& r = out[key];
+        r.worldPosition = before->properties().worldPosition;
+        r.worldScale = before->properties().worldScale;
+        auto put = [&g](std::vector<double>& to, Slot v) {
+            to.insert(to.end(), g.positions().begin() + 3 * v, g.positions().begin() + 3 * v + 3);
+        };
+        for (Slot v = 0; v < g.vertexSlotCount(); ++v)
+            if (goneVertex[v] && (g.vertexStates()[v] & kStateAlive))
+                put(r.points, v);
+        for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+            if (!(g.edgeStates()[e] & kStateAlive))
+                continue;
+            const Slot a = g.edgeEndpoints()[2 * e], b = g.edgeEndpoints()[2 * e + 1];
+            goneEdge[e] = goneEdge[e] || goneVertex[a] || goneVertex[b] ||
+                          contains(c.removedEdges, ids(ElementKind::Edge)[e]);
+            if (goneEdge[e]) {
+                put(r.segments, a);
+                put(r.segments, b);
+            }
+        }
+        std::vector<Slot> cycle;
+        for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+            if (!(g.faceStates()[f] & kStateAlive))
+                continue;
+            bool gone = all || contains(c.removedFaces, ids(ElementKind::Face)[f]);
+            g.faceCycle(f, cycle);
+            for (std::size_t i = 0; !gone && i < cycle.size(); ++i) {
+                const Slot e = g.edgeBetween(cycle[i], cycle[(i + 1) % cycle.size()]);
+                gone = goneVertex[cycle[i]] || (e != kNoSlot && goneEdge[e]);
+            }
+            if (!gone)
+                continue;
+            const std::uint32_t first = g.faceFirstTriangle()[f];
+            for (std::uint32_t t = first; t < first + g.faceTriangleCount()[f]; ++t)
+                for (int k = 0; k < 3; ++k)
+                    put(r.triangles, g.triangles()[3 * t + k]);
+        }
+        if (r.points.empty() && r.segments.empty() && r.triangles.empty())
+            out.erase(key);
+    }
+    return out;
 }
 
 }  // namespace nb::viewer

@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "viewer/world/animation_spec.h"
 #include "viewer/world/world.h"
 
@@ -113,6 +115,11 @@ public:
     // Ends the current step now, whatever its age (a recording's end, tests).
     void closeStep(std::chrono::steady_clock::time_point now);
 
+    // The viewer advanced its animations at `now`: the changes of the open step so far
+    // are taken as one frame seen then, so that stepping forward over the step later
+    // plays them at their times (showPlaying) instead of jumping to its end.
+    void frame(std::chrono::steady_clock::time_point now);
+
     // Positions run from firstPosition() (the oldest kept) to lastPosition() (the newest step).
     std::size_t firstPosition() const;
     std::size_t lastPosition() const;
@@ -124,6 +131,16 @@ public:
     // Shows the world at `position` (clamped to the kept ones). False with a reason when
     // it could not be rebuilt (the view then stays live).
     bool show(std::size_t position, std::string* error = nullptr);
+    // How long the step ending at `position` played: from its first animation frame to its
+    // last (0 for a step whose changes came at once).
+    std::chrono::microseconds stepDuration(std::size_t position) const;
+    // Shows the step ending at `position` `elapsed` into it: the world before the step with
+    // the step's frames seen up to that time (a step's animations as they ran); the
+    // position shown is `position`. At or beyond stepDuration(position) this is
+    // show(position). Called with growing times, each call applies only the frames in
+    // between. False with a reason when it could not be rebuilt (the view then stays live).
+    bool showPlaying(std::size_t position, std::chrono::microseconds elapsed,
+                     std::string* error = nullptr);
     // Shows the live world again.
     void showLive();
     // The position shown, or nothing while the live world is shown.
@@ -137,10 +154,30 @@ public:
     std::map<MeshKey, MeshStepChanges> changesOf(std::size_t position) const;
     // When an element was created, moved, changed and removed, over the steps kept,
     // oldest first (O(history): for an inspector, not for every frame). Removals are the
-    // ones a diff names, a reset's and the mesh's own; an edge or face that went with its
-    // vertex is not listed.
+    // ones a diff names, a reset's and the mesh's own, and for an edge or a face also the
+    // removal of a vertex it touched (and for a face, of one of its edges): it went along.
     std::vector<ElementEvent> elementHistory(MeshKey mesh, ElementKind kind,
                                              std::uint32_t id) const;
+
+    // The edges and faces that were around vertex `vertex` of `mesh` before the step
+    // ending at `position`: those that went along when the step removed the vertex
+    // (O(history + mesh): for an inspector). Empty when the vertex was not there.
+    struct RemovedAlong {
+        std::vector<std::uint32_t> edges, faces;
+    };
+    RemovedAlong removedAlong(MeshKey mesh, std::uint32_t vertex, std::size_t position) const;
+
+    // Where the elements were that the step ending at `position` removed, named or taken
+    // along (a destroyed mesh: all of it), in each mesh's own coordinates, from the world
+    // before the step, to draw them ghosted (O(history + meshes changed)).
+    struct RemovedGeometry {
+        std::vector<double> points;     // xyz per removed vertex
+        std::vector<double> segments;   // two xyz per removed edge
+        std::vector<double> triangles;  // three xyz per triangle of a removed face
+        glm::dvec3 worldPosition{0.0};  // the mesh's placement before the step
+        glm::dvec3 worldScale{1.0};
+    };
+    std::map<MeshKey, RemovedGeometry> removedGeometry(std::size_t position) const;
 
 private:
     class Impl;

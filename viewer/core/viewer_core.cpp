@@ -565,12 +565,16 @@ public:
             followCamera();
         }
         serveLecture();
+        const bool animating = animator.running();
         for (const AnimationBarrier& b : animator.advance(world, now)) {
             if (Peer* p = peerOf(b.session)) {
                 send(*p,
                      encoder.event(header(*p), AnimationsDoneEvent{b.session, b.barrier}, world));
             }
         }
+        // The animations' frames, with their times, for a step forward in the past.
+        if (animating)
+            history.frame(now);
         notifyWorld();
     }
 
@@ -781,6 +785,20 @@ public:
                             "rendering)";
                     }
                     send(peer, encoder.screenshot(header(peer), q.query, result));
+                } else if constexpr (std::is_same_v<T, VideoRequest>) {
+                    VideoResult result;
+                    if (host) {
+                        // The newest changes become a step, so the video reaches them.
+                        if (history.hasOpenChanges())
+                            history.closeStep(std::chrono::steady_clock::now());
+                        notifyWorld();
+                        result = host->saveVideo(kind, history);
+                    } else {
+                        result.error =
+                            "this viewer has no renderer (videos need a window or headless "
+                            "rendering)";
+                    }
+                    send(peer, encoder.video(header(peer), q.query, result));
                 }
             },
             q.kind);

@@ -15,9 +15,11 @@
 #include "viewer/ui/render_view.h"
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
+#include "viewer/ui/video_export.h"
 
 #include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
+#include "viewer/headless/history_video.h"
 
 #include <QAction>
 #include <QClipboard>
@@ -31,6 +33,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QOpenGLContext>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -352,6 +355,12 @@ void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("menuFile"));
     _files->addTo(file);
+    file->addSeparator();
+    _exportVideo = file->addAction(tr("Export &Video..."), this, [this] { exportVideo(); });
+    _exportVideo->setObjectName(QStringLiteral("actionExportVideo"));
+    _exportVideo->setStatusTip(
+        tr("Render steps of the timeline, or a recording, into an MP4 or "
+           "WebM file"));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
@@ -714,7 +723,7 @@ std::optional<PointerState> MainWindow::pointer() const {
 namespace {
 
 // What the step at `position` created (green), moved (blue) and changed (yellow), by slot
-// of the world that shows it.
+// of the world that shows it, and the ghosts of what it removed.
 std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history,
                                                           std::size_t position,
                                                           const World& shown) {
@@ -750,6 +759,21 @@ std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history
             out.erase(key);
         }
     }
+    auto points = [](const std::vector<double>& xyz) {
+        std::vector<glm::vec3> out;
+        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+            out.emplace_back(float(xyz[i]), float(xyz[i + 1]), float(xyz[i + 2]));
+        }
+        return out;
+    };
+    for (const auto& [key, removed] : history.removedGeometry(position)) {
+        scene::Ghosts& g = out[key].ghosts;
+        g.points = points(removed.points);
+        g.segments = points(removed.segments);
+        g.triangles = points(removed.triangles);
+        g.worldPosition = removed.worldPosition;
+        g.worldScale = removed.worldScale;
+    }
     return out;
 }
 
@@ -758,9 +782,14 @@ std::map<MeshKey, scene::ElementHighlight> stepHighlights(const History& history
 void MainWindow::shownWorldChanged() {
     _renderView->setWorld(_core.shownWorld());
     const auto shown = _core.history().shownPosition();
-    _renderView->setHighlights(shown && _variables.boolean("h_highlight")
-                                   ? stepHighlights(_core.history(), *shown, _core.shownWorld())
-                                   : std::map<MeshKey, scene::ElementHighlight>{});
+    // The frames of a step being played keep the highlights of its first (they cost
+    // O(step) to find); its end finds them again.
+    if (!_timeline->playingPosition() || shown != _highlightedPosition) {
+        _renderView->setHighlights(shown && _variables.boolean("h_highlight")
+                                       ? stepHighlights(_core.history(), *shown, _core.shownWorld())
+                                       : std::map<MeshKey, scene::ElementHighlight>{});
+        _highlightedPosition = shown;
+    }
     const QString banner = _timeline->bannerText();
     _pastBanner->setText(banner);
     _pastBanner->setVisible(!banner.isEmpty());
@@ -785,6 +814,32 @@ bool MainWindow::openRecording(const QString& path) {
                                          " steps in the timeline (Shift+F10 steps back)");
     _timeline->refresh();
     worldChanged();
+    return true;
+}
+
+void MainWindow::exportVideo() {
+    VideoExportDialog dialog(_core.history(), this);
+    if (dialog.exec() == QDialog::Accepted)
+        exportVideo(dialog.settings());
+}
+
+bool MainWindow::exportVideo(const VideoExportSettings& settings) {
+    if (_exportingVideo)
+        return false;
+    _exportingVideo = true;
+    _exportVideo->setEnabled(false);
+    std::string error;
+    const std::optional<std::int64_t> frames =
+        exportVideoWithProgress(this, _core.history(), settings, camera(), error);
+    _exportingVideo = false;
+    _exportVideo->setEnabled(true);
+    worldChanged();
+    if (!frames) {
+        _core.logMessage(LogLevel::Error, "video export: " + error);
+        return false;
+    }
+    _core.logMessage(LogLevel::Info,
+                     "wrote " + settings.video.path + " (" + std::to_string(*frames) + " frames)");
     return true;
 }
 
@@ -969,6 +1024,24 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
         return result;
     }
     return scene::deliverScreenshot(*image, request);
+}
+
+VideoResult MainWindow::saveVideo(const VideoRequest& request, History& history) {
+    if (_exportingVideo) {
+        VideoResult refused;
+        refused.error = "the viewer is exporting another video (File > Export Video...)";
+        return refused;
+    }
+    if (QOpenGLContext* context = QOpenGLContext::currentContext())
+        context->doneCurrent();  // EGL refuses a context while Qt's GLX one is current
+    VideoResult result = headless::saveHistoryVideo(request, history, camera());
+    worldChanged();
+    if (result.error.empty()) {
+        _core.logMessage(LogLevel::Info, "wrote " + result.path + " (" +
+                                             std::to_string(result.frames) +
+                                             " frames) for a client");
+    }
+    return result;
 }
 
 std::optional<CameraState> MainWindow::camera() const {
