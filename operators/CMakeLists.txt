@@ -34,6 +34,7 @@ add_library(nb_operator_host STATIC
   host/src/graph_editing.cpp
   host/src/mesh_operators.cpp
   host/src/operator_host.cpp
+  host/src/own_mesh_editor.cpp
   host/src/operator_paths.cpp)
 target_include_directories(nb_operator_host PUBLIC host/include PRIVATE host/src)
 target_link_libraries(nb_operator_host PUBLIC nb_ops nbclient)

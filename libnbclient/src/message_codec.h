@@ -54,7 +54,7 @@ std::string encodeOperatorFinished(std::uint32_t op, bool declined, const std::s
 std::string encodeDefinePanel(std::uint32_t op, const WidgetSpec& root);
 std::string encodeUpdateWidget(std::uint32_t op, std::uint32_t widget, const WidgetUpdate& update);
 std::string encodeEnableVertexEditor(std::uint32_t mesh, ClientInstance owner, bool enabled,
-                                     std::uint32_t axisFlags);
+                                     std::uint32_t axisFlags, bool editModeOnly = false);
 std::string encodeAnimation(std::uint32_t animation, const Animation& spec);
 std::string encodeStopAnimation(std::uint32_t animation);
 std::string encodeWaitForAnimations(std::uint32_t barrier, std::span<const AnimationId> animations);

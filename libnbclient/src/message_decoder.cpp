@@ -4,6 +4,7 @@
 #include "graph_access.h"
 #include "graph_encoder.h"
 #include "message_codec.h"
+#include "nb/rational.h"
 #include "proto_convert.h"
 
 namespace nb::detail {
@@ -182,6 +183,17 @@ Result<EventMessage> eventFrom(const pb::Event& e) {
                 out.vertices.emplace_back(v.vertex_ids(i));
                 out.positions.push_back(
                     {v.positions(3 * i), v.positions(3 * i + 1), v.positions(3 * i + 2)});
+            }
+            if (v.exact_offset_size() == 3) {
+                auto x = Rational::parse(v.exact_offset(0));
+                auto y = Rational::parse(v.exact_offset(1));
+                auto z = Rational::parse(v.exact_offset(2));
+                if (!x || !y || !z) {
+                    return protocolError("vertex_edited: exact_offset is not three rationals");
+                }
+                out.exactOffset = ExactPoint3{x.value(), y.value(), z.value()};
+            } else if (v.exact_offset_size() != 0) {
+                return protocolError("vertex_edited: exact_offset needs x, y and z");
             }
             return EventMessage{std::move(out)};
         }

@@ -513,13 +513,14 @@ std::string encodeUpdateWidget(std::uint32_t op, std::uint32_t widget, const Wid
 }
 
 std::string encodeEnableVertexEditor(std::uint32_t mesh, ClientInstance owner, bool enabled,
-                                     std::uint32_t axisFlags) {
+                                     std::uint32_t axisFlags, bool editModeOnly) {
     pb::Envelope e;
     auto* v = e.mutable_enable_vertex_editor();
     v->set_mesh(mesh);
     v->set_owner(owner);
     v->set_enabled(enabled);
     v->set_axis_flags(axisFlags);
+    v->set_edit_mode_only(editModeOnly);
     return serialize(e);
 }
 

@@ -564,17 +564,22 @@ void Session::updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& u
     reportIfError(_core.get(), tryUpdateWidget(op, widget, update));
 }
 
-void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags) {
+void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags,
+                                 VertexEditorScope scope) {
     if (!_core || _core->closed())
         return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
+    const bool editModeOnly = scope == VertexEditorScope::EditMode;
     reportIfError(_core.get(), _core->commitStateful(detail::encodeEnableVertexEditor(
-                                                         mesh.value(), 0, enabled, axisFlags),
+                                                         mesh.value(), 0, enabled, axisFlags,
+                                                         editModeOnly),
                                                      [&](SessionState& state) -> Result<void> {
                                                          auto it = state.meshes.find(mesh.value());
                                                          if (it == state.meshes.end())
                                                              return unknown("mesh", mesh.value());
                                                          it->second.vertexEditor = enabled;
                                                          it->second.vertexEditorAxes = axisFlags;
+                                                         it->second.vertexEditorEditModeOnly =
+                                                             editModeOnly;
                                                          return {};
                                                      }));
 }

@@ -82,7 +82,8 @@ std::vector<std::string> SessionState::encodeAll() {
                 frames.push_back(std::move(chunk));
         }
         if (mesh.vertexEditor) {
-            frames.push_back(encodeEnableVertexEditor(id, 0, true, mesh.vertexEditorAxes));
+            frames.push_back(encodeEnableVertexEditor(id, 0, true, mesh.vertexEditorAxes,
+                                                      mesh.vertexEditorEditModeOnly));
         }
     }
     for (auto& [id, text] : texts)

@@ -26,6 +26,7 @@ struct MeshRecord {
     std::uint32_t nextUpdate = 1;
     bool vertexEditor = false;
     std::uint32_t vertexEditorAxes = 0;
+    bool vertexEditorEditModeOnly = false;
 };
 
 /// The graph update path of Session::updateMesh (also used by nb::testing): chooses the

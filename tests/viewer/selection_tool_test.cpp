@@ -98,11 +98,12 @@ protected:
     test::pb::EditReason nextReason() {
         return nextVertexEdit().value_or(test::pb::VertexEdited{}).reason();
     }
-    void enableEditor(std::uint32_t axisFlags, std::uint32_t mesh = 1) {
+    void enableEditor(std::uint32_t axisFlags, std::uint32_t mesh = 1, bool editModeOnly = false) {
         Envelope editor;
         editor.mutable_enable_vertex_editor()->set_mesh(mesh);
         editor.mutable_enable_vertex_editor()->set_enabled(true);
         editor.mutable_enable_vertex_editor()->set_axis_flags(axisFlags);
+        editor.mutable_enable_vertex_editor()->set_edit_mode_only(editModeOnly);
         peer->send(editor);
         ASSERT_TRUE(peer->sync());
     }
@@ -110,6 +111,17 @@ protected:
         const MeshGraph& g = core->world().mesh(mesh(1))->graph();
         const Slot s = g.vertexSlot(VertexId{vertex});
         return g.position(s);
+    }
+    std::string exact(std::uint32_t vertex) const {
+        const MeshGraph& g = core->world().mesh(mesh(1))->graph();
+        return std::string(g.exact(g.vertexSlot(VertexId{vertex})));
+    }
+    // Selects vertex 1, (1, 0, 0), with the editor and grabs it.
+    void grabVertexOne() {
+        ASSERT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+        tool->release();
+        ASSERT_TRUE(nextVertexEdit());  // Select
+        ASSERT_TRUE(tool->grab(topView(), pixelOf(0.0, 0.0)));
     }
 
     test::TempDir dir;
@@ -389,6 +401,86 @@ TEST_F(SelectionToolTest, EditModeSelectsVerticesOfTheSelectedMeshesInOrder) {
     // Back in object mode a click selects meshes again.
     EXPECT_TRUE(tool->press(topView(), pixelOf(-1.0, -1.0), false));
     EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{2});
+}
+
+TEST_F(SelectionToolTest, TypedMoveAlongAnAxisIsExactAndTheClientHearsTheOffset) {
+    enableEditor(0b111);
+    grabVertexOne();
+    EXPECT_FALSE(tool->typeCharacter('x'));  // not part of a number
+    tool->constrainToAxis(topView(), 1);
+    EXPECT_EQ(tool->constrainedAxis(), 1);
+    EXPECT_FALSE(tool->typeCharacter('-'));  // "-" is no number yet: nothing moves
+    EXPECT_TRUE(tool->typeCharacter('0'));
+    EXPECT_TRUE(tool->typeCharacter('.'));
+    EXPECT_TRUE(tool->typeCharacter('1'));
+    EXPECT_EQ(tool->typedText(), "-0.1");
+    // Mouse moves do not undo a typed move.
+    EXPECT_FALSE(tool->drag(topView(), pixelOf(1.5, 1.5)));
+    EXPECT_EQ(position(1), glm::dvec3(1.0, -0.1, 0.0));
+    EXPECT_EQ(exact(1), "1\n-1/10\n0");
+    tool->release();
+    std::optional<test::pb::VertexEdited> end;
+    while ((end = nextVertexEdit()) && end->reason() != test::pb::EDIT_REASON_END_DRAG) {
+    }
+    ASSERT_TRUE(end);
+    ASSERT_EQ(end->exact_offset_size(), 3);
+    EXPECT_EQ(end->exact_offset(0), "0");
+    EXPECT_EQ(end->exact_offset(1), "-1/10");
+    EXPECT_EQ(end->exact_offset(2), "0");
+    EXPECT_DOUBLE_EQ(end->positions(1), -0.1);
+}
+
+TEST_F(SelectionToolTest, ErasedTypedMoveGoesBackAndCancelRestoresTheExactStart) {
+    enableEditor(0b111);
+    grabVertexOne();
+    EXPECT_TRUE(tool->typeCharacter('2'));  // no axis chosen: along x
+    EXPECT_EQ(position(1), glm::dvec3(3.0, 0.0, 0.0));
+    EXPECT_EQ(exact(1), "3\n0\n0");
+    EXPECT_TRUE(tool->typeCharacter('\b'));
+    EXPECT_EQ(position(1), glm::dvec3(1.0, 0.0, 0.0));
+    EXPECT_TRUE(tool->typeCharacter('5'));
+    EXPECT_TRUE(tool->cancel());
+    EXPECT_EQ(position(1), glm::dvec3(1.0, 0.0, 0.0));
+}
+
+TEST_F(SelectionToolTest, AxisConstraintAndSnapping) {
+    enableEditor(0b111);
+    grabVertexOne();
+    // Constrained to x: the cursor's y movement is dropped.
+    tool->constrainToAxis(topView(), 0);
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.53, 0.4)));
+    EXPECT_NEAR(position(1).x, 1.53, 1e-4);
+    EXPECT_DOUBLE_EQ(position(1).y, 0.0);
+    // Ctrl: steps of 0.1 world units.
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.53, 0.4), true));
+    EXPECT_DOUBLE_EQ(position(1).x, 1.0 + 5 * SelectionTool::kSnapStep);
+    // X again frees the axis.
+    tool->constrainToAxis(topView(), 0);
+    EXPECT_EQ(tool->constrainedAxis(), -1);
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.5, 0.5), true));
+    EXPECT_NEAR(position(1).y, 0.5, 1e-9);
+}
+
+TEST_F(SelectionToolTest, EditModeOnlyEditorSelectsTheMeshInObjectModeAndDragsInEditMode) {
+    enableEditor(0, 1, true);
+    // Object mode: a click on a corner selects the mesh; there is nothing to grab.
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    EXPECT_EQ(nextSelection(), std::vector<std::uint32_t>{1});
+    EXPECT_TRUE(core->world().selection().vertices.empty());
+    EXPECT_FALSE(tool->grab(topView(), pixelOf(0.0, 0.0)));
+
+    // Edit mode: the click selects the corner and a drag from it moves it.
+    tool->setMode(SelectionTool::Mode::Edit);
+    EXPECT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    ASSERT_EQ(core->world().selection().vertices.size(), 1u);
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(1.0, 0.5)));
+    EXPECT_NEAR(position(1).y, 0.5, 1e-4);
+    tool->release();
+    EXPECT_TRUE(tool->grab(topView(), pixelOf(0.0, 0.0)));
+    tool->release();
+    // Leaving edit mode clears its vertex selection like any mesh's.
+    EXPECT_TRUE(tool->setMode(SelectionTool::Mode::Object));
+    EXPECT_TRUE(core->world().selection().vertices.empty());
 }
 
 }  // namespace

@@ -479,6 +479,8 @@ std::string FrameEncoder::event(OutgoingHeader header, const ViewerEvent& event,
                     v->add_vertex_ids(id);
                 for (double p : ev.positions)
                     v->add_positions(p);
+                for (const std::string& offset : ev.exactOffset)
+                    v->add_exact_offset(offset);
             } else if constexpr (std::is_same_v<T, AnimationsDoneEvent>) {
                 e->mutable_animations_done()->set_barrier(ev.barrier);
             } else if constexpr (std::is_same_v<T, StepPermissionEvent>) {

@@ -424,6 +424,7 @@ CommandResult decodeBody(const pb::Envelope& env, ClientInstance sender, Session
             editor.mesh = MeshKey{detail::resolveOwner(v.owner(), sender), v.mesh()};
             editor.enabled = v.enabled();
             editor.axisFlags = v.axis_flags();
+            editor.editModeOnly = v.edit_mode_only();
             return session.onEnableVertexEditor(editor);
         }
         case pb::Envelope::kAnimation: {

@@ -3,6 +3,7 @@
 #include "viewer/input/picking.h"
 
 #include "viewer/core/viewer_core.h"
+#include "viewer/world/exact_offset.h"
 
 #include <glm/geometric.hpp>
 
@@ -12,9 +13,20 @@
 namespace nb::viewer::tools {
 namespace {
 
-// The selected vertices of a mesh, by slot order, with their positions (mesh coordinates).
+// The exact texts x, y, z of a vertex slot ("", "", "" when it has none).
+void appendExact(const MeshGraph& graph, Slot slot, std::vector<std::string>& out) {
+    std::string_view joined = graph.exact(slot);
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t end = std::min(joined.find('\n'), joined.size());
+        out.emplace_back(joined.substr(0, end));
+        joined.remove_prefix(std::min(end + 1, joined.size()));
+    }
+}
+
+// The selected vertices of a mesh, by slot order, with their positions (mesh coordinates)
+// and exact texts.
 void selectedVertices(const Mesh& mesh, std::vector<std::uint32_t>& ids,
-                      std::vector<double>& positions) {
+                      std::vector<double>& positions, std::vector<std::string>* exact = nullptr) {
     ids.clear();
     positions.clear();
     const MeshGraph& graph = mesh.graph();
@@ -24,8 +36,24 @@ void selectedVertices(const Mesh& mesh, std::vector<std::uint32_t>& ids,
         if ((states[s] & (kStateAlive | kStateSelected)) == (kStateAlive | kStateSelected)) {
             ids.push_back(graph.vertexIds()[s]);
             positions.insert(positions.end(), all.begin() + 3 * s, all.begin() + 3 * s + 3);
+            if (exact) {
+                appendExact(graph, s, *exact);
+            }
         }
     }
+}
+
+// The plane an axis-constrained move runs in: it holds the axis and faces the view as
+// much as such a plane can; nothing when the axis points along the view.
+std::optional<glm::dvec3> axisPlaneNormal(int axis, const glm::vec3& viewDirection) {
+    glm::dvec3 along(0.0);
+    along[axis] = 1.0;
+    const glm::dvec3 view(viewDirection);
+    const glm::dvec3 normal = view - glm::dot(view, along) * along;
+    if (glm::length(normal) < 1e-3) {
+        return std::nullopt;
+    }
+    return glm::normalize(normal);
 }
 
 // The plane a drag moves in: with exactly one axis locked, the plane of the two free
@@ -50,7 +78,9 @@ bool SelectionTool::press(const PickView& view, glm::vec2 cursorPx, bool shift) 
     // Vertex editors get the click first: a vertex of their mesh under the cursor counts
     // even when other meshes are drawn in front of it.
     for (const VertexEditorSpec& editor : _core.vertexEditors()) {
-        const Mesh* mesh = editor.enabled ? world.mesh(editor.mesh) : nullptr;
+        // Edit-mode-only editors act through edit mode's clicks below.
+        const Mesh* mesh =
+            editor.enabled && !editor.editModeOnly ? world.mesh(editor.mesh) : nullptr;
         if (mesh && mesh->properties().visible) {
             if (const auto vertex = pickVertexOf(*mesh, view, cursorPx)) {
                 return pressVertex(view, cursorPx, editor.mesh, *vertex, shift, editor.axisFlags);
@@ -102,11 +132,23 @@ bool SelectionTool::pressInEditMode(const PickView& view, glm::vec2 cursorPx, bo
     if (hit) {
         clickVertex(hit->first, hit->second, shift);
     }
-    if (world.revision() == before) {
-        return false;
+    const bool changed = world.revision() != before;
+    if (changed) {
+        selectionChanged();
     }
-    selectionChanged();
-    return true;
+    // A press on a selected vertex of a mesh whose editor drags it starts a drag.
+    if (hit && !shift) {
+        if (const VertexEditorSpec* editor = dragEditor(hit->first)) {
+            const Mesh& mesh = *world.mesh(hit->first);
+            const Slot slot = mesh.graph().vertexSlot(hit->second);
+            Drag drag;
+            drag.mesh = hit->first;
+            drag.axisFlags = editor->axisFlags == 0 ? 7u : editor->axisFlags;
+            selectedVertices(mesh, drag.ids, drag.start, &drag.startExact);
+            beginDrag(std::move(drag), view, cursorPx, worldPositionOf(mesh, slot));
+        }
+    }
+    return changed;
 }
 
 void SelectionTool::clickVertex(MeshKey key, VertexId vertex, bool shift) {
@@ -127,8 +169,19 @@ void SelectionTool::clickVertex(MeshKey key, VertexId vertex, bool shift) {
 bool SelectionTool::hasVertexEditor(MeshKey mesh) const {
     const auto& editors = _core.vertexEditors();
     return std::any_of(editors.begin(), editors.end(), [mesh](const VertexEditorSpec& editor) {
-        return editor.enabled && editor.mesh == mesh;
+        return editor.enabled && !editor.editModeOnly && editor.mesh == mesh;
     });
+}
+
+const VertexEditorSpec* SelectionTool::dragEditor(MeshKey mesh) const {
+    for (const VertexEditorSpec& editor : _core.vertexEditors()) {
+        if (editor.enabled && editor.mesh == mesh &&
+            (!editor.editModeOnly ||
+             (_mode == Mode::Edit && _core.world().isSelected(EntityKey::mesh(mesh))))) {
+            return &editor;
+        }
+    }
+    return nullptr;
 }
 
 bool SelectionTool::setMode(Mode mode) {
@@ -190,7 +243,7 @@ bool SelectionTool::pressVertex(const PickView& view, glm::vec2 cursorPx, MeshKe
     Drag drag;
     drag.mesh = key;
     drag.axisFlags = axisFlags == 0 ? 7u : axisFlags;
-    selectedVertices(*mesh, drag.ids, drag.start);
+    selectedVertices(*mesh, drag.ids, drag.start, &drag.startExact);
     sendVertexEdit(key, EditReason::Select, drag.ids, drag.start);
     if (mesh->graph().vertexStates()[slot] & kStateSelected) {
         // The drag plane passes through the pressed vertex.
@@ -213,6 +266,7 @@ bool SelectionTool::beginDrag(Drag drag, const PickView& view, glm::vec2 cursorP
         return false;
     }
     drag.anchor = glm::dvec3(*anchor);
+    drag.cursorPx = cursorPx;
     drag.current = drag.start;
     _drag = std::move(drag);
     return true;
@@ -222,14 +276,14 @@ bool SelectionTool::grab(const PickView& view, glm::vec2 cursorPx) {
     release();
     const World& world = _core.world();
     for (const VertexEditorSpec& editor : _core.vertexEditors()) {
-        const Mesh* mesh = editor.enabled ? world.mesh(editor.mesh) : nullptr;
+        const Mesh* mesh = dragEditor(editor.mesh) == &editor ? world.mesh(editor.mesh) : nullptr;
         if (!mesh || !mesh->properties().visible) {
             continue;
         }
         Drag drag;
         drag.mesh = editor.mesh;
         drag.axisFlags = editor.axisFlags == 0 ? 7u : editor.axisFlags;
-        selectedVertices(*mesh, drag.ids, drag.start);
+        selectedVertices(*mesh, drag.ids, drag.start, &drag.startExact);
         if (drag.ids.empty()) {
             continue;
         }
@@ -249,8 +303,9 @@ bool SelectionTool::cancel() {
         _drag.reset();
         return false;
     }
-    if (const CommandResult error =
-            _core.world().moveVertices(_drag->mesh, _drag->ids, _drag->start)) {
+    if (const CommandResult error = _core.world().moveVertices(
+            _drag->mesh, _drag->ids, _drag->start,
+            std::vector<std::string_view>(_drag->startExact.begin(), _drag->startExact.end()))) {
         _core.logMessage(LogLevel::Error, "cannot move vertices back: " + error->message);
     } else {
         _drag->current = _drag->start;
@@ -260,13 +315,16 @@ bool SelectionTool::cancel() {
     return true;
 }
 
-bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx) {
+bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx, bool snap) {
     if (!_drag) {
         return false;
     }
-    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    _drag->cursorPx = cursorPx;
+    if (!_drag->typed.empty()) {
+        return false;  // a typed move holds until its text is erased
+    }
     const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
-    if (!mesh || !ray) {
+    if (!ray) {
         return false;
     }
     const auto point =
@@ -275,23 +333,44 @@ bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx) {
         return false;
     }
     glm::dvec3 delta = glm::dvec3(*point) - _drag->anchor;
+    if (_drag->axis >= 0) {
+        const double along = delta[_drag->axis];
+        delta = glm::dvec3(0.0);
+        delta[_drag->axis] = along;
+    }
+    if (snap) {
+        delta = glm::round(delta / kSnapStep) * kSnapStep;
+    }
+    return moveBy(delta);
+}
+
+bool SelectionTool::moveBy(glm::dvec3 worldDelta) {
+    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    if (!mesh) {
+        return false;
+    }
     const glm::dvec3 scale = mesh->properties().worldScale;
     for (int axis = 0; axis < 3; ++axis) {
-        delta[axis] = (_drag->axisFlags & (1u << axis)) && scale[axis] != 0.0
-                          ? delta[axis] / scale[axis]
-                          : 0.0;
+        worldDelta[axis] = (_drag->axisFlags & (1u << axis)) && scale[axis] != 0.0
+                               ? worldDelta[axis] / scale[axis]
+                               : 0.0;
     }
     std::vector<double> next(_drag->start.size());
     for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
         for (int axis = 0; axis < 3; ++axis) {
-            next[3 * k + axis] = _drag->start[3 * k + axis] + delta[axis];
+            next[3 * k + axis] = _drag->start[3 * k + axis] + worldDelta[axis];
         }
     }
+    return moveTo(std::move(next), {});
+}
+
+bool SelectionTool::moveTo(std::vector<double> next, const std::vector<std::string>& exact) {
     if (!_drag->moved) {
         _drag->moved = true;
         sendVertexEdit(_drag->mesh, EditReason::BeginDrag, _drag->ids, _drag->start);
     }
-    if (const CommandResult error = _core.world().moveVertices(_drag->mesh, _drag->ids, next)) {
+    if (const CommandResult error = _core.world().moveVertices(
+            _drag->mesh, _drag->ids, next, std::vector<std::string_view>(exact.begin(), exact.end()))) {
         _core.logMessage(LogLevel::Error, "cannot move vertices: " + error->message);
         release();  // the client hears the drag end where the vertices last were
         return false;
@@ -301,9 +380,76 @@ bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx) {
     return true;
 }
 
+bool SelectionTool::constrainToAxis(const PickView& view, int axis) {
+    if (!_drag || axis < 0 || axis > 2) {
+        return false;
+    }
+    _drag->axis = _drag->axis == axis ? -1 : axis;
+    const auto normal = _drag->axis >= 0 ? axisPlaneNormal(_drag->axis, view.viewDirection)
+                                         : std::nullopt;
+    _drag->planeNormal = normal ? *normal : dragPlaneNormal(_drag->axisFlags, view.viewDirection);
+    if (!_drag->typed.empty()) {
+        return applyTyped();
+    }
+    return drag(view, _drag->cursorPx);
+}
+
+bool SelectionTool::typeCharacter(char character) {
+    if (!_drag) {
+        return false;
+    }
+    if (character == '\b') {
+        if (_drag->typed.empty()) {
+            return false;
+        }
+        _drag->typed.pop_back();
+    } else if ((character >= '0' && character <= '9') || character == '.' || character == '-') {
+        _drag->typed.push_back(character);
+    } else {
+        return false;
+    }
+    if (_drag->typed.empty()) {
+        _drag->exactOffset.clear();
+        return moveTo(_drag->start, _drag->startExact);
+    }
+    return applyTyped();
+}
+
+bool SelectionTool::applyTyped() {
+    const auto typed = ExactOffset::fromDecimal(_drag->typed);
+    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    const int axis = _drag->axis >= 0 ? _drag->axis : 0;
+    if (!typed || !mesh || !(_drag->axisFlags & (1u << axis))) {
+        return false;  // e.g. "-" alone, not a number yet
+    }
+    // World units to mesh coordinates, exactly.
+    const auto local = typed->dividedBy(mesh->properties().worldScale[axis]);
+    if (!local) {
+        return false;
+    }
+    std::vector<double> next = _drag->start;
+    std::vector<std::string> exact = _drag->startExact;
+    const ExactOffset zero = ExactOffset::fromDouble(0.0);
+    for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+            const std::size_t i = 3 * k + std::size_t(c);
+            const auto moved = (c == axis ? *local : zero).addedTo(exact[i], next[i]);
+            if (!moved) {
+                return false;
+            }
+            exact[i] = moved->text();
+            next[i] = moved->toDouble();
+        }
+    }
+    _drag->exactOffset.assign(3, zero.text());
+    _drag->exactOffset[std::size_t(axis)] = local->text();
+    return moveTo(std::move(next), exact);
+}
+
 void SelectionTool::release() {
     if (_drag && _drag->moved) {
-        sendVertexEdit(_drag->mesh, EditReason::EndDrag, _drag->ids, _drag->current);
+        sendVertexEdit(_drag->mesh, EditReason::EndDrag, _drag->ids, _drag->current,
+                       _drag->typed.empty() ? std::vector<std::string>() : _drag->exactOffset);
     }
     _drag.reset();
 }
@@ -319,12 +465,14 @@ void SelectionTool::selectionChanged() {
 
 void SelectionTool::sendVertexEdit(MeshKey mesh, EditReason reason,
                                    const std::vector<std::uint32_t>& ids,
-                                   const std::vector<double>& positions) {
+                                   const std::vector<double>& positions,
+                                   const std::vector<std::string>& exactOffset) {
     VertexEditedEvent event;
     event.mesh = mesh;
     event.reason = reason;
     event.vertexIds = ids;
     event.positions = positions;
+    event.exactOffset = exactOffset;
     std::string error;
     if (!_core.sendEvent(event, &error)) {
         _core.logMessage(LogLevel::Warning, "vertex edit not delivered: " + error);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace nb::viewer {
@@ -35,6 +36,18 @@ namespace nb::viewer::tools {
 ///   G grabs the selected vertices the same way without a button held (the 2015 tool's
 ///   grab): a left click or Enter keeps them, a right click or Escape puts them back.
 ///
+/// While a drag or grab runs, X, Y or Z constrains the move to that world axis (again:
+/// free), Ctrl snaps the move to steps of kSnapStep world units, and typing a number
+/// (digits, '.', '-', Backspace) moves the vertices by exactly that much along the chosen
+/// axis (x when none is chosen), Blender style: G, Y, 1, Enter moves them by +1 in y. A
+/// typed move is exact: the world gets start + the typed decimal as rationals, and the
+/// client's EndDrag carries the offset exactly.
+///
+/// An editor enabled for edit mode only (VertexEditorSpec::editModeOnly, the operator
+/// host's meshes) acts as any mesh's vertices in edit mode (selected among the selected
+/// meshes, cleared with the mode) and in addition drags and grabs; in object mode a right
+/// click on it selects the mesh.
+///
 /// Edit mode (Tab in the window, the 2015 tool's object/edit mode): a right click selects
 /// the vertex of a selected mesh under the cursor instead of a mesh (Shift adds or removes
 /// it; a click on no such vertex clears the vertex selection, Shift + click keeps it), for
@@ -53,8 +66,23 @@ public:
 
     /// A right button press at `cursorPx`. Returns true when the world's selection changed.
     bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
-    /// The cursor moved with the right button held. Returns true when vertices moved.
-    bool drag(const PickView& view, glm::vec2 cursorPx);
+    /// Ctrl's snapping step of a drag, in world units.
+    static constexpr double kSnapStep = 0.1;
+
+    /// The cursor moved with the right button held (or during a grab). `snap` (Ctrl)
+    /// rounds the move to kSnapStep. Returns true when vertices moved.
+    bool drag(const PickView& view, glm::vec2 cursorPx, bool snap = false);
+    /// During a drag or grab: constrains it to world axis 0 (x), 1 (y) or 2 (z), or frees
+    /// it when it was constrained to that axis already. Returns true when vertices moved.
+    bool constrainToAxis(const PickView& view, int axis);
+    /// During a drag or grab: a character of a typed move ('0'-'9', '.', '-'; '\b' erases
+    /// the last one). While the text is a number the vertices sit at start + that number
+    /// along the axis. Returns true when vertices moved; false when nothing is dragged or
+    /// the character is none of those.
+    bool typeCharacter(char character);
+    /// The typed text of the running drag (empty when none), and its axis (-1: none).
+    std::string typedText() const { return _drag ? _drag->typed : std::string(); }
+    int constrainedAxis() const { return _drag ? _drag->axis : -1; }
     /// The right button was released (or a grab confirmed): ends a drag where it is.
     void release();
     /// G: grabs the selected vertices of the first mesh with a vertex editor that has
@@ -75,6 +103,8 @@ public:
 
     /// Whether a vertex drag is in progress (the button is held after a vertex press).
     bool dragging() const { return _drag && _drag->moved; }
+    /// Whether a drag or grab is started (moved or not yet).
+    bool hasDrag() const { return _drag.has_value(); }
 
 private:
     struct Drag {
@@ -84,8 +114,13 @@ private:
         glm::dvec3 planeNormal{0.0, 0.0, 1.0};
         std::vector<std::uint32_t> ids;
         std::vector<double> start;  // mesh coordinates at the press, xyz per id
+        std::vector<std::string> startExact;  // their exact texts, xyz per id ("" = none)
         std::vector<double> current;
         bool moved = false;
+        int axis = -1;         // the world axis the move is constrained to, -1 none
+        glm::vec2 cursorPx{};  // the cursor's last position
+        std::string typed;     // a typed move's text
+        std::vector<std::string> exactOffset;  // of a typed move that was applied
     };
 
     // Selects `mesh` alone (Shift: toggles it); no mesh clears unless Shift. Tells the
@@ -97,13 +132,25 @@ private:
     bool pressInEditMode(const PickView& view, glm::vec2 cursorPx, bool shift);
     // Selects `vertex` alone in its mesh, or with Shift toggles it.
     void clickVertex(MeshKey mesh, VertexId vertex, bool shift);
+    // A vertex editor whose client keeps its vertex selection (not an edit-mode-only one).
     bool hasVertexEditor(MeshKey mesh) const;
+    // The editor that may drag the mesh's vertices in the current mode, or none.
+    const VertexEditorSpec* dragEditor(MeshKey mesh) const;
+    // Moves the dragged vertices to start + `worldDelta` (world units; only the editor's
+    // axes). False when the world refused (the drag then ended).
+    bool moveBy(glm::dvec3 worldDelta);
+    // Moves the dragged vertices to `next` (mesh coordinates, xyz per id), with exact
+    // texts when `exact` is not empty; tells the client (BeginDrag first).
+    bool moveTo(std::vector<double> next, const std::vector<std::string>& exact);
+    // Applies the typed text as a move; false when it is not a number (yet).
+    bool applyTyped();
     // Starts a drag of `drag.ids` (positions in `drag.start`) in the plane through
     // `through` (world space) under the cursor. False when the cursor's ray misses it.
     bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
     void selectionChanged();
     void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
-                        const std::vector<double>& positions);
+                        const std::vector<double>& positions,
+                        const std::vector<std::string>& exactOffset = {});
 
     ViewerCore& _core;
     WorldPicker& _picker;

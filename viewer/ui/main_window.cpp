@@ -102,13 +102,17 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         }
     });
     // A drag with the right button held and a grab's cursor moves do the same.
-    auto dragTo = [this](QPointF at) {
-        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
+    auto dragTo = [this](QPointF at, bool snap) {
+        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())}, snap)) {
             worldChanged();
         }
+        showGrabStatus();
     };
     connect(_renderView, &RenderView::rightDragged, this, dragTo);
-    connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
+    connect(_renderView, &RenderView::rightReleased, this, [this] {
+        _selection->release();
+        showGrabStatus();
+    });
     connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
         if (refuseEdit()) {
             return;
@@ -117,6 +121,18 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
     });
     connect(_renderView, &RenderView::grabMoved, this, dragTo);
+    connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
+        if (_selection->constrainToAxis(_renderView->pickView(), axis)) {
+            worldChanged();
+        }
+        showGrabStatus();
+    });
+    connect(_renderView, &RenderView::grabTyped, this, [this](char character) {
+        if (_selection->typeCharacter(character)) {
+            worldChanged();
+        }
+        showGrabStatus();
+    });
     connect(_renderView, &RenderView::grabEnded, this, [this](bool keep) {
         _renderView->setGrabbing(false);
         if (keep) {
@@ -124,6 +140,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         } else if (_selection->cancel()) {
             worldChanged();
         }
+        showGrabStatus();
     });
     _operatorInput = std::make_unique<tools::OperatorInput>(_core, _picker);
     _moveFlush = new QTimer(this);
@@ -386,6 +403,24 @@ void MainWindow::buildMenus() {
                       _stepControls->runAction()});
     step->addSeparator();
     step->addAction(_stepControls->abortAction());
+}
+
+void MainWindow::showGrabStatus() {
+    if (!_selection->hasDrag()) {
+        statusBar()->clearMessage();
+        return;
+    }
+    static const char* const kAxes[] = {"x", "y", "z"};
+    const int axis = _selection->constrainedAxis();
+    const std::string typed = _selection->typedText();
+    QString text = tr("Move");
+    if (axis >= 0 || !typed.empty()) {
+        text += QStringLiteral(" %1: %2")
+                    .arg(QString::fromLatin1(kAxes[axis >= 0 ? axis : 0]),
+                         typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
+    }
+    statusBar()->showMessage(
+        text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));
 }
 
 void MainWindow::buildModeSwitch() {

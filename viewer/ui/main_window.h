@@ -154,6 +154,8 @@ private:
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
     void buildModeSwitch();
+    // The status bar line of a running grab or drag: its axis, its typed number, its keys.
+    void showGrabStatus();
     void addConfigVariables();
     void restoreSettings();
     // The r_stats readout: "frame 4.2 ms, 1.2 M triangles, 30 k edges, 0 B uploaded, ..."

@@ -101,6 +101,44 @@ std::optional<std::pair<input::CameraKey, bool>> numpadKey(const QKeyEvent& even
     return std::nullopt;
 }
 
+// The world axis a key chooses during a grab (X, Y, Z without Ctrl or Alt), or -1.
+int grabAxisOf(const QKeyEvent& event) {
+    if (event.modifiers() & (Qt::ControlModifier | Qt::AltModifier)) {
+        return -1;
+    }
+    switch (event.key()) {
+        case Qt::Key_X:
+            return 0;
+        case Qt::Key_Y:
+            return 1;
+        case Qt::Key_Z:
+            return 2;
+        default:
+            return -1;
+    }
+}
+
+// The character a key types into a grab's number ('\b' for Backspace), or 0.
+char grabCharacterOf(const QKeyEvent& event) {
+    if (event.modifiers() & (Qt::ControlModifier | Qt::AltModifier)) {
+        return 0;
+    }
+    const int key = event.key();
+    if (key >= Qt::Key_0 && key <= Qt::Key_9) {
+        return char('0' + (key - Qt::Key_0));
+    }
+    switch (key) {
+        case Qt::Key_Period:
+            return '.';
+        case Qt::Key_Minus:
+            return '-';
+        case Qt::Key_Backspace:
+            return '\b';
+        default:
+            return 0;
+    }
+}
+
 }  // namespace
 
 RenderView::RenderView(const World& world, QWidget* parent)
@@ -368,12 +406,13 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
                                                                          : MouseButton::None;
         reportMouse(MouseAction::Move, held, event->modifiers(), event->position());
     }
+    const bool snap = event->modifiers() & Qt::ControlModifier;
     if (_grabbing) {
-        emit grabMoved(position);
+        emit grabMoved(position, snap);
         return;
     }
     if (_rightHeld) {
-        emit rightDragged(position);
+        emit rightDragged(position, snap);
         return;
     }
     if (_controller.move({float(position.x()), float(position.y())})) {
@@ -420,11 +459,42 @@ void RenderView::wheelEvent(QWheelEvent* event) {
     event->accept();
 }
 
+bool RenderView::event(QEvent* event) {
+    // During a grab its keys are the grab's, not the menus' (X would delete the mesh).
+    if (event->type() == QEvent::ShortcutOverride && (_grabbing || _rightHeld)) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        if (grabCharacterOf(*key) || grabAxisOf(*key) >= 0) {
+            event->accept();
+            return true;
+        }
+    }
+    return QOpenGLWidget::event(event);
+}
+
+bool RenderView::grabKeyPressed(const QKeyEvent& event) {
+    if (!_grabbing && !_rightHeld) {
+        return false;
+    }
+    if (const int axis = grabAxisOf(event); axis >= 0) {
+        emit grabAxis(axis);
+        return true;
+    }
+    if (const char character = grabCharacterOf(event)) {
+        emit grabTyped(character);
+        return true;
+    }
+    return false;
+}
+
 void RenderView::keyPressEvent(QKeyEvent* event) {
     const int pressed = event->key();
     if (_grabbing &&
         (pressed == Qt::Key_Escape || pressed == Qt::Key_Return || pressed == Qt::Key_Enter)) {
         emit grabEnded(pressed != Qt::Key_Escape);
+        event->accept();
+        return;
+    }
+    if (grabKeyPressed(*event)) {
         event->accept();
         return;
     }

@@ -88,7 +88,9 @@ public:
     tools::PickView pickView() const;
 
     /// While on, the cursor moves what G grabbed: moves report grabMoved, a left click or
-    /// Enter grabEnded(true), a right click or Escape grabEnded(false).
+    /// Enter grabEnded(true), a right click or Escape grabEnded(false). During a grab or a
+    /// right-button drag, X, Y and Z report grabAxis, and digits, '.', '-' and Backspace
+    /// grabTyped (menu shortcuts on those keys wait until it ends).
     void setGrabbing(bool on) { _grabbing = on; }
     bool grabbing() const { return _grabbing; }
 
@@ -104,11 +106,15 @@ signals:
     /// The right button went down at `devicePx` (device pixels from the top-left corner).
     void rightPressed(QPointF devicePx, bool shift);
     /// The cursor moved with the right button held.
-    void rightDragged(QPointF devicePx);
+    void rightDragged(QPointF devicePx, bool snap);
     void rightReleased();
     /// G was pressed with the cursor at `devicePx` (its last position in the view).
     void grabKey(QPointF devicePx);
-    void grabMoved(QPointF devicePx);
+    void grabMoved(QPointF devicePx, bool snap);
+    /// A world axis (0 x, 1 y, 2 z) chosen during a grab or drag.
+    void grabAxis(int axis);
+    /// A character of a typed move during a grab or drag ('\b' erases).
+    void grabTyped(char character);
     void grabEnded(bool keep);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
@@ -129,6 +135,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    bool event(QEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
@@ -139,6 +146,8 @@ private:
     void reportMouse(MouseAction action, MouseButton button, Qt::KeyboardModifiers modifiers,
                      QPointF position, double wheelDelta = 0.0);
     void reportKey(KeyAction action, const QKeyEvent& event);
+    // A key of a running grab or drag (axis or typed move): emits and returns true.
+    bool grabKeyPressed(const QKeyEvent& event);
 
     const World* _world;
     std::map<MeshKey, scene::ElementHighlight> _highlights;

@@ -6,6 +6,7 @@ pkg_check_modules(NUBUCK_GMP REQUIRED IMPORTED_TARGET gmp)
 
 add_library(nb_viewer_world STATIC
   entity_properties.cpp
+  exact_offset.cpp
   graph_diff_check.cpp
   log_model.cpp
   mesh_changes.cpp

@@ -54,6 +54,8 @@ struct VertexEditorSpec {
     MeshKey mesh;
     bool enabled = false;
     std::uint32_t axisFlags = 0;  // bit 0 x, bit 1 y, bit 2 z; 0 = all axes
+    // Acts only in edit mode on a selected mesh; the viewer keeps its vertex selection.
+    bool editModeOnly = false;
 };
 
 }  // namespace nb::viewer

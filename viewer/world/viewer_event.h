@@ -73,6 +73,8 @@ struct VertexEditedEvent {
     EditReason reason = EditReason::Select;
     std::vector<std::uint32_t> vertexIds;
     std::vector<double> positions;  // x, y, z per id
+    // EndDrag of a typed move: the offset x, y, z as exact rationals; empty otherwise.
+    std::vector<std::string> exactOffset;
 };
 
 struct AnimationsDoneEvent {

@@ -449,9 +449,16 @@ void World::clearSelection() {
 
 CommandResult World::moveVertices(MeshKey key, std::span<const std::uint32_t> vertexIds,
                                   std::span<const double> positions) {
+    return moveVertices(key, vertexIds, positions, {});
+}
+
+CommandResult World::moveVertices(MeshKey key, std::span<const std::uint32_t> vertexIds,
+                                  std::span<const double> positions,
+                                  std::vector<std::string_view> exact) {
     GraphDiffView diff;
     diff.movedVertices.ids = vertexIds;
     diff.movedVertices.positions = positions;
+    diff.movedVertices.exact = std::move(exact);
     return applyGraphDiff(key, diff);
 }
 

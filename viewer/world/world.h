@@ -161,6 +161,10 @@ public:
     // Moves vertices of a mesh (vertex editor, finished animations). Validated like a diff.
     CommandResult moveVertices(MeshKey mesh, std::span<const std::uint32_t> vertexIds,
                                std::span<const double> positions);
+    // The same with exact coordinates: `exact` is empty or x, y, z texts per id.
+    CommandResult moveVertices(MeshKey mesh, std::span<const std::uint32_t> vertexIds,
+                               std::span<const double> positions,
+                               std::vector<std::string_view> exact);
     // Direct access for animations; expects valid slots. Bumps the mesh's revision.
     MeshGraph* editableGraph(MeshKey mesh, std::uint64_t* revision);
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nb/element_kind.h"
+#include "nb/exact_point3.h"
 #include "nb/ids.h"
 #include "nb/selection.h"
 #include "nb/vec3.h"
@@ -93,6 +94,12 @@ struct SelectionChangedEvent {
     Selection selection{};
 };
 
+/// Where a vertex editor acts (Session::enableVertexEditor).
+enum class VertexEditorScope : std::uint8_t {
+    Always,   ///< in object and edit mode; the client keeps the editor's vertex selection
+    EditMode  ///< only in edit mode on the selected mesh; selected like any mesh's vertices
+};
+
 /// Which part of an edit a VertexEditedEvent reports.
 enum class EditReason : std::uint8_t { Select, BeginDrag, Drag, EndDrag };
 
@@ -107,6 +114,9 @@ struct VertexEditedEvent {
     /// The selected or moved vertices.
     std::vector<VertexId> vertices{};
     std::vector<Vec3> positions{};  ///< new positions, one per vertex
+    /// EndDrag of a move the user typed (numeric entry): the offset every moved vertex
+    /// got, exactly (mesh coordinates); empty for mouse moves.
+    std::optional<ExactPoint3> exactOffset{};
 };
 
 /// The animations before an animation barrier have all ended.

@@ -240,8 +240,11 @@ public:
     /// Like updateWidget, returning the error.
     Result<void> tryUpdateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update);
     /// Lets the user select and drag the mesh's vertices; `axisFlags` bit 0 x, 1 y, 2 z
-    /// (0 = all axes). Edits arrive as `VertexEditedEvent`s.
-    void enableVertexEditor(MeshId mesh, bool enabled = true, std::uint32_t axisFlags = 0);
+    /// (0 = all axes). Edits arrive as `VertexEditedEvent`s. With `VertexEditorScope::EditMode`
+    /// the editor acts only in the viewer's edit mode on the selected mesh (object-mode
+    /// clicks still select the mesh), the way the built-in operators' meshes are edited.
+    void enableVertexEditor(MeshId mesh, bool enabled = true, std::uint32_t axisFlags = 0,
+                            VertexEditorScope scope = VertexEditorScope::Always);
 
     /// @}
 

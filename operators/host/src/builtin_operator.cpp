@@ -1,4 +1,5 @@
 #include "builtin_operator.h"
+#include "own_mesh_editor.h"
 
 #include <map>
 
@@ -102,6 +103,7 @@ void ResultMesh::show(Session& session, const Graph& graph) {
         properties.name = _name;
         properties.renderMode = _mode;
         _mesh = session.createMesh(graph, properties);
+        OwnMeshEditor::enableFor(session, *_mesh);
         return;
     }
     session.updateMesh(*_mesh, graph);

@@ -1,4 +1,5 @@
 #include "edit_operators.h"
+#include "own_mesh_editor.h"
 
 #include <cmath>
 
@@ -88,6 +89,7 @@ InvokeOutcome JoinOperator::invoke(OperatorContext& context) {
     properties.renderMode = mode;
     const Graph joined = joinedGraph(inputs);
     const MeshId made = context.session().createMesh(joined, properties);
+    OwnMeshEditor::enableFor(context.session(), made);
     _made.insert(made);
     context.info("Join: " + std::to_string(meshes.size()) + " meshes into one with " +
                  std::to_string(joined.vertexCount()) + " vertices, " +

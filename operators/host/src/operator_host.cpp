@@ -7,11 +7,14 @@
 #include "file_operators.h"
 #include "generator_operators.h"
 #include "mesh_operators.h"
+#include "own_mesh_editor.h"
 
 namespace nb::ops {
 
 OperatorHost::OperatorHost(Session& session)
-    : _session(session), _context(std::make_unique<OperatorContext>(session)) {
+    : _session(session),
+      _context(std::make_unique<OperatorContext>(session)),
+      _meshEditor(std::make_unique<OwnMeshEditor>()) {
     _session.onOperatorInvoked(
         [this](const OperatorInvokedEvent& e) { dispatch([this, e] { invoked(e.op); }); });
     _session.onOperatorFinishRequest([this](const OperatorFinishRequestEvent& e) {
@@ -20,6 +23,9 @@ OperatorHost::OperatorHost(Session& session)
     _session.onWidget([this](const WidgetEvent& e) { dispatch([this, e] { widget(e); }); });
     _session.onSelectionChanged([this](const SelectionChangedEvent& e) {
         dispatch([this, e] { selection(e.selection); });
+    });
+    _session.onVertexEdited([this](const VertexEditedEvent& e) {
+        dispatch([this, e] { _meshEditor->vertexEdited(*_context, e); });
     });
 }
 

@@ -15,6 +15,7 @@ namespace nb::ops {
 
 class BuiltinOperator;
 class OperatorContext;
+class OwnMeshEditor;
 
 /// The built-in operator host: registers the built-in operators (menus, shortcuts,
 /// panels) on a session and runs them. Exactly one operator is active; it receives widget
@@ -63,6 +64,7 @@ private:
 
     Session& _session;
     std::unique_ptr<OperatorContext> _context;
+    std::unique_ptr<OwnMeshEditor> _meshEditor;
     std::vector<std::unique_ptr<BuiltinOperator>> _operators;
     std::optional<OperatorId> _active;
     std::deque<std::function<void()>> _pending;
