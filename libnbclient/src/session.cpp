@@ -569,19 +569,18 @@ void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFl
     if (!_core || _core->closed())
         return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
     const bool editModeOnly = scope == VertexEditorScope::EditMode;
-    reportIfError(_core.get(), _core->commitStateful(detail::encodeEnableVertexEditor(
-                                                         mesh.value(), 0, enabled, axisFlags,
-                                                         editModeOnly),
-                                                     [&](SessionState& state) -> Result<void> {
-                                                         auto it = state.meshes.find(mesh.value());
-                                                         if (it == state.meshes.end())
-                                                             return unknown("mesh", mesh.value());
-                                                         it->second.vertexEditor = enabled;
-                                                         it->second.vertexEditorAxes = axisFlags;
-                                                         it->second.vertexEditorEditModeOnly =
-                                                             editModeOnly;
-                                                         return {};
-                                                     }));
+    reportIfError(_core.get(),
+                  _core->commitStateful(detail::encodeEnableVertexEditor(mesh.value(), 0, enabled,
+                                                                         axisFlags, editModeOnly),
+                                        [&](SessionState& state) -> Result<void> {
+                                            auto it = state.meshes.find(mesh.value());
+                                            if (it == state.meshes.end())
+                                                return unknown("mesh", mesh.value());
+                                            it->second.vertexEditor = enabled;
+                                            it->second.vertexEditorAxes = axisFlags;
+                                            it->second.vertexEditorEditModeOnly = editModeOnly;
+                                            return {};
+                                        }));
 }
 
 #undef NB_CORE_OR_CLOSED

@@ -254,6 +254,45 @@ TEST(RoundTrip, SvgScreenshotReplyCarriesTheDocument) {
     EXPECT_TRUE(shot.png.empty());
 }
 
+TEST(RoundTrip, EditModeVertexEditorAndTypedMoveOffset) {
+    EXPECT_FALSE(
+        parse(encodeEnableVertexEditor(3, 0, true, 0)).enable_vertex_editor().edit_mode_only());
+    EXPECT_TRUE(parse(encodeEnableVertexEditor(3, 0, true, 0, true))
+                    .enable_vertex_editor()
+                    .edit_mode_only());
+
+    pb::Envelope e;
+    e.set_session(1);
+    e.set_seq(1);
+    auto* edit = e.mutable_event()->mutable_vertex_edited();
+    edit->set_mesh(2);
+    edit->set_reason(pb::EDIT_REASON_END_DRAG);
+    edit->add_vertex_ids(5);
+    for (double v : {1.0, 1.1, 0.0})
+        edit->add_positions(v);
+    auto decode = [&] { return decodeIncoming(e.SerializeAsString()); };
+    // A mouse move: no offset.
+    auto mouse = decode();
+    ASSERT_TRUE(mouse.ok()) << mouse.error().message;
+    EXPECT_FALSE(std::get<VertexEditedEvent>(std::get<EventMessage>(mouse.value())).exactOffset);
+    // A typed move: the offset, exactly.
+    for (const char* c : {"0", "1/10", "0"})
+        edit->add_exact_offset(c);
+    auto typed = decode();
+    ASSERT_TRUE(typed.ok()) << typed.error().message;
+    const auto offset =
+        std::get<VertexEditedEvent>(std::get<EventMessage>(typed.value())).exactOffset;
+    ASSERT_TRUE(offset);
+    EXPECT_EQ(offset->y, Rational(1, 10));
+    EXPECT_TRUE(offset->x.isZero());
+    // Not three rationals: a protocol error.
+    edit->set_exact_offset(1, "a tenth");
+    EXPECT_FALSE(decode().ok());
+    edit->clear_exact_offset();
+    edit->add_exact_offset("1");
+    EXPECT_FALSE(decode().ok());
+}
+
 TEST(RoundTrip, DecoderRejectsGarbage) {
     auto r = decodeIncoming("\xff\xff\xff garbage");
     ASSERT_FALSE(r.ok());

@@ -124,8 +124,7 @@ private slots:
         // edge a-b where the face was.
         std::vector<VertexId> face;
         for (const auto& cycle : nb::viewer::testing::faceCycles(world.mesh(cube)->graph())) {
-            if (cycle.size() == 4 &&
-                std::all_of(cycle.begin(), cycle.end(), [&](VertexId v) {
+            if (cycle.size() == 4 && std::all_of(cycle.begin(), cycle.end(), [&](VertexId v) {
                     return nb::viewer::testing::pickable(window, cube, v);
                 })) {
                 face = cycle;
@@ -147,7 +146,8 @@ private slots:
         QCOMPARE(world.selection().vertices.size(), std::size_t(1));
         QCOMPARE(world.selection().vertices[0].vertices, (std::vector<VertexId>{a, b}));
         view->setFocus();
-        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_G, {}, [&] { return view->grabbing(); }));
+        QVERIFY(
+            pressInActiveWindow(&window, view, Qt::Key_G, {}, [&] { return view->grabbing(); }));
         QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Y, {}, [&] {
             return window.statusBar()->currentMessage().startsWith("Move y");
         }));

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -269,6 +270,18 @@ pb::Snapshot cubeSnapshot(std::uint32_t mesh, std::uint64_t owner) {
     return snap;
 }
 
+// A snapshot of one mesh, `mesh`, whose graph is `shown` (both read when asked).
+std::function<pb::Snapshot()> shownSnapshot(const std::atomic<std::uint32_t>& mesh,
+                                            const pb::GraphDiff& shown) {
+    return [&mesh, &shown] {
+        pb::Snapshot snap;
+        auto* m = snap.add_meshes();
+        m->set_mesh(mesh);
+        *m->mutable_graph() = shown;
+        return snap;
+    };
+}
+
 pb::Selection meshSelection(std::uint32_t mesh, std::uint64_t owner) {
     pb::Selection s;
     auto* e = s.add_entities();
@@ -516,6 +529,58 @@ TEST_F(OperatorHostTest, JoinCopiesAnotherClientsMeshExactlyIntoWorldCoordinates
     EXPECT_FALSE(f->declined()) << f->reason();
 }
 
+TEST_F(OperatorHostTest, OwnMeshesGetAnEditModeEditorAndAFinishedMoveBecomesTheHosts) {
+    std::atomic<std::uint32_t> mesh{0};
+    pb::GraphDiff shown;
+    viewer->snapshot = shownSnapshot(mesh, shown);
+    startHost();
+    invoke("Platonic Solid");  // the cube, 8 exact corners
+    auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });
+    ASSERT_TRUE(create);
+    mesh = create->create_mesh().mesh();
+    auto graph = nextGraph();
+    ASSERT_TRUE(graph);
+    auto editor =
+        viewer->waitFor([](const pb::Envelope& e) { return e.has_enable_vertex_editor(); });
+    ASSERT_TRUE(editor);
+    EXPECT_EQ(editor->enable_vertex_editor().mesh(), mesh.load());
+    EXPECT_TRUE(editor->enable_vertex_editor().enabled());
+    EXPECT_TRUE(editor->enable_vertex_editor().edit_mode_only());
+    ASSERT_TRUE(finished("Platonic Solid"));
+
+    // The viewer moved vertex 0 by a typed +1 in y: its world holds the exact result, which
+    // the host takes at the drag's end and sends as its own (a move of vertex 0 only).
+    shown = *graph;
+    const std::string y = graph->added_vertices().exact(1).value();
+    const std::string moved = std::to_string(std::stoi(y) + 1);
+    shown.mutable_added_vertices()->mutable_positions()->Set(1, std::stoi(moved));
+    shown.mutable_added_vertices()->mutable_exact(1)->set_value(moved);
+    pb::Event end;
+    auto* edit = end.mutable_vertex_edited();
+    edit->set_mesh(mesh);
+    edit->set_reason(pb::EDIT_REASON_END_DRAG);
+    edit->add_vertex_ids(0);
+    for (const double v : {shown.added_vertices().positions(0), shown.added_vertices().positions(1),
+                           shown.added_vertices().positions(2)}) {
+        edit->add_positions(v);
+    }
+    for (const char* c : {"0", "1", "0"}) {
+        edit->add_exact_offset(c);
+    }
+    viewer->sendEvent(end);
+    auto diff = nextGraph();
+    ASSERT_TRUE(diff);
+    EXPECT_FALSE(diff->reset());
+    ASSERT_EQ(diff->moved_vertices().ids_size(), 1);
+    EXPECT_EQ(diff->moved_vertices().ids(0), 0u);
+    ASSERT_EQ(diff->moved_vertices().exact_size(), 3);
+    EXPECT_EQ(diff->moved_vertices().exact(1).value(), moved);
+    auto log = viewer->waitFor([](const pb::Envelope& e) {
+        return e.has_log() && e.log().text().find("by (0, 1, 0) exactly") != std::string::npos;
+    });
+    EXPECT_TRUE(log);
+}
+
 TEST_F(OperatorHostTest, MergeAndDeleteChangeTheHostsOwnMesh) {
     std::atomic<std::uint32_t> mesh{0};
     std::atomic<bool> vertices{true};
@@ -523,13 +588,7 @@ TEST_F(OperatorHostTest, MergeAndDeleteChangeTheHostsOwnMesh) {
     viewer->selection = [&] {
         return vertices ? vertexSelection(mesh, 0, {3, 0}) : meshSelection(mesh, 0);
     };
-    viewer->snapshot = [&] {
-        pb::Snapshot snap;
-        auto* m = snap.add_meshes();
-        m->set_mesh(mesh);
-        *m->mutable_graph() = shown;
-        return snap;
-    };
+    viewer->snapshot = shownSnapshot(mesh, shown);
     startHost();
     invoke("Platonic Solid");  // the cube, 8 vertices
     auto create = viewer->waitFor([](const pb::Envelope& e) { return e.has_create_mesh(); });

@@ -14,9 +14,9 @@ struct DecimalCase {
 
 TEST(ExactOffsetTest, ReadsTypedDecimalsExactly) {
     const DecimalCase cases[] = {
-        {"1", "1"},       {"-0.25", "-1/4"}, {".5", "1/2"},  {"3.", "3"},     {"0.1", "1/10"},
-        {"+2", "2"},      {"007.50", "15/2"}, {"-", nullptr}, {".", nullptr}, {"", nullptr},
-        {"1.2.3", nullptr}, {"1e3", nullptr}, {"--1", nullptr},
+        {"1", "1"},         {"-0.25", "-1/4"},  {".5", "1/2"},    {"3.", "3"},    {"0.1", "1/10"},
+        {"+2", "2"},        {"007.50", "15/2"}, {"-", nullptr},   {".", nullptr}, {"", nullptr},
+        {"1.2.3", nullptr}, {"1e3", nullptr},   {"--1", nullptr},
     };
     for (const DecimalCase& c : cases) {
         const auto value = ExactOffset::fromDecimal(c.typed);

@@ -369,8 +369,9 @@ bool SelectionTool::moveTo(std::vector<double> next, const std::vector<std::stri
         _drag->moved = true;
         sendVertexEdit(_drag->mesh, EditReason::BeginDrag, _drag->ids, _drag->start);
     }
-    if (const CommandResult error = _core.world().moveVertices(
-            _drag->mesh, _drag->ids, next, std::vector<std::string_view>(exact.begin(), exact.end()))) {
+    if (const CommandResult error =
+            _core.world().moveVertices(_drag->mesh, _drag->ids, next,
+                                       std::vector<std::string_view>(exact.begin(), exact.end()))) {
         _core.logMessage(LogLevel::Error, "cannot move vertices: " + error->message);
         release();  // the client hears the drag end where the vertices last were
         return false;
@@ -385,8 +386,8 @@ bool SelectionTool::constrainToAxis(const PickView& view, int axis) {
         return false;
     }
     _drag->axis = _drag->axis == axis ? -1 : axis;
-    const auto normal = _drag->axis >= 0 ? axisPlaneNormal(_drag->axis, view.viewDirection)
-                                         : std::nullopt;
+    const auto normal =
+        _drag->axis >= 0 ? axisPlaneNormal(_drag->axis, view.viewDirection) : std::nullopt;
     _drag->planeNormal = normal ? *normal : dragPlaneNormal(_drag->axisFlags, view.viewDirection);
     if (!_drag->typed.empty()) {
         return applyTyped();

@@ -2,6 +2,7 @@
 
 #include "viewer/tools/world_picking.h"
 
+#include "viewer/world/animation_spec.h"
 #include "viewer/world/viewer_event.h"
 #include "viewer/world/world.h"
 
@@ -113,13 +114,13 @@ private:
         glm::dvec3 anchor{0.0};  // world point under the cursor at the press
         glm::dvec3 planeNormal{0.0, 0.0, 1.0};
         std::vector<std::uint32_t> ids;
-        std::vector<double> start;  // mesh coordinates at the press, xyz per id
+        std::vector<double> start;            // mesh coordinates at the press, xyz per id
         std::vector<std::string> startExact;  // their exact texts, xyz per id ("" = none)
         std::vector<double> current;
         bool moved = false;
-        int axis = -1;         // the world axis the move is constrained to, -1 none
-        glm::vec2 cursorPx{};  // the cursor's last position
-        std::string typed;     // a typed move's text
+        int axis = -1;                         // the world axis the move is constrained to, -1 none
+        glm::vec2 cursorPx{};                  // the cursor's last position
+        std::string typed;                     // a typed move's text
         std::vector<std::string> exactOffset;  // of a typed move that was applied
     };
 

@@ -415,9 +415,9 @@ void MainWindow::showGrabStatus() {
     const std::string typed = _selection->typedText();
     QString text = tr("Move");
     if (axis >= 0 || !typed.empty()) {
-        text += QStringLiteral(" %1: %2")
-                    .arg(QString::fromLatin1(kAxes[axis >= 0 ? axis : 0]),
-                         typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
+        text += QStringLiteral(" %1: %2").arg(
+            QString::fromLatin1(kAxes[axis >= 0 ? axis : 0]),
+            typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
     }
     statusBar()->showMessage(
         text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));

@@ -17,6 +17,7 @@ public:
     Mpq& operator=(const Mpq&) = delete;
 
     mpq_ptr get() { return _value; }
+    mpq_srcptr get() const { return _value; }
 
     // Reads "p" or "p/q" (a leading '+' too, which GMP does not accept); false otherwise.
     bool read(std::string_view text) {
@@ -41,7 +42,23 @@ public:
         return out;
     }
 
-    double toDouble() const { return mpq_get_d(_value); }
+    // The nearest double (mpq_get_d truncates towards zero; the neighbour away from zero
+    // may be nearer).
+    double toDouble() const {
+        const double truncated = mpq_get_d(_value);
+        const double away = std::nextafter(truncated, mpq_sgn(_value) < 0 ? -HUGE_VAL : HUGE_VAL);
+        if (!std::isfinite(away)) {
+            return truncated;
+        }
+        Mpq a, b;
+        mpq_set_d(a.get(), truncated);
+        mpq_set_d(b.get(), away);
+        mpq_sub(a.get(), _value, a.get());
+        mpq_sub(b.get(), b.get(), _value);
+        mpq_abs(a.get(), a.get());
+        mpq_abs(b.get(), b.get());
+        return mpq_cmp(b.get(), a.get()) < 0 ? away : truncated;
+    }
 
 private:
     mpq_t _value;

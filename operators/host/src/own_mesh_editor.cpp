@@ -13,8 +13,7 @@ void OwnMeshEditor::vertexEdited(OperatorContext& context, const VertexEditedEve
     const EntityRef entity{EntityKind::Mesh, event.mesh.value(), 0};
     auto snapshot = context.session().trySnapshot(std::span(&entity, 1));
     if (!snapshot) {
-        context.warning("Vertex edit: cannot query the moved mesh: " +
-                        snapshot.error().describe());
+        context.warning("Vertex edit: cannot query the moved mesh: " + snapshot.error().describe());
         return;
     }
     if (snapshot.value().meshes.empty()) {
