@@ -19,7 +19,9 @@ set(NUBUCK_SHADER_FILES
   labels.vert
   labels.frag
   bare.vert
-  bare.frag)
+  bare.frag
+  gizmo.vert
+  gizmo.frag)
 
 set(shader_paths "")
 foreach(file IN LISTS NUBUCK_SHADER_FILES)

@@ -56,6 +56,15 @@ if(TARGET nubuck-operators)
   target_compile_definitions(nb_gui_wedge_from_cube_test PRIVATE
     NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
   add_dependencies(nb_gui_wedge_from_cube_test nubuck-operators)
+
+  # The transform gizmo's handles in the window, on the operator host's cube.
+  nubuck_add_gui_test(nb_gui_transform_gizmo_test
+    SOURCES transform_gizmo_gui_test.cpp view_clicks.h window_rig.h
+    LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
+    LABELS operators integration)
+  target_compile_definitions(nb_gui_transform_gizmo_test PRIVATE
+    NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
+  add_dependencies(nb_gui_transform_gizmo_test nubuck-operators)
 endif()
 
 # The vertex editor with the vdh_demo sample as the client.

@@ -92,6 +92,7 @@ const ProgramTable& programTable() {
                            "impostors.frag", "#define NB_CYLINDER 1\n"});
         t.specs.push_back({"labels", "labels.vert", "", "labels.frag"});
         t.specs.push_back({"bare", "bare.vert", "", "bare.frag"});
+        t.specs.push_back({"gizmo", "gizmo.vert", "", "gizmo.frag"});
         return t;
     }();
     return table;
@@ -284,6 +285,8 @@ void Renderer::releaseGl() {
     _impostorSpheres.release();
     _impostorCylinders.release();
     _labels.release();
+    _gizmo.release();
+    _gizmoFailed = false;
     if (_emptyVertexArray != 0) {
         glDeleteVertexArrays(1, &_emptyVertexArray);
         _emptyVertexArray = 0;
@@ -388,6 +391,9 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
         }
     }
     drawLabels(scene, params);
+    if (params.gizmo) {
+        drawGizmo(*params.gizmo, params);
+    }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindVertexArray(0);
@@ -397,6 +403,39 @@ void Renderer::render(RenderScene& scene, const FrameParams& params) {
     }
     _peeledThisFrame = false;
     glUseProgram(0);
+}
+
+// The gizmo is drawn over everything: its handles must stay graspable inside a mesh.
+void Renderer::drawGizmo(const GizmoOverlay& gizmo, const FrameParams& params) {
+    if (!_gizmo.isValid()) {
+        const ShaderProgramSpec* spec = findProgram("gizmo");
+        std::string error;
+        if (_gizmoFailed || spec == nullptr || !_gizmo.build(*spec, error)) {
+            if (!_gizmoFailed) {
+                std::fprintf(stderr, "nubuck: the gizmo program failed: %s\n", error.c_str());
+            }
+            _gizmoFailed = true;  // reported once; the frame is drawn without it
+            return;
+        }
+    }
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    _gizmo.use();
+    const glm::mat4 clipFromWorld = params.clipFromView * params.viewFromWorld;
+    glUniformMatrix4fv(_gizmo.uniform("uClipFromWorld"), 1, GL_FALSE,
+                       glm::value_ptr(clipFromWorld));
+    glUniform3fv(_gizmo.uniform("uOrigin"), 1, glm::value_ptr(gizmo.originWorld));
+    glUniform1f(_gizmo.uniform("uLength"), gizmo.lengthWorld);
+    glUniform1i(_gizmo.uniform("uHighlight"), gizmo.highlightedAxis);
+    glUniform1f(_gizmo.uniform("uTipSizePx"), 9.0f * params.pixelScale);
+    glBindVertexArray(_emptyVertexArray);
+    glUniform1i(_gizmo.uniform("uTips"), 0);
+    glDrawArrays(GL_LINES, 0, 6);
+    glUniform1i(_gizmo.uniform("uTips"), 1);
+    glDrawArrays(GL_POINTS, 0, 3);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glEnable(GL_DEPTH_TEST);
 }
 
 // Labels come last, blended over everything and depth-tested without writing depth.

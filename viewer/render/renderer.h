@@ -4,6 +4,7 @@
 #include "viewer/render/depth_peel_targets.h"
 #include "viewer/render/frame_look.h"
 #include "viewer/render/frame_stats.h"
+#include "viewer/render/gizmo_overlay.h"
 #include "viewer/render/render_scene.h"
 #include "viewer/render/shader_program.h"
 
@@ -12,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -32,6 +34,8 @@ struct FrameParams {
     Lighting lighting;
     /// Multiplies point sizes and line widths (a 4x screenshot wants thicker lines).
     float pixelScale = 1.0f;
+    /// The transform gizmo, drawn last over everything; none in screenshots unless set.
+    std::optional<GizmoOverlay> gizmo;
 };
 
 /// Facts about the current GL implementation that callers size things by.
@@ -109,6 +113,7 @@ private:
 
     void drawMesh(RenderMesh& mesh, const FrameParams& params);
     void drawLabels(const RenderScene& scene, const FrameParams& params);
+    void drawGizmo(const GizmoOverlay& gizmo, const FrameParams& params);
     // The edges as quads: each of its own width, or every one `uniformWidthPx` wide (> 0);
     // dashed when dashPx > 0.
     void drawEdgeLines(RenderMesh& mesh, const FrameParams& params, const glm::mat4& viewFromLocal,
@@ -147,6 +152,8 @@ private:
     ShaderProgram _impostorSpheres;
     ShaderProgram _impostorCylinders;
     ShaderProgram _labels;
+    ShaderProgram _gizmo;          // built when a gizmo is first drawn
+    bool _gizmoFailed = false;     // its program failed to build: drawn without it
     GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;

@@ -274,6 +274,21 @@ bool SelectionTool::beginDrag(Drag drag, const PickView& view, glm::vec2 cursorP
 
 bool SelectionTool::grab(const PickView& view, glm::vec2 cursorPx) {
     release();
+    glm::dvec3 centerWorld(0.0);
+    auto drag = grabbable(&centerWorld);
+    // The plane passes through the selection's center.
+    return drag && beginDrag(std::move(*drag), view, cursorPx, centerWorld);
+}
+
+std::optional<glm::dvec3> SelectionTool::grabCenterWorld() const {
+    glm::dvec3 centerWorld(0.0);
+    if (!grabbable(&centerWorld)) {
+        return std::nullopt;
+    }
+    return centerWorld;
+}
+
+std::optional<SelectionTool::Drag> SelectionTool::grabbable(glm::dvec3* centerWorld) const {
     const World& world = _core.world();
     for (const VertexEditorSpec& editor : _core.vertexEditors()) {
         const Mesh* mesh = dragEditor(editor.mesh) == &editor ? world.mesh(editor.mesh) : nullptr;
@@ -287,15 +302,14 @@ bool SelectionTool::grab(const PickView& view, glm::vec2 cursorPx) {
         if (drag.ids.empty()) {
             continue;
         }
-        // The plane passes through the selection's center.
         glm::dvec3 center(0.0);
         for (std::size_t k = 0; k < drag.ids.size(); ++k) {
             center += glm::dvec3(drag.start[3 * k], drag.start[3 * k + 1], drag.start[3 * k + 2]);
         }
-        center /= double(drag.ids.size());
-        return beginDrag(std::move(drag), view, cursorPx, worldPointOf(*mesh, center));
+        *centerWorld = worldPointOf(*mesh, center / double(drag.ids.size()));
+        return drag;
     }
-    return false;
+    return std::nullopt;
 }
 
 bool SelectionTool::cancel() {

@@ -91,6 +91,9 @@ public:
     /// held), release() keeps them where they are and cancel() puts them back. Returns
     /// false when nothing is selected to grab.
     bool grab(const PickView& view, glm::vec2 cursorPx);
+    /// The world centre of what grab() would move now (where the transform gizmo shows),
+    /// or nothing when it would move nothing.
+    std::optional<glm::dvec3> grabCenterWorld() const;
     /// Ends a drag or grab with the vertices back at their start (the client hears a
     /// Drag and an EndDrag there). Returns true when vertices moved back.
     bool cancel();
@@ -143,6 +146,8 @@ private:
     // Moves the dragged vertices to `next` (mesh coordinates, xyz per id), with exact
     // texts when `exact` is not empty; tells the client (BeginDrag first).
     bool moveTo(std::vector<double> next, const std::vector<std::string>& exact);
+    // What grab() would move, with its world centre in `centerWorld`.
+    std::optional<Drag> grabbable(glm::dvec3* centerWorld) const;
     // Applies the typed text as a move; false when it is not a number (yet).
     bool applyTyped();
     // Starts a drag of `drag.ids` (positions in `drag.start`) in the plane through

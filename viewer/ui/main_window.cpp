@@ -121,6 +121,19 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
     });
     connect(_renderView, &RenderView::grabMoved, this, dragTo);
+    // A handle of the gizmo: a grab constrained to its axis, held while the button is.
+    connect(_renderView, &RenderView::gizmoPressed, this, [this](QPointF at, int axis) {
+        if (refuseEdit()) {
+            return;
+        }
+        const tools::PickView view = _renderView->pickView();
+        if (_selection->grab(view, {float(at.x()), float(at.y())})) {
+            _selection->constrainToAxis(view, axis);
+            _renderView->setGrabbing(true);
+        }
+        showGrabStatus();
+        worldChanged();
+    });
     connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
         if (_selection->constrainToAxis(_renderView->pickView(), axis)) {
             worldChanged();
@@ -551,6 +564,11 @@ void MainWindow::worldChanged() {
     _timeline->refresh();
     _outliner->refresh(_core.shownWorld());
     _inspector->refresh();
+    // The gizmo shows where a grab would move something, in the live world only.
+    const bool editable =
+        _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
+    _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
+                          _selection->constrainedAxis());
     _renderView->worldChanged();
 }
 

@@ -239,6 +239,10 @@ void RenderView::paintGL() {
     params.viewportPx = size;
     params.background = _background;
     params.lighting = _lighting;
+    if (const auto gizmo = gizmoPlacement()) {
+        params.gizmo = render::GizmoOverlay{glm::vec3(gizmo->originWorld),
+                                            float(gizmo->lengthWorld), _gizmoAxis};
+    }
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
     const double ms = double(clock.nsecsElapsed()) / 1e6;
@@ -338,6 +342,21 @@ void RenderView::setDefaultShading(ShadingMode mode) {
     update();
 }
 
+void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis) {
+    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis) {
+        _gizmoOrigin = originWorld;
+        _gizmoAxis = highlightedAxis;
+        update();
+    }
+}
+
+std::optional<tools::TransformGizmo::Placement> RenderView::gizmoPlacement() const {
+    if (!_gizmoOrigin) {
+        return std::nullopt;
+    }
+    return tools::TransformGizmo::place(pickView(), *_gizmoOrigin);
+}
+
 tools::PickView RenderView::pickView() const {
     const glm::ivec2 size = devicePixels();
     tools::PickView view;
@@ -382,6 +401,19 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) {
         reportMouse(MouseAction::Press, eventButtonOf(event->button()), event->modifiers(),
                     event->position());
+    }
+    if (event->button() == Qt::LeftButton && !_rightHeld) {
+        const auto gizmo = gizmoPlacement();
+        const auto axis = gizmo
+                              ? tools::TransformGizmo::handleAt(
+                                    pickView(), *gizmo, {float(position.x()), float(position.y())})
+                              : std::nullopt;
+        if (axis) {
+            _gizmoHeld = true;
+            emit gizmoPressed(position, *axis);
+            event->accept();
+            return;
+        }
     }
     if (event->button() == Qt::RightButton) {
         _rightHeld = true;
@@ -429,6 +461,13 @@ void RenderView::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::RightButton && _rightHeld) {
         _rightHeld = false;
         emit rightReleased();
+        return;
+    }
+    if (event->button() == Qt::LeftButton && _gizmoHeld) {
+        _gizmoHeld = false;
+        if (_grabbing) {
+            emit grabEnded(true);
+        }
         return;
     }
     if (const auto button = buttonOf(event->button())) {

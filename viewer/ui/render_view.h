@@ -6,6 +6,7 @@
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/element_highlight.h"
 #include "viewer/scene/svg_export.h"
+#include "viewer/tools/transform_gizmo.h"
 #include "viewer/tools/world_picking.h"
 
 #include "viewer/world/viewer_event.h"
@@ -13,6 +14,7 @@
 #include <QOpenGLWidget>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include <map>
 #include <memory>
@@ -94,6 +96,13 @@ public:
     void setGrabbing(bool on) { _grabbing = on; }
     bool grabbing() const { return _grabbing; }
 
+    /// Shows the transform gizmo's handles at `originWorld` (none: hidden), the axis
+    /// `highlightedAxis` bright. A left press on a handle reports gizmoPressed instead of
+    /// turning the camera; the drag then reports grabMoved and its release grabEnded(true).
+    void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1);
+    /// Where the gizmo is for the current camera, if it shows.
+    std::optional<tools::TransformGizmo::Placement> gizmoPlacement() const;
+
     /// Frames painted so far.
     std::uint64_t frameCount() const { return _frameCount; }
     /// What the last frame drew and uploaded, and how long frames take (milliseconds of
@@ -116,6 +125,8 @@ signals:
     /// A character of a typed move during a grab or drag ('\b' erases).
     void grabTyped(char character);
     void grabEnded(bool keep);
+    /// A left press on the gizmo's handle of `axis` (0 x, 1 y, 2 z).
+    void gizmoPressed(QPointF devicePx, int axis);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
     /// names the button held (right before middle), or none.
@@ -164,7 +175,10 @@ private:
     bool _framedOnce = false;
     bool _rightHeld = false;
     bool _grabbing = false;
-    QPointF _cursorPx;  // the cursor's last position in the view, device pixels
+    std::optional<glm::dvec3> _gizmoOrigin;
+    int _gizmoAxis = -1;
+    bool _gizmoHeld = false;  // the left button went down on a handle
+    QPointF _cursorPx;        // the cursor's last position in the view, device pixels
 };
 
 }  // namespace nb::viewer::ui

@@ -23,7 +23,7 @@ void OwnMeshEditor::vertexEdited(OperatorContext& context, const VertexEditedEve
     context.session().updateMesh(event.mesh, graph);
     std::string how = "by mouse";
     if (event.exactOffset) {
-        const ExactPoint3& d = *event.exactOffset;
+        const nb::ExactPoint3& d = *event.exactOffset;
         how = "by (" + d.x.text() + ", " + d.y.text() + ", " + d.z.text() + ") exactly";
     }
     context.info("Moved " + std::to_string(event.vertices.size()) +

@@ -1,0 +1,137 @@
+// The transform gizmo in the window, against the real operator host: it shows at the
+// selected vertices of a Platonic Solid cube in edit mode only, and a left drag on its y
+// handle moves the vertex along y alone (Ctrl snapping it to 0.1 units), while a left drag
+// beside the handles turns the camera and moves nothing.
+#include "view_clicks.h"
+#include "window_rig.h"
+
+#include "viewer/ui/render_view.h"
+
+#include "nb/ops/operator_ids.h"
+#include "viewer/app/operator_host_process.h"
+#include "viewer/core/viewer_core.h"
+#include "viewer/tools/transform_gizmo.h"
+
+#include <QMouseEvent>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+using nb::viewer::MeshGraph;
+using nb::viewer::MeshKey;
+using nb::viewer::VertexId;
+using nb::viewer::testing::pressInActiveWindow;
+using nb::viewer::testing::rightClickVertex;
+using nb::viewer::tools::TransformGizmo;
+
+class TransformGizmoGuiTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        const std::string error = _rig.start();
+        QVERIFY2(error.empty(), error.c_str());
+        _host = std::make_unique<nb::viewer::OperatorHostProcess>(
+            *_rig.core, _rig.core->endpoint(), QStringLiteral(NUBUCK_OPERATORS_PROGRAM));
+        _host->start();
+        QTRY_VERIFY_WITH_TIMEOUT(
+            _rig.core->operators().operators().size() == nb::ops::kBuiltinOperatorCount, 20000);
+    }
+
+    void cleanup() {
+        _host.reset();
+        _rig.stop();
+    }
+
+    void yHandleMovesTheSelectedVertexAlongY() {
+        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::RenderView* view = window.renderView();
+        const auto& world = _rig.core->world();
+        view->setFocus();
+        MeshKey cube{};
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_P,
+                                    Qt::ControlModifier | Qt::ShiftModifier, [&] {
+                                        return QTest::qWaitFor(
+                                            [&] {
+                                                for (const auto& [key, mesh] : world.meshes()) {
+                                                    cube = key;
+                                                    return mesh->graph().vertexCount() == 8;
+                                                }
+                                                return false;
+                                            },
+                                            5000);
+                                    }));
+        view->frameScene();
+        const MeshGraph& graph = world.mesh(cube)->graph();
+        VertexId corner{};
+        for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
+            if (nb::viewer::testing::pickable(window, cube, VertexId{graph.vertexIds()[s]})) {
+                corner = VertexId{graph.vertexIds()[s]};
+                break;
+            }
+        }
+        rightClickVertex(window, cube, corner);  // selects the cube
+        QVERIFY(world.isSelected(nb::viewer::EntityKey::mesh(cube)));
+        QVERIFY2(!view->gizmoPlacement(), "no gizmo in object mode");
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Tab, {},
+                                    [&] { return window.editModeAction()->isChecked(); }));
+        rightClickVertex(window, cube, corner);
+        const auto placement = view->gizmoPlacement();
+        QVERIFY2(placement.has_value(), "the gizmo shows at the selected vertex");
+        const glm::dvec3 start = graph.position(graph.vertexSlot(corner));
+        QCOMPARE(placement->originWorld, start);
+
+        // Grasp the y handle two thirds along it and pull 40 pixels further along it.
+        const nb::viewer::tools::PickView pick = view->pickView();
+        const auto originPx = nb::viewer::input::projectToPixel(
+            pick.clipFromWorld, glm::vec3(placement->originWorld), pick.viewportPx);
+        const auto tipPx = TransformGizmo::tipPx(pick, *placement, 1);
+        QVERIFY(originPx && tipPx);
+        const glm::vec2 from = glm::vec2(originPx->x, originPx->y);
+        const glm::vec2 along = glm::normalize(*tipPx - from);
+        const glm::vec2 grasp = from + (*tipPx - from) * 0.66f;
+        const glm::vec2 pulled = grasp + along * 40.0f;
+        QCOMPARE(TransformGizmo::handleAt(pick, *placement, grasp), std::optional<int>(1));
+        const qreal ratio = view->devicePixelRatioF();
+        auto widgetPoint = [&](glm::vec2 px) {
+            return QPoint(int(px.x / ratio), int(px.y / ratio));
+        };
+        QTest::mousePress(view, Qt::LeftButton, {}, widgetPoint(grasp));
+        QVERIFY(view->grabbing());
+        moveWithLeftHeld(widgetPoint(pulled), Qt::ControlModifier);
+        QTest::mouseRelease(view, Qt::LeftButton, {}, widgetPoint(pulled));
+        QVERIFY(!view->grabbing());
+        const glm::dvec3 moved = graph.position(graph.vertexSlot(corner));
+        QCOMPARE(moved.x, start.x);
+        QCOMPARE(moved.z, start.z);
+        QVERIFY2(moved.y > start.y + 0.05, qPrintable(QString::number(moved.y - start.y)));
+        // Ctrl snapped the move to a multiple of 0.1.
+        const double steps = (moved.y - start.y) / 0.1;
+        QVERIFY2(std::abs(steps - std::round(steps)) < 1e-9, qPrintable(QString::number(steps)));
+
+        // Beside the handles a left drag turns the camera; the vertex stays.
+        const glm::vec2 beside = from + glm::vec2(-60.0f, 60.0f);
+        QVERIFY(!TransformGizmo::handleAt(view->pickView(), *view->gizmoPlacement(), beside));
+        QTest::mousePress(view, Qt::LeftButton, {}, widgetPoint(beside));
+        QVERIFY(!view->grabbing());
+        moveWithLeftHeld(widgetPoint(beside + glm::vec2(30.0f, 0.0f)), {});
+        QTest::mouseRelease(view, Qt::LeftButton, {}, widgetPoint(beside + glm::vec2(30.0f, 0.0f)));
+        QCOMPARE(graph.position(graph.vertexSlot(corner)), moved);
+    }
+
+private:
+    // A mouse move with the left button held (QTest's moves carry no button or modifier).
+    void moveWithLeftHeld(QPoint to, Qt::KeyboardModifiers modifiers) {
+        QWidget* view = _rig.window->renderView();
+        QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)),
+                         Qt::NoButton, Qt::LeftButton, modifiers);
+        QCoreApplication::sendEvent(view, &move);
+    }
+
+    nb::viewer::testing::WindowRig _rig;
+    std::unique_ptr<nb::viewer::OperatorHostProcess> _host;
+};
+
+QTEST_MAIN(TransformGizmoGuiTest)
+#include "transform_gizmo_gui_test.moc"
