@@ -111,8 +111,19 @@ private slots:
         QVERIFY2(std::abs(steps - std::round(steps)) < 1e-9, qPrintable(QString::number(steps)));
 
         // Beside the handles a left drag turns the camera; the vertex stays.
-        const glm::vec2 beside = from + glm::vec2(-60.0f, 60.0f);
-        QVERIFY(!TransformGizmo::handleAt(view->pickView(), *view->gizmoPlacement(), beside));
+        // A point 60 pixels from the origin that no handle covers.
+        const auto placed = view->gizmoPlacement();
+        QVERIFY(placed.has_value());
+        std::optional<glm::vec2> free;
+        for (int step = 0; step < 16 && !free; ++step) {
+            const float angle = float(step) * 0.3927f;
+            const glm::vec2 p = from + 60.0f * glm::vec2(std::cos(angle), std::sin(angle));
+            if (!TransformGizmo::handleAt(view->pickView(), *placed, p)) {
+                free = p;
+            }
+        }
+        QVERIFY(free.has_value());
+        const glm::vec2 beside = *free;
         QTest::mousePress(view, Qt::LeftButton, {}, widgetPoint(beside));
         QVERIFY(!view->grabbing());
         moveWithLeftHeld(widgetPoint(beside + glm::vec2(30.0f, 0.0f)), {});

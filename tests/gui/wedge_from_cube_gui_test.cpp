@@ -159,15 +159,15 @@ private slots:
 
         std::map<std::uint32_t, ExactXyz> expected;
         for (const auto& [id, xyz] : corners) {
-            if (id != c.value() && id != d.value()) {
+            if (id != c.value && id != d.value) {
                 expected[id] = xyz;
             }
         }
-        expected[a.value()][1] = plusOne(corners.at(a.value())[1]);
-        expected[b.value()][1] = plusOne(corners.at(b.value())[1]);
+        expected[a.value][1] = plusOne(corners.at(a.value)[1]);
+        expected[b.value][1] = plusOne(corners.at(b.value)[1]);
         QCOMPARE(exactCoordinates(world.mesh(cube)->graph()), expected);
         const MeshGraph& moved = world.mesh(cube)->graph();
-        QCOMPARE(moved.position(moved.vertexSlot(a)).y, std::stod(expected[a.value()][1]));
+        QCOMPARE(moved.position(moved.vertexSlot(a)).y, std::stod(expected[a.value][1]));
         // The operator host took the move as its own, exactly.
         QTRY_VERIFY_WITH_TIMEOUT(hostLogged("by (0, 1, 0) exactly"), 10000);
 
@@ -177,8 +177,8 @@ private slots:
         const nb::ops::PolyMesh file = nb::ops::readMesh(saved);
         QVERIFY(file.hasExact());
         std::multiset<ExactXyz> inFile, inWorld;
-        for (const nb::ExactPoint3& p : file.exact) {
-            inFile.insert({p.x.text(), p.y.text(), p.z.text()});
+        for (const nb::ops::ExactPoint3& p : file.exact) {
+            inFile.insert({p.x, p.y, p.z});
         }
         for (const auto& [id, xyz] : expected) {
             inWorld.insert(xyz);
