@@ -40,31 +40,20 @@ nubuck_add_gui_test(nb_gui_timeline_test
 
 # The built-in operators end to end: the main window with the real operator host process.
 if(TARGET nubuck-operators)
-  nubuck_add_gui_test(nb_gui_operators_test
-    SOURCES operators_gui_test.cpp window_rig.h
-    LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
-    LABELS operators integration)
-  target_compile_definitions(nb_gui_operators_test PRIVATE
-    NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
-  add_dependencies(nb_gui_operators_test nubuck-operators)
-
+  function(nubuck_add_operator_gui_test name source)
+    nubuck_add_gui_test(${name}
+      SOURCES ${source} operator_host_rig.h view_clicks.h window_rig.h
+      LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
+      LABELS operators integration)
+    target_compile_definitions(${name} PRIVATE
+      NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
+    add_dependencies(${name} nubuck-operators)
+  endfunction()
+  nubuck_add_operator_gui_test(nb_gui_operators_test operators_gui_test.cpp)
   # The thesis' wedge built from a cube by mouse and keyboard alone, then saved as .geom.
-  nubuck_add_gui_test(nb_gui_wedge_from_cube_test
-    SOURCES wedge_from_cube_gui_test.cpp view_clicks.h window_rig.h
-    LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
-    LABELS operators integration)
-  target_compile_definitions(nb_gui_wedge_from_cube_test PRIVATE
-    NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
-  add_dependencies(nb_gui_wedge_from_cube_test nubuck-operators)
-
+  nubuck_add_operator_gui_test(nb_gui_wedge_from_cube_test wedge_from_cube_gui_test.cpp)
   # The transform gizmo's handles in the window, on the operator host's cube.
-  nubuck_add_gui_test(nb_gui_transform_gizmo_test
-    SOURCES transform_gizmo_gui_test.cpp view_clicks.h window_rig.h
-    LIBRARIES nb_viewer_ui nb_viewer_operator_process nb_operator_host
-    LABELS operators integration)
-  target_compile_definitions(nb_gui_transform_gizmo_test PRIVATE
-    NUBUCK_OPERATORS_PROGRAM="$<TARGET_FILE:nubuck-operators>")
-  add_dependencies(nb_gui_transform_gizmo_test nubuck-operators)
+  nubuck_add_operator_gui_test(nb_gui_transform_gizmo_test transform_gizmo_gui_test.cpp)
 endif()
 
 # The vertex editor with the vdh_demo sample as the client.

@@ -2,13 +2,11 @@
 // selected vertices of a Platonic Solid cube in edit mode only, and a left drag on its y
 // handle moves the vertex along y alone (Ctrl snapping it to 0.1 units), while a left drag
 // beside the handles turns the camera and moves nothing.
+#include "operator_host_rig.h"
 #include "view_clicks.h"
-#include "window_rig.h"
 
 #include "viewer/ui/render_view.h"
 
-#include "nb/ops/operator_ids.h"
-#include "viewer/app/operator_host_process.h"
 #include "viewer/core/viewer_core.h"
 #include "viewer/tools/transform_gizmo.h"
 
@@ -32,37 +30,17 @@ private slots:
     void init() {
         const std::string error = _rig.start();
         QVERIFY2(error.empty(), error.c_str());
-        _host = std::make_unique<nb::viewer::OperatorHostProcess>(
-            *_rig.core, _rig.core->endpoint(), QStringLiteral(NUBUCK_OPERATORS_PROGRAM));
-        _host->start();
-        QTRY_VERIFY_WITH_TIMEOUT(
-            _rig.core->operators().operators().size() == nb::ops::kBuiltinOperatorCount, 20000);
     }
 
-    void cleanup() {
-        _host.reset();
-        _rig.stop();
-    }
+    void cleanup() { _rig.stop(); }
 
     void yHandleMovesTheSelectedVertexAlongY() {
-        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::MainWindow& window = *_rig.window.window;
         nb::viewer::ui::RenderView* view = window.renderView();
-        const auto& world = _rig.core->world();
-        view->setFocus();
-        MeshKey cube{};
-        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_P,
-                                    Qt::ControlModifier | Qt::ShiftModifier, [&] {
-                                        return QTest::qWaitFor(
-                                            [&] {
-                                                for (const auto& [key, mesh] : world.meshes()) {
-                                                    cube = key;
-                                                    return mesh->graph().vertexCount() == 8;
-                                                }
-                                                return false;
-                                            },
-                                            5000);
-                                    }));
-        view->frameScene();
+        const auto& world = _rig.window.core->world();
+        const std::optional<MeshKey> made = _rig.makeCube();
+        QVERIFY2(made.has_value(), "Ctrl+Shift+P made no cube");
+        const MeshKey cube = *made;
         const MeshGraph& graph = world.mesh(cube)->graph();
         VertexId corner{};
         for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
@@ -134,14 +112,13 @@ private slots:
 private:
     // A mouse move with the left button held (QTest's moves carry no button or modifier).
     void moveWithLeftHeld(QPoint to, Qt::KeyboardModifiers modifiers) {
-        QWidget* view = _rig.window->renderView();
+        QWidget* view = _rig.window.window->renderView();
         QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)),
                          Qt::NoButton, Qt::LeftButton, modifiers);
         QCoreApplication::sendEvent(view, &move);
     }
 
-    nb::viewer::testing::WindowRig _rig;
-    std::unique_ptr<nb::viewer::OperatorHostProcess> _host;
+    nb::viewer::testing::OperatorHostRig _rig;
 };
 
 QTEST_MAIN(TransformGizmoGuiTest)

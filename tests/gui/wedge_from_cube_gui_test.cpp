@@ -4,14 +4,12 @@
 // mode, right click and Shift + right click pick two vertex pairs that M merges so that one
 // face collapses to an edge, and G, Y, 1, Enter moves that edge by exactly +1 in y. The
 // world's exact coordinates are checked, then the saved .geom file's.
+#include "operator_host_rig.h"
 #include "view_clicks.h"
-#include "window_rig.h"
 
 #include "viewer/ui/render_view.h"
 
 #include "nb/ops/mesh_io.h"
-#include "nb/ops/operator_ids.h"
-#include "viewer/app/operator_host_process.h"
 #include "viewer/core/viewer_core.h"
 
 #include <QDir>
@@ -69,42 +67,19 @@ private slots:
         qputenv("NUBUCK_MESH_DIR", _meshDir.path().toLocal8Bit());
         const std::string error = _rig.start();
         QVERIFY2(error.empty(), error.c_str());
-        _host = std::make_unique<nb::viewer::OperatorHostProcess>(
-            *_rig.core, _rig.core->endpoint(), QStringLiteral(NUBUCK_OPERATORS_PROGRAM));
-        _host->start();
-        QTRY_VERIFY_WITH_TIMEOUT(
-            _rig.core->operators().operators().size() == nb::ops::kBuiltinOperatorCount, 20000);
     }
 
-    void cleanup() {
-        _host.reset();
-        _rig.stop();
-    }
+    void cleanup() { _rig.stop(); }
 
     void wedgeFromCubeByMouseAndKeyboard() {
-        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::MainWindow& window = *_rig.window.window;
         nb::viewer::ui::RenderView* view = window.renderView();
-        const auto& world = _rig.core->world();
-        auto vertexCount = [&](MeshKey mesh) {
-            return world.mesh(mesh) ? world.mesh(mesh)->graph().vertexCount() : std::size_t(0);
-        };
+        const auto& world = _rig.window.core->world();
 
         // Ctrl+Shift+P: Scene > Platonic Solid, a cube by default.
-        view->setFocus();
-        MeshKey cube{};
-        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_P,
-                                    Qt::ControlModifier | Qt::ShiftModifier, [&] {
-                                        return QTest::qWaitFor(
-                                            [&] {
-                                                for (const auto& [key, mesh] : world.meshes()) {
-                                                    cube = key;
-                                                    return mesh->graph().vertexCount() == 8;
-                                                }
-                                                return false;
-                                            },
-                                            5000);
-                                    }));
-        view->frameScene();
+        const std::optional<MeshKey> made = _rig.makeCube();
+        QVERIFY2(made.has_value(), "Ctrl+Shift+P made no cube");
+        const MeshKey cube = *made;
         const std::map<std::uint32_t, ExactXyz> corners =
             exactCoordinates(world.mesh(cube)->graph());
         for (const auto& [id, xyz] : corners) {
@@ -190,8 +165,8 @@ private slots:
 private:
     // Right click `keep`, Shift + right click `remove`, M: `remove` merges into `keep`.
     void mergePair(MeshKey mesh, VertexId keep, VertexId remove, std::size_t verticesAfter) {
-        nb::viewer::ui::MainWindow& window = *_rig.window;
-        const auto& world = _rig.core->world();
+        nb::viewer::ui::MainWindow& window = *_rig.window.window;
+        const auto& world = _rig.window.core->world();
         rightClickVertex(window, mesh, keep);
         rightClickVertex(window, mesh, remove, Qt::ShiftModifier);
         QCOMPARE(world.selection().vertices.size(), std::size_t(1));
@@ -206,7 +181,7 @@ private:
     // Saves the selected mesh with the Save Mesh operator (Ctrl+S, .geom by default) into
     // the operator host's mesh folder, in object mode as the thesis does; returns the file.
     std::filesystem::path saveSelectedAsGeom() {
-        nb::viewer::ui::MainWindow& window = *_rig.window;
+        nb::viewer::ui::MainWindow& window = *_rig.window.window;
         nb::viewer::ui::RenderView* view = window.renderView();
         view->setFocus();
         if (!pressInActiveWindow(&window, view, Qt::Key_Tab, {},
@@ -232,7 +207,7 @@ private:
     }
 
     bool hostLogged(const std::string& part) const {
-        for (const auto& entry : _rig.core->log().entries()) {
+        for (const auto& entry : _rig.window.core->log().entries()) {
             if (entry.text.find(part) != std::string::npos) {
                 return true;
             }
@@ -241,8 +216,7 @@ private:
     }
 
     QTemporaryDir _meshDir;
-    nb::viewer::testing::WindowRig _rig;
-    std::unique_ptr<nb::viewer::OperatorHostProcess> _host;
+    nb::viewer::testing::OperatorHostRig _rig;
 };
 
 QTEST_MAIN(WedgeFromCubeGuiTest)
