@@ -420,9 +420,13 @@ void MainWindow::buildMenus() {
 
 void MainWindow::showGrabStatus() {
     if (!_selection->hasDrag()) {
-        statusBar()->clearMessage();
+        if (_grabStatusShown) {  // other messages (e.g. why editing is off) stay
+            statusBar()->clearMessage();
+            _grabStatusShown = false;
+        }
         return;
     }
+    _grabStatusShown = true;
     static const char* const kAxes[] = {"x", "y", "z"};
     const int axis = _selection->constrainedAxis();
     const std::string typed = _selection->typedText();
@@ -568,7 +572,7 @@ void MainWindow::worldChanged() {
     const bool editable =
         _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
     _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
-                          _selection->constrainedAxis());
+                          editable ? _selection->constrainedAxis() : -1);
     _renderView->worldChanged();
 }
 

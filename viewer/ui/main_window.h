@@ -181,6 +181,7 @@ private:
     QLabel* _connections = nullptr;
     QLabel* _frameStats = nullptr;  // r_stats 1: frame time, triangles, uploads
     QAction* _editMode = nullptr;
+    bool _grabStatusShown = false;  // the status bar shows a grab's line
     QLabel* _modeLabel = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;
