@@ -8,6 +8,7 @@ uniform int uHighlight;    // the axis drawn bright (hovered or dragged), -1 non
 uniform int uTips;         // 1: one vertex per axis, at its tip
 uniform float uTipSizePx;
 out vec3 vColor;
+flat out int vTip;
 
 void main() {
     int axis = uTips == 1 ? gl_VertexID : gl_VertexID / 2;
@@ -16,4 +17,5 @@ void main() {
     vColor = axis == uHighlight ? vec3(1.0, 0.85, 0.1) : direction * 0.75 + vec3(0.15);
     gl_Position = uClipFromWorld * vec4(uOrigin + along * uLength * direction, 1.0);
     gl_PointSize = uTipSizePx;
+    vTip = uTips;
 }

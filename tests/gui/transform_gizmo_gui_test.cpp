@@ -1,7 +1,8 @@
 // The transform gizmo in the window, against the real operator host: it shows at the
 // selected vertices of a Platonic Solid cube in edit mode only, and a left drag on its y
 // handle moves the vertex along y alone (Ctrl snapping it to 0.1 units), while a left drag
-// beside the handles turns the camera and moves nothing.
+// beside the handles turns the camera and moves nothing. 2 switches it to scale: G, X, 3,
+// Enter makes an edge three times as long, exactly.
 #include "operator_host_rig.h"
 #include "view_clicks.h"
 
@@ -11,6 +12,7 @@
 #include "viewer/tools/transform_gizmo.h"
 
 #include <QMouseEvent>
+#include <QStatusBar>
 
 #include <glm/geometric.hpp>
 
@@ -107,6 +109,58 @@ private slots:
         moveWithLeftHeld(widgetPoint(beside + glm::vec2(30.0f, 0.0f)), {});
         QTest::mouseRelease(view, Qt::LeftButton, {}, widgetPoint(beside + glm::vec2(30.0f, 0.0f)));
         QCOMPARE(graph.position(graph.vertexSlot(corner)), moved);
+    }
+
+    void twoScalesTheSelectionByKeyboardExactly() {
+        nb::viewer::ui::MainWindow& window = *_rig.window.window;
+        nb::viewer::ui::RenderView* view = window.renderView();
+        const auto& world = _rig.window.core->world();
+        const std::optional<MeshKey> made = _rig.makeCube();
+        QVERIFY2(made.has_value(), "Ctrl+Shift+P made no cube");
+        const MeshKey cube = *made;
+        const MeshGraph& graph = world.mesh(cube)->graph();
+        // Two corners of one face edge along x, both clickable.
+        std::optional<std::pair<VertexId, VertexId>> edge;
+        for (const auto& cycle : nb::viewer::testing::faceCycles(graph)) {
+            for (std::size_t i = 0; i < cycle.size() && !edge; ++i) {
+                const VertexId a = cycle[i], b = cycle[(i + 1) % cycle.size()];
+                const glm::dvec3 d =
+                    graph.position(graph.vertexSlot(a)) - graph.position(graph.vertexSlot(b));
+                if (d.y == 0.0 && d.z == 0.0 && nb::viewer::testing::pickable(window, cube, a) &&
+                    nb::viewer::testing::pickable(window, cube, b)) {
+                    edge = std::pair{a, b};
+                }
+            }
+        }
+        QVERIFY2(edge.has_value(), "no clickable edge along x");
+        rightClickVertex(window, cube, edge->first);
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Tab, {},
+                                    [&] { return window.editModeAction()->isChecked(); }));
+        rightClickVertex(window, cube, edge->first);
+        rightClickVertex(window, cube, edge->second, Qt::ShiftModifier);
+        const double a0 = graph.position(graph.vertexSlot(edge->first)).x;
+        const double b0 = graph.position(graph.vertexSlot(edge->second)).x;
+
+        // 2: scale mode; G, X, 3, Enter: the edge three times as long about its centre.
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_2, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Gizmo: scale");
+        }));
+        QVERIFY(
+            pressInActiveWindow(&window, view, Qt::Key_G, {}, [&] { return view->grabbing(); }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_X, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Scale x");
+        }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_3, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Scale x: 3");
+        }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Return, {},
+                                    [&] { return !view->grabbing(); }));
+        const double center = (a0 + b0) / 2.0;
+        QCOMPARE(graph.position(graph.vertexSlot(edge->first)).x, center + 3.0 * (a0 - center));
+        QCOMPARE(graph.position(graph.vertexSlot(edge->second)).x, center + 3.0 * (b0 - center));
+        const std::string exactA(graph.exact(graph.vertexSlot(edge->first)));
+        QCOMPARE(QString::fromStdString(exactA).split('\n').front(),
+                 QString::number(int(center + 3.0 * (a0 - center))));
     }
 
 private:

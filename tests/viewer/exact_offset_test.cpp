@@ -44,5 +44,16 @@ TEST(ExactOffsetTest, SumsAreExact) {
     EXPECT_EQ(ExactOffset::fromDouble(0.0).text(), "0");
 }
 
+TEST(ExactOffsetTest, CoordinatesAndArithmetic) {
+    const ExactOffset third = *ExactOffset::ofCoordinate("1/3", 0.333);
+    EXPECT_EQ(ExactOffset::ofCoordinate("", 0.25)->text(), "1/4");  // no text: the double
+    EXPECT_FALSE(ExactOffset::ofCoordinate("x", 0.0));
+    const ExactOffset half = *ExactOffset::fromDecimal("0.5");
+    EXPECT_EQ(third.plus(half).text(), "5/6");
+    EXPECT_EQ(third.minus(half).text(), "-1/6");
+    EXPECT_EQ(third.times(half).text(), "1/6");
+    EXPECT_DOUBLE_EQ(third.times(half).toDouble(), 1.0 / 6.0);
+}
+
 }  // namespace
 }  // namespace nb::viewer

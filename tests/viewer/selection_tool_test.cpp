@@ -461,6 +461,36 @@ TEST_F(SelectionToolTest, AxisConstraintAndSnapping) {
     EXPECT_NEAR(position(1).y, 0.5, 1e-9);
 }
 
+TEST_F(SelectionToolTest, ScaleAboutTheCentreFollowsTheCursorAndATypedFactorIsExact) {
+    enableEditor(0b111);
+    // Vertices 1 (1, 0, 0) and 2 (0, 1, 0): their centre is (1/2, 1/2, 0).
+    ASSERT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    tool->release();
+    ASSERT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), true));
+    tool->release();
+    tool->setMoveKind(SelectionTool::MoveKind::Scale);
+    // Grabbed 0.5 from the centre, pulled to 1.0 from it: twice as far apart.
+    ASSERT_TRUE(tool->grab(topView(), pixelOf(1.0, 0.5)));
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(1.5, 0.5)));
+    // (Rays pass through pixel centres: the factor is 2 within a pixel's worth.)
+    EXPECT_NEAR(position(1).x, 1.5, 0.02);
+    EXPECT_NEAR(position(1).y, -0.5, 0.02);
+    EXPECT_NEAR(position(2).x, -0.5, 0.02);
+    // Typed: a factor of 0.5 along x only, exactly about the exact centre.
+    tool->constrainToAxis(topView(), 0);
+    EXPECT_FALSE(tool->typeCharacter('.'));  // no number yet
+    EXPECT_TRUE(tool->typeCharacter('5'));
+    EXPECT_EQ(exact(1), "3/4\n0\n0");
+    EXPECT_EQ(exact(2), "1/4\n1\n0");
+    tool->release();
+    std::optional<test::pb::VertexEdited> end;
+    while ((end = nextVertexEdit()) && end->reason() != test::pb::EDIT_REASON_END_DRAG) {
+    }
+    ASSERT_TRUE(end);
+    EXPECT_EQ(end->exact_offset_size(), 0);  // a scale is no offset
+    EXPECT_DOUBLE_EQ(end->positions(0), 0.75);
+}
+
 TEST_F(SelectionToolTest, EditModeOnlyEditorSelectsTheMeshInObjectModeAndDragsInEditMode) {
     enableEditor(0, 1, true);
     // Object mode: a click on a corner selects the mesh; there is nothing to grab.

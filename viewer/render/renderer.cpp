@@ -428,6 +428,7 @@ void Renderer::drawGizmo(const GizmoOverlay& gizmo, const FrameParams& params) {
     glUniform3fv(_gizmo.uniform("uOrigin"), 1, glm::value_ptr(gizmo.originWorld));
     glUniform1f(_gizmo.uniform("uLength"), gizmo.lengthWorld);
     glUniform1i(_gizmo.uniform("uHighlight"), gizmo.highlightedAxis);
+    glUniform1i(_gizmo.uniform("uRoundTips"), gizmo.roundTips ? 1 : 0);
     glUniform1f(_gizmo.uniform("uTipSizePx"), 9.0f * params.pixelScale);
     glBindVertexArray(_emptyVertexArray);
     glUniform1i(_gizmo.uniform("uTips"), 0);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 namespace nb::viewer::tools {
 namespace {
@@ -268,6 +269,16 @@ bool SelectionTool::beginDrag(Drag drag, const PickView& view, glm::vec2 cursorP
     drag.anchor = glm::dvec3(*anchor);
     drag.cursorPx = cursorPx;
     drag.current = drag.start;
+    drag.kind = _moveKind;
+    if (const Mesh* mesh = _core.world().mesh(drag.mesh); mesh && !drag.ids.empty()) {
+        for (std::size_t k = 0; k < drag.ids.size(); ++k) {
+            drag.centerLocal +=
+                glm::dvec3(drag.start[3 * k], drag.start[3 * k + 1], drag.start[3 * k + 2]);
+        }
+        drag.centerLocal /= double(drag.ids.size());
+        drag.centerWorld = worldPointOf(*mesh, drag.centerLocal);
+        drag.anchorDistance = glm::length(drag.anchor - drag.centerWorld);
+    }
     _drag = std::move(drag);
     return true;
 }
@@ -346,6 +357,16 @@ bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx, bool snap) {
     if (!point) {
         return false;
     }
+    if (_drag->kind == MoveKind::Scale) {
+        double factor =
+            _drag->anchorDistance > 1e-12
+                ? glm::length(glm::dvec3(*point) - _drag->centerWorld) / _drag->anchorDistance
+                : 1.0;
+        if (snap) {
+            factor = std::round(factor / kSnapStep) * kSnapStep;
+        }
+        return scaleBy(factor);
+    }
     glm::dvec3 delta = glm::dvec3(*point) - _drag->anchor;
     if (_drag->axis >= 0) {
         const double along = delta[_drag->axis];
@@ -376,6 +397,56 @@ bool SelectionTool::moveBy(glm::dvec3 worldDelta) {
         }
     }
     return moveTo(std::move(next), {});
+}
+
+bool SelectionTool::scales(int axis) const {
+    return (_drag->axisFlags & (1u << axis)) && (_drag->axis < 0 || _drag->axis == axis);
+}
+
+bool SelectionTool::scaleBy(double factor) {
+    std::vector<double> next = _drag->start;
+    for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
+        for (int axis = 0; axis < 3; ++axis) {
+            if (scales(axis)) {
+                const double c = _drag->centerLocal[axis];
+                next[3 * k + axis] = c + (_drag->start[3 * k + axis] - c) * factor;
+            }
+        }
+    }
+    return moveTo(std::move(next), {});
+}
+
+bool SelectionTool::applyTypedScale(const ExactOffset& factor) {
+    // The centre exactly: the mean of the exact start coordinates.
+    const std::size_t n = _drag->ids.size();
+    std::vector<ExactOffset> coordinates;
+    coordinates.reserve(3 * n);
+    for (std::size_t i = 0; i < 3 * n; ++i) {
+        const auto c = ExactOffset::ofCoordinate(_drag->startExact[i], _drag->start[i]);
+        if (!c) {
+            return false;
+        }
+        coordinates.push_back(*c);
+    }
+    std::vector<double> next = _drag->start;
+    std::vector<std::string> exact(3 * n);
+    for (int axis = 0; axis < 3; ++axis) {
+        ExactOffset sum = ExactOffset::fromDouble(0.0);
+        for (std::size_t k = 0; k < n; ++k) {
+            sum = sum.plus(coordinates[3 * k + std::size_t(axis)]);
+        }
+        const auto center = sum.dividedBy(double(n));
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = 3 * k + std::size_t(axis);
+            const ExactOffset scaled =
+                scales(axis) && center ? center->plus(coordinates[i].minus(*center).times(factor))
+                                       : coordinates[i];
+            exact[i] = scaled.text();
+            next[i] = scaled.toDouble();
+        }
+    }
+    _drag->exactOffset.clear();  // only translations carry an offset
+    return moveTo(std::move(next), exact);
 }
 
 bool SelectionTool::moveTo(std::vector<double> next, const std::vector<std::string>& exact) {
@@ -432,6 +503,9 @@ bool SelectionTool::typeCharacter(char character) {
 
 bool SelectionTool::applyTyped() {
     const auto typed = ExactOffset::fromDecimal(_drag->typed);
+    if (typed && _drag->kind == MoveKind::Scale) {
+        return applyTypedScale(*typed);
+    }
     const Mesh* mesh = _core.world().mesh(_drag->mesh);
     const int axis = _drag->axis >= 0 ? _drag->axis : 0;
     if (!typed || !mesh || !(_drag->axisFlags & (1u << axis))) {

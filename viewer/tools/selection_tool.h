@@ -15,8 +15,9 @@
 #include <vector>
 
 namespace nb::viewer {
+class ExactOffset;
 class ViewerCore;
-}
+}  // namespace nb::viewer
 
 namespace nb::viewer::tools {
 
@@ -61,6 +62,11 @@ namespace nb::viewer::tools {
 class SelectionTool {
 public:
     enum class Mode { Object, Edit };
+    /// What drags, grabs and the gizmo's handles do to the vertices: move them, or scale
+    /// them about their centre (the window's keys 1 and 2, as the thesis' gizmo modes). A
+    /// scale follows the cursor's distance from the centre, constrained to the chosen axis
+    /// (none: all axes); a typed number is the factor, applied exactly.
+    enum class MoveKind { Translate, Scale };
 
     /// `picker` is shared with the other tools that look at the same clicks.
     SelectionTool(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
@@ -104,6 +110,9 @@ public:
     /// selection changed.
     bool setMode(Mode mode);
     Mode mode() const { return _mode; }
+    /// For the next drag or grab (a running one keeps its kind).
+    void setMoveKind(MoveKind kind) { _moveKind = kind; }
+    MoveKind moveKind() const { return _moveKind; }
 
     /// Whether a vertex drag is in progress (the button is held after a vertex press).
     bool dragging() const { return _drag && _drag->moved; }
@@ -125,6 +134,10 @@ private:
         glm::vec2 cursorPx{};                  // the cursor's last position
         std::string typed;                     // a typed move's text
         std::vector<std::string> exactOffset;  // of a typed move that was applied
+        MoveKind kind = MoveKind::Translate;
+        glm::dvec3 centerLocal{0.0};  // the start positions' centre, mesh coordinates
+        glm::dvec3 centerWorld{0.0};
+        double anchorDistance = 0.0;  // the anchor's distance from the centre (world)
     };
 
     // Selects `mesh` alone (Shift: toggles it); no mesh clears unless Shift. Tells the
@@ -143,6 +156,11 @@ private:
     // Moves the dragged vertices to start + `worldDelta` (world units; only the editor's
     // axes). False when the world refused (the drag then ended).
     bool moveBy(glm::dvec3 worldDelta);
+    // Scales the dragged vertices about their centre by `factor` (see MoveKind).
+    bool scaleBy(double factor);
+    // Whether a scale changes coordinate `axis` (the editor's axes, the chosen one).
+    bool scales(int axis) const;
+    bool applyTypedScale(const ExactOffset& factor);
     // Moves the dragged vertices to `next` (mesh coordinates, xyz per id), with exact
     // texts when `exact` is not empty; tells the client (BeginDrag first).
     bool moveTo(std::vector<double> next, const std::vector<std::string>& exact);
@@ -162,6 +180,7 @@ private:
     WorldPicker& _picker;
     std::optional<Drag> _drag;
     Mode _mode = Mode::Object;
+    MoveKind _moveKind = MoveKind::Translate;
 };
 
 }  // namespace nb::viewer::tools

@@ -134,6 +134,14 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         showGrabStatus();
         worldChanged();
     });
+    connect(_renderView, &RenderView::gizmoModeKey, this, [this](int mode) {
+        using Kind = tools::SelectionTool::MoveKind;
+        _selection->setMoveKind(mode == 2 ? Kind::Scale : Kind::Translate);
+        statusBar()->showMessage(
+            mode == 2 ? tr("Gizmo: scale (1: translate)") : tr("Gizmo: translate (2: scale)"),
+            3000);
+        worldChanged();
+    });
     connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
         if (_selection->constrainToAxis(_renderView->pickView(), axis)) {
             worldChanged();
@@ -430,10 +438,11 @@ void MainWindow::showGrabStatus() {
     static const char* const kAxes[] = {"x", "y", "z"};
     const int axis = _selection->constrainedAxis();
     const std::string typed = _selection->typedText();
-    QString text = tr("Move");
+    const bool scale = _selection->moveKind() == tools::SelectionTool::MoveKind::Scale;
+    QString text = scale ? tr("Scale") : tr("Move");
     if (axis >= 0 || !typed.empty()) {
         text += QStringLiteral(" %1: %2").arg(
-            QString::fromLatin1(kAxes[axis >= 0 ? axis : 0]),
+            QString::fromLatin1(axis >= 0 ? kAxes[axis] : (scale ? "xyz" : "x")),
             typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
     }
     statusBar()->showMessage(
@@ -571,8 +580,10 @@ void MainWindow::worldChanged() {
     // The gizmo shows where a grab would move something, in the live world only.
     const bool editable =
         _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
-    _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
-                          editable ? _selection->constrainedAxis() : -1);
+    _renderView->setGizmo(
+        editable ? _selection->grabCenterWorld() : std::nullopt,
+        editable ? _selection->constrainedAxis() : -1,
+        editable && _selection->moveKind() == tools::SelectionTool::MoveKind::Scale);
     _renderView->worldChanged();
 }
 

@@ -241,7 +241,7 @@ void RenderView::paintGL() {
     params.lighting = _lighting;
     if (const auto gizmo = gizmoPlacement()) {
         params.gizmo = render::GizmoOverlay{glm::vec3(gizmo->originWorld),
-                                            float(gizmo->lengthWorld), _gizmoAxis};
+                                            float(gizmo->lengthWorld), _gizmoAxis, _gizmoScale};
     }
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
@@ -342,10 +342,11 @@ void RenderView::setDefaultShading(ShadingMode mode) {
     update();
 }
 
-void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis) {
-    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis) {
+void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis, bool scale) {
+    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis || scale != _gizmoScale) {
         _gizmoOrigin = originWorld;
         _gizmoAxis = highlightedAxis;
+        _gizmoScale = scale;
         update();
     }
 }
@@ -534,6 +535,12 @@ void RenderView::keyPressEvent(QKeyEvent* event) {
         return;
     }
     if (grabKeyPressed(*event)) {
+        event->accept();
+        return;
+    }
+    if ((pressed == Qt::Key_1 || pressed == Qt::Key_2) && !event->isAutoRepeat() &&
+        !(event->modifiers() & (Qt::KeypadModifier | Qt::ControlModifier | Qt::AltModifier))) {
+        emit gizmoModeKey(pressed == Qt::Key_1 ? 1 : 2);
         event->accept();
         return;
     }

@@ -99,7 +99,8 @@ public:
     /// Shows the transform gizmo's handles at `originWorld` (none: hidden), the axis
     /// `highlightedAxis` bright. A left press on a handle reports gizmoPressed instead of
     /// turning the camera; the drag then reports grabMoved and its release grabEnded(true).
-    void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1);
+    void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1,
+                  bool scale = false);
     /// Where the gizmo is for the current camera, if it shows.
     std::optional<tools::TransformGizmo::Placement> gizmoPlacement() const;
 
@@ -127,6 +128,8 @@ signals:
     void grabEnded(bool keep);
     /// A left press on the gizmo's handle of `axis` (0 x, 1 y, 2 z).
     void gizmoPressed(QPointF devicePx, int axis);
+    /// 1 or 2 outside a grab: the gizmo's translate or scale mode.
+    void gizmoModeKey(int mode);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
     /// names the button held (right before middle), or none.
@@ -177,6 +180,7 @@ private:
     bool _grabbing = false;
     std::optional<glm::dvec3> _gizmoOrigin;
     int _gizmoAxis = -1;
+    bool _gizmoScale = false;
     bool _gizmoHeld = false;  // the left button went down on a handle
     QPointF _cursorPx;        // the cursor's last position in the view, device pixels
 };

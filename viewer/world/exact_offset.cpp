@@ -115,6 +115,47 @@ std::optional<ExactOffset> ExactOffset::addedTo(std::string_view startText, doub
     return ExactOffset(sum.text(), sum.toDouble());
 }
 
+std::optional<ExactOffset> ExactOffset::ofCoordinate(std::string_view text, double value) {
+    if (text.empty()) {
+        return fromDouble(value);
+    }
+    Mpq exact;
+    if (!exact.read(text)) {
+        return std::nullopt;
+    }
+    return ExactOffset(exact.text(), exact.toDouble());
+}
+
+ExactOffset ExactOffset::plus(const ExactOffset& other) const {
+    return combined(other, Operation::Add);
+}
+
+ExactOffset ExactOffset::minus(const ExactOffset& other) const {
+    return combined(other, Operation::Subtract);
+}
+
+ExactOffset ExactOffset::times(const ExactOffset& other) const {
+    return combined(other, Operation::Multiply);
+}
+
+ExactOffset ExactOffset::combined(const ExactOffset& other, Operation operation) const {
+    Mpq a, b;
+    a.read(_text);
+    b.read(other._text);
+    switch (operation) {
+        case Operation::Add:
+            mpq_add(a.get(), a.get(), b.get());
+            break;
+        case Operation::Subtract:
+            mpq_sub(a.get(), a.get(), b.get());
+            break;
+        case Operation::Multiply:
+            mpq_mul(a.get(), a.get(), b.get());
+            break;
+    }
+    return ExactOffset(a.text(), a.toDouble());
+}
+
 std::optional<ExactOffset> ExactOffset::dividedBy(double divisor) const {
     if (!std::isfinite(divisor) || divisor == 0.0) {
         return std::nullopt;

@@ -30,8 +30,17 @@ public:
     std::optional<ExactOffset> addedTo(std::string_view startText, double start) const;
     /// This value divided by a finite non-zero double, exactly; nothing for 0 or NaN.
     std::optional<ExactOffset> dividedBy(double divisor) const;
+    /// A coordinate as an exact value: its exact text, or the double `value` when the text
+    /// is empty. Nothing when the text is not a rational.
+    static std::optional<ExactOffset> ofCoordinate(std::string_view text, double value);
+    /// Exact arithmetic.
+    ExactOffset plus(const ExactOffset& other) const;
+    ExactOffset minus(const ExactOffset& other) const;
+    ExactOffset times(const ExactOffset& other) const;
 
 private:
+    enum class Operation { Add, Subtract, Multiply };
+    ExactOffset combined(const ExactOffset& other, Operation operation) const;
     ExactOffset(std::string text, double approx) : _text(std::move(text)), _approx(approx) {}
 
     std::string _text;
