@@ -42,6 +42,10 @@ struct OperatorHostRig {
         window.stop();
     }
 
+    ui::MainWindow& mainWindow() { return *window.window; }
+    ui::RenderView* view() { return window.window->renderView(); }
+    const World& world() const { return window.core->world(); }
+
     /// Ctrl+Shift+P in the render view (Scene > Platonic Solid, a cube by default): the
     /// cube once it has its eight corners, framed in the view; nothing when none came.
     std::optional<MeshKey> makeCube() {

@@ -32,18 +32,18 @@ private slots:
     void init() {
         const std::string error = _rig.start();
         QVERIFY2(error.empty(), error.c_str());
+        const std::optional<MeshKey> cube = _rig.makeCube();
+        QVERIFY2(cube.has_value(), "Ctrl+Shift+P made no cube");
+        _cube = *cube;
     }
 
     void cleanup() { _rig.stop(); }
 
     void yHandleMovesTheSelectedVertexAlongY() {
-        nb::viewer::ui::MainWindow& window = *_rig.window.window;
-        nb::viewer::ui::RenderView* view = window.renderView();
-        const auto& world = _rig.window.core->world();
-        const std::optional<MeshKey> made = _rig.makeCube();
-        QVERIFY2(made.has_value(), "Ctrl+Shift+P made no cube");
-        const MeshKey cube = *made;
-        const MeshGraph& graph = world.mesh(cube)->graph();
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
+        const MeshKey cube = _cube;
+        const MeshGraph& graph = _rig.world().mesh(cube)->graph();
         VertexId corner{};
         for (nb::viewer::Slot s = 0; s < graph.vertexSlotCount(); ++s) {
             if (nb::viewer::testing::pickable(window, cube, VertexId{graph.vertexIds()[s]})) {
@@ -52,7 +52,7 @@ private slots:
             }
         }
         rightClickVertex(window, cube, corner);  // selects the cube
-        QVERIFY(world.isSelected(nb::viewer::EntityKey::mesh(cube)));
+        QVERIFY(_rig.world().isSelected(nb::viewer::EntityKey::mesh(cube)));
         QVERIFY2(!view->gizmoPlacement(), "no gizmo in object mode");
         QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Tab, {},
                                     [&] { return window.editModeAction()->isChecked(); }));
@@ -112,13 +112,10 @@ private slots:
     }
 
     void twoScalesTheSelectionByKeyboardExactly() {
-        nb::viewer::ui::MainWindow& window = *_rig.window.window;
-        nb::viewer::ui::RenderView* view = window.renderView();
-        const auto& world = _rig.window.core->world();
-        const std::optional<MeshKey> made = _rig.makeCube();
-        QVERIFY2(made.has_value(), "Ctrl+Shift+P made no cube");
-        const MeshKey cube = *made;
-        const MeshGraph& graph = world.mesh(cube)->graph();
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
+        const MeshKey cube = _cube;
+        const MeshGraph& graph = _rig.world().mesh(cube)->graph();
         // Two corners of one face edge along x, both clickable.
         std::optional<std::pair<VertexId, VertexId>> edge;
         for (const auto& cycle : nb::viewer::testing::faceCycles(graph)) {
@@ -166,13 +163,14 @@ private slots:
 private:
     // A mouse move with the left button held (QTest's moves carry no button or modifier).
     void moveWithLeftHeld(QPoint to, Qt::KeyboardModifiers modifiers) {
-        QWidget* view = _rig.window.window->renderView();
+        QWidget* view = _rig.view();
         QMouseEvent move(QEvent::MouseMove, QPointF(to), view->mapToGlobal(QPointF(to)),
                          Qt::NoButton, Qt::LeftButton, modifiers);
         QCoreApplication::sendEvent(view, &move);
     }
 
     nb::viewer::testing::OperatorHostRig _rig;
+    MeshKey _cube{};
 };
 
 QTEST_MAIN(TransformGizmoGuiTest)

@@ -72,9 +72,9 @@ private slots:
     void cleanup() { _rig.stop(); }
 
     void wedgeFromCubeByMouseAndKeyboard() {
-        nb::viewer::ui::MainWindow& window = *_rig.window.window;
-        nb::viewer::ui::RenderView* view = window.renderView();
-        const auto& world = _rig.window.core->world();
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
+        const auto& world = _rig.world();
 
         // Ctrl+Shift+P: Scene > Platonic Solid, a cube by default.
         const std::optional<MeshKey> made = _rig.makeCube();
@@ -165,8 +165,8 @@ private slots:
 private:
     // Right click `keep`, Shift + right click `remove`, M: `remove` merges into `keep`.
     void mergePair(MeshKey mesh, VertexId keep, VertexId remove, std::size_t verticesAfter) {
-        nb::viewer::ui::MainWindow& window = *_rig.window.window;
-        const auto& world = _rig.window.core->world();
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        const auto& world = _rig.world();
         rightClickVertex(window, mesh, keep);
         rightClickVertex(window, mesh, remove, Qt::ShiftModifier);
         QCOMPARE(world.selection().vertices.size(), std::size_t(1));
@@ -181,8 +181,8 @@ private:
     // Saves the selected mesh with the Save Mesh operator (Ctrl+S, .geom by default) into
     // the operator host's mesh folder, in object mode as the thesis does; returns the file.
     std::filesystem::path saveSelectedAsGeom() {
-        nb::viewer::ui::MainWindow& window = *_rig.window.window;
-        nb::viewer::ui::RenderView* view = window.renderView();
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
         view->setFocus();
         if (!pressInActiveWindow(&window, view, Qt::Key_Tab, {},
                                  [&] { return !window.editModeAction()->isChecked(); })) {
