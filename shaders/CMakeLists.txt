@@ -21,7 +21,10 @@ set(NUBUCK_SHADER_FILES
   bare.vert
   bare.frag
   grid.vert
-  grid.frag)
+  grid.frag
+
+  gizmo.vert
+  gizmo.frag)
 
 set(shader_paths "")
 foreach(file IN LISTS NUBUCK_SHADER_FILES)

@@ -2,6 +2,7 @@
 
 #include "viewer/tools/world_picking.h"
 
+#include "viewer/world/animation_spec.h"
 #include "viewer/world/viewer_event.h"
 #include "viewer/world/world.h"
 
@@ -10,11 +11,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace nb::viewer {
+class ExactOffset;
 class ViewerCore;
-}
+}  // namespace nb::viewer
 
 namespace nb::viewer::tools {
 
@@ -35,6 +38,18 @@ namespace nb::viewer::tools {
 ///   G grabs the selected vertices the same way without a button held (the 2015 tool's
 ///   grab): a left click or Enter keeps them, a right click or Escape puts them back.
 ///
+/// While a drag or grab runs, X, Y or Z constrains the move to that world axis (again:
+/// free), Ctrl snaps the move to steps of kSnapStep world units, and typing a number
+/// (digits, '.', '-', Backspace) moves the vertices by exactly that much along the chosen
+/// axis (x when none is chosen), Blender style: G, Y, 1, Enter moves them by +1 in y. A
+/// typed move is exact: the world gets start + the typed decimal as rationals, and the
+/// client's EndDrag carries the offset exactly.
+///
+/// An editor enabled for edit mode only (VertexEditorSpec::editModeOnly, the operator
+/// host's meshes) acts as any mesh's vertices in edit mode (selected among the selected
+/// meshes, cleared with the mode) and in addition drags and grabs; in object mode a right
+/// click on it selects the mesh.
+///
 /// Edit mode (Tab in the window, the 2015 tool's object/edit mode): a right click selects
 /// the vertex of a selected mesh under the cursor instead of a mesh (Shift adds or removes
 /// it; a click on no such vertex clears the vertex selection, Shift + click keeps it), for
@@ -47,14 +62,34 @@ namespace nb::viewer::tools {
 class SelectionTool {
 public:
     enum class Mode { Object, Edit };
+    /// What drags, grabs and the gizmo's handles do to the vertices: move them, or scale
+    /// them about their centre (the window's keys 1 and 2, as the thesis' gizmo modes). A
+    /// scale follows the cursor's distance from the centre, constrained to the chosen axis
+    /// (none: all axes); a typed number is the factor, applied exactly.
+    enum class MoveKind { Translate, Scale };
 
     /// `picker` is shared with the other tools that look at the same clicks.
     SelectionTool(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
 
     /// A right button press at `cursorPx`. Returns true when the world's selection changed.
     bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
-    /// The cursor moved with the right button held. Returns true when vertices moved.
-    bool drag(const PickView& view, glm::vec2 cursorPx);
+    /// Ctrl's snapping step of a drag, in world units.
+    static constexpr double kSnapStep = 0.1;
+
+    /// The cursor moved with the right button held (or during a grab). `snap` (Ctrl)
+    /// rounds the move to kSnapStep. Returns true when vertices moved.
+    bool drag(const PickView& view, glm::vec2 cursorPx, bool snap = false);
+    /// During a drag or grab: constrains it to world axis 0 (x), 1 (y) or 2 (z), or frees
+    /// it when it was constrained to that axis already. Returns true when vertices moved.
+    bool constrainToAxis(const PickView& view, int axis);
+    /// During a drag or grab: a character of a typed move ('0'-'9', '.', '-'; '\b' erases
+    /// the last one). While the text is a number the vertices sit at start + that number
+    /// along the axis. Returns true when vertices moved; false when nothing is dragged or
+    /// the character is none of those.
+    bool typeCharacter(char character);
+    /// The typed text of the running drag (empty when none), and its axis (-1: none).
+    std::string typedText() const { return _drag ? _drag->typed : std::string(); }
+    int constrainedAxis() const { return _drag ? _drag->axis : -1; }
     /// The right button was released (or a grab confirmed): ends a drag where it is.
     void release();
     /// G: grabs the selected vertices of the first mesh with a vertex editor that has
@@ -62,6 +97,9 @@ public:
     /// held), release() keeps them where they are and cancel() puts them back. Returns
     /// false when nothing is selected to grab.
     bool grab(const PickView& view, glm::vec2 cursorPx);
+    /// The world centre of what grab() would move now (where the transform gizmo shows),
+    /// or nothing when it would move nothing.
+    std::optional<glm::dvec3> grabCenterWorld() const;
     /// Ends a drag or grab with the vertices back at their start (the client hears a
     /// Drag and an EndDrag there). Returns true when vertices moved back.
     bool cancel();
@@ -78,9 +116,14 @@ public:
     /// selection changed.
     bool setMode(Mode mode);
     Mode mode() const { return _mode; }
+    /// For the next drag or grab (a running one keeps its kind).
+    void setMoveKind(MoveKind kind) { _moveKind = kind; }
+    MoveKind moveKind() const { return _moveKind; }
 
     /// Whether a vertex drag is in progress (the button is held after a vertex press).
     bool dragging() const { return _drag && _drag->moved; }
+    /// Whether a drag or grab is started (moved or not yet).
+    bool hasDrag() const { return _drag.has_value(); }
 
 private:
     struct Drag {
@@ -89,9 +132,18 @@ private:
         glm::dvec3 anchor{0.0};  // world point under the cursor at the press
         glm::dvec3 planeNormal{0.0, 0.0, 1.0};
         std::vector<std::uint32_t> ids;
-        std::vector<double> start;  // mesh coordinates at the press, xyz per id
+        std::vector<double> start;            // mesh coordinates at the press, xyz per id
+        std::vector<std::string> startExact;  // their exact texts, xyz per id ("" = none)
         std::vector<double> current;
         bool moved = false;
+        int axis = -1;                         // the world axis the move is constrained to, -1 none
+        glm::vec2 cursorPx{};                  // the cursor's last position
+        std::string typed;                     // a typed move's text
+        std::vector<std::string> exactOffset;  // of a typed move that was applied
+        MoveKind kind = MoveKind::Translate;
+        glm::dvec3 centerLocal{0.0};  // the start positions' centre, mesh coordinates
+        glm::dvec3 centerWorld{0.0};
+        double anchorDistance = 0.0;  // the anchor's distance from the centre (world)
     };
 
     // Selects `mesh` alone (Shift: toggles it); no mesh clears unless Shift. Tells the
@@ -103,7 +155,25 @@ private:
     bool pressInEditMode(const PickView& view, glm::vec2 cursorPx, bool shift);
     // Selects `vertex` alone in its mesh, or with Shift toggles it.
     void clickVertex(MeshKey mesh, VertexId vertex, bool shift);
+    // A vertex editor whose client keeps its vertex selection (not an edit-mode-only one).
     bool hasVertexEditor(MeshKey mesh) const;
+    // The editor that may drag the mesh's vertices in the current mode, or none.
+    const VertexEditorSpec* dragEditor(MeshKey mesh) const;
+    // Moves the dragged vertices to start + `worldDelta` (world units; only the editor's
+    // axes). False when the world refused (the drag then ended).
+    bool moveBy(glm::dvec3 worldDelta);
+    // Scales the dragged vertices about their centre by `factor` (see MoveKind).
+    bool scaleBy(double factor);
+    // Whether a scale changes coordinate `axis` (the editor's axes, the chosen one).
+    bool scales(int axis) const;
+    bool applyTypedScale(const ExactOffset& factor);
+    // Moves the dragged vertices to `next` (mesh coordinates, xyz per id), with exact
+    // texts when `exact` is not empty; tells the client (BeginDrag first).
+    bool moveTo(std::vector<double> next, const std::vector<std::string>& exact);
+    // What grab() would move, with its world centre in `centerWorld`.
+    std::optional<Drag> grabbable(glm::dvec3* centerWorld) const;
+    // Applies the typed text as a move; false when it is not a number (yet).
+    bool applyTyped();
     // Starts a drag of `drag.ids` (positions in `drag.start`) in the plane through
     // `through` (world space) under the cursor. False when the cursor's ray misses it.
     bool beginDrag(Drag drag, const PickView& view, glm::vec2 cursorPx, glm::dvec3 through);
@@ -111,12 +181,14 @@ private:
     // Tells the clients (and returns true) when the world changed since `revision`.
     bool changedSince(std::uint64_t revision);
     void sendVertexEdit(MeshKey mesh, EditReason reason, const std::vector<std::uint32_t>& ids,
-                        const std::vector<double>& positions);
+                        const std::vector<double>& positions,
+                        const std::vector<std::string>& exactOffset = {});
 
     ViewerCore& _core;
     WorldPicker& _picker;
     std::optional<Drag> _drag;
     Mode _mode = Mode::Object;
+    MoveKind _moveKind = MoveKind::Translate;
 };
 
 }  // namespace nb::viewer::tools

@@ -106,13 +106,17 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         }
     });
     // A drag with the right button held and a grab's cursor moves do the same.
-    auto dragTo = [this](QPointF at) {
-        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())})) {
+    auto dragTo = [this](QPointF at, bool snap) {
+        if (_selection->drag(_renderView->pickView(), {float(at.x()), float(at.y())}, snap)) {
             worldChanged();
         }
+        showGrabStatus();
     };
     connect(_renderView, &RenderView::rightDragged, this, dragTo);
-    connect(_renderView, &RenderView::rightReleased, this, [this] { _selection->release(); });
+    connect(_renderView, &RenderView::rightReleased, this, [this] {
+        _selection->release();
+        showGrabStatus();
+    });
     connect(_renderView, &RenderView::grabKey, this, [this](QPointF at) {
         if (refuseEdit()) {
             return;
@@ -121,6 +125,39 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
             _selection->grab(_renderView->pickView(), {float(at.x()), float(at.y())}));
     });
     connect(_renderView, &RenderView::grabMoved, this, dragTo);
+    // A handle of the gizmo: a grab constrained to its axis, held while the button is.
+    connect(_renderView, &RenderView::gizmoPressed, this, [this](QPointF at, int axis) {
+        if (refuseEdit()) {
+            return;
+        }
+        const tools::PickView view = _renderView->pickView();
+        if (_selection->grab(view, {float(at.x()), float(at.y())})) {
+            _selection->constrainToAxis(view, axis);
+            _renderView->setGrabbing(true);
+        }
+        showGrabStatus();
+        worldChanged();
+    });
+    connect(_renderView, &RenderView::gizmoModeKey, this, [this](int mode) {
+        using Kind = tools::SelectionTool::MoveKind;
+        _selection->setMoveKind(mode == 2 ? Kind::Scale : Kind::Translate);
+        statusBar()->showMessage(
+            mode == 2 ? tr("Gizmo: scale (1: translate)") : tr("Gizmo: translate (2: scale)"),
+            3000);
+        worldChanged();
+    });
+    connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
+        if (_selection->constrainToAxis(_renderView->pickView(), axis)) {
+            worldChanged();
+        }
+        showGrabStatus();
+    });
+    connect(_renderView, &RenderView::grabTyped, this, [this](char character) {
+        if (_selection->typeCharacter(character)) {
+            worldChanged();
+        }
+        showGrabStatus();
+    });
     connect(_renderView, &RenderView::grabEnded, this, [this](bool keep) {
         _renderView->setGrabbing(false);
         if (keep) {
@@ -128,6 +165,7 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         } else if (_selection->cancel()) {
             worldChanged();
         }
+        showGrabStatus();
     });
     _operatorInput = std::make_unique<tools::OperatorInput>(_core, _picker);
     _moveFlush = new QTimer(this);
@@ -423,6 +461,29 @@ void MainWindow::buildMenus() {
     step->addAction(_stepControls->abortAction());
 }
 
+void MainWindow::showGrabStatus() {
+    if (!_selection->hasDrag()) {
+        if (_grabStatusShown) {  // other messages (e.g. why editing is off) stay
+            statusBar()->clearMessage();
+            _grabStatusShown = false;
+        }
+        return;
+    }
+    _grabStatusShown = true;
+    static const char* const kAxes[] = {"x", "y", "z"};
+    const int axis = _selection->constrainedAxis();
+    const std::string typed = _selection->typedText();
+    const bool scale = _selection->moveKind() == tools::SelectionTool::MoveKind::Scale;
+    QString text = scale ? tr("Scale") : tr("Move");
+    if (axis >= 0 || !typed.empty()) {
+        text += QStringLiteral(" %1: %2").arg(
+            QString::fromLatin1(axis >= 0 ? kAxes[axis] : (scale ? "xyz" : "x")),
+            typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
+    }
+    statusBar()->showMessage(
+        text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));
+}
+
 void MainWindow::buildModeSwitch() {
     _editMode = new QAction(tr("Edit Mode"), this);
     _editMode->setObjectName(QStringLiteral("actionEditMode"));
@@ -554,6 +615,13 @@ void MainWindow::worldChanged() {
     _timeline->refresh();
     _outliner->refresh(_core.shownWorld());
     _inspector->refresh();
+    // The gizmo shows where a grab would move something, in the live world only.
+    const bool editable =
+        _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
+    _renderView->setGizmo(
+        editable ? _selection->grabCenterWorld() : std::nullopt,
+        editable ? _selection->constrainedAxis() : -1,
+        editable && _selection->moveKind() == tools::SelectionTool::MoveKind::Scale);
     _renderView->worldChanged();
 }
 

@@ -177,6 +177,8 @@ private:
     void showOperatorPanel();
     void applyEdit(MeshKey mesh, const MeshPropertiesUpdate& update);
     void buildModeSwitch();
+    // The status bar line of a running grab or drag: its axis, its typed number, its keys.
+    void showGrabStatus();
     void addConfigVariables();
     void restoreSettings();
     // The r_stats readout: "frame 4.2 ms, 1.2 M triangles, 30 k edges, 0 B uploaded, ..."
@@ -203,7 +205,8 @@ private:
     QLabel* _connections = nullptr;
     QLabel* _frameStats = nullptr;  // r_stats 1: frame time, triangles, uploads
     QAction* _editMode = nullptr;
-    QAction* _grid = nullptr;  // View > Grid and Axes, the r_grid variable
+    QAction* _grid = nullptr;       // View > Grid and Axes, the r_grid variable
+    bool _grabStatusShown = false;  // the status bar shows a grab's line
     QLabel* _modeLabel = nullptr;
     OperatorPanel* _operatorPanel = nullptr;
     QDockWidget* _operatorDock = nullptr;

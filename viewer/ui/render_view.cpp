@@ -105,6 +105,44 @@ std::optional<std::pair<input::CameraKey, bool>> numpadKey(const QKeyEvent& even
     return std::nullopt;
 }
 
+// The world axis a key chooses during a grab (X, Y, Z without Ctrl or Alt), or -1.
+int grabAxisOf(const QKeyEvent& event) {
+    if (event.modifiers() & (Qt::ControlModifier | Qt::AltModifier)) {
+        return -1;
+    }
+    switch (event.key()) {
+        case Qt::Key_X:
+            return 0;
+        case Qt::Key_Y:
+            return 1;
+        case Qt::Key_Z:
+            return 2;
+        default:
+            return -1;
+    }
+}
+
+// The character a key types into a grab's number ('\b' for Backspace), or 0.
+char grabCharacterOf(const QKeyEvent& event) {
+    if (event.modifiers() & (Qt::ControlModifier | Qt::AltModifier)) {
+        return 0;
+    }
+    const int key = event.key();
+    if (key >= Qt::Key_0 && key <= Qt::Key_9) {
+        return char('0' + (key - Qt::Key_0));
+    }
+    switch (key) {
+        case Qt::Key_Period:
+            return '.';
+        case Qt::Key_Minus:
+            return '-';
+        case Qt::Key_Backspace:
+            return '\b';
+        default:
+            return 0;
+    }
+}
+
 }  // namespace
 
 RenderView::RenderView(const World& world, QWidget* parent)
@@ -208,6 +246,10 @@ void RenderView::paintGL() {
     params.lighting = _lighting;
     if (_gridVisible) {
         params.grid = scene::sceneGrid(*_world, _camera.upAxis());
+    }
+    if (const auto gizmo = gizmoPlacement()) {
+        params.gizmo = render::GizmoOverlay{glm::vec3(gizmo->originWorld),
+                                            float(gizmo->lengthWorld), _gizmoAxis, _gizmoScale};
     }
     _gl->renderer.render(_gl->scene, params);
     ++_frameCount;
@@ -316,6 +358,22 @@ void RenderView::setDefaultShading(ShadingMode mode) {
     update();
 }
 
+void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis, bool scale) {
+    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis || scale != _gizmoScale) {
+        _gizmoOrigin = originWorld;
+        _gizmoAxis = highlightedAxis;
+        _gizmoScale = scale;
+        update();
+    }
+}
+
+std::optional<tools::TransformGizmo::Placement> RenderView::gizmoPlacement() const {
+    if (!_gizmoOrigin) {
+        return std::nullopt;
+    }
+    return tools::TransformGizmo::place(pickView(), *_gizmoOrigin);
+}
+
 tools::PickView RenderView::pickView() const {
     const glm::ivec2 size = devicePixels();
     tools::PickView view;
@@ -361,6 +419,19 @@ void RenderView::mousePressEvent(QMouseEvent* event) {
         reportMouse(MouseAction::Press, eventButtonOf(event->button()), event->modifiers(),
                     event->position());
     }
+    if (event->button() == Qt::LeftButton && !_rightHeld) {
+        const auto gizmo = gizmoPlacement();
+        const auto axis = gizmo
+                              ? tools::TransformGizmo::handleAt(
+                                    pickView(), *gizmo, {float(position.x()), float(position.y())})
+                              : std::nullopt;
+        if (axis) {
+            _gizmoHeld = true;
+            emit gizmoPressed(position, *axis);
+            event->accept();
+            return;
+        }
+    }
     if (event->button() == Qt::RightButton) {
         _rightHeld = true;
         emit rightPressed(position, event->modifiers() & Qt::ShiftModifier);
@@ -384,12 +455,13 @@ void RenderView::mouseMoveEvent(QMouseEvent* event) {
                                                                          : MouseButton::None;
         reportMouse(MouseAction::Move, held, event->modifiers(), event->position());
     }
+    const bool snap = event->modifiers() & Qt::ControlModifier;
     if (_grabbing) {
-        emit grabMoved(position);
+        emit grabMoved(position, snap);
         return;
     }
     if (_rightHeld) {
-        emit rightDragged(position);
+        emit rightDragged(position, snap);
         return;
     }
     if (_controller.move({float(position.x()), float(position.y())})) {
@@ -406,6 +478,13 @@ void RenderView::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() == Qt::RightButton && _rightHeld) {
         _rightHeld = false;
         emit rightReleased();
+        return;
+    }
+    if (event->button() == Qt::LeftButton && _gizmoHeld) {
+        _gizmoHeld = false;
+        if (_grabbing) {
+            emit grabEnded(true);
+        }
         return;
     }
     if (const auto button = buttonOf(event->button())) {
@@ -436,11 +515,48 @@ void RenderView::wheelEvent(QWheelEvent* event) {
     event->accept();
 }
 
+bool RenderView::event(QEvent* event) {
+    // During a grab its keys are the grab's, not the menus' (X would delete the mesh).
+    if (event->type() == QEvent::ShortcutOverride && (_grabbing || _rightHeld)) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        if (grabCharacterOf(*key) || grabAxisOf(*key) >= 0) {
+            event->accept();
+            return true;
+        }
+    }
+    return QOpenGLWidget::event(event);
+}
+
+bool RenderView::grabKeyPressed(const QKeyEvent& event) {
+    if (!_grabbing && !_rightHeld) {
+        return false;
+    }
+    if (const int axis = grabAxisOf(event); axis >= 0) {
+        emit grabAxis(axis);
+        return true;
+    }
+    if (const char character = grabCharacterOf(event)) {
+        emit grabTyped(character);
+        return true;
+    }
+    return false;
+}
+
 void RenderView::keyPressEvent(QKeyEvent* event) {
     const int pressed = event->key();
     if (_grabbing &&
         (pressed == Qt::Key_Escape || pressed == Qt::Key_Return || pressed == Qt::Key_Enter)) {
         emit grabEnded(pressed != Qt::Key_Escape);
+        event->accept();
+        return;
+    }
+    if (grabKeyPressed(*event)) {
+        event->accept();
+        return;
+    }
+    if ((pressed == Qt::Key_1 || pressed == Qt::Key_2) && !event->isAutoRepeat() &&
+        !(event->modifiers() & (Qt::KeypadModifier | Qt::ControlModifier | Qt::AltModifier))) {
+        emit gizmoModeKey(pressed == Qt::Key_1 ? 1 : 2);
         event->accept();
         return;
     }

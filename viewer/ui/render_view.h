@@ -6,6 +6,7 @@
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/element_highlight.h"
 #include "viewer/scene/svg_export.h"
+#include "viewer/tools/transform_gizmo.h"
 #include "viewer/tools/world_picking.h"
 
 #include "viewer/world/viewer_event.h"
@@ -13,6 +14,7 @@
 #include <QOpenGLWidget>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include <map>
 #include <memory>
@@ -100,9 +102,19 @@ public:
     tools::PickView pickView() const;
 
     /// While on, the cursor moves what G grabbed: moves report grabMoved, a left click or
-    /// Enter grabEnded(true), a right click or Escape grabEnded(false).
+    /// Enter grabEnded(true), a right click or Escape grabEnded(false). During a grab or a
+    /// right-button drag, X, Y and Z report grabAxis, and digits, '.', '-' and Backspace
+    /// grabTyped (menu shortcuts on those keys wait until it ends).
     void setGrabbing(bool on) { _grabbing = on; }
     bool grabbing() const { return _grabbing; }
+
+    /// Shows the transform gizmo's handles at `originWorld` (none: hidden), the axis
+    /// `highlightedAxis` bright. A left press on a handle reports gizmoPressed instead of
+    /// turning the camera; the drag then reports grabMoved and its release grabEnded(true).
+    void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1,
+                  bool scale = false);
+    /// Where the gizmo is for the current camera, if it shows.
+    std::optional<tools::TransformGizmo::Placement> gizmoPlacement() const;
 
     /// Frames painted so far.
     std::uint64_t frameCount() const { return _frameCount; }
@@ -116,12 +128,20 @@ signals:
     /// The right button went down at `devicePx` (device pixels from the top-left corner).
     void rightPressed(QPointF devicePx, bool shift);
     /// The cursor moved with the right button held.
-    void rightDragged(QPointF devicePx);
+    void rightDragged(QPointF devicePx, bool snap);
     void rightReleased();
     /// G was pressed with the cursor at `devicePx` (its last position in the view).
     void grabKey(QPointF devicePx);
-    void grabMoved(QPointF devicePx);
+    void grabMoved(QPointF devicePx, bool snap);
+    /// A world axis (0 x, 1 y, 2 z) chosen during a grab or drag.
+    void grabAxis(int axis);
+    /// A character of a typed move during a grab or drag ('\b' erases).
+    void grabTyped(char character);
     void grabEnded(bool keep);
+    /// A left press on the gizmo's handle of `axis` (0 x, 1 y, 2 z).
+    void gizmoPressed(QPointF devicePx, int axis);
+    /// 1 or 2 outside a grab: the gizmo's translate or scale mode.
+    void gizmoModeKey(int mode);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
     /// names the button held (right before middle), or none.
@@ -143,6 +163,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    bool event(QEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
@@ -155,6 +176,8 @@ private:
     void reportMouse(MouseAction action, MouseButton button, Qt::KeyboardModifiers modifiers,
                      QPointF position, double wheelDelta = 0.0);
     void reportKey(KeyAction action, const QKeyEvent& event);
+    // A key of a running grab or drag (axis or typed move): emits and returns true.
+    bool grabKeyPressed(const QKeyEvent& event);
 
     const World* _world;
     std::map<MeshKey, scene::ElementHighlight> _highlights;
@@ -172,7 +195,11 @@ private:
     bool _framedOnce = false;
     bool _rightHeld = false;
     bool _grabbing = false;
-    QPointF _cursorPx;  // the cursor's last position in the view, device pixels
+    std::optional<glm::dvec3> _gizmoOrigin;
+    int _gizmoAxis = -1;
+    bool _gizmoScale = false;
+    bool _gizmoHeld = false;  // the left button went down on a handle
+    QPointF _cursorPx;        // the cursor's last position in the view, device pixels
 };
 
 }  // namespace nb::viewer::ui
