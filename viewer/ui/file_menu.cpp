@@ -65,7 +65,8 @@ void FileMenu::addTo(QMenu* file) {
     file->addSeparator();
     QAction* save = file->addAction(tr("Save &As..."), this, &FileMenu::saveAs);
     save->setObjectName(QStringLiteral("actionSaveAs"));
-    save->setShortcut(QKeySequence::SaveAs);
+    // Spelled out: QKeySequence::SaveAs is empty on platforms without a desktop theme.
+    save->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     save->setStatusTip(tr("Save the selected meshes to a .obj, .off or .geom file"));
 }
 
