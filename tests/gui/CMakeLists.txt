@@ -87,12 +87,13 @@ nubuck_add_gui_test(nb_gui_lecture_test
   LABELS classroom)
 
 # A sample under the Stepping toolbar: the main window with the sample as a child process.
-if(TARGET preparata_hong)
+if(TARGET preparata_hong AND TARGET lawson_flips)
   nubuck_add_gui_test(nb_gui_sample_stepping_test
     SOURCES sample_stepping_gui_test.cpp window_rig.h
     LIBRARIES nb_viewer_ui nb_viewer_core nb_test_support
     LABELS samples integration)
   target_compile_definitions(nb_gui_sample_stepping_test PRIVATE
-    PREPARATA_HONG_PROGRAM="$<TARGET_FILE:preparata_hong>")
-  add_dependencies(nb_gui_sample_stepping_test preparata_hong)
+    PREPARATA_HONG_PROGRAM="$<TARGET_FILE:preparata_hong>"
+    LAWSON_FLIPS_PROGRAM="$<TARGET_FILE:lawson_flips>")
+  add_dependencies(nb_gui_sample_stepping_test preparata_hong lawson_flips)
 endif()

@@ -1,7 +1,7 @@
 // A sample under the Stepping toolbar, driven as a user drives it: the real main window
-// and viewer core, the preparata_hong sample as a child process. Step shows each step of
-// the merge in the toolbar, Next Phase lets the rest of the wrap go by and stops at the
-// next phase, Run finishes; the sample then exits 0, its hull checked against CGAL.
+// and viewer core, the preparata_hong and lawson_flips samples as child processes. Step
+// shows each step in the toolbar, Next Phase lets the rest of a phase go by and stops at
+// the next one, Run finishes; the sample then exits 0, its result checked against CGAL.
 #include "child_process.h"
 #include "window_rig.h"
 
@@ -63,6 +63,38 @@ private slots:
                                  30000);
         QCOMPARE(*code, 0);
         QVERIFY2(sample.output().find("equals CGAL's convex_hull_3") != std::string::npos,
+                 sample.output().c_str());
+    }
+
+    void theFlipsStepNextPhaseAndRun() {
+        TempDir dir;
+        ChildProcess sample(LAWSON_FLIPS_PROGRAM, {"--points", "20", "--no-wait"},
+                            dir.path() + "/sample.log", {"NUBUCK_VIEWER=" + _rig.core->endpoint()});
+        auto waitingAt = [&](const char* text) {
+            return _steps->stepAction()->isEnabled() &&
+                   _steps->statusLabel()->text().contains(QString::fromUtf8(text));
+        };
+        // The initial triangulation, then a flip in its two halves, one step each.
+        for (const char* step : {"initial triangulation", "flip 1: edge", "replaced by"}) {
+            QTRY_VERIFY2_WITH_TIMEOUT(waitingAt(step),
+                                      qPrintable(QStringLiteral("not waiting at '%1' but at '%2'")
+                                                     .arg(step, _steps->statusLabel()->text())),
+                                      30000);
+            _steps->stepAction()->trigger();
+        }
+        // Next Phase: the other flips go by, up to the check against CGAL.
+        QTRY_VERIFY_WITH_TIMEOUT(waitingAt("flip 2: edge"), 10000);
+        _steps->nextPhaseAction()->trigger();
+        QTRY_VERIFY2_WITH_TIMEOUT(waitingAt("Delaunay_triangulation_2"),
+                                  qPrintable(_steps->statusLabel()->text()), 60000);
+        QVERIFY2(_steps->statusLabel()->text().contains(QStringLiteral("equals")),
+                 qPrintable(_steps->statusLabel()->text()));
+        _steps->runAction()->trigger();
+        std::optional<int> code;
+        QTRY_VERIFY_WITH_TIMEOUT((code = sample.wait(std::chrono::milliseconds(0))).has_value(),
+                                 30000);
+        QCOMPARE(*code, 0);
+        QVERIFY2(sample.output().find("equal CGAL's Delaunay_triangulation_2") != std::string::npos,
                  sample.output().c_str());
     }
 
