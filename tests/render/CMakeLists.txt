@@ -4,7 +4,7 @@ nubuck_add_gtest(nb_render_shader_test LABELS render
   SOURCES shader_compile_gl_test.cpp
   LIBRARIES nb_viewer_render nb_shaders)
 nubuck_add_gtest(nb_render_golden_test LABELS render TIMEOUT 180
-  SOURCES render_golden_gl_test.cpp
+  SOURCES render_golden_gl_test.cpp golden_image.h
   LIBRARIES nb_viewer_render nb_viewer_input)
 nubuck_add_gtest(nb_render_renderer_test LABELS render TIMEOUT 180
   SOURCES renderer_gl_test.cpp
@@ -41,7 +41,7 @@ nubuck_add_gtest(nb_render_headless_host_test LABELS render
   LIBRARIES nb_viewer_headless nb_viewer_core nb_proto cppzmq Qt6::Gui)
 target_include_directories(nb_render_headless_host_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/gui")
 nubuck_add_gtest(nb_render_readable_defaults_test LABELS render
-  SOURCES readable_defaults_gl_test.cpp
+  SOURCES readable_defaults_gl_test.cpp golden_image.h
   LIBRARIES nb_viewer_scene)
 target_compile_definitions(nb_render_readable_defaults_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")

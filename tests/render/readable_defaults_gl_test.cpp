@@ -3,7 +3,7 @@
 // set as points, a 2-D triangulation and a small polyhedron with all their elements. The
 // world -> scene sync -> renderer path, as the viewer draws it, against golden images.
 #include "gl_test_context.h"
-#include "image_compare.h"
+#include "golden_image.h"
 #include "test_scenes.h"
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/readable_detail.h"
@@ -18,11 +18,7 @@
 namespace nb::viewer::scene {
 namespace {
 
-using render::testing::compareImages;
-using render::testing::ImageTolerance;
-
-// As the other goldens (render_golden_gl_test.cpp).
-constexpr ImageTolerance kGoldenTolerance{10, 0.005, 24};
+using render::testing::expectMatchesGolden;
 constexpr glm::ivec2 kSize{240, 180};
 
 struct Shape {
@@ -136,24 +132,6 @@ protected:
             _renderer, _scene, render::testing::frameFor(_camera, kSize), kSize, {}, error);
         EXPECT_TRUE(image.has_value()) << error;
         return image.value_or(render::RgbaImage{});
-    }
-
-    void expectMatchesGolden(const render::RgbaImage& image, const std::string& name) {
-        std::filesystem::create_directories(render::testing::renderOutputDir());
-        const auto written = render::testing::renderOutputDir() / (name + ".png");
-        std::string error;
-        ASSERT_TRUE(render::writePng(image, written.string(), error)) << error;
-        const auto goldenPath = render::testing::goldenDir() / (name + ".png");
-        ASSERT_TRUE(std::filesystem::exists(goldenPath))
-            << "no golden " << goldenPath << "; review " << written
-            << " and accept it with tests/render/accept_goldens.sh";
-        const auto golden = render::readPng(goldenPath.string(), error);
-        ASSERT_TRUE(golden.has_value()) << error;
-        const auto comparison = compareImages(image, *golden, kGoldenTolerance);
-        EXPECT_TRUE(comparison.passes(kGoldenTolerance))
-            << name << ": " << comparison.differingPixels << " pixels differ, "
-            << comparison.unmatchedPixels << " not within a pixel of their colour; actual image in "
-            << written;
     }
 
     // How often `tag` occurs in the SVG export of the view.

@@ -2,7 +2,7 @@
 // tolerance. New or changed images: review build/<preset>/render-output/*.png, then run
 // tests/render/accept_goldens.sh.
 #include "gl_test_context.h"
-#include "image_compare.h"
+#include "golden_image.h"
 #include "test_scenes.h"
 #include "viewer/render/offscreen_renderer.h"
 
@@ -11,16 +11,7 @@
 namespace nb::viewer::render {
 namespace {
 
-using testing::compareImages;
-using testing::ImageTolerance;
-
-// Edges that move by a pixel may change up to 0.5 % of the pixels, and thin features are
-// smaller than that: the dashed hidden lines of element_styles_hidden_lines are 181 pixels
-// (0.31 %), one vertex disc of cube_perspective about 60. Lost, each leaves that many
-// pixels with no pixel of their colour nearby (measured: 203 and 160 for the hidden lines
-// and the square vertices of element_styles_hidden_lines). A one-pixel move of the whole
-// view leaves 0 to 4 such pixels, a sub-pixel move up to 77 while over 1.4 % differ.
-constexpr ImageTolerance kGoldenTolerance{10, 0.005, 24};
+using testing::expectMatchesGolden;
 
 class RenderGoldenGlTest : public testing::GlTest {
 protected:
@@ -41,26 +32,6 @@ protected:
             renderImage(_renderer, _scene, testing::frameFor(camera, sizePx), sizePx, {}, error);
         EXPECT_TRUE(image.has_value()) << error;
         return image.value_or(RgbaImage{});
-    }
-
-    void expectMatchesGolden(const RgbaImage& image, const std::string& name) {
-        std::filesystem::create_directories(testing::renderOutputDir());
-        const auto written = testing::renderOutputDir() / (name + ".png");
-        std::string error;
-        ASSERT_TRUE(writePng(image, written.string(), error)) << error;
-        const auto goldenPath = testing::goldenDir() / (name + ".png");
-        ASSERT_TRUE(std::filesystem::exists(goldenPath))
-            << "no golden " << goldenPath << "; review " << written
-            << " and accept it with tests/render/accept_goldens.sh";
-        const auto golden = readPng(goldenPath.string(), error);
-        ASSERT_TRUE(golden.has_value()) << error;
-        const auto comparison = compareImages(image, *golden, kGoldenTolerance);
-        EXPECT_TRUE(comparison.passes(kGoldenTolerance))
-            << name << ": " << comparison.differingPixels << " pixels ("
-            << comparison.differingFraction * 100.0 << " %) differ, " << comparison.unmatchedPixels
-            << " of them not within a pixel of their colour, "
-            << "max channel difference " << comparison.maxChannelDifference << "; actual image in "
-            << written;
     }
 
     Renderer _renderer;
