@@ -82,9 +82,8 @@ Result<bool> readExact(const google::protobuf::RepeatedPtrField<pb::Rational>& e
     return true;
 }
 
-Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
-    if (diff.reset())
-        g.clear();
+// Step 1: removed faces, edges and vertices, in that order.
+Result<void> applyRemovals(Graph& g, const pb::GraphDiff& diff) {
     for (int i = 0; i < diff.removed_faces_size(); ++i) {
         FaceId f{diff.removed_faces(i)};
         if (!g.contains(f))
@@ -107,7 +106,61 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
         }
         g.removeVertex(v);
     }
+    return {};
+}
 
+// A dense block above every id so far, without exact text: checked and added in one pass.
+Result<void> addDenseVertices(Graph& g, const pb::VertexBlock& vb, std::size_t vCount) {
+    const std::span<const double> xyz(vb.positions().data(), 3 * vCount);
+    for (std::size_t k = 0; k < xyz.size(); ++k) {
+        if (!std::isfinite(xyz[k])) {
+            return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * (k / 3)),
+                              "position is NaN or infinite");
+        }
+    }
+    A::appendVertices(g, vb.first_id(), xyz);
+    return {};
+}
+
+// Any other vertex block: vertex by vertex, at the ids it names, exact when it says so.
+Result<void> addVerticesOneByOne(Graph& g, const pb::VertexBlock& vb, std::size_t vCount) {
+    auto vIds = blockIds(vb, vCount, "added_vertices");
+    if (!vIds)
+        return vIds.error();
+    if (vCount > 0) {
+        // Room for the block at once (a snapshot holds whole meshes), unless its ids are
+        // far sparser than its count: those grow as they come.
+        const std::size_t bound = std::size_t{*std::max_element(vIds->begin(), vIds->end())} + 1;
+        if (bound <= std::size_t{g.vertexIdBound()} + 2 * vCount + 1024)
+            A::reserveVertices(g, bound, vCount);
+    }
+    for (std::size_t i = 0; i < vCount; ++i) {
+        Vec3 p{vb.positions(3 * i), vb.positions(3 * i + 1), vb.positions(3 * i + 2)};
+        if (!p.isFinite()) {
+            return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * i),
+                              "position is NaN or infinite");
+        }
+        VertexId id{(*vIds)[i]};
+        if (g.contains(id)) {
+            return fieldError(ErrorCode::DuplicateId, at("added_vertices.ids", i),
+                              "vertex " + std::to_string(id.value()) + " exists");
+        }
+        ExactPoint3 e;
+        auto hasExact = vb.exact_size() > 0 ? readExact(vb.exact(), i, "added_vertices.exact", e)
+                                            : Result<bool>(false);
+        if (!hasExact)
+            return hasExact.error();
+        if (hasExact.value()) {
+            g.insertVertex(id, e);
+        } else {
+            g.insertVertex(id, p);
+        }
+    }
+    return {};
+}
+
+// Step 2: the added vertices.
+Result<void> applyAddedVertices(Graph& g, const pb::GraphDiff& diff) {
     const auto& vb = diff.added_vertices();
     if (vb.positions_size() % 3 != 0) {
         return fieldError(ErrorCode::InvalidArgument, "added_vertices.positions",
@@ -123,52 +176,13 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
     const bool dense = vCount > 0 && vb.ids_size() == 0 && vb.exact_size() == 0 &&
                        vb.first_id() >= g.vertexIdBound() &&
                        std::uint64_t{vb.first_id()} + vCount < 0xffffffffull;
-    if (dense) {
-        const std::span<const double> xyz(vb.positions().data(), 3 * vCount);
-        for (std::size_t k = 0; k < xyz.size(); ++k) {
-            if (!std::isfinite(xyz[k])) {
-                return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * (k / 3)),
-                                  "position is NaN or infinite");
-            }
-        }
-        A::appendVertices(g, vb.first_id(), xyz);
-    } else {
-        auto vIds = blockIds(vb, vCount, "added_vertices");
-        if (!vIds)
-            return vIds.error();
-        if (vCount > 0) {
-            // Room for the block at once (a snapshot holds whole meshes), unless its ids are
-            // far sparser than its count: those grow as they come.
-            const std::size_t bound =
-                std::size_t{*std::max_element(vIds->begin(), vIds->end())} + 1;
-            if (bound <= std::size_t{g.vertexIdBound()} + 2 * vCount + 1024)
-                A::reserveVertices(g, bound, vCount);
-        }
-        for (std::size_t i = 0; i < vCount; ++i) {
-            Vec3 p{vb.positions(3 * i), vb.positions(3 * i + 1), vb.positions(3 * i + 2)};
-            if (!p.isFinite()) {
-                return fieldError(ErrorCode::NotFinite, at("added_vertices.positions", 3 * i),
-                                  "position is NaN or infinite");
-            }
-            VertexId id{(*vIds)[i]};
-            if (g.contains(id)) {
-                return fieldError(ErrorCode::DuplicateId, at("added_vertices.ids", i),
-                                  "vertex " + std::to_string(id.value()) + " exists");
-            }
-            ExactPoint3 e;
-            auto hasExact = vb.exact_size() > 0
-                                ? readExact(vb.exact(), i, "added_vertices.exact", e)
-                                : Result<bool>(false);
-            if (!hasExact)
-                return hasExact.error();
-            if (hasExact.value()) {
-                g.insertVertex(id, e);
-            } else {
-                g.insertVertex(id, p);
-            }
-        }
-    }
+    if (dense)
+        return addDenseVertices(g, vb, vCount);
+    return addVerticesOneByOne(g, vb, vCount);
+}
 
+// Step 3: the added edges.
+Result<void> applyAddedEdges(Graph& g, const pb::GraphDiff& diff) {
     const auto& eb = diff.added_edges();
     if (eb.endpoints_size() % 2 != 0) {
         return fieldError(ErrorCode::InvalidArgument, "added_edges.endpoints",
@@ -194,7 +208,11 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
         }
         g.insertEdge(id, u, v);
     }
+    return {};
+}
 
+// Step 4: the added faces, with their implicit edges (PROTOCOL.md "Implicit edges").
+Result<void> applyAddedFaces(Graph& g, const pb::GraphDiff& diff) {
     const auto& fb = diff.added_faces();
     std::size_t fCount = 0;
     if (fb.uniform_size() > 0) {
@@ -249,7 +267,11 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
         }
         offset += size;
     }
+    return {};
+}
 
+// Step 5: the moved vertices (sparse, or a dense block of protocol 1.1).
+Result<void> applyMoves(Graph& g, const pb::GraphDiff& diff) {
     const auto& mv = diff.moved_vertices();
     // A dense block (protocol 1.1) lists no ids: they are first_id, first_id + 1, ...
     const bool denseMoves = mv.ids_size() == 0 && mv.positions_size() > 0;
@@ -283,7 +305,11 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
             g.setPosition(id, p);
         }
     }
+    return {};
+}
 
+// Step 6: the attribute blocks: colours, sizes, flags, labels.
+Result<void> applyColors(Graph& g, const pb::GraphDiff& diff) {
     for (int a = 0; a < diff.colors_size(); ++a) {
         const auto& attr = diff.colors(a);
         int k = kindIndex(attr.kind());
@@ -304,6 +330,10 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
                 A::setFaceRgba(g, id, attr.rgba(i));
         }
     }
+    return {};
+}
+
+Result<void> applySizes(Graph& g, const pb::GraphDiff& diff) {
     for (int a = 0; a < diff.sizes_size(); ++a) {
         const auto& attr = diff.sizes(a);
         int k = kindIndex(attr.kind());
@@ -325,6 +355,10 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
                 g.setSize(EdgeId{id}, value);
         }
     }
+    return {};
+}
+
+Result<void> applyFlags(Graph& g, const pb::GraphDiff& diff) {
     for (int a = 0; a < diff.flags_size(); ++a) {
         const auto& attr = diff.flags(a);
         int k = kindIndex(attr.kind());
@@ -350,6 +384,10 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
             }
         }
     }
+    return {};
+}
+
+Result<void> applyLabels(Graph& g, const pb::GraphDiff& diff) {
     for (int a = 0; a < diff.labels_size(); ++a) {
         const auto& attr = diff.labels(a);
         int k = kindIndex(attr.kind());
@@ -369,6 +407,19 @@ Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
             if (k == 2)
                 g.setLabel(FaceId{id}, attr.labels(i));
         }
+    }
+    return {};
+}
+
+// The steps in the order the viewer applies them; the first error stops.
+Result<void> applyTo(Graph& g, const pb::GraphDiff& diff) {
+    if (diff.reset())
+        g.clear();
+    using Step = Result<void> (*)(Graph&, const pb::GraphDiff&);
+    for (Step step : {applyRemovals, applyAddedVertices, applyAddedEdges, applyAddedFaces,
+                      applyMoves, applyColors, applySizes, applyFlags, applyLabels}) {
+        if (auto r = step(g, diff); !r)
+            return r;
     }
     return {};
 }
