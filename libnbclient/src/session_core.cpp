@@ -1,6 +1,7 @@
 // detail::SessionCore: queues, waits, event dispatch and connecting.
 #include "session_core.h"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -23,6 +24,24 @@ ClientInstance randomInstance() {
     return value;
 }
 
+// Set by the first session that takes the file named by NUBUCK_RECORD. The environment
+// itself is only read: changing it would race with every thread that reads it.
+std::atomic<bool> environmentRecordingTaken{false};
+
+// The file this session records into: ConnectOptions::recordPath, else NUBUCK_RECORD for
+// the first session of the process that reads it (later sessions must not write into the
+// same file), else none.
+std::string recordingPath(const ConnectOptions& options) {
+    if (!options.recordPath.empty())
+        return options.recordPath;
+    if (!options.recordFromEnvironment)
+        return {};
+    const char* env = std::getenv("NUBUCK_RECORD");
+    if (env == nullptr || *env == '\0' || environmentRecordingTaken.exchange(true))
+        return {};
+    return env;
+}
+
 std::string millis(std::chrono::milliseconds ms) {
     return std::to_string(ms.count()) + " ms";
 }
@@ -37,14 +56,8 @@ SessionCore::SessionCore(ConnectOptions options)
     IoConfig config{_endpoint,          _options.clientName,          _options.role,
                     _instance,          _options.heartbeatInterval,   _options.heartbeatTimeout,
                     _options.reconnect, resolveAccessToken(_options), resolveViewerKey(_options)};
+    const std::string record = recordingPath(_options);
     _io = std::make_unique<IoThread>(_channel, _state, std::move(config));
-    std::string record = _options.recordPath;
-    if (const char* env = std::getenv("NUBUCK_RECORD"); record.empty() && env != nullptr) {
-        record = env;
-        // The first session of the process takes the file: later sessions and the
-        // processes it starts (a spawned viewer, its operator host) must not write into it.
-        ::unsetenv("NUBUCK_RECORD");
-    }
     if (!record.empty()) {
         auto writer = RecordingWriter::create(record, _options.clientName);
         if (writer) {
@@ -74,6 +87,14 @@ void SessionCore::setErrorHandler(std::function<void(const Error&)> handler) {
 void SessionCore::report(const Error& error) {
     if (_errorHandler) {
         _errorHandler(error);
+    } else {
+        std::fprintf(stderr, "nubuck: %s\n", error.describe().c_str());
+    }
+}
+
+void SessionCore::reportTo(SessionCore* core, const Error& error) {
+    if (core) {
+        core->report(error);
     } else {
         std::fprintf(stderr, "nubuck: %s\n", error.describe().c_str());
     }

@@ -126,6 +126,13 @@ Result<void> spawnViewer(const std::string& binary, const std::string& endpoint,
     for (auto& a : args)
         argv.push_back(a.data());
     argv.push_back(nullptr);
+    // The viewer's environment without NUBUCK_RECORD: the recording is this process's.
+    std::vector<char*> envp;
+    for (char** variable = environ; *variable != nullptr; ++variable) {
+        if (std::strncmp(*variable, "NUBUCK_RECORD=", 14) != 0)
+            envp.push_back(*variable);
+    }
+    envp.push_back(nullptr);
 
     int status[2];
     if (::pipe2(status, O_CLOEXEC) != 0) {
@@ -145,7 +152,7 @@ Result<void> spawnViewer(const std::string& binary, const std::string& endpoint,
             int devnull = ::open("/dev/null", O_RDONLY);
             if (devnull >= 0)
                 ::dup2(devnull, STDIN_FILENO);
-            ::execv(binary.c_str(), argv.data());
+            ::execve(binary.c_str(), argv.data(), envp.data());
             int error = errno;
             [[maybe_unused]] auto n = ::write(status[1], &error, sizeof error);
             ::_exit(127);
