@@ -51,4 +51,8 @@ std::string Error::describe() const {
 Exception::Exception(Error error)
     : std::runtime_error(error.describe()), _error(std::move(error)) {}
 
+void throwError(const Error& error) {
+    throw Exception(error);
+}
+
 }  // namespace nb

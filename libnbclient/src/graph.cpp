@@ -212,7 +212,7 @@ std::size_t Graph::pendingChangeCount() const {
     return _vDirtyList.size() + _eDirtyList.size() + _fDirtyList.size() + (_resetPending ? 1 : 0);
 }
 
-void detail::GraphAccess::consumeChanges(const Graph& g) {
+void detail::GraphAccess::consumeChanges(Graph& g) {
     for (std::uint32_t id : g._vDirtyList)
         g._vDirty[id] = 0;
     for (std::uint32_t id : g._eDirtyList)

@@ -43,7 +43,7 @@ public:
     static std::uint8_t faceDirty(const Graph& g, std::uint32_t id) { return g._fDirty[id]; }
 
     /// Marks every change as sent: the journal starts again from the current state.
-    static void consumeChanges(const Graph& g);
+    static void consumeChanges(Graph& g);
 
     // Raw element data (ids must be below the bounds).
     static bool vertexAlive(const Graph& g, std::uint32_t id) {

@@ -118,12 +118,16 @@ Result<std::optional<RecordedMessage>> RecordingReader::next() {
 
 namespace nb {
 
-Result<std::string> recordingClientName(const std::string& path) {
+Result<std::string> tryRecordingClientName(const std::string& path) {
     auto reader = detail::RecordingReader::open(path);
     if (!reader) {
         return reader.error();
     }
     return reader.value().clientName();
+}
+
+std::string recordingClientName(const std::string& path) {
+    return tryRecordingClientName(path).value();
 }
 
 }  // namespace nb

@@ -77,18 +77,17 @@ const WidgetSpec* findWidget(const WidgetSpec& w, std::uint32_t id) {
     return nullptr;
 }
 
-template <class T>
-void reportIfError(SessionCore* core, const Result<T>& result) {
-    if (result.ok())
-        return;
-    if (core) {
-        core->report(result.error());
-    } else {
-        std::fprintf(stderr, "nubuck: %s\n", result.error().describe().c_str());
-    }
+// A MeshProperties that sets one field, for the single-property setters.
+template <class Field, class Value>
+MeshProperties withProperty(Field MeshProperties::*field, Value value) {
+    MeshProperties properties;
+    properties.*field = std::move(value);
+    return properties;
 }
 
 }  // namespace
+
+using detail::plainResult;
 
 // The bodies below use this to bail out on a closed or default-constructed session.
 #define NB_CORE_OR_CLOSED()                \
@@ -174,16 +173,32 @@ Result<MeshId> Session::tryCreateMesh(const MeshProperties& properties) {
 }
 
 MeshId Session::createMesh(const MeshProperties& properties) {
-    auto r = tryCreateMesh(properties);
-    reportIfError(_core.get(), r);
-    return r.valueOr(MeshId{});
+    return plainResult(_core.get(), tryCreateMesh(properties));
 }
 
-MeshId Session::createMesh(const Graph& graph, const MeshProperties& properties) {
+Result<MeshId> Session::tryCreateMesh(Graph& graph, const MeshProperties& properties) {
+    auto mesh = tryCreateMesh(properties);
+    if (!mesh)
+        return mesh;
+    if (auto sent = tryUpdateMesh(mesh.value(), graph); !sent)
+        return sent.error();
+    return mesh;
+}
+
+Result<MeshId> Session::tryCreateMesh(Graph&& graph, const MeshProperties& properties) {
+    return tryCreateMesh(graph, properties);
+}
+
+MeshId Session::createMesh(Graph& graph, const MeshProperties& properties) {
+    // As before the pair existed: a mesh whose graph fails to send is still created.
     MeshId mesh = createMesh(properties);
     if (mesh.isValid())
         updateMesh(mesh, graph);
     return mesh;
+}
+
+MeshId Session::createMesh(Graph&& graph, const MeshProperties& properties) {
+    return createMesh(graph, properties);
 }
 
 Result<TextId> Session::tryCreateText(const TextProperties& properties) {
@@ -206,9 +221,7 @@ Result<TextId> Session::tryCreateText(const TextProperties& properties) {
 }
 
 TextId Session::createText(const TextProperties& properties) {
-    auto r = tryCreateText(properties);
-    reportIfError(_core.get(), r);
-    return r.valueOr(TextId{});
+    return plainResult(_core.get(), tryCreateText(properties));
 }
 
 Result<void> Session::tryDestroy(MeshId mesh) {
@@ -232,10 +245,10 @@ Result<void> Session::tryDestroy(TextId text) {
 }
 
 void Session::destroy(MeshId mesh) {
-    reportIfError(_core.get(), tryDestroy(mesh));
+    plainResult(_core.get(), tryDestroy(mesh));
 }
 void Session::destroy(TextId text) {
-    reportIfError(_core.get(), tryDestroy(text));
+    plainResult(_core.get(), tryDestroy(text));
 }
 
 Result<void> Session::trySetMeshProperties(MeshId mesh, const MeshProperties& properties) {
@@ -255,54 +268,65 @@ Result<void> Session::trySetMeshProperties(MeshId mesh, const MeshProperties& pr
 }
 
 void Session::setMeshProperties(MeshId mesh, const MeshProperties& properties) {
-    reportIfError(_core.get(), trySetMeshProperties(mesh, properties));
+    plainResult(_core.get(), trySetMeshProperties(mesh, properties));
+}
+
+Result<void> Session::trySetName(MeshId mesh, std::string name) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::name, std::move(name)));
+}
+Result<void> Session::trySetRenderMode(MeshId mesh, RenderMode mode) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::renderMode, mode));
+}
+Result<void> Session::trySetShading(MeshId mesh, ShadingMode shading) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::shading, shading));
+}
+Result<void> Session::trySetTransparency(MeshId mesh, TransparencyMode mode, float opacity) {
+    MeshProperties p = withProperty(&MeshProperties::transparencyMode, mode);
+    p.opacity = opacity;
+    return trySetMeshProperties(mesh, p);
+}
+Result<void> Session::trySetElementStyle(MeshId mesh, ElementStyle style) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::elementStyle, style));
+}
+Result<void> Session::trySetHiddenLines(MeshId mesh, bool hiddenLines) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::hiddenLines, hiddenLines));
+}
+Result<void> Session::trySetVisible(MeshId mesh, bool visible) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::visible, visible));
+}
+Result<void> Session::trySetWorldPosition(MeshId mesh, const Vec3& position) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::worldPosition, position));
+}
+Result<void> Session::trySetWorldScale(MeshId mesh, const Vec3& scale) {
+    return trySetMeshProperties(mesh, withProperty(&MeshProperties::worldScale, scale));
 }
 
 void Session::setName(MeshId mesh, std::string name) {
-    MeshProperties p;
-    p.name = std::move(name);
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetName(mesh, std::move(name)));
 }
 void Session::setRenderMode(MeshId mesh, RenderMode mode) {
-    MeshProperties p;
-    p.renderMode = mode;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetRenderMode(mesh, mode));
 }
 void Session::setShading(MeshId mesh, ShadingMode shading) {
-    MeshProperties p;
-    p.shading = shading;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetShading(mesh, shading));
 }
 void Session::setTransparency(MeshId mesh, TransparencyMode mode, float opacity) {
-    MeshProperties p;
-    p.transparencyMode = mode;
-    p.opacity = opacity;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetTransparency(mesh, mode, opacity));
 }
 void Session::setElementStyle(MeshId mesh, ElementStyle style) {
-    MeshProperties p;
-    p.elementStyle = style;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetElementStyle(mesh, style));
 }
 void Session::setHiddenLines(MeshId mesh, bool hiddenLines) {
-    MeshProperties p;
-    p.hiddenLines = hiddenLines;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetHiddenLines(mesh, hiddenLines));
 }
 void Session::setVisible(MeshId mesh, bool visible) {
-    MeshProperties p;
-    p.visible = visible;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetVisible(mesh, visible));
 }
 void Session::setWorldPosition(MeshId mesh, const Vec3& position) {
-    MeshProperties p;
-    p.worldPosition = position;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetWorldPosition(mesh, position));
 }
 void Session::setWorldScale(MeshId mesh, const Vec3& scale) {
-    MeshProperties p;
-    p.worldScale = scale;
-    setMeshProperties(mesh, p);
+    plainResult(_core.get(), trySetWorldScale(mesh, scale));
 }
 
 Result<void> Session::trySetTextProperties(TextId text, const TextProperties& properties) {
@@ -322,7 +346,7 @@ Result<void> Session::trySetTextProperties(TextId text, const TextProperties& pr
 }
 
 void Session::setTextProperties(TextId text, const TextProperties& properties) {
-    reportIfError(_core.get(), trySetTextProperties(text, properties));
+    plainResult(_core.get(), trySetTextProperties(text, properties));
 }
 
 Result<void> Session::tryApplyTransformation(MeshId mesh) {
@@ -336,19 +360,13 @@ Result<void> Session::tryApplyTransformation(MeshId mesh) {
                                });
 }
 
-bool Session::saveVideo(const VideoRequest& request) {
-    auto r = trySaveVideo(request);
-    reportIfError(_core.get(), r);
-    return r.ok();
-}
-
 void Session::applyTransformation(MeshId mesh) {
-    reportIfError(_core.get(), tryApplyTransformation(mesh));
+    plainResult(_core.get(), tryApplyTransformation(mesh));
 }
 
 // --- graphs -------------------------------------------------------------------------
 
-Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, const Graph& graph) {
+Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, Graph& graph) {
     NB_CORE_OR_CLOSED();
     std::vector<std::string> chunks;
     std::uint64_t version = 0;
@@ -394,8 +412,16 @@ Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, const Graph& graph) {
     return stats;
 }
 
-void Session::updateMesh(MeshId mesh, const Graph& graph) {
-    reportIfError(_core.get(), tryUpdateMesh(mesh, graph));
+Result<UpdateStats> Session::tryUpdateMesh(MeshId mesh, Graph&& graph) {
+    return tryUpdateMesh(mesh, graph);
+}
+
+void Session::updateMesh(MeshId mesh, Graph& graph) {
+    plainResult(_core.get(), tryUpdateMesh(mesh, graph));
+}
+
+void Session::updateMesh(MeshId mesh, Graph&& graph) {
+    plainResult(_core.get(), tryUpdateMesh(mesh, graph));
 }
 
 // --- log ----------------------------------------------------------------------------
@@ -413,7 +439,7 @@ Result<void> Session::tryLog(std::string_view text, LogLevel level) {
 }
 
 void Session::log(std::string_view text, LogLevel level) {
-    reportIfError(_core.get(), tryLog(text, level));
+    plainResult(_core.get(), tryLog(text, level));
 }
 
 namespace {
@@ -474,20 +500,21 @@ Result<OperatorId> Session::tryRegisterOperator(const OperatorSpec& spec) {
 }
 
 OperatorId Session::registerOperator(const OperatorSpec& spec) {
-    auto r = tryRegisterOperator(spec);
-    reportIfError(_core.get(), r);
-    return r.valueOr(OperatorId{});
+    return plainResult(_core.get(), tryRegisterOperator(spec));
+}
+
+Result<void> Session::tryUnregisterOperator(OperatorId op) {
+    NB_CORE_OR_CLOSED();
+    return core.commitStateful(detail::encodeUnregisterOperator(op.value()),
+                               [&](SessionState& state) -> Result<void> {
+                                   if (!state.operators.erase(op.value()))
+                                       return unknown("operator", op.value());
+                                   return {};
+                               });
 }
 
 void Session::unregisterOperator(OperatorId op) {
-    if (!_core || _core->closed())
-        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    reportIfError(_core.get(), _core->commitStateful(detail::encodeUnregisterOperator(op.value()),
-                                                     [&](SessionState& state) -> Result<void> {
-                                                         if (!state.operators.erase(op.value()))
-                                                             return unknown("operator", op.value());
-                                                         return {};
-                                                     }));
+    plainResult(_core.get(), tryUnregisterOperator(op));
 }
 
 namespace {
@@ -501,20 +528,28 @@ Result<void> requireOperator(SessionCore& core, OperatorId op) {
 
 }  // namespace
 
+Result<void> Session::tryFinishOperator(OperatorId op) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = requireOperator(core, op); !ok)
+        return ok;
+    core.pushVolatile(detail::encodeOperatorFinished(op.value(), false, {}));
+    return {};
+}
+
 void Session::finishOperator(OperatorId op) {
-    if (!_core || _core->closed())
-        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    if (auto ok = requireOperator(*_core, op); !ok)
-        return _core->report(ok.error());
-    _core->pushVolatile(detail::encodeOperatorFinished(op.value(), false, {}));
+    plainResult(_core.get(), tryFinishOperator(op));
+}
+
+Result<void> Session::tryDeclineOperator(OperatorId op, std::string reason) {
+    NB_CORE_OR_CLOSED();
+    if (auto ok = requireOperator(core, op); !ok)
+        return ok;
+    core.pushVolatile(detail::encodeOperatorFinished(op.value(), true, reason));
+    return {};
 }
 
 void Session::declineOperator(OperatorId op, std::string reason) {
-    if (!_core || _core->closed())
-        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    if (auto ok = requireOperator(*_core, op); !ok)
-        return _core->report(ok.error());
-    _core->pushVolatile(detail::encodeOperatorFinished(op.value(), true, reason));
+    plainResult(_core.get(), tryDeclineOperator(op, std::move(reason)));
 }
 
 Result<void> Session::tryDefinePanel(OperatorId op, const Panel& panel) {
@@ -534,7 +569,7 @@ Result<void> Session::tryDefinePanel(OperatorId op, const Panel& panel) {
 }
 
 void Session::definePanel(OperatorId op, const Panel& panel) {
-    reportIfError(_core.get(), tryDefinePanel(op, panel));
+    plainResult(_core.get(), tryDefinePanel(op, panel));
 }
 
 Result<void> Session::tryUpdateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update) {
@@ -567,26 +602,29 @@ Result<void> Session::tryUpdateWidget(OperatorId op, WidgetId widget, const Widg
 }
 
 void Session::updateWidget(OperatorId op, WidgetId widget, const WidgetUpdate& update) {
-    reportIfError(_core.get(), tryUpdateWidget(op, widget, update));
+    plainResult(_core.get(), tryUpdateWidget(op, widget, update));
+}
+
+Result<void> Session::tryEnableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags,
+                                            VertexEditorScope scope) {
+    NB_CORE_OR_CLOSED();
+    const bool editModeOnly = scope == VertexEditorScope::EditMode;
+    return core.commitStateful(
+        detail::encodeEnableVertexEditor(mesh.value(), 0, enabled, axisFlags, editModeOnly),
+        [&](SessionState& state) -> Result<void> {
+            auto it = state.meshes.find(mesh.value());
+            if (it == state.meshes.end())
+                return unknown("mesh", mesh.value());
+            it->second.vertexEditor = enabled;
+            it->second.vertexEditorAxes = axisFlags;
+            it->second.vertexEditorEditModeOnly = editModeOnly;
+            return {};
+        });
 }
 
 void Session::enableVertexEditor(MeshId mesh, bool enabled, std::uint32_t axisFlags,
                                  VertexEditorScope scope) {
-    if (!_core || _core->closed())
-        return reportIfError(_core.get(), Result<void>(SessionCore::closedError()));
-    const bool editModeOnly = scope == VertexEditorScope::EditMode;
-    reportIfError(_core.get(),
-                  _core->commitStateful(detail::encodeEnableVertexEditor(mesh.value(), 0, enabled,
-                                                                         axisFlags, editModeOnly),
-                                        [&](SessionState& state) -> Result<void> {
-                                            auto it = state.meshes.find(mesh.value());
-                                            if (it == state.meshes.end())
-                                                return unknown("mesh", mesh.value());
-                                            it->second.vertexEditor = enabled;
-                                            it->second.vertexEditorAxes = axisFlags;
-                                            it->second.vertexEditorEditModeOnly = editModeOnly;
-                                            return {};
-                                        }));
+    plainResult(_core.get(), tryEnableVertexEditor(mesh, enabled, axisFlags, scope));
 }
 
 #undef NB_CORE_OR_CLOSED

@@ -44,6 +44,8 @@ public:
 
     /// Passes an error to the handler (stderr by default).
     void report(const Error& error);
+    /// report() on `core`, or stderr when there is none (a default-constructed session).
+    static void reportTo(SessionCore* core, const Error& error);
     static Error closedError();
 
     /// Expects `body` to fit; call checkSize first.
@@ -135,5 +137,21 @@ private:
     std::vector<HandlerEntry> _handlers;
     std::uint32_t _nextHandler = 1;
 };
+
+/// The plain form of a `try...` call, the one error policy of nb::Session: a failure goes
+/// to the session's error handler and the call returns a value-initialised `T`.
+template <class T>
+T plainResult(SessionCore* core, Result<T> result) {
+    if (result.ok())
+        return std::move(result).value();
+    SessionCore::reportTo(core, result.error());
+    return T{};
+}
+
+/// plainResult for calls that return nothing.
+inline void plainResult(SessionCore* core, const Result<void>& result) {
+    if (!result.ok())
+        SessionCore::reportTo(core, result.error());
+}
 
 }  // namespace nb::detail

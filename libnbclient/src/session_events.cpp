@@ -7,6 +7,8 @@
 
 namespace nb {
 
+using detail::plainResult;
+
 using detail::Notice;
 using detail::SessionCore;
 
@@ -139,21 +141,23 @@ Result<AnimationId> Session::tryAnimate(const Animation& animation) {
 }
 
 AnimationId Session::animate(const Animation& animation) {
-    auto r = tryAnimate(animation);
-    if (!r) {
-        if (_core) {
-            _core->report(r.error());
-        } else {
-            std::fprintf(stderr, "nubuck: %s\n", r.error().describe().c_str());
-        }
-    }
-    return r.valueOr(AnimationId{});
+    return plainResult(_core.get(), tryAnimate(animation));
+}
+
+Result<void> Session::tryStopAnimation(AnimationId animation) {
+    if (!_core || _core->closed())
+        return SessionCore::closedError();
+    _core->pushVolatile(detail::encodeStopAnimation(animation.value()));
+    return {};
 }
 
 void Session::stopAnimation(AnimationId animation) {
-    if (!_core || _core->closed())
-        return;
-    _core->pushVolatile(detail::encodeStopAnimation(animation.value()));
+    plainResult(_core.get(), tryStopAnimation(animation));
+}
+
+void Session::waitForAnimations(std::span<const AnimationId> animations,
+                                std::chrono::milliseconds timeout) {
+    plainResult(_core.get(), tryWaitForAnimations(animations, timeout));
 }
 
 Result<void> Session::tryWaitForAnimations(std::span<const AnimationId> animations,
@@ -179,12 +183,23 @@ Result<void> Session::tryWaitForAnimations(std::span<const AnimationId> animatio
     return {};
 }
 
-CheckpointId Session::checkpoint(const StepCheckpoint& checkpoint) {
+Result<CheckpointId> Session::tryCheckpoint(const StepCheckpoint& checkpoint) {
     if (!_core || _core->closed())
-        return CheckpointId{};
+        return SessionCore::closedError();
+    std::string body = detail::encodeStepCheckpoint(_core->nextCheckpoint, checkpoint, false);
+    if (auto ok = _core->checkSize(body.size(), "the checkpoint"); !ok)
+        return ok.error();
     std::uint32_t id = _core->nextCheckpoint++;
-    _core->pushVolatile(detail::encodeStepCheckpoint(id, checkpoint, false));
+    _core->pushVolatile(std::move(body));
     return CheckpointId{id};
+}
+
+CheckpointId Session::checkpoint(const StepCheckpoint& checkpoint) {
+    return plainResult(_core.get(), tryCheckpoint(checkpoint));
+}
+
+StepMode Session::step(const StepCheckpoint& checkpoint, std::chrono::milliseconds timeout) {
+    return plainResult(_core.get(), tryStep(checkpoint, timeout));
 }
 
 Result<StepMode> Session::tryStep(const StepCheckpoint& checkpoint,
@@ -288,20 +303,55 @@ Result<Camera> Session::tryCamera() {
     return resultOf<Camera>(_core->query(detail::QueryKind::Camera), "camera");
 }
 
-void Session::setCamera(const Camera& camera) {
+Result<void> Session::trySetCamera(const Camera& camera) {
     if (!_core || _core->closed())
-        return;
+        return SessionCore::closedError();
     if (!camera.eye.isFinite() || !camera.target.isFinite() || !camera.up.isFinite() ||
         !std::isfinite(camera.fovYDegrees)) {
-        return _core->report(Error{ErrorCode::NotFinite, "camera values must be finite", {}, 0});
+        return Error{ErrorCode::NotFinite, "camera values must be finite", {}, 0};
     }
     _core->pushVolatile(detail::encodeSetCamera(camera, false));
+    return {};
 }
 
-void Session::frameScene() {
+Result<void> Session::tryFrameScene() {
     if (!_core || _core->closed())
-        return;
+        return SessionCore::closedError();
     _core->pushVolatile(detail::encodeSetCamera(Camera{}, true));
+    return {};
+}
+
+// --- the plain forms of the queries and camera calls ---------------------------------
+
+Selection Session::selection() {
+    return plainResult(_core.get(), trySelection());
+}
+Snapshot Session::snapshot() {
+    return plainResult(_core.get(), trySnapshot());
+}
+Snapshot Session::snapshot(std::span<const EntityRef> entities) {
+    return plainResult(_core.get(), trySnapshot(entities));
+}
+WorldHash Session::worldHash() {
+    return plainResult(_core.get(), tryWorldHash());
+}
+void Session::sync() {
+    plainResult(_core.get(), trySync());
+}
+Screenshot Session::screenshot(const ScreenshotRequest& request) {
+    return plainResult(_core.get(), tryScreenshot(request));
+}
+Video Session::saveVideo(const VideoRequest& request) {
+    return plainResult(_core.get(), trySaveVideo(request));
+}
+Camera Session::camera() {
+    return plainResult(_core.get(), tryCamera());
+}
+void Session::setCamera(const Camera& camera) {
+    plainResult(_core.get(), trySetCamera(camera));
+}
+void Session::frameScene() {
+    plainResult(_core.get(), tryFrameScene());
 }
 
 }  // namespace nb

@@ -94,4 +94,8 @@ Result<ReplayStats> Session::tryReplay(const std::string& path, const ReplayOpti
     return stats;
 }
 
+ReplayStats Session::replay(const std::string& path, const ReplayOptions& options) {
+    return detail::plainResult(_core.get(), tryReplay(path, options));
+}
+
 }  // namespace nb

@@ -8,7 +8,7 @@
 namespace nb::detail {
 
 Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint32_t mesh,
-                                                   const Graph& graph, std::size_t maxFrameBytes) {
+                                                   Graph& graph, std::size_t maxFrameBytes) {
     auto prepared = beginMeshUpdate(record, mesh, graph, maxFrameBytes);
     if (!prepared)
         return prepared.error();
@@ -17,9 +17,8 @@ Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint
     return std::move(prepared.value().chunks);
 }
 
-Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh,
-                                           const Graph& graph, std::size_t maxFrameBytes,
-                                           bool denseMoves) {
+Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh, Graph& graph,
+                                           std::size_t maxFrameBytes, bool denseMoves) {
     using A = GraphAccess;
     const Graph& mirror = record.mirror;
     bool mirrorEmpty =

@@ -36,7 +36,7 @@ struct MeshRecord {
 /// advances the mirror and marks `graph`'s changes as sent. Returns the envelope bodies
 /// (empty when nothing changed).
 Result<std::vector<std::string>> prepareMeshUpdate(MeshRecord& record, std::uint32_t mesh,
-                                                   const Graph& graph, std::size_t maxFrameBytes);
+                                                   Graph& graph, std::size_t maxFrameBytes);
 
 /// An update encoded by beginMeshUpdate.
 struct PreparedMeshUpdate {
@@ -50,9 +50,8 @@ struct PreparedMeshUpdate {
 /// copy of a reset graph into the mirror. Session::updateMesh queues the chunks first and
 /// copies while the viewer already applies them. `denseMoves`: the viewer takes dense
 /// move blocks (protocol 1.1).
-Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh,
-                                           const Graph& graph, std::size_t maxFrameBytes,
-                                           bool denseMoves = false);
+Result<PreparedMeshUpdate> beginMeshUpdate(MeshRecord& record, std::uint32_t mesh, Graph& graph,
+                                           std::size_t maxFrameBytes, bool denseMoves = false);
 
 struct OperatorRecord {
     OperatorSpec spec;

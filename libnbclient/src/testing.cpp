@@ -22,7 +22,7 @@ MeshUpdateEncoder::MeshUpdateEncoder(MeshId mesh, std::uint32_t sessionNumber)
 
 MeshUpdateEncoder::~MeshUpdateEncoder() = default;
 
-Result<std::vector<std::string>> MeshUpdateEncoder::update(const Graph& graph) {
+Result<std::vector<std::string>> MeshUpdateEncoder::update(Graph& graph) {
     State& s = *_state;
     auto bodies =
         detail::prepareMeshUpdate(s.record, s.mesh.value(), graph, detail::kMaxFrameBytes);
@@ -35,7 +35,7 @@ Result<std::vector<std::string>> MeshUpdateEncoder::update(const Graph& graph) {
     return frames;
 }
 
-Result<std::size_t> MeshUpdateEncoder::updateBytes(const Graph& graph) {
+Result<std::size_t> MeshUpdateEncoder::updateBytes(Graph& graph) {
     auto frames = update(graph);
     if (!frames)
         return frames.error();

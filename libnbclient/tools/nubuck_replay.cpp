@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     if (video) {
         return renderVideo(file, videoArguments);
     }
-    const nb::Result<std::string> name = nb::recordingClientName(file);
+    const nb::Result<std::string> name = nb::tryRecordingClientName(file);
     if (!name) {
         std::fprintf(stderr, "nubuck-replay: %s\n", name.error().message.c_str());
         return 1;
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     connect.endpoint = endpoint;
     connect.clientName = name.value();
     // Never record the replay itself (it could be the very file being read).
-    ::unsetenv("NUBUCK_RECORD");
+    connect.recordFromEnvironment = false;
     nb::Result<nb::Session> session = nb::Session::tryConnect(connect);
     if (!session) {
         std::fprintf(stderr, "nubuck-replay: %s\n", session.error().message.c_str());

@@ -368,7 +368,7 @@ int main(int argc, char** argv) {
         return mismatch ? 3 : 4;
     }
     // The result, as one mesh in place of the pieces.
-    const nb::Graph result = toGraph(*hull);
+    nb::Graph result = toGraph(*hull);
     const nb::MeshId resultMesh =
         session.createMesh({.name = "Merged hull",
                             .renderMode = nb::RenderMode::Edges | nb::RenderMode::Vertices,

@@ -119,7 +119,7 @@ Figure ratioFigure(std::string name, std::string description, double value,
 
 void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& report) {
     const TorusGrid grid = TorusGrid::withVertices(config.graphVertices);
-    const nb::Graph graph = grid.graph();
+    nb::Graph graph = grid.graph();
     const std::size_t rawBytes = nb::testing::rawPayloadBytes(graph);
     const char* names[] = {"full_graph.client_to_world", "full_graph.throughput_ratio",
                            "full_graph.wire_bytes", "full_graph.wire_ratio"};
@@ -464,7 +464,7 @@ void measureViewerMemory(const BenchConfig& config, Report& report, bool headles
     const TorusGrid grid = TorusGrid::withTriangles(config.meshTriangles);
     nb::MeshId mesh;
     {
-        const nb::Graph graph = grid.graph();
+        nb::Graph graph = grid.graph();
         mesh = viewer.session.createMesh(graph);
     }
     if (!viewer.sync())

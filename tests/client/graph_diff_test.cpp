@@ -19,7 +19,7 @@ namespace pb = nubuck::v1;
 // Sends each update through a MeshUpdateEncoder and applies the frames to `viewer`.
 class DiffTest : public ::testing::Test {
 protected:
-    std::vector<std::string> send(const Graph& g) {
+    std::vector<std::string> send(Graph& g) {
         auto frames = encoder.update(g);
         EXPECT_TRUE(frames.ok()) << frames.error().describe();
         if (!frames.ok())

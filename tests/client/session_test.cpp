@@ -8,8 +8,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "nb/session.h"
 #include "temp_dir.h"
@@ -535,12 +537,147 @@ TEST(Session, BackgroundConnectSendsStateWhenViewerAppears) {
     EXPECT_EQ(peer.state().logs[0], "queued before the viewer");
 }
 
+// The one error policy (session.h, "Errors"): a plain call is its try call whose failure
+// goes to the error handler, after which it returns a value-initialised result.
+// A session connected to a peer whose error handler collects what it gets.
+struct ReportingSession {
+    ReportingSession() {
+        ConnectOptions o = optionsFor(dir.endpoint());
+        o.errorHandler = [this](const Error& e) { reported.push_back(e); };
+        session = Session::tryConnect(o).value();
+    }
+    test::TempDir dir;
+    TestPeer peer{{dir.endpoint(), 1, true, 1}};
+    std::vector<Error> reported;
+    Session session;
+};
+
+TEST(Session, PlainCallsReportToTheHandlerAndReturnEmptyValues) {
+    ReportingSession fixture;
+    Session& session = fixture.session;
+    std::vector<Error>& reported = fixture.reported;
+    const test::TempDir& dir = fixture.dir;
+    session.sync();
+    session.trySync().value();
+    EXPECT_TRUE(reported.empty());
+
+    struct Case {
+        const char* call;
+        std::function<void()> plain;
+        ErrorCode code;
+    };
+    const MeshId missing{77};
+    const OperatorId noOperator{9};
+    Graph graph = test::makeTorus(3, 3);
+    Camera badCamera;
+    badCamera.fovYDegrees = std::nanf("");
+    const std::vector<Case> cases = {
+        {"setName", [&] { session.setName(missing, "x"); }, ErrorCode::UnknownId},
+        {"setVisible", [&] { session.setVisible(missing, false); }, ErrorCode::UnknownId},
+        {"setWorldScale",
+         [&] {
+             session.setWorldScale(MeshId{}, Vec3{0, 1, 1});
+         },
+         ErrorCode::InvalidArgument},
+        {"updateMesh", [&] { session.updateMesh(missing, graph); }, ErrorCode::UnknownId},
+        {"unregisterOperator", [&] { session.unregisterOperator(noOperator); },
+         ErrorCode::UnknownId},
+        {"finishOperator", [&] { session.finishOperator(noOperator); }, ErrorCode::UnknownId},
+        {"declineOperator", [&] { session.declineOperator(noOperator, "no"); },
+         ErrorCode::UnknownId},
+        {"enableVertexEditor", [&] { session.enableVertexEditor(missing); }, ErrorCode::UnknownId},
+        {"setCamera", [&] { session.setCamera(badCamera); }, ErrorCode::NotFinite},
+        {"camera", [&] { EXPECT_EQ(session.camera().fovYDegrees, Camera{}.fovYDegrees); },
+         ErrorCode::ViewerError},  // the peer does not answer camera queries
+        {"saveVideo", [&] { EXPECT_TRUE(session.saveVideo({}).path.empty()); },
+         ErrorCode::InvalidArgument},
+        {"replay", [&] { EXPECT_EQ(session.replay(dir.path() + "/none.nbrec").messages, 0u); },
+         ErrorCode::InvalidArgument},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.call);
+        reported.clear();
+        c.plain();
+        ASSERT_EQ(reported.size(), 1u);
+        EXPECT_EQ(reported[0].code, c.code) << reported[0].describe();
+    }
+    // The try forms of the same calls report nothing and return the error.
+    reported.clear();
+    EXPECT_EQ(session.trySetName(missing, "x").error().code, ErrorCode::UnknownId);
+    EXPECT_EQ(session.tryFinishOperator(noOperator).error().code, ErrorCode::UnknownId);
+    EXPECT_EQ(session.trySetCamera(badCamera).error().code, ErrorCode::NotFinite);
+    EXPECT_TRUE(reported.empty());
+}
+
+TEST(Session, ThrowErrorMakesPlainCallsThrowLikeGraphs) {
+    test::TempDir dir;
+    TestPeer peer({dir.endpoint(), 1, true, 1});
+    ConnectOptions o = optionsFor(dir.endpoint());
+    o.errorHandler = throwError;
+    auto session = Session::tryConnect(o).value();
+    EXPECT_NO_THROW(session.sync());
+    try {
+        session.setName(MeshId{5}, "x");
+        ADD_FAILURE() << "setName of a missing mesh did not throw";
+    } catch (const Exception& e) {
+        EXPECT_EQ(e.error().code, ErrorCode::UnknownId);
+    }
+    EXPECT_THROW(session.camera(), Exception);
+    EXPECT_NO_THROW(session.sync());
+    Graph g;
+    EXPECT_THROW(g.addFace({VertexId{0}, VertexId{1}, VertexId{2}}), Exception);
+}
+
+TEST(Session, PlainQueriesReturnTheViewersAnswers) {
+    test::TempDir dir;
+    TestPeer peer({dir.endpoint(), 1, true, 1});
+    auto session = Session::tryConnect(optionsFor(dir.endpoint())).value();
+    Graph g = test::makeTorus(3, 4);
+    const MeshId mesh = session.createMesh(g);
+    session.sync();
+    EXPECT_EQ(session.worldHash().entityCount, 1u);
+    const Snapshot snapshot = session.snapshot();
+    ASSERT_EQ(snapshot.meshes.size(), 1u);
+    EXPECT_EQ(snapshot.meshes[0].mesh, mesh);
+    EXPECT_TRUE(snapshot.meshes[0].graph.sameContentAs(g));
+    const std::vector<EntityRef> none;
+    EXPECT_TRUE(session.snapshot(none).meshes.empty());
+    // The graph's changes were consumed by createMesh: nothing more goes out.
+    EXPECT_EQ(g.pendingChangeCount(), 0u);
+    EXPECT_EQ(session.tryUpdateMesh(mesh, g).value().frames, 0u);
+}
+
 TEST(Session, ClosedSessionReportsClosed) {
     Session session;
     EXPECT_EQ(session.state(), ConnectionState::Closed);
     EXPECT_EQ(session.tryCreateMesh().error().code, ErrorCode::Closed);
     EXPECT_EQ(session.tryLog("x").error().code, ErrorCode::Closed);
     EXPECT_EQ(session.processEvents(), 0u);
+    // Every try call fails with Closed, and so every plain call returns an empty value.
+    EXPECT_EQ(session.tryCheckpoint({"p", "d", 0}).error().code, ErrorCode::Closed);
+    EXPECT_EQ(session.tryStopAnimation(AnimationId{1}).error().code, ErrorCode::Closed);
+    EXPECT_EQ(session.tryFrameScene().error().code, ErrorCode::Closed);
+    EXPECT_EQ(session.tryStep({"p", "d", 0}).error().code, ErrorCode::Closed);
+    EXPECT_EQ(session.trySync().error().code, ErrorCode::Closed);
+    EXPECT_FALSE(session.checkpoint({"p", "d", 0}).isValid());
+    EXPECT_EQ(session.step({"p", "d", 0}), StepMode::Step);
+    EXPECT_TRUE(session.selection().entities.empty());
+    EXPECT_EQ(session.worldHash().entityCount, 0u);
+}
+
+TEST(Session, APlainCallOnAClosedSessionReportsClosed) {
+    ReportingSession fixture;
+    Session& session = fixture.session;
+    const std::vector<Error>& reported = fixture.reported;
+    session.close();
+    EXPECT_FALSE(session.checkpoint({"p", "d", 0}).isValid());
+    session.frameScene();
+    session.stopAnimation(AnimationId{3});
+    EXPECT_EQ(session.step({"p", "d", 0}), StepMode::Step);
+    session.sync();
+    ASSERT_EQ(reported.size(), 5u);
+    for (const Error& e : reported)
+        EXPECT_EQ(e.code, ErrorCode::Closed) << e.describe();
 }
 
 }  // namespace

@@ -69,10 +69,10 @@ TEST(RecordingTest, AReplayedRecordingBuildsTheSameWorld) {
         original = recordRun(dir.endpoint("first"), file);
     }
     ASSERT_GE(original.entityCount, 2u);
-    ASSERT_EQ(recordingClientName(file).value(), "recorded-algorithm");
+    ASSERT_EQ(recordingClientName(file), "recorded-algorithm");
 
     ChildProcess viewer = testsupport::startViewer(dir, dir.endpoint("second"));
-    Session replayer = connectTo(dir.endpoint("second"), recordingClientName(file).value());
+    Session replayer = connectTo(dir.endpoint("second"), recordingClientName(file));
     // A viewer without step buttons answers the checkpoint at once.
     ReplayOptions instant;
     instant.speed = 0.0;
@@ -95,8 +95,14 @@ TEST(RecordingTest, TheReplayProgramPlaysAtPaceAndRefusesBadFiles) {
         // Recorded through the environment, as any client can be.
         ::setenv("NUBUCK_RECORD", file.c_str(), 1);
         Session session = connectTo(dir.endpoint(), "paced");
-        // The session took the file: nothing it starts (or a second session) writes there.
-        EXPECT_EQ(std::getenv("NUBUCK_RECORD"), nullptr);
+        // The session took the file without changing the environment; a second session
+        // of the process does not record (it would write over the first one's file).
+        EXPECT_STREQ(std::getenv("NUBUCK_RECORD"), file.c_str());
+        {
+            Session second = connectTo(dir.endpoint(), "second");
+            ASSERT_TRUE(second.trySync());
+        }
+        ::unsetenv("NUBUCK_RECORD");
         Graph graph;
         graph.addVertex(Vec3{0, 0, 0});
         MeshProperties properties;

@@ -63,11 +63,15 @@ struct ConnectOptions {
     std::chrono::milliseconds heartbeatTimeout{3000};
 
     /// Non-empty: every message the session sends is also written to this file, with its
-    /// time, for `Session::tryReplay` / `nubuck-replay` (nb/recording.h). Empty: the
-    /// `NUBUCK_RECORD` environment variable, which the first session of a process takes
-    /// (and removes, so that later sessions and started processes do not record), else
-    /// no recording.
+    /// time, for `Session::tryReplay` / `nubuck-replay` (nb/recording.h). Empty: the file
+    /// named by the `NUBUCK_RECORD` environment variable (when `recordFromEnvironment`),
+    /// which only the first session of a process that reads it takes; later sessions do
+    /// not record, and a viewer the session starts (`spawnViewer`) does not see the
+    /// variable. The environment is never changed.
     std::string recordPath{};
+    /// false: ignore `NUBUCK_RECORD` (e.g. a program that replays recordings); an explicit
+    /// `recordPath` still records.
+    bool recordFromEnvironment = true;
 
     /// The viewer's access token, for a viewer started with `--token` (a classroom on a
     /// shared network). Empty: the `NUBUCK_TOKEN` environment variable, else none.

@@ -49,9 +49,9 @@ struct Error {
     std::string describe() const;
 };
 
-/// Thrown by the non-`try` calls of value types (e.g. `nb::Graph::addFace` naming a
-/// missing vertex, `nb::Result::value()` on an error). Session calls never throw:
-/// they report to the session's error handler instead.
+/// Thrown by the plain (non-`try`) calls of value types (e.g. `nb::Graph::addFace` naming
+/// a missing vertex), by `nb::Result::value()` on an error, and by a session's plain calls
+/// when its error handler is `nb::throwError` (see nb::Session, "Errors").
 class Exception : public std::runtime_error {
 public:
     /// Carries `error`; what() is its describe() text.
@@ -62,6 +62,10 @@ public:
 private:
     Error _error;
 };
+
+/// The error handler that throws: `options.errorHandler = nb::throwError;` makes a
+/// session's plain calls throw `nb::Exception` like nb::Graph's. Throws `Exception(error)`.
+[[noreturn]] void throwError(const Error& error);
 
 /// @}
 

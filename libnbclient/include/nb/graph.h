@@ -54,7 +54,8 @@ class GraphAccess;
 /// calls; the graph is unchanged in both cases.
 ///
 /// Thread-safety: a value type. Not synchronized: use one graph from one thread at a
-/// time (a session reads it only during the `updateMesh` call).
+/// time (a session reads it, and marks its changes as sent, only during the `updateMesh`
+/// call).
 class Graph {
 public:
     /// An empty graph.
@@ -312,13 +313,13 @@ private:
 
     std::array<std::unordered_map<std::uint32_t, std::string>, 3> _labels;  // by ElementKind
 
-    // change tracking (see detail::GraphAccess for the bits)
-    // Sending a graph consumes its changes, so these may change through a const graph.
+    // change tracking (see detail::GraphAccess for the bits); sending the graph
+    // (Session::updateMesh, which takes it by non-const reference) consumes the changes
     std::uint64_t _uid = 0;
-    mutable std::uint64_t _epoch = 0;
-    mutable bool _resetPending = false;
-    mutable std::vector<std::uint8_t> _vDirty, _eDirty, _fDirty;
-    mutable std::vector<std::uint32_t> _vDirtyList, _eDirtyList, _fDirtyList;
+    std::uint64_t _epoch = 0;
+    bool _resetPending = false;
+    std::vector<std::uint8_t> _vDirty, _eDirty, _fDirty;
+    std::vector<std::uint32_t> _vDirtyList, _eDirtyList, _fDirtyList;
 };
 
 /// @}

@@ -35,8 +35,11 @@ struct ReplayStats {
 };
 
 /// The client name a recording was made under (replays connect under it, so the world
-/// hash of the replayed world is the original's).
-Result<std::string> recordingClientName(const std::string& path);
+/// hash of the replayed world is the original's). Throws nb::Exception for a file that
+/// is missing or not a recording (a value call: see nb::Session, "Errors").
+std::string recordingClientName(const std::string& path);
+/// Like recordingClientName, returning the error.
+Result<std::string> tryRecordingClientName(const std::string& path);
 
 /// @}
 

@@ -30,14 +30,6 @@
 #include "nb/text_properties.h"
 #include "nb/video.h"
 
-#if defined(__GNUC__)
-/// Lets the compiler check printf-style format strings (Session::logf).
-#define NB_PRINTF_FORMAT(fmt, args) __attribute__((format(printf, fmt, args)))
-#else
-/// Lets the compiler check printf-style format strings (Session::logf).
-#define NB_PRINTF_FORMAT(fmt, args)
-#endif
-
 namespace nb {
 
 /// \addtogroup session
@@ -79,12 +71,23 @@ struct UpdateStats {
 /// re-sends everything this session created (entities, properties, graphs, operators,
 /// panels, vertex editors), so a restarted viewer shows the same world.
 ///
-/// Calls that change the world return at once: they validate, encode and queue. Bad
-/// arguments are caught before anything is sent: the `try...` calls return the error,
-/// the others pass it to the error handler (`ConnectOptions::errorHandler`). Messages
-/// keep their order. Viewer events are queued and delivered to your handlers only inside
-/// `processEvents` (and the waiting calls: `tryStep`, `tryWaitForAnimations`, queries), on the
-/// calling thread, so handlers need no locking.
+/// Calls that change the world return at once: they validate, encode and queue; bad
+/// arguments are caught before anything is sent. Messages keep their order. Viewer events
+/// are queued and delivered to your handlers only inside `processEvents` (and the waiting
+/// calls: `step`, `waitForAnimations`, the queries), on the calling thread, so handlers
+/// need no locking.
+///
+/// Errors, one policy for the whole API: every call that can fail comes as a pair.
+/// `tryX(...)` returns `nb::Result<T>` (truthy on success) and reports nothing. The plain
+/// `x(...)` is `tryX` whose failure goes to an error handler; it then returns a
+/// value-initialised `T` (an invalid id, an empty selection, snapshot or camera,
+/// `StepMode::Step`, nothing). A session's handler is `ConnectOptions::errorHandler` (or
+/// `setErrorHandler`); it also gets the errors the viewer reports later, inside
+/// `processEvents`. Without one the error is printed to stderr and the program goes on
+/// (a viewer may come back); `nb::throwError` as the handler makes the plain calls throw
+/// `nb::Exception` instead. Value types without a session (`nb::Graph`,
+/// `nb::recordingClientName`) have `nb::throwError` as their fixed handler: their plain
+/// calls throw.
 ///
 /// The waiting calls never outlive the viewer: they fail with `ErrorCode::ViewerError`
 /// as soon as the viewer rejects the request, and with `ErrorCode::NotConnected` when the
@@ -144,8 +147,15 @@ public:
     MeshId createMesh(const MeshProperties& properties = {});
     /// Like createMesh, returning the error.
     Result<MeshId> tryCreateMesh(const MeshProperties& properties = {});
-    /// Creates a mesh and sends its graph.
-    MeshId createMesh(const Graph& graph, const MeshProperties& properties = {});
+    /// Creates a mesh and sends its graph (see updateMesh: it marks `graph`'s changes as
+    /// sent).
+    MeshId createMesh(Graph& graph, const MeshProperties& properties = {});
+    /// Like createMesh, for a graph that is not kept (e.g. an adapter's result).
+    MeshId createMesh(Graph&& graph, const MeshProperties& properties = {});
+    /// Like createMesh, returning the error.
+    Result<MeshId> tryCreateMesh(Graph& graph, const MeshProperties& properties = {});
+    /// Like createMesh, returning the error.
+    Result<MeshId> tryCreateMesh(Graph&& graph, const MeshProperties& properties = {});
     /// Creates a text label; expects `properties.text` set.
     TextId createText(const TextProperties& properties);
     /// Like createText, returning the error.
@@ -165,22 +175,40 @@ public:
     Result<void> trySetMeshProperties(MeshId mesh, const MeshProperties& properties);
     /// Renames the mesh (outliner, snapshots).
     void setName(MeshId mesh, std::string name);
+    /// Like setName, returning the error.
+    Result<void> trySetName(MeshId mesh, std::string name);
     /// Chooses which elements the mesh draws.
     void setRenderMode(MeshId mesh, RenderMode mode);
+    /// Like setRenderMode, returning the error.
+    Result<void> trySetRenderMode(MeshId mesh, RenderMode mode);
     /// Chooses how the mesh's faces are lit.
     void setShading(MeshId mesh, ShadingMode shading);
+    /// Like setShading, returning the error.
+    Result<void> trySetShading(MeshId mesh, ShadingMode shading);
     /// Sets how transparent faces are ordered and their opacity in [0, 1].
     void setTransparency(MeshId mesh, TransparencyMode mode, float opacity);
+    /// Like setTransparency, returning the error.
+    Result<void> trySetTransparency(MeshId mesh, TransparencyMode mode, float opacity);
     /// Chooses how the mesh draws vertices and edges.
     void setElementStyle(MeshId mesh, ElementStyle style);
+    /// Like setElementStyle, returning the error.
+    Result<void> trySetElementStyle(MeshId mesh, ElementStyle style);
     /// Draws the edges behind the faces dashed, or not.
     void setHiddenLines(MeshId mesh, bool hiddenLines);
+    /// Like setHiddenLines, returning the error.
+    Result<void> trySetHiddenLines(MeshId mesh, bool hiddenLines);
     /// Shows or hides the mesh.
     void setVisible(MeshId mesh, bool visible);
+    /// Like setVisible, returning the error.
+    Result<void> trySetVisible(MeshId mesh, bool visible);
     /// Places the mesh: world position = local position * scale + `position`.
     void setWorldPosition(MeshId mesh, const Vec3& position);
+    /// Like setWorldPosition, returning the error.
+    Result<void> trySetWorldPosition(MeshId mesh, const Vec3& position);
     /// Scales the mesh; every component > 0.
     void setWorldScale(MeshId mesh, const Vec3& scale);
+    /// Like setWorldScale, returning the error.
+    Result<void> trySetWorldScale(MeshId mesh, const Vec3& scale);
     /// Changes the properties that `properties` sets.
     void setTextProperties(TextId text, const TextProperties& properties);
     /// Like setTextProperties, returning the error.
@@ -196,10 +224,16 @@ public:
     /// nothing changed, a few bytes for a moved vertex. Costs O(changes) when `graph`
     /// is the object last sent to this mesh; a different graph object (e.g. a fresh
     /// adapter result) is compared with what was sent, element by element, and still
-    /// sends only the differences. Marks `graph`'s changes as sent.
-    void updateMesh(MeshId mesh, const Graph& graph);
+    /// sends only the differences. Marks `graph`'s changes as sent: it consumes the
+    /// graph's change journal, hence the non-const reference.
+    void updateMesh(MeshId mesh, Graph& graph);
+    /// Like updateMesh, for a graph that is not kept (e.g. an adapter's result): compared
+    /// with what was sent.
+    void updateMesh(MeshId mesh, Graph&& graph);
     /// Like updateMesh, returning the error or what went on the wire.
-    Result<UpdateStats> tryUpdateMesh(MeshId mesh, const Graph& graph);
+    Result<UpdateStats> tryUpdateMesh(MeshId mesh, Graph& graph);
+    /// Like updateMesh, returning the error or what went on the wire.
+    Result<UpdateStats> tryUpdateMesh(MeshId mesh, Graph&& graph);
 
     /// @}
 
@@ -211,9 +245,11 @@ public:
     /// Like log, returning the error.
     Result<void> tryLog(std::string_view text, LogLevel level = LogLevel::Info);
     /// printf-style; the formatted text is sent verbatim (so "%" in arguments is safe).
-    void logf(const char* format, ...) NB_PRINTF_FORMAT(2, 3);
+    /// GCC and Clang check the format against the arguments (other compilers ignore the
+    /// `gnu::` attribute); no macro is defined for it.
+    [[gnu::format(printf, 2, 3)]] void logf(const char* format, ...);
     /// printf-style, at `level`.
-    void logf(LogLevel level, const char* format, ...) NB_PRINTF_FORMAT(3, 4);
+    [[gnu::format(printf, 3, 4)]] void logf(LogLevel level, const char* format, ...);
     /// Stream-style: `session.logStream() << "n = " << n;` sends when the statement ends.
     LogStream logStream(LogLevel level = LogLevel::Info);
 
@@ -228,10 +264,16 @@ public:
     Result<OperatorId> tryRegisterOperator(const OperatorSpec& spec);
     /// Removes the operator's menu entry and panel.
     void unregisterOperator(OperatorId op);
+    /// Like unregisterOperator, returning the error.
+    Result<void> tryUnregisterOperator(OperatorId op);
     /// Tells the viewer the operator is done (reply to an invoke or a finish request).
     void finishOperator(OperatorId op);
+    /// Like finishOperator, returning the error.
+    Result<void> tryFinishOperator(OperatorId op);
     /// Declines an invocation; the viewer keeps the previous operator.
     void declineOperator(OperatorId op, std::string reason);
+    /// Like declineOperator, returning the error.
+    Result<void> tryDeclineOperator(OperatorId op, std::string reason);
     /// Defines (or replaces) the panel shown while `op` is active.
     void definePanel(OperatorId op, const Panel& panel);
     /// Like definePanel, returning the error (e.g. Panel::validate's).
@@ -246,6 +288,10 @@ public:
     /// clicks still select the mesh), the way the built-in operators' meshes are edited.
     void enableVertexEditor(MeshId mesh, bool enabled = true, std::uint32_t axisFlags = 0,
                             VertexEditorScope scope = VertexEditorScope::Always);
+    /// Like enableVertexEditor, returning the error.
+    Result<void> tryEnableVertexEditor(MeshId mesh, bool enabled = true,
+                                       std::uint32_t axisFlags = 0,
+                                       VertexEditorScope scope = VertexEditorScope::Always);
 
     /// @}
 
@@ -294,20 +340,31 @@ public:
     Result<AnimationId> tryAnimate(const Animation& animation);
     /// Stops the animation where it is.
     void stopAnimation(AnimationId animation);
+    /// Like stopAnimation, returning the error.
+    Result<void> tryStopAnimation(AnimationId animation);
     /// Blocks until the named animations (all of this session's when empty) have ended,
     /// delivering other events meanwhile. Times out after `timeout` (default: the
     /// request timeout).
+    void waitForAnimations(std::span<const AnimationId> animations = {},
+                           std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
+    /// Like waitForAnimations, returning the error.
     Result<void> tryWaitForAnimations(std::span<const AnimationId> animations = {},
                                       std::chrono::milliseconds timeout = std::chrono::milliseconds{
                                           0});
     /// Sends a checkpoint without waiting.
     CheckpointId checkpoint(const StepCheckpoint& checkpoint);
+    /// Like checkpoint, returning the error.
+    Result<CheckpointId> tryCheckpoint(const StepCheckpoint& checkpoint);
     /// Sends a checkpoint and blocks until the viewer permits the next step, delivering
     /// other events meanwhile. A zero timeout waits as long as the viewer is there (the
     /// user may be thinking). Returns the user's answer: `Step`; `NextPhase`, after which
     /// the viewer answers `Step` to the following checkpoints of the same phase; `Run`,
     /// after which it answers `Run` to every later one; or `Abort`. A viewer without step
-    /// buttons answers `Run`.
+    /// buttons answers `Run`. After a failure (reported to the error handler) it returns
+    /// `StepMode::Step`.
+    StepMode step(const StepCheckpoint& checkpoint,
+                  std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
+    /// Like step, returning the error.
     Result<StepMode> tryStep(const StepCheckpoint& checkpoint,
                              std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
 
@@ -318,18 +375,30 @@ public:
 
     /// The user's selection. Like every query, it waits up to the request timeout
     /// (ConnectOptions::requestTimeout), delivering events meanwhile.
+    Selection selection();
+    /// Like selection, returning the error.
     Result<Selection> trySelection();
     /// The whole world: every client's meshes and texts with their graphs and properties.
+    Snapshot snapshot();
+    /// Like snapshot, returning the error.
     Result<Snapshot> trySnapshot();
     /// Only the named entities (e.g. a selection's), each with its owner (0: this
     /// session); entities that do not exist are left out, an empty list gives an empty
     /// snapshot.
+    Snapshot snapshot(std::span<const EntityRef> entities);
+    /// Like snapshot, returning the error.
     Result<Snapshot> trySnapshot(std::span<const EntityRef> entities);
     /// The canonical world hash (equal worlds have equal hashes, whichever client made them).
+    WorldHash worldHash();
+    /// Like worldHash, returning the error.
     Result<WorldHash> tryWorldHash();
     /// Returns once the viewer has applied every message sent before.
+    void sync();
+    /// Like sync, returning the error.
     Result<void> trySync();
     /// Renders the view to PNG or SVG (see ScreenshotRequest); headless viewers render too.
+    Screenshot screenshot(const ScreenshotRequest& request = {});
+    /// Like screenshot, returning the error.
     Result<Screenshot> tryScreenshot(const ScreenshotRequest& request = {});
     /// Asks the viewer for a video of steps of its timeline (see VideoRequest), e.g. of
     /// this run at its end; changes not yet in a step become one first. Returns once the
@@ -340,14 +409,20 @@ public:
     /// Arguments are checked before any frame is rendered, and a failed video leaves no
     /// file behind.
     Result<Video> trySaveVideo(const VideoRequest& request);
-    /// trySaveVideo that reports a failure to the error handler; whether it was written.
-    bool saveVideo(const VideoRequest& request);
+    /// The plain form of trySaveVideo: an empty Video after a failure.
+    Video saveVideo(const VideoRequest& request);
     /// The viewer's camera.
+    Camera camera();
+    /// Like camera, returning the error.
     Result<Camera> tryCamera();
-    /// Moves the viewer's camera.
+    /// Moves the viewer's camera; expects finite values.
     void setCamera(const Camera& camera);
+    /// Like setCamera, returning the error.
+    Result<void> trySetCamera(const Camera& camera);
     /// Moves the camera so the whole scene is in view (as Home does).
     void frameScene();
+    /// Like frameScene, returning the error.
+    Result<void> tryFrameScene();
 
     /// @}
 
@@ -359,6 +434,8 @@ public:
     /// syncs. Connect under `recordingClientName(path)` for the original world hash. An
     /// unreadable or corrupt file fails before or where it breaks (what came before stays
     /// sent).
+    ReplayStats replay(const std::string& path, const ReplayOptions& options = {});
+    /// Like replay, returning the error.
     Result<ReplayStats> tryReplay(const std::string& path, const ReplayOptions& options = {});
 
     /// @}

@@ -30,10 +30,11 @@ public:
     MeshUpdateEncoder(const MeshUpdateEncoder&) = delete;
     MeshUpdateEncoder& operator=(const MeshUpdateEncoder&) = delete;
 
-    /// Encodes the update and returns its frames (empty when nothing changed).
-    Result<std::vector<std::string>> update(const Graph& graph);
+    /// Encodes the update and returns its frames (empty when nothing changed); marks
+    /// `graph`'s changes as sent, as Session::updateMesh does.
+    Result<std::vector<std::string>> update(Graph& graph);
     /// Like `update`, but returns only the total frame bytes (no copies kept).
-    Result<std::size_t> updateBytes(const Graph& graph);
+    Result<std::size_t> updateBytes(Graph& graph);
 
 private:
     struct State;

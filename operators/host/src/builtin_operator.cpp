@@ -97,7 +97,7 @@ std::variant<PointSet, std::string> OperatorContext::selectedPoints(
     return points;
 }
 
-void ResultMesh::show(Session& session, const Graph& graph) {
+void ResultMesh::show(Session& session, Graph& graph) {
     if (!_mesh) {
         MeshProperties properties;
         properties.name = _name;

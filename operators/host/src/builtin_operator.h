@@ -112,7 +112,11 @@ public:
 
     /// Starts a new result mesh on the next show() (a new invocation makes a new object).
     void reset() { _mesh.reset(); }
-    void show(Session& session, const Graph& graph);
+    /// Shows `graph`: creates the mesh, or sends what changed (marks `graph`'s changes
+    /// as sent, as Session::updateMesh does).
+    void show(Session& session, Graph& graph);
+    /// show() for a graph that is not kept.
+    void show(Session& session, Graph&& graph) { show(session, graph); }
     /// Renames the mesh (now, if it exists, and for the next one made).
     void setName(Session& session, std::string name);
     std::optional<MeshId> mesh() const { return _mesh; }

@@ -87,7 +87,7 @@ InvokeOutcome JoinOperator::invoke(OperatorContext& context) {
     MeshProperties properties;
     properties.name = meshes.size() == 1 ? meshes.front().name + " (joined)" : "Joined";
     properties.renderMode = mode;
-    const Graph joined = joinedGraph(inputs);
+    Graph joined = joinedGraph(inputs);
     const MeshId made = context.session().createMesh(joined, properties);
     OwnMeshEditor::enableFor(context.session(), made);
     _made.insert(made);
