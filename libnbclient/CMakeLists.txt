@@ -13,6 +13,7 @@ add_library(nbclient STATIC
   src/error.cpp
   src/graph.cpp
   src/graph_attributes.cpp
+  src/graph_try_calls.cpp
   src/graph_decoder.cpp
   src/graph_delta.cpp
   src/graph_encoder.cpp

@@ -1,6 +1,8 @@
 // nb::Graph: structure, half-edge faces, rotation systems, attributes, bad arguments.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -208,6 +210,80 @@ TEST(Graph, CopiesAndMoves) {
     Graph moved = std::move(copy);
     EXPECT_EQ(moved.position(VertexId{3}), (Vec3{7, 7, 7}));
     EXPECT_EQ(copy.vertexCount(), 0u);  // NOLINT(bugprone-use-after-move): documented empty
+}
+
+// Every mutation that can fail has a plain form that throws and a try form that returns
+// the same error; both leave the graph unchanged (the API's one error policy).
+TEST(Graph, EveryFallibleMutationHasATryFormThatKeepsTheGraph) {
+    Graph g;
+    const VertexId a = g.addVertex(Vec3{0, 0, 0});
+    const VertexId b = g.addVertex(Vec3{1, 0, 0});
+    const VertexId c = g.addVertex(Vec3{0, 1, 0});
+    g.addFace({a, b, c});
+    const VertexId noVertex{40};
+    const EdgeId noEdge{41};
+    const FaceId noFace{42};
+    const std::vector<VertexId> cycle{a, b, noVertex};
+    const std::vector<VertexId> wrongNeighbours{noVertex};
+    struct Case {
+        const char* call;
+        std::function<void(Graph&)> plain;
+        std::function<Result<void>(Graph&)> tried;
+        ErrorCode code;
+    };
+    const std::vector<Case> cases = {
+        {"insertVertex (taken id)", [&](Graph& h) { h.insertVertex(a, Vec3{}); },
+         [&](Graph& h) { return h.tryInsertVertex(a, Vec3{}); }, ErrorCode::DuplicateId},
+        {"insertVertex (exact, NaN-free but taken)",
+         [&](Graph& h) { h.insertVertex(b, ExactPoint3{}); },
+         [&](Graph& h) { return h.tryInsertVertex(b, ExactPoint3{}); }, ErrorCode::DuplicateId},
+        {"removeVertex", [&](Graph& h) { h.removeVertex(noVertex); },
+         [&](Graph& h) { return h.tryRemoveVertex(noVertex); }, ErrorCode::UnknownId},
+        {"insertEdge", [&](Graph& h) { h.insertEdge(EdgeId{9}, a, noVertex); },
+         [&](Graph& h) { return h.tryInsertEdge(EdgeId{9}, a, noVertex); }, ErrorCode::UnknownId},
+        {"removeEdge", [&](Graph& h) { h.removeEdge(noEdge); },
+         [&](Graph& h) { return h.tryRemoveEdge(noEdge); }, ErrorCode::UnknownId},
+        {"setRotation", [&](Graph& h) { h.setRotation(a, wrongNeighbours); },
+         [&](Graph& h) { return h.trySetRotation(a, wrongNeighbours); },
+         ErrorCode::InvalidArgument},
+        {"insertFace", [&](Graph& h) { h.insertFace(FaceId{7}, cycle); },
+         [&](Graph& h) { return h.tryInsertFace(FaceId{7}, cycle); }, ErrorCode::UnknownId},
+        {"removeFace", [&](Graph& h) { h.removeFace(noFace); },
+         [&](Graph& h) { return h.tryRemoveFace(noFace); }, ErrorCode::UnknownId},
+        {"setColor", [&](Graph& h) { h.setColor(noEdge, Color{}); },
+         [&](Graph& h) { return h.trySetColor(noEdge, Color{}); }, ErrorCode::UnknownId},
+        {"setSize (negative)", [&](Graph& h) { h.setSize(a, -1.0f); },
+         [&](Graph& h) { return h.trySetSize(a, -1.0f); }, ErrorCode::InvalidArgument},
+        {"setVisible", [&](Graph& h) { h.setVisible(noFace, false); },
+         [&](Graph& h) { return h.trySetVisible(noFace, false); }, ErrorCode::UnknownId},
+        {"setMasked", [&](Graph& h) { h.setMasked(noVertex, true); },
+         [&](Graph& h) { return h.trySetMasked(noVertex, true); }, ErrorCode::UnknownId},
+        {"setLabel", [&](Graph& h) { h.setLabel(noFace, "x"); },
+         [&](Graph& h) { return h.trySetLabel(noFace, "x"); }, ErrorCode::UnknownId},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.call);
+        Graph plain = g;
+        try {
+            c.plain(plain);
+            ADD_FAILURE() << "the plain call did not throw";
+        } catch (const Exception& e) {
+            EXPECT_EQ(e.error().code, c.code) << e.error().describe();
+        }
+        EXPECT_TRUE(plain.sameContentAs(g));
+        Graph tried = g;
+        Result<void> r = c.tried(tried);
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().code, c.code) << r.error().describe();
+        EXPECT_TRUE(tried.sameContentAs(g));
+    }
+    // And on success the try form does what the plain form does.
+    Graph tried = g;
+    ASSERT_TRUE(tried.trySetLabel(a, "a").ok());
+    ASSERT_TRUE(tried.tryRemoveFace(FaceId{0}).ok());
+    g.setLabel(a, "a");
+    g.removeFace(FaceId{0});
+    EXPECT_TRUE(tried.sameContentAs(g));
 }
 
 }  // namespace

@@ -51,7 +51,10 @@ class GraphAccess;
 ///
 /// Bad arguments (unknown ids, NaN/infinite positions, faces naming missing vertices)
 /// throw `nb::Exception` from the plain calls and return an error from the `try...`
-/// calls; the graph is unchanged in both cases.
+/// calls; the graph is unchanged in both cases (the API's one error policy, see
+/// nb::Session: a graph has no session, so its error handler is nb::throwError). Every
+/// mutation that can fail has both forms; the queries expect their element to exist and
+/// throw otherwise.
 ///
 /// Thread-safety: a value type. Not synchronized: use one graph from one thread at a
 /// time (a session reads it, and marks its changes as sent, only during the `updateMesh`
@@ -88,8 +91,14 @@ public:
     void insertVertex(VertexId id, const Vec3& position);
     /// Adds a vertex with an exact position at a chosen id; expects the id unused.
     void insertVertex(VertexId id, const ExactPoint3& position);
+    /// Like insertVertex, returning the error instead of throwing.
+    Result<void> tryInsertVertex(VertexId id, const Vec3& position);
+    /// Like insertVertex, returning the error instead of throwing.
+    Result<void> tryInsertVertex(VertexId id, const ExactPoint3& position);
     /// Removes the vertex and its incident edges and faces.
     void removeVertex(VertexId vertex);
+    /// Like removeVertex, returning the error instead of throwing.
+    Result<void> tryRemoveVertex(VertexId vertex);
 
     /// True when the vertex exists.
     bool contains(VertexId vertex) const;
@@ -132,8 +141,12 @@ public:
     Result<EdgeId> tryAddEdge(VertexId u, VertexId v);
     /// Adds the edge {u, v} at a chosen id; expects the id unused (as addEdge otherwise).
     void insertEdge(EdgeId id, VertexId u, VertexId v);
+    /// Like insertEdge, returning the error instead of throwing.
+    Result<void> tryInsertEdge(EdgeId id, VertexId u, VertexId v);
     /// Removes the edge and the faces using it.
     void removeEdge(EdgeId edge);
+    /// Like removeEdge, returning the error instead of throwing.
+    Result<void> tryRemoveEdge(EdgeId edge);
 
     /// True when the edge exists.
     bool contains(EdgeId edge) const;
@@ -152,6 +165,8 @@ public:
     /// Reorders the vertex's edges to `ccwNeighbours` (counter-clockwise seen from
     /// outside). Expects exactly the vertex's current neighbours, each once.
     void setRotation(VertexId vertex, std::span<const VertexId> ccwNeighbours);
+    /// Like setRotation, returning the error instead of throwing.
+    Result<void> trySetRotation(VertexId vertex, std::span<const VertexId> ccwNeighbours);
     /// Traces the faces of the rotation system (next of u->v is v->w, w the neighbour
     /// before u in v's counter-clockwise rotation) for every directed edge that has no
     /// face yet, skipping masked edges and cycles shorter than 3. Returns the new faces
@@ -169,8 +184,12 @@ public:
     Result<FaceId> tryAddFace(std::span<const VertexId> cycle);
     /// Adds a face at a chosen id; expects the id unused (as addFace otherwise).
     void insertFace(FaceId id, std::span<const VertexId> cycle);
+    /// Like insertFace, returning the error instead of throwing.
+    Result<void> tryInsertFace(FaceId id, std::span<const VertexId> cycle);
     /// Removes the face; its edges stay.
     void removeFace(FaceId face);
+    /// Like removeFace, returning the error instead of throwing.
+    Result<void> tryRemoveFace(FaceId face);
 
     /// True when the face exists.
     bool contains(FaceId face) const;
@@ -192,6 +211,12 @@ public:
     void setColor(EdgeId edge, const Color& color);
     /// Gives the face a colour of its own.
     void setColor(FaceId face, const Color& color);
+    /// Like setColor, returning the error instead of throwing.
+    Result<void> trySetColor(VertexId vertex, const Color& color);
+    /// Like setColor, returning the error instead of throwing.
+    Result<void> trySetColor(EdgeId edge, const Color& color);
+    /// Like setColor, returning the error instead of throwing.
+    Result<void> trySetColor(FaceId face, const Color& color);
     /// The vertex's own colour; unset means the mesh's default.
     std::optional<Color> color(VertexId vertex) const;
     /// The edge's own colour; unset means the mesh's default.
@@ -204,6 +229,10 @@ public:
     void setSize(VertexId vertex, float size);
     /// Sets the edge's own width (see the vertex overload for units).
     void setSize(EdgeId edge, float size);
+    /// Like setSize, returning the error instead of throwing.
+    Result<void> trySetSize(VertexId vertex, float size);
+    /// Like setSize, returning the error instead of throwing.
+    Result<void> trySetSize(EdgeId edge, float size);
     /// The vertex's own diameter; unset means the mesh's default.
     std::optional<float> size(VertexId vertex) const;
     /// The edge's own width; unset means the mesh's default.
@@ -215,6 +244,12 @@ public:
     void setVisible(EdgeId edge, bool visible);
     /// Shows or hides the face (visible by default).
     void setVisible(FaceId face, bool visible);
+    /// Like setVisible, returning the error instead of throwing.
+    Result<void> trySetVisible(VertexId vertex, bool visible);
+    /// Like setVisible, returning the error instead of throwing.
+    Result<void> trySetVisible(EdgeId edge, bool visible);
+    /// Like setVisible, returning the error instead of throwing.
+    Result<void> trySetVisible(FaceId face, bool visible);
     /// True unless hidden with setVisible.
     bool isVisible(VertexId vertex) const;
     /// True unless hidden with setVisible.
@@ -229,6 +264,12 @@ public:
     void setMasked(EdgeId edge, bool masked);
     /// Masks or unmasks the face.
     void setMasked(FaceId face, bool masked);
+    /// Like setMasked, returning the error instead of throwing.
+    Result<void> trySetMasked(VertexId vertex, bool masked);
+    /// Like setMasked, returning the error instead of throwing.
+    Result<void> trySetMasked(EdgeId edge, bool masked);
+    /// Like setMasked, returning the error instead of throwing.
+    Result<void> trySetMasked(FaceId face, bool masked);
     /// True when masked.
     bool isMasked(VertexId vertex) const;
     /// True when masked.
@@ -242,6 +283,12 @@ public:
     void setLabel(EdgeId edge, std::string label);
     /// Sets the face's label; "" removes it.
     void setLabel(FaceId face, std::string label);
+    /// Like setLabel, returning the error instead of throwing.
+    Result<void> trySetLabel(VertexId vertex, std::string label);
+    /// Like setLabel, returning the error instead of throwing.
+    Result<void> trySetLabel(EdgeId edge, std::string label);
+    /// Like setLabel, returning the error instead of throwing.
+    Result<void> trySetLabel(FaceId face, std::string label);
     /// The vertex's label; "" when it has none.
     std::string label(VertexId vertex) const;
     /// The edge's label; "" when it has none.
