@@ -60,6 +60,36 @@ WorldHash recordRun(const std::string& endpoint, const std::string& file) {
     return hash ? hash.value() : WorldHash{};
 }
 
+// The plain calls against the real viewer, with nb::throwError as the handler so any
+// failure fails the test: sync waits, step is answered (a headless viewer answers Run),
+// the queries return the world; a plain call the viewer rejects throws.
+TEST(PlainCallsTest, SyncStepAndQueriesWorkAgainstTheRealViewer) {
+    TempDir dir;
+    ChildProcess viewer = testsupport::startViewer(dir, dir.endpoint());
+    Session session = connectTo(dir.endpoint(), "plain-calls");
+    session.setErrorHandler(throwError);
+    Graph graph;
+    const VertexId a = graph.addVertex(Vec3{0, 0, 0});
+    const VertexId b = graph.addVertex(Vec3{1, 0, 0});
+    const VertexId c = graph.addVertex(Vec3{0, 1, 0});
+    graph.addFace({a, b, c});
+    const MeshId mesh = session.createMesh(graph, {.name = "plain"});
+    EXPECT_NO_THROW(session.sync());
+    const StepMode mode = session.step({"build", "one triangle", 1}, 20s);
+    EXPECT_TRUE(mode == StepMode::Run || mode == StepMode::Step);
+    graph.setPosition(c, Vec3{0, 2, 0});
+    session.updateMesh(mesh, graph);
+    session.setName(mesh, "renamed");
+    EXPECT_NO_THROW(session.sync());
+    EXPECT_EQ(session.worldHash().entityCount, 1u);
+    const Snapshot snapshot = session.snapshot();
+    ASSERT_EQ(snapshot.meshes.size(), 1u);
+    EXPECT_EQ(snapshot.meshes[0].properties.name.value_or(""), "renamed");
+    EXPECT_EQ(snapshot.meshes[0].graph.position(c).y, 2.0);
+    EXPECT_THROW(session.setName(MeshId{99}, "missing"), Exception);
+    EXPECT_THROW(session.saveVideo({}), Exception);
+}
+
 TEST(RecordingTest, AReplayedRecordingBuildsTheSameWorld) {
     TempDir dir;
     const std::string file = dir.path() + "/run.nbrec";

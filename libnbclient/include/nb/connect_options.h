@@ -83,9 +83,10 @@ struct ConnectOptions {
     /// (plaintext, as loopback viewers expect).
     std::string viewerKey{};
 
-    /// Receives the errors of non-`try` calls and errors the viewer reports. Called on
-    /// the user's thread (inside the failing call or inside `processEvents`). Empty: print
-    /// to stderr.
+    /// Receives the errors of the plain (non-`try`) calls and errors the viewer reports
+    /// (the one error policy: nb::Session, "Errors"). Called on the user's thread (inside
+    /// the failing call or inside `processEvents`). Empty: print to stderr.
+    /// `nb::throwError`: throw nb::Exception.
     std::function<void(const Error&)> errorHandler{};
 };
 

@@ -28,6 +28,8 @@ public:
     /// Starts over with a new, empty graph.
     void clear();
     const Graph& graph() const { return _graph; }
+    /// The graph, to send it (Session::updateMesh marks its changes as sent).
+    Graph& graph() { return _graph; }
 
 private:
     Graph _graph;
