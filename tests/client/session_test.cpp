@@ -453,6 +453,8 @@ TEST(Session, StartsViewerWhenNoneAnswers) {
     EXPECT_TRUE(session->isConnected());
     session->close();
 
+    // Another endpoint: the first fake viewer may still be listening while it exits.
+    o.endpoint = dir.endpoint("nobody");
     o.viewerBinary = dir.path() + "/no-such-binary";
     auto missing = Session::tryConnect(o);
     ASSERT_FALSE(missing.ok());
