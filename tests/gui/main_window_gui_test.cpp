@@ -645,6 +645,20 @@ private slots:
         QVERIFY(shot->pixels != plainShot->pixels);
     }
 
+    void msaaVariableDecidesTheViewsMultisampling() {
+        sendCube(1);
+        QCOMPARE(_window->configVariables().integer("r_msaa"), 4LL);
+        QCOMPARE(_window->renderView()->samples(), 4);
+        const QImage smooth = freshFrame();
+        QVERIFY(_window->configVariables().set("r_msaa", "0").empty());
+        QCOMPARE(_window->renderView()->samples(), 0);
+        QVERIFY(freshFrame() != smooth);
+        QVERIFY(!_window->configVariables().set("r_msaa", "-1").empty());  // out of range
+        QCOMPARE(_window->renderView()->samples(), 0);
+        QVERIFY(_window->configVariables().set("r_msaa", "4").empty());
+        QCOMPARE(freshFrame(), smooth);
+    }
+
     void outlinerClickSelects() {
         sendCube(1);
         sendCube(2, 2.0);

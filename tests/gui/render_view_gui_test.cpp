@@ -11,6 +11,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+
 using nb::viewer::ClientInstance;
 using nb::viewer::GraphDiffView;
 using nb::viewer::MeshKey;
@@ -40,6 +43,44 @@ void sendMouse(QWidget* widget, QEvent::Type type, QPoint at, Qt::MouseButton bu
     QMouseEvent event(type, QPointF(at), widget->mapToGlobal(QPointF(at)), button, buttons,
                       modifiers);
     QApplication::sendEvent(widget, &event);
+}
+
+// What multisampling changed between an aliased image and a multisampled one of the same
+// view: the pixels that differ, and how many of those lie between the aliased image's
+// colours around them (an edge blended with what is beside it).
+struct Smoothing {
+    int differing = 0;
+    int between = 0;
+};
+
+template <class Pixel>  // Pixel(image, x, y, channel) -> 0..255
+Smoothing compareSmoothing(int width, int height, Pixel aliased, Pixel smooth) {
+    constexpr int kTolerance = 6;
+    Smoothing result;
+    for (int y = 1; y + 1 < height; ++y) {
+        for (int x = 1; x + 1 < width; ++x) {
+            bool differs = false;
+            bool inside = true;
+            for (int c = 0; c < 3; ++c) {
+                const int value = smooth(x, y, c);
+                differs = differs || std::abs(value - aliased(x, y, c)) > kTolerance;
+                int low = 255;
+                int high = 0;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        low = std::min(low, aliased(x + dx, y + dy, c));
+                        high = std::max(high, aliased(x + dx, y + dy, c));
+                    }
+                }
+                inside = inside && value >= low - kTolerance && value <= high + kTolerance;
+            }
+            if (differs) {
+                ++result.differing;
+                result.between += inside ? 1 : 0;
+            }
+        }
+    }
+    return result;
 }
 
 }  // namespace
@@ -159,6 +200,51 @@ private slots:
         const std::uint8_t* center = image->pixel(600, 450);
         const std::uint8_t* corner = image->pixel(3, 3);
         QVERIFY(center[0] != corner[0] || center[1] != corner[1] || center[2] != corner[2]);
+    }
+
+    void multisamplingBlendsTheEdgesOfTheViewAndItsScreenshots() {
+        // r_msaa 0 against 4: only pixels along the cube's silhouette change, each to a
+        // colour between those beside it in the aliased frame. Faces only: drawn edges and
+        // points are smoothed by their shaders already.
+        MeshPropertiesUpdate facesOnly;
+        facesOnly.renderMode = nb::viewer::kRenderFaces;
+        QVERIFY(!_world->setMeshProperties(MeshKey{ClientInstance{7}, 1}, facesOnly).has_value());
+        _view->setSamples(0);
+        const QImage aliased = _view->grabFramebuffer();
+        std::string error;
+        const auto aliasedShot = _view->renderScreenshot({320, 240}, error);
+        QVERIFY2(aliasedShot.has_value(), error.c_str());
+        _view->setSamples(4);
+        QCOMPARE(_view->samples(), 4);
+        const QImage smooth = _view->grabFramebuffer();
+        const auto smoothShot = _view->renderScreenshot({320, 240}, error);
+        QVERIFY2(smoothShot.has_value(), error.c_str());
+        QCOMPARE(smooth.size(), aliased.size());
+
+        auto qtPixel = [](const QImage& image) {
+            return [&image](int x, int y, int c) {
+                const QRgb rgb = image.pixel(x, y);
+                return c == 0 ? qRed(rgb) : c == 1 ? qGreen(rgb) : qBlue(rgb);
+            };
+        };
+        const Smoothing view =
+            compareSmoothing(aliased.width(), aliased.height(), qtPixel(aliased), qtPixel(smooth));
+        const int pixels = aliased.width() * aliased.height();
+        QVERIFY2(view.differing > 100 && view.differing < pixels / 10,
+                 qPrintable(QString("%1 of %2 pixels changed").arg(view.differing).arg(pixels)));
+        QVERIFY2(view.between >= view.differing * 9 / 10,
+                 qPrintable(QString("%1 of %2 changed pixels lie between their neighbours")
+                                .arg(view.between)
+                                .arg(view.differing)));
+
+        auto rgbaPixel = [](const nb::viewer::render::RgbaImage& image) {
+            return [&image](int x, int y, int c) { return int(image.pixel(x, y)[c]); };
+        };
+        const Smoothing shot =
+            compareSmoothing(320, 240, rgbaPixel(*aliasedShot), rgbaPixel(*smoothShot));
+        QVERIFY2(shot.differing > 100 && shot.differing < pixels / 10,
+                 qPrintable(QString("screenshot: %1 pixels changed").arg(shot.differing)));
+        QVERIFY(shot.between >= shot.differing * 9 / 10);
     }
 
 private:

@@ -114,27 +114,9 @@ private slots:
     void twoScalesTheSelectionByKeyboardExactly() {
         nb::viewer::ui::MainWindow& window = _rig.mainWindow();
         nb::viewer::ui::RenderView* view = _rig.view();
-        const MeshKey cube = _cube;
-        const MeshGraph& graph = _rig.world().mesh(cube)->graph();
-        // Two corners of one face edge along x, both clickable.
-        std::optional<std::pair<VertexId, VertexId>> edge;
-        for (const auto& cycle : nb::viewer::testing::faceCycles(graph)) {
-            for (std::size_t i = 0; i < cycle.size() && !edge; ++i) {
-                const VertexId a = cycle[i], b = cycle[(i + 1) % cycle.size()];
-                const glm::dvec3 d =
-                    graph.position(graph.vertexSlot(a)) - graph.position(graph.vertexSlot(b));
-                if (d.y == 0.0 && d.z == 0.0 && nb::viewer::testing::pickable(window, cube, a) &&
-                    nb::viewer::testing::pickable(window, cube, b)) {
-                    edge = std::pair{a, b};
-                }
-            }
-        }
+        const MeshGraph& graph = _rig.world().mesh(_cube)->graph();
+        const auto edge = selectEdgeAlongX();
         QVERIFY2(edge.has_value(), "no clickable edge along x");
-        rightClickVertex(window, cube, edge->first);
-        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Tab, {},
-                                    [&] { return window.editModeAction()->isChecked(); }));
-        rightClickVertex(window, cube, edge->first);
-        rightClickVertex(window, cube, edge->second, Qt::ShiftModifier);
         const double a0 = graph.position(graph.vertexSlot(edge->first)).x;
         const double b0 = graph.position(graph.vertexSlot(edge->second)).x;
 
@@ -160,7 +142,83 @@ private slots:
                  QString::number(int(center + 3.0 * (a0 - center))));
     }
 
+    void threeRotatesTheSelectionByKeyboardExactly() {
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
+        const MeshGraph& graph = _rig.world().mesh(_cube)->graph();
+        const auto edge = selectEdgeAlongX();
+        QVERIFY2(edge.has_value(), "no clickable edge along x");
+        const glm::dvec3 a0 = graph.position(graph.vertexSlot(edge->first));
+        const glm::dvec3 b0 = graph.position(graph.vertexSlot(edge->second));
+
+        // 3: rotate mode, the gizmo's tips become rings; G, Z, 9, 0, Enter: a quarter turn
+        // about z through the edge's centre turns it from x to y.
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_3, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Gizmo: rotate");
+        }));
+        QVERIFY(view->gizmoTips() == nb::viewer::render::GizmoTips::Rings);
+        QVERIFY(
+            pressInActiveWindow(&window, view, Qt::Key_G, {}, [&] { return view->grabbing(); }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Z, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Rotate z");
+        }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_9, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Rotate z: 9");
+        }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_0, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Rotate z: 90");
+        }));
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_Return, {},
+                                    [&] { return !view->grabbing(); }));
+        const glm::dvec3 center = (a0 + b0) / 2.0;
+        const glm::dvec3 a1 = graph.position(graph.vertexSlot(edge->first));
+        const glm::dvec3 b1 = graph.position(graph.vertexSlot(edge->second));
+        // (x, y) - c turns to (-(y - c.y), x - c.x) + c.
+        QCOMPARE(a1.x, center.x - (a0.y - center.y));
+        QCOMPARE(a1.y, center.y + (a0.x - center.x));
+        QCOMPARE(b1.y, center.y + (b0.x - center.x));
+        QCOMPARE(a1.z, a0.z);
+        QVERIFY(!QString::fromStdString(std::string(graph.exact(graph.vertexSlot(edge->first))))
+                     .isEmpty());
+        // 1: back to translate, square tips.
+        QVERIFY(pressInActiveWindow(&window, view, Qt::Key_1, {}, [&] {
+            return window.statusBar()->currentMessage().startsWith("Gizmo: translate");
+        }));
+        QVERIFY(view->gizmoTips() == nb::viewer::render::GizmoTips::Squares);
+    }
+
 private:
+    // Selects, in edit mode, two corners of a face edge along x that can both be clicked.
+    std::optional<std::pair<VertexId, VertexId>> selectEdgeAlongX() {
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        nb::viewer::ui::RenderView* view = _rig.view();
+        const MeshKey cube = _cube;
+        const MeshGraph& graph = _rig.world().mesh(cube)->graph();
+        std::optional<std::pair<VertexId, VertexId>> edge;
+        for (const auto& cycle : nb::viewer::testing::faceCycles(graph)) {
+            for (std::size_t i = 0; i < cycle.size() && !edge; ++i) {
+                const VertexId a = cycle[i], b = cycle[(i + 1) % cycle.size()];
+                const glm::dvec3 d =
+                    graph.position(graph.vertexSlot(a)) - graph.position(graph.vertexSlot(b));
+                if (d.y == 0.0 && d.z == 0.0 && nb::viewer::testing::pickable(window, cube, a) &&
+                    nb::viewer::testing::pickable(window, cube, b)) {
+                    edge = std::pair{a, b};
+                }
+            }
+        }
+        if (!edge) {
+            return std::nullopt;
+        }
+        rightClickVertex(window, cube, edge->first);
+        if (!pressInActiveWindow(&window, view, Qt::Key_Tab, {},
+                                 [&] { return window.editModeAction()->isChecked(); })) {
+            return std::nullopt;
+        }
+        rightClickVertex(window, cube, edge->first);
+        rightClickVertex(window, cube, edge->second, Qt::ShiftModifier);
+        return edge;
+    }
+
     // A mouse move with the left button held (QTest's moves carry no button or modifier).
     void moveWithLeftHeld(QPoint to, Qt::KeyboardModifiers modifiers) {
         QWidget* view = _rig.view();

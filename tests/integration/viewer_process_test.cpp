@@ -260,6 +260,53 @@ TEST_F(ViewerProcessTest, ScreenshotOptionAfterSync) {
     EXPECT_GT(scene, 0.15) << "the screenshot shows little but the background";
 }
 
+TEST_F(ViewerProcessTest, MsaaOptionDecidesTheHeadlessScreenshotsMultisampling) {
+    std::string why;
+    if (!headlessRenderingWorks(why))
+        GTEST_SKIP() << "no headless rendering here: " << why;
+    auto shoot = [&](const std::string& name, std::vector<std::string> extra) {
+        const auto png = dir.path() / (name + ".png");
+        std::vector<std::string> args = {"--headless", "--screenshot", png.string(), "--size",
+                                         "160x120"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto viewer = startViewer(args);
+        TestPeer peer(context, dir.endpoint());
+        EXPECT_TRUE(peer.hello("c", 1));
+        peer.send(createMesh(1));
+        peer.send(tetrahedron(1));
+        EXPECT_TRUE(peer.sync());
+        const auto code = viewer->waitExit(60s);
+        EXPECT_EQ(code, 0) << viewer->log();
+        std::string error;
+        auto image = viewer::render::readPng(png.string(), error);
+        EXPECT_TRUE(image.has_value()) << error << "\n" << viewer->log();
+        return image;
+    };
+    const auto aliased = shoot("aliased", {"--msaa", "0"});
+    const auto smooth = shoot("smooth", {});  // 4 samples by default
+    ASSERT_TRUE(aliased && smooth);
+    ASSERT_EQ(aliased->pixels.size(), smooth->pixels.size());
+    // Only the pixels along the tetrahedron's edges change.
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < aliased->pixels.size(); i += 4) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            if (std::abs(int(aliased->pixels[i + c]) - int(smooth->pixels[i + c])) > 6) {
+                ++differing;
+                break;
+            }
+        }
+    }
+    EXPECT_GT(differing, 40u);
+    EXPECT_LT(differing, 160u * 120u / 10u);
+
+    auto bad = startViewer({"--headless", "--msaa", "3"});
+    const auto badCode = bad->waitExit(30s);
+    ASSERT_TRUE(badCode);
+    EXPECT_EQ(*badCode, 2) << bad->log();
+    EXPECT_NE(bad->log().find("--msaa wants the samples per pixel"), std::string::npos)
+        << bad->log();
+}
+
 TEST_F(ViewerProcessTest, ScreenshotOptionGivesUpAfterItsTimeoutWhenNoClientComes) {
     const auto png = dir.path() / "never.png";
     const auto start = std::chrono::steady_clock::now();

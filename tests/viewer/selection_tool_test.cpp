@@ -5,6 +5,9 @@
 // and VertexEdited Select / BeginDrag / Drag / EndDrag), restricted to the editor's axes.
 
 #include <gtest/gtest.h>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -512,6 +515,71 @@ TEST_F(SelectionToolTest, ScaleAboutTheCentreFollowsTheCursorAndATypedFactorIsEx
     ASSERT_TRUE(end);
     EXPECT_EQ(end->exact_offset_size(), 0);  // a scale is no offset
     EXPECT_DOUBLE_EQ(end->positions(0), 0.75);
+}
+
+TEST_F(SelectionToolTest, RotateAboutTheCentreFollowsTheCursorsAngleAndQuarterTurnsAreExact) {
+    enableEditor(0b111);
+    // Vertices 1 (1, 0, 0) and 2 (0, 1, 0): their centre is (1/2, 1/2, 0).
+    ASSERT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    tool->release();
+    ASSERT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), true));
+    tool->release();
+    tool->setMoveKind(SelectionTool::MoveKind::Rotate);
+    // Grabbed right of the centre, the cursor goes round to above it: a quarter turn
+    // counter-clockwise on screen, about +z (toward the viewer of the top view).
+    ASSERT_TRUE(tool->grab(topView(), pixelOf(1.0, 0.5)));
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(0.5, 1.0)));
+    EXPECT_NEAR(position(1).x, 1.0, 1e-4);
+    EXPECT_NEAR(position(1).y, 1.0, 1e-4);
+    EXPECT_NEAR(position(2).x, 0.0, 1e-4);
+    EXPECT_NEAR(position(2).y, 0.0, 1e-4);
+    EXPECT_DOUBLE_EQ(position(1).z, 0.0);
+    // Ctrl: steps of 15 degrees; 80 degrees round to 75.
+    const double a = glm::radians(80.0);
+    EXPECT_TRUE(
+        tool->drag(topView(), pixelOf(0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)), true));
+    const double snapped = glm::radians(75.0);
+    EXPECT_NEAR(position(1).x, 0.5 + 0.5 * std::cos(snapped) + 0.5 * std::sin(snapped), 1e-6);
+    EXPECT_NEAR(position(1).y, 0.5 + 0.5 * std::sin(snapped) - 0.5 * std::cos(snapped), 1e-6);
+    // Typed: 90 degrees about z (no axis chosen), exactly about the exact centre.
+    EXPECT_TRUE(tool->typeCharacter('9'));
+    EXPECT_TRUE(tool->typeCharacter('0'));
+    EXPECT_EQ(exact(1), "1\n1\n0");
+    EXPECT_EQ(exact(2), "0\n0\n0");
+    // About x instead: (y, z) turns to (-z, y) about the centre.
+    EXPECT_TRUE(tool->constrainToAxis(topView(), 0));
+    EXPECT_EQ(exact(1), "1\n1/2\n-1/2");
+    EXPECT_EQ(exact(2), "0\n1/2\n1/2");
+    // 45 degrees is no quarter turn: turned in floating point.
+    EXPECT_TRUE(tool->typeCharacter('\b'));
+    EXPECT_TRUE(tool->typeCharacter('\b'));
+    EXPECT_TRUE(tool->typeCharacter('4'));
+    EXPECT_TRUE(tool->typeCharacter('5'));
+    EXPECT_NEAR(position(1).y, 0.5 - 0.5 * std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(position(1).z, -0.5 * std::sqrt(0.5), 1e-12);
+    EXPECT_NEAR(position(1).x, 1.0, 1e-12);
+    tool->release();
+    std::optional<test::pb::VertexEdited> end;
+    while ((end = nextVertexEdit()) && end->reason() != test::pb::EDIT_REASON_END_DRAG) {
+    }
+    ASSERT_TRUE(end);
+    EXPECT_EQ(end->exact_offset_size(), 0);  // a rotation is no offset
+}
+
+TEST_F(SelectionToolTest, RotateWithATwoAxisEditorTurnsInItsPlane) {
+    enableEditor(0b011);  // x and y only: a free rotation turns about z whatever the view
+    ASSERT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    tool->release();
+    tool->setMoveKind(SelectionTool::MoveKind::Rotate);
+    ASSERT_TRUE(tool->grab(topView(), pixelOf(1.5, 0.0)));
+    // One vertex is its own centre: it stays where it is.
+    EXPECT_TRUE(tool->drag(topView(), pixelOf(1.0, 0.5)));
+    EXPECT_NEAR(position(1).x, 1.0, 1e-9);
+    EXPECT_NEAR(position(1).y, 0.0, 1e-9);
+    // About x the editor's z would change: refused.
+    tool->constrainToAxis(topView(), 0);
+    EXPECT_FALSE(tool->typeCharacter('9'));
+    tool->cancel();
 }
 
 TEST_F(SelectionToolTest, EditModeOnlyEditorSelectsTheMeshInObjectModeAndDragsInEditMode) {

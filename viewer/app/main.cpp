@@ -79,6 +79,9 @@ const char* const kUsage =
     "  --no-operators           do not start the built-in operator host (nubuck-operators)\n"
     "  --grid                   draw the ground grid and the axes (the console's r_grid 1);\n"
     "                           headless: in every screenshot\n"
+    "  --msaa <N>               multisampling of the view, screenshots and videos: N samples\n"
+    "                           per pixel, 0 (off), 2, 4 (default), 8 or 16 (the console's\n"
+    "                           r_msaa); at most what the GL offers\n"
     "  --quiet                  do not echo the log to standard error\n"
     "  --history-mib <N>        memory the timeline's history may hold (default 1024; the\n"
     "                           oldest steps go beyond it); 0 keeps no history\n"
@@ -129,6 +132,7 @@ struct Options {
     bool operators = true;
     bool quiet = false;
     bool grid = false;
+    int msaa = -1;  // -1: the default (4), or the window's saved r_msaa
     std::string token;
     std::string lecture;
     std::string lectureKey;
@@ -231,6 +235,19 @@ int parseArguments(int argc, char** argv, Options& o) {
             o.operators = false;
         } else if (arg == "--grid") {
             o.grid = true;
+        } else if (arg == "--msaa") {
+            const char* v = value("--msaa");
+            if (!v)
+                return kExitUsage;
+            const std::string_view n(v);
+            if (n != "0" && n != "2" && n != "4" && n != "8" && n != "16") {
+                std::fprintf(stderr,
+                             "nubuck: --msaa wants the samples per pixel: 0 (off), 2, 4, 8 or 16, "
+                             "not '%s'\n",
+                             v);
+                return kExitUsage;
+            }
+            o.msaa = std::atoi(v);
         } else if (arg == "--quiet") {
             o.quiet = true;
         } else if (arg == "--token") {
@@ -398,6 +415,8 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
         std::string error;
         headless::HeadlessHostOptions hostOptions;
         hostOptions.grid = options.grid;
+        if (options.msaa >= 0)
+            hostOptions.samples = options.msaa;
         setup.host = headless::HeadlessHost::create(core.world(), hostOptions, error);
         if (!setup.host) {
             std::fprintf(
@@ -421,6 +440,8 @@ HostSetup createHost(int& argc, char** argv, const Options& options, ViewerCore&
     auto window = std::make_unique<ui::MainWindow>(core, windowOptions);
     if (options.grid)
         window->configVariables().set("r_grid", "1");  // over the saved settings
+    if (options.msaa >= 0)
+        window->configVariables().set("r_msaa", std::to_string(options.msaa));
     if (!window->restoredGeometry())
         window->resize(1280, 860);
     window->show();
@@ -622,6 +643,8 @@ int runVideo(int& argc, char** argv, const Options& options) {
     job.video.widthPx = int(options.width);
     job.video.heightPx = int(options.height);
     job.video.fps = options.fps;
+    if (options.msaa >= 0)
+        job.samples = options.msaa;
     std::string error;
     if (options.recordingPath.empty()) {
         std::fprintf(stderr,

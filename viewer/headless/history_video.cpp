@@ -112,6 +112,7 @@ std::optional<std::int64_t> renderHistoryVideo(History& history, const HistoryVi
         return std::nullopt;
     HeadlessHostOptions hostOptions;
     hostOptions.frameOnce = true;
+    hostOptions.samples = options.samples;
     // The past world stays the same object from position to position.
     std::unique_ptr<HeadlessHost> host =
         HeadlessHost::create(history.shownWorld(), hostOptions, error);

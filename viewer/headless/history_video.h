@@ -34,6 +34,8 @@ struct HistoryVideoOptions {
     std::size_t fromPosition = 0;
     std::size_t toPosition = 0;
     double stepSecs = 1.0;
+    /// Multisampling of the frames (samples per pixel, 0 = none).
+    int samples = 4;
     /// The camera of every frame; without one the first frame with content is framed and
     /// the camera stays.
     std::optional<CameraState> camera;

@@ -60,6 +60,7 @@ public:
         }
         HeadlessHostOptions hostOptions;
         hostOptions.frameOnce = true;
+        hostOptions.samples = _options.samples;
         _host = HeadlessHost::create(_core.world(), hostOptions, error);
         if (!_host) {
             error = "headless rendering is unavailable: " + error;

@@ -28,6 +28,8 @@ struct RecordingVideoOptions {
 
     std::string recordingPath;
     video::VideoOptions video;
+    /// Multisampling of the frames (samples per pixel, 0 = none).
+    int samples = 4;
     /// Called after each frame with the frames done and the frames known so far (the
     /// total grows only while an animation outlasts the recording); returning false
     /// cancels the export (an error, and the partial file is removed).

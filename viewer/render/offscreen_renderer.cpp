@@ -48,6 +48,8 @@ bool OffscreenFramebuffer::create(glm::ivec2 sizePx, int samples, std::string& e
 }
 
 void OffscreenFramebuffer::release() {
+    _size = {0, 0};
+    _samples = 0;
     if (_drawFbo != 0) {
         glDeleteFramebuffers(1, &_drawFbo);
         _drawFbo = 0;
@@ -89,6 +91,24 @@ void OffscreenFramebuffer::readInto(RgbaImage& target, int x, int y) const {
     }
 }
 
+void OffscreenFramebuffer::resolveInto(unsigned framebuffer) const {
+    GLuint source = _drawFbo;
+    if (_samples > 0) {
+        // A multisampled blit needs the same format on both sides; the target's may differ
+        // (a window's RGB8), so resolve into our own RGBA8 first, then copy.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, _drawFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, _resolveFbo);
+        glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        source = _resolveFbo;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
                                      const FrameParams& params, glm::ivec2 sizePx,
                                      const OffscreenOptions& options, std::string& error) {
@@ -120,7 +140,7 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
 
     const glm::ivec2 tileSize(std::min(tile, sizePx.x), std::min(tile, sizePx.y));
     OffscreenFramebuffer framebuffer;
-    if (!framebuffer.create(tileSize, options.samples, error)) {
+    if (!framebuffer.create(tileSize, std::min(options.samples, limits.maxSamples), error)) {
         return std::nullopt;
     }
     RgbaImage image;

@@ -27,6 +27,13 @@ public:
     /// Resolves (if multisampled) and reads the pixels, top row first, into `target` at
     /// (x, y) of the target image measured from its top-left corner.
     void readInto(RgbaImage& target, int x, int y) const;
+    /// Resolves (if multisampled) or copies the color into the framebuffer object named
+    /// `framebuffer` (0: the default one), which has this one's size; leaves it bound
+    /// for drawing.
+    void resolveInto(unsigned framebuffer) const;
+
+    /// Multisampling of the color and depth buffers (0 = none).
+    int samples() const { return _samples; }
 
     glm::ivec2 size() const { return _size; }
 
@@ -43,7 +50,7 @@ struct OffscreenOptions {
     /// Largest tile edge; 0 = as large as the GL allows. Images larger than a tile are
     /// rendered tile by tile with sub-frustum projections and stitched.
     int maxTilePx = 0;
-    /// Multisampling (0 = none; golden images use none).
+    /// Multisampling (0 = none; golden images use none), limited to what the GL offers.
     int samples = 0;
 };
 

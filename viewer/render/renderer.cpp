@@ -346,6 +346,7 @@ void Renderer::releaseFreedMemory() {
 GlLimits Renderer::queryLimits() {
     GlLimits limits;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &limits.maxRenderbufferSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &limits.maxSamples);
     GLint dims[2] = {0, 0};
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
     limits.maxViewportWidth = dims[0];
@@ -469,7 +470,7 @@ void Renderer::drawGizmo(const GizmoOverlay& gizmo, const FrameParams& params) {
     glUniform3fv(_gizmo.uniform("uOrigin"), 1, glm::value_ptr(gizmo.originWorld));
     glUniform1f(_gizmo.uniform("uLength"), gizmo.lengthWorld);
     glUniform1i(_gizmo.uniform("uHighlight"), gizmo.highlightedAxis);
-    glUniform1i(_gizmo.uniform("uRoundTips"), gizmo.roundTips ? 1 : 0);
+    glUniform1i(_gizmo.uniform("uTipShape"), int(gizmo.tips));
     glUniform1f(_gizmo.uniform("uTipSizePx"), 9.0f * params.pixelScale);
     glBindVertexArray(_emptyVertexArray);
     glUniform1i(_gizmo.uniform("uTips"), 0);

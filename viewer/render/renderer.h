@@ -47,6 +47,8 @@ struct GlLimits {
     int maxViewportHeight = 0;
     /// Texels a buffer texture may hold; faces need 3 per vertex slot and per triangle.
     int maxTextureBufferTexels = 0;
+    /// Most samples per pixel of a multisampled renderbuffer.
+    int maxSamples = 0;
     std::string renderer;
     std::string version;
 };

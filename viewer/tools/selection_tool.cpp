@@ -6,6 +6,7 @@
 #include "viewer/world/exact_offset.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -298,6 +299,8 @@ bool SelectionTool::beginDrag(Drag drag, const PickView& view, glm::vec2 cursorP
     }
     drag.anchor = glm::dvec3(*anchor);
     drag.cursorPx = cursorPx;
+    drag.startCursorPx = cursorPx;
+    drag.towardViewer = -glm::normalize(glm::dvec3(view.viewDirection));
     drag.current = drag.start;
     drag.kind = _moveKind;
     if (const Mesh* mesh = _core.world().mesh(drag.mesh); mesh && !drag.ids.empty()) {
@@ -378,6 +381,30 @@ bool SelectionTool::drag(const PickView& view, glm::vec2 cursorPx, bool snap) {
     if (!_drag->typed.empty()) {
         return false;  // a typed move holds until its text is erased
     }
+    if (_drag->kind == MoveKind::Rotate) {
+        const auto center = input::projectToPixel(view.clipFromWorld, glm::vec3(_drag->centerWorld),
+                                                  view.viewportPx);
+        if (!center) {
+            return false;
+        }
+        const glm::vec2 from = _drag->startCursorPx - glm::vec2(*center);
+        const glm::vec2 to = cursorPx - glm::vec2(*center);
+        if (glm::length(from) < 1.0f || glm::length(to) < 1.0f) {
+            return false;  // on the centre the angle means nothing
+        }
+        // Counter-clockwise on screen (pixel rows grow downwards) turns positively about
+        // the axis toward the viewer; an axis pointing away turns the other way round.
+        double degrees =
+            -glm::degrees(double(std::atan2(to.y, to.x)) - double(std::atan2(from.y, from.x)));
+        const glm::dvec3 axis = rotationAxis();
+        if (glm::dot(axis, _drag->towardViewer) < 0.0) {
+            degrees = -degrees;
+        }
+        if (snap) {
+            degrees = std::round(degrees / kSnapDegrees) * kSnapDegrees;
+        }
+        return rotateBy(degrees, axis);
+    }
     const auto ray = input::rayThroughPixel(view.clipFromWorld, cursorPx, view.viewportPx);
     if (!ray) {
         return false;
@@ -446,36 +473,139 @@ bool SelectionTool::scaleBy(double factor) {
     return moveTo(std::move(next), {});
 }
 
-bool SelectionTool::applyTypedScale(const ExactOffset& factor) {
-    // The centre exactly: the mean of the exact start coordinates.
+std::optional<std::vector<ExactOffset>> SelectionTool::exactStartAndCentre() const {
     const std::size_t n = _drag->ids.size();
+    if (n == 0) {
+        return std::nullopt;
+    }
     std::vector<ExactOffset> coordinates;
-    coordinates.reserve(3 * n);
+    coordinates.reserve(3 * n + 3);
     for (std::size_t i = 0; i < 3 * n; ++i) {
         const auto c = ExactOffset::ofCoordinate(_drag->startExact[i], _drag->start[i]);
         if (!c) {
-            return false;
+            return std::nullopt;
         }
         coordinates.push_back(*c);
     }
-    std::vector<double> next = _drag->start;
-    std::vector<std::string> exact(3 * n);
-    for (int axis = 0; axis < 3; ++axis) {
+    // The centre exactly: the mean of the exact start coordinates.
+    for (std::size_t axis = 0; axis < 3; ++axis) {
         ExactOffset sum = ExactOffset::fromDouble(0.0);
         for (std::size_t k = 0; k < n; ++k) {
-            sum = sum.plus(coordinates[3 * k + std::size_t(axis)]);
+            sum = sum.plus(coordinates[3 * k + axis]);
         }
         const auto center = sum.dividedBy(double(n));
+        if (!center) {
+            return std::nullopt;
+        }
+        coordinates.push_back(*center);
+    }
+    return coordinates;
+}
+
+bool SelectionTool::applyTypedScale(const ExactOffset& factor) {
+    const auto coordinates = exactStartAndCentre();
+    if (!coordinates) {
+        return false;
+    }
+    const std::size_t n = _drag->ids.size();
+    std::vector<double> next = _drag->start;
+    std::vector<std::string> exact(3 * n);
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        const ExactOffset& center = (*coordinates)[3 * n + axis];
         for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t i = 3 * k + std::size_t(axis);
+            const std::size_t i = 3 * k + axis;
+            const ExactOffset& c = (*coordinates)[i];
             const ExactOffset scaled =
-                scales(axis) && center ? center->plus(coordinates[i].minus(*center).times(factor))
-                                       : coordinates[i];
+                scales(int(axis)) ? center.plus(c.minus(center).times(factor)) : c;
             exact[i] = scaled.text();
             next[i] = scaled.toDouble();
         }
     }
     _drag->exactOffset.clear();  // only translations carry an offset
+    return moveTo(std::move(next), exact);
+}
+
+glm::dvec3 SelectionTool::rotationAxis() const {
+    glm::dvec3 axis(0.0);
+    if (_drag->axis >= 0) {
+        axis[_drag->axis] = 1.0;
+    } else if (std::popcount(_drag->axisFlags & 7u) == 2) {
+        axis[std::countr_zero(~_drag->axisFlags & 7u)] = 1.0;
+    } else {
+        axis = _drag->towardViewer;
+    }
+    return axis;
+}
+
+bool SelectionTool::rotateBy(double degrees, glm::dvec3 axisWorld) {
+    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    if (!mesh) {
+        return false;
+    }
+    // Turned in world space (the mesh's scale applied), then back to mesh coordinates.
+    const glm::dvec3 scale = mesh->properties().worldScale;
+    const glm::dvec3 u = glm::normalize(axisWorld);
+    const double radians = glm::radians(degrees);
+    const double c = std::cos(radians);
+    const double s = std::sin(radians);
+    std::vector<double> next = _drag->start;
+    for (std::size_t k = 0; k < _drag->ids.size(); ++k) {
+        const glm::dvec3 p(_drag->start[3 * k], _drag->start[3 * k + 1], _drag->start[3 * k + 2]);
+        const glm::dvec3 d = (p - _drag->centerLocal) * scale;
+        // Rodrigues' rotation formula.
+        const glm::dvec3 turned = d * c + glm::cross(u, d) * s + u * glm::dot(u, d) * (1.0 - c);
+        for (int axis = 0; axis < 3; ++axis) {
+            if ((_drag->axisFlags & (1u << axis)) && scale[axis] != 0.0) {
+                next[3 * k + std::size_t(axis)] =
+                    _drag->centerLocal[axis] + turned[axis] / scale[axis];
+            }
+        }
+    }
+    _drag->exactOffset.clear();  // a rotation is no offset
+    return moveTo(std::move(next), {});
+}
+
+bool SelectionTool::applyTypedRotation(double degrees) {
+    const int axis = _drag->axis >= 0 ? _drag->axis : 2;
+    const std::size_t a = std::size_t((axis + 1) % 3);  // turned into b by a quarter turn
+    const std::size_t b = std::size_t((axis + 2) % 3);
+    if (!(_drag->axisFlags & (1u << a)) || !(_drag->axisFlags & (1u << b))) {
+        return false;  // the editor may not change a coordinate the turn changes
+    }
+    glm::dvec3 axisWorld(0.0);
+    axisWorld[axis] = 1.0;
+    const double quarters = degrees / 90.0;
+    const Mesh* mesh = _core.world().mesh(_drag->mesh);
+    const auto coordinates = exactStartAndCentre();
+    if (!mesh || quarters != std::round(quarters) || !coordinates ||
+        mesh->properties().worldScale[a] != mesh->properties().worldScale[b]) {
+        return rotateBy(degrees, axisWorld);
+    }
+    // A quarter turn maps (a, b) to (-b, a) about the centre: exact.
+    const int turns = ((int(std::fmod(quarters, 4.0)) % 4) + 4) % 4;
+    const std::size_t n = _drag->ids.size();
+    const ExactOffset zero = ExactOffset::fromDouble(0.0);
+    std::vector<double> next = _drag->start;
+    std::vector<std::string> exact(3 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const ExactOffset& ca = (*coordinates)[3 * n + a];
+        const ExactOffset& cb = (*coordinates)[3 * n + b];
+        ExactOffset da = (*coordinates)[3 * k + a].minus(ca);
+        ExactOffset db = (*coordinates)[3 * k + b].minus(cb);
+        for (int t = 0; t < turns; ++t) {
+            ExactOffset turnedA = zero.minus(db);
+            db = da;
+            da = turnedA;
+        }
+        for (std::size_t i = 0; i < 3; ++i) {
+            const ExactOffset& value = i == a   ? ca.plus(da)
+                                       : i == b ? cb.plus(db)
+                                                : (*coordinates)[3 * k + i];
+            exact[3 * k + i] = value.text();
+            next[3 * k + i] = value.toDouble();
+        }
+    }
+    _drag->exactOffset.clear();
     return moveTo(std::move(next), exact);
 }
 
@@ -535,6 +665,9 @@ bool SelectionTool::applyTyped() {
     const auto typed = ExactOffset::fromDecimal(_drag->typed);
     if (typed && _drag->kind == MoveKind::Scale) {
         return applyTypedScale(*typed);
+    }
+    if (typed && _drag->kind == MoveKind::Rotate) {
+        return applyTypedRotation(typed->toDouble());
     }
     const Mesh* mesh = _core.world().mesh(_drag->mesh);
     const int axis = _drag->axis >= 0 ? _drag->axis : 0;

@@ -62,11 +62,16 @@ namespace nb::viewer::tools {
 class SelectionTool {
 public:
     enum class Mode { Object, Edit };
-    /// What drags, grabs and the gizmo's handles do to the vertices: move them, or scale
-    /// them about their centre (the window's keys 1 and 2, as the thesis' gizmo modes). A
-    /// scale follows the cursor's distance from the centre, constrained to the chosen axis
-    /// (none: all axes); a typed number is the factor, applied exactly.
-    enum class MoveKind { Translate, Scale };
+    /// What drags, grabs and the gizmo's handles do to the vertices: move them, scale them
+    /// about their centre, or rotate them about it (the window's keys 1, 2 and 3; the
+    /// thesis' gizmo had the first two). A scale follows the cursor's distance from the
+    /// centre, constrained to the chosen axis (none: all axes); a typed number is the
+    /// factor, applied exactly. A rotation follows the cursor's angle around the centre on
+    /// screen, about the chosen axis (none: the axis toward the viewer, or for an editor of
+    /// two axes the third one); a typed number is the angle in degrees about the chosen
+    /// axis (none: z), exact for multiples of 90 degrees when the mesh's scale is the same
+    /// on both turned axes.
+    enum class MoveKind { Translate, Scale, Rotate };
 
     /// `picker` is shared with the other tools that look at the same clicks.
     SelectionTool(ViewerCore& core, WorldPicker& picker) : _core(core), _picker(picker) {}
@@ -75,6 +80,8 @@ public:
     bool press(const PickView& view, glm::vec2 cursorPx, bool shift);
     /// Ctrl's snapping step of a drag, in world units.
     static constexpr double kSnapStep = 0.1;
+    /// Ctrl's snapping step of a rotation, in degrees.
+    static constexpr double kSnapDegrees = 15.0;
 
     /// The cursor moved with the right button held (or during a grab). `snap` (Ctrl)
     /// rounds the move to kSnapStep. Returns true when vertices moved.
@@ -143,7 +150,9 @@ private:
         MoveKind kind = MoveKind::Translate;
         glm::dvec3 centerLocal{0.0};  // the start positions' centre, mesh coordinates
         glm::dvec3 centerWorld{0.0};
-        double anchorDistance = 0.0;  // the anchor's distance from the centre (world)
+        double anchorDistance = 0.0;             // the anchor's distance from the centre (world)
+        glm::vec2 startCursorPx{};               // where the drag began on screen
+        glm::dvec3 towardViewer{0.0, 0.0, 1.0};  // the view's backward axis at the start
     };
 
     // Selects `mesh` alone (Shift: toggles it); no mesh clears unless Shift. Tells the
@@ -167,6 +176,16 @@ private:
     // Whether a scale changes coordinate `axis` (the editor's axes, the chosen one).
     bool scales(int axis) const;
     bool applyTypedScale(const ExactOffset& factor);
+    // The axis a rotation turns about (world, unit): the chosen one, else the third axis of
+    // a two-axis editor, else the one toward the viewer.
+    glm::dvec3 rotationAxis() const;
+    // Rotates the dragged vertices about their centre by `degrees` about `axisWorld`.
+    bool rotateBy(double degrees, glm::dvec3 axisWorld);
+    // A typed rotation: exact for quarter turns about a world axis, else rotateBy.
+    bool applyTypedRotation(double degrees);
+    // The exact start coordinates (xyz per id) followed by their centre's three; nothing
+    // when one cannot be read exactly.
+    std::optional<std::vector<ExactOffset>> exactStartAndCentre() const;
     // Moves the dragged vertices to `next` (mesh coordinates, xyz per id), with exact
     // texts when `exact` is not empty; tells the client (BeginDrag first).
     bool moveTo(std::vector<double> next, const std::vector<std::string>& exact);

@@ -140,10 +140,13 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     });
     connect(_renderView, &RenderView::gizmoModeKey, this, [this](int mode) {
         using Kind = tools::SelectionTool::MoveKind;
-        _selection->setMoveKind(mode == 2 ? Kind::Scale : Kind::Translate);
-        statusBar()->showMessage(
-            mode == 2 ? tr("Gizmo: scale (1: translate)") : tr("Gizmo: translate (2: scale)"),
-            3000);
+        _selection->setMoveKind(mode == 3   ? Kind::Rotate
+                                : mode == 2 ? Kind::Scale
+                                            : Kind::Translate);
+        statusBar()->showMessage(mode == 3   ? tr("Gizmo: rotate (1: translate, 2: scale)")
+                                 : mode == 2 ? tr("Gizmo: scale (1: translate, 3: rotate)")
+                                             : tr("Gizmo: translate (2: scale, 3: rotate)"),
+                                 3000);
         worldChanged();
     });
     connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
@@ -473,12 +476,18 @@ void MainWindow::showGrabStatus() {
     static const char* const kAxes[] = {"x", "y", "z"};
     const int axis = _selection->constrainedAxis();
     const std::string typed = _selection->typedText();
-    const bool scale = _selection->moveKind() == tools::SelectionTool::MoveKind::Scale;
-    QString text = scale ? tr("Scale") : tr("Move");
+    using Kind = tools::SelectionTool::MoveKind;
+    const Kind kind = _selection->moveKind();
+    QString text = kind == Kind::Scale    ? tr("Scale")
+                   : kind == Kind::Rotate ? tr("Rotate")
+                                          : tr("Move");
     if (axis >= 0 || !typed.empty()) {
+        // The axis a typed number applies to when none is chosen.
+        const char* free = kind == Kind::Scale ? "xyz" : kind == Kind::Rotate ? "z" : "x";
         text += QStringLiteral(" %1: %2").arg(
-            QString::fromLatin1(axis >= 0 ? kAxes[axis] : (scale ? "xyz" : "x")),
-            typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
+            QString::fromLatin1(axis >= 0 ? kAxes[axis] : free),
+            typed.empty() ? (kind == Kind::Rotate ? tr("(type degrees)") : tr("(type a number)"))
+                          : QString::fromStdString(typed));
     }
     statusBar()->showMessage(
         text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));
@@ -618,10 +627,14 @@ void MainWindow::worldChanged() {
     // The gizmo shows where a grab would move something, in the live world only.
     const bool editable =
         _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
-    _renderView->setGizmo(
-        editable ? _selection->grabCenterWorld() : std::nullopt,
-        editable ? _selection->constrainedAxis() : -1,
-        editable && _selection->moveKind() == tools::SelectionTool::MoveKind::Scale);
+    _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
+                          editable ? _selection->constrainedAxis() : -1,
+                          !editable ? render::GizmoTips::Squares
+                          : _selection->moveKind() == tools::SelectionTool::MoveKind::Scale
+                              ? render::GizmoTips::Discs
+                          : _selection->moveKind() == tools::SelectionTool::MoveKind::Rotate
+                              ? render::GizmoTips::Rings
+                              : render::GizmoTips::Squares);
     _renderView->worldChanged();
 }
 
@@ -887,8 +900,11 @@ bool MainWindow::openRecording(const QString& path) {
 
 void MainWindow::exportVideo() {
     VideoExportDialog dialog(_core.history(), this);
-    if (dialog.exec() == QDialog::Accepted)
-        exportVideo(dialog.settings());
+    if (dialog.exec() == QDialog::Accepted) {
+        VideoExportSettings settings = dialog.settings();
+        settings.samples = _renderView->samples();
+        exportVideo(settings);
+    }
 }
 
 bool MainWindow::exportVideo(const VideoExportSettings& settings) {
@@ -982,6 +998,13 @@ void MainWindow::addConfigVariables() {
                            const QSignalBlocker blocker(_grid);
                            _grid->setChecked(on);
                        }
+                   });
+    _variables.add({"r_msaa", ConfigType::Int, "4",
+                    "multisampling of the view, its screenshots and videos: samples per pixel "
+                    "(0 = off; at most what the GL offers)",
+                    0.0, 16.0},
+                   [this](const ConfigVariable&) {
+                       _renderView->setSamples(int(_variables.integer("r_msaa")));
                    });
     _variables.add(
         {"cam_fovY", ConfigType::Double, std::to_string(_renderView->camera().fovYDegrees()),

@@ -26,6 +26,9 @@ struct RenderView::Gl {
     render::Renderer renderer;
     render::RenderScene scene;
     scene::SceneSync sync{scene};
+    // With multisampling the frame is drawn here and resolved into the widget's own
+    // framebuffer (QOpenGLWidget's format cannot change once shown; this can).
+    render::OffscreenFramebuffer multisampled;
 };
 
 namespace {
@@ -181,6 +184,7 @@ void RenderView::releaseGl() {
     }
     _gl->scene.releaseGl();
     _gl->renderer.releaseGl();
+    _gl->multisampled.release();
     _gl->sync.invalidate();
 }
 
@@ -208,6 +212,7 @@ void RenderView::initializeGL() {
     }
     const render::GlLimits limits = render::Renderer::queryLimits();
     _glDescription = QString::fromStdString(limits.renderer + ", " + limits.version);
+    _maxSamples = limits.maxSamples;
 }
 
 void RenderView::resizeGL(int, int) {
@@ -249,12 +254,45 @@ void RenderView::paintGL() {
     }
     if (const auto gizmo = gizmoPlacement()) {
         params.gizmo = render::GizmoOverlay{glm::vec3(gizmo->originWorld),
-                                            float(gizmo->lengthWorld), _gizmoAxis, _gizmoScale};
+                                            float(gizmo->lengthWorld), _gizmoAxis, _gizmoTips};
     }
+    const bool multisampled = bindMultisampledTarget(size);
     _gl->renderer.render(_gl->scene, params);
+    if (multisampled) {
+        _gl->multisampled.resolveInto(defaultFramebufferObject());
+    }
     ++_frameCount;
     const double ms = double(clock.nsecsElapsed()) / 1e6;
     _frameMs = _frameCount == 1 ? ms : 0.8 * _frameMs + 0.2 * ms;
+}
+
+bool RenderView::bindMultisampledTarget(glm::ivec2 sizePx) {
+    const int samples = std::min(_samples, _maxSamples);
+    if (samples <= 0) {
+        _gl->multisampled.release();
+        return false;
+    }
+    if (_gl->multisampled.size() != sizePx || _gl->multisampled.samples() != samples) {
+        std::string error;
+        if (!_gl->multisampled.create(sizePx, samples, error)) {
+            // Drawn without multisampling; say why once per failed size.
+            emit renderError(QString::fromStdString("r_msaa " + std::to_string(samples) + ": " +
+                                                    error + "; drawing without multisampling"));
+            _samples = 0;
+            return false;
+        }
+    }
+    _gl->multisampled.bind();
+    return true;
+}
+
+void RenderView::setSamples(int samples) {
+    samples = std::max(samples, 0);
+    if (samples == _samples) {
+        return;
+    }
+    _samples = samples;
+    update();
 }
 
 void RenderView::setHighlights(std::map<MeshKey, scene::ElementHighlight> highlights) {
@@ -323,7 +361,7 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     // Lines and points keep their on-screen size relative to the image height.
     params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
     render::OffscreenOptions options;
-    options.samples = 4;
+    options.samples = _samples;
     auto image = render::renderImage(_gl->renderer, _gl->scene, params, sizePx, options, error);
     doneCurrent();
     return image;
@@ -358,11 +396,12 @@ void RenderView::setDefaultShading(ShadingMode mode) {
     update();
 }
 
-void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis, bool scale) {
-    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis || scale != _gizmoScale) {
+void RenderView::setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis,
+                          render::GizmoTips tips) {
+    if (originWorld != _gizmoOrigin || highlightedAxis != _gizmoAxis || tips != _gizmoTips) {
         _gizmoOrigin = originWorld;
         _gizmoAxis = highlightedAxis;
-        _gizmoScale = scale;
+        _gizmoTips = tips;
         update();
     }
 }
@@ -554,9 +593,10 @@ void RenderView::keyPressEvent(QKeyEvent* event) {
         event->accept();
         return;
     }
-    if ((pressed == Qt::Key_1 || pressed == Qt::Key_2) && !event->isAutoRepeat() &&
+    if ((pressed == Qt::Key_1 || pressed == Qt::Key_2 || pressed == Qt::Key_3) &&
+        !event->isAutoRepeat() &&
         !(event->modifiers() & (Qt::KeypadModifier | Qt::ControlModifier | Qt::AltModifier))) {
-        emit gizmoModeKey(pressed == Qt::Key_1 ? 1 : 2);
+        emit gizmoModeKey(pressed == Qt::Key_1 ? 1 : pressed == Qt::Key_2 ? 2 : 3);
         event->accept();
         return;
     }

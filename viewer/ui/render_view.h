@@ -3,6 +3,7 @@
 #include "viewer/input/camera.h"
 #include "viewer/input/camera_controller.h"
 #include "viewer/render/frame_stats.h"
+#include "viewer/render/gizmo_overlay.h"
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/element_highlight.h"
 #include "viewer/scene/svg_export.h"
@@ -92,6 +93,10 @@ public:
     /// Draws the ground grid and the axes (r_grid), in the view and its screenshots.
     void setGridVisible(bool visible);
     bool gridVisible() const { return _gridVisible; }
+    /// Multisampling of the view and its screenshots (r_msaa): 0 = none, else the samples
+    /// per pixel, limited to what the GL offers. Default 4.
+    void setSamples(int samples);
+    int samples() const { return _samples; }
     const render::Lighting& lighting() const { return _lighting; }
 
     /// "renderer, version" of the GL context, empty before initialization.
@@ -112,7 +117,9 @@ public:
     /// `highlightedAxis` bright. A left press on a handle reports gizmoPressed instead of
     /// turning the camera; the drag then reports grabMoved and its release grabEnded(true).
     void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1,
-                  bool scale = false);
+                  render::GizmoTips tips = render::GizmoTips::Squares);
+    /// The gizmo's tips, which tell its mode.
+    render::GizmoTips gizmoTips() const { return _gizmoTips; }
     /// Where the gizmo is for the current camera, if it shows.
     std::optional<tools::TransformGizmo::Placement> gizmoPlacement() const;
 
@@ -140,7 +147,7 @@ signals:
     void grabEnded(bool keep);
     /// A left press on the gizmo's handle of `axis` (0 x, 1 y, 2 z).
     void gizmoPressed(QPointF devicePx, int axis);
-    /// 1 or 2 outside a grab: the gizmo's translate or scale mode.
+    /// 1, 2 or 3 outside a grab: the gizmo's translate, scale or rotate mode.
     void gizmoModeKey(int mode);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
@@ -178,6 +185,8 @@ private:
     void reportKey(KeyAction action, const QKeyEvent& event);
     // A key of a running grab or drag (axis or typed move): emits and returns true.
     bool grabKeyPressed(const QKeyEvent& event);
+    // Binds the multisampled frame of `sizePx` (made when needed); false: draw directly.
+    bool bindMultisampledTarget(glm::ivec2 sizePx);
 
     const World* _world;
     std::map<MeshKey, scene::ElementHighlight> _highlights;
@@ -185,6 +194,8 @@ private:
     input::Camera _camera;
     render::Background _background;
     bool _gridVisible = false;
+    int _samples = 4;
+    int _maxSamples = 0;  // of the context, read at initialization
     render::Lighting _lighting;
     ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
@@ -197,7 +208,7 @@ private:
     bool _grabbing = false;
     std::optional<glm::dvec3> _gizmoOrigin;
     int _gizmoAxis = -1;
-    bool _gizmoScale = false;
+    render::GizmoTips _gizmoTips = render::GizmoTips::Squares;
     bool _gizmoHeld = false;  // the left button went down on a handle
     QPointF _cursorPx;        // the cursor's last position in the view, device pixels
 };

@@ -44,6 +44,7 @@ std::optional<std::int64_t> exportVideoWithProgress(QWidget* parent, History& hi
         headless::RecordingVideoOptions options;
         options.recordingPath = settings.recordingPath.toStdString();
         options.video = settings.video;
+        options.samples = settings.samples;
         options.progress = onFrame;
         headless::RecordingVideoStats stats;
         if (!headless::renderRecordingVideo(options, stats, error))
@@ -55,6 +56,7 @@ std::optional<std::int64_t> exportVideoWithProgress(QWidget* parent, History& hi
     options.fromPosition = settings.fromPosition;
     options.toPosition = settings.toPosition;
     options.stepSecs = settings.stepSecs;
+    options.samples = settings.samples;
     options.camera = std::move(camera);
     options.progress = onFrame;
     return headless::renderHistoryVideo(history, options, error);

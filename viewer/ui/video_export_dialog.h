@@ -28,6 +28,7 @@ struct VideoExportSettings {
     std::size_t fromPosition = 0;  // Source::Timeline: the steps shown
     std::size_t toPosition = 0;
     double stepSecs = 1.0;  // each step's time on screen
+    int samples = 4;        // multisampling of the frames (the window's r_msaa)
 };
 
 /// The dialog of File > Export Video...: the source (the timeline, whose range defaults to
