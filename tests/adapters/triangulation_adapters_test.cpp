@@ -6,10 +6,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
 
+#include "nb/cgal/point_range.h"
 #include "nb/cgal/triangulation_2.h"
 #include "nb/cgal/triangulation_3.h"
 #include "nb/cgal/voronoi_2.h"
@@ -168,6 +170,69 @@ TYPED_TEST(TriangulationAdapters, Triangulation3LowerDimensionsAndEdgesMode) {
     edges.update(t);
     EXPECT_EQ(edges.graph().vertexCount(), 5u);
     EXPECT_EQ(edges.graph().edgeCount(), t.number_of_finite_edges());
+}
+
+TYPED_TEST(TriangulationAdapters, Triangulation3CornersHiddenAndTheOneShotConversion) {
+    using T3 = CGAL::Delaunay_triangulation_3<TypeParam>;
+    using P = typename TypeParam::Point_3;
+    std::vector<P> points = {P(0, 0, 0), P(3, 0, 0), P(0, 3, 0),
+                             P(0, 0, 3), P(3, 3, 3), P(1, 1, 1)};
+    T3 t(points.begin(), points.end());
+    cgal::Triangulation3Adapter<T3> adapter(cgal::Triangulation3Mode::Cells, 0.25);
+    adapter.setCornersVisible(false);
+    ASSERT_TRUE(adapter.update(t).complete());
+    testing::MeshUpdateEncoder encoder;
+    ASSERT_GT(encoder.updateBytes(adapter.graph()).value(), 0u);
+    // Every corner hidden, the tetrahedra's faces and edges still drawn.
+    const Graph& g = adapter.graph();
+    ASSERT_EQ(g.vertexCount(), 4 * t.number_of_finite_cells());
+    for (VertexId v : g.vertices())
+        EXPECT_FALSE(g.isVisible(v));
+    for (FaceId f : g.faces())
+        EXPECT_TRUE(g.isVisible(f));
+    // An unchanged triangulation marks nothing: the next update sends no diff.
+    adapter.update(t);
+    EXPECT_EQ(encoder.updateBytes(adapter.graph()).value(), 0u);
+    // Shown again: every corner, and a new cell's corners follow the setting.
+    adapter.setCornersVisible(true);
+    t.insert(P(5, 5, 5));
+    adapter.update(t);
+    for (VertexId v : adapter.graph().vertices())
+        EXPECT_TRUE(adapter.graph().isVisible(v));
+
+    // The one-shot conversion gives the same graph as an adapter used once, and its report.
+    adapters::SyncReport report;
+    report.skippedFaces = 99;  // overwritten
+    const Graph once =
+        cgal::triangulation3ToGraph(t, cgal::Triangulation3Mode::Cells, 0.25, &report);
+    EXPECT_TRUE(report.complete());
+    EXPECT_EQ(once.vertexCount(), 4 * t.number_of_finite_cells());
+    EXPECT_EQ(once.faceCount(), 4 * t.number_of_finite_cells());
+    const Graph wire = cgal::triangulation3ToGraph(t, cgal::Triangulation3Mode::Edges);
+    EXPECT_EQ(wire.edgeCount(), t.number_of_finite_edges());
+    EXPECT_EQ(wire.faceCount(), 0u);
+}
+
+TYPED_TEST(TriangulationAdapters, OneShotConversionsHandBackWhatTheySkipped) {
+    using DT = CGAL::Delaunay_triangulation_2<TypeParam>;
+    const auto points = randomPoints2<TypeParam>(50, 3);
+    DT dt(points.begin(), points.end());
+    adapters::SyncReport report;
+    report.skippedVertices = 7;  // overwritten by a complete conversion
+    const Graph g = cgal::triangulation2ToGraph(dt, &report);
+    EXPECT_TRUE(report.complete());
+    EXPECT_EQ(g.faceCount(), dt.number_of_faces());
+    if constexpr (!isExact<TypeParam>()) {
+        // A NaN coordinate is refused by the graph and reported, not thrown (the vertex
+        // stays, at the origin, so faces that use it stay intact).
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        using P = typename TypeParam::Point_3;
+        const std::vector<P> cloud = {P(0.0, 0.0, 0.0), P(nan, 1.0, 2.0), P(1.0, 1.0, 1.0)};
+        const Graph points3 = cgal::pointsToGraph(cloud, &report);
+        EXPECT_EQ(report.skippedVertices, 1u);
+        EXPECT_FALSE(report.firstProblem.empty());
+        EXPECT_EQ(points3.vertexCount(), 3u);
+    }
 }
 
 TYPED_TEST(TriangulationAdapters, VoronoiCellsOnePerSiteColouredAndShared) {

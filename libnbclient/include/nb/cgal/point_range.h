@@ -44,11 +44,14 @@ private:
     adapters::PointRangeAdapter _adapter;
 };
 
+/// The graph of `points` at once (a PointRangeAdapter used once). What could not be
+/// mirrored (e.g. NaN coordinates) goes to `*report` when given.
 template <class Range>
-/// The graph of `points` at once (a PointRangeAdapter used once).
-Graph pointsToGraph(const Range& points) {
+Graph pointsToGraph(const Range& points, adapters::SyncReport* report = nullptr) {
     PointRangeAdapter adapter;
-    adapter.update(points);
+    const adapters::SyncReport r = adapter.update(points);
+    if (report != nullptr)
+        *report = r;
     return std::move(adapter.graph());
 }
 

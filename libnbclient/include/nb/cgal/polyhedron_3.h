@@ -76,11 +76,15 @@ private:
     adapters::HalfEdgeAdapter<PolyhedronTraits<Polyhedron>> _adapter;
 };
 
-/// The graph of `polyhedron` at once (a PolyhedronAdapter used once).
+/// The graph of `polyhedron` at once (a PolyhedronAdapter used once). What could not be
+/// mirrored goes to `*report` when given.
 template <class Traits, class Items, template <class, class, class> class HDS, class Alloc>
-Graph toGraph(const CGAL::Polyhedron_3<Traits, Items, HDS, Alloc>& polyhedron) {
+Graph toGraph(const CGAL::Polyhedron_3<Traits, Items, HDS, Alloc>& polyhedron,
+              adapters::SyncReport* report = nullptr) {
     PolyhedronAdapter<CGAL::Polyhedron_3<Traits, Items, HDS, Alloc>> adapter;
-    adapter.update(polyhedron);
+    const adapters::SyncReport r = adapter.update(polyhedron);
+    if (report != nullptr)
+        *report = r;
     return std::move(adapter.graph());
 }
 

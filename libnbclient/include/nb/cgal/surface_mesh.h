@@ -82,11 +82,14 @@ private:
 };
 
 /// A one-shot conversion (a fresh graph; Session::updateMesh still sends only differences
-/// from what the mesh showed before, by comparing element by element).
+/// from what the mesh showed before, by comparing element by element). What could not be
+/// mirrored (e.g. non-manifold faces) goes to `*report` when given.
 template <class Point>
-Graph toGraph(const CGAL::Surface_mesh<Point>& mesh) {
+Graph toGraph(const CGAL::Surface_mesh<Point>& mesh, adapters::SyncReport* report = nullptr) {
     SurfaceMeshAdapter<Point> adapter;
-    adapter.update(mesh);
+    const adapters::SyncReport r = adapter.update(mesh);
+    if (report != nullptr)
+        *report = r;
     return std::move(adapter.graph());
 }
 

@@ -53,11 +53,14 @@ private:
     adapters::GraphSync _sync;
 };
 
+/// The graph of `t` at once (a Triangulation2Adapter used once). What could not be
+/// mirrored goes to `*report` when given.
 template <class Triangulation>
-/// The graph of `t` at once (a Triangulation2Adapter used once).
-Graph triangulation2ToGraph(const Triangulation& t) {
+Graph triangulation2ToGraph(const Triangulation& t, adapters::SyncReport* report = nullptr) {
     Triangulation2Adapter<Triangulation> adapter;
-    adapter.update(t);
+    const adapters::SyncReport r = adapter.update(t);
+    if (report != nullptr)
+        *report = r;
     return std::move(adapter.graph());
 }
 

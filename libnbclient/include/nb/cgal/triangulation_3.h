@@ -41,6 +41,11 @@ public:
 
     /// Sets the shrink fraction in [0, 1) for later updates.
     void setShrink(double shrink) { _shrink = shrink; }
+    /// In Cells mode, whether the cells' corner vertices are drawn (default true). Hidden
+    /// corners leave the tetrahedra's faces and edges, so the triangulation's own points
+    /// (e.g. a separate point mesh, or an Edges-mode adapter) are not covered by the
+    /// shrunk copies; applies from the next update.
+    void setCornersVisible(bool visible) { _cornersVisible = visible; }
 
     /// Without colours: the mesh's default face colour.
     adapters::SyncReport update(const Triangulation& t) {
@@ -73,6 +78,9 @@ public:
                         _sync.vertex(base + static_cast<std::uintptr_t>(i),
                                      _shrink == 0.0 ? position3(p)
                                                     : position3(centroid + (p - centroid) * keep));
+                    // Only a change of visibility marks the vertex (a small diff).
+                    if (_sync.graph().isVisible(corner[i]) != _cornersVisible)
+                        _sync.graph().setVisible(corner[i], _cornersVisible);
                 }
                 const std::optional<Color> color = cellColor(c);
                 for (const auto& f : kFacets) {
@@ -104,7 +112,21 @@ private:
     adapters::GraphSync _sync;
     Triangulation3Mode _mode;
     double _shrink;
+    bool _cornersVisible = true;
 };
+
+/// The graph of `t` at once (a Triangulation3Adapter of `mode` and `shrink` used once).
+/// What could not be mirrored goes to `*report` when given.
+template <class Triangulation>
+Graph triangulation3ToGraph(const Triangulation& t,
+                            Triangulation3Mode mode = Triangulation3Mode::Cells,
+                            double shrink = 0.0, adapters::SyncReport* report = nullptr) {
+    Triangulation3Adapter<Triangulation> adapter(mode, shrink);
+    const adapters::SyncReport r = adapter.update(t);
+    if (report != nullptr)
+        *report = r;
+    return std::move(adapter.graph());
+}
 
 /// @}
 
