@@ -10,7 +10,9 @@
 
 #include "viewer/core/viewer_core.h"
 #include "viewer/tools/transform_gizmo.h"
+#include "viewer/ui/placement_fields.h"
 
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QStatusBar>
 
@@ -185,6 +187,38 @@ private slots:
             return window.statusBar()->currentMessage().startsWith("Gizmo: translate");
         }));
         QVERIFY(view->gizmoTips() == nb::viewer::render::GizmoTips::Squares);
+    }
+
+    void inspectorFieldsPlaceTheSelectionsCentreExactly() {
+        nb::viewer::ui::MainWindow& window = _rig.mainWindow();
+        const MeshGraph& graph = _rig.world().mesh(_cube)->graph();
+        auto* fields = window.placementFields();
+        QVERIFY(fields != nullptr);
+        QVERIFY(!fields->field(0)->isEnabled());  // nothing selected to move
+        const auto edge = selectEdgeAlongX();
+        QVERIFY2(edge.has_value(), "no clickable edge along x");
+        const glm::dvec3 a0 = graph.position(graph.vertexSlot(edge->first));
+        const glm::dvec3 b0 = graph.position(graph.vertexSlot(edge->second));
+        QTRY_VERIFY(fields->field(1)->isEnabled());
+        QVERIFY(!fields->field(1)->text().isEmpty());  // the centre's exact y
+        // y = 7/2 typed: both corners lifted so their centre's y is exactly 7/2.
+        fields->field(1)->setFocus();
+        fields->field(1)->setText(QStringLiteral("7/2"));
+        QTest::keyClick(fields->field(1), Qt::Key_Return);
+        QCOMPARE(graph.position(graph.vertexSlot(edge->first)).y, 3.5);
+        QCOMPARE(graph.position(graph.vertexSlot(edge->second)).y, 3.5);
+        QCOMPARE(graph.position(graph.vertexSlot(edge->first)).x, a0.x);
+        QCOMPARE(graph.position(graph.vertexSlot(edge->second)).x, b0.x);
+        QCOMPARE(QString::fromStdString(std::string(graph.exact(graph.vertexSlot(edge->first))))
+                     .split('\n')
+                     .at(1),
+                 QStringLiteral("7/2"));
+        // Not a number: refused in the status bar, nothing moves.
+        fields->field(0)->setText(QStringLiteral("left"));
+        QTest::keyClick(fields->field(0), Qt::Key_Return);
+        QVERIFY2(window.statusBar()->currentMessage().contains("not a number"),
+                 qPrintable(window.statusBar()->currentMessage()));
+        QCOMPARE(graph.position(graph.vertexSlot(edge->first)).x, a0.x);
     }
 
 private:

@@ -17,6 +17,7 @@
 #include "viewer/core/viewer_core.h"
 #include "viewer/tools/selection_tool.h"
 #include "viewer/tools/world_picking.h"
+#include "viewer/world/exact_offset.h"
 
 namespace nb::viewer {
 namespace {
@@ -580,6 +581,44 @@ TEST_F(SelectionToolTest, RotateWithATwoAxisEditorTurnsInItsPlane) {
     tool->constrainToAxis(topView(), 0);
     EXPECT_FALSE(tool->typeCharacter('9'));
     tool->cancel();
+}
+
+TEST_F(SelectionToolTest, PlaceCenterPutsTheSelectionsCentreExactlyWhereTyped) {
+    // Nothing selected: nothing to place, and the reason.
+    enableEditor(0b011);
+    std::string why;
+    EXPECT_FALSE(tool->grabCenterText().has_value());
+    EXPECT_FALSE(tool->placeCenter(0, *ExactOffset::fromDecimal("2"), &why));
+    EXPECT_NE(why.find("no vertices"), std::string::npos) << why;
+    // Vertices 1 (1, 0, 0) and 2 (0, 1, 0): their centre is (1/2, 1/2, 0).
+    ASSERT_TRUE(tool->press(topView(), pixelOf(1.0, 0.0), false));
+    tool->release();
+    ASSERT_TRUE(tool->press(topView(), pixelOf(0.0, 1.0), true));
+    tool->release();
+    const auto center = tool->grabCenterText();
+    ASSERT_TRUE(center.has_value());
+    EXPECT_EQ((*center)[0], "1/2");
+    EXPECT_EQ((*center)[1], "1/2");
+    EXPECT_EQ((*center)[2], "0");
+    while (nextVertexEdit()) {
+    }
+    EXPECT_TRUE(tool->placeCenter(0, *ExactOffset::fromDecimal("2"), &why)) << why;
+    EXPECT_EQ(exact(1), "5/2\n0\n0");
+    EXPECT_EQ(exact(2), "3/2\n1\n0");
+    EXPECT_EQ((*tool->grabCenterText())[0], "2");
+    EXPECT_FALSE(tool->hasDrag());  // a whole drag, ended
+    // The client heard the drag end with the exact offset along x.
+    std::optional<test::pb::VertexEdited> end;
+    while ((end = nextVertexEdit()) && end->reason() != test::pb::EDIT_REASON_END_DRAG) {
+    }
+    ASSERT_TRUE(end);
+    ASSERT_EQ(end->exact_offset_size(), 3);
+    EXPECT_EQ(end->exact_offset(0), "3/2");
+    EXPECT_EQ(end->exact_offset(1), "0");
+    // The editor moves x and y only: z is refused with the reason.
+    EXPECT_FALSE(tool->placeCenter(2, *ExactOffset::fromDecimal("1"), &why));
+    EXPECT_NE(why.find("axis"), std::string::npos) << why;
+    EXPECT_EQ(exact(1), "5/2\n0\n0");
 }
 
 TEST_F(SelectionToolTest, EditModeOnlyEditorSelectsTheMeshInObjectModeAndDragsInEditMode) {

@@ -356,6 +356,91 @@ std::optional<SelectionTool::Drag> SelectionTool::grabbable(glm::dvec3* centerWo
     return std::nullopt;
 }
 
+std::optional<std::array<std::string, 3>> SelectionTool::grabCenterText() const {
+    glm::dvec3 centerWorld(0.0);
+    auto drag = grabbable(&centerWorld);
+    const Mesh* mesh = drag ? _core.world().mesh(drag->mesh) : nullptr;
+    if (!mesh) {
+        return std::nullopt;
+    }
+    const std::size_t n = drag->ids.size();
+    std::array<std::string, 3> texts;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        ExactOffset sum = ExactOffset::fromDouble(0.0);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = 3 * k + axis;
+            const auto c = ExactOffset::ofCoordinate(drag->startExact[i], drag->start[i]);
+            if (!c) {
+                return std::nullopt;
+            }
+            sum = sum.plus(*c);
+        }
+        const auto center = sum.dividedBy(double(n));
+        if (!center) {
+            return std::nullopt;
+        }
+        const MeshProperties& p = mesh->properties();
+        texts[axis] = center->times(ExactOffset::fromDouble(p.worldScale[int(axis)]))
+                          .plus(ExactOffset::fromDouble(p.worldPosition[int(axis)]))
+                          .text();
+    }
+    return texts;
+}
+
+bool SelectionTool::placeCenter(int axis, const ExactOffset& worldValue, std::string* why) {
+    auto fail = [why](std::string reason) {
+        if (why != nullptr) {
+            *why = std::move(reason);
+        }
+        return false;
+    };
+    if (axis < 0 || axis > 2) {
+        return fail("no such axis");
+    }
+    release();
+    glm::dvec3 centerWorld(0.0);
+    auto drag = grabbable(&centerWorld);
+    const Mesh* mesh = drag ? _core.world().mesh(drag->mesh) : nullptr;
+    if (!mesh) {
+        return fail("no vertices are selected that can be moved");
+    }
+    if (!(drag->axisFlags & (1u << axis))) {
+        return fail("the mesh's vertex editor does not move along this axis");
+    }
+    const MeshProperties& p = mesh->properties();
+    // The target in mesh coordinates, and the centre there, exactly.
+    const auto target = worldValue.minus(ExactOffset::fromDouble(p.worldPosition[axis]))
+                            .dividedBy(p.worldScale[axis]);
+    _drag = std::move(*drag);
+    _drag->current = _drag->start;
+    _drag->kind = MoveKind::Translate;
+    _drag->axis = axis;
+    const auto coordinates = exactStartAndCentre();
+    if (!target || !coordinates) {
+        _drag.reset();
+        return fail("the selection's coordinates are not exact numbers");
+    }
+    const std::size_t n = _drag->ids.size();
+    const ExactOffset offset = target->minus((*coordinates)[3 * n + std::size_t(axis)]);
+    std::vector<double> next = _drag->start;
+    std::vector<std::string> exact(3 * n);
+    for (std::size_t i = 0; i < 3 * n; ++i) {
+        // Every coordinate gets its exact text, the moved ones their new value.
+        const ExactOffset value =
+            i % 3 == std::size_t(axis) ? (*coordinates)[i].plus(offset) : (*coordinates)[i];
+        exact[i] = value.text();
+        next[i] = value.toDouble();
+    }
+    _drag->exactOffset.assign(3, ExactOffset::fromDouble(0.0).text());
+    _drag->exactOffset[std::size_t(axis)] = offset.text();
+    _drag->typed = worldValue.text();  // the end of the drag carries the exact offset
+    if (!moveTo(std::move(next), exact)) {
+        return fail("the world refused the move");
+    }
+    release();
+    return true;
+}
+
 bool SelectionTool::cancel() {
     if (!_drag || !_drag->moved) {
         _drag.reset();

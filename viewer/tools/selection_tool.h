@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -107,6 +108,15 @@ public:
     /// The world centre of what grab() would move now (where the transform gizmo shows),
     /// or nothing when it would move nothing.
     std::optional<glm::dvec3> grabCenterWorld() const;
+    /// The exact world coordinates ("p" or "p/q") of that centre: the mean of the exact
+    /// positions of what grab() would move, the mesh's scale and offset applied; nothing
+    /// when it would move nothing or a coordinate is not exact.
+    std::optional<std::array<std::string, 3>> grabCenterText() const;
+    /// Numeric entry (the Inspector's fields): moves what grab() would move along world
+    /// axis `axis` so that its centre lands exactly on `worldValue`. The client hears a
+    /// whole drag (BeginDrag, Drag, EndDrag with the exact offset). False, with the reason
+    /// in `*why`, when nothing can be moved so.
+    bool placeCenter(int axis, const ExactOffset& worldValue, std::string* why = nullptr);
     /// Ends a drag or grab with the vertices back at their start (the client hears a
     /// Drag and an EndDrag there). Returns true when vertices moved back.
     bool cancel();

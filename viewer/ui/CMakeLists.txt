@@ -9,6 +9,7 @@ add_library(nb_viewer_ui STATIC
   console_widget.cpp console_widget.h
   core_event_pump.cpp core_event_pump.h
   inspector.cpp inspector.h
+  placement_fields.cpp placement_fields.h
   log_widget.cpp log_widget.h
   file_dialogs.cpp file_dialogs.h
   file_menu.cpp file_menu.h

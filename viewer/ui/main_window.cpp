@@ -12,10 +12,12 @@
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/operator_panel.h"
 #include "viewer/ui/outliner.h"
+#include "viewer/ui/placement_fields.h"
 #include "viewer/ui/render_view.h"
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
 #include "viewer/ui/video_export.h"
+#include "viewer/world/exact_offset.h"
 
 #include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
@@ -88,10 +90,21 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         dock(_outliner, QStringLiteral("outliner"), tr("Outliner"), Qt::RightDockWidgetArea);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
     // The inspector shares the outliner's place, as a tab behind it.
-    _inspector = new Inspector(_core.world(), this);
+    // Under the report, the numeric entry of the selection's centre.
+    auto* inspectorPanel = new QWidget(this);
+    auto* inspectorLayout = new QVBoxLayout(inspectorPanel);
+    inspectorLayout->setContentsMargins(0, 0, 0, 0);
+    _inspector = new Inspector(_core.world(), inspectorPanel);
     _inspector->setHistory(&_core.history());
+    _placement = new PlacementFields(inspectorPanel);
+    _placement->setObjectName(QStringLiteral("placement"));
+    inspectorLayout->addWidget(_inspector, 1);
+    inspectorLayout->addWidget(_placement);
     QDockWidget* inspectorDock =
-        dock(_inspector, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
+        dock(inspectorPanel, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
+    inspectorPanel->setObjectName(QStringLiteral("inspectorPanel"));
+    _inspector->setObjectName(QStringLiteral("inspector"));
+    connect(_placement, &PlacementFields::placeRequested, this, &MainWindow::placeSelection);
     tabifyDockWidget(outlinerDock, inspectorDock);
     outlinerDock->raise();
     connect(inspectorDock, &QDockWidget::visibilityChanged, _inspector, &Inspector::setShown);
@@ -493,6 +506,32 @@ void MainWindow::showGrabStatus() {
         text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));
 }
 
+void MainWindow::placeSelection(int axis, const QString& text) {
+    if (refuseEdit()) {
+        return;
+    }
+    const std::string typed = text.trimmed().toStdString();
+    // A decimal ("-0.25") or a rational ("1/3").
+    auto value = ExactOffset::fromDecimal(typed);
+    if (!value && typed.find('/') != std::string::npos) {
+        value = ExactOffset::ofCoordinate(typed, 0.0);
+    }
+    std::string why;
+    if (!value) {
+        why = "'" + typed + "' is not a number (2, -0.25 or 1/3)";
+    } else if (_selection->placeCenter(axis, *value, &why)) {
+        statusBar()->showMessage(tr("Moved the selection's centre to %1 = %2")
+                                     .arg(QLatin1Char("xyz"[axis]))
+                                     .arg(QString::fromStdString(value->text())),
+                                 3000);
+        worldChanged();
+        return;
+    }
+    statusBar()->showMessage(tr("Cannot place the selection: %1").arg(QString::fromStdString(why)),
+                             5000);
+    worldChanged();  // the fields show the centre again
+}
+
 void MainWindow::buildModeSwitch() {
     _editMode = new QAction(tr("Edit Mode"), this);
     _editMode->setObjectName(QStringLiteral("actionEditMode"));
@@ -627,6 +666,7 @@ void MainWindow::worldChanged() {
     // The gizmo shows where a grab would move something, in the live world only.
     const bool editable =
         _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
+    _placement->setCenter(editable ? _selection->grabCenterText() : std::nullopt);
     _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
                           editable ? _selection->constrainedAxis() : -1,
                           !editable ? render::GizmoTips::Squares

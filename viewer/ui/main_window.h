@@ -36,6 +36,7 @@ class LogWidget;
 class OperatorPanel;
 class Inspector;
 class Outliner;
+class PlacementFields;
 class RenderView;
 class StepControls;
 class TimelineBar;
@@ -94,6 +95,7 @@ public:
     RenderView* renderView() const { return _renderView; }
     Outliner* outliner() const { return _outliner; }
     Inspector* inspector() const { return _inspector; }
+    PlacementFields* placementFields() const { return _placement; }
     LogWidget* logWidget() const { return _log; }
     QLabel* connectionsLabel() const { return _connections; }
     OperatorPanel* operatorPanel() const { return _operatorPanel; }
@@ -179,6 +181,8 @@ private:
     void buildModeSwitch();
     // The status bar line of a running grab or drag: its axis, its typed number, its keys.
     void showGrabStatus();
+    // The Inspector's numeric entry: the selection's centre to `text` on `axis`.
+    void placeSelection(int axis, const QString& text);
     void addConfigVariables();
     void restoreSettings();
     // The r_stats readout: "frame 4.2 ms, 1.2 M triangles, 30 k edges, 0 B uploaded, ..."
@@ -198,6 +202,7 @@ private:
     RenderView* _renderView = nullptr;
     Outliner* _outliner = nullptr;
     Inspector* _inspector = nullptr;
+    PlacementFields* _placement = nullptr;  // the Inspector's numeric entry
     LogWidget* _log = nullptr;
     ConfigVariables _variables;
     FileMenu* _files = nullptr;
