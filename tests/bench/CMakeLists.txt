@@ -6,7 +6,10 @@ if(NOT NUBUCK_BUILD_BENCH OR NOT NUBUCK_BUILD_VIEWER)
 endif()
 find_package(cppzmq REQUIRED)
 
+find_package(CGAL REQUIRED)
+
 add_executable(nubuck-bench
+  adapter_benchmark.cpp adapter_benchmark.h
   bench_main.cpp
   bench_report.cpp bench_report.h
   classroom_benchmark.cpp classroom_benchmark.h
@@ -20,7 +23,7 @@ add_executable(nubuck-bench
   bench_config.h child_process.h torus_mesh.h torus_world.h)
 nubuck_set_defaults(nubuck-bench)
 target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene nb_viewer_headless nb_test_browser cppzmq)
+target_link_libraries(nubuck-bench PRIVATE CGAL::CGAL nbclient nb_viewer_core nb_viewer_net nb_viewer_scene nb_viewer_headless nb_test_browser cppzmq)
 # The benchmark needs the viewer it measures.
 add_dependencies(nubuck-bench nubuck nubuck-relay)
 # The operator figures: the operator host process and its bare CGAL baselines.

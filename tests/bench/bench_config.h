@@ -39,6 +39,8 @@ struct BenchConfig {
     // video.encode_overhead: frames of a torus of this many triangles, 1920x1080.
     std::size_t videoTriangles = 200000;
     int videoFrames = 30;
+    // The CGAL adapters: faces of the torus Surface_mesh they mirror.
+    std::size_t adapterFaces = 1000000;
     std::string viewerBinary;     // the real `nubuck`
     std::string relayBinary;      // `nubuck-relay`
     std::string operatorsBinary;  // `nubuck-operators` (issue 4 figures)

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "adapter_benchmark.h"
 #include "bench_config.h"
 #include "bench_report.h"
 #include "child_process.h"
@@ -35,7 +36,7 @@ const char* const kUsage =
     "                     quick check (under a minute)\n"
     "  --json <file>      also write every figure (name, value, unit, baseline, goal) as JSON\n"
     "  --only <list>      comma-separated subset of: graph, events, memory, frame, operators,\n"
-    "                     classroom, history, video\n"
+    "                     classroom, history, video, adapters\n"
     "  --viewer <path>    the viewer binary (default: $NUBUCK_VIEWER_BINARY, else nubuck\n"
     "                     next to this program)\n"
     "  --verbose          say what is being measured on standard error\n"
@@ -54,8 +55,8 @@ int run(int argc, char** argv) {
     std::string helperMode;
     std::string helperEndpoint;
     std::set<std::string> only;
-    const std::set<std::string> known = {"graph",     "events",    "memory",  "frame",
-                                         "operators", "classroom", "history", "video"};
+    const std::set<std::string> known = {"graph",     "events",  "memory", "frame",   "operators",
+                                         "classroom", "history", "video",  "adapters"};
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* {
@@ -158,6 +159,7 @@ int run(int argc, char** argv) {
         config.classroomBrowsers = 2;
         config.classroomWebVertices = 10000;
         config.historyCheckpoints = 1000;
+        config.adapterFaces = 20000;
         config.videoTriangles = 20000;
         config.videoFrames = 5;
     }
@@ -198,6 +200,10 @@ int run(int argc, char** argv) {
     if (selected("history")) {
         say("timeline: seeks in a history of insertions");
         runHistoryBenchmarks(config, report);
+    }
+    if (selected("adapters")) {
+        say("CGAL adapters: a Surface_mesh mirrored into a graph");
+        runAdapterBenchmarks(config, report);
     }
     if (selected("operators")) {
         say("operator host: spin box and Convex Hull to the world");

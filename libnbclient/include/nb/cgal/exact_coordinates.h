@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "nb/cgal/graph_sync.h"
 #include "nb/rational.h"
@@ -35,6 +36,16 @@ std::optional<Rational> exactRational(const FT& x) {
     if constexpr (!kIsExactNumberType<FT>) {
         return std::nullopt;
     } else {
+        // The interval of a number always holds its value: a point interval is a double,
+        // written exactly without computing (or printing) the exact value.
+        if constexpr (requires { CGAL::to_interval(x); }) {
+            const std::pair<double, double> interval = CGAL::to_interval(x);
+            if (interval.first == interval.second) {
+                if (auto r = Rational::fromDouble(interval.first)) {
+                    return r.value();
+                }
+            }
+        }
         std::ostringstream text;
         if constexpr (requires { CGAL::exact(x); }) {
             text << CGAL::exact(x);

@@ -7,12 +7,14 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -109,54 +111,75 @@ public:
 
     /// Applies the pass: removes what was not declared, adds what is new.
     SyncReport end() {
-        std::map<std::vector<std::uint32_t>, std::size_t> wanted;  // canonical cycle -> index
+        // Each declared face is looked up by its cycle; new ones get an entry without an id.
+        constexpr std::uint32_t kNone = ~std::uint32_t(0);
+        std::vector<std::uint32_t> entries(_faces.size(), kNone);
+        bool removedFaces = false;
+        _faceOfCycle.compact();
+        _faceOfCycle.reserve(_faces.size());
         for (std::size_t i = 0; i < _faces.size(); ++i) {
-            wanted.emplace(canonical(_faces[i].cycle), i);
+            bool added = false;
+            const std::uint32_t r = _faceOfCycle.findOrAdd(_faces[i].cycle, added);
+            FaceTable::Record& entry = _faceOfCycle.record(r);
+            if (!added && entry.pass == _pass) {
+                continue;  // declared twice in this pass: once is enough
+            }
+            if (!added && !_graph.contains(entry.id)) {
+                entry.id = FaceId();  // removed from the graph by hand: added again below
+            }
+            entry.pass = _pass;
+            entries[i] = r;
         }
         // Stale faces first, so a replaced face's directed edges are free again.
-        for (auto it = _faceOfCycle.begin(); it != _faceOfCycle.end();) {
-            if (!wanted.count(it->first) || !_graph.contains(it->second)) {
-                if (_graph.contains(it->second)) {
-                    _graph.removeFace(it->second);
+        _faceOfCycle.forEachLive([&](std::uint32_t r, FaceTable::Record& entry) {
+            if (entry.pass != _pass) {
+                if (entry.id.isValid() && _graph.contains(entry.id)) {
+                    _graph.removeFace(entry.id);
+                    removedFaces = true;
                 }
-                it = _faceOfCycle.erase(it);
-            } else {
-                ++it;
+                _faceOfCycle.remove(r);
             }
-        }
+        });
         for (auto it = _vertexOfKey.begin(); it != _vertexOfKey.end();) {
             if (it->second.pass != _pass) {
                 if (_graph.contains(it->second.id)) {
                     _graph.removeVertex(it->second.id);
+                    removedFaces = true;  // its faces and edges went with it
                 }
                 it = _vertexOfKey.erase(it);
             } else {
                 ++it;
             }
         }
-        for (const auto& [cycleKey, index] : wanted) {
-            const auto& f = _faces[index];
-            auto known = _faceOfCycle.find(cycleKey);
-            if (known == _faceOfCycle.end()) {
+        // New faces in the order they were declared, then the colours.
+        for (std::size_t i = 0; i < _faces.size(); ++i) {
+            if (entries[i] == kNone) {
+                continue;
+            }
+            FaceTable::Record* entry = &_faceOfCycle.record(entries[i]);
+            const PendingFace& f = _faces[i];
+            if (!entry->id.isValid()) {
                 auto added = _graph.tryAddFace(f.cycle);
                 if (!added) {
                     noteProblem(_report.skippedFaces, added.error().message);
+                    _faceOfCycle.remove(entries[i]);
                     continue;
                 }
-                known = _faceOfCycle.emplace(cycleKey, added.value()).first;
+                entry->id = added.value();
             }
             if (f.color) {
                 // The graph keeps 8-bit colours: compare in that precision, or every pass
                 // would re-send an unchanged colour.
                 const Color quantized = Color::fromRgba8(f.color->toRgba8());
-                if (_graph.color(known->second) != quantized) {
-                    _graph.setColor(known->second, quantized);
+                if (_graph.color(entry->id) != quantized) {
+                    _graph.setColor(entry->id, quantized);
                 }
             }
         }
-        std::map<std::pair<std::uint32_t, std::uint32_t>, bool> freeEdges;
+        std::unordered_set<std::uint64_t> freeEdges;
+        freeEdges.reserve(_edges.size());
         for (const auto& [u, v] : _edges) {
-            freeEdges[ordered(u, v)] = true;
+            freeEdges.insert(edgeKey(u, v));
             if (!_graph.findEdge(u, v)) {
                 auto added = _graph.tryAddEdge(u, v);
                 if (!added) {
@@ -164,14 +187,22 @@ public:
                 }
             }
         }
-        // Edges neither declared nor on a face are left over from removed faces.
-        for (EdgeId e : _graph.edges()) {
-            const auto [u, v] = _graph.endpoints(e);
-            if (!freeEdges.count(ordered(u, v)) && !_graph.leftFace(u, v) &&
-                !_graph.leftFace(v, u)) {
-                _graph.removeEdge(e);
+        // Edges neither declared nor on a face are left over from removed faces or from
+        // free edges declared before and not now.
+        bool droppedFreeEdge = false;
+        for (std::uint64_t key : _freeEdges) {
+            droppedFreeEdge = droppedFreeEdge || !freeEdges.count(key);
+        }
+        if (removedFaces || droppedFreeEdge) {
+            for (EdgeId e : _graph.edges()) {
+                const auto [u, v] = _graph.endpoints(e);
+                if (!freeEdges.count(edgeKey(u, v)) && !_graph.leftFace(u, v) &&
+                    !_graph.leftFace(v, u)) {
+                    _graph.removeEdge(e);
+                }
             }
         }
+        _freeEdges = std::move(freeEdges);
         return _report;
     }
 
@@ -183,6 +214,144 @@ private:
     struct PendingFace {
         std::vector<VertexId> cycle;
         std::optional<Color> color;
+    };
+    // Faces by vertex cycle (rotated to start at its smallest id, so the same face is found
+    // whichever vertex its cycle starts at): an open-addressing table of records whose
+    // cycles live in one array, so that a lookup allocates nothing. Removed records stay
+    // (dead) until compact(), so record numbers are stable within a pass.
+    class FaceTable {
+    public:
+        struct Record {
+            std::uint32_t offset = 0;  // of the rotated cycle in _cycles
+            std::uint32_t size = 0;
+            std::uint64_t hash = 0;
+            FaceId id;  // invalid: to be added in this pass
+            std::uint64_t pass = 0;
+            bool live = true;
+        };
+
+        Record& record(std::uint32_t r) { return _records[r]; }
+
+        // Room for `more` new records without growing the slots.
+        void reserve(std::size_t more) {
+            const std::size_t wanted = 2 * (_records.size() + more);
+            if (_slots.size() < wanted) {
+                std::size_t capacity = 16;
+                while (capacity < wanted) {
+                    capacity *= 2;
+                }
+                rehash(capacity);
+            }
+        }
+
+        // The record of `cycle`, made (invalid id, pass 0) when there is none: `added`.
+        std::uint32_t findOrAdd(const std::vector<VertexId>& cycle, bool& added) {
+            if (2 * (_records.size() + 1) > _slots.size()) {
+                rehash(std::max<std::size_t>(16, 2 * _slots.size()));
+            }
+            const std::size_t n = cycle.size();
+            std::size_t first = 0;
+            for (std::size_t i = 1; i < n; ++i) {
+                if (cycle[i].value() < cycle[first].value()) {
+                    first = i;
+                }
+            }
+            std::uint64_t h = 0x9e3779b97f4a7c15ull ^ n;
+            for (std::size_t i = 0; i < n; ++i) {
+                h = (h ^ cycle[(first + i) % n].value()) * 0xff51afd7ed558ccdull;
+                h ^= h >> 29;
+            }
+            const std::size_t mask = _slots.size() - 1;
+            for (std::size_t slot = h & mask;; slot = (slot + 1) & mask) {
+                const std::uint32_t r = _slots[slot];
+                if (r == kEmpty) {
+                    added = true;
+                    Record record;
+                    record.offset = std::uint32_t(_cycles.size());
+                    record.size = std::uint32_t(n);
+                    record.hash = h;
+                    for (std::size_t i = 0; i < n; ++i) {
+                        _cycles.push_back(cycle[(first + i) % n].value());
+                    }
+                    _slots[slot] = std::uint32_t(_records.size());
+                    _records.push_back(record);
+                    return _slots[slot];
+                }
+                const Record& other = _records[r];
+                if (other.live && other.hash == h && other.size == n) {
+                    bool same = true;
+                    for (std::size_t i = 0; i < n && same; ++i) {
+                        same = _cycles[other.offset + i] == cycle[(first + i) % n].value();
+                    }
+                    if (same) {
+                        added = false;
+                        return r;
+                    }
+                }
+            }
+        }
+
+        void remove(std::uint32_t r) {
+            if (_records[r].live) {
+                _records[r].live = false;
+                ++_dead;
+            }
+        }
+
+        template <class F>
+        void forEachLive(F f) {
+            for (std::uint32_t r = 0; r < _records.size(); ++r) {
+                if (_records[r].live) {
+                    f(r, _records[r]);
+                }
+            }
+        }
+
+        // Drops the dead records when they are many (renumbers the live ones).
+        void compact() {
+            if (_dead == 0 || 2 * _dead < _records.size()) {
+                return;
+            }
+            std::vector<Record> records;
+            std::vector<std::uint32_t> cycles;
+            records.reserve(_records.size() - _dead);
+            for (const Record& old : _records) {
+                if (old.live) {
+                    Record moved = old;
+                    moved.offset = std::uint32_t(cycles.size());
+                    cycles.insert(cycles.end(), _cycles.begin() + old.offset,
+                                  _cycles.begin() + old.offset + old.size);
+                    records.push_back(moved);
+                }
+            }
+            _records = std::move(records);
+            _cycles = std::move(cycles);
+            _dead = 0;
+            rehash(_slots.size());
+        }
+
+    private:
+        static constexpr std::uint32_t kEmpty = ~std::uint32_t(0);
+
+        void rehash(std::size_t capacity) {
+            _slots.assign(capacity, kEmpty);
+            const std::size_t mask = capacity - 1;
+            for (std::uint32_t r = 0; r < _records.size(); ++r) {
+                if (!_records[r].live) {
+                    continue;
+                }
+                std::size_t slot = _records[r].hash & mask;
+                while (_slots[slot] != kEmpty) {
+                    slot = (slot + 1) & mask;
+                }
+                _slots[slot] = r;
+            }
+        }
+
+        std::vector<Record> _records;
+        std::vector<std::uint32_t> _cycles;
+        std::vector<std::uint32_t> _slots;  // record numbers, kEmpty where none
+        std::size_t _dead = 0;
     };
 
     void move(VertexId id, const VertexPosition& position) {
@@ -199,20 +368,9 @@ private:
         }
     }
 
-    static std::vector<std::uint32_t> canonical(const std::vector<VertexId>& cycle) {
-        std::vector<std::uint32_t> ids;
-        ids.reserve(cycle.size());
-        for (VertexId v : cycle) {
-            ids.push_back(v.value());
-        }
-        if (!ids.empty()) {
-            std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
-        }
-        return ids;
-    }
-
-    static std::pair<std::uint32_t, std::uint32_t> ordered(VertexId u, VertexId v) {
-        return std::minmax(u.value(), v.value());
+    static std::uint64_t edgeKey(VertexId u, VertexId v) {
+        const auto [a, b] = std::minmax(u.value(), v.value());
+        return (std::uint64_t(a) << 32) | b;
     }
 
     void noteProblem(std::size_t& counter, const std::string& message) {
@@ -225,7 +383,8 @@ private:
     Graph _graph;
     std::uint64_t _pass = 0;
     std::unordered_map<std::uint64_t, KeyedVertex> _vertexOfKey;
-    std::map<std::vector<std::uint32_t>, FaceId> _faceOfCycle;
+    FaceTable _faceOfCycle;
+    std::unordered_set<std::uint64_t> _freeEdges;  // declared in the last pass
     std::vector<PendingFace> _faces;
     std::vector<std::pair<VertexId, VertexId>> _edges;
     SyncReport _report;

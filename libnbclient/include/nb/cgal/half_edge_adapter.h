@@ -35,12 +35,16 @@ public:
     /// Expects a structure whose face cycles close (next() returns to the start).
     SyncReport update(const Traits& traits) {
         _sync.begin();
+        // Sized from the last pass: a mesh changes little between updates.
         std::unordered_map<std::uint64_t, VertexId> ids;
+        ids.reserve(_lastVertices);
         traits.forEachVertex([&](const auto& v) {
             ids[traits.vertexKey(v)] = _sync.vertex(traits.vertexKey(v), traits.position(v));
         });
+        _lastVertices = ids.size();
         auto idOf = [&](const auto& v) { return ids.at(traits.vertexKey(v)); };
         std::unordered_set<std::uint64_t> visited;
+        visited.reserve(_lastDarts);
         std::vector<VertexId> cycle;
         traits.forEachDart([&](const auto& d) {
             if (visited.count(traits.dartKey(d))) {
@@ -64,6 +68,7 @@ public:
             } while (traits.dartKey(e) != traits.dartKey(d) && cycle.size() <= ids.size());
             _sync.face(cycle);
         });
+        _lastDarts = visited.size();
         return _sync.end();
     }
 
@@ -75,6 +80,8 @@ public:
 
 private:
     GraphSync _sync;
+    std::size_t _lastVertices = 0;
+    std::size_t _lastDarts = 0;
 };
 
 /// Mirrors a range of points into an nb::Graph of vertices, keyed by position in the
