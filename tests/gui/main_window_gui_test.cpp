@@ -16,6 +16,7 @@
 #include "viewer/ui/operator_panel.h"
 #include "viewer/ui/outliner.h"
 #include "viewer/ui/render_view.h"
+#include "viewer/ui/status_progress.h"
 
 #include "viewer/input/picking.h"
 
@@ -40,6 +41,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -657,6 +659,60 @@ private slots:
         QCOMPARE(_window->renderView()->samples(), 0);
         QVERIFY(_window->configVariables().set("r_msaa", "4").empty());
         QCOMPARE(freshFrame(), smooth);
+    }
+
+    void largeScreenshotShowsItsProgressAndCancelStopsIt() {
+        sendCube(1);
+        freshFrame();
+        QVERIFY(_window->configVariables().set("screenshot_tile", "64").empty());
+        nb::viewer::ui::StatusProgress* progress = _window->statusProgress();
+        QVERIFY(progress != nullptr);
+        QVERIFY(!progress->isVisible());
+        int lastDone = 0;
+        int total = 0;
+        bool shown = false;
+        QMetaObject::Connection watch =
+            connect(progress, &nb::viewer::ui::StatusProgress::stepped, [&](int done, int all) {
+                lastDone = done;
+                total = all;
+                shown = shown || progress->isVisible();
+            });
+        nb::viewer::ScreenshotRequest request;
+        request.width = 256;
+        request.height = 256;
+        request.path = _dir->filePath("tiled.png").toStdString();
+        nb::viewer::ScreenshotResult result = _window->takeScreenshot(request, true);
+        QVERIFY2(result.error.empty(), result.error.c_str());
+        QCOMPARE(total, 16);  // 4 x 4 tiles of 64 pixels
+        QCOMPARE(lastDone, 16);
+        QVERIFY(shown);
+        QVERIFY(!progress->isVisible());
+        QVERIFY(QFile::exists(_dir->filePath("tiled.png")));
+        // A client's request shows no progress (the event loop must not run inside it).
+        shown = false;
+        lastDone = 0;
+        request.path = _dir->filePath("client.png").toStdString();
+        result = _window->takeScreenshot(request);
+        QVERIFY2(result.error.empty(), result.error.c_str());
+        QCOMPARE(lastDone, 0);
+        disconnect(watch);
+
+        // Cancel clicked after the third tile: the screenshot stops, no file.
+        auto* cancel = progress->findChild<QToolButton*>(QStringLiteral("statusProgressCancel"));
+        QVERIFY(cancel != nullptr);
+        watch = connect(progress, &nb::viewer::ui::StatusProgress::stepped, [&](int done, int) {
+            if (done == 3) {
+                QTest::mouseClick(cancel, Qt::LeftButton);
+            }
+        });
+        request.path = _dir->filePath("canceled.png").toStdString();
+        result = _window->takeScreenshot(request, true);
+        disconnect(watch);
+        QVERIFY2(result.error.find("canceled after 3 of 16 tiles") != std::string::npos,
+                 result.error.c_str());
+        QVERIFY(!QFile::exists(_dir->filePath("canceled.png")));
+        QVERIFY(!progress->isVisible());
+        QVERIFY(_window->configVariables().set("screenshot_tile", "0").empty());
     }
 
     void outlinerClickSelects() {

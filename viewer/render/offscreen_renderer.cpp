@@ -149,7 +149,11 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
     image.pixels.resize(static_cast<std::size_t>(sizePx.x) * sizePx.y * 4);
 
     // Tiles are numbered from the bottom-left corner, like GL window coordinates.
-    for (int y0 = 0; y0 < sizePx.y; y0 += tileSize.y) {
+    const int tiles =
+        ((sizePx.x + tileSize.x - 1) / tileSize.x) * ((sizePx.y + tileSize.y - 1) / tileSize.y);
+    int tilesDone = 0;
+    bool canceled = false;
+    for (int y0 = 0; y0 < sizePx.y && !canceled; y0 += tileSize.y) {
         for (int x0 = 0; x0 < sizePx.x; x0 += tileSize.x) {
             const int w = std::min(tileSize.x, sizePx.x - x0);
             const int h = std::min(tileSize.y, sizePx.y - y0);
@@ -186,11 +190,21 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
                         static_cast<std::size_t>(w) * 4);
                 }
             }
+            ++tilesDone;
+            if (options.progress && !options.progress(tilesDone, tiles)) {
+                canceled = true;
+                break;
+            }
         }
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previousDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
     renderer.releaseFreedMemory();  // the readback finished the frame
+    if (canceled) {
+        error = "canceled after " + std::to_string(tilesDone) + " of " + std::to_string(tiles) +
+                " tiles";
+        return std::nullopt;
+    }
     return image;
 }
 

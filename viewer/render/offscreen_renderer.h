@@ -3,6 +3,7 @@
 #include "viewer/render/renderer.h"
 #include "viewer/render/rgba_image.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -52,6 +53,9 @@ struct OffscreenOptions {
     int maxTilePx = 0;
     /// Multisampling (0 = none; golden images use none), limited to what the GL offers.
     int samples = 0;
+    /// Called after each tile with the tiles done and their total; returning false stops
+    /// the render (an error, "canceled").
+    std::function<bool(int done, int total)> progress;
 };
 
 /// Renders the scene into an image of `sizePx` (any size: tiles beyond the GL limits),

@@ -18,6 +18,7 @@ add_library(nb_viewer_ui STATIC
   outliner.cpp outliner.h
   recent_files.cpp recent_files.h
   render_view.cpp render_view.h
+  status_progress.cpp status_progress.h
   step_controls.cpp step_controls.h
   timeline_bar.cpp timeline_bar.h
   timeline_strip.cpp timeline_strip.h

@@ -14,6 +14,7 @@
 #include "viewer/ui/outliner.h"
 #include "viewer/ui/placement_fields.h"
 #include "viewer/ui/render_view.h"
+#include "viewer/ui/status_progress.h"
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
 #include "viewer/ui/video_export.h"
@@ -257,6 +258,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     _frameStats->setObjectName(QStringLiteral("frameStats"));
     _frameStats->hide();
     statusBar()->addPermanentWidget(_frameStats);
+    _progress = new StatusProgress(this);
+    _progress->setObjectName(QStringLiteral("statusProgress"));
+    statusBar()->addPermanentWidget(_progress);
     _console->addCommand("r_stats", [this](std::string_view arguments) -> std::string {
         if (arguments == "1" || arguments == "0") {
             _frameStats->setVisible(arguments == "1");
@@ -1086,6 +1090,14 @@ void MainWindow::addConfigVariables() {
     _variables.add({"screenshot_scale", ConfigType::Int,
                     std::to_string(std::max(1, _options.screenshotScale)),
                     "F12 screenshots are this many times the size above", 1, 16});
+    _variables.add({"screenshot_tile", ConfigType::Int, "0",
+                    "largest tile edge of screenshots in pixels (0: as large as the GL allows); "
+                    "a screenshot of more than one tile shows its progress in the status bar, "
+                    "with Cancel",
+                    0, 16384},
+                   [this](const ConfigVariable&) {
+                       _renderView->setScreenshotTilePx(int(_variables.integer("screenshot_tile")));
+                   });
     _variables.add({"screenshot_dir", ConfigType::Text, _options.screenshotDir.toStdString(),
                     "where F12 saves screenshots (empty: the current directory)"});
     _variables.add({"lecture", ConfigType::Text, "",
@@ -1122,7 +1134,7 @@ QString MainWindow::saveScreenshot(ImageFormat format) {
     request.width = std::uint32_t(std::min(32768.0, width * scale));
     request.height = std::uint32_t(std::min(32768.0, height * scale));
     request.path = QDir(folder).filePath(name).toStdString();
-    const ScreenshotResult result = takeScreenshot(request);
+    const ScreenshotResult result = takeScreenshot(request, true);
     const std::string what = format == ImageFormat::Svg ? "SVG export" : "screenshot";
     if (!result.error.empty()) {
         _core.logMessage(LogLevel::Error, what + " failed: " + result.error);
@@ -1135,6 +1147,10 @@ QString MainWindow::saveScreenshot(ImageFormat format) {
 }
 
 ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
+    return takeScreenshot(request, false);
+}
+
+ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request, bool showProgress) {
     ScreenshotResult result;
     if ((request.width == 0) != (request.height == 0)) {
         result.error = "screenshot width and height must both be 0 or both positive";
@@ -1145,11 +1161,22 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
                               int(std::min<std::uint32_t>(request.height, 1u << 16)));
         return scene::deliverSvg(_core.shownWorld(), _renderView->svgView(size), request);
     }
+    if (!_progress->begin(tr("Screenshot"))) {
+        result.error = "the window is busy with another screenshot";
+        return result;
+    }
+    // Only the user's own screenshots run the event loop between tiles: a client's
+    // request is answered inside the core's call, which must not see other events.
+    std::function<bool(int, int)> progress;
+    if (showProgress) {
+        progress = [this](int done, int total) { return _progress->step(done, total); };
+    }
     std::string error;
     const auto image =
         _renderView->renderScreenshot({int(std::min<std::uint32_t>(request.width, 1u << 16)),
                                        int(std::min<std::uint32_t>(request.height, 1u << 16))},
-                                      error);
+                                      error, progress);
+    _progress->end();
     if (!image) {
         result.error = error;
         return result;

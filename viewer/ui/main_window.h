@@ -37,6 +37,7 @@ class OperatorPanel;
 class Inspector;
 class Outliner;
 class PlacementFields;
+class StatusProgress;
 class RenderView;
 class StepControls;
 class TimelineBar;
@@ -96,6 +97,7 @@ public:
     Outliner* outliner() const { return _outliner; }
     Inspector* inspector() const { return _inspector; }
     PlacementFields* placementFields() const { return _placement; }
+    StatusProgress* statusProgress() const { return _progress; }
     LogWidget* logWidget() const { return _log; }
     QLabel* connectionsLabel() const { return _connections; }
     OperatorPanel* operatorPanel() const { return _operatorPanel; }
@@ -163,6 +165,10 @@ public:
     bool stepCheckpointReached(const StepCheckpointInfo& checkpoint) override;
     void clientDisconnected(SessionId session) override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    /// The same; with `showProgress` (F12, Shift+F12) a screenshot of several tiles shows
+    /// its progress in the status bar and Cancel stops it (the event loop runs between
+    /// tiles, so this is never used for a client's request).
+    ScreenshotResult takeScreenshot(const ScreenshotRequest& request, bool showProgress);
     /// A client's VideoQuery, rendered with the view's camera; no progress dialog (its
     /// events would reach the core inside this call), refused while a File > Export
     /// Video... runs.
@@ -203,6 +209,7 @@ private:
     Outliner* _outliner = nullptr;
     Inspector* _inspector = nullptr;
     PlacementFields* _placement = nullptr;  // the Inspector's numeric entry
+    StatusProgress* _progress = nullptr;    // long work in the status bar, with Cancel
     LogWidget* _log = nullptr;
     ConfigVariables _variables;
     FileMenu* _files = nullptr;

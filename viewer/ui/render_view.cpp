@@ -220,8 +220,8 @@ void RenderView::resizeGL(int, int) {
 }
 
 void RenderView::paintGL() {
-    if (!_gl) {
-        return;
+    if (!_gl || _renderingScreenshot) {
+        return;  // a screenshot's tiles use the scene as it was when they began
     }
     QElapsedTimer clock;
     clock.start();
@@ -334,8 +334,9 @@ void RenderView::frameScene() {
     update();
 }
 
-std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
-                                                              std::string& error) {
+std::optional<render::RgbaImage> RenderView::renderScreenshot(
+    glm::ivec2 sizePx, std::string& error,
+    const std::function<bool(int done, int total)>& progress) {
     if (!_gl || context() == nullptr || !isValid()) {
         error = "the render view has no GL context yet (the window was never shown)";
         return std::nullopt;
@@ -362,8 +363,19 @@ std::optional<render::RgbaImage> RenderView::renderScreenshot(glm::ivec2 sizePx,
     params.pixelScale = std::max(1.0f, float(sizePx.y) / float(devicePixels().y));
     render::OffscreenOptions options;
     options.samples = _samples;
+    options.maxTilePx = _screenshotTilePx;
+    if (progress) {
+        options.progress = [this, &progress](int done, int total) {
+            const bool goOn = progress(done, total);  // may run the event loop
+            makeCurrent();
+            return goOn;
+        };
+    }
+    _renderingScreenshot = true;
     auto image = render::renderImage(_gl->renderer, _gl->scene, params, sizePx, options, error);
+    _renderingScreenshot = false;
     doneCurrent();
+    update();
     return image;
 }
 

@@ -17,6 +17,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -77,9 +79,15 @@ public:
     }
 
     /// Renders the current view into an image of `sizePx` (0 = the view's size in device
-    /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
-    /// when the view has no GL context yet (never shown) or GL fails.
-    std::optional<render::RgbaImage> renderScreenshot(glm::ivec2 sizePx, std::string& error);
+    /// pixels), larger than the window if asked, in tiles of at most the screenshot tile
+    /// size. `progress` (optional) hears each tile done and may stop the render by
+    /// returning false; the view does not repaint meanwhile. Nothing, with the reason in
+    /// `error`, when the view has no GL context yet (never shown), GL fails or it stopped.
+    std::optional<render::RgbaImage> renderScreenshot(
+        glm::ivec2 sizePx, std::string& error,
+        const std::function<bool(int done, int total)>& progress = {});
+    /// Largest tile edge of screenshots (screenshot_tile; 0 = as large as the GL allows).
+    void setScreenshotTilePx(int px) { _screenshotTilePx = std::max(px, 0); }
     /// The current view as an SVG export sees it, at `sizePx` (0 = the view's size), with
     /// sizes scaled like renderScreenshot's. Needs no GL context.
     scene::SvgView svgView(glm::ivec2 sizePx) const;
@@ -195,7 +203,9 @@ private:
     render::Background _background;
     bool _gridVisible = false;
     int _samples = 4;
-    int _maxSamples = 0;  // of the context, read at initialization
+    int _screenshotTilePx = 0;
+    bool _renderingScreenshot = false;  // paintGL waits while a screenshot's tiles render
+    int _maxSamples = 0;                // of the context, read at initialization
     render::Lighting _lighting;
     ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
