@@ -48,6 +48,8 @@ bool OffscreenFramebuffer::create(glm::ivec2 sizePx, int samples, std::string& e
 }
 
 void OffscreenFramebuffer::release() {
+    _size = {0, 0};
+    _samples = 0;
     if (_drawFbo != 0) {
         glDeleteFramebuffers(1, &_drawFbo);
         _drawFbo = 0;
@@ -89,6 +91,24 @@ void OffscreenFramebuffer::readInto(RgbaImage& target, int x, int y) const {
     }
 }
 
+void OffscreenFramebuffer::resolveInto(unsigned framebuffer) const {
+    GLuint source = _drawFbo;
+    if (_samples > 0) {
+        // A multisampled blit needs the same format on both sides; the target's may differ
+        // (a window's RGB8), so resolve into our own RGBA8 first, then copy.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, _drawFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, _resolveFbo);
+        glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+        source = _resolveFbo;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
                                      const FrameParams& params, glm::ivec2 sizePx,
                                      const OffscreenOptions& options, std::string& error) {
@@ -120,7 +140,7 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
 
     const glm::ivec2 tileSize(std::min(tile, sizePx.x), std::min(tile, sizePx.y));
     OffscreenFramebuffer framebuffer;
-    if (!framebuffer.create(tileSize, options.samples, error)) {
+    if (!framebuffer.create(tileSize, std::min(options.samples, limits.maxSamples), error)) {
         return std::nullopt;
     }
     RgbaImage image;
@@ -129,7 +149,11 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
     image.pixels.resize(static_cast<std::size_t>(sizePx.x) * sizePx.y * 4);
 
     // Tiles are numbered from the bottom-left corner, like GL window coordinates.
-    for (int y0 = 0; y0 < sizePx.y; y0 += tileSize.y) {
+    const int tiles =
+        ((sizePx.x + tileSize.x - 1) / tileSize.x) * ((sizePx.y + tileSize.y - 1) / tileSize.y);
+    int tilesDone = 0;
+    bool canceled = false;
+    for (int y0 = 0; y0 < sizePx.y && !canceled; y0 += tileSize.y) {
         for (int x0 = 0; x0 < sizePx.x; x0 += tileSize.x) {
             const int w = std::min(tileSize.x, sizePx.x - x0);
             const int h = std::min(tileSize.y, sizePx.y - y0);
@@ -166,11 +190,21 @@ std::optional<RgbaImage> renderImage(Renderer& renderer, RenderScene& scene,
                         static_cast<std::size_t>(w) * 4);
                 }
             }
+            ++tilesDone;
+            if (options.progress && !options.progress(tilesDone, tiles)) {
+                canceled = true;
+                break;
+            }
         }
     }
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previousDraw));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
     renderer.releaseFreedMemory();  // the readback finished the frame
+    if (canceled) {
+        error = "canceled after " + std::to_string(tilesDone) + " of " + std::to_string(tiles) +
+                " tiles";
+        return std::nullopt;
+    }
     return image;
 }
 

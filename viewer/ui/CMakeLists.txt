@@ -9,6 +9,7 @@ add_library(nb_viewer_ui STATIC
   console_widget.cpp console_widget.h
   core_event_pump.cpp core_event_pump.h
   inspector.cpp inspector.h
+  placement_fields.cpp placement_fields.h
   log_widget.cpp log_widget.h
   file_dialogs.cpp file_dialogs.h
   file_menu.cpp file_menu.h
@@ -17,6 +18,7 @@ add_library(nb_viewer_ui STATIC
   outliner.cpp outliner.h
   recent_files.cpp recent_files.h
   render_view.cpp render_view.h
+  status_progress.cpp status_progress.h
   step_controls.cpp step_controls.h
   timeline_bar.cpp timeline_bar.h
   timeline_strip.cpp timeline_strip.h

@@ -12,10 +12,13 @@
 #include "viewer/ui/log_widget.h"
 #include "viewer/ui/operator_panel.h"
 #include "viewer/ui/outliner.h"
+#include "viewer/ui/placement_fields.h"
 #include "viewer/ui/render_view.h"
+#include "viewer/ui/status_progress.h"
 #include "viewer/ui/step_controls.h"
 #include "viewer/ui/timeline_bar.h"
 #include "viewer/ui/video_export.h"
+#include "viewer/world/exact_offset.h"
 
 #include "viewer/core/recording_player.h"
 #include "viewer/core/viewer_core.h"
@@ -88,10 +91,21 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
         dock(_outliner, QStringLiteral("outliner"), tr("Outliner"), Qt::RightDockWidgetArea);
     connect(_outliner, &Outliner::propertiesEdited, this, &MainWindow::applyEdit);
     // The inspector shares the outliner's place, as a tab behind it.
-    _inspector = new Inspector(_core.world(), this);
+    // Under the report, the numeric entry of the selection's centre.
+    auto* inspectorPanel = new QWidget(this);
+    auto* inspectorLayout = new QVBoxLayout(inspectorPanel);
+    inspectorLayout->setContentsMargins(0, 0, 0, 0);
+    _inspector = new Inspector(_core.world(), inspectorPanel);
     _inspector->setHistory(&_core.history());
+    _placement = new PlacementFields(inspectorPanel);
+    _placement->setObjectName(QStringLiteral("placement"));
+    inspectorLayout->addWidget(_inspector, 1);
+    inspectorLayout->addWidget(_placement);
     QDockWidget* inspectorDock =
-        dock(_inspector, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
+        dock(inspectorPanel, QStringLiteral("inspector"), tr("Inspector"), Qt::RightDockWidgetArea);
+    inspectorPanel->setObjectName(QStringLiteral("inspectorPanel"));
+    _inspector->setObjectName(QStringLiteral("inspector"));
+    connect(_placement, &PlacementFields::placeRequested, this, &MainWindow::placeSelection);
     tabifyDockWidget(outlinerDock, inspectorDock);
     outlinerDock->raise();
     connect(inspectorDock, &QDockWidget::visibilityChanged, _inspector, &Inspector::setShown);
@@ -140,10 +154,13 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     });
     connect(_renderView, &RenderView::gizmoModeKey, this, [this](int mode) {
         using Kind = tools::SelectionTool::MoveKind;
-        _selection->setMoveKind(mode == 2 ? Kind::Scale : Kind::Translate);
-        statusBar()->showMessage(
-            mode == 2 ? tr("Gizmo: scale (1: translate)") : tr("Gizmo: translate (2: scale)"),
-            3000);
+        _selection->setMoveKind(mode == 3   ? Kind::Rotate
+                                : mode == 2 ? Kind::Scale
+                                            : Kind::Translate);
+        statusBar()->showMessage(mode == 3   ? tr("Gizmo: rotate (1: translate, 2: scale)")
+                                 : mode == 2 ? tr("Gizmo: scale (1: translate, 3: rotate)")
+                                             : tr("Gizmo: translate (2: scale, 3: rotate)"),
+                                 3000);
         worldChanged();
     });
     connect(_renderView, &RenderView::grabAxis, this, [this](int axis) {
@@ -241,6 +258,9 @@ MainWindow::MainWindow(ViewerCore& core, MainWindowOptions options, QWidget* par
     _frameStats->setObjectName(QStringLiteral("frameStats"));
     _frameStats->hide();
     statusBar()->addPermanentWidget(_frameStats);
+    _progress = new StatusProgress(this);
+    _progress->setObjectName(QStringLiteral("statusProgress"));
+    statusBar()->addPermanentWidget(_progress);
     _console->addCommand("r_stats", [this](std::string_view arguments) -> std::string {
         if (arguments == "1" || arguments == "0") {
             _frameStats->setVisible(arguments == "1");
@@ -473,15 +493,47 @@ void MainWindow::showGrabStatus() {
     static const char* const kAxes[] = {"x", "y", "z"};
     const int axis = _selection->constrainedAxis();
     const std::string typed = _selection->typedText();
-    const bool scale = _selection->moveKind() == tools::SelectionTool::MoveKind::Scale;
-    QString text = scale ? tr("Scale") : tr("Move");
+    using Kind = tools::SelectionTool::MoveKind;
+    const Kind kind = _selection->moveKind();
+    QString text = kind == Kind::Scale    ? tr("Scale")
+                   : kind == Kind::Rotate ? tr("Rotate")
+                                          : tr("Move");
     if (axis >= 0 || !typed.empty()) {
+        // The axis a typed number applies to when none is chosen.
+        const char* free = kind == Kind::Scale ? "xyz" : kind == Kind::Rotate ? "z" : "x";
         text += QStringLiteral(" %1: %2").arg(
-            QString::fromLatin1(axis >= 0 ? kAxes[axis] : (scale ? "xyz" : "x")),
-            typed.empty() ? tr("(type a number)") : QString::fromStdString(typed));
+            QString::fromLatin1(axis >= 0 ? kAxes[axis] : free),
+            typed.empty() ? (kind == Kind::Rotate ? tr("(type degrees)") : tr("(type a number)"))
+                          : QString::fromStdString(typed));
     }
     statusBar()->showMessage(
         text + tr("  —  X/Y/Z axis, Ctrl snaps, Enter or left click keeps, Esc cancels"));
+}
+
+void MainWindow::placeSelection(int axis, const QString& text) {
+    if (refuseEdit()) {
+        return;
+    }
+    const std::string typed = text.trimmed().toStdString();
+    // A decimal ("-0.25") or a rational ("1/3").
+    auto value = ExactOffset::fromDecimal(typed);
+    if (!value && typed.find('/') != std::string::npos) {
+        value = ExactOffset::ofCoordinate(typed, 0.0);
+    }
+    std::string why;
+    if (!value) {
+        why = "'" + typed + "' is not a number (2, -0.25 or 1/3)";
+    } else if (_selection->placeCenter(axis, *value, &why)) {
+        statusBar()->showMessage(tr("Moved the selection's centre to %1 = %2")
+                                     .arg(QLatin1Char("xyz"[axis]))
+                                     .arg(QString::fromStdString(value->text())),
+                                 3000);
+        worldChanged();
+        return;
+    }
+    statusBar()->showMessage(tr("Cannot place the selection: %1").arg(QString::fromStdString(why)),
+                             5000);
+    worldChanged();  // the fields show the centre again
 }
 
 void MainWindow::buildModeSwitch() {
@@ -618,10 +670,15 @@ void MainWindow::worldChanged() {
     // The gizmo shows where a grab would move something, in the live world only.
     const bool editable =
         _editMode && _selection && _editMode->isEnabled() && !_core.history().shownPosition();
-    _renderView->setGizmo(
-        editable ? _selection->grabCenterWorld() : std::nullopt,
-        editable ? _selection->constrainedAxis() : -1,
-        editable && _selection->moveKind() == tools::SelectionTool::MoveKind::Scale);
+    _placement->setCenter(editable ? _selection->grabCenterText() : std::nullopt);
+    _renderView->setGizmo(editable ? _selection->grabCenterWorld() : std::nullopt,
+                          editable ? _selection->constrainedAxis() : -1,
+                          !editable ? render::GizmoTips::Squares
+                          : _selection->moveKind() == tools::SelectionTool::MoveKind::Scale
+                              ? render::GizmoTips::Discs
+                          : _selection->moveKind() == tools::SelectionTool::MoveKind::Rotate
+                              ? render::GizmoTips::Rings
+                              : render::GizmoTips::Squares);
     _renderView->worldChanged();
 }
 
@@ -887,8 +944,11 @@ bool MainWindow::openRecording(const QString& path) {
 
 void MainWindow::exportVideo() {
     VideoExportDialog dialog(_core.history(), this);
-    if (dialog.exec() == QDialog::Accepted)
-        exportVideo(dialog.settings());
+    if (dialog.exec() == QDialog::Accepted) {
+        VideoExportSettings settings = dialog.settings();
+        settings.samples = _renderView->samples();
+        exportVideo(settings);
+    }
 }
 
 bool MainWindow::exportVideo(const VideoExportSettings& settings) {
@@ -983,6 +1043,13 @@ void MainWindow::addConfigVariables() {
                            _grid->setChecked(on);
                        }
                    });
+    _variables.add({"r_msaa", ConfigType::Int, "4",
+                    "multisampling of the view, its screenshots and videos: samples per pixel "
+                    "(0 = off; at most what the GL offers)",
+                    0.0, 16.0},
+                   [this](const ConfigVariable&) {
+                       _renderView->setSamples(int(_variables.integer("r_msaa")));
+                   });
     _variables.add(
         {"cam_fovY", ConfigType::Double, std::to_string(_renderView->camera().fovYDegrees()),
          "vertical field of view of the perspective camera, in degrees", 5.0, 150.0},
@@ -1023,6 +1090,14 @@ void MainWindow::addConfigVariables() {
     _variables.add({"screenshot_scale", ConfigType::Int,
                     std::to_string(std::max(1, _options.screenshotScale)),
                     "F12 screenshots are this many times the size above", 1, 16});
+    _variables.add({"screenshot_tile", ConfigType::Int, "0",
+                    "largest tile edge of screenshots in pixels (0: as large as the GL allows); "
+                    "a screenshot of more than one tile shows its progress in the status bar, "
+                    "with Cancel",
+                    0, 16384},
+                   [this](const ConfigVariable&) {
+                       _renderView->setScreenshotTilePx(int(_variables.integer("screenshot_tile")));
+                   });
     _variables.add({"screenshot_dir", ConfigType::Text, _options.screenshotDir.toStdString(),
                     "where F12 saves screenshots (empty: the current directory)"});
     _variables.add({"lecture", ConfigType::Text, "",
@@ -1059,7 +1134,7 @@ QString MainWindow::saveScreenshot(ImageFormat format) {
     request.width = std::uint32_t(std::min(32768.0, width * scale));
     request.height = std::uint32_t(std::min(32768.0, height * scale));
     request.path = QDir(folder).filePath(name).toStdString();
-    const ScreenshotResult result = takeScreenshot(request);
+    const ScreenshotResult result = takeScreenshot(request, true);
     const std::string what = format == ImageFormat::Svg ? "SVG export" : "screenshot";
     if (!result.error.empty()) {
         _core.logMessage(LogLevel::Error, what + " failed: " + result.error);
@@ -1072,6 +1147,10 @@ QString MainWindow::saveScreenshot(ImageFormat format) {
 }
 
 ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
+    return takeScreenshot(request, false);
+}
+
+ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request, bool showProgress) {
     ScreenshotResult result;
     if ((request.width == 0) != (request.height == 0)) {
         result.error = "screenshot width and height must both be 0 or both positive";
@@ -1082,11 +1161,22 @@ ScreenshotResult MainWindow::takeScreenshot(const ScreenshotRequest& request) {
                               int(std::min<std::uint32_t>(request.height, 1u << 16)));
         return scene::deliverSvg(_core.shownWorld(), _renderView->svgView(size), request);
     }
+    if (!_progress->begin(tr("Screenshot"))) {
+        result.error = "the window is busy with another screenshot";
+        return result;
+    }
+    // Only the user's own screenshots run the event loop between tiles: a client's
+    // request is answered inside the core's call, which must not see other events.
+    std::function<bool(int, int)> progress;
+    if (showProgress) {
+        progress = [this](int done, int total) { return _progress->step(done, total); };
+    }
     std::string error;
     const auto image =
         _renderView->renderScreenshot({int(std::min<std::uint32_t>(request.width, 1u << 16)),
                                        int(std::min<std::uint32_t>(request.height, 1u << 16))},
-                                      error);
+                                      error, progress);
+    _progress->end();
     if (!image) {
         result.error = error;
         return result;

@@ -36,6 +36,8 @@ class LogWidget;
 class OperatorPanel;
 class Inspector;
 class Outliner;
+class PlacementFields;
+class StatusProgress;
 class RenderView;
 class StepControls;
 class TimelineBar;
@@ -94,6 +96,8 @@ public:
     RenderView* renderView() const { return _renderView; }
     Outliner* outliner() const { return _outliner; }
     Inspector* inspector() const { return _inspector; }
+    PlacementFields* placementFields() const { return _placement; }
+    StatusProgress* statusProgress() const { return _progress; }
     LogWidget* logWidget() const { return _log; }
     QLabel* connectionsLabel() const { return _connections; }
     OperatorPanel* operatorPanel() const { return _operatorPanel; }
@@ -161,6 +165,10 @@ public:
     bool stepCheckpointReached(const StepCheckpointInfo& checkpoint) override;
     void clientDisconnected(SessionId session) override;
     ScreenshotResult takeScreenshot(const ScreenshotRequest& request) override;
+    /// The same; with `showProgress` (F12, Shift+F12) a screenshot of several tiles shows
+    /// its progress in the status bar and Cancel stops it (the event loop runs between
+    /// tiles, so this is never used for a client's request).
+    ScreenshotResult takeScreenshot(const ScreenshotRequest& request, bool showProgress);
     /// A client's VideoQuery, rendered with the view's camera; no progress dialog (its
     /// events would reach the core inside this call), refused while a File > Export
     /// Video... runs.
@@ -179,6 +187,8 @@ private:
     void buildModeSwitch();
     // The status bar line of a running grab or drag: its axis, its typed number, its keys.
     void showGrabStatus();
+    // The Inspector's numeric entry: the selection's centre to `text` on `axis`.
+    void placeSelection(int axis, const QString& text);
     void addConfigVariables();
     void restoreSettings();
     // The r_stats readout: "frame 4.2 ms, 1.2 M triangles, 30 k edges, 0 B uploaded, ..."
@@ -198,6 +208,8 @@ private:
     RenderView* _renderView = nullptr;
     Outliner* _outliner = nullptr;
     Inspector* _inspector = nullptr;
+    PlacementFields* _placement = nullptr;  // the Inspector's numeric entry
+    StatusProgress* _progress = nullptr;    // long work in the status bar, with Cancel
     LogWidget* _log = nullptr;
     ConfigVariables _variables;
     FileMenu* _files = nullptr;

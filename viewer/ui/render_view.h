@@ -3,6 +3,7 @@
 #include "viewer/input/camera.h"
 #include "viewer/input/camera_controller.h"
 #include "viewer/render/frame_stats.h"
+#include "viewer/render/gizmo_overlay.h"
 #include "viewer/render/rgba_image.h"
 #include "viewer/scene/element_highlight.h"
 #include "viewer/scene/svg_export.h"
@@ -16,6 +17,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -76,9 +79,15 @@ public:
     }
 
     /// Renders the current view into an image of `sizePx` (0 = the view's size in device
-    /// pixels), larger than the window if asked. Nothing, with the reason in `error`,
-    /// when the view has no GL context yet (never shown) or GL fails.
-    std::optional<render::RgbaImage> renderScreenshot(glm::ivec2 sizePx, std::string& error);
+    /// pixels), larger than the window if asked, in tiles of at most the screenshot tile
+    /// size. `progress` (optional) hears each tile done and may stop the render by
+    /// returning false; the view does not repaint meanwhile. Nothing, with the reason in
+    /// `error`, when the view has no GL context yet (never shown), GL fails or it stopped.
+    std::optional<render::RgbaImage> renderScreenshot(
+        glm::ivec2 sizePx, std::string& error,
+        const std::function<bool(int done, int total)>& progress = {});
+    /// Largest tile edge of screenshots (screenshot_tile; 0 = as large as the GL allows).
+    void setScreenshotTilePx(int px) { _screenshotTilePx = std::max(px, 0); }
     /// The current view as an SVG export sees it, at `sizePx` (0 = the view's size), with
     /// sizes scaled like renderScreenshot's. Needs no GL context.
     scene::SvgView svgView(glm::ivec2 sizePx) const;
@@ -92,6 +101,10 @@ public:
     /// Draws the ground grid and the axes (r_grid), in the view and its screenshots.
     void setGridVisible(bool visible);
     bool gridVisible() const { return _gridVisible; }
+    /// Multisampling of the view and its screenshots (r_msaa): 0 = none, else the samples
+    /// per pixel, limited to what the GL offers. Default 4.
+    void setSamples(int samples);
+    int samples() const { return _samples; }
     const render::Lighting& lighting() const { return _lighting; }
 
     /// "renderer, version" of the GL context, empty before initialization.
@@ -112,7 +125,9 @@ public:
     /// `highlightedAxis` bright. A left press on a handle reports gizmoPressed instead of
     /// turning the camera; the drag then reports grabMoved and its release grabEnded(true).
     void setGizmo(std::optional<glm::dvec3> originWorld, int highlightedAxis = -1,
-                  bool scale = false);
+                  render::GizmoTips tips = render::GizmoTips::Squares);
+    /// The gizmo's tips, which tell its mode.
+    render::GizmoTips gizmoTips() const { return _gizmoTips; }
     /// Where the gizmo is for the current camera, if it shows.
     std::optional<tools::TransformGizmo::Placement> gizmoPlacement() const;
 
@@ -140,7 +155,7 @@ signals:
     void grabEnded(bool keep);
     /// A left press on the gizmo's handle of `axis` (0 x, 1 y, 2 z).
     void gizmoPressed(QPointF devicePx, int axis);
-    /// 1 or 2 outside a grab: the gizmo's translate or scale mode.
+    /// 1, 2 or 3 outside a grab: the gizmo's translate, scale or rotate mode.
     void gizmoModeKey(int mode);
     /// Mouse input for the active operator: every press, release, double click, wheel
     /// turn and move except the left button's (the camera's), in device pixels; a move
@@ -178,6 +193,8 @@ private:
     void reportKey(KeyAction action, const QKeyEvent& event);
     // A key of a running grab or drag (axis or typed move): emits and returns true.
     bool grabKeyPressed(const QKeyEvent& event);
+    // Binds the multisampled frame of `sizePx` (made when needed); false: draw directly.
+    bool bindMultisampledTarget(glm::ivec2 sizePx);
 
     const World* _world;
     std::map<MeshKey, scene::ElementHighlight> _highlights;
@@ -185,6 +202,10 @@ private:
     input::Camera _camera;
     render::Background _background;
     bool _gridVisible = false;
+    int _samples = 4;
+    int _screenshotTilePx = 0;
+    bool _renderingScreenshot = false;  // paintGL waits while a screenshot's tiles render
+    int _maxSamples = 0;                // of the context, read at initialization
     render::Lighting _lighting;
     ShadingMode _defaultShading = ShadingMode::Lambert;
     input::CameraController _controller{_camera};
@@ -197,7 +218,7 @@ private:
     bool _grabbing = false;
     std::optional<glm::dvec3> _gizmoOrigin;
     int _gizmoAxis = -1;
-    bool _gizmoScale = false;
+    render::GizmoTips _gizmoTips = render::GizmoTips::Squares;
     bool _gizmoHeld = false;  // the left button went down on a handle
     QPointF _cursorPx;        // the cursor's last position in the view, device pixels
 };
