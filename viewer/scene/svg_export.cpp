@@ -290,272 +290,291 @@ std::size_t shownElements(const World& world) {
     return count;
 }
 
-}  // namespace
+// What the export gathers from the world before it writes the document: the faces to be
+// painted back to front, the opaque faces as occluders, and the SVG text of the edges,
+// hidden lines and vertices, which are cut against the occluders once all faces are known.
+struct SvgContent {
+    explicit SvgContent(const SvgView& view)
+        : projection(view), scale(std::max(0.01f, view.pixelScale)), occluders(view.sizePx) {}
 
-std::string exportSvg(const World& world, const SvgView& view, std::string& error) {
-    if (const std::size_t n = shownElements(world); n > kSvgMaxElements) {
-        error = "the view shows " + std::to_string(n) + " faces, edges and vertices; an SVG " +
-                "export takes at most " + std::to_string(kSvgMaxElements);
-        return {};
-    }
-    const Projection projection(view);
-    const bool orthographic = projection.orthographic();
-    const double scale = std::max(0.01f, view.pixelScale);
-    Occluders occluders(view.sizePx);
+    Projection projection;
+    double scale;
+    Occluders occluders;
     std::vector<FaceItem> faces;
     std::vector<glm::dvec2> cornerPx;
     std::vector<Label> labels;
     // Per visible mesh, in the world's order: its vertices seen by the camera, projected
     // once for the faces and again used for the edges, vertices and labels.
     std::vector<std::vector<ScreenPoint>> projected;
+    std::string edgesOut, hiddenOut, verticesOut;
+    // Scratch space, reused across meshes.
     std::vector<glm::dvec3> inView;
     std::vector<Slot> cycle;
     std::vector<glm::dvec3> corners;
-    std::string edgesOut, hiddenOut, verticesOut;
+};
 
-    for (const auto& [key, meshPtr] : world.meshes()) {
-        const Mesh& mesh = *meshPtr;
-        const MeshProperties& p = mesh.properties();
-        const MeshGraph& g = mesh.graph();
-        if (!p.visible) {
+// Projects the live vertices of `mesh` into a new entry of `content.projected` (and their
+// view-space positions into `content.inView`).
+std::vector<ScreenPoint>& projectVertices(SvgContent& content, const Mesh& mesh) {
+    const MeshGraph& g = mesh.graph();
+    const std::uint32_t vertexSlots = g.vertexSlotCount();
+    std::vector<ScreenPoint>& points = content.projected.emplace_back(vertexSlots);
+    content.inView.assign(vertexSlots, glm::dvec3(0.0));
+    const auto vertexStates = g.vertexStates();
+    for (Slot v = 0; v < vertexSlots; ++v) {
+        if (vertexStates[v] & kStateAlive) {
+            points[v] = content.projection.project(worldPositionOf(mesh, v), &content.inView[v]);
+        }
+    }
+    return points;
+}
+
+// Collects the faces of `mesh` to be painted back to front later; the opaque ones become
+// occluders, which hide edges and vertices. Returns false (and says why in `error`) when
+// the occluders overflow.
+bool collectFaces(SvgContent& content, const Mesh& mesh, const std::vector<ScreenPoint>& points,
+                  const SvgView& view, std::string& error) {
+    const MeshProperties& p = mesh.properties();
+    const MeshGraph& g = mesh.graph();
+    const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+    const bool orthographic = content.projection.orthographic();
+    const int outside = g.isClosedSurface() && g.hiddenFaceCount() == 0 ? g.orientation() : 0;
+    const bool cullBack = outside != 0 && opacity >= 1.0f;
+    const auto states = g.faceStates();
+    std::vector<Slot>& cycle = content.cycle;
+    for (Slot f = 0; f < g.faceSlotCount(); ++f) {
+        if (!shown(states[f])) {
             continue;
         }
-        const std::uint32_t vertexSlots = g.vertexSlotCount();
-        std::vector<ScreenPoint>& points = projected.emplace_back(vertexSlots);
-        inView.assign(vertexSlots, glm::dvec3(0.0));
-        const auto vertexStates = g.vertexStates();
-        for (Slot v = 0; v < vertexSlots; ++v) {
-            if (vertexStates[v] & kStateAlive) {
-                points[v] = projection.project(worldPositionOf(mesh, v), &inView[v]);
-            }
+        g.faceCycle(f, cycle);
+        if (cycle.size() < 3 ||
+            std::any_of(cycle.begin(), cycle.end(), [&](Slot v) { return !points[v].inFront; })) {
+            continue;
         }
-        const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
-
-        // Faces: painted back to front later; the opaque ones hide edges and vertices.
-        if (p.renderMode & kRenderFaces) {
-            const int outside =
-                g.isClosedSurface() && g.hiddenFaceCount() == 0 ? g.orientation() : 0;
-            const bool cullBack = outside != 0 && opacity >= 1.0f;
-            const auto states = g.faceStates();
-            for (Slot f = 0; f < g.faceSlotCount(); ++f) {
-                if (!shown(states[f])) {
-                    continue;
-                }
-                g.faceCycle(f, cycle);
-                if (cycle.size() < 3 || std::any_of(cycle.begin(), cycle.end(),
-                                                    [&](Slot v) { return !points[v].inFront; })) {
-                    continue;
-                }
-                const glm::vec4 color =
-                    elementColor(g.faceColors(), states[f], f, p.defaultFaceColor);
-                const float alpha = color.a * opacity;
-                if (alpha <= 0.0f) {
-                    continue;
-                }
-                double area = 0.0;  // in pixels, y down: negative = counter-clockwise on screen
-                for (std::size_t k = 0; k < cycle.size(); ++k) {
-                    const glm::dvec2& a = points[cycle[k]].px;
-                    const glm::dvec2& b = points[cycle[(k + 1) % cycle.size()]].px;
-                    area += a.x * b.y - a.y * b.x;
-                }
-                if (cullBack && -area * outside <= 0.0) {
-                    continue;  // the back of a closed opaque surface: never seen
-                }
-                corners.clear();
-                FaceItem item{
-                    0.0, std::uint32_t(cornerPx.size()), std::uint32_t(cycle.size()), {}, alpha};
-                for (Slot v : cycle) {
-                    corners.push_back(inView[v]);
-                    cornerPx.push_back(points[v].px);
-                    item.depth += points[v].depth;
-                }
-                item.depth /= double(cycle.size());
-                const glm::vec3 base(color);
-                item.rgb = p.shading == ShadingMode::Unlit
-                               ? base
-                               : lit(base, corners, orthographic, view.lighting);
-                faces.push_back(item);
-                if (alpha >= 1.0f) {
-                    for (std::size_t k = 1; k + 1 < cycle.size(); ++k) {
-                        if (!occluders.add(points[cycle[0]], points[cycle[k]],
+        const glm::vec4 color = elementColor(g.faceColors(), states[f], f, p.defaultFaceColor);
+        const float alpha = color.a * opacity;
+        if (alpha <= 0.0f) {
+            continue;
+        }
+        double area = 0.0;  // in pixels, y down: negative = counter-clockwise on screen
+        for (std::size_t k = 0; k < cycle.size(); ++k) {
+            const glm::dvec2& a = points[cycle[k]].px;
+            const glm::dvec2& b = points[cycle[(k + 1) % cycle.size()]].px;
+            area += a.x * b.y - a.y * b.x;
+        }
+        if (cullBack && -area * outside <= 0.0) {
+            continue;  // the back of a closed opaque surface: never seen
+        }
+        content.corners.clear();
+        FaceItem item{
+            0.0, std::uint32_t(content.cornerPx.size()), std::uint32_t(cycle.size()), {}, alpha};
+        for (Slot v : cycle) {
+            content.corners.push_back(content.inView[v]);
+            content.cornerPx.push_back(points[v].px);
+            item.depth += points[v].depth;
+        }
+        item.depth /= double(cycle.size());
+        const glm::vec3 base(color);
+        item.rgb = p.shading == ShadingMode::Unlit
+                       ? base
+                       : lit(base, content.corners, orthographic, view.lighting);
+        content.faces.push_back(item);
+        if (alpha >= 1.0f) {
+            for (std::size_t k = 1; k + 1 < cycle.size(); ++k) {
+                if (!content.occluders.add(points[cycle[0]], points[cycle[k]],
                                            points[cycle[k + 1]])) {
-                            error =
-                                "the view's faces cover the image too many times over to "
-                                "remove hidden lines; export a smaller image or fewer faces";
-                            return {};
-                        }
-                    }
+                    error =
+                        "the view's faces cover the image too many times over to "
+                        "remove hidden lines; export a smaller image or fewer faces";
+                    return false;
                 }
             }
         }
     }
+    return true;
+}
 
-    // Every opaque face is known now: edges, vertices and labels are cut against them.
-    std::size_t visibleIndex = 0;
-    for (const auto& [key, meshPtr] : world.meshes()) {
-        const Mesh& mesh = *meshPtr;
-        const MeshProperties& p = mesh.properties();
-        const MeshGraph& g = mesh.graph();
-        if (!p.visible) {
-            continue;
+// How one mesh's element sizes become pixels: impostor spheres and cylinders have their
+// sizes in world units, the others in pixels.
+struct MeshPixels {
+    const SvgContent& content;
+    bool impostors;
+    double operator()(double size, const glm::dvec3& at) const {
+        return impostors ? size * content.projection.pixelsPerUnit(at) : size * content.scale;
+    }
+};
+
+// Writes one edge from `a` to `b` as pieces of about 3 px, each drawn or hidden by whether
+// its middle is covered; runs of equal pieces become one line.
+void writeEdgePieces(SvgContent& content, const ScreenPoint& a, const ScreenPoint& b,
+                     const glm::vec4& color, float opacity, double width, bool hiddenLines) {
+    const int pieces = std::clamp(int(std::ceil(glm::length(b.px - a.px) / 3.0)), 1, 512);
+    auto at = [&](double t) { return a.px + t * (b.px - a.px); };
+    int runStart = 0;
+    bool runHidden = false;
+    for (int i = 0; i <= pieces; ++i) {
+        bool hidden = runHidden;
+        if (i < pieces) {
+            const double t = (i + 0.5) / pieces;
+            hidden = content.occluders.covers(at(t), a.z + t * (b.z - a.z));
         }
-        const std::uint32_t vertexSlots = g.vertexSlotCount();
-        const std::vector<ScreenPoint>& points = projected[visibleIndex++];
-        const auto vertexStates = g.vertexStates();
-        auto worldOf = [&mesh](Slot v) { return worldPositionOf(mesh, v); };
-        const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
-        // Impostor spheres and cylinders have their sizes in world units, the others in pixels.
-        const bool impostors = p.elementStyle == ElementStyle::Impostors;
-        const render::ReadableElements readable = readableIn(mesh, view);
-        auto pixels = [&](double size, const glm::dvec3& at) {
-            return impostors ? size * projection.pixelsPerUnit(at) : size * scale;
-        };
-        if (p.renderMode & kRenderEdges && readable.edges) {
-            const auto states = g.edgeStates();
-            const auto endpoints = g.edgeEndpoints();
-            for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
-                if (!shown(states[e])) {
-                    continue;
-                }
-                const Slot tail = endpoints[2 * std::size_t(e)];
-                const Slot head = endpoints[2 * std::size_t(e) + 1];
-                const ScreenPoint& a = points[tail];
-                const ScreenPoint& b = points[head];
-                if (!a.inFront || !b.inFront) {
-                    continue;
-                }
-                const glm::vec4 color =
-                    elementColor(g.edgeColors(), states[e], e, p.defaultEdgeColor);
-                const double width =
-                    pixels(elementSize(g.edgeSizes(), states[e], e, p.defaultEdgeWidth),
-                           0.5 * (worldOf(tail) + worldOf(head)));
-                if (color.a * opacity <= 0.0f || width <= 0.0) {
-                    continue;
-                }
-                // Pieces of about 3 px, each drawn or hidden by whether its middle is covered;
-                // runs of equal pieces become one line.
-                const int pieces =
-                    std::clamp(int(std::ceil(glm::length(b.px - a.px) / 3.0)), 1, 512);
-                auto at = [&](double t) { return a.px + t * (b.px - a.px); };
-                int runStart = 0;
-                bool runHidden = false;
-                for (int i = 0; i <= pieces; ++i) {
-                    bool hidden = runHidden;
-                    if (i < pieces) {
-                        const double t = (i + 0.5) / pieces;
-                        hidden = occluders.covers(at(t), a.z + t * (b.z - a.z));
-                    }
-                    if (i > 0 && (i == pieces || hidden != runHidden)) {
-                        const glm::dvec2 from = at(double(runStart) / pieces);
-                        const glm::dvec2 to = at(double(i) / pieces);
-                        std::string& out = runHidden ? hiddenOut : edgesOut;
-                        if (!runHidden || p.hiddenLines) {
-                            put(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"",
-                                from.x, from.y, to.x, to.y);
-                            out += " stroke=\"" + hex(glm::vec3(color)) + "\"";
-                            put(out, " stroke-width=\"%.2f\"", runHidden ? width * 0.6 : width);
-                            if (color.a * opacity < 1.0f) {
-                                put(out, " stroke-opacity=\"%.3f\"", color.a * opacity);
-                            }
-                            out += "/>\n";
-                        }
-                        runStart = i;
-                    }
-                    runHidden = hidden;
-                }
-            }
-        }
-        if (p.renderMode & kRenderVertices && readable.vertices) {
-            for (Slot v = 0; v < vertexSlots; ++v) {
-                const ScreenPoint& s = points[v];
-                if (!shown(vertexStates[v]) || !s.inFront || occluders.covers(s.px, s.z)) {
-                    continue;
-                }
-                const glm::vec4 color =
-                    elementColor(g.vertexColors(), vertexStates[v], v, p.defaultVertexColor);
-                const double diameter =
-                    pixels(elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize),
-                           worldOf(v)) *
-                    (impostors ? 1.0 : readable.vertexScale);
-                if (color.a * opacity <= 0.0f || diameter <= 0.0) {
-                    continue;
-                }
-                put(verticesOut, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", s.px.x, s.px.y,
-                    diameter / 2);
-                verticesOut += " fill=\"" + hex(glm::vec3(color)) + "\"";
+        if (i > 0 && (i == pieces || hidden != runHidden)) {
+            const glm::dvec2 from = at(double(runStart) / pieces);
+            const glm::dvec2 to = at(double(i) / pieces);
+            std::string& out = runHidden ? content.hiddenOut : content.edgesOut;
+            if (!runHidden || hiddenLines) {
+                put(out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"", from.x, from.y,
+                    to.x, to.y);
+                out += " stroke=\"" + hex(glm::vec3(color)) + "\"";
+                put(out, " stroke-width=\"%.2f\"", runHidden ? width * 0.6 : width);
                 if (color.a * opacity < 1.0f) {
-                    put(verticesOut, " fill-opacity=\"%.3f\"", color.a * opacity);
+                    put(out, " stroke-opacity=\"%.3f\"", color.a * opacity);
                 }
-                verticesOut += "/>\n";
-                if (impostors) {  // a highlight and a shaded rim make the disc a sphere
-                    put(verticesOut,
-                        "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"url(#sphere)\"/>\n",
-                        s.px.x, s.px.y, diameter / 2);
-                }
+                out += "/>\n";
             }
+            runStart = i;
         }
-        // Element labels, at the places the renderer puts them.
-        if (p.renderMode == 0) {
+        runHidden = hidden;
+    }
+}
+
+// Writes the shown edges of `mesh`, cut against the occluders.
+void writeEdges(SvgContent& content, const Mesh& mesh, const std::vector<ScreenPoint>& points,
+                const MeshPixels& pixels) {
+    const MeshProperties& p = mesh.properties();
+    const MeshGraph& g = mesh.graph();
+    const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+    const auto states = g.edgeStates();
+    const auto endpoints = g.edgeEndpoints();
+    for (Slot e = 0; e < g.edgeSlotCount(); ++e) {
+        if (!shown(states[e])) {
             continue;
         }
+        const Slot tail = endpoints[2 * std::size_t(e)];
+        const Slot head = endpoints[2 * std::size_t(e) + 1];
+        const ScreenPoint& a = points[tail];
+        const ScreenPoint& b = points[head];
+        if (!a.inFront || !b.inFront) {
+            continue;
+        }
+        const glm::vec4 color = elementColor(g.edgeColors(), states[e], e, p.defaultEdgeColor);
+        const double width =
+            pixels(elementSize(g.edgeSizes(), states[e], e, p.defaultEdgeWidth),
+                   0.5 * (worldPositionOf(mesh, tail) + worldPositionOf(mesh, head)));
+        if (color.a * opacity <= 0.0f || width <= 0.0) {
+            continue;
+        }
+        writeEdgePieces(content, a, b, color, opacity, width, p.hiddenLines);
+    }
+}
+
+// Writes the shown vertices of `mesh` that no opaque face covers.
+void writeVertices(SvgContent& content, const Mesh& mesh, const std::vector<ScreenPoint>& points,
+                   const MeshPixels& pixels, float vertexScale) {
+    const MeshProperties& p = mesh.properties();
+    const MeshGraph& g = mesh.graph();
+    const float opacity = std::clamp(p.opacity, 0.0f, 1.0f);
+    const auto vertexStates = g.vertexStates();
+    std::string& out = content.verticesOut;
+    for (Slot v = 0; v < g.vertexSlotCount(); ++v) {
+        const ScreenPoint& s = points[v];
+        if (!shown(vertexStates[v]) || !s.inFront || content.occluders.covers(s.px, s.z)) {
+            continue;
+        }
+        const glm::vec4 color =
+            elementColor(g.vertexColors(), vertexStates[v], v, p.defaultVertexColor);
+        const double diameter =
+            pixels(elementSize(g.vertexSizes(), vertexStates[v], v, p.defaultVertexSize),
+                   worldPositionOf(mesh, v)) *
+            (pixels.impostors ? 1.0 : vertexScale);
+        if (color.a * opacity <= 0.0f || diameter <= 0.0) {
+            continue;
+        }
+        put(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", s.px.x, s.px.y, diameter / 2);
+        out += " fill=\"" + hex(glm::vec3(color)) + "\"";
+        if (color.a * opacity < 1.0f) {
+            put(out, " fill-opacity=\"%.3f\"", color.a * opacity);
+        }
+        out += "/>\n";
+        if (pixels.impostors) {  // a highlight and a shaded rim make the disc a sphere
+            put(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"url(#sphere)\"/>\n", s.px.x,
+                s.px.y, diameter / 2);
+        }
+    }
+}
+
+// Where the label of an element sits, in the mesh's local space: a vertex, the middle of
+// an edge, the centroid of a face's corners.
+glm::dvec3 labelAnchor(const MeshGraph& g, ElementKind kind, Slot slot, std::vector<Slot>& cycle) {
+    glm::dvec3 local(0.0);
+    if (kind == ElementKind::Vertex) {
+        local = g.position(slot);
+    } else if (kind == ElementKind::Edge) {
         const auto endpoints = g.edgeEndpoints();
-        for (ElementKind kind : {ElementKind::Vertex, ElementKind::Edge, ElementKind::Face}) {
-            if (g.labelCount(kind) == 0) {
+        local = 0.5 * (g.position(endpoints[2 * std::size_t(slot)]) +
+                       g.position(endpoints[2 * std::size_t(slot) + 1]));
+    } else {
+        g.faceCycle(slot, cycle);
+        for (Slot v : cycle) {
+            local += g.position(v);
+        }
+        local /= double(std::max<std::size_t>(1, cycle.size()));
+    }
+    return local;
+}
+
+// Collects the element labels of `mesh` that no opaque face covers, at the places the
+// renderer puts them.
+void collectElementLabels(SvgContent& content, const Mesh& mesh) {
+    const MeshProperties& p = mesh.properties();
+    const MeshGraph& g = mesh.graph();
+    for (ElementKind kind : {ElementKind::Vertex, ElementKind::Edge, ElementKind::Face}) {
+        if (g.labelCount(kind) == 0) {
+            continue;
+        }
+        const auto states = kind == ElementKind::Vertex ? g.vertexStates()
+                            : kind == ElementKind::Edge ? g.edgeStates()
+                                                        : g.faceStates();
+        for (Slot slot = 0; slot < states.size(); ++slot) {
+            const std::string_view text = g.label(kind, slot);
+            if (text.empty() || !shown(states[slot])) {
                 continue;
             }
-            const auto states = kind == ElementKind::Vertex ? g.vertexStates()
-                                : kind == ElementKind::Edge ? g.edgeStates()
-                                                            : g.faceStates();
-            for (Slot slot = 0; slot < states.size(); ++slot) {
-                const std::string_view text = g.label(kind, slot);
-                if (text.empty() || !shown(states[slot])) {
-                    continue;
-                }
-                glm::dvec3 local(0.0);
-                if (kind == ElementKind::Vertex) {
-                    local = g.position(slot);
-                } else if (kind == ElementKind::Edge) {
-                    local = 0.5 * (g.position(endpoints[2 * std::size_t(slot)]) +
-                                   g.position(endpoints[2 * std::size_t(slot) + 1]));
-                } else {
-                    g.faceCycle(slot, cycle);
-                    for (Slot v : cycle) {
-                        local += g.position(v);
-                    }
-                    local /= double(std::max<std::size_t>(1, cycle.size()));
-                }
-                const ScreenPoint s = projection.project(local * p.worldScale + p.worldPosition);
-                if (!s.inFront || occluders.covers(s.px, s.z)) {
-                    continue;
-                }
-                const bool vertex = kind == ElementKind::Vertex;
-                const glm::dvec2 offset = vertex ? glm::dvec2(ElementLabels::kVertexOffsetPx.x,
-                                                              -ElementLabels::kVertexOffsetPx.y) *
-                                                       scale
-                                                 : glm::dvec2(0.0);
-                labels.push_back({s.px + offset, 16.0 * scale, !vertex, ElementLabels::kColor,
-                                  std::string(text)});
+            const glm::dvec3 local = labelAnchor(g, kind, slot, content.cycle);
+            const ScreenPoint s =
+                content.projection.project(local * p.worldScale + p.worldPosition);
+            if (!s.inFront || content.occluders.covers(s.px, s.z)) {
+                continue;
             }
+            const bool vertex = kind == ElementKind::Vertex;
+            const glm::dvec2 offset = vertex ? glm::dvec2(ElementLabels::kVertexOffsetPx.x,
+                                                          -ElementLabels::kVertexOffsetPx.y) *
+                                                   content.scale
+                                             : glm::dvec2(0.0);
+            content.labels.push_back({s.px + offset, 16.0 * content.scale, !vertex,
+                                      ElementLabels::kColor, std::string(text)});
         }
     }
+}
+
+// Collects the world's text entities that no opaque face covers.
+void collectTextLabels(SvgContent& content, const World& world) {
     for (const auto& [key, text] : world.texts()) {
         const TextProperties& t = text->properties();
         if (!t.visible || t.size <= 0.0f || t.text.empty()) {
             continue;
         }
-        const ScreenPoint s = projection.project(t.worldPosition);
-        const double fontPx = t.size * projection.pixelsPerUnit(t.worldPosition);
-        if (!s.inFront || fontPx < 0.5 || occluders.covers(s.px, s.z)) {
+        const ScreenPoint s = content.projection.project(t.worldPosition);
+        const double fontPx = t.size * content.projection.pixelsPerUnit(t.worldPosition);
+        if (!s.inFront || fontPx < 0.5 || content.occluders.covers(s.px, s.z)) {
             continue;
         }
-        labels.push_back({s.px, fontPx, false, t.color, t.text});
+        content.labels.push_back({s.px, fontPx, false, t.color, t.text});
     }
+}
 
-    std::stable_sort(faces.begin(), faces.end(),
-                     [](const FaceItem& a, const FaceItem& b) { return a.depth > b.depth; });
-
-    std::string out;
-    out.reserve(256 + faces.size() * 96 + edgesOut.size() + hiddenOut.size() + verticesOut.size());
+// The document's head: its size, the background and sphere gradients, the background.
+void writeDocumentHead(std::string& out, const SvgView& view) {
     const int w = view.sizePx.x, h = view.sizePx.y;
     out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     put(out,
@@ -573,13 +592,17 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         "stop-opacity=\"0\"/><stop offset=\"1\" stop-color=\"#000000\" "
         "stop-opacity=\"0.35\"/></radialGradient></defs>\n";
     put(out, "<rect width=\"%d\" height=\"%d\" fill=\"url(#background)\"/>\n", w, h);
+}
+
+// The faces, in the order they were sorted (back to front).
+void writeFaces(std::string& out, const SvgContent& content) {
     // A thin outline in the fill's colour closes the hairline gaps renderers leave between
     // neighbouring polygons.
     out += "<g id=\"faces\" stroke-linejoin=\"round\">\n";
-    for (const FaceItem& face : faces) {
+    for (const FaceItem& face : content.faces) {
         out += "<polygon points=\"";
         for (std::uint32_t k = 0; k < face.count; ++k) {
-            const glm::dvec2& c = cornerPx[face.first + k];
+            const glm::dvec2& c = content.cornerPx[face.first + k];
             put(out, k == 0 ? "%.2f,%.2f" : " %.2f,%.2f", c.x, c.y);
         }
         const std::string color = hex(face.rgb);
@@ -592,20 +615,14 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         out += "/>\n";
     }
     out += "</g>\n";
-    if (!hiddenOut.empty()) {
-        put(out,
-            "<g id=\"hidden-lines\" stroke-linecap=\"butt\" stroke-dasharray=\"%.1f %.1f\" "
-            "opacity=\"0.55\">\n",
-            5.0 * scale, 4.0 * scale);
-        out += hiddenOut + "</g>\n";
-    }
-    out += "<g id=\"edges\" stroke-linecap=\"round\">\n" + edgesOut + "</g>\n";
-    out += "<g id=\"vertices\">\n" + verticesOut + "</g>\n";
+}
+
+void writeLabels(std::string& out, const SvgContent& content) {
     put(out,
         "<g id=\"labels\" font-family=\"DejaVu Sans, sans-serif\" stroke=\"%s\" "
         "stroke-width=\"%.1f\" stroke-linejoin=\"round\" paint-order=\"stroke\">\n",
-        hex(ElementLabels::kHaloColor).c_str(), 3.0 * scale);
-    for (const Label& label : labels) {
+        hex(ElementLabels::kHaloColor).c_str(), 3.0 * content.scale);
+    for (const Label& label : content.labels) {
         put(out, "<text x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\"", label.px.x, label.px.y,
             label.fontPx);
         out += " fill=\"" + hex(glm::vec3(label.color)) + "\"";
@@ -618,8 +635,73 @@ std::string exportSvg(const World& world, const SvgView& view, std::string& erro
         putEscaped(out, label.text);
         out += "</text>\n";
     }
-    out += "</g>\n</svg>\n";
+    out += "</g>\n";
+}
+
+// The whole document from what was collected; sorts the faces back to front first.
+std::string writeDocument(SvgContent& content, const SvgView& view) {
+    std::stable_sort(content.faces.begin(), content.faces.end(),
+                     [](const FaceItem& a, const FaceItem& b) { return a.depth > b.depth; });
+    std::string out;
+    out.reserve(256 + content.faces.size() * 96 + content.edgesOut.size() +
+                content.hiddenOut.size() + content.verticesOut.size());
+    writeDocumentHead(out, view);
+    writeFaces(out, content);
+    if (!content.hiddenOut.empty()) {
+        put(out,
+            "<g id=\"hidden-lines\" stroke-linecap=\"butt\" stroke-dasharray=\"%.1f %.1f\" "
+            "opacity=\"0.55\">\n",
+            5.0 * content.scale, 4.0 * content.scale);
+        out += content.hiddenOut + "</g>\n";
+    }
+    out += "<g id=\"edges\" stroke-linecap=\"round\">\n" + content.edgesOut + "</g>\n";
+    out += "<g id=\"vertices\">\n" + content.verticesOut + "</g>\n";
+    writeLabels(out, content);
+    out += "</svg>\n";
     return out;
+}
+
+}  // namespace
+
+std::string exportSvg(const World& world, const SvgView& view, std::string& error) {
+    if (const std::size_t n = shownElements(world); n > kSvgMaxElements) {
+        error = "the view shows " + std::to_string(n) + " faces, edges and vertices; an SVG " +
+                "export takes at most " + std::to_string(kSvgMaxElements);
+        return {};
+    }
+    SvgContent content(view);
+    for (const auto& [key, mesh] : world.meshes()) {
+        if (!mesh->properties().visible) {
+            continue;
+        }
+        const std::vector<ScreenPoint>& points = projectVertices(content, *mesh);
+        if (mesh->properties().renderMode & kRenderFaces &&
+            !collectFaces(content, *mesh, points, view, error)) {
+            return {};
+        }
+    }
+    // Every opaque face is known now: edges, vertices and labels are cut against them.
+    std::size_t visibleIndex = 0;
+    for (const auto& [key, mesh] : world.meshes()) {
+        const MeshProperties& p = mesh->properties();
+        if (!p.visible) {
+            continue;
+        }
+        const std::vector<ScreenPoint>& points = content.projected[visibleIndex++];
+        const MeshPixels pixels{content, p.elementStyle == ElementStyle::Impostors};
+        const render::ReadableElements readable = readableIn(*mesh, view);
+        if (p.renderMode & kRenderEdges && readable.edges) {
+            writeEdges(content, *mesh, points, pixels);
+        }
+        if (p.renderMode & kRenderVertices && readable.vertices) {
+            writeVertices(content, *mesh, points, pixels, readable.vertexScale);
+        }
+        if (p.renderMode != 0) {
+            collectElementLabels(content, *mesh);
+        }
+    }
+    collectTextLabels(content, world);
+    return writeDocument(content, view);
 }
 
 }  // namespace nb::viewer::scene
