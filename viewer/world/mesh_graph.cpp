@@ -590,14 +590,25 @@ void MeshGraph::reserveForUpdate(const UpdateTotalsView& totals) {
     }
 }
 
-void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const DiffPlan* plan) {
-    _applyRevision = revision;
-    _revision = revision;
-    if (diff.reset) {
-        clear(revision);
+namespace {
+
+// The exact text of one vertex as the world stores it ("x\ny\nz"), from the diff's three
+// columns; nothing when the diff gives none ("", "", "").
+bool joinExact(std::span<const std::string_view> exact, std::size_t i, std::string& joined) {
+    if (exact.empty() || exact[3 * i].empty()) {
+        return false;
     }
-    const bool removes =
-        !diff.removedFaces.empty() || !diff.removedEdges.empty() || !diff.removedVertices.empty();
+    joined.assign(exact[3 * i]);
+    joined.push_back('\n');
+    joined.append(exact[3 * i + 1]);
+    joined.push_back('\n');
+    joined.append(exact[3 * i + 2]);
+    return true;
+}
+
+}  // namespace
+
+void MeshGraph::applyRemovals(const GraphDiffView& diff) {
     if ((!diff.removedEdges.empty() || !diff.removedVertices.empty()) && !_hasIncidence) {
         buildIncidence();
     }
@@ -616,96 +627,96 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
             removeVertex(s);
         }
     }
+}
 
-    reserveForUpdate(diff.totals);
-    // Additions: reserve once for the whole block (exact for a reset, geometric otherwise).
-    const VertexBlockView& av = diff.addedVertices;
+void MeshGraph::applyAddedVertices(const VertexBlockView& av) {
     const std::size_t nv = av.count();
-    if (nv > 0) {
-        const std::size_t total = _vertices.alive + nv;
-        reserveElements(_vertices, total);
-        growFor(_positions, total * 3);
-        std::string joined;
-        for (std::size_t i = 0; i < nv; ++i) {
-            const Slot s = addVertex(av.idAt(i), &av.positions[3 * i]);
-            if (!av.exact.empty() && !av.exact[3 * i].empty()) {  // "", "", "" = none
-                joined.assign(av.exact[3 * i]);
-                joined.push_back('\n');
-                joined.append(av.exact[3 * i + 1]);
-                joined.push_back('\n');
-                joined.append(av.exact[3 * i + 2]);
-                _exact.set(s, joined);
-            }
+    if (nv == 0) {
+        return;
+    }
+    // Reserve once for the whole block (exact for a reset, geometric otherwise).
+    const std::size_t total = _vertices.alive + nv;
+    reserveElements(_vertices, total);
+    growFor(_positions, total * 3);
+    std::string joined;
+    for (std::size_t i = 0; i < nv; ++i) {
+        const Slot s = addVertex(av.idAt(i), &av.positions[3 * i]);
+        if (joinExact(av.exact, i, joined)) {
+            _exact.set(s, joined);
         }
     }
-    const EdgeBlockView& ae = diff.addedEdges;
-    const std::size_t ne = ae.count();
-    const FaceBlockView& af = diff.addedFaces;
-    const std::size_t nf = af.count();
+}
+
+void MeshGraph::reserveAddedEdges(const GraphDiffView& diff, const DiffPlan* plan) {
+    const std::size_t ne = diff.addedEdges.count();
+    const std::size_t nf = diff.addedFaces.count();
+    if (ne == 0 && nf == 0) {
+        return;
+    }
     // The validation counted the implicit edges; without it, guess a closed triangle
     // mesh (1.5 edges per face).
     const std::size_t implicitEdges = plan ? std::size_t(plan->implicitEdges) : (nf * 3) / 2;
     std::size_t expectedEdges = _edges.alive + ne + implicitEdges;
-    if (ne > 0 || nf > 0) {
-        // The update's hinted total, when this chunk's own edges make it plausible: the
-        // edge table is written to when reserved, so a bare hint does not size it.
-        const std::size_t hinted =
-            std::min(_hintedEdges, _edges.alive + 64 * (ne + implicitEdges) + 4096);
-        expectedEdges = std::max(expectedEdges, hinted);
-        reserveElements(_edges, expectedEdges);
-        growFor(_edgeEndpoints, expectedEdges * 2);
-        _edgePairs.reserve(expectedEdges, [&](Slot s) {
-            return pairHash(_edgeEndpoints[2 * s], _edgeEndpoints[2 * s + 1]);
-        });
-    }
-    for (std::size_t i = 0; i < ne; ++i) {
+    // The update's hinted total, when this chunk's own edges make it plausible: the
+    // edge table is written to when reserved, so a bare hint does not size it.
+    const std::size_t hinted =
+        std::min(_hintedEdges, _edges.alive + 64 * (ne + implicitEdges) + 4096);
+    expectedEdges = std::max(expectedEdges, hinted);
+    reserveElements(_edges, expectedEdges);
+    growFor(_edgeEndpoints, expectedEdges * 2);
+    _edgePairs.reserve(expectedEdges, [&](Slot s) {
+        return pairHash(_edgeEndpoints[2 * s], _edgeEndpoints[2 * s + 1]);
+    });
+}
+
+void MeshGraph::applyAddedEdges(const EdgeBlockView& ae) {
+    for (std::size_t i = 0; i < ae.count(); ++i) {
         addEdge(ae.idAt(i), vertexSlot(VertexId{ae.endpoints[2 * i]}),
                 vertexSlot(VertexId{ae.endpoints[2 * i + 1]}));
     }
-    if (nf > 0) {
-        const std::size_t total = _faces.alive + nf;
-        reserveElements(_faces, total);
-        growFor(_faceFirstTriangle, total);
-        growFor(_faceTriangleCount, total);
-        // Validation guarantees at least three vertices per face.
-        const std::size_t triangles = _triangleFaces.size() + af.vertexIds.size() - 2 * nf;
-        growFor(_triangles, triangles * 3);
-        growFor(_triangleFaces, triangles);
-        std::vector<Slot> cycle;
-        std::uint32_t implicitId = af.firstImplicitEdgeId;
-        std::size_t offset = 0;
-        const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
-        for (std::size_t i = 0; i < nf; ++i) {
-            const std::size_t n = af.uniformSize > 0 ? af.uniformSize : af.sizes[i];
-            cycle.clear();
-            for (std::size_t k = 0; k < n; ++k) {
-                cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));
-            }
-            for (std::size_t k = 0; k < n; ++k) {
-                const Slot a = cycle[k], b = cycle[(k + 1) % n];
-                if (planned ? bool(plan->newEdgeAt[offset + k]) : edgeBetween(a, b) == kNoSlot) {
-                    addEdge(implicitId++, a, b);
-                }
-            }
-            offset += n;
-            addFace(af.idAt(i), cycle);
-        }
-    }
-    if (nv > 0 || ne > 0 || nf > 0 || removes || diff.reset) {
-        markTopology();
-    }
+}
 
-    const VertexMovesView& mv = diff.movedVertices;
+void MeshGraph::applyAddedFaces(const FaceBlockView& af, const DiffPlan* plan) {
+    const std::size_t nf = af.count();
+    if (nf == 0) {
+        return;
+    }
+    const std::size_t total = _faces.alive + nf;
+    reserveElements(_faces, total);
+    growFor(_faceFirstTriangle, total);
+    growFor(_faceTriangleCount, total);
+    // Validation guarantees at least three vertices per face.
+    const std::size_t triangles = _triangleFaces.size() + af.vertexIds.size() - 2 * nf;
+    growFor(_triangles, triangles * 3);
+    growFor(_triangleFaces, triangles);
+    std::vector<Slot> cycle;
+    std::uint32_t implicitId = af.firstImplicitEdgeId;
+    std::size_t offset = 0;
+    const bool planned = plan && plan->newEdgeAt.size() == af.vertexIds.size();
+    for (std::size_t i = 0; i < nf; ++i) {
+        const std::size_t n = af.uniformSize > 0 ? af.uniformSize : af.sizes[i];
+        cycle.clear();
+        for (std::size_t k = 0; k < n; ++k) {
+            cycle.push_back(vertexSlot(VertexId{af.vertexIds[offset + k]}));
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            const Slot a = cycle[k], b = cycle[(k + 1) % n];
+            if (planned ? bool(plan->newEdgeAt[offset + k]) : edgeBetween(a, b) == kNoSlot) {
+                addEdge(implicitId++, a, b);
+            }
+        }
+        offset += n;
+        addFace(af.idAt(i), cycle);
+    }
+}
+
+void MeshGraph::applyMoves(const VertexMovesView& mv) {
+    std::string joined;
     for (std::size_t i = 0; i < mv.ids.size(); ++i) {
         const Slot s = vertexSlot(VertexId{mv.ids[i]});
         std::copy(&mv.positions[3 * i], &mv.positions[3 * i] + 3,
                   _positions.begin() + std::ptrdiff_t(s) * 3);
-        if (!mv.exact.empty() && !mv.exact[3 * i].empty()) {  // "", "", "" = none
-            std::string joined(mv.exact[3 * i]);
-            joined.push_back('\n');
-            joined.append(mv.exact[3 * i + 1]);
-            joined.push_back('\n');
-            joined.append(mv.exact[3 * i + 2]);
+        if (joinExact(mv.exact, i, joined)) {
             _exact.set(s, joined);
         } else {
             // A new drawing position without exact text makes the old exact text wrong.
@@ -716,7 +727,39 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     if (!mv.ids.empty()) {
         positionsMoved();
     }
+}
 
+void MeshGraph::markElementChanged(ElementKind kind, Slot s, std::uint8_t bits,
+                                   std::uint64_t revision) {
+    if (kind == ElementKind::Face) {
+        _journal.record(revision, ChangeJournal::Target::Triangle, _faceFirstTriangle[s],
+                        _faceFirstTriangle[s] + _faceTriangleCount[s], bits);
+    } else {
+        mark(kind == ElementKind::Vertex ? ChangeJournal::Target::Vertex
+                                         : ChangeJournal::Target::Edge,
+             s, bits);
+    }
+}
+
+void MeshGraph::applyFlags(const FlagAttributeView& fl, std::uint64_t revision) {
+    const std::uint8_t bit = fl.flag == ElementFlag::Visible ? kStateVisible : kStateMasked;
+    Elements& e = elements(fl.kind);
+    auto setBit = [&](std::uint32_t id, bool on) {
+        const Slot s = findId(e, id);
+        if (fl.kind == ElementKind::Face && bit == kStateVisible &&
+            bool(e.states[s] & kStateVisible) != on) {
+            _hiddenFaces = on ? _hiddenFaces - 1 : _hiddenFaces + 1;
+        }
+        e.states[s] = std::uint8_t(on ? (e.states[s] | bit) : (e.states[s] & ~bit));
+        markElementChanged(fl.kind, s, kChangedState, revision);
+    };
+    for (std::uint32_t id : fl.setIds)
+        setBit(id, true);
+    for (std::uint32_t id : fl.clearedIds)
+        setBit(id, false);
+}
+
+void MeshGraph::applyAttributes(const GraphDiffView& diff, std::uint64_t revision) {
     auto slotOf = [&](ElementKind kind, std::uint32_t id) { return findId(elements(kind), id); };
     for (const ColorAttributeView& c : diff.colors) {
         for (std::size_t i = 0; i < c.ids.size(); ++i) {
@@ -729,45 +772,19 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
         }
     }
     for (const FlagAttributeView& fl : diff.flags) {
-        const std::uint8_t bit = fl.flag == ElementFlag::Visible ? kStateVisible : kStateMasked;
-        Elements& e = elements(fl.kind);
-        auto setBit = [&](std::uint32_t id, bool on) {
-            const Slot s = slotOf(fl.kind, id);
-            if (fl.kind == ElementKind::Face && bit == kStateVisible &&
-                bool(e.states[s] & kStateVisible) != on) {
-                _hiddenFaces = on ? _hiddenFaces - 1 : _hiddenFaces + 1;
-            }
-            e.states[s] = std::uint8_t(on ? (e.states[s] | bit) : (e.states[s] & ~bit));
-            if (fl.kind == ElementKind::Face) {
-                _journal.record(revision, ChangeJournal::Target::Triangle, _faceFirstTriangle[s],
-                                _faceFirstTriangle[s] + _faceTriangleCount[s], kChangedState);
-            } else {
-                mark(fl.kind == ElementKind::Vertex ? ChangeJournal::Target::Vertex
-                                                    : ChangeJournal::Target::Edge,
-                     s, kChangedState);
-            }
-        };
-        for (std::uint32_t id : fl.setIds)
-            setBit(id, true);
-        for (std::uint32_t id : fl.clearedIds)
-            setBit(id, false);
+        applyFlags(fl, revision);
     }
     for (const LabelAttributeView& lb : diff.labels) {
         Elements& e = elements(lb.kind);
         for (std::size_t i = 0; i < lb.ids.size(); ++i) {
-            const Slot s = slotOf(lb.kind, lb.ids[i]);
+            const Slot s = findId(e, lb.ids[i]);
             e.labels.set(s, lb.labels[i]);
-            if (lb.kind == ElementKind::Face) {
-                _journal.record(revision, ChangeJournal::Target::Triangle, _faceFirstTriangle[s],
-                                _faceFirstTriangle[s] + _faceTriangleCount[s], kChangedLabel);
-            } else {
-                mark(lb.kind == ElementKind::Vertex ? ChangeJournal::Target::Vertex
-                                                    : ChangeJournal::Target::Edge,
-                     s, kChangedLabel);
-            }
+            markElementChanged(lb.kind, s, kChangedLabel, revision);
         }
     }
+}
 
+void MeshGraph::tidyAfterApply(const GraphDiffView& diff, std::size_t added) {
     // Dead multi-triangle runs are never reused; compact when they dominate.
     const std::size_t dead = _triangleFaces.size() - _liveTriangles;
     if (dead > 4096 && dead > _liveTriangles) {
@@ -779,11 +796,39 @@ void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const D
     if (!diff.moreFollows) {
         _hintedEdges = 0;
     }
-    _addedSinceShrink += nv + ne + nf;
+    _addedSinceShrink += added;
     const std::size_t slots = _vertices.ids.size() + _edges.ids.size() + _faces.ids.size();
     if (!diff.moreFollows && _addedSinceShrink > 4096 && _addedSinceShrink * 4 >= slots) {
         shrinkToFit();
     }
+}
+
+// The order of PROTOCOL.md ("Applying a diff"): reset, removals (faces, edges, vertices),
+// additions (vertices, edges, faces with their implicit edges), moves, attributes.
+void MeshGraph::apply(const GraphDiffView& diff, std::uint64_t revision, const DiffPlan* plan) {
+    _applyRevision = revision;
+    _revision = revision;
+    if (diff.reset) {
+        clear(revision);
+    }
+    const bool removes =
+        !diff.removedFaces.empty() || !diff.removedEdges.empty() || !diff.removedVertices.empty();
+    applyRemovals(diff);
+
+    reserveForUpdate(diff.totals);
+    const std::size_t added =
+        diff.addedVertices.count() + diff.addedEdges.count() + diff.addedFaces.count();
+    applyAddedVertices(diff.addedVertices);
+    reserveAddedEdges(diff, plan);
+    applyAddedEdges(diff.addedEdges);
+    applyAddedFaces(diff.addedFaces, plan);
+    if (added > 0 || removes || diff.reset) {
+        markTopology();
+    }
+
+    applyMoves(diff.movedVertices);
+    applyAttributes(diff, revision);
+    tidyAfterApply(diff, added);
 }
 
 void MeshGraph::shrinkToFit() {

@@ -219,6 +219,19 @@ private:
     void removeFace(Slot face);
     void removeEdge(Slot edge);
     void removeVertex(Slot vertex);
+    // The steps of apply(), in its order.
+    void applyRemovals(const GraphDiffView& diff);
+    void applyAddedVertices(const VertexBlockView& added);
+    void reserveAddedEdges(const GraphDiffView& diff, const DiffPlan* plan);
+    void applyAddedEdges(const EdgeBlockView& added);
+    void applyAddedFaces(const FaceBlockView& added, const DiffPlan* plan);
+    void applyMoves(const VertexMovesView& moves);
+    void applyAttributes(const GraphDiffView& diff, std::uint64_t revision);
+    void applyFlags(const FlagAttributeView& flags, std::uint64_t revision);
+    // Journals a changed state or label of a vertex, an edge or (its triangles) a face.
+    void markElementChanged(ElementKind kind, Slot slot, std::uint8_t bits, std::uint64_t revision);
+    // Compacts the triangles and gives back spare capacity when they call for it.
+    void tidyAfterApply(const GraphDiffView& diff, std::size_t added);
     void buildIncidence();
     void linkEdge(Slot edge);
     void unlinkEdge(Slot edge);
