@@ -127,29 +127,224 @@ inline std::uint32_t copyVertex(PolyMesh& mesh, const PointSet& ps, std::uint32_
     return mesh.addVertex(p, e);
 }
 
+// The input of a hull: the points in the kernel, the distinct ones among them and the way
+// back from a hull vertex to its input index.
+template <class K>
+struct HullInput {
+    using P = typename K::Point_3;
+    static bool less(const P& a, const P& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; }
+
+    explicit HullInput(const PointSet& points) : ps(points), pts(toPoints3<K>(points)) {
+        // Without exact text the points are their doubles: equal doubles are equal points,
+        // so hashing them finds the duplicates, in input order and without a sort.
+        // `distinct` is then in input order (sorted by sortDistinct() only for
+        // lower-dimensional input); with exact text it is in lexicographic order.
+        if (points.exact.empty()) {
+            hashed.emplace(points.positions);
+        }
+        distinct = hashed ? hashed->order() : distinctSorted(pts, less);
+    }
+
+    std::uint32_t inputIndexOf(const P& p) const {
+        return hashed ? hashed->find({CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                      CGAL::to_double(p.z())})
+                      : indexOf(pts, distinct, p, less);
+    }
+
+    // The first point of `distinct` off the line through its first two, if any, and
+    // whether some point lies off their plane: whether the points span space does not
+    // depend on the order, the lower-dimensional results do.
+    void span(const P*& p2, bool& spatial) const {
+        p2 = nullptr;
+        spatial = false;
+        for (std::uint32_t i : distinct) {
+            if (!CGAL::collinear(pts[distinct[0]], pts[distinct[1]], pts[i])) {
+                p2 = &pts[i];
+                break;
+            }
+        }
+        for (std::size_t k = 0; p2 != nullptr && k < distinct.size(); ++k) {
+            if (!CGAL::coplanar(pts[distinct[0]], pts[distinct[1]], *p2, pts[distinct[k]])) {
+                spatial = true;
+                break;
+            }
+        }
+    }
+
+    // Lexicographic order of the doubles, as with exact text: the choice of p0, p1, p2
+    // fixes the segment's ends and the polygon's orientation.
+    void sortDistinct() {
+        auto lessDoubles = [&](std::uint32_t a, std::uint32_t b) {
+            const Vec3& u = ps.positions[a];
+            const Vec3& v = ps.positions[b];
+            return std::tie(u.x, u.y, u.z) < std::tie(v.x, v.y, v.z);
+        };
+        std::sort(distinct.begin(), distinct.end(), lessDoubles);
+    }
+
+    // The distinct points in input order, not sorted: in nubuck-bench's hull figure
+    // (100,000 random points) convex_hull_3 took longer on the lexicographically sorted
+    // points. Without duplicates that is `pts` itself.
+    const std::vector<P>& hullPoints() {
+        if (distinct.size() == pts.size()) {
+            return pts;
+        }
+        std::vector<std::uint32_t> inputOrder = distinct;
+        std::sort(inputOrder.begin(), inputOrder.end());
+        distinctPoints.reserve(inputOrder.size());
+        for (std::uint32_t i : inputOrder) {
+            distinctPoints.push_back(pts[i]);
+        }
+        return distinctPoints;
+    }
+
+    const PointSet& ps;
+    std::vector<P> pts;
+    std::optional<DistinctPoints> hashed;
+    std::vector<std::uint32_t> distinct;
+    std::vector<P> distinctPoints;
+};
+
+// The hull of coplanar points spanned by p0, p1, p2: one face, oriented so its normal
+// agrees with (p1 - p0) x (p2 - p0).
+template <class K>
+void planarHull(const HullInput<K>& input, const std::vector<typename K::Point_3>& hullInput,
+                const typename K::Point_3& p2, HullResult& result) {
+    using P = typename K::Point_3;
+    const P& p0 = input.pts[input.distinct[0]];
+    const P& p1 = input.pts[input.distinct[1]];
+    result.dimension = 2;
+    result.message += "the points are coplanar: the hull is a polygon";
+    const auto n = CGAL::cross_product(p1 - p0, p2 - p0);
+    const auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
+    std::vector<P> polygon;
+    if (az >= ax && az >= ay) {
+        CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                            CGAL::Projection_traits_xy_3<K>());
+    } else if (ax >= ay) {
+        CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                            CGAL::Projection_traits_yz_3<K>());
+    } else {
+        CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
+                            CGAL::Projection_traits_xz_3<K>());
+    }
+    // Orient the face so its normal agrees with n (counter-clockwise seen from n's tip).
+    if (polygon.size() >= 3 &&
+        CGAL::cross_product(polygon[1] - polygon[0], polygon[2] - polygon[0]) * n < 0) {
+        std::reverse(polygon.begin(), polygon.end());
+    }
+    std::vector<std::uint32_t> face;
+    for (const P& p : polygon) {
+        const auto i = input.inputIndexOf(p);
+        result.inputIndex.push_back(i);
+        face.push_back(copyVertex(result.mesh, input.ps, i, false));
+    }
+    result.mesh.faces.push_back(std::move(face));
+}
+
+// The boundary cycles (in surface-mesh vertex indices) of the groups of coplanar
+// neighbouring triangles of a triangulated hull, and how many cycles each vertex is on.
+template <class Mesh>
+std::vector<std::vector<std::uint32_t>> coplanarFaceCycles(const Mesh& sm,
+                                                           std::vector<int>& faceCount) {
+    // Union-find over the hull's triangles: neighbours across an edge join when coplanar.
+    std::vector<std::uint32_t> parent(sm.number_of_faces());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t f) {
+        while (parent[f] != f) {
+            parent[f] = parent[parent[f]];
+            f = parent[f];
+        }
+        return f;
+    };
+    for (auto e : sm.edges()) {
+        const auto h = sm.halfedge(e);
+        const auto o = sm.opposite(h);
+        const auto& a = sm.point(sm.source(h));
+        const auto& b = sm.point(sm.target(h));
+        const auto& c = sm.point(sm.target(sm.next(h)));
+        const auto& d = sm.point(sm.target(sm.next(o)));
+        if (CGAL::coplanar(a, b, c, d)) {
+            parent[find(sm.face(h).idx())] = find(sm.face(o).idx());
+        }
+    }
+    // Each group's boundary is one convex cycle; walk it from source to target.
+    std::map<std::uint32_t, std::map<std::uint32_t, typename Mesh::Halfedge_index>> boundary;
+    for (auto h : sm.halfedges()) {
+        const auto g = find(sm.face(h).idx());
+        if (g != find(sm.face(sm.opposite(h)).idx())) {
+            boundary[g][sm.source(h).idx()] = h;
+        }
+    }
+    std::vector<std::vector<std::uint32_t>> polygons;
+    faceCount.assign(sm.number_of_vertices(), 0);
+    for (auto& [group, bySource] : boundary) {
+        std::vector<std::uint32_t> cycle;
+        auto h = bySource.begin()->second;
+        const auto start = h;
+        do {
+            cycle.push_back(sm.source(h).idx());
+            ++faceCount[sm.source(h).idx()];
+            h = bySource.at(sm.target(h).idx());
+        } while (h != start && cycle.size() <= bySource.size());
+        polygons.push_back(std::move(cycle));
+    }
+    return polygons;
+}
+
+// The hull of points that span space: convex_hull_3, coplanar triangles merged into
+// polygons, only extreme vertices kept, in a deterministic order.
+template <class K>
+void spatialHull(const HullInput<K>& input, const std::vector<typename K::Point_3>& hullInput,
+                 HullResult& result) {
+    using P = typename K::Point_3;
+    result.dimension = 3;
+    using Mesh = CGAL::Surface_mesh<P>;
+    Mesh sm;
+    CGAL::convex_hull_3(hullInput.begin(), hullInput.end(), sm);
+    std::vector<int> faceCount;
+    const std::vector<std::vector<std::uint32_t>> polygons = coplanarFaceCycles(sm, faceCount);
+    // Vertices on fewer than three faces lie inside a face or an edge: not extreme.
+    std::vector<std::int64_t> outId(sm.number_of_vertices(), -1);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> extreme;  // (input index, sm index)
+    for (auto v : sm.vertices()) {
+        if (faceCount[v.idx()] >= 3) {
+            extreme.emplace_back(input.inputIndexOf(sm.point(v)), v.idx());
+        }
+    }
+    std::sort(extreme.begin(), extreme.end());
+    for (const auto& [inputIndex, smIndex] : extreme) {
+        outId[smIndex] = copyVertex(result.mesh, input.ps, inputIndex, false);
+        result.inputIndex.push_back(inputIndex);
+    }
+    for (const auto& cycle : polygons) {
+        std::vector<std::uint32_t> face;
+        for (std::uint32_t v : cycle) {
+            if (outId[v] >= 0) {
+                face.push_back(static_cast<std::uint32_t>(outId[v]));
+            }
+        }
+        result.mesh.faces.push_back(std::move(face));
+    }
+    // A deterministic face order (by smallest vertex, then cycle) for stable ids.
+    for (auto& face : result.mesh.faces) {
+        std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+    }
+    std::sort(result.mesh.faces.begin(), result.mesh.faces.end());
+    if (!result.message.empty()) {
+        result.message.pop_back();  // trailing space after the duplicate note
+    }
+}
+
 template <class K>
 HullResult convexHull(const PointSet& ps) {
     using P = typename K::Point_3;
     HullResult result;
-    const auto pts = toPoints3<K>(ps);
-    auto less = [](const P& a, const P& b) { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; };
-    // Without exact text the points are their doubles: equal doubles are equal points, so
-    // hashing them finds the duplicates, in input order and without a sort. `distinct` is
-    // then in input order (sorted below only for lower-dimensional input); with exact text
-    // it is in lexicographic order.
-    std::optional<DistinctPoints> hashed;
-    if (ps.exact.empty()) {
-        hashed.emplace(ps.positions);
-    }
-    std::vector<std::uint32_t> distinct = hashed ? hashed->order() : distinctSorted(pts, less);
-    auto inputIndexOf = [&](const P& p) {
-        return hashed ? hashed->find({CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                                      CGAL::to_double(p.z())})
-                      : indexOf(pts, distinct, p, less);
-    };
-    if (distinct.size() < pts.size()) {
+    HullInput<K> input(ps);
+    const std::vector<std::uint32_t>& distinct = input.distinct;
+    if (distinct.size() < input.pts.size()) {
         result.message =
-            std::to_string(pts.size() - distinct.size()) + " duplicate point(s) ignored. ";
+            std::to_string(input.pts.size() - distinct.size()) + " duplicate point(s) ignored. ";
     }
     auto emit = [&](const std::vector<std::uint32_t>& inputIds) {
         for (std::uint32_t i : inputIds) {
@@ -168,41 +363,13 @@ HullResult convexHull(const PointSet& ps) {
         emit({distinct[0]});
         return result;
     }
-    // The first point of `distinct` off the line through its first two, if any, and
-    // whether some point lies off their plane: whether the points span space does not
-    // depend on the order, the lower-dimensional results below do.
-    auto span = [&](const P*& p2, bool& spatial) {
-        p2 = nullptr;
-        spatial = false;
-        for (std::uint32_t i : distinct) {
-            if (!CGAL::collinear(pts[distinct[0]], pts[distinct[1]], pts[i])) {
-                p2 = &pts[i];
-                break;
-            }
-        }
-        for (std::size_t k = 0; p2 != nullptr && k < distinct.size(); ++k) {
-            if (!CGAL::coplanar(pts[distinct[0]], pts[distinct[1]], *p2, pts[distinct[k]])) {
-                spatial = true;
-                break;
-            }
-        }
-    };
     const P* p2 = nullptr;
     bool spatial = false;
-    span(p2, spatial);
-    if (hashed && !spatial) {
-        // Lexicographic order, as with exact text: the choice of p0, p1, p2 fixes the
-        // segment's ends and the polygon's orientation.
-        auto lessDoubles = [&](std::uint32_t a, std::uint32_t b) {
-            const Vec3& u = ps.positions[a];
-            const Vec3& v = ps.positions[b];
-            return std::tie(u.x, u.y, u.z) < std::tie(v.x, v.y, v.z);
-        };
-        std::sort(distinct.begin(), distinct.end(), lessDoubles);
-        span(p2, spatial);
+    input.span(p2, spatial);
+    if (input.hashed && !spatial) {
+        input.sortDistinct();
+        input.span(p2, spatial);
     }
-    const P& p0 = pts[distinct[0]];
-    const P& p1 = pts[distinct[1]];
     if (p2 == nullptr) {
         // Lexicographic order is the order along the line: the ends are the extremes.
         result.dimension = 1;
@@ -211,126 +378,11 @@ HullResult convexHull(const PointSet& ps) {
         result.mesh.edges.push_back({0, 1});
         return result;
     }
-    // In input order, not sorted: in nubuck-bench's hull figure (100,000 random points)
-    // convex_hull_3 took longer on the lexicographically sorted points. Without
-    // duplicates that is `pts` itself.
-    std::vector<P> distinctPoints;
-    if (distinct.size() < pts.size()) {
-        std::vector<std::uint32_t> inputOrder = distinct;
-        std::sort(inputOrder.begin(), inputOrder.end());
-        distinctPoints.reserve(inputOrder.size());
-        for (std::uint32_t i : inputOrder) {
-            distinctPoints.push_back(pts[i]);
-        }
-    }
-    const std::vector<P>& hullInput = distinct.size() < pts.size() ? distinctPoints : pts;
+    const std::vector<P>& hullInput = input.hullPoints();
     if (!spatial) {
-        result.dimension = 2;
-        result.message += "the points are coplanar: the hull is a polygon";
-        const auto n = CGAL::cross_product(p1 - p0, *p2 - p0);
-        const auto ax = CGAL::abs(n.x()), ay = CGAL::abs(n.y()), az = CGAL::abs(n.z());
-        std::vector<P> polygon;
-        if (az >= ax && az >= ay) {
-            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
-                                CGAL::Projection_traits_xy_3<K>());
-        } else if (ax >= ay) {
-            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
-                                CGAL::Projection_traits_yz_3<K>());
-        } else {
-            CGAL::convex_hull_2(hullInput.begin(), hullInput.end(), std::back_inserter(polygon),
-                                CGAL::Projection_traits_xz_3<K>());
-        }
-        // Orient the face so its normal agrees with n (counter-clockwise seen from n's tip).
-        if (polygon.size() >= 3 &&
-            CGAL::cross_product(polygon[1] - polygon[0], polygon[2] - polygon[0]) * n < 0) {
-            std::reverse(polygon.begin(), polygon.end());
-        }
-        std::vector<std::uint32_t> face;
-        for (const P& p : polygon) {
-            const auto i = inputIndexOf(p);
-            result.inputIndex.push_back(i);
-            face.push_back(copyVertex(result.mesh, ps, i, false));
-        }
-        result.mesh.faces.push_back(std::move(face));
-        return result;
-    }
-
-    result.dimension = 3;
-    using Mesh = CGAL::Surface_mesh<P>;
-    Mesh sm;
-    CGAL::convex_hull_3(hullInput.begin(), hullInput.end(), sm);
-
-    // Union-find over the hull's triangles: neighbours across an edge join when coplanar.
-    std::vector<std::uint32_t> parent(sm.number_of_faces());
-    std::iota(parent.begin(), parent.end(), 0u);
-    auto find = [&](std::uint32_t f) {
-        while (parent[f] != f) {
-            parent[f] = parent[parent[f]];
-            f = parent[f];
-        }
-        return f;
-    };
-    for (auto e : sm.edges()) {
-        const auto h = sm.halfedge(e);
-        const auto o = sm.opposite(h);
-        const P& a = sm.point(sm.source(h));
-        const P& b = sm.point(sm.target(h));
-        const P& c = sm.point(sm.target(sm.next(h)));
-        const P& d = sm.point(sm.target(sm.next(o)));
-        if (CGAL::coplanar(a, b, c, d)) {
-            parent[find(sm.face(h).idx())] = find(sm.face(o).idx());
-        }
-    }
-    // Each group's boundary is one convex cycle; walk it from source to target.
-    std::map<std::uint32_t, std::map<std::uint32_t, typename Mesh::Halfedge_index>> boundary;
-    for (auto h : sm.halfedges()) {
-        const auto g = find(sm.face(h).idx());
-        if (g != find(sm.face(sm.opposite(h)).idx())) {
-            boundary[g][sm.source(h).idx()] = h;
-        }
-    }
-    std::vector<std::vector<std::uint32_t>> polygons;  // in surface-mesh vertex indices
-    std::vector<int> faceCount(sm.number_of_vertices(), 0);
-    for (auto& [group, bySource] : boundary) {
-        std::vector<std::uint32_t> cycle;
-        auto h = bySource.begin()->second;
-        const auto start = h;
-        do {
-            cycle.push_back(sm.source(h).idx());
-            ++faceCount[sm.source(h).idx()];
-            h = bySource.at(sm.target(h).idx());
-        } while (h != start && cycle.size() <= bySource.size());
-        polygons.push_back(std::move(cycle));
-    }
-    // Vertices on fewer than three faces lie inside a face or an edge: not extreme.
-    std::vector<std::int64_t> outId(sm.number_of_vertices(), -1);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> extreme;  // (input index, sm index)
-    for (auto v : sm.vertices()) {
-        if (faceCount[v.idx()] >= 3) {
-            extreme.emplace_back(inputIndexOf(sm.point(v)), v.idx());
-        }
-    }
-    std::sort(extreme.begin(), extreme.end());
-    for (const auto& [input, smIndex] : extreme) {
-        outId[smIndex] = copyVertex(result.mesh, ps, input, false);
-        result.inputIndex.push_back(input);
-    }
-    for (const auto& cycle : polygons) {
-        std::vector<std::uint32_t> face;
-        for (std::uint32_t v : cycle) {
-            if (outId[v] >= 0) {
-                face.push_back(static_cast<std::uint32_t>(outId[v]));
-            }
-        }
-        result.mesh.faces.push_back(std::move(face));
-    }
-    // A deterministic face order (by smallest vertex, then cycle) for stable ids.
-    for (auto& face : result.mesh.faces) {
-        std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
-    }
-    std::sort(result.mesh.faces.begin(), result.mesh.faces.end());
-    if (!result.message.empty()) {
-        result.message.pop_back();  // trailing space after the duplicate note
+        planarHull(input, hullInput, *p2, result);
+    } else {
+        spatialHull(input, hullInput, result);
     }
     return result;
 }
