@@ -173,16 +173,56 @@ double colorUnit(double value, PlyType type) {
     return (type == PlyType::Float32 || type == PlyType::Float64) ? value : value / 255.0;
 }
 
-}  // namespace
+struct PlyHeader {
+    PlyEncoding encoding = PlyEncoding::Ascii;
+    std::vector<PlyElement> elements;
+};
 
-PolyMesh readPly(std::istream& in, const std::string& source) {
-    LineReader reader(in, source);
+PlyEncoding readFormatLine(const LineReader& reader, const std::vector<std::string_view>& t) {
+    if (t.size() != 3) {
+        reader.fail("expected 'format <encoding> 1.0'");
+    }
+    if (t[1] == "ascii") {
+        return PlyEncoding::Ascii;
+    }
+    if (t[1] == "binary_little_endian") {
+        return PlyEncoding::LittleEndian;
+    }
+    if (t[1] == "binary_big_endian") {
+        return PlyEncoding::BigEndian;
+    }
+    reader.fail("unknown PLY format '" + std::string(t[1].substr(0, 40)) + "'");
+}
+
+PlyProperty readPropertyLine(const LineReader& reader, const std::vector<std::string_view>& t) {
+    if (t.size() == 5 && t[1] == "list") {
+        const auto countType = plyType(t[2]);
+        const auto itemType = plyType(t[3]);
+        if (!countType || !itemType) {
+            reader.fail("unknown list property types");
+        }
+        return {std::string(t[4]), *itemType, true, *countType};
+    }
+    if (t.size() == 3) {
+        const auto type = plyType(t[1]);
+        if (!type) {
+            reader.fail("unknown property type '" + std::string(t[1].substr(0, 40)) + "'");
+        }
+        return {std::string(t[2]), *type, false, PlyType::Uint8};
+    }
+    reader.fail(
+        "expected 'property <type> <name>' or 'property list <count type> "
+        "<item type> <name>'");
+}
+
+// Reads the header up to and including 'end_header'.
+PlyHeader readPlyHeader(LineReader& reader) {
     std::vector<std::string_view> t;
     if (!reader.next(t, 0) || t.size() != 1 || t[0] != "ply") {
         reader.fail("not a PLY file: the first line must be 'ply'");
     }
     std::optional<PlyEncoding> encoding;
-    std::vector<PlyElement> elements;
+    PlyHeader header;
     for (;;) {
         if (!reader.next(t, 0)) {
             reader.fail("the header has no 'end_header'");
@@ -194,48 +234,18 @@ PolyMesh readPly(std::istream& in, const std::string& source) {
             continue;
         }
         if (t[0] == "format") {
-            if (t.size() != 3) {
-                reader.fail("expected 'format <encoding> 1.0'");
-            }
-            if (t[1] == "ascii") {
-                encoding = PlyEncoding::Ascii;
-            } else if (t[1] == "binary_little_endian") {
-                encoding = PlyEncoding::LittleEndian;
-            } else if (t[1] == "binary_big_endian") {
-                encoding = PlyEncoding::BigEndian;
-            } else {
-                reader.fail("unknown PLY format '" + std::string(t[1].substr(0, 40)) + "'");
-            }
+            encoding = readFormatLine(reader, t);
         } else if (t[0] == "element") {
             if (t.size() != 3) {
                 reader.fail("expected 'element <name> <count>'");
             }
-            elements.push_back(
+            header.elements.push_back(
                 {std::string(t[1]), reader.count(t[2], "element count", kMaxFileFaces), {}});
         } else if (t[0] == "property") {
-            if (elements.empty()) {
+            if (header.elements.empty()) {
                 reader.fail("a property before any element");
             }
-            PlyProperty p;
-            if (t.size() == 5 && t[1] == "list") {
-                const auto countType = plyType(t[2]);
-                const auto itemType = plyType(t[3]);
-                if (!countType || !itemType) {
-                    reader.fail("unknown list property types");
-                }
-                p = {std::string(t[4]), *itemType, true, *countType};
-            } else if (t.size() == 3) {
-                const auto type = plyType(t[1]);
-                if (!type) {
-                    reader.fail("unknown property type '" + std::string(t[1].substr(0, 40)) + "'");
-                }
-                p = {std::string(t[2]), *type, false, PlyType::Uint8};
-            } else {
-                reader.fail(
-                    "expected 'property <type> <name>' or 'property list <count type> "
-                    "<item type> <name>'");
-            }
-            elements.back().properties.push_back(p);
+            header.elements.back().properties.push_back(readPropertyLine(reader, t));
         } else {
             reader.fail("unknown header line '" + std::string(t[0].substr(0, 40)) + "'");
         }
@@ -243,99 +253,142 @@ PolyMesh readPly(std::istream& in, const std::string& source) {
     if (!encoding) {
         reader.fail("the header has no 'format' line");
     }
+    header.encoding = *encoding;
+    return header;
+}
 
-    PolyMesh mesh;
-    PlyValues values(reader, *encoding);
-    std::size_t vertexCount = 0;
-    for (const auto& element : elements) {
-        const bool isVertex = element.name == "vertex";
-        const bool isFace = element.name == "face";
+void checkVertexElement(const LineReader& reader, const PlyElement& element) {
+    if (element.count > kMaxFileVertices) {
+        reader.fail("too many vertices");
+    }
+    for (const char* axis : {"x", "y", "z"}) {
+        if (std::none_of(element.properties.begin(), element.properties.end(),
+                         [&](const PlyProperty& p) { return p.name == axis && !p.list; })) {
+            reader.fail(std::string("the vertex element has no '") + axis + "' property");
+        }
+    }
+}
+
+// What one element instance (a line of an ascii body) holds that the mesh keeps.
+struct PlyRecord {
+    Vec3 position;
+    std::array<double, 4> color = {0, 0, 0, 1};
+    bool hasColor = false;
+    std::vector<std::uint32_t> face;
+    bool hasFace = false;
+};
+
+// Reads a list property; keeps its items when they are the vertex indices of face `i`.
+void readListProperty(PlyValues& values, const PlyProperty& prop, bool isFace, std::size_t i,
+                      std::size_t vertexCount, PlyRecord& record) {
+    const double n = values.read(prop.countType);
+    if (n < 0 || n > 1'000'000) {
+        values.fail("list length " + std::to_string(n) + " is out of range");
+    }
+    const bool indices = isFace && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+        const double v = values.read(prop.type);
+        if (indices) {
+            if (v < 0 || v >= static_cast<double>(vertexCount)) {
+                values.fail("face " + std::to_string(i) + " refers to vertex " +
+                            std::to_string(static_cast<long long>(v)) + " but only " +
+                            std::to_string(vertexCount) + " exist");
+            }
+            record.face.push_back(static_cast<std::uint32_t>(v));
+        }
+    }
+    record.hasFace = record.hasFace || indices;
+}
+
+// Keeps a vertex's coordinate or colour component; other properties are skipped.
+void keepVertexProperty(const PlyProperty& prop, double v, PlyRecord& record) {
+    if (prop.name == "x") {
+        record.position.x = v;
+    } else if (prop.name == "y") {
+        record.position.y = v;
+    } else if (prop.name == "z") {
+        record.position.z = v;
+    } else if (prop.name == "red" || prop.name == "r") {
+        record.color[0] = colorUnit(v, prop.type), record.hasColor = true;
+    } else if (prop.name == "green" || prop.name == "g") {
+        record.color[1] = colorUnit(v, prop.type), record.hasColor = true;
+    } else if (prop.name == "blue" || prop.name == "b") {
+        record.color[2] = colorUnit(v, prop.type), record.hasColor = true;
+    } else if (prop.name == "alpha" || prop.name == "a") {
+        record.color[3] = colorUnit(v, prop.type);
+    }
+}
+
+// Vertex `i`: its position, and its colour once any vertex has one (earlier ones white).
+void addPlyVertex(PolyMesh& mesh, const PlyRecord& record, std::size_t i) {
+    mesh.positions.push_back(record.position);
+    if (record.hasColor) {
+        auto byte = [](double u) {
+            return static_cast<Rgba>(std::clamp(u, 0.0, 1.0) * 255.0 + 0.5);
+        };
+        mesh.vertexColors.resize(i, 0xffffffffu);
+        mesh.vertexColors.push_back((byte(record.color[0]) << 24) | (byte(record.color[1]) << 16) |
+                                    (byte(record.color[2]) << 8) | byte(record.color[3]));
+    } else if (!mesh.vertexColors.empty()) {
+        mesh.vertexColors.push_back(0xffffffffu);
+    }
+}
+
+void addPlyFace(const PlyValues& values, PolyMesh& mesh, PlyRecord& record, std::size_t i) {
+    std::vector<std::uint32_t>& face = record.face;
+    if (face.size() < 3) {
+        values.fail("face " + std::to_string(i) + " has fewer than 3 vertices");
+    }
+    for (std::size_t k = 0; k < face.size(); ++k) {
+        if (face[k] == face[(k + 1) % face.size()]) {
+            values.fail("face " + std::to_string(i) + " repeats vertex " + std::to_string(face[k]) +
+                        " consecutively");
+        }
+    }
+    mesh.faces.push_back(std::move(face));
+}
+
+// Reads every instance of `element`, keeping vertices and faces in `mesh`.
+void readPlyElement(PlyValues& values, const PlyElement& element, std::size_t vertexCount,
+                    PolyMesh& mesh) {
+    const bool isVertex = element.name == "vertex";
+    const bool isFace = element.name == "face";
+    for (std::size_t i = 0; i < element.count; ++i) {
+        values.beginElement(element.name + " " + std::to_string(i));
+        PlyRecord record;
+        for (const auto& prop : element.properties) {
+            if (prop.list) {
+                readListProperty(values, prop, isFace, i, vertexCount, record);
+                continue;
+            }
+            const double v = values.read(prop.type);
+            if (isVertex) {
+                keepVertexProperty(prop, v, record);
+            }
+        }
+        values.endElement();
         if (isVertex) {
-            if (element.count > kMaxFileVertices) {
-                reader.fail("too many vertices");
-            }
-            for (const char* axis : {"x", "y", "z"}) {
-                if (std::none_of(element.properties.begin(), element.properties.end(),
-                                 [&](const PlyProperty& p) { return p.name == axis && !p.list; })) {
-                    reader.fail(std::string("the vertex element has no '") + axis + "' property");
-                }
-            }
+            addPlyVertex(mesh, record, i);
+        } else if (isFace && record.hasFace) {
+            addPlyFace(values, mesh, record, i);
+        }
+    }
+}
+
+}  // namespace
+
+PolyMesh readPly(std::istream& in, const std::string& source) {
+    LineReader reader(in, source);
+    const PlyHeader header = readPlyHeader(reader);
+    PolyMesh mesh;
+    PlyValues values(reader, header.encoding);
+    std::size_t vertexCount = 0;
+    for (const auto& element : header.elements) {
+        if (element.name == "vertex") {
+            checkVertexElement(reader, element);
             vertexCount = element.count;
         }
-        for (std::size_t i = 0; i < element.count; ++i) {
-            values.beginElement(element.name + " " + std::to_string(i));
-            std::array<double, 4> color = {0, 0, 0, 1};
-            bool hasColor = false;
-            Vec3 p;
-            std::vector<std::uint32_t> face;
-            bool hasFace = false;
-            for (const auto& prop : element.properties) {
-                if (prop.list) {
-                    const double n = values.read(prop.countType);
-                    if (n < 0 || n > 1'000'000) {
-                        values.fail("list length " + std::to_string(n) + " is out of range");
-                    }
-                    const bool indices =
-                        isFace && (prop.name == "vertex_indices" || prop.name == "vertex_index");
-                    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
-                        const double v = values.read(prop.type);
-                        if (indices) {
-                            if (v < 0 || v >= static_cast<double>(vertexCount)) {
-                                values.fail("face " + std::to_string(i) + " refers to vertex " +
-                                            std::to_string(static_cast<long long>(v)) +
-                                            " but only " + std::to_string(vertexCount) + " exist");
-                            }
-                            face.push_back(static_cast<std::uint32_t>(v));
-                        }
-                    }
-                    hasFace = hasFace || indices;
-                    continue;
-                }
-                const double v = values.read(prop.type);
-                if (isVertex) {
-                    if (prop.name == "x") {
-                        p.x = v;
-                    } else if (prop.name == "y") {
-                        p.y = v;
-                    } else if (prop.name == "z") {
-                        p.z = v;
-                    } else if (prop.name == "red" || prop.name == "r") {
-                        color[0] = colorUnit(v, prop.type), hasColor = true;
-                    } else if (prop.name == "green" || prop.name == "g") {
-                        color[1] = colorUnit(v, prop.type), hasColor = true;
-                    } else if (prop.name == "blue" || prop.name == "b") {
-                        color[2] = colorUnit(v, prop.type), hasColor = true;
-                    } else if (prop.name == "alpha" || prop.name == "a") {
-                        color[3] = colorUnit(v, prop.type);
-                    }
-                }
-            }
-            values.endElement();
-            if (isVertex) {
-                mesh.positions.push_back(p);
-                if (hasColor) {
-                    auto byte = [](double u) {
-                        return static_cast<Rgba>(std::clamp(u, 0.0, 1.0) * 255.0 + 0.5);
-                    };
-                    mesh.vertexColors.resize(i, 0xffffffffu);
-                    mesh.vertexColors.push_back((byte(color[0]) << 24) | (byte(color[1]) << 16) |
-                                                (byte(color[2]) << 8) | byte(color[3]));
-                } else if (!mesh.vertexColors.empty()) {
-                    mesh.vertexColors.push_back(0xffffffffu);
-                }
-            } else if (isFace && hasFace) {
-                if (face.size() < 3) {
-                    values.fail("face " + std::to_string(i) + " has fewer than 3 vertices");
-                }
-                for (std::size_t k = 0; k < face.size(); ++k) {
-                    if (face[k] == face[(k + 1) % face.size()]) {
-                        values.fail("face " + std::to_string(i) + " repeats vertex " +
-                                    std::to_string(face[k]) + " consecutively");
-                    }
-                }
-                mesh.faces.push_back(std::move(face));
-            }
-        }
+        readPlyElement(values, element, vertexCount, mesh);
     }
     return mesh;
 }
