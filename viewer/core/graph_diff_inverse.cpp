@@ -147,101 +147,86 @@ private:
     OwnedGraphDiff& _undo;
 };
 
-}  // namespace
+// Appends the three coordinates of a joined exact text ("x\ny\nz"); three empty texts
+// when there is none.
+void appendExact(std::string_view joined, std::vector<std::string>& out) {
+    std::size_t start = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::size_t end = axis < 2 ? joined.find('\n', start) : joined.size();
+        out.emplace_back(joined.empty() ? std::string_view() : joined.substr(start, end - start));
+        start = end + 1;
+    }
+}
 
-bool GraphDiffInverter::before(const MeshGraph& g, const GraphDiffView& diff) {
-    _undo = {};
-    _exactMoves = {};
-    _addedEdgeIds.clear();
-    _implicitCandidates.clear();
-    _candidateExisted.clear();
-    if (diff.reset)
-        return false;
-    Restorer restore(_undo);
+// The ids a diff removes that exist, each once.
+struct RemovedIds {
+    std::unordered_set<std::uint32_t> faces, edges, vertices;
+};
+
+// What goes comes back: faces, edges and vertices with everything they had.
+RemovedIds keepRemovedElements(const MeshGraph& g, const GraphDiffView& diff, OwnedGraphDiff& undo,
+                               Restorer& restore) {
+    RemovedIds removed;
     std::vector<Slot> cycle;
-
-    // What goes comes back: faces, edges and vertices with everything they had.
-    std::unordered_set<std::uint32_t> removedFaces, removedEdges, removedVertices;
     for (std::uint32_t id : diff.removedFaces) {
         const Slot s = g.faceSlot(FaceId{id});
-        if (!alive(g.faceStates(), s) || !removedFaces.insert(id).second)
+        if (!alive(g.faceStates(), s) || !removed.faces.insert(id).second)
             continue;
         g.faceCycle(s, cycle);
-        _undo.faceIds.push_back(id);
-        _undo.faceSizes.push_back(std::uint32_t(cycle.size()));
+        undo.faceIds.push_back(id);
+        undo.faceSizes.push_back(std::uint32_t(cycle.size()));
         for (Slot v : cycle)
-            _undo.faceVertices.push_back(g.vertexIds()[v]);
+            undo.faceVertices.push_back(g.vertexIds()[v]);
         restore.element(g, ElementKind::Face, s, id);
     }
     for (std::uint32_t id : diff.removedEdges) {
         const Slot s = g.edgeSlot(EdgeId{id});
-        if (!alive(g.edgeStates(), s) || !removedEdges.insert(id).second)
+        if (!alive(g.edgeStates(), s) || !removed.edges.insert(id).second)
             continue;
-        _undo.edgeIds.push_back(id);
-        _undo.endpoints.push_back(g.vertexIds()[g.edgeEndpoints()[2 * s]]);
-        _undo.endpoints.push_back(g.vertexIds()[g.edgeEndpoints()[2 * s + 1]]);
+        undo.edgeIds.push_back(id);
+        undo.endpoints.push_back(g.vertexIds()[g.edgeEndpoints()[2 * s]]);
+        undo.endpoints.push_back(g.vertexIds()[g.edgeEndpoints()[2 * s + 1]]);
         restore.element(g, ElementKind::Edge, s, id);
     }
     bool anyExact = false;
     for (std::uint32_t id : diff.removedVertices) {
         const Slot s = g.vertexSlot(VertexId{id});
-        if (!alive(g.vertexStates(), s) || !removedVertices.insert(id).second)
+        if (!alive(g.vertexStates(), s) || !removed.vertices.insert(id).second)
             continue;
-        _undo.vertexIds.push_back(id);
+        undo.vertexIds.push_back(id);
         const glm::dvec3 p = g.position(s);
-        _undo.positions.insert(_undo.positions.end(), {p.x, p.y, p.z});
+        undo.positions.insert(undo.positions.end(), {p.x, p.y, p.z});
         anyExact = anyExact || !g.exact(s).empty();
         restore.element(g, ElementKind::Vertex, s, id);
     }
     if (anyExact) {
         // Exact text is all or nothing per block: "" x 3 for vertices without.
-        for (std::uint32_t id : _undo.vertexIds) {
-            const std::string_view joined = g.exact(g.vertexSlot(VertexId{id}));
-            std::size_t start = 0;
-            for (int axis = 0; axis < 3; ++axis) {
-                const std::size_t end = axis < 2 ? joined.find('\n', start) : joined.size();
-                _undo.exact.emplace_back(joined.empty() ? std::string_view()
-                                                        : joined.substr(start, end - start));
-                start = end + 1;
-            }
-        }
+        for (std::uint32_t id : undo.vertexIds)
+            appendExact(g.exact(g.vertexSlot(VertexId{id})), undo.exact);
     }
+    return removed;
+}
 
-    // What comes goes again (the added faces' new edges are known after the diff).
-    for (std::size_t i = 0; i < diff.addedFaces.count(); ++i)
-        _undo.removedFaces.push_back(diff.addedFaces.idAt(i));
-    for (std::size_t i = 0; i < diff.addedEdges.count(); ++i)
-        _addedEdgeIds.push_back(diff.addedEdges.idAt(i));
-    for (std::size_t i = 0; i < diff.addedVertices.count(); ++i)
-        _undo.removedVertices.push_back(diff.addedVertices.idAt(i));
-    for (std::uint32_t k = 0; k < diff.addedFaces.vertexIds.size(); ++k) {
-        const std::uint32_t id = diff.addedFaces.firstImplicitEdgeId + k;
-        _implicitCandidates.push_back(id);
-        _candidateExisted.push_back(alive(g.edgeStates(), g.edgeSlot(EdgeId{id})));
-    }
-
-    // Moved vertices go back; those with exact text in a block of their own.
-    const VertexMovesView& moves = diff.movedVertices;
+// Moved vertices go back; those with exact text in a block of their own.
+void keepMovedPositions(const MeshGraph& g, const VertexMovesView& moves, OwnedGraphDiff& undo,
+                        OwnedGraphDiff& exactMoves) {
     for (std::size_t i = 0; i < moves.ids.size(); ++i) {
         const Slot s = g.vertexSlot(VertexId{moves.ids[i]});
         if (!alive(g.vertexStates(), s))
             continue;  // added by this diff: it goes anyway
         const glm::dvec3 p = g.position(s);
         const std::string_view joined = g.exact(s);
-        OwnedGraphDiff& target = joined.empty() ? _undo : _exactMoves;
+        OwnedGraphDiff& target = joined.empty() ? undo : exactMoves;
         target.moveIds.push_back(moves.ids[i]);
         target.movePositions.insert(target.movePositions.end(), {p.x, p.y, p.z});
-        if (!joined.empty()) {
-            std::size_t start = 0;
-            for (int axis = 0; axis < 3; ++axis) {
-                const std::size_t end = axis < 2 ? joined.find('\n', start) : joined.size();
-                target.moveExact.emplace_back(joined.substr(start, end - start));
-                start = end + 1;
-            }
-        }
+        if (!joined.empty())
+            appendExact(joined, target.moveExact);
     }
+}
 
-    // Attributes of elements that stay get their old values back.
+// Attributes of elements that stay get their old values back. False when one has no way
+// back (an own color or size over the mesh default).
+bool keepOldAttributes(const MeshGraph& g, const GraphDiffView& diff, Restorer& restore) {
     auto existing = [&](ElementKind kind, std::uint32_t id) -> Slot {
         const Slot s = g.slotOf(kind, id);
         return alive(statesOf(g, kind), s) ? s : kNoSlot;
@@ -286,10 +271,42 @@ bool GraphDiffInverter::before(const MeshGraph& g, const GraphDiffView& diff) {
             restore.labels(l.kind).labels.emplace_back(g.label(l.kind, s));
         }
     }
+    return true;
+}
 
-    _expected.vertices = g.vertexCount() - removedVertices.size() + diff.addedVertices.count();
-    _expected.edges = g.edgeCount() - removedEdges.size() + diff.addedEdges.count();
-    _expected.faces = g.faceCount() - removedFaces.size() + diff.addedFaces.count();
+}  // namespace
+
+bool GraphDiffInverter::before(const MeshGraph& g, const GraphDiffView& diff) {
+    _undo = {};
+    _exactMoves = {};
+    _addedEdgeIds.clear();
+    _implicitCandidates.clear();
+    _candidateExisted.clear();
+    if (diff.reset)
+        return false;
+    Restorer restore(_undo);
+    const RemovedIds removed = keepRemovedElements(g, diff, _undo, restore);
+
+    // What comes goes again (the added faces' new edges are known after the diff).
+    for (std::size_t i = 0; i < diff.addedFaces.count(); ++i)
+        _undo.removedFaces.push_back(diff.addedFaces.idAt(i));
+    for (std::size_t i = 0; i < diff.addedEdges.count(); ++i)
+        _addedEdgeIds.push_back(diff.addedEdges.idAt(i));
+    for (std::size_t i = 0; i < diff.addedVertices.count(); ++i)
+        _undo.removedVertices.push_back(diff.addedVertices.idAt(i));
+    for (std::uint32_t k = 0; k < diff.addedFaces.vertexIds.size(); ++k) {
+        const std::uint32_t id = diff.addedFaces.firstImplicitEdgeId + k;
+        _implicitCandidates.push_back(id);
+        _candidateExisted.push_back(alive(g.edgeStates(), g.edgeSlot(EdgeId{id})));
+    }
+
+    keepMovedPositions(g, diff.movedVertices, _undo, _exactMoves);
+    if (!keepOldAttributes(g, diff, restore))
+        return false;
+
+    _expected.vertices = g.vertexCount() - removed.vertices.size() + diff.addedVertices.count();
+    _expected.edges = g.edgeCount() - removed.edges.size() + diff.addedEdges.count();
+    _expected.faces = g.faceCount() - removed.faces.size() + diff.addedFaces.count();
     return true;
 }
 
