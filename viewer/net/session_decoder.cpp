@@ -358,6 +358,77 @@ CommandResult prefixed(CommandResult result, const std::string& body) {
     return result;
 }
 
+CommandResult decodeRegisterOperator(const pb::RegisterOperator& r, SessionMessages& session) {
+    if (r.menu() < 0 || r.menu() > pb::MENU_ALGORITHM)
+        return badEnum("menu", r.menu());
+    if (r.kind() < 0 || r.kind() > pb::OPERATOR_KIND_ALGORITHM) {
+        return badEnum("kind", r.kind());
+    }
+    if (r.label().empty()) {
+        return fail(ErrorCode::OutOfRange, "label", "an operator needs a menu label");
+    }
+    OperatorSpec spec;
+    spec.key.op = r.op();
+    spec.menu = OperatorMenu(r.menu());
+    spec.label = r.label();
+    spec.shortcut = r.shortcut();
+    spec.kind = OperatorKind(r.kind());
+    spec.submenu = r.submenu();
+    spec.description = r.description();
+    return session.onRegisterOperator(std::move(spec));
+}
+
+CommandResult decodeUpdateWidget(const pb::UpdateWidget& u, SessionMessages& session) {
+    WidgetUpdate update;
+    update.op.op = u.op();
+    update.widget = u.widget();
+    switch (u.value().value_case()) {
+        case pb::WidgetValue::kChecked:
+            update.value = u.value().checked();
+            break;
+        case pb::WidgetValue::kNumber:
+            if (auto e = checkFinite(u.value().number(), "value.number"))
+                return e;
+            update.value = u.value().number();
+            break;
+        case pb::WidgetValue::kIndex:
+            update.value = u.value().index();
+            break;
+        case pb::WidgetValue::kText:
+            update.value = u.value().text();
+            break;
+        case pb::WidgetValue::VALUE_NOT_SET:
+            break;
+    }
+    if (u.has_disabled())
+        update.disabled = u.disabled();
+    if (u.has_minimum()) {
+        if (auto e = checkFinite(u.minimum(), "minimum"))
+            return e;
+        update.minimum = u.minimum();
+    }
+    if (u.has_maximum()) {
+        if (auto e = checkFinite(u.maximum(), "maximum"))
+            return e;
+        update.maximum = u.maximum();
+    }
+    update.items.assign(u.items().begin(), u.items().end());
+    return session.onUpdateWidget(std::move(update));
+}
+
+CommandResult decodeEnableVertexEditor(const pb::EnableVertexEditor& v, ClientInstance sender,
+                                       SessionMessages& session) {
+    if (v.axis_flags() > 7) {
+        return fail(ErrorCode::OutOfRange, "axis_flags", "only bits 0 (x), 1 (y), 2 (z) exist");
+    }
+    VertexEditorSpec editor;
+    editor.mesh = MeshKey{detail::resolveOwner(v.owner(), sender), v.mesh()};
+    editor.enabled = v.enabled();
+    editor.axisFlags = v.axis_flags();
+    editor.editModeOnly = v.edit_mode_only();
+    return session.onEnableVertexEditor(editor);
+}
+
 CommandResult decodeBody(const pb::Envelope& env, ClientInstance sender, SessionMessages& session) {
     switch (env.body_case()) {
         case pb::Envelope::kLog: {
@@ -366,26 +437,8 @@ CommandResult decodeBody(const pb::Envelope& env, ClientInstance sender, Session
                 return badEnum("level", level);
             return session.onLog(level == 0 ? LogLevel::Info : LogLevel(level), env.log().text());
         }
-        case pb::Envelope::kRegisterOperator: {
-            const pb::RegisterOperator& r = env.register_operator();
-            if (r.menu() < 0 || r.menu() > pb::MENU_ALGORITHM)
-                return badEnum("menu", r.menu());
-            if (r.kind() < 0 || r.kind() > pb::OPERATOR_KIND_ALGORITHM) {
-                return badEnum("kind", r.kind());
-            }
-            if (r.label().empty()) {
-                return fail(ErrorCode::OutOfRange, "label", "an operator needs a menu label");
-            }
-            OperatorSpec spec;
-            spec.key.op = r.op();
-            spec.menu = OperatorMenu(r.menu());
-            spec.label = r.label();
-            spec.shortcut = r.shortcut();
-            spec.kind = OperatorKind(r.kind());
-            spec.submenu = r.submenu();
-            spec.description = r.description();
-            return session.onRegisterOperator(std::move(spec));
-        }
+        case pb::Envelope::kRegisterOperator:
+            return decodeRegisterOperator(env.register_operator(), session);
         case pb::Envelope::kUnregisterOperator:
             return session.onUnregisterOperator(env.unregister_operator().op());
         case pb::Envelope::kOperatorFinished: {
@@ -403,57 +456,10 @@ CommandResult decodeBody(const pb::Envelope& env, ClientInstance sender, Session
                 return e;
             return session.onDefinePanel(std::move(panel));
         }
-        case pb::Envelope::kUpdateWidget: {
-            const pb::UpdateWidget& u = env.update_widget();
-            WidgetUpdate update;
-            update.op.op = u.op();
-            update.widget = u.widget();
-            switch (u.value().value_case()) {
-                case pb::WidgetValue::kChecked:
-                    update.value = u.value().checked();
-                    break;
-                case pb::WidgetValue::kNumber:
-                    if (auto e = checkFinite(u.value().number(), "value.number"))
-                        return e;
-                    update.value = u.value().number();
-                    break;
-                case pb::WidgetValue::kIndex:
-                    update.value = u.value().index();
-                    break;
-                case pb::WidgetValue::kText:
-                    update.value = u.value().text();
-                    break;
-                case pb::WidgetValue::VALUE_NOT_SET:
-                    break;
-            }
-            if (u.has_disabled())
-                update.disabled = u.disabled();
-            if (u.has_minimum()) {
-                if (auto e = checkFinite(u.minimum(), "minimum"))
-                    return e;
-                update.minimum = u.minimum();
-            }
-            if (u.has_maximum()) {
-                if (auto e = checkFinite(u.maximum(), "maximum"))
-                    return e;
-                update.maximum = u.maximum();
-            }
-            update.items.assign(u.items().begin(), u.items().end());
-            return session.onUpdateWidget(std::move(update));
-        }
-        case pb::Envelope::kEnableVertexEditor: {
-            const pb::EnableVertexEditor& v = env.enable_vertex_editor();
-            if (v.axis_flags() > 7) {
-                return fail(ErrorCode::OutOfRange, "axis_flags",
-                            "only bits 0 (x), 1 (y), 2 (z) exist");
-            }
-            VertexEditorSpec editor;
-            editor.mesh = MeshKey{detail::resolveOwner(v.owner(), sender), v.mesh()};
-            editor.enabled = v.enabled();
-            editor.axisFlags = v.axis_flags();
-            editor.editModeOnly = v.edit_mode_only();
-            return session.onEnableVertexEditor(editor);
-        }
+        case pb::Envelope::kUpdateWidget:
+            return decodeUpdateWidget(env.update_widget(), session);
+        case pb::Envelope::kEnableVertexEditor:
+            return decodeEnableVertexEditor(env.enable_vertex_editor(), sender, session);
         case pb::Envelope::kAnimation: {
             AnimationSpec spec;
             if (auto e = decodeAnimation(env.animation(), sender, spec))
