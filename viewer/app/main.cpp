@@ -661,6 +661,96 @@ int runVideo(int& argc, char** argv, const Options& options) {
     return kExitOk;
 }
 
+// The options that only the window takes (mesh files, a recording): -1 when they fit.
+int checkWindowOptions(const Options& options) {
+    if (!options.meshPaths.empty() && (options.headless || !options.operators)) {
+        std::fprintf(stderr,
+                     "nubuck: mesh files (%s) open in the window, loaded by the operator host; "
+                     "not with --headless or --no-operators\n%s",
+                     options.meshPaths.front().c_str(), kUsage);
+        return kExitUsage;
+    }
+    if (!options.recordingPath.empty() && options.headless) {
+        std::fprintf(stderr,
+                     "nubuck: a recording opens in the window's timeline; headless it is "
+                     "rendered with --video (got '%s')\n%s",
+                     options.recordingPath.c_str(), kUsage);
+        return kExitUsage;
+    }
+    return -1;
+}
+
+// Removes the saved window settings (--reset-settings).
+bool resetSettings() {
+    const QString settings = ui::defaultSettingsPath();
+    if (QFile::exists(settings) && !QFile::remove(settings)) {
+        std::fprintf(stderr, "nubuck: cannot remove the settings %s\n",
+                     settings.toLocal8Bit().constData());
+        return false;
+    }
+    std::fprintf(stderr, "nubuck: settings reset (%s)\n", settings.toLocal8Bit().constData());
+    return true;
+}
+
+// The core's endpoint, token, history, lecture and client encryption from the options.
+bool configureCore(Options& options, ViewerCoreOptions& coreOptions) {
+    coreOptions.endpoint = options.listen;
+    if (options.token.empty()) {
+        if (const char* env = std::getenv("NUBUCK_TOKEN"); env != nullptr) {
+            options.token = env;
+        }
+    } else {
+        // The built-in operator host (a child process) connects with the same token.
+        ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
+    }
+    coreOptions.accessToken = options.token;
+    coreOptions.historyBytes = options.historyBytes;
+    if (!configureLecture(options, coreOptions) ||
+        !configureClientEncryption(options, coreOptions)) {
+        return false;
+    }
+    if (!options.web.empty() && options.lecture.empty()) {
+        std::fprintf(stderr, "nubuck: --web serves a lecture: it needs --lecture\n");
+        return false;
+    }
+    return true;
+}
+
+// SIGINT and SIGTERM end the event loop through a pipe (the handler only writes a byte).
+bool installSignalPipe() {
+    if (::pipe(gSignalPipe) != 0) {
+        std::fprintf(stderr, "nubuck: cannot create the signal pipe: %s\n", std::strerror(errno));
+        return false;
+    }
+    ::fcntl(gSignalPipe[0], F_SETFD, FD_CLOEXEC);
+    ::fcntl(gSignalPipe[1], F_SETFD, FD_CLOEXEC);
+    struct sigaction action {};
+    action.sa_handler = onSignal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+    return true;
+}
+
+// --timeout: the run ends (or fails for want of a screenshot) after that many seconds.
+void armTimeout(const Options& options, ProcessHost& host) {
+    if (options.timeoutSeconds > 0) {
+        QTimer::singleShot(int(options.timeoutSeconds * 1000), [&options, &host] {
+            if (host.screenshotStarted())
+                return;  // it ends the run itself
+            if (options.screenshotPath.empty()) {
+                QCoreApplication::exit(kExitOk);
+                return;
+            }
+            std::fprintf(stderr,
+                         "nubuck: no client synced within --timeout %g s: no screenshot written to "
+                         "%s\n",
+                         options.timeoutSeconds, options.screenshotPath.c_str());
+            QCoreApplication::exit(kExitFailure);
+        });
+    }
+}
+
 int run(int argc, char** argv) {
     useHugePages(argv);
     configureMemory();
@@ -680,47 +770,14 @@ int run(int argc, char** argv) {
         }
         return runVideo(argc, argv, options);
     }
-    if (!options.meshPaths.empty() && (options.headless || !options.operators)) {
-        std::fprintf(stderr,
-                     "nubuck: mesh files (%s) open in the window, loaded by the operator host; "
-                     "not with --headless or --no-operators\n%s",
-                     options.meshPaths.front().c_str(), kUsage);
-        return kExitUsage;
+    if (const int code = checkWindowOptions(options); code >= 0) {
+        return code;
     }
-    if (!options.recordingPath.empty() && options.headless) {
-        std::fprintf(stderr,
-                     "nubuck: a recording opens in the window's timeline; headless it is "
-                     "rendered with --video (got '%s')\n%s",
-                     options.recordingPath.c_str(), kUsage);
-        return kExitUsage;
-    }
-    if (options.resetSettings) {
-        const QString settings = ui::defaultSettingsPath();
-        if (QFile::exists(settings) && !QFile::remove(settings)) {
-            std::fprintf(stderr, "nubuck: cannot remove the settings %s\n",
-                         settings.toLocal8Bit().constData());
-            return kExitFailure;
-        }
-        std::fprintf(stderr, "nubuck: settings reset (%s)\n", settings.toLocal8Bit().constData());
+    if (options.resetSettings && !resetSettings()) {
+        return kExitFailure;
     }
     ViewerCoreOptions coreOptions;
-    coreOptions.endpoint = options.listen;
-    if (options.token.empty()) {
-        if (const char* env = std::getenv("NUBUCK_TOKEN"); env != nullptr) {
-            options.token = env;
-        }
-    } else {
-        // The built-in operator host (a child process) connects with the same token.
-        ::setenv("NUBUCK_TOKEN", options.token.c_str(), 1);
-    }
-    coreOptions.accessToken = options.token;
-    coreOptions.historyBytes = options.historyBytes;
-    if (!configureLecture(options, coreOptions) ||
-        !configureClientEncryption(options, coreOptions)) {
-        return kExitUsage;
-    }
-    if (!options.web.empty() && options.lecture.empty()) {
-        std::fprintf(stderr, "nubuck: --web serves a lecture: it needs --lecture\n");
+    if (!configureCore(options, coreOptions)) {
         return kExitUsage;
     }
     ViewerCore core(coreOptions);
@@ -738,17 +795,9 @@ int run(int argc, char** argv) {
         return kExitFailure;
     }
 
-    if (::pipe(gSignalPipe) != 0) {
-        std::fprintf(stderr, "nubuck: cannot create the signal pipe: %s\n", std::strerror(errno));
+    if (!installSignalPipe()) {
         return kExitFailure;
     }
-    ::fcntl(gSignalPipe[0], F_SETFD, FD_CLOEXEC);
-    ::fcntl(gSignalPipe[1], F_SETFD, FD_CLOEXEC);
-    struct sigaction action {};
-    action.sa_handler = onSignal;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGINT, &action, nullptr);
-    ::sigaction(SIGTERM, &action, nullptr);
     QSocketNotifier signalNotifier(gSignalPipe[0], QSocketNotifier::Read);
     QObject::connect(&signalNotifier, &QSocketNotifier::activated, [] {
         char byte;
@@ -804,21 +853,7 @@ int run(int argc, char** argv) {
         QTimer::singleShot(0, [&operatorHost] { operatorHost.start(); });
     }
 
-    if (options.timeoutSeconds > 0) {
-        QTimer::singleShot(int(options.timeoutSeconds * 1000), [&options, &host] {
-            if (host.screenshotStarted())
-                return;  // it ends the run itself
-            if (options.screenshotPath.empty()) {
-                QCoreApplication::exit(kExitOk);
-                return;
-            }
-            std::fprintf(stderr,
-                         "nubuck: no client synced within --timeout %g s: no screenshot written to "
-                         "%s\n",
-                         options.timeoutSeconds, options.screenshotPath.c_str());
-            QCoreApplication::exit(kExitFailure);
-        });
-    }
+    armTimeout(options, host);
 
     const int code = setup.app->exec();
     web.reset();
