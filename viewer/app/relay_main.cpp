@@ -192,6 +192,71 @@ void serveOnce(zmq::socket_t& snapshots, LectureStudent& student, LectureGuard& 
     }
 }
 
+// The relay's keys: as a student upstream (--key, the join line's secret, or fresh) and
+// as the server its students join (--relay-key or fresh, already in `relayKeys`).
+bool readRelayKeys(const RelayOptions& o, const JoinAddress& upstream, CurveKeyPair& studentKeys,
+                   CurveKeyPair& relayKeys) {
+    std::string error;
+    if (!o.key.empty()) {
+        auto keys = readKeyFile(o.key, &error);
+        if (!keys) {
+            say(error);
+            return false;
+        }
+        studentKeys = *keys;
+    } else if (!upstream.secret.empty()) {
+        studentKeys = {curvePublicKeyOf(upstream.secret).value_or(""), upstream.secret};
+    } else {
+        studentKeys = generateCurveKeyPair();
+    }
+    if (!o.relayKey.empty()) {
+        auto keys = readKeyFile(o.relayKey, &error);
+        if (!keys) {
+            say(error);
+            return false;
+        }
+        relayKeys = *keys;
+    }
+    return true;
+}
+
+// Connects the proxy's upstream side and binds its downstream and snapshot sockets, all
+// watched by the lecture guard.
+bool bindRelaySockets(const RelayOptions& o, const JoinAddress& upstream,
+                      const std::string& snapshotEndpoint, const CurveKeyPair& studentKeys,
+                      const CurveKeyPair& relayKeys, LectureGuard& guard, zmq::socket_t& xsub,
+                      zmq::socket_t& xpub, zmq::socket_t& snapshots) {
+    auto curveServer = [&](zmq::socket_t& s) {
+        s.set(zmq::sockopt::linger, 0);
+        s.set(zmq::sockopt::curve_server, true);
+        s.set(zmq::sockopt::curve_secretkey, relayKeys.secretKey);
+        s.set(zmq::sockopt::zap_domain, "nubuck-lecture");
+    };
+    try {
+        xsub.set(zmq::sockopt::linger, 0);
+        xsub.set(zmq::sockopt::rcvhwm, 100000);
+        xsub.set(zmq::sockopt::curve_serverkey, upstream.serverKey);
+        xsub.set(zmq::sockopt::curve_publickey, studentKeys.publicKey);
+        xsub.set(zmq::sockopt::curve_secretkey, studentKeys.secretKey);
+        xsub.connect(upstream.endpoint);
+        curveServer(xpub);
+        xpub.set(zmq::sockopt::sndhwm, o.hwm);
+        // Students only subscribe (and handshake): nothing they send is large.
+        xpub.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));
+        guard.watch(xpub, "update");
+        xpub.bind(o.listen);
+        curveServer(snapshots);
+        snapshots.set(zmq::sockopt::sndhwm, 16);
+        snapshots.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));  // requests are tiny
+        guard.watch(snapshots, "snapshot");
+        snapshots.bind(snapshotEndpoint);
+    } catch (const zmq::error_t& e) {
+        say("cannot relay on " + o.listen + ": " + e.what());
+        return false;
+    }
+    return true;
+}
+
 int run(int argc, char** argv) {
     RelayOptions o;
     if (const int code = parse(argc, argv, o); code >= 0)
@@ -207,28 +272,10 @@ int run(int argc, char** argv) {
         say("--listen wants tcp://HOST:PORT with a numeric port");
         return 2;
     }
-    CurveKeyPair studentKeys;  // upstream
-    if (!o.key.empty()) {
-        auto keys = readKeyFile(o.key, &error);
-        if (!keys) {
-            say(error);
-            return 2;
-        }
-        studentKeys = *keys;
-    } else if (!upstream->secret.empty()) {
-        studentKeys = {curvePublicKeyOf(upstream->secret).value_or(""), upstream->secret};
-    } else {
-        studentKeys = generateCurveKeyPair();
-    }
+    CurveKeyPair studentKeys;                         // upstream
     CurveKeyPair relayKeys = generateCurveKeyPair();  // downstream
-    if (!o.relayKey.empty()) {
-        auto keys = readKeyFile(o.relayKey, &error);
-        if (!keys) {
-            say(error);
-            return 2;
-        }
-        relayKeys = *keys;
-    }
+    if (!readRelayKeys(o, *upstream, studentKeys, relayKeys))
+        return 2;
     std::string secret;
     if (!o.noSecret)
         secret = generateCurveKeyPair().secretKey;
@@ -243,37 +290,12 @@ int run(int argc, char** argv) {
     guardOptions.who = "relay";
     LectureGuard guard(context, guardOptions);  // before any CURVE server binds
 
-    auto curveServer = [&](zmq::socket_t& s) {
-        s.set(zmq::sockopt::linger, 0);
-        s.set(zmq::sockopt::curve_server, true);
-        s.set(zmq::sockopt::curve_secretkey, relayKeys.secretKey);
-        s.set(zmq::sockopt::zap_domain, "nubuck-lecture");
-    };
     zmq::socket_t xsub(context, zmq::socket_type::xsub);
     zmq::socket_t xpub(context, zmq::socket_type::xpub);
     zmq::socket_t snapshots(context, zmq::socket_type::router);
-    try {
-        xsub.set(zmq::sockopt::linger, 0);
-        xsub.set(zmq::sockopt::rcvhwm, 100000);
-        xsub.set(zmq::sockopt::curve_serverkey, upstream->serverKey);
-        xsub.set(zmq::sockopt::curve_publickey, studentKeys.publicKey);
-        xsub.set(zmq::sockopt::curve_secretkey, studentKeys.secretKey);
-        xsub.connect(upstream->endpoint);
-        curveServer(xpub);
-        xpub.set(zmq::sockopt::sndhwm, o.hwm);
-        // Students only subscribe (and handshake): nothing they send is large.
-        xpub.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));
-        guard.watch(xpub, "update");
-        xpub.bind(o.listen);
-        curveServer(snapshots);
-        snapshots.set(zmq::sockopt::sndhwm, 16);
-        snapshots.set(zmq::sockopt::maxmsgsize, std::int64_t(4096));  // requests are tiny
-        guard.watch(snapshots, "snapshot");
-        snapshots.bind(*downstreamSnapshots);
-    } catch (const zmq::error_t& e) {
-        say("cannot relay on " + o.listen + ": " + e.what());
+    if (!bindRelaySockets(o, *upstream, *downstreamSnapshots, studentKeys, relayKeys, guard, xsub,
+                          xpub, snapshots))
         return 1;
-    }
 
     World world;
     JoinOptions join;
