@@ -880,14 +880,7 @@ void MeshGraph::setColor(ElementKind kind, Slot slot, Rgba color, std::uint64_t 
     }
     e.colors[slot] = color.packed;
     e.states[slot] |= kStateOwnColor;
-    if (kind == ElementKind::Face) {
-        _journal.record(revision, ChangeJournal::Target::Triangle, _faceFirstTriangle[slot],
-                        _faceFirstTriangle[slot] + _faceTriangleCount[slot], kChangedColor);
-    } else {
-        mark(kind == ElementKind::Vertex ? ChangeJournal::Target::Vertex
-                                         : ChangeJournal::Target::Edge,
-             slot, kChangedColor);
-    }
+    markElementChanged(kind, slot, kChangedColor, revision);
 }
 
 void MeshGraph::setSize(ElementKind kind, Slot slot, float size, std::uint64_t revision) {
