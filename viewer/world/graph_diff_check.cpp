@@ -11,87 +11,49 @@
 #include <vector>
 
 #include "viewer/world/mesh_graph.h"
+#include "viewer/world/open_hash_table.h"
 
 namespace nb::viewer {
 
 namespace {
 
-// A set of 64-bit keys (open addressing) for per-diff bookkeeping.
+// A set of 64-bit keys for per-diff bookkeeping; stores key + 1, so 0 marks a free position.
 class KeySet {
 public:
-    explicit KeySet(std::size_t expected = 0) { grow(expected); }
+    explicit KeySet(std::size_t expected = 0) { _table.reserve(expected, hashOf); }
     // Uses `storage`'s memory for its table (a buffer kept between the chunks of an update,
     // whose pages are mapped already); release() hands it back.
     KeySet(std::size_t expected, std::vector<std::uint64_t>&& storage)
         : _table(std::move(storage)) {
-        _table.clear();
-        grow(expected);
+        _table.reserve(expected, hashOf);
     }
-    std::vector<std::uint64_t> release() {
-        _size = 0;
-        _mask = 0;
-        return std::move(_table);
-    }
+    std::vector<std::uint64_t> release() { return _table.release(); }
     bool contains(std::uint64_t key) const {
-        if (_size == 0) {
+        if (_table.size() == 0) {
             return false;
         }
         const std::uint64_t stored = key + 1;
-        for (std::size_t i = mixHash(key) & _mask;; i = (i + 1) & _mask) {
-            if (_table[i] == 0)
-                return false;
-            if (_table[i] == stored)
-                return true;
-        }
+        return _table.find(mixHash(key), [stored](std::uint64_t s) { return s == stored; }) !=
+               nullptr;
     }
     // Returns false when the key was present already.
     bool insert(std::uint64_t key) {
-        if ((_size + 1) * 2 > _table.size()) {
-            grow(_size * 2 + 16);
-        }
         const std::uint64_t stored = key + 1;
-        for (std::size_t i = mixHash(key) & _mask;; i = (i + 1) & _mask) {
-            if (_table[i] == stored)
-                return false;
-            if (_table[i] == 0) {
-                _table[i] = stored;
-                ++_size;
-                return true;
-            }
-        }
+        return _table.insertUnique(
+            mixHash(key), stored, [stored](std::uint64_t s) { return s == stored; }, hashOf);
     }
-    std::size_t size() const { return _size; }
+    std::size_t size() const { return _table.size(); }
 
 private:
-    void grow(std::size_t expected) {
-        std::size_t capacity = 16;
-        while (capacity < expected * 2)
-            capacity *= 2;
-        if (capacity <= _table.size())
-            return;
-        if (_size == 0) {
-            _table.assign(capacity, 0);  // in place when the storage is large enough
-            _mask = capacity - 1;
-            return;
-        }
-        std::vector<std::uint64_t> old;
-        old.swap(_table);
-        _table.assign(capacity, 0);
-        _mask = capacity - 1;
-        for (std::uint64_t stored : old) {
-            if (stored == 0)
-                continue;
-            for (std::size_t i = mixHash(stored - 1) & _mask;; i = (i + 1) & _mask) {
-                if (_table[i] == 0) {
-                    _table[i] = stored;
-                    break;
-                }
-            }
-        }
-    }
-    std::vector<std::uint64_t> _table;
-    std::size_t _mask = 0;
-    std::size_t _size = 0;
+    struct Traits {
+        static constexpr std::size_t kMaxLoadPercent = 50;
+        static std::uint64_t empty() { return 0; }
+        static bool isEmpty(std::uint64_t stored) { return stored == 0; }
+        static bool isTombstone(std::uint64_t) { return false; }  // never erased
+    };
+    static std::uint64_t hashOf(std::uint64_t stored) { return mixHash(stored - 1); }
+
+    OpenHashTable<std::uint64_t, Traits> _table;
 };
 
 // A map from 32-bit ids to an index, for the vertices added by a diff. A block without
@@ -102,39 +64,27 @@ public:
     explicit IdToIndex(const VertexBlockView& block) : _first(block.firstId) {
         if (!block.ids.empty()) {
             // Sized by the vertices: a block with more ids than positions is refused later.
-            const std::size_t expected = std::min(block.ids.size(), block.count());
-            std::size_t capacity = 16;
-            while (capacity < expected * 2)
-                capacity *= 2;
-            _table.assign(capacity, Entry{});
-            _mask = capacity - 1;
+            _listed = true;
+            _table.reserve(std::min(block.ids.size(), block.count()), hashOf);
         } else {
             _rangeSize = block.count();
         }
     }
     bool insert(std::uint32_t id, std::uint32_t index) {
-        if (_table.empty())
+        if (!_listed)
             return true;  // the ids of a range are distinct
-        for (std::size_t i = mixHash(id) & _mask;; i = (i + 1) & _mask) {
-            if (_table[i].used && _table[i].id == id)
-                return false;
-            if (!_table[i].used) {
-                _table[i] = Entry{id, index, true};
-                return true;
-            }
-        }
+        return _table.insertUnique(
+            mixHash(id), Entry{id, index, true}, [id](const Entry& e) { return e.id == id; },
+            hashOf);
     }
     std::uint32_t find(std::uint32_t id) const {
-        if (_table.empty()) {
+        if (!_listed) {
             const std::uint32_t offset = id - _first;  // wraps to a huge value below first
             return offset < _rangeSize ? offset : kNoSlot;
         }
-        for (std::size_t i = mixHash(id) & _mask;; i = (i + 1) & _mask) {
-            if (!_table[i].used)
-                return kNoSlot;
-            if (_table[i].id == id)
-                return _table[i].index;
-        }
+        const Entry* e =
+            _table.find(mixHash(id), [id](const Entry& entry) { return entry.id == id; });
+        return e ? e->index : kNoSlot;
     }
 
 private:
@@ -143,8 +93,16 @@ private:
         std::uint32_t index = 0;
         bool used = false;
     };
-    std::vector<Entry> _table;
-    std::size_t _mask = 0;
+    struct Traits {
+        static constexpr std::size_t kMaxLoadPercent = 50;
+        static Entry empty() { return {}; }
+        static bool isEmpty(const Entry& e) { return !e.used; }
+        static bool isTombstone(const Entry&) { return false; }  // never erased
+    };
+    static std::uint64_t hashOf(const Entry& e) { return mixHash(e.id); }
+
+    OpenHashTable<Entry, Traits> _table;
+    bool _listed = false;
     std::uint32_t _first = 0;
     std::size_t _rangeSize = 0;
 };
