@@ -17,10 +17,12 @@ target_link_libraries(nbclient_dead_peer_child PRIVATE nbclient)
 
 nubuck_add_gtest(nbclient_unit_tests LABELS client
   SOURCES rational_test.cpp graph_test.cpp graph_diff_test.cpp message_roundtrip_test.cpp
-          golden_test.cpp wire_size_test.cpp
+          golden_test.cpp golden_diff_test.cpp wire_size_test.cpp
   LIBRARIES nbclient_test_peer)
 target_compile_definitions(nbclient_unit_tests PRIVATE
-  NB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  NB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  NB_GOLDEN_DIFFS_DIR="${PROJECT_SOURCE_DIR}/tests/golden_diffs")
+target_include_directories(nbclient_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/golden_diffs")
 
 nubuck_add_gtest(nbclient_session_tests LABELS client
   SOURCES session_test.cpp session_wait_test.cpp

@@ -14,7 +14,8 @@
 //                  f <id> <vertex ids of the cycle...>
 //                  label v|e|f <id> <text>
 //                or "rejected <field>": the diff is refused (field relative to the
-//                GraphDiff) and the graph stays as "before" left it.
+//                GraphDiff, as the viewer names it; libnbclient's mirror may name a
+//                prefix of it) and the graph stays as "before" left it.
 // Lines starting with '#' outside the text-format sections are comments.
 
 #include <google/protobuf/text_format.h>

@@ -4,15 +4,19 @@ find_package(cppzmq REQUIRED)
 
 nubuck_add_gtest(nb_viewer_world_test LABELS viewer
   SOURCES exact_offset_test.cpp mesh_graph_test.cpp world_test.cpp models_test.cpp
+          open_hash_table_test.cpp
   LIBRARIES nb_viewer_world
   TIMEOUT 300)
 target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 nubuck_add_gtest(nb_viewer_core_test LABELS viewer
   SOURCES config_variables_test.cpp decoder_test.cpp lecture_codec_test.cpp recording_player_test.cpp
-          viewer_core_test.cpp
+          viewer_core_test.cpp golden_diff_test.cpp
   LIBRARIES nb_viewer_core nb_viewer_net nb_proto cppzmq)
-target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+                           "${PROJECT_SOURCE_DIR}/tests/golden_diffs")
+target_compile_definitions(nb_viewer_core_test PRIVATE
+  NB_GOLDEN_DIFFS_DIR="${PROJECT_SOURCE_DIR}/tests/golden_diffs")
 
 nubuck_add_gtest(nb_viewer_selection_test LABELS viewer
   SOURCES selection_tool_test.cpp

@@ -39,8 +39,8 @@ std::string goldenText(const MeshGraph& g) {
     const auto faces = byId(g.faceIds(), g.faceStates());
     for (const auto& [id, s] : vertices) {
         const glm::dvec3 p = g.position(s);
-        out += "v " + std::to_string(id) + " " + goldenNumber(p.x) + " " + goldenNumber(p.y) +
-               " " + goldenNumber(p.z);
+        out += "v " + std::to_string(id) + " " + goldenNumber(p.x) + " " + goldenNumber(p.y) + " " +
+               goldenNumber(p.z);
         if (const std::string_view exact = g.exact(s); !exact.empty()) {
             std::string xyz(exact);
             std::replace(xyz.begin(), xyz.end(), '\n', ' ');
@@ -51,8 +51,8 @@ std::string goldenText(const MeshGraph& g) {
     const auto vertexIds = g.vertexIds();
     const auto endpoints = g.edgeEndpoints();
     for (const auto& [id, s] : edges) {
-        out += "e " + std::to_string(id) + " " + std::to_string(vertexIds[endpoints[2 * s]]) +
-               " " + std::to_string(vertexIds[endpoints[2 * s + 1]]) + "\n";
+        out += "e " + std::to_string(id) + " " + std::to_string(vertexIds[endpoints[2 * s]]) + " " +
+               std::to_string(vertexIds[endpoints[2 * s + 1]]) + "\n";
     }
     std::vector<Slot> cycle;
     for (const auto& [id, s] : faces) {
