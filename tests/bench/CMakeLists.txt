@@ -17,10 +17,10 @@ add_executable(nubuck-bench
   raw_zmq_baseline.cpp raw_zmq_baseline.h
   video_benchmark.cpp video_benchmark.h
   viewer_benchmarks.cpp viewer_benchmarks.h
-  bench_config.h child_process.h torus_mesh.h torus_world.h)
+  bench_config.h torus_mesh.h torus_world.h)
 nubuck_set_defaults(nubuck-bench)
 target_include_directories(nubuck-bench PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene nb_viewer_headless nb_test_browser cppzmq)
+target_link_libraries(nubuck-bench PRIVATE nbclient nb_viewer_core nb_viewer_net nb_viewer_scene nb_viewer_headless nb_test_browser nb_test_support cppzmq)
 # The benchmark needs the viewer it measures.
 add_dependencies(nubuck-bench nubuck nubuck-relay)
 # The operator figures: the operator host process and its bare CGAL baselines.

@@ -133,7 +133,7 @@ int run(int argc, char** argv) {
         return 2;
     }
 
-    config.selfBinary = harness::selfExecutable();
+    config.selfBinary = testsupport::selfExecutable();
     if (config.viewerBinary.empty()) {
         const char* env = std::getenv("NUBUCK_VIEWER_BINARY");
         config.viewerBinary = env && *env ? env : besideSelf(config.selfBinary, "nubuck");

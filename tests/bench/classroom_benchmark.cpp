@@ -72,19 +72,19 @@ std::optional<nb::Session> connect(const std::string& endpoint, const std::strin
 // order). Students are asked for the marker only, so a probe costs no world hash.
 struct Classroom {
     const BenchConfig& config;
-    harness::TempDir dir;
+    testsupport::TempDir dir;
     std::string error;
     int port = 0;
-    std::optional<harness::ChildProcess> presenter;
+    std::optional<testsupport::ChildProcess> presenter;
     std::optional<nb::Session> teacher;
     nb::Graph graph;
     nb::MeshId mesh;
     nb::TextId marker;
     int moves = 0;
     std::string joinLine;  // the presenter's
-    std::vector<harness::ChildProcess> relays;
+    std::vector<testsupport::ChildProcess> relays;
     std::vector<std::string> relayLines;
-    std::vector<harness::ChildProcess> students;
+    std::vector<testsupport::ChildProcess> students;
     std::vector<nb::Session> watchers;
     std::vector<std::string> studentTraces;  // per watcher: its student's --lecture-trace
 
@@ -110,7 +110,7 @@ struct Classroom {
                                       "--no-operators",
                                       "--quiet",
                                       "--listen",
-                                      dir.ipc("p"),
+                                      dir.endpoint("p"),
                                       "--lecture",
                                       lecture,
                                       "--lecture-key",
@@ -121,12 +121,12 @@ struct Classroom {
                                       "--lecture-trace",
                                       tracePath("p")};
         argv.insert(argv.end(), presenterArguments.begin(), presenterArguments.end());
-        presenter = harness::ChildProcess::spawn(argv);
+        presenter = testsupport::ChildProcess::spawn(argv);
         if (!presenter) {
             error = "cannot start the presenter " + config.viewerBinary;
             return false;
         }
-        teacher = connect(dir.ipc("p"), "teacher", error);
+        teacher = connect(dir.endpoint("p"), "teacher", error);
         if (!teacher)
             return false;
         for (std::size_t i = 0; i < vertices; ++i) {
@@ -160,7 +160,7 @@ struct Classroom {
             JoinAddress a;
             a.endpoint = "tcp://127.0.0.1:" + std::to_string(relayPort);
             a.serverKey = keys.publicKey;
-            auto relay = harness::ChildProcess::spawn(
+            auto relay = testsupport::ChildProcess::spawn(
                 {config.relayBinary, "--from", joinLine, "--key", dir.path() + "/s.key", "--listen",
                  a.endpoint, "--relay-key", keyFile, "--allow", dir.path() + "/allow",
                  "--no-secret"});
@@ -182,9 +182,9 @@ struct Classroom {
     bool addStudents(std::size_t count, const std::string& line, std::size_t first) {
         for (std::size_t i = 0; i < count; ++i) {
             const std::string name = "s" + std::to_string(first + i);
-            auto student = harness::ChildProcess::spawn(
+            auto student = testsupport::ChildProcess::spawn(
                 {config.viewerBinary, "--headless", "--no-render", "--no-operators", "--quiet",
-                 "--listen", dir.ipc(name), "--join", line, "--key", dir.path() + "/s.key",
+                 "--listen", dir.endpoint(name), "--join", line, "--key", dir.path() + "/s.key",
                  "--lecture-trace", tracePath(name)});
             if (!student) {
                 error = "cannot start a student";
@@ -194,7 +194,7 @@ struct Classroom {
         }
         for (std::size_t i = 0; i < count; ++i) {
             const std::string name = "s" + std::to_string(first + i);
-            auto w = connect(dir.ipc(name), "probe", error);
+            auto w = connect(dir.endpoint(name), "probe", error);
             if (!w)
                 return false;
             watchers.push_back(std::move(*w));

@@ -104,14 +104,14 @@ void runEventBenchmark(const BenchConfig& config, Report& report) {
     auto fail = [&](const std::string& why) {
         report.notMeasured(name, description, "x", GoalKind::AtMost, 2.0, why);
     };
-    const harness::TempDir dir;
+    const testsupport::TempDir dir;
     viewer::ViewerCoreOptions options;
-    options.endpoint = dir.ipc("core");
+    options.endpoint = dir.endpoint("core");
     viewer::ViewerCore core(options);
     std::string error;
     if (!core.start(&error))
         return fail("viewer core: " + error);
-    std::optional<harness::ChildProcess> client = harness::ChildProcess::spawn(
+    std::optional<testsupport::ChildProcess> client = testsupport::ChildProcess::spawn(
         {config.selfBinary, "--helper", "event-client", "--endpoint", options.endpoint});
     if (!client)
         return fail("cannot start the event client helper");
@@ -167,13 +167,13 @@ void runEventBenchmark(const BenchConfig& config, Report& report) {
             return false;
         },
         std::chrono::milliseconds(30000));
-    client->waitFor(std::chrono::milliseconds(5000));
+    client->wait(std::chrono::milliseconds(5000));
     core.stop();
     if (handlerSecs < 0 || handled <= 0)
         return fail("the event client did not report its handler time");
 
-    const std::vector<double> raw = measureRawPingPongSecs(config.selfBinary, dir.ipc("raw"), 32,
-                                                           config.eventRoundTrips, error);
+    const std::vector<double> raw = measureRawPingPongSecs(config.selfBinary, dir.endpoint("raw"),
+                                                           32, config.eventRoundTrips, error);
     if (raw.empty())
         return fail("raw ping-pong: " + error);
     const double nubuckSecs = median(times);

@@ -87,13 +87,13 @@ class OperatorRig {
 public:
     bool start(const BenchConfig& config, std::string& error) {
         viewer::ViewerCoreOptions options;
-        options.endpoint = _dir.ipc("v");
+        options.endpoint = _dir.endpoint("v");
         _core = std::make_unique<ViewerCore>(options);
         if (!_core->start(&error)) {
             return false;
         }
-        _host = harness::ChildProcess::spawn({config.operatorsBinary},
-                                             {"NUBUCK_VIEWER=" + _core->endpoint()});
+        _host = testsupport::ChildProcess::spawn({config.operatorsBinary},
+                                                 {"NUBUCK_VIEWER=" + _core->endpoint()});
         if (!_host) {
             error = "cannot start " + config.operatorsBinary;
             return false;
@@ -150,9 +150,9 @@ public:
     }
 
 private:
-    harness::TempDir _dir;
+    testsupport::TempDir _dir;
     std::unique_ptr<ViewerCore> _core;
-    std::optional<harness::ChildProcess> _host;
+    std::optional<testsupport::ChildProcess> _host;
 };
 
 // What an operator asks for before it can compute: the selection and the world snapshot,

@@ -79,8 +79,8 @@ std::vector<double> measureRawTransferSecs(const std::string& selfBinary,
                                            const std::string& endpoint, std::size_t totalBytes,
                                            std::size_t chunkBytes, int repeats,
                                            std::string& error) {
-    std::optional<harness::ChildProcess> sink =
-        harness::ChildProcess::spawn({selfBinary, "--helper", "raw-sink", "--endpoint", endpoint});
+    std::optional<testsupport::ChildProcess> sink = testsupport::ChildProcess::spawn(
+        {selfBinary, "--helper", "raw-sink", "--endpoint", endpoint});
     if (!sink) {
         error = "cannot start the raw sink helper";
         return {};
@@ -118,7 +118,7 @@ std::vector<double> measureRawTransferSecs(const std::string& selfBinary,
         times.push_back(secondsSince(start));
     }
     dealer.send(zmq::buffer("Q", 1), zmq::send_flags::none);
-    sink->waitFor(std::chrono::milliseconds(5000));
+    sink->wait(std::chrono::milliseconds(5000));
     return times;
 }
 
@@ -129,8 +129,8 @@ std::vector<double> measureRawPingPongSecs(const std::string& selfBinary,
     zmq::socket_t router(context, zmq::socket_type::router);
     configure(router);
     router.bind(endpoint);
-    std::optional<harness::ChildProcess> echo =
-        harness::ChildProcess::spawn({selfBinary, "--helper", "raw-echo", "--endpoint", endpoint});
+    std::optional<testsupport::ChildProcess> echo = testsupport::ChildProcess::spawn(
+        {selfBinary, "--helper", "raw-echo", "--endpoint", endpoint});
     if (!echo) {
         error = "cannot start the raw echo helper";
         return {};
@@ -158,7 +158,7 @@ std::vector<double> measureRawPingPongSecs(const std::string& selfBinary,
     }
     router.send(zmq::buffer(routingId), zmq::send_flags::sndmore);
     router.send(zmq::buffer("Q", 1), zmq::send_flags::none);
-    echo->waitFor(std::chrono::milliseconds(5000));
+    echo->wait(std::chrono::milliseconds(5000));
     return times;
 }
 

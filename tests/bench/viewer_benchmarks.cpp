@@ -32,19 +32,19 @@ double secondsSince(Clock::time_point start) {
 
 // A running viewer process and a session connected to it.
 struct ViewerUnderTest {
-    harness::TempDir dir;
-    std::optional<harness::ChildProcess> process;
+    testsupport::TempDir dir;
+    std::optional<testsupport::ChildProcess> process;
     nb::Session session;
     std::string error;
 
     // `headless` false: the viewer's main window on the display of $DISPLAY.
     bool start(const BenchConfig& config, bool headless = true) {
-        const std::string endpoint = dir.ipc("v");
+        const std::string endpoint = dir.endpoint("v");
         std::vector<std::string> command = {config.viewerBinary, "--no-operators", "--quiet",
                                             "--listen", endpoint};
         if (headless)
             command.insert(command.begin() + 1, "--headless");
-        process = harness::ChildProcess::spawn(command);
+        process = testsupport::ChildProcess::spawn(command);
         if (!process) {
             error = "cannot start the viewer " + config.viewerBinary;
             return false;
@@ -159,10 +159,10 @@ void fullGraph(const BenchConfig& config, ViewerUnderTest& viewer, Report& repor
         if (!viewer.sync())
             return fail(viewer.error);
     }
-    const harness::TempDir rawDir;
+    const testsupport::TempDir rawDir;
     std::string error;
     const std::vector<double> raw = measureRawTransferSecs(
-        config.selfBinary, rawDir.ipc("raw"), wireBytes, 4u << 20, config.graphRepeats, error);
+        config.selfBinary, rawDir.endpoint("raw"), wireBytes, 4u << 20, config.graphRepeats, error);
     if (raw.empty())
         return fail("raw ZeroMQ baseline: " + error);
 
@@ -384,9 +384,10 @@ void dynamicMesh(const BenchConfig& config, ViewerUnderTest& viewer, Report& rep
     viewer.sync();
 
     std::string error;
-    const harness::TempDir rawDir;
-    const std::vector<double> raw = measureRawTransferSecs(
-        config.selfBinary, rawDir.ipc("raw"), updateBytes, 4u << 20, config.dynamicUpdates, error);
+    const testsupport::TempDir rawDir;
+    const std::vector<double> raw =
+        measureRawTransferSecs(config.selfBinary, rawDir.endpoint("raw"), updateBytes, 4u << 20,
+                               config.dynamicUpdates, error);
     if (raw.empty())
         return fail("raw ZeroMQ baseline: " + error);
     const std::optional<BareUpdateSecs> bare = bareUpdate(
@@ -435,8 +436,8 @@ void runGraphBenchmarks(const BenchConfig& config, Report& report) {
     dynamicMesh(config, viewer, report);
     viewer.session.close();
     viewer.process->signal(SIGTERM);
-    if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))
-        viewer.process->killAndWait();
+    if (!viewer.process->wait(std::chrono::milliseconds(5000)))
+        viewer.process->kill9();
 }
 
 namespace {
@@ -459,7 +460,7 @@ void measureViewerMemory(const BenchConfig& config, Report& report, bool headles
     shot.height = 64;
     shot.returnPng = true;
     const nb::Result<nb::Screenshot> warm = viewer.session.tryScreenshot(shot);
-    const std::optional<std::uint64_t> before = harness::residentBytes(viewer.process->pid());
+    const std::optional<std::uint64_t> before = testsupport::residentBytes(viewer.process->pid());
 
     const TorusGrid grid = TorusGrid::withTriangles(config.meshTriangles);
     nb::MeshId mesh;
@@ -478,7 +479,7 @@ void measureViewerMemory(const BenchConfig& config, Report& report, bool headles
     std::this_thread::sleep_for(std::chrono::seconds(1));
     for (int frame = 0; frame < 2; ++frame)
         (void)viewer.session.tryScreenshot(shot);
-    const std::optional<std::uint64_t> after = harness::residentBytes(viewer.process->pid());
+    const std::optional<std::uint64_t> after = testsupport::residentBytes(viewer.process->pid());
     if (!before || !after)
         return report.notMeasured(name, description, "B", GoalKind::AtMost, 150,
                                   "cannot read VmRSS of the viewer");
@@ -504,8 +505,8 @@ void measureViewerMemory(const BenchConfig& config, Report& report, bool headles
     (void)mesh;
     viewer.session.close();
     viewer.process->signal(SIGTERM);
-    if (!viewer.process->waitFor(std::chrono::milliseconds(5000)))
-        viewer.process->killAndWait();
+    if (!viewer.process->wait(std::chrono::milliseconds(5000)))
+        viewer.process->kill9();
 }
 
 }  // namespace

@@ -21,15 +21,14 @@ add_executable(nubuck-robustness-client robustness_client.cpp)
 nubuck_set_defaults(nubuck-robustness-client)
 target_link_libraries(nubuck-robustness-client PRIVATE nbclient)
 
-set(viewer_helpers "${PROJECT_SOURCE_DIR}/tests/bench")
 nubuck_add_gtest(nb_robustness_hostile_test LABELS robustness TIMEOUT 300
   SOURCES hostile_input_test.cpp viewer_fixture.h
-  LIBRARIES nb_test_frames nbclient cppzmq)
+  LIBRARIES nb_test_frames nb_test_support nbclient cppzmq)
 nubuck_add_gtest(nb_robustness_fault_test LABELS robustness TIMEOUT 300
   SOURCES fault_injection_test.cpp viewer_fixture.h
-  LIBRARIES nbclient)
+  LIBRARIES nb_test_support nbclient)
 foreach(t nb_robustness_hostile_test nb_robustness_fault_test)
-  target_include_directories(${t} PRIVATE "${viewer_helpers}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(${t} nubuck nubuck-robustness-client)
   target_compile_definitions(${t} PRIVATE "NB_VIEWER_BINARY=\"$<TARGET_FILE:nubuck>\""
     "NB_BIN_DIR=\"${NUBUCK_BIN_DIR}\"")

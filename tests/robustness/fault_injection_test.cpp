@@ -31,7 +31,7 @@ std::vector<nb::MeshSnapshot> othersMeshes(const nb::Snapshot& s, nb::ClientInst
 
 TEST(FaultInjectionTest, KilledClientLeavesItsWorldAndOthersCanConnect) {
     TempDir dir;
-    ViewerProcess viewer(dir.ipc("v"));
+    ViewerProcess viewer(dir.endpoint("v"));
     ASSERT_TRUE(viewer.start());
     nb::Result<nb::Session> observer = connectClient(viewer.endpoint(), "observer");
     ASSERT_TRUE(observer.ok()) << observer.error().describe();
@@ -56,7 +56,7 @@ TEST(FaultInjectionTest, KilledClientLeavesItsWorldAndOthersCanConnect) {
         },
         30s));
     std::this_thread::sleep_for(200ms);  // let it stream: the kill lands mid-stream
-    client->killAndWait();
+    client->kill9();
 
     // The viewer notices (socket disconnect or heartbeat timeout) and keeps the mesh.
     nb::MeshSnapshot after;
@@ -129,10 +129,10 @@ std::uint64_t referenceHash(const std::string& endpoint) {
 
 TEST(FaultInjectionTest, KilledViewerRestartedAtTheSameEndpointGetsTheSameWorld) {
     TempDir dir;
-    const std::uint64_t expected = referenceHash(dir.ipc("reference"));
+    const std::uint64_t expected = referenceHash(dir.endpoint("reference"));
     ASSERT_NE(expected, 0u);
 
-    const std::string endpoint = dir.ipc("v");
+    const std::string endpoint = dir.endpoint("v");
     ViewerProcess first(endpoint);
     ASSERT_TRUE(first.start());
     nb::Result<nb::Session> c = connectClient(endpoint, "restart-client");
@@ -165,7 +165,7 @@ TEST(FaultInjectionTest, KilledViewerRestartedAtTheSameEndpointGetsTheSameWorld)
 
 TEST(FaultInjectionTest, ClientOfADeadViewerExitsWithinTwoSeconds) {
     TempDir dir;
-    ViewerProcess viewer(dir.ipc("v"));
+    ViewerProcess viewer(dir.endpoint("v"));
     ASSERT_TRUE(viewer.start());
     std::optional<ChildProcess> client = ChildProcess::spawn(
         {robustnessClient(), "--endpoint", viewer.endpoint(), "--name", "orphan"});
@@ -192,9 +192,9 @@ TEST(FaultInjectionTest, ClientOfADeadViewerExitsWithinTwoSeconds) {
     ASSERT_TRUE(client->running()) << "the client died with its viewer";
     const auto start = Clock::now();
     client->signal(SIGTERM);
-    const std::optional<int> status = client->waitFor(2000ms);
+    const std::optional<int> status = client->wait(2000ms);
     ASSERT_TRUE(status.has_value()) << "the client did not exit within 2 s of its viewer's death";
-    EXPECT_TRUE(exitedCleanly(*status));
+    EXPECT_TRUE(*status == 0);
     EXPECT_LT(Clock::now() - start, 2s);
 }
 
@@ -209,7 +209,7 @@ namespace {
 // waiting call returns that error at once instead of waiting for the request timeout.
 TEST(FaultInjectionTest, RejectedQueryFailsPromptly) {
     TempDir dir;
-    ViewerProcess viewer(dir.ipc("v"));
+    ViewerProcess viewer(dir.endpoint("v"));
     ASSERT_TRUE(viewer.start());
     nb::Result<nb::Session> c = connectClient(viewer.endpoint(), "asker");
     ASSERT_TRUE(c.ok()) << c.error().describe();

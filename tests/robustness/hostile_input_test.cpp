@@ -136,7 +136,7 @@ private:
 class HostileInputTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        _viewer.emplace(_dir.ipc("v"));
+        _viewer.emplace(_dir.endpoint("v"));
         ASSERT_TRUE(_viewer->start());
         nb::Result<nb::Session> good = connectClient(_viewer->endpoint(), "well-behaved");
         ASSERT_TRUE(good.ok()) << good.error().describe();

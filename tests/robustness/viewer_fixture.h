@@ -14,6 +14,9 @@
 
 namespace nb::harness {
 
+using testsupport::ChildProcess;
+using testsupport::TempDir;
+
 // The test environment names the binaries; the build's own paths are the fallback, so a
 // test started by hand (or with a partial environment) still finds them.
 inline std::string viewerBinary() {
@@ -38,7 +41,7 @@ public:
     bool running() { return _process && _process->running(); }
     void kill9() {
         if (_process)
-            _process->killAndWait();
+            _process->kill9();
     }
     // SIGTERM, then SIGKILL if it does not end in 5 s. True only when it ended by itself
     // with exit status 0, as the viewer promises for SIGTERM: a crash, an abort (a
@@ -48,11 +51,11 @@ public:
         if (!_process)
             return true;
         _process->signal(SIGTERM);
-        if (const std::optional<int> status = _process->waitFor(std::chrono::milliseconds(5000))) {
-            _ended = describeWaitStatus(*status);
-            return exitedCleanly(*status);
+        if (const std::optional<int> code = _process->wait(std::chrono::milliseconds(5000))) {
+            _ended = testsupport::describeExitCode(*code);
+            return *code == 0;
         }
-        _process->killAndWait();
+        _process->kill9();
         _ended = "still running 5 s after SIGTERM (killed)";
         return false;
     }

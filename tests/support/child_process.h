@@ -1,8 +1,13 @@
-// ChildProcess: a real program started by a test (the viewer, a sample, a client), with
-// its output captured in a file, stopped politely or killed on demand, and always reaped.
+// ChildProcess: a real program started by a test or by the benchmark program (the
+// viewer, a sample, a client, a helper mode of the program itself), with its output
+// captured in a file or shared with ours, stopped politely or killed on demand, and
+// always reaped. Programs start with posix_spawn (never fork() in a process that already
+// runs ZeroMQ threads); a SIGINT or SIGTERM of this process (Ctrl-C, a timeout) takes the
+// children still running along instead of leaving orphans.
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +24,11 @@ public:
     /// std::runtime_error when the program cannot be started.
     ChildProcess(const std::string& program, const std::vector<std::string>& arguments,
                  const std::string& logPath, const std::vector<std::string>& environment = {});
+    /// Starts `argv[0]` (a path) with the rest of `argv`, its output shared with this
+    /// process's; `environment` as above. Returns nothing (and prints why) when the
+    /// program cannot be started.
+    static std::optional<ChildProcess> spawn(const std::vector<std::string>& argv,
+                                             const std::vector<std::string>& environment = {});
     ~ChildProcess();
     ChildProcess(ChildProcess&& other) noexcept;
     ChildProcess& operator=(ChildProcess&& other) noexcept;
@@ -32,16 +42,24 @@ public:
     std::optional<int> wait(std::chrono::milliseconds timeout);
     /// SIGTERM, then SIGKILL after `grace`; returns the exit code.
     int stop(std::chrono::milliseconds grace = std::chrono::milliseconds{5000});
-    /// SIGKILL at once (a crash, as far as peers can tell).
+    /// SIGKILL at once (a crash, as far as peers can tell), then reaps it.
     void kill9();
+    /// Sends `sig` to a running process.
+    void signal(int sig) const;
     /// What the process wrote so far.
     std::string output() const;
 
 private:
+    // Starts the program; `logPath` empty = output shared with ours. Returns the error.
+    int start(const std::vector<std::string>& argv, const std::vector<std::string>& environment);
+
     pid_t _pid = -1;
     std::optional<int> _exitCode;
     std::string _logPath;
 };
+
+/// An exit code of wait() in words: "exited with status 1", "killed by signal 6 (Aborted)".
+std::string describeExitCode(int exitCode);
 
 /// A fresh private directory under $TMPDIR, removed with everything in it on destruction.
 class TempDir {
@@ -69,5 +87,11 @@ std::string requiredEnv(const char* name);
 ChildProcess startViewer(const TempDir& dir, const std::string& endpoint,
                          bool withOperators = false,
                          const std::vector<std::string>& extraArguments = {});
+
+/// VmRSS of `pid` in bytes (from /proc/<pid>/status), or nothing when it cannot be read.
+std::optional<std::uint64_t> residentBytes(pid_t pid);
+
+/// The path of the running executable (for starting ourselves in a helper mode).
+std::string selfExecutable();
 
 }  // namespace nb::testsupport
