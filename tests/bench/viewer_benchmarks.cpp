@@ -1,6 +1,7 @@
 #include "viewer_benchmarks.h"
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>

@@ -4,6 +4,7 @@
 // libnbclient sessions to it.
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <optional>
 #include <string>

@@ -171,5 +171,23 @@ TEST(OpenHashTable, AdoptsAndReleasesStorage) {
     EXPECT_EQ(set.size(), 0u);
 }
 
+// Inserts rehash O(log n) times at any load limit (a table at 50 % once grew by two
+// entries per rehash).
+TEST(OpenHashTable, GrowsGeometrically) {
+    auto hashOf = [](std::uint64_t stored) { return mixHash(stored); };
+    OpenHashTable<std::uint64_t, KeyTraits> set;
+    std::size_t rehashes = 0, capacity = 0;
+    for (std::uint64_t k = 1; k <= 100000; ++k) {
+        ASSERT_TRUE(set.insertUnique(
+            mixHash(k), k, [k](std::uint64_t s) { return s == k; }, hashOf));
+        if (set.capacity() != capacity) {
+            capacity = set.capacity();
+            ++rehashes;
+        }
+    }
+    EXPECT_LE(rehashes, 30u);  // 1.5x per rehash at 50 %: about 22
+    EXPECT_LE(set.capacity(), 100000u * 4);
+}
+
 }  // namespace
 }  // namespace nb::viewer

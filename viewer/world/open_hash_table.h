@@ -152,10 +152,12 @@ private:
         return used * 100 > _table.size() * Traits::kMaxLoadPercent;
     }
 
+    // Past the load limit, grows to twice the live entries' share of it (at 75 %: to
+    // twice the live entries), so inserts rehash O(log n) times.
     template <class HashOf>
     void growForOneMore(HashOf& hashOf) {
         if (overLoad(_used + 1)) {
-            rehash(std::max<std::size_t>(16, (_size + 1) * 2), hashOf);
+            rehash(std::max<std::size_t>(16, (_size + 1) * 150 / Traits::kMaxLoadPercent), hashOf);
         }
     }
 
