@@ -118,6 +118,7 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
 std::optional<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& argv,
                                                 const std::vector<std::string>& environment) {
     ChildProcess child;
+    child._killAtEnd = true;
     if (const int rc = child.start(argv, environment); rc != 0) {
         std::fprintf(stderr, "cannot start %s: %s\n", argv[0].c_str(), std::strerror(rc));
         return std::nullopt;
@@ -126,22 +127,33 @@ std::optional<ChildProcess> ChildProcess::spawn(const std::vector<std::string>& 
 }
 
 ChildProcess::~ChildProcess() {
-    if (_pid > 0 && !_exitCode)
-        stop(std::chrono::milliseconds{2000});
+    end();
+}
+
+void ChildProcess::end() {
+    if (_pid > 0 && !_exitCode) {
+        if (_killAtEnd)
+            kill9();
+        else
+            stop(std::chrono::milliseconds{2000});
+    }
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : _pid(other._pid), _exitCode(other._exitCode), _logPath(std::move(other._logPath)) {
+    : _pid(other._pid),
+      _exitCode(other._exitCode),
+      _logPath(std::move(other._logPath)),
+      _killAtEnd(other._killAtEnd) {
     other._pid = -1;
 }
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     if (this != &other) {
-        if (_pid > 0 && !_exitCode)
-            stop(std::chrono::milliseconds{2000});
+        end();
         _pid = other._pid;
         _exitCode = other._exitCode;
         _logPath = std::move(other._logPath);
+        _killAtEnd = other._killAtEnd;
         other._pid = -1;
     }
     return *this;

@@ -26,7 +26,8 @@ public:
                  const std::string& logPath, const std::vector<std::string>& environment = {});
     /// Starts `argv[0]` (a path) with the rest of `argv`, its output shared with this
     /// process's; `environment` as above. Returns nothing (and prints why) when the
-    /// program cannot be started.
+    /// program cannot be started. Such a process still running at destruction is killed
+    /// at once (SIGKILL), not stopped politely.
     static std::optional<ChildProcess> spawn(const std::vector<std::string>& argv,
                                              const std::vector<std::string>& environment = {});
     ~ChildProcess();
@@ -52,10 +53,13 @@ public:
 private:
     // Starts the program; `logPath` empty = output shared with ours. Returns the error.
     int start(const std::vector<std::string>& argv, const std::vector<std::string>& environment);
+    // Ends a process still running when the object goes: politely (stop()) or at once.
+    void end();
 
     pid_t _pid = -1;
     std::optional<int> _exitCode;
     std::string _logPath;
+    bool _killAtEnd = false;  // spawn(): SIGKILL at once, as helpers need no goodbye
 };
 
 /// An exit code of wait() in words: "exited with status 1", "killed by signal 6 (Aborted)".
