@@ -1,6 +1,6 @@
 # The benchmark's smoke test: runs `nubuck-bench --size small --json <file>`, which must
-# finish within 60 s, and checks that the file is valid JSON with every figure named, with
-# a unit, and either measured (a number) or explained (a note saying why not). Times, and
+# finish within 120 s (about 50 s on a loaded 2-core machine), and checks that the file is
+# valid JSON with every figure named, with a unit, and either measured (a number) or explained (a note saying why not). Times, and
 # ratios, are measured only when positive: a zero is a frame that was never drawn or a
 # clock that never ran, not a result.
 # Usage: cmake -DBENCH=<nubuck-bench> -DWORK_DIR=<dir> -P bench_smoke_test.cmake
@@ -10,7 +10,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 set(json "${WORK_DIR}/bench.json")
 string(TIMESTAMP start "%s")
 execute_process(COMMAND "${BENCH}" --size small --json "${json}"
-  RESULT_VARIABLE status OUTPUT_VARIABLE table ERROR_VARIABLE errors TIMEOUT 60)
+  RESULT_VARIABLE status OUTPUT_VARIABLE table ERROR_VARIABLE errors TIMEOUT 120)
 string(TIMESTAMP end "%s")
 math(EXPR seconds "${end} - ${start}")
 message("${table}")
