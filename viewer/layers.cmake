@@ -13,4 +13,9 @@ set(NUBUCK_VIEWER_ALLOWED_scene world core render input)
 set(NUBUCK_VIEWER_ALLOWED_tools world core input)
 set(NUBUCK_VIEWER_ALLOWED_headless world core render video input scene)
 set(NUBUCK_VIEWER_ALLOWED_ui world core render video input scene tools headless)
+# GL declarations (libepoxy, <GL/...>, <GLES...>) stay inside render/'s sources: the render
+# headers hand GL names around as GlName (render/gl_name.h), so whoever fills a RenderScene
+# compiles and tests without GL. No header includes GL except these, which only render/'s .cpp
+# files include.
+set(NUBUCK_VIEWER_GL_HEADERS render/gl_read_back.h)
 set(NUBUCK_VIEWER_ALLOWED_app world net core web render video input scene tools headless ui)

@@ -1,5 +1,6 @@
 # Renderer tests (label `render`). *GlTest* tests need a GL context; they make their own
-# with EGL surfaceless, so they need no display. camera_test is pure math.
+# with EGL surfaceless, so they need no display. camera_test is pure math, scene_sync_test
+# needs no GL.
 nubuck_add_gtest(nb_render_shader_test LABELS render
   SOURCES shader_compile_gl_test.cpp
   LIBRARIES nb_viewer_render nb_shaders)
@@ -29,6 +30,11 @@ nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   LIBRARIES nb_viewer_scene Qt6::Gui)
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
+# The scene sync without GL: render meshes keep their writes queued until a renderer uploads
+# them, so this runs anywhere (no context, no display).
+nubuck_add_gtest(nb_render_scene_sync_pure_test LABELS render viewer
+  SOURCES scene_sync_test.cpp
+  LIBRARIES nb_viewer_scene)
 nubuck_add_gtest(nb_render_svg_export_test LABELS render
   SOURCES svg_export_test.cpp
   LIBRARIES nb_viewer_scene Qt6::Gui)

@@ -2,7 +2,9 @@
 # layer may use (viewer/layers.cmake), through the one include root "viewer/<folder>/...".
 # A quoted include with any other root ("render/x.h", "ui/x.h") fails as well, and so does
 # a file that opens another layer's namespace (a folder's code lives in nb::viewer or in
-# nb::viewer::<folder>). A scratch tree with bad files must fail the same check, so the
+# nb::viewer::<folder>). GL headers stay inside render/'s sources: only render's .cpp files
+# and the headers of NUBUCK_VIEWER_GL_HEADERS include them, and only render's .cpp files
+# include those headers, so render_scene.h and everything it includes stay GL-free. A scratch tree with bad files must fail the same check, so the
 # check itself is tested.
 #   cmake -DVIEWER_DIR=<viewer> -DWORK_DIR=<dir> -P this
 cmake_minimum_required(VERSION 3.25)
@@ -40,6 +42,17 @@ function(check_tree dir out)
           list(APPEND violations "${rel} (layer ${layer}) opens namespace nb::viewer::${name}")
         endif()
       endforeach()
+      file(RELATIVE_PATH rel "${dir}" "${file}")
+      file(STRINGS "${file}" gl REGEX "^[ \t]*#[ \t]*include[ \t]*<(epoxy/|GL/|GLES)")
+      if(gl AND NOT (layer STREQUAL "render" AND (file MATCHES "\\.cpp$" OR rel IN_LIST NUBUCK_VIEWER_GL_HEADERS)))
+        list(APPEND violations "${rel} (layer ${layer}) includes GL outside render's sources")
+      endif()
+      foreach(line IN LISTS includes)
+        string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"viewer/([^\"]*)\".*$" "\\1" path "${line}")
+        if(path IN_LIST NUBUCK_VIEWER_GL_HEADERS AND NOT (layer STREQUAL "render" AND file MATCHES "\\.cpp$"))
+          list(APPEND violations "${rel} (layer ${layer}) includes the GL header ${path}")
+        endif()
+      endforeach()
       file(STRINGS "${file}" protos REGEX "#[ \t]*include[ \t]*\"nubuck/v1/")
       if(protos AND NOT layer STREQUAL "net")
         file(RELATIVE_PATH rel "${dir}" "${file}")
@@ -75,10 +88,18 @@ file(MAKE_DIRECTORY "${WORK_DIR}/bad_viewer/world" "${WORK_DIR}/bad_viewer/scene
 file(WRITE "${WORK_DIR}/bad_viewer/world/leaky.h" "#pragma once\n#include \"viewer/render/renderer.h\"\n")
 file(WRITE "${WORK_DIR}/bad_viewer/scene/rooted.cpp" "#include \"render/renderer.h\"\n")
 file(WRITE "${WORK_DIR}/bad_viewer/scene/stranger.h" "#pragma once\nnamespace nb::viewer::ui {\n}\n")
+# ... and GL leaking out of render's sources: into the scene's data, through an internal GL
+# header, or into another layer.
+file(MAKE_DIRECTORY "${WORK_DIR}/bad_viewer/render")
+file(WRITE "${WORK_DIR}/bad_viewer/render/render_scene.h" "#pragma once\n#include <epoxy/gl.h>\n")
+file(WRITE "${WORK_DIR}/bad_viewer/render/render_mesh.h" "#pragma once\n#include \"viewer/render/gl_read_back.h\"\n")
+file(WRITE "${WORK_DIR}/bad_viewer/scene/drawing.cpp" "#include <GL/gl.h>\n")
+file(WRITE "${WORK_DIR}/bad_viewer/render/gl_read_back.h" "#pragma once\n#include <epoxy/gl.h>\n")
+file(WRITE "${WORK_DIR}/bad_viewer/render/renderer.cpp" "#include \"viewer/render/gl_read_back.h\"\n#include <epoxy/gl.h>\n")
 file(WRITE "${WORK_DIR}/bad_viewer/scene/own.h" "#pragma once\nnamespace nb::viewer::scene {\n}\n")
 check_tree("${WORK_DIR}/bad_viewer" bad)
 list(LENGTH bad badCount)
-if(NOT badCount EQUAL 3)
-  message(FATAL_ERROR "the layer check found ${badCount} of the 3 bad files in a scratch tree: ${bad}")
+if(NOT badCount EQUAL 6)
+  message(FATAL_ERROR "the layer check found ${badCount} of the 6 bad files in a scratch tree: ${bad}")
 endif()
-message(STATUS "viewer layers checked: every include stays in its layer's allow-list")
+message(STATUS "viewer layers checked: every include stays in its layer's allow-list, GL in render's sources")

@@ -14,6 +14,8 @@ add_library(nb_viewer_render STATIC
   frame_look.h
   frame_stats.h
   frame_timing.cpp frame_timing.h
+  gl_name.cpp gl_name.h
+  gl_read_back.h
   gpu_buffer.cpp gpu_buffer.h
   offscreen_renderer.cpp offscreen_renderer.h
   readable_detail.h

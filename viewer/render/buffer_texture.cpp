@@ -1,5 +1,7 @@
 #include "viewer/render/buffer_texture.h"
 
+#include <epoxy/gl.h>
+
 namespace nb::viewer::render {
 
 void BufferTexture::upload(std::span<const std::byte> bytes) {

@@ -22,17 +22,17 @@ public:
     void upload(std::span<const std::byte> bytes);
     /// The texture, reading the buffer as `format`. Binds GL_TEXTURE_BUFFER of the active
     /// unit to 0 when it has to re-point it.
-    GLuint texture(GLenum format);
+    GlName texture(GlEnum format);
     std::uint64_t gpuBytes() const { return _buffer.capacity(); }
 
     /// Hands the GL names to the caller for deletion and forgets them.
-    void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures);
+    void takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& textures);
 
 private:
     GpuBuffer _buffer;
-    GLuint _texture = 0;
+    GlName _texture = 0;
     std::uint64_t _boundGeneration = ~std::uint64_t{0};
-    GLenum _boundFormat = GL_NONE;
+    GlEnum _boundFormat = 0;  // GL_NONE
 };
 
 }  // namespace nb::viewer::render

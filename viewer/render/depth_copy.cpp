@@ -1,5 +1,7 @@
 #include "viewer/render/depth_copy.h"
 
+#include <epoxy/gl.h>
+
 namespace nb::viewer::render {
 
 bool DepthCopy::copy(glm::ivec2 sizePx) {

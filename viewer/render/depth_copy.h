@@ -1,6 +1,8 @@
 #pragma once
 
-#include <epoxy/gl.h>
+#include "viewer/render/gl_name.h"
+
+#include <cstdint>
 
 #include <glm/vec2.hpp>
 
@@ -22,16 +24,16 @@ public:
     /// texture and binds that framebuffer again. Returns false when the GL cannot make
     /// or fill the copy.
     bool copy(glm::ivec2 sizePx);
-    GLuint texture() const { return _texture; }
+    GlName texture() const { return _texture; }
 
     /// Deletes the GL objects. Context must be current.
     void releaseGl();
 
 private:
     glm::ivec2 _sizePx{0, 0};
-    GLenum _format = 0;
-    GLuint _texture = 0;
-    GLuint _framebuffer = 0;
+    GlEnum _format = 0;
+    GlName _texture = 0;
+    GlName _framebuffer = 0;
 };
 
 }  // namespace nb::viewer::render

@@ -1,5 +1,7 @@
 #include "viewer/render/depth_peel_targets.h"
 
+#include <epoxy/gl.h>
+
 #include <initializer_list>
 
 namespace nb::viewer::render {

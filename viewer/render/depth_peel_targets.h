@@ -1,6 +1,8 @@
 #pragma once
 
-#include <epoxy/gl.h>
+#include "viewer/render/gl_name.h"
+
+#include <cstdint>
 
 #include <glm/vec2.hpp>
 
@@ -35,11 +37,11 @@ public:
     /// Binds the framebuffer of the accumulated layers.
     void bindAccumulation() const;
 
-    GLuint opaqueDepthTexture() const { return _textures[kOpaqueDepth]; }
+    GlName opaqueDepthTexture() const { return _textures[kOpaqueDepth]; }
     /// The depth texture layer `layer` writes (the next layer reads it).
-    GLuint layerDepthTexture(int layer) const { return _textures[kLayerDepth + layer % 2]; }
-    GLuint layerColorTexture() const { return _textures[kLayerColor]; }
-    GLuint accumulationTexture() const { return _textures[kAccumulation]; }
+    GlName layerDepthTexture(int layer) const { return _textures[kLayerDepth + layer % 2]; }
+    GlName layerColorTexture() const { return _textures[kLayerColor]; }
+    GlName accumulationTexture() const { return _textures[kAccumulation]; }
 
     /// Deletes the GL objects. Context must be current.
     void releaseGl();
@@ -49,8 +51,8 @@ private:
     enum Framebuffer { kOpaqueFbo, kLayerFbo, kLayerFbo2, kAccumulationFbo, kFramebuffers };
 
     glm::ivec2 _sizePx{0, 0};
-    GLuint _textures[kTextures] = {};
-    GLuint _framebuffers[kFramebuffers] = {};
+    GlName _textures[kTextures] = {};
+    GlName _framebuffers[kFramebuffers] = {};
 };
 
 }  // namespace nb::viewer::render

@@ -1,6 +1,7 @@
 #include "viewer/render/egl_headless_context.h"
 
 #include <epoxy/egl.h>
+#include <epoxy/gl.h>
 
 #include <cstdio>
 #include <cstdlib>

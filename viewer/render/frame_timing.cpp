@@ -1,5 +1,7 @@
 #include "viewer/render/frame_timing.h"
 
+#include <epoxy/gl.h>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>

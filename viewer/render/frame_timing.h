@@ -63,9 +63,9 @@ public:
 
 private:
     ShaderProgram _program;
-    GLuint _vertexArray = 0;
-    GLuint _buffers[2] = {0, 0};
-    GLsizei _indexCount = 0;
+    GlName _vertexArray = 0;
+    GlName _buffers[2] = {0, 0};
+    std::int32_t _indexCount = 0;  // a GLsizei
 };
 
 }  // namespace nb::viewer::render

@@ -1,5 +1,7 @@
 #include "viewer/render/gpu_buffer.h"
 
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <cassert>
 #include <utility>
@@ -37,6 +39,23 @@ void GpuBuffer::write(std::size_t offset, std::span<const std::byte> data) {
         }
     }
     _pending.push_back({offset, std::vector<std::byte>(data.begin(), data.end())});
+}
+
+bool GpuBuffer::readQueued(std::size_t offset, std::span<std::byte> out) const {
+    if (offset + out.size() > _size) {
+        return false;
+    }
+    // Later writes win; a byte is known once some write covered it.
+    std::vector<bool> covered(out.size(), false);
+    for (const PendingWrite& w : _pending) {
+        const std::size_t begin = std::max(offset, w.offset);
+        const std::size_t end = std::min(offset + out.size(), w.offset + w.bytes.size());
+        for (std::size_t at = begin; at < end; ++at) {
+            out[at - offset] = w.bytes[at - w.offset];
+            covered[at - offset] = true;
+        }
+    }
+    return std::find(covered.begin(), covered.end(), false) == covered.end();
 }
 
 void GpuBuffer::flush() {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <epoxy/gl.h>
+#include "viewer/render/gl_name.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -42,8 +42,14 @@ public:
     /// Expects a current GL context (the same one every time).
     void flush();
 
+    /// Copies the bytes at `offset` as the queued writes leave them into `out`; false unless
+    /// queued writes cover every byte (bytes already flushed are not kept on the CPU).
+    /// Before the first flush this is the whole content, which lets a test read what a mesh
+    /// holds without a GL context.
+    bool readQueued(std::size_t offset, std::span<std::byte> out) const;
+
     /// The GL name (0 before the first flush). Changes when the buffer grows.
-    GLuint id() const { return _id; }
+    GlName id() const { return _id; }
     std::uint64_t generation() const { return _generation; }
 
     /// Bytes sent from the CPU to GL so far (glBufferData + glBufferSubData payloads).
@@ -53,7 +59,7 @@ public:
 
     /// Hands the GL name to the caller for deletion (with a context current) and forgets
     /// it with all queued data; the buffer is then empty.
-    GLuint takeGlName();
+    GlName takeGlName();
 
 private:
     struct PendingWrite {
@@ -61,7 +67,7 @@ private:
         std::vector<std::byte> bytes;
     };
 
-    GLuint _id = 0;
+    GlName _id = 0;
     std::size_t _size = 0;
     std::size_t _capacity = 0;
     std::size_t _gpuValidBytes = 0;  // prefix of the GL buffer that holds real data
@@ -70,20 +76,5 @@ private:
     std::uint64_t _uploadedBytes = 0;
     std::uint64_t _subDataCalls = 0;
 };
-
-/// Reads the first `count` values of type T of the GL buffer `buffer` (0 or count 0: that
-/// many zero values). For the rare CPU work on a mesh whose data lives only on the GPU.
-/// Expects a current context; leaves GL_COPY_READ_BUFFER unbound.
-template <typename T>
-std::vector<T> readGlBuffer(GLuint buffer, std::size_t count) {
-    std::vector<T> values(count);
-    if (buffer != 0 && count > 0) {
-        glBindBuffer(GL_COPY_READ_BUFFER, buffer);
-        glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(T)),
-                           values.data());
-        glBindBuffer(GL_COPY_READ_BUFFER, 0);
-    }
-    return values;
-}
 
 }  // namespace nb::viewer::render

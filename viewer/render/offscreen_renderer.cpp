@@ -1,5 +1,7 @@
 #include "viewer/render/offscreen_renderer.h"
 
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <cstring>
 #include <vector>

@@ -33,9 +33,9 @@ public:
 private:
     glm::ivec2 _size{0, 0};
     int _samples = 0;
-    GLuint _drawFbo = 0;
-    GLuint _resolveFbo = 0;
-    GLuint _renderbuffers[3] = {0, 0, 0};  // draw color, draw depth, resolve color
+    GlName _drawFbo = 0;
+    GlName _resolveFbo = 0;
+    GlName _renderbuffers[3] = {0, 0, 0};  // draw color, draw depth, resolve color
 };
 
 /// Options of an offscreen render.

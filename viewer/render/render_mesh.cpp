@@ -3,6 +3,8 @@
 #include "viewer/render/triangle_depth_order.h"
 #include "viewer/render/vertex_normals.h"
 
+#include <epoxy/gl.h>
+
 #include <array>
 #include <cassert>
 #include <limits>
@@ -10,6 +12,51 @@
 #include <glm/common.hpp>
 
 namespace nb::viewer::render {
+namespace {
+
+// Slots [first, first + count) of an array of T in `buffer`, from its queued writes.
+template <typename T>
+std::optional<std::vector<T>> readQueuedSlots(const GpuBuffer& buffer, std::uint32_t first,
+                                              std::uint32_t count) {
+    std::vector<T> values(count);
+    if (!buffer.readQueued(std::size_t{first} * sizeof(T), std::as_writable_bytes(std::span(values)))) {
+        return std::nullopt;
+    }
+    return values;
+}
+
+}  // namespace
+
+std::optional<std::vector<glm::vec3>> RenderMesh::queuedVertexPositions(std::uint32_t first,
+                                                                        std::uint32_t count) const {
+    return readQueuedSlots<glm::vec3>(_positions, first, count);
+}
+
+std::optional<std::vector<Rgba8>> RenderMesh::queuedVertexColors(std::uint32_t first,
+                                                                 std::uint32_t count) const {
+    return readQueuedSlots<Rgba8>(_vertexColors, first, count);
+}
+
+std::optional<std::vector<glm::uvec2>> RenderMesh::queuedEdges(std::uint32_t first,
+                                                               std::uint32_t count) const {
+    return readQueuedSlots<glm::uvec2>(_edges, first, count);
+}
+
+std::optional<std::vector<Rgba8>> RenderMesh::queuedEdgeColors(std::uint32_t first,
+                                                               std::uint32_t count) const {
+    return readQueuedSlots<Rgba8>(_edgeColors, first, count);
+}
+
+std::optional<std::vector<glm::uvec3>> RenderMesh::queuedTriangles(std::uint32_t first,
+                                                                   std::uint32_t count) const {
+    return readQueuedSlots<glm::uvec3>(_triangles, first, count);
+}
+
+std::optional<std::vector<Rgba8>> RenderMesh::queuedTriangleColors(std::uint32_t first,
+                                                                   std::uint32_t count) const {
+    return readQueuedSlots<Rgba8>(_triangleColors, first, count);
+}
+
 namespace {
 
 template <typename T>

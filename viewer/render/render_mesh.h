@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -182,6 +183,23 @@ public:
 
     RenderMeshStats stats() const;
 
+    /// What slots [first, first + count) hold, read from the writes that have not reached the
+    /// GPU yet; nullopt if some of those bytes were uploaded already or never written (the
+    /// mesh keeps no CPU copy of uploaded data). Before the first prepareGpu() this is the
+    /// mesh's whole content: tests of whoever fills the mesh read it without a GL context.
+    std::optional<std::vector<glm::vec3>> queuedVertexPositions(std::uint32_t first,
+                                                                std::uint32_t count) const;
+    std::optional<std::vector<Rgba8>> queuedVertexColors(std::uint32_t first,
+                                                         std::uint32_t count) const;
+    std::optional<std::vector<glm::uvec2>> queuedEdges(std::uint32_t first,
+                                                       std::uint32_t count) const;
+    std::optional<std::vector<Rgba8>> queuedEdgeColors(std::uint32_t first,
+                                                       std::uint32_t count) const;
+    std::optional<std::vector<glm::uvec3>> queuedTriangles(std::uint32_t first,
+                                                           std::uint32_t count) const;
+    std::optional<std::vector<Rgba8>> queuedTriangleColors(std::uint32_t first,
+                                                           std::uint32_t count) const;
+
     /// Uploads queued writes and (re)builds vertex arrays and texture buffers as needed;
     /// returns the bytes uploaded. With `xyzTexels` the corner and position textures read
     /// three values per texel (RGB32UI / RGB32F: GL 4.0 or ARB_texture_buffer_object_rgb32),
@@ -195,34 +213,34 @@ public:
     /// sort keys) and 4 on the GPU; prepareGpu() frees them once the style no longer asks
     /// for sorted triangles. Expects prepareGpu() done and the context current; binds
     /// GL_TEXTURE_BUFFER of the active texture unit to 0.
-    GLuint sortedTriangleTexture(const glm::mat4& viewFromLocal);
+    GlName sortedTriangleTexture(const glm::mat4& viewFromLocal);
     /// The vertices' normals for style.smoothNormals (see VertexNormals), computed again
     /// only when geometryVersion() changed: a buffer texture laid out like
     /// positionTexture(). While used it costs 12 bytes per vertex on the GPU; prepareGpu()
     /// frees it once the style no longer asks for smooth normals. Expects prepareGpu() done
     /// and the context current; binds GL_TEXTURE_BUFFER of the active texture unit to 0.
-    GLuint vertexNormalTexture();
+    GlName vertexNormalTexture();
     /// How often sortedTriangleTexture() sorted since sorting began (0 while not sorted).
     std::uint64_t triangleSortCount() const;
 
     /// Appends every GL buffer, vertex array and texture name this mesh owns to the
     /// lists, forgets them and empties the mesh. The caller deletes them with the context
     /// current (the scene defers this to the next frame).
-    void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& vertexArrays,
-                     std::vector<GLuint>& textures);
+    void takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& vertexArrays,
+                     std::vector<GlName>& textures);
 
-    GLuint edgeVertexArray() const { return _edgeVao; }
-    GLuint pointVertexArray() const { return _pointVao; }
-    GLuint triangleColorTexture() const { return _triangleColorTexture; }
-    GLuint edgeColorTexture() const { return _edgeColorTexture; }
+    GlName edgeVertexArray() const { return _edgeVao; }
+    GlName pointVertexArray() const { return _pointVao; }
+    GlName triangleColorTexture() const { return _triangleColorTexture; }
+    GlName edgeColorTexture() const { return _edgeColorTexture; }
     /// The edges' widths, one R32F texel per edge.
-    GLuint edgeWidthTexture() const { return _edgeWidthTexture; }
+    GlName edgeWidthTexture() const { return _edgeWidthTexture; }
     /// The triangles' vertex slots: texel t is triangle t's three (RGB32UI), or, without
     /// xyz texels, texel 3t + k is its corner k (R32UI); see prepareGpu().
-    GLuint triangleCornerTexture() const { return _triangleCornerTexture; }
+    GlName triangleCornerTexture() const { return _triangleCornerTexture; }
     /// The vertex positions: texel s is slot s's xyz (RGB32F), or, without xyz texels,
     /// texels 3s, 3s + 1, 3s + 2 are its coordinates (R32F); see prepareGpu().
-    GLuint positionTexture() const { return _positionTexture; }
+    GlName positionTexture() const { return _positionTexture; }
 
 private:
     std::uint64_t bufferGenerations() const;
@@ -244,13 +262,13 @@ private:
     GpuBuffer _triangles;
     GpuBuffer _triangleColors;
 
-    GLuint _edgeVao = 0;
-    GLuint _pointVao = 0;
-    GLuint _triangleColorTexture = 0;
-    GLuint _edgeColorTexture = 0;
-    GLuint _edgeWidthTexture = 0;
-    GLuint _triangleCornerTexture = 0;
-    GLuint _positionTexture = 0;
+    GlName _edgeVao = 0;
+    GlName _pointVao = 0;
+    GlName _triangleColorTexture = 0;
+    GlName _edgeColorTexture = 0;
+    GlName _edgeWidthTexture = 0;
+    GlName _triangleCornerTexture = 0;
+    GlName _positionTexture = 0;
     std::uint64_t _boundGenerations = ~std::uint64_t{0};
     std::uint64_t _geometryVersion = 0;
     std::unique_ptr<TriangleDepthOrder> _depthOrder;  // only while sorted triangles are drawn

@@ -1,5 +1,7 @@
 #include "viewer/render/render_scene.h"
 
+#include <epoxy/gl.h>
+
 namespace nb::viewer::render {
 
 // GL names still held here leak with their context; the owner calls releaseGl() while

@@ -56,7 +56,7 @@ public:
     void placeLabel(RenderLabelId id, glm::vec3 anchor, bool visible);
     std::size_t labelCount() const { return _labels.size(); }
     /// Visits every visible label with its texture (uploaded by prepareGpu), in id order.
-    void forEachLabel(const std::function<void(const RenderLabel&, GLuint texture)>& visit) const;
+    void forEachLabel(const std::function<void(const RenderLabel&, GlName texture)>& visit) const;
 
     /// Sum of every mesh's GL buffer bytes.
     std::uint64_t gpuBytes() const;
@@ -73,15 +73,15 @@ public:
 private:
     struct LabelEntry {
         RenderLabel label;
-        GLuint texture = 0;
+        GlName texture = 0;
         bool uploaded = false;
     };
 
     std::map<RenderMeshId, std::unique_ptr<RenderMesh>> _meshes;
     std::map<RenderLabelId, LabelEntry> _labels;
-    std::vector<GLuint> _deadBuffers;
-    std::vector<GLuint> _deadVertexArrays;
-    std::vector<GLuint> _deadTextures;
+    std::vector<GlName> _deadBuffers;
+    std::vector<GlName> _deadVertexArrays;
+    std::vector<GlName> _deadTextures;
 };
 
 }  // namespace nb::viewer::render

@@ -2,6 +2,8 @@
 
 #include "viewer/render/readable_detail.h"
 
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <deque>

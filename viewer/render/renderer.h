@@ -137,7 +137,7 @@ private:
     // Peels the faces of the depth-peeled transparent meshes and blends them over the
     // frame; false (nothing drawn) when the peeling targets cannot be made.
     bool peelTransparentFaces(RenderScene& scene, const FrameParams& params);
-    void drawFullViewport(GLuint texture, bool premultiply);
+    void drawFullViewport(GlName texture, bool premultiply);
     void drawGrid(const FrameParams& params);
 
     bool _initialized = false;
@@ -159,7 +159,7 @@ private:
     ShaderProgram _grid;
     ShaderProgram _gizmo;          // built when a gizmo is first drawn
     bool _gizmoFailed = false;     // its program failed to build: drawn without it
-    GLuint _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
+    GlName _emptyVertexArray = 0;  // core profile needs a bound VAO even for no attributes
     // Faces of a mesh larger than its buffer textures can address are not drawn.
     std::size_t _maxTextureBufferTexels = 0;
     bool _freedMemoryPending = false;  // the last frame uploaded a large mesh

@@ -1,5 +1,7 @@
 #include "viewer/render/shader_program.h"
 
+#include <epoxy/gl.h>
+
 #include <embedded_shaders.h>
 
 #include <utility>
@@ -137,5 +139,7 @@ GLint ShaderProgram::uniform(const char* name) {
     _uniforms.emplace(name, location);
     return location;
 }
+
+void ShaderProgram::use() const { glUseProgram(_program); }
 
 }  // namespace nb::viewer::render

@@ -1,6 +1,8 @@
 #pragma once
 
-#include <epoxy/gl.h>
+#include "viewer/render/gl_name.h"
+
+#include <cstdint>
 
 #include <string>
 #include <string_view>
@@ -39,15 +41,15 @@ public:
     void release();
 
     bool isValid() const { return _program != 0; }
-    GLuint id() const { return _program; }
-    void use() const { glUseProgram(_program); }
+    GlName id() const { return _program; }
+    void use() const;
 
     /// The location of `name`, or -1 when the program has no such active uniform.
-    GLint uniform(const char* name);
+    std::int32_t uniform(const char* name);
 
 private:
-    GLuint _program = 0;
-    std::unordered_map<std::string, GLint> _uniforms;
+    GlName _program = 0;
+    std::unordered_map<std::string, std::int32_t> _uniforms;
 };
 
 }  // namespace nb::viewer::render

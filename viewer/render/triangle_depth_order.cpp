@@ -1,4 +1,5 @@
 #include "viewer/render/triangle_depth_order.h"
+#include "viewer/render/gl_read_back.h"
 
 #include <algorithm>
 #include <bit>
@@ -16,8 +17,8 @@ std::uint32_t orderedBits(float value) {
 
 }  // namespace
 
-void TriangleDepthOrder::readCentroids(GLuint positionBuffer, std::uint32_t vertexCount,
-                                       GLuint triangleBuffer, std::uint32_t triangleCount) {
+void TriangleDepthOrder::readCentroids(GlName positionBuffer, std::uint32_t vertexCount,
+                                       GlName triangleBuffer, std::uint32_t triangleCount) {
     const auto positions = readGlBuffer<glm::vec3>(positionBuffer, vertexCount);
     const auto triangles = readGlBuffer<glm::uvec3>(triangleBuffer, triangleCount);
     _centroids.resize(triangleCount);
@@ -30,8 +31,8 @@ void TriangleDepthOrder::readCentroids(GLuint positionBuffer, std::uint32_t vert
     }
 }
 
-void TriangleDepthOrder::update(GLuint positionBuffer, std::uint32_t vertexCount,
-                                GLuint triangleBuffer, std::uint32_t triangleCount,
+void TriangleDepthOrder::update(GlName positionBuffer, std::uint32_t vertexCount,
+                                GlName triangleBuffer, std::uint32_t triangleCount,
                                 std::uint64_t geometryVersion, const glm::mat4& viewFromLocal) {
     // View-space z of a local point p is dot(depthAxis, p) + a constant of the view.
     const glm::vec3 depthAxis(viewFromLocal[0][2], viewFromLocal[1][2], viewFromLocal[2][2]);
@@ -56,7 +57,9 @@ void TriangleDepthOrder::update(GLuint positionBuffer, std::uint32_t vertexCount
     }
 }
 
-void TriangleDepthOrder::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures) {
+GlName TriangleDepthOrder::texture() { return _order.texture(GL_R32UI); }
+
+void TriangleDepthOrder::takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& textures) {
     _order.takeGlNames(buffers, textures);
     _centroids = {};
     _keys = {};

@@ -33,22 +33,22 @@ public:
     /// `positionBuffer` (`vertexCount` float xyz). Reads both back when `geometryVersion`
     /// differs from the previous call's. Expects both buffers uploaded; a slot beyond
     /// vertexCount counts as the origin.
-    void update(GLuint positionBuffer, std::uint32_t vertexCount, GLuint triangleBuffer,
+    void update(GlName positionBuffer, std::uint32_t vertexCount, GlName triangleBuffer,
                 std::uint32_t triangleCount, std::uint64_t geometryVersion,
                 const glm::mat4& viewFromLocal);
 
     /// R32UI buffer texture: texel i is the slot of the i-th triangle to draw. Binds
     /// GL_TEXTURE_BUFFER of the active unit to 0.
-    GLuint texture() { return _order.texture(GL_R32UI); }
+    GlName texture();
     std::uint64_t gpuBytes() const { return _order.gpuBytes(); }
     /// How often the triangles were sorted (a frame whose view did not turn sorts nothing).
     std::uint64_t sortCount() const { return _sortCount; }
 
     /// Hands the GL names to the caller for deletion and forgets everything.
-    void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures);
+    void takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& textures);
 
 private:
-    void readCentroids(GLuint positionBuffer, std::uint32_t vertexCount, GLuint triangleBuffer,
+    void readCentroids(GlName positionBuffer, std::uint32_t vertexCount, GlName triangleBuffer,
                        std::uint32_t triangleCount);
 
     std::vector<glm::vec3> _centroids;

@@ -1,4 +1,5 @@
 #include "viewer/render/vertex_normals.h"
+#include "viewer/render/gl_read_back.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -7,8 +8,8 @@
 
 namespace nb::viewer::render {
 
-GLuint VertexNormals::update(GLuint positionBuffer, std::uint32_t vertexCount,
-                             GLuint triangleBuffer, std::uint32_t triangleCount,
+GlName VertexNormals::update(GlName positionBuffer, std::uint32_t vertexCount,
+                             GlName triangleBuffer, std::uint32_t triangleCount,
                              std::uint64_t geometryVersion, bool xyzTexels) {
     if (geometryVersion != _geometryVersion) {
         _geometryVersion = geometryVersion;
@@ -31,7 +32,7 @@ GLuint VertexNormals::update(GLuint positionBuffer, std::uint32_t vertexCount,
     return _normals.texture(xyzTexels ? GL_RGB32F : GL_R32F);
 }
 
-void VertexNormals::takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures) {
+void VertexNormals::takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& textures) {
     _normals.takeGlNames(buffers, textures);
     _geometryVersion = ~std::uint64_t{0};
 }

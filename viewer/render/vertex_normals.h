@@ -27,13 +27,13 @@ public:
     /// xyz) when `geometryVersion` differs from the previous call's; `xyzTexels` as in
     /// RenderMesh::prepareGpu. Slots beyond vertexCount are skipped. Returns the texture;
     /// binds GL_TEXTURE_BUFFER of the active unit to 0.
-    GLuint update(GLuint positionBuffer, std::uint32_t vertexCount, GLuint triangleBuffer,
+    GlName update(GlName positionBuffer, std::uint32_t vertexCount, GlName triangleBuffer,
                   std::uint32_t triangleCount, std::uint64_t geometryVersion, bool xyzTexels);
 
     std::uint64_t gpuBytes() const { return _normals.gpuBytes(); }
 
     /// Hands the GL names to the caller for deletion and forgets everything.
-    void takeGlNames(std::vector<GLuint>& buffers, std::vector<GLuint>& textures);
+    void takeGlNames(std::vector<GlName>& buffers, std::vector<GlName>& textures);
 
 private:
     BufferTexture _normals;

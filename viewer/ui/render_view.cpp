@@ -1,5 +1,5 @@
-// The renderer's headers bring libepoxy's GL declarations; they must come before any Qt
-// OpenGL header, which then finds GL already declared.
+// The renderer's headers bring no GL declarations (GL stays inside render's sources), so
+// Qt's OpenGL headers may come in any order.
 #include "viewer/render/offscreen_renderer.h"
 #include "viewer/render/renderer.h"
 #include "viewer/scene/scene_grid.h"
