@@ -6,6 +6,7 @@
 
 #include "graph_access.h"
 #include "graph_encoder.h"
+#include "proto_convert.h"
 #include "nubuck/v1/graph.pb.h"
 
 namespace nb::detail {
@@ -42,17 +43,10 @@ Result<std::vector<std::uint32_t>> blockIds(const Block& block, std::size_t coun
     return ids;
 }
 
+// The attribute index of a wire kind (nb::ElementKind's value), -1 for none.
 int kindIndex(pb::ElementKind kind) {
-    switch (kind) {
-        case pb::ELEMENT_KIND_VERTEX:
-            return 0;
-        case pb::ELEMENT_KIND_EDGE:
-            return 1;
-        case pb::ELEMENT_KIND_FACE:
-            return 2;
-        default:
-            return -1;
-    }
+    const std::optional<ElementKind> k = fromProto(kind);
+    return k ? static_cast<int>(*k) : -1;
 }
 
 bool aliveKind(const Graph& g, int kind, std::uint32_t id) {

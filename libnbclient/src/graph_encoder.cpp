@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "graph_access.h"
+#include "proto_convert.h"
 #include "nubuck/v1/envelope.pb.h"
 
 namespace nb::detail {
@@ -17,15 +18,9 @@ using A = GraphAccess;
 
 constexpr std::size_t kEnvelopeOverhead = 32;
 
+// Attributes are kept per kind index, which is nb::ElementKind's value.
 pb::ElementKind wireKind(int kind) {
-    switch (kind) {
-        case 0:
-            return pb::ELEMENT_KIND_VERTEX;
-        case 1:
-            return pb::ELEMENT_KIND_EDGE;
-        default:
-            return pb::ELEMENT_KIND_FACE;
-    }
+    return toProto(static_cast<ElementKind>(kind));
 }
 
 // A set of ids: a bitmap when dense, a hash map when sparse. Values: 0 absent.

@@ -68,23 +68,6 @@ WidgetValue widgetValue(const pb::WidgetValue& v) {
     }
 }
 
-ErrorCode nbErrorCode(pb::ErrorCode code) {
-    switch (code) {
-        case pb::ERROR_CODE_UNKNOWN_ID:
-            return ErrorCode::UnknownId;
-        case pb::ERROR_CODE_DUPLICATE_ID:
-            return ErrorCode::DuplicateId;
-        case pb::ERROR_CODE_NOT_FINITE:
-            return ErrorCode::NotFinite;
-        case pb::ERROR_CODE_FRAME_TOO_LARGE:
-            return ErrorCode::FrameTooLarge;
-        case pb::ERROR_CODE_VERSION:
-            return ErrorCode::Refused;
-        default:
-            return ErrorCode::ViewerError;
-    }
-}
-
 Result<EventMessage> eventFrom(const pb::Event& e) {
     switch (e.kind_case()) {
         case pb::Event::kOperatorInvoked:
@@ -310,7 +293,7 @@ Result<IncomingMessage> decodeIncoming(std::string_view frame) {
             const auto& err = e.error();
             ViewerErrorMessage out;
             out.error =
-                Error{nbErrorCode(err.code()), err.message(), err.field(), err.offending_seq()};
+                Error{fromProto(err.code()), err.message(), err.field(), err.offending_seq()};
             out.noHandshake = err.code() == pb::ERROR_CODE_NO_HANDSHAKE;
             return IncomingMessage{std::move(out)};
         }

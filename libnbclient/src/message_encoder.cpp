@@ -184,18 +184,6 @@ void toProto(const WidgetSpec& w, pb::Widget* out) {
         w.kind);
 }
 
-pb::ElementKind wireElementKind(ElementKind k) {
-    switch (k) {
-        case ElementKind::Vertex:
-            return pb::ELEMENT_KIND_VERTEX;
-        case ElementKind::Edge:
-            return pb::ELEMENT_KIND_EDGE;
-        case ElementKind::Face:
-            return pb::ELEMENT_KIND_FACE;
-    }
-    return pb::ELEMENT_KIND_UNSPECIFIED;
-}
-
 }  // namespace
 
 // --- shared value types -------------------------------------------------------------
@@ -420,20 +408,7 @@ std::string encodeApplyTransformation(std::uint32_t mesh) {
 std::string encodeLog(LogLevel level, std::string_view text) {
     pb::Envelope e;
     auto* l = e.mutable_log();
-    switch (level) {
-        case LogLevel::Debug:
-            l->set_level(pb::LOG_LEVEL_DEBUG);
-            break;
-        case LogLevel::Info:
-            l->set_level(pb::LOG_LEVEL_INFO);
-            break;
-        case LogLevel::Warning:
-            l->set_level(pb::LOG_LEVEL_WARNING);
-            break;
-        case LogLevel::Error:
-            l->set_level(pb::LOG_LEVEL_ERROR);
-            break;
-    }
+    l->set_level(toProto(level));
     l->set_text(std::string(text));
     return serialize(e);
 }
@@ -539,7 +514,7 @@ std::string encodeAnimation(std::uint32_t animation, const Animation& spec) {
         auto* track = a->add_tracks();
         track->set_mesh(t.mesh.value());
         track->set_owner(t.owner);
-        track->set_kind(wireElementKind(t.kind));
+        track->set_kind(toProto(t.kind));
         track->mutable_ids()->Add(t.ids.begin(), t.ids.end());
         switch (t.property) {
             case AnimatedProperty::Position:

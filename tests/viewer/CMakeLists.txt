@@ -14,6 +14,13 @@ nubuck_add_gtest(nb_viewer_core_test LABELS viewer
   LIBRARIES nb_viewer_core nb_viewer_net nb_proto cppzmq)
 target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# libnbclient's public enums and the viewer's count alike (its public headers only).
+nubuck_add_gtest(nb_viewer_enum_numbering_test LABELS viewer
+  SOURCES enum_numbering_test.cpp
+  LIBRARIES nb_viewer_world)
+target_include_directories(nb_viewer_enum_numbering_test PRIVATE
+  "${PROJECT_SOURCE_DIR}/libnbclient/include")
+
 nubuck_add_gtest(nb_viewer_selection_test LABELS viewer
   SOURCES selection_tool_test.cpp
   LIBRARIES nb_viewer_tools nb_proto cppzmq)

@@ -7,6 +7,7 @@ add_library(nb_viewer_net STATIC
   lecture_codec.cpp lecture_codec.h
   lecture_json.cpp lecture_json.h
   recording_reader.cpp recording_reader.h
+  wire_enums.h
   wire_world.h
   session_decoder.cpp)
 nubuck_set_defaults(nb_viewer_net)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "nubuck/v1/common.pb.h"
+#include "viewer/net/wire_enums.h"
 #include "viewer/world/world_types.h"
 
 namespace nb::viewer::net::detail {
@@ -22,19 +23,6 @@ inline CommandResult checkFinite(double v, const std::string& field) {
         return fail(ErrorCode::NotFinite, field, "not a finite number");
     }
     return std::nullopt;
-}
-
-inline std::optional<ElementKind> elementKind(int kind) {
-    switch (kind) {
-        case nubuck::v1::ELEMENT_KIND_VERTEX:
-            return ElementKind::Vertex;
-        case nubuck::v1::ELEMENT_KIND_EDGE:
-            return ElementKind::Edge;
-        case nubuck::v1::ELEMENT_KIND_FACE:
-            return ElementKind::Face;
-        default:
-            return std::nullopt;
-    }
 }
 
 inline CommandError badEnum(const std::string& field, int value) {

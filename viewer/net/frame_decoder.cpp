@@ -164,7 +164,7 @@ CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.colors.clear();
     for (int j = 0; j < d.colors_size(); ++j) {
         const pb::ColorAttribute& c = d.colors(j);
-        auto kind = detail::elementKind(c.kind());
+        auto kind = wire::elementKindFromWire(c.kind());
         if (!kind)
             return badEnum(at("colors", std::size_t(j)) + ".kind", c.kind());
         out.colors.push_back({*kind, view(c.ids()), view(c.rgba())});
@@ -172,7 +172,7 @@ CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.sizes.clear();
     for (int j = 0; j < d.sizes_size(); ++j) {
         const pb::SizeAttribute& s = d.sizes(j);
-        auto kind = detail::elementKind(s.kind());
+        auto kind = wire::elementKindFromWire(s.kind());
         if (!kind)
             return badEnum(at("sizes", std::size_t(j)) + ".kind", s.kind());
         out.sizes.push_back({*kind, view(s.ids()), view(s.values())});
@@ -180,7 +180,7 @@ CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.flags.clear();
     for (int j = 0; j < d.flags_size(); ++j) {
         const pb::FlagAttribute& f = d.flags(j);
-        auto kind = detail::elementKind(f.kind());
+        auto kind = wire::elementKindFromWire(f.kind());
         if (!kind)
             return badEnum(at("flags", std::size_t(j)) + ".kind", f.kind());
         ElementFlag flag;
@@ -196,7 +196,7 @@ CommandResult decodeGraphDiff(const pb::GraphDiff& d, GraphDiffView& out) {
     out.labels.clear();
     for (int j = 0; j < d.labels_size(); ++j) {
         const pb::LabelAttribute& l = d.labels(j);
-        auto kind = detail::elementKind(l.kind());
+        auto kind = wire::elementKindFromWire(l.kind());
         if (!kind)
             return badEnum(at("labels", std::size_t(j)) + ".kind", l.kind());
         LabelAttributeView label{*kind, view(l.ids()), {}};

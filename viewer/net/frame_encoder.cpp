@@ -6,6 +6,7 @@
 #include <google/protobuf/arena.h>
 
 #include "nubuck/v1/envelope.pb.h"
+#include "viewer/net/wire_enums.h"
 #include "viewer/net/wire_world.h"
 
 namespace nb::viewer::net {
@@ -25,10 +26,6 @@ void setColor(pb::Color* out, const glm::vec4& c) {
     out->set_g(c.g);
     out->set_b(c.b);
     out->set_a(c.a);
-}
-
-pb::ErrorCode errorCode(ErrorCode code) {
-    return pb::ErrorCode(int(code));
 }
 
 void encodeMeshProperties(const MeshProperties& p, pb::MeshProperties* out) {
@@ -69,10 +66,6 @@ std::vector<std::pair<std::uint32_t, Slot>> aliveById(std::span<const std::uint3
     return order;
 }
 
-pb::ElementKind wireKind(ElementKind kind) {
-    return pb::ElementKind(int(kind));
-}
-
 // Per-element attributes of one kind, as the attribute blocks of a GraphDiff.
 void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_t, Slot>>& order,
                       std::span<const std::uint8_t> states, std::span<const std::uint32_t> colors,
@@ -87,7 +80,7 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
         if (state & kStateOwnColor) {
             if (!color) {
                 color = out->add_colors();
-                color->set_kind(wireKind(kind));
+                color->set_kind(wire::toWire(kind));
             }
             color->add_ids(id);
             color->add_rgba(colors[s]);
@@ -95,7 +88,7 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
         if (state & kStateOwnSize) {
             if (!size) {
                 size = out->add_sizes();
-                size->set_kind(wireKind(kind));
+                size->set_kind(wire::toWire(kind));
             }
             size->add_ids(id);
             size->add_values(sizes[s]);
@@ -103,7 +96,7 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
         if (!(state & kStateVisible)) {
             if (!visible) {
                 visible = out->add_flags();
-                visible->set_kind(wireKind(kind));
+                visible->set_kind(wire::toWire(kind));
                 visible->set_flag(pb::ELEMENT_FLAG_VISIBLE);
             }
             visible->add_cleared_ids(id);
@@ -111,7 +104,7 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
         if (state & kStateMasked) {
             if (!masked) {
                 masked = out->add_flags();
-                masked->set_kind(wireKind(kind));
+                masked->set_kind(wire::toWire(kind));
                 masked->set_flag(pb::ELEMENT_FLAG_MASKED);
             }
             masked->add_set_ids(id);
@@ -120,7 +113,7 @@ void encodeAttributes(ElementKind kind, const std::vector<std::pair<std::uint32_
         if (!text.empty()) {
             if (!label) {
                 label = out->add_labels();
-                label->set_kind(wireKind(kind));
+                label->set_kind(wire::toWire(kind));
             }
             label->add_ids(id);
             label->add_labels(std::string(text));
@@ -208,7 +201,7 @@ void encodeSelection(const World& world, pb::Selection* out) {
     const Selection selection = world.selection();
     for (const EntityKey& e : selection.entities) {
         pb::EntityRef* ref = out->add_entities();
-        ref->set_kind(pb::EntityKind(int(e.kind)));
+        ref->set_kind(wire::toWire(e.kind));
         ref->set_id(e.id);
         out->add_owners(e.owner.value);
     }
@@ -335,7 +328,7 @@ std::string FrameEncoder::error(OutgoingHeader header, std::uint64_t offendingSe
                                 const CommandError& error) {
     pb::Error* e = _impl->start(header).mutable_error();
     e->set_offending_seq(offendingSeq);
-    e->set_code(errorCode(error.code));
+    e->set_code(wire::toWire(error.code));
     e->set_field(error.field);
     e->set_message(error.message);
     return _impl->finish();
@@ -473,7 +466,7 @@ std::string FrameEncoder::event(OutgoingHeader header, const ViewerEvent& event,
                 setVec3(m->mutable_ray_origin(), ev.rayOrigin);
                 setVec3(m->mutable_ray_direction(), ev.rayDirection);
                 if (ev.picked) {
-                    m->mutable_picked()->set_kind(pb::EntityKind(int(ev.picked->kind)));
+                    m->mutable_picked()->set_kind(wire::toWire(ev.picked->kind));
                     m->mutable_picked()->set_id(ev.picked->id);
                     m->set_picked_owner(ev.picked->owner.value);
                 }

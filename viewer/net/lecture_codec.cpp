@@ -5,6 +5,7 @@
 
 #include "nubuck/v1/lecture.pb.h"
 #include "viewer/net/decode_support.h"
+#include "viewer/net/wire_enums.h"
 #include "viewer/net/wire_world.h"
 
 namespace nb::viewer::net {
@@ -105,10 +106,6 @@ void appendRationals(google::protobuf::RepeatedPtrField<pb::Rational>* out,
         out->Add()->set_value(std::string(t));
 }
 
-pb::ElementKind wireKind(ElementKind kind) {
-    return pb::ElementKind(int(kind));
-}
-
 // The diff as the world applied it (the inverse of wire_in::decodeGraphDiff).
 void encodeDiff(const GraphDiffView& d, pb::GraphDiff* out) {
     out->set_reset(d.reset);
@@ -156,19 +153,19 @@ void encodeDiff(const GraphDiffView& d, pb::GraphDiff* out) {
     }
     for (const ColorAttributeView& c : d.colors) {
         pb::ColorAttribute* a = out->add_colors();
-        a->set_kind(wireKind(c.kind));
+        a->set_kind(wire::toWire(c.kind));
         append(a->mutable_ids(), c.ids);
         append(a->mutable_rgba(), c.rgba);
     }
     for (const SizeAttributeView& s : d.sizes) {
         pb::SizeAttribute* a = out->add_sizes();
-        a->set_kind(wireKind(s.kind));
+        a->set_kind(wire::toWire(s.kind));
         append(a->mutable_ids(), s.ids);
         append(a->mutable_values(), s.values);
     }
     for (const FlagAttributeView& f : d.flags) {
         pb::FlagAttribute* a = out->add_flags();
-        a->set_kind(wireKind(f.kind));
+        a->set_kind(wire::toWire(f.kind));
         a->set_flag(f.flag == ElementFlag::Visible ? pb::ELEMENT_FLAG_VISIBLE
                                                    : pb::ELEMENT_FLAG_MASKED);
         append(a->mutable_set_ids(), f.setIds);
@@ -176,7 +173,7 @@ void encodeDiff(const GraphDiffView& d, pb::GraphDiff* out) {
     }
     for (const LabelAttributeView& l : d.labels) {
         pb::LabelAttribute* a = out->add_labels();
-        a->set_kind(wireKind(l.kind));
+        a->set_kind(wire::toWire(l.kind));
         append(a->mutable_ids(), l.ids);
         for (std::string_view t : l.labels)
             a->add_labels(std::string(t));
@@ -241,7 +238,7 @@ CommandResult LectureEncoder::destroyEntity(EntityKey entity) {
     });
     pb::EntityRef* ref =
         NB_LECTURE_UPDATE(entity.owner).mutable_world()->mutable_destroy_entity()->mutable_entity();
-    ref->set_kind(pb::EntityKind(int(entity.kind)));
+    ref->set_kind(wire::toWire(entity.kind));
     ref->set_id(entity.id);
     _updates.push_back(_impl->update.SerializeAsString());
     return std::nullopt;

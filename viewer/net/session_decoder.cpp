@@ -185,7 +185,7 @@ CommandResult decodeAnimation(const pb::Animation& a, ClientInstance sender, Ani
         const std::string path = at("tracks", std::size_t(t));
         AnimationTrack decoded;
         decoded.mesh = MeshKey{detail::resolveOwner(track.owner(), sender), track.mesh()};
-        auto kind = detail::elementKind(track.kind());
+        auto kind = wire::elementKindFromWire(track.kind());
         if (!kind)
             return badEnum(path + ".kind", track.kind());
         decoded.kind = *kind;
@@ -361,10 +361,10 @@ CommandResult prefixed(CommandResult result, const std::string& body) {
 CommandResult decodeBody(const pb::Envelope& env, ClientInstance sender, SessionMessages& session) {
     switch (env.body_case()) {
         case pb::Envelope::kLog: {
-            const int level = env.log().level();
-            if (level < 0 || level > pb::LOG_LEVEL_ERROR)
-                return badEnum("level", level);
-            return session.onLog(level == 0 ? LogLevel::Info : LogLevel(level), env.log().text());
+            const std::optional<LogLevel> level = wire::logLevelFromWire(env.log().level());
+            if (!level)
+                return badEnum("level", env.log().level());
+            return session.onLog(*level, env.log().text());
         }
         case pb::Envelope::kRegisterOperator: {
             const pb::RegisterOperator& r = env.register_operator();

@@ -12,7 +12,8 @@
 
 namespace nb::viewer {
 
-enum class LogLevel : std::uint8_t { Debug = 1, Info = 2, Warning = 3, Error = 4 };
+// Numbered from 0 like libnbclient's nb::LogLevel (tests/viewer/enum_numbering_test.cpp).
+enum class LogLevel : std::uint8_t { Debug, Info, Warning, Error };
 
 const char* logLevelName(LogLevel level);
 

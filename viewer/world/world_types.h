@@ -25,8 +25,10 @@ struct SessionId {
     explicit operator bool() const { return value != 0; }
 };
 
-enum class EntityKind : std::uint8_t { Mesh = 1, Text = 2, TransformGizmo = 3 };
-enum class ElementKind : std::uint8_t { Vertex = 1, Edge = 2, Face = 3 };
+// Numbered from 0 like libnbclient's nb::EntityKind and nb::ElementKind
+// (tests/viewer/enum_numbering_test.cpp); viewer/net/wire_enums.h converts them to the wire.
+enum class EntityKind : std::uint8_t { Mesh, Text, TransformGizmo };
+enum class ElementKind : std::uint8_t { Vertex, Edge, Face };
 
 // A mesh in the world: the creating client's instance plus the client-chosen id.
 struct MeshKey {
@@ -80,7 +82,8 @@ struct Rgba {
     float a() const { return float(packed & 0xFF) / 255.0f; }
 };
 
-// Why a command was rejected; mirrors protocol v1's ErrorCode values.
+// Why a command was rejected; mirrors protocol v1's ErrorCode values (0 is the wire's
+// ERROR_CODE_UNSPECIFIED; viewer/net/wire_enums.h checks the values).
 enum class ErrorCode : std::uint8_t {
     Malformed = 1,
     NoHandshake = 2,
