@@ -192,7 +192,9 @@ std::uint64_t World::hash() const {
     h.add(std::uint64_t(entities.size()));
     for (const Keyed& e : entities) {
         h.add(e.clientName);
-        h.add(std::uint64_t(e.kind));
+        // The wire's number of the kind (ENTITY_KIND_MESH = 1, ...), which the hash has
+        // always used: hashes stay comparable with other viewers and recordings.
+        h.add(std::uint64_t(e.kind) + 1);
         h.add(std::uint64_t(e.id));
         h.add(e.hash);
     }
