@@ -3,7 +3,7 @@
 find_package(cppzmq REQUIRED)
 
 nubuck_add_gtest(nb_viewer_world_test LABELS viewer
-  SOURCES exact_offset_test.cpp mesh_graph_test.cpp world_test.cpp models_test.cpp
+  SOURCES exact_offset_test.cpp mesh_graph_test.cpp world_test.cpp models_test.cpp result_test.cpp
   LIBRARIES nb_viewer_world
   TIMEOUT 300)
 target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

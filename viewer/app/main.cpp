@@ -546,8 +546,8 @@ bool startWeb(const Options& options, ViewerCore& core, std::unique_ptr<LectureW
     webOptions.privateKeyPath = options.webKey;
     webOptions.insecure = options.webInsecure;
     web = std::make_unique<LectureWebServer>(webOptions);
-    if (!web->start(&error)) {
-        std::fprintf(stderr, "nubuck: --web: %s\n", error.c_str());
+    if (const Result<> started = web->start(); !started) {
+        std::fprintf(stderr, "nubuck: --web: %s\n", started.error().c_str());
         web.reset();
         return false;
     }

@@ -282,8 +282,8 @@ int run(int argc, char** argv) {
     // The copy has its own subscription upstream: what students send up never reaches it.
     join.context = &context;
     LectureStudent student(world, join);
-    if (!student.start(&error)) {
-        say(error);
+    if (const Result<> joined = student.start(); !joined) {
+        say(joined.error());
         return 1;
     }
     // The proxy thread stops on "TERMINATE" sent to its control socket.
@@ -318,8 +318,8 @@ int run(int argc, char** argv) {
         webOptions.privateKeyPath = o.webKey;
         webOptions.insecure = o.webInsecure;
         web = std::make_unique<LectureWebServer>(webOptions);
-        if (!web->start(&error)) {
-            say("--web: " + error);
+        if (const Result<> started = web->start(); !started) {
+            say("--web: " + started.error());
             control.send(zmq::str_buffer("TERMINATE"), zmq::send_flags::dontwait);
             proxy.join();
             return 1;

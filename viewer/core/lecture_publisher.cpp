@@ -66,18 +66,19 @@ LecturePublisher::~LecturePublisher() {
     _impl->guard.reset();
 }
 
-bool LecturePublisher::start(std::string* error) {
+Result<> LecturePublisher::start() {
     Impl& p = *_impl;
     const auto snapshotEndpoint = snapshotEndpointOf(p.options.endpoint);
     if (!snapshotEndpoint) {
-        *error =
+        return Failure{
             "a lecture endpoint is tcp://HOST:PORT with a numeric port (snapshots use "
             "PORT + 1), not '" +
-            p.options.endpoint + "'";
-        return false;
+            p.options.endpoint + "'"};
     }
-    if (!p.options.tracePath.empty() && !(p.trace = LectureTrace::open(p.options.tracePath, error)))
-        return false;
+    std::string error;
+    if (!p.options.tracePath.empty() &&
+        !(p.trace = LectureTrace::open(p.options.tracePath, &error)))
+        return Failure{std::move(error)};
     if (p.options.keys.secretKey.empty())
         p.options.keys = generateCurveKeyPair();
     LectureGuardOptions guard;
@@ -111,14 +112,13 @@ bool LecturePublisher::start(std::string* error) {
         p.guard->watch(*p.snapshots, "snapshot");
         p.snapshots->bind(*snapshotEndpoint);
     } catch (const zmq::error_t& e) {
-        *error = "cannot publish the lecture on " + p.options.endpoint + ": " + e.what();
         p.updates.reset();
         p.snapshots.reset();
-        return false;
+        return Failure{"cannot publish the lecture on " + p.options.endpoint + ": " + e.what()};
     }
     p.world.addJournal(&p.encoder);
     p.started = true;
-    return true;
+    return {};
 }
 
 std::string LecturePublisher::joinLine() const {

@@ -19,6 +19,7 @@
 
 #include "viewer/core/lecture_keys.h"
 #include "viewer/world/host_requests.h"
+#include "viewer/world/result.h"
 #include "viewer/world/world.h"
 
 namespace nb::viewer {
@@ -43,8 +44,8 @@ public:
     LecturePublisher(const LecturePublisher&) = delete;
     LecturePublisher& operator=(const LecturePublisher&) = delete;
 
-    // Binds both sockets and becomes the world's journal. False with a reason on failure.
-    bool start(std::string* error);
+    // Binds both sockets and becomes the world's journal. Fails with a reason.
+    Result<> start();
     // The line students join with (endpoint, presenter key, and the secret when used).
     std::string joinLine() const;
     // The snapshot socket's ZMQ_FD (edge-triggered: call processIncoming()).

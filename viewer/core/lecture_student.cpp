@@ -207,16 +207,18 @@ LectureStudent::~LectureStudent() {
     _impl->snapshots.reset();
 }
 
-bool LectureStudent::start(std::string* error) {
+Result<> LectureStudent::start() {
     Impl& s = *_impl;
     const auto snapshotEndpoint = snapshotEndpointOf(s.options.address.endpoint);
     if (!snapshotEndpoint) {
-        *error = "cannot join '" + s.options.address.endpoint + "': tcp://HOST:PORT expected";
-        return false;
+        return Failure{"cannot join '" + s.options.address.endpoint +
+                       "': tcp://HOST:PORT expected"};
     }
     s.snapshotEndpoint = *snapshotEndpoint;
-    if (!s.options.tracePath.empty() && !(s.trace = LectureTrace::open(s.options.tracePath, error)))
-        return false;
+    std::string error;
+    if (!s.options.tracePath.empty() &&
+        !(s.trace = LectureTrace::open(s.options.tracePath, &error)))
+        return Failure{std::move(error)};
     if (s.options.keys.secretKey.empty()) {
         if (!s.options.address.secret.empty()) {
             s.options.keys.secretKey = s.options.address.secret;
@@ -238,8 +240,7 @@ bool LectureStudent::start(std::string* error) {
             s.updates->connect(s.options.updatesFrom);
         }
     } catch (const zmq::error_t& e) {
-        *error = "cannot join " + s.options.address.endpoint + ": " + e.what();
-        return false;
+        return Failure{"cannot join " + s.options.address.endpoint + ": " + e.what()};
     }
     s.status.state = LectureState::Connecting;
     const auto now = Impl::Clock::now();
@@ -247,7 +248,7 @@ bool LectureStudent::start(std::string* error) {
     // Subscribed first, then the snapshot: no update between the two is lost.
     s.requestSnapshot(now);
     s.status.state = LectureState::Connecting;
-    return true;
+    return {};
 }
 
 std::vector<int> LectureStudent::pollFds() const {

@@ -19,6 +19,7 @@
 
 #include "viewer/core/lecture_keys.h"
 #include "viewer/world/host_requests.h"
+#include "viewer/world/result.h"
 #include "viewer/world/world.h"
 
 namespace zmq {
@@ -61,7 +62,8 @@ public:
     LectureStudent(const LectureStudent&) = delete;
     LectureStudent& operator=(const LectureStudent&) = delete;
 
-    bool start(std::string* error);
+    // Subscribes to the presenter's updates and asks for a snapshot. Fails with a reason.
+    Result<> start();
     // The fd to watch (ZMQ_FD of the update socket, edge-triggered); snapshot replies are
     // read by processIncoming() and tick() as well.
     std::vector<int> pollFds() const;

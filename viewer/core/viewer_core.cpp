@@ -858,11 +858,11 @@ bool ViewerCore::start(std::string* error) {
     }
     if (d.options.join) {
         d.student = std::make_unique<LectureStudent>(d.world, *d.options.join);
-        if (!d.student->start(&why)) {
+        if (const Result<> joined = d.student->start(); !joined) {
             d.student.reset();
             stop();
             if (error)
-                *error = why;
+                *error = joined.error();
             return false;
         }
         d.viewerLog(LogLevel::Info, "joining the lecture at " + d.options.join->address.endpoint);
@@ -913,8 +913,10 @@ bool ViewerCore::startLecture(LectureOptions options, std::string* error) {
     options.presenterName = d.options.viewerName;
     const std::string endpoint = options.endpoint;
     auto publisher = std::make_unique<LecturePublisher>(d.world, std::move(options));
-    if (!publisher->start(error))
+    if (const Result<> published = publisher->start(); !published) {
+        *error = published.error();
         return false;
+    }
     d.publisher = std::move(publisher);
     d.viewerLog(LogLevel::Info, "lecture on " + endpoint +
                                     "; students join with: nubuck --join \"" +

@@ -574,22 +574,19 @@ LectureWebServer::~LectureWebServer() {
     }
 }
 
-bool LectureWebServer::start(std::string* error) {
+Result<> LectureWebServer::start() {
     Impl& p = *_impl;
     const auto address = parseListen(p.options.listen);
     if (!address) {
-        *error =
-            "--web wants PORT or HOST:PORT (a numeric address), not '" + p.options.listen + "'";
-        return false;
+        return Failure{"--web wants PORT or HOST:PORT (a numeric address), not '" +
+                       p.options.listen + "'"};
     }
     p.address = *address;
     if (!p.options.guard) {
-        *error = "browsers can only watch a lecture this process presents or relays";
-        return false;
+        return Failure{"browsers can only watch a lecture this process presents or relays"};
     }
     if (p.options.certificatePath.empty() != p.options.privateKeyPath.empty()) {
-        *error = "--web-cert and --web-key go together";
-        return false;
+        return Failure{"--web-cert and --web-key go together"};
     }
     p.tls = !p.options.certificatePath.empty();
     if (p.tls) {
@@ -602,20 +599,17 @@ bool LectureWebServer::start(std::string* error) {
         if (key && p.privateKey.isNull())
             p.privateKey = QSslKey(*key, QSsl::Ec, QSsl::Pem);
         if (!cert || p.certificate.isNull()) {
-            *error = "cannot read the certificate " + p.options.certificatePath + " (PEM)";
-            return false;
+            return Failure{"cannot read the certificate " + p.options.certificatePath + " (PEM)"};
         }
         if (!key || p.privateKey.isNull()) {
-            *error = "cannot read the private key " + p.options.privateKeyPath +
-                     " (PEM, RSA or EC, not encrypted)";
-            return false;
+            return Failure{"cannot read the private key " + p.options.privateKeyPath +
+                           " (PEM, RSA or EC, not encrypted)"};
         }
     } else if (!p.address.host.isLoopback()) {
         if (!p.options.insecure) {
-            *error =
+            return Failure{
                 "serving browsers beyond this machine needs TLS (--web-cert FILE --web-key "
-                "FILE), or --web-insecure to send the lecture and its secret unencrypted";
-            return false;
+                "FILE), or --web-insecure to send the lecture and its secret unencrypted"};
         }
         p.log(
             "WARNING: serving browsers over plain HTTP (--web-insecure): the lecture and "
@@ -636,9 +630,8 @@ bool LectureWebServer::start(std::string* error) {
     for (const auto& f : files) {
         const auto bytes = readFile(f.file);
         if (!bytes) {
-            *error = "cannot read " + f.file.toStdString() +
-                     " for the web page (three.js is Debian's package libjs-three)";
-            return false;
+            return Failure{"cannot read " + f.file.toStdString() +
+                           " for the web page (three.js is Debian's package libjs-three)"};
         }
         p.assets[QString::fromLatin1(f.path)] = Asset{f.mime, *bytes};
     }
@@ -646,13 +639,13 @@ bool LectureWebServer::start(std::string* error) {
     p.thread.reset(thread);
     std::future<std::string> started = thread->started.get_future();
     thread->start();
-    *error = started.get();
-    if (!error->empty()) {
+    std::string error = started.get();
+    if (!error.empty()) {
         thread->wait();
         p.thread.reset();
-        return false;
+        return Failure{std::move(error)};
     }
-    return true;
+    return {};
 }
 
 std::string LectureWebServer::url() const {

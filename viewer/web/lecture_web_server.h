@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "viewer/core/lecture_keys.h"
+#include "viewer/world/result.h"
 
 namespace nb::viewer {
 
@@ -49,10 +50,10 @@ public:
     LectureWebServer(const LectureWebServer&) = delete;
     LectureWebServer& operator=(const LectureWebServer&) = delete;
 
-    // Binds the port and starts the server's thread. False with a reason (bad address,
+    // Binds the port and starts the server's thread. Fails with a reason (bad address,
     // plain HTTP beyond loopback without `insecure`, unreadable certificate, port taken,
     // three.js not installed).
-    bool start(std::string* error);
+    Result<> start();
     // http(s)://HOST:PORT/ (HOST as the students' link should name it).
     std::string url() const;
     // The link a browser student opens: url() plus the lecture secret (when there is one).
