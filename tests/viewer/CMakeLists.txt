@@ -4,7 +4,7 @@ find_package(cppzmq REQUIRED)
 
 nubuck_add_gtest(nb_viewer_world_test LABELS viewer
   SOURCES exact_offset_test.cpp mesh_graph_test.cpp world_test.cpp models_test.cpp
-          open_hash_table_test.cpp
+          open_hash_table_test.cpp result_test.cpp
   LIBRARIES nb_viewer_world
   TIMEOUT 300)
 target_include_directories(nb_viewer_world_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -17,6 +17,13 @@ target_include_directories(nb_viewer_core_test PRIVATE "${CMAKE_CURRENT_SOURCE_D
                            "${PROJECT_SOURCE_DIR}/tests/golden_diffs")
 target_compile_definitions(nb_viewer_core_test PRIVATE
   NB_GOLDEN_DIFFS_DIR="${PROJECT_SOURCE_DIR}/tests/golden_diffs")
+
+# libnbclient's public enums and the viewer's count alike (its public headers only).
+nubuck_add_gtest(nb_viewer_enum_numbering_test LABELS viewer
+  SOURCES enum_numbering_test.cpp
+  LIBRARIES nb_viewer_world)
+target_include_directories(nb_viewer_enum_numbering_test PRIVATE
+  "${PROJECT_SOURCE_DIR}/libnbclient/include")
 
 nubuck_add_gtest(nb_viewer_selection_test LABELS viewer
   SOURCES selection_tool_test.cpp
