@@ -45,10 +45,12 @@ public:
         std::vector<std::string> frames = encoder.takeUpdates();
         std::uint64_t sequence = encoder.sequence() - frames.size();  // the frames' numbers follow
         for (const std::string& f : frames) {
-            // A PUB never blocks: a student whose queue is full loses this one and resyncs.
-            updates->send(zmq::buffer(f), zmq::send_flags::dontwait);
+            // Published is when the frame is handed to the socket: taken before the send, so
+            // a student on this machine can never have applied it earlier.
             if (trace)
                 trace->record(++sequence, std::chrono::steady_clock::now());
+            // A PUB never blocks: a student whose queue is full loses this one and resyncs.
+            updates->send(zmq::buffer(f), zmq::send_flags::dontwait);
         }
         if (!frames.empty())
             lastSent = now;
