@@ -20,6 +20,7 @@ endfunction()
 nubuck_add_gui_test(nb_gui_render_view_test
   SOURCES render_view_gui_test.cpp
   LIBRARIES nb_viewer_ui)
+target_include_directories(nb_gui_render_view_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 
 find_package(cppzmq REQUIRED)
 nubuck_add_gui_test(nb_gui_main_window_test

@@ -436,7 +436,7 @@ private slots:
         {
             nb::viewer::ui::MainWindow first(*_core, options);
             QVERIFY(!first.restoredGeometry());  // nothing saved yet
-            first.resize(700, 520);
+            first.resize(760, 600);              // above the window's minimum size
             first.show();
             QVERIFY(QTest::qWaitForWindowExposed(&first));
             first.findChild<QDockWidget*>(QStringLiteral("logDock"))->hide();
@@ -449,7 +449,7 @@ private slots:
             QVERIFY(second.restoredGeometry());
             second.show();
             QVERIFY(QTest::qWaitForWindowExposed(&second));
-            QCOMPARE(second.size(), QSize(700, 520));
+            QCOMPARE(second.size(), QSize(760, 600));
             QVERIFY(!second.findChild<QDockWidget*>(QStringLiteral("logDock"))->isVisible());
             QVERIFY(answer(second, "r_ambient").contains("0.5"));
             QVERIFY(answer(second, "cam_fovY").contains("60"));

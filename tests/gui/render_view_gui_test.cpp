@@ -2,6 +2,7 @@
 // world with Qt's GL context, and mouse and numpad drive the camera.
 #include "viewer/ui/render_view.h"
 
+#include "unit_cube.h"
 #include "viewer/world/world.h"
 
 #include <QMouseEvent>
@@ -25,16 +26,7 @@ namespace {
 
 void addCube(World& world, MeshKey key) {
     QVERIFY(!world.createMesh(key, MeshPropertiesUpdate{}).has_value());
-    static const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
-                                       -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
-                                       -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
-    static const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
-                                           2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
-    GraphDiffView diff;
-    diff.reset = true;
-    diff.addedVertices.positions = positions;
-    diff.addedFaces.uniformSize = 4;
-    diff.addedFaces.vertexIds = cycles;
+    const GraphDiffView diff = nb::testing::unitCubeDiff();
     QVERIFY(!world.applyGraphDiff(key, diff).has_value());
 }
 

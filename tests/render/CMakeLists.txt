@@ -28,6 +28,7 @@ find_package(Qt6 REQUIRED COMPONENTS Gui)
 nubuck_add_gtest(nb_render_scene_sync_test LABELS render
   SOURCES scene_sync_gl_test.cpp
   LIBRARIES nb_viewer_scene Qt6::Gui)
+target_include_directories(nb_render_scene_sync_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
 target_compile_definitions(nb_render_scene_sync_test PRIVATE
   "NB_TEST_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "NB_TEST_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 # The scene sync without GL: render meshes keep their writes queued until a renderer uploads
@@ -35,6 +36,8 @@ target_compile_definitions(nb_render_scene_sync_test PRIVATE
 nubuck_add_gtest(nb_render_scene_sync_pure_test LABELS render viewer
   SOURCES scene_sync_test.cpp
   LIBRARIES nb_viewer_scene)
+target_include_directories(nb_render_scene_sync_pure_test PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/support")
 nubuck_add_gtest(nb_render_svg_export_test LABELS render
   SOURCES svg_export_test.cpp
   LIBRARIES nb_viewer_scene Qt6::Gui)

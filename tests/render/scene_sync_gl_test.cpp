@@ -7,6 +7,7 @@
 #include "viewer/scene/label_image.h"
 #include "viewer/scene/scene_sync.h"
 
+#include "unit_cube.h"
 #include "viewer/world/world.h"
 
 #include <QGuiApplication>
@@ -21,16 +22,7 @@ const MeshKey kCube{ClientInstance{42}, 1};
 // A unit cube as a client sends it: 8 vertices, 6 quads, the 12 edges implied.
 void addCube(World& world, MeshKey key) {
     ASSERT_FALSE(world.createMesh(key, MeshPropertiesUpdate{}).has_value());
-    static const double positions[] = {-0.5, -0.5, -0.5, 0.5,  -0.5, -0.5, 0.5, 0.5,
-                                       -0.5, -0.5, 0.5,  -0.5, -0.5, -0.5, 0.5, 0.5,
-                                       -0.5, 0.5,  0.5,  0.5,  0.5,  -0.5, 0.5, 0.5};
-    static const std::uint32_t cycles[] = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4,
-                                           2, 3, 7, 6, 1, 2, 6, 5, 0, 4, 7, 3};
-    GraphDiffView diff;
-    diff.reset = true;
-    diff.addedVertices.positions = positions;
-    diff.addedFaces.uniformSize = 4;
-    diff.addedFaces.vertexIds = cycles;
+    const GraphDiffView diff = nb::testing::unitCubeDiff();
     const CommandResult result = world.applyGraphDiff(key, diff);
     ASSERT_FALSE(result.has_value()) << result->message;
 }

@@ -70,16 +70,20 @@ void OffscreenFramebuffer::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, _drawFbo);
 }
 
-void OffscreenFramebuffer::readInto(RgbaImage& target, int x, int y) const {
-    GLuint readFbo = _drawFbo;
-    if (_samples > 0) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, _drawFbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, _resolveFbo);
-        glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        readFbo = _resolveFbo;
+GlName OffscreenFramebuffer::resolved() const {
+    if (_samples == 0) {
+        return _drawFbo;
     }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
+    // A multisampled blit needs the same format on both sides: into our own RGBA8.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, _drawFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, _resolveFbo);
+    glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    return _resolveFbo;
+}
+
+void OffscreenFramebuffer::readInto(RgbaImage& target, int x, int y) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     std::vector<std::uint8_t> rows(static_cast<std::size_t>(_size.x) * _size.y * 4);
     glReadPixels(0, 0, _size.x, _size.y, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
@@ -94,17 +98,8 @@ void OffscreenFramebuffer::readInto(RgbaImage& target, int x, int y) const {
 }
 
 void OffscreenFramebuffer::resolveInto(unsigned framebuffer) const {
-    GLuint source = _drawFbo;
-    if (_samples > 0) {
-        // A multisampled blit needs the same format on both sides; the target's may differ
-        // (a window's RGB8), so resolve into our own RGBA8 first, then copy.
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, _drawFbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, _resolveFbo);
-        glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        source = _resolveFbo;
-    }
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+    // The target's format may differ (a window's RGB8): resolved first, then copied.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     glBlitFramebuffer(0, 0, _size.x, _size.y, 0, 0, _size.x, _size.y, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);

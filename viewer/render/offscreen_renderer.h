@@ -39,6 +39,10 @@ public:
     glm::ivec2 size() const { return _size; }
 
 private:
+    // The single-sample framebuffer holding the color: the draw one, or the resolve one
+    // after resolving the samples into it.
+    GlName resolved() const;
+
     glm::ivec2 _size{0, 0};
     int _samples = 0;
     GlName _drawFbo = 0;

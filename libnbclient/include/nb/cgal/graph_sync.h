@@ -215,6 +215,7 @@ private:
         std::vector<VertexId> cycle;
         std::optional<Color> color;
     };
+    /// \cond INTERNAL
     // Faces by vertex cycle (rotated to start at its smallest id, so the same face is found
     // whichever vertex its cycle starts at): an open-addressing table of records whose
     // cycles live in one array, so that a lookup allocates nothing. Removed records stay
@@ -353,6 +354,7 @@ private:
         std::vector<std::uint32_t> _slots;  // record numbers, kEmpty where none
         std::size_t _dead = 0;
     };
+    /// \endcond
 
     void move(VertexId id, const VertexPosition& position) {
         if (position.exact) {
