@@ -371,8 +371,9 @@ private:
     }
 
     static std::uint64_t edgeKey(VertexId u, VertexId v) {
-        const auto [a, b] = std::minmax(u.value(), v.value());
-        return (std::uint64_t(a) << 32) | b;
+        const std::uint32_t a = u.value();
+        const std::uint32_t b = v.value();
+        return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
     }
 
     void noteProblem(std::size_t& counter, const std::string& message) {
